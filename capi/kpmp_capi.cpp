@@ -1,0 +1,396 @@
+// The C ABI over the C++ kernel. Every entry point runs inside guard(), which
+// turns each exception into a status code and the thread's last-error
+// message: nothing thrown inside crosses this boundary.
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <new>
+#include <string>
+
+#include <ompl/util/Console.h>
+
+#include "core/error.hpp"
+#include "kpmp/kpmp.h"
+#include "planning/loaded_scene.hpp"
+#include "planning/planner_session.hpp"
+
+struct kpmp_scene
+{
+    std::shared_ptr<const kpmp::LoadedScene> rep;
+};
+
+struct kpmp_planner
+{
+    std::unique_ptr<kpmp::PlannerSession> session;
+};
+
+struct kpmp_solution
+{
+    kpmp::Solution rep;
+};
+
+namespace
+{
+    thread_local std::string lastError;
+
+    void setError(const std::string &message)
+    {
+        lastError = message;
+    }
+
+    template <typename F>
+    kpmp_status guard(F &&body) noexcept
+    {
+        try
+        {
+            lastError.clear();
+            body();
+            return KPMP_OK;
+        }
+        catch (const kpmp::Error &e)
+        {
+            setError(e.what());
+            return e.status();
+        }
+        catch (const std::bad_alloc &)
+        {
+            setError("out of memory");
+            return KPMP_E_NO_MEMORY;
+        }
+        catch (const std::exception &e)
+        {
+            setError(std::string("internal error: ") + e.what());
+            return KPMP_E_INTERNAL;
+        }
+        catch (...)
+        {
+            setError("internal error: unknown exception");
+            return KPMP_E_INTERNAL;
+        }
+    }
+
+    void require(const void *p, const char *name)
+    {
+        if (!p)
+            throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, std::string(name) + ": must not be NULL");
+    }
+
+    template <typename T>
+    void requireStruct(const T *p, const char *name)
+    {
+        require(p, name);
+        if (p->struct_size != sizeof(T))
+            throw kpmp::Error(KPMP_E_STRUCT_SIZE, std::string(name) + "->struct_size: " + std::to_string(p->struct_size) +
+                                                      " is not sizeof(" + name + ") = " + std::to_string(sizeof(T)));
+    }
+
+    char *copyString(const std::string &s)
+    {
+        char *out = static_cast<char *>(std::malloc(s.size() + 1));
+        if (!out)
+            throw std::bad_alloc();
+        std::memcpy(out, s.c_str(), s.size() + 1);
+        return out;
+    }
+
+    const kpmp::WorldState &stateAt(const kpmp_solution *s, std::size_t index)
+    {
+        if (index >= s->rep.states.size())
+            throw kpmp::Error(KPMP_E_INDEX, "state_index: " + std::to_string(index) + " is past the last state (" +
+                                                std::to_string(s->rep.states.size()) + " states)");
+        return s->rep.states[index];
+    }
+
+    kpmp_pose toPose(const kpmp::Pose &p)
+    {
+        return {p.x, p.y, p.theta};
+    }
+
+    /// OMPL's informational chatter goes to stderr of the host; keep warnings and errors.
+    void quietOmpl()
+    {
+        static std::once_flag once;
+        std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
+    }
+}  // namespace
+
+extern "C" {
+
+int kpmp_version_number(void)
+{
+    return KPMP_VERSION_NUMBER;
+}
+
+const char *kpmp_version_string(void)
+{
+    return "0.1.0";
+}
+
+int kpmp_abi_version(void)
+{
+    return KPMP_ABI_VERSION;
+}
+
+const char *kpmp_last_error(void)
+{
+    return lastError.c_str();
+}
+
+const char *kpmp_status_name(int status)
+{
+    switch (status)
+    {
+        case KPMP_OK:
+            return "KPMP_OK";
+        case KPMP_E_INVALID_ARGUMENT:
+            return "KPMP_E_INVALID_ARGUMENT";
+        case KPMP_E_STRUCT_SIZE:
+            return "KPMP_E_STRUCT_SIZE";
+        case KPMP_E_IO:
+            return "KPMP_E_IO";
+        case KPMP_E_PARSE:
+            return "KPMP_E_PARSE";
+        case KPMP_E_SCENE:
+            return "KPMP_E_SCENE";
+        case KPMP_E_ONTOLOGY:
+            return "KPMP_E_ONTOLOGY";
+        case KPMP_E_INDEX:
+            return "KPMP_E_INDEX";
+        case KPMP_E_PLANNER:
+            return "KPMP_E_PLANNER";
+        case KPMP_E_NO_MEMORY:
+            return "KPMP_E_NO_MEMORY";
+        case KPMP_E_INTERNAL:
+            return "KPMP_E_INTERNAL";
+        default:
+            return "KPMP_E_UNKNOWN";
+    }
+}
+
+void kpmp_string_free(char *text)
+{
+    std::free(text);
+}
+
+kpmp_status kpmp_scene_load_file(kpmp_scene **out, const char *path)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(path, "path");
+        auto scene = std::make_unique<kpmp_scene>();
+        scene->rep = kpmp::loadSceneFile(path);
+        *out = scene.release();
+    });
+}
+
+kpmp_status kpmp_scene_load_string(kpmp_scene **out, const char *json, size_t length, const char *base_dir)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(json, "json");
+        auto scene = std::make_unique<kpmp_scene>();
+        scene->rep = kpmp::loadScene(std::string(json, length), base_dir ? base_dir : ".");
+        *out = scene.release();
+    });
+}
+
+void kpmp_scene_destroy(kpmp_scene *scene)
+{
+    delete scene;
+}
+
+const char *kpmp_scene_name(const kpmp_scene *scene)
+{
+    return scene ? scene->rep->scene.name.c_str() : "";
+}
+
+size_t kpmp_scene_object_count(const kpmp_scene *scene)
+{
+    return scene ? scene->rep->scene.movable.size() : 0;
+}
+
+kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object_info *out)
+{
+    return guard([&] {
+        require(scene, "scene");
+        requireStruct(out, "kpmp_object_info");
+        const auto &objects = scene->rep->knowledge.objects;
+        if (index >= objects.size())
+            throw kpmp::Error(KPMP_E_INDEX, "index: " + std::to_string(index) + " is past the last object (" +
+                                                std::to_string(objects.size()) + " objects)");
+        const kpmp::ObjectKnowledge &o = objects[index];
+        out->name = o.name.c_str();
+        out->object_class = o.objectClass;
+        out->mass = o.mass;
+        out->ground_friction = o.groundFriction;
+        out->push_force = o.pushForce;
+        out->region_count = o.regions.size();
+        out->start = toPose(scene->rep->scene.movable[index].pose);
+    });
+}
+
+kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(scene, "scene");
+        *out = copyString(kpmp::knowledgeToJson(scene->rep->knowledge, scene->rep->scene));
+    });
+}
+
+void kpmp_planner_def_default(kpmp_planner_def *def)
+{
+    if (!def)
+        return;
+    std::memset(def, 0, sizeof *def);
+    def->struct_size = sizeof *def;
+    def->mode = KPMP_MODE_SCENE_DEFAULT;
+    def->goal_bias = -1.0;
+}
+
+kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene, const kpmp_planner_def *def)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(scene, "scene");
+        kpmp_planner_def defaults;
+        kpmp_planner_def_default(&defaults);
+        if (def)
+            requireStruct(def, "kpmp_planner_def");
+        quietOmpl();
+        auto planner = std::make_unique<kpmp_planner>();
+        planner->session = std::make_unique<kpmp::PlannerSession>(
+            scene->rep, kpmp::resolveSettings(scene->rep->scene, def ? *def : defaults));
+        *out = planner.release();
+    });
+}
+
+kpmp_status kpmp_planner_solve(kpmp_planner *planner, kpmp_solution **out)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(planner, "planner");
+        auto solution = std::make_unique<kpmp_solution>();
+        solution->rep = planner->session->solve();
+        *out = solution.release();
+    });
+}
+
+void kpmp_planner_cancel(kpmp_planner *planner)
+{
+    if (planner)
+        planner->session->cancel();
+}
+
+void kpmp_planner_destroy(kpmp_planner *planner)
+{
+    delete planner;
+}
+
+kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out)
+{
+    return guard([&] {
+        require(solution, "solution");
+        requireStruct(out, "kpmp_metrics");
+        const kpmp::Solution &s = solution->rep;
+        out->solved = s.solved;
+        out->exact = s.exact;
+        out->goal_distance = s.goalDistance;
+        out->planning_time_s = s.planningTime;
+        out->power = s.power;
+        out->energy_j = s.energy;
+        out->path_duration_s = s.pathDuration;
+        out->path_steps = s.steps.size();
+        out->replay_ok = s.replayOk;
+        out->replay_max_error = s.replayMaxError;
+        out->tree_states = s.treeStates;
+        out->propagations = s.propagations;
+    });
+}
+
+const char *kpmp_solution_planner(const kpmp_solution *solution)
+{
+    return solution ? solution->rep.planner.c_str() : "";
+}
+
+kpmp_mode kpmp_solution_mode(const kpmp_solution *solution)
+{
+    return solution ? solution->rep.mode : KPMP_MODE_SCENE_DEFAULT;
+}
+
+uint32_t kpmp_solution_seed(const kpmp_solution *solution)
+{
+    return solution ? solution->rep.seed : 0;
+}
+
+size_t kpmp_solution_step_count(const kpmp_solution *solution)
+{
+    return solution ? solution->rep.steps.size() : 0;
+}
+
+kpmp_status kpmp_solution_robot_pose(const kpmp_solution *solution, size_t state_index, kpmp_pose *out)
+{
+    return guard([&] {
+        require(solution, "solution");
+        require(out, "out");
+        *out = toPose(stateAt(solution, state_index).robot().pose);
+    });
+}
+
+kpmp_status kpmp_solution_object_pose(const kpmp_solution *solution, size_t state_index, size_t object_index,
+                                      kpmp_pose *out)
+{
+    return guard([&] {
+        require(solution, "solution");
+        require(out, "out");
+        const kpmp::WorldState &w = stateAt(solution, state_index);
+        if (object_index + 1 >= w.bodies.size())
+            throw kpmp::Error(KPMP_E_INDEX, "object_index: " + std::to_string(object_index) +
+                                                " is past the last object (" + std::to_string(w.bodies.size() - 1) +
+                                                " objects)");
+        *out = toPose(w.object(object_index).pose);
+    });
+}
+
+kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index, kpmp_step_info *out)
+{
+    return guard([&] {
+        require(solution, "solution");
+        requireStruct(out, "kpmp_step_info");
+        const auto &steps = solution->rep.steps;
+        if (step_index >= steps.size())
+            throw kpmp::Error(KPMP_E_INDEX, "step_index: " + std::to_string(step_index) + " is past the last step (" +
+                                                std::to_string(steps.size()) + " steps)");
+        const kpmp::StepRecord &r = steps[step_index];
+        out->force_x = r.force.x;
+        out->force_y = r.force.y;
+        out->duration_s = r.duration;
+        out->range_min = r.kappa.range.min;
+        out->range_max = r.kappa.range.max;
+        out->location = r.kappa.location;
+        out->contact_object = r.kappa.contactObject;
+        out->power = r.power;
+    });
+}
+
+kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include_path, char **out)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(solution, "solution");
+        *out = copyString(kpmp::solutionToJson(solution->rep, include_path != 0));
+    });
+}
+
+void kpmp_solution_destroy(kpmp_solution *solution)
+{
+    delete solution;
+}
+
+}  // extern "C"

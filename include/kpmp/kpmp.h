@@ -1,0 +1,234 @@
+/*
+ * kpmp: knowledge-oriented physics-based motion planning (kappa-PMP).
+ *
+ * The whole public interface of libkpmp, in C11 (also valid C++).
+ *
+ * Rules that hold for every function here:
+ *  - Every function returns a kpmp_status (0 is success, negative is an error),
+ *    except destroy functions, getters of plain values, and version queries.
+ *    After an error, kpmp_last_error() gives a message for the calling thread
+ *    that names what was wrong (for scene files: the JSON path of the field).
+ *    Status numbers are never reused or renumbered.
+ *  - Nothing aborts and no C++ exception crosses this boundary.
+ *  - Handles are opaque. What a function returns through an `out` pointer to a
+ *    handle is owned by the caller and released with the matching _destroy.
+ *    _destroy(NULL) is a no-op. Strings returned by getters live as long as
+ *    the handle they came from; strings returned through `char **out` are
+ *    owned by the caller and released with kpmp_string_free().
+ *  - Definition and result structs carry their own size in `struct_size`:
+ *    fill a definition with its _default() function, then change fields, so
+ *    that a program compiled against an older header keeps working.
+ *  - Threads: a kpmp_scene is immutable once loaded and may be shared by any
+ *    number of threads and planners. A kpmp_planner is used by one thread at
+ *    a time, except kpmp_planner_cancel(), which any thread may call at any
+ *    time. A kpmp_solution is immutable and may be read by any thread.
+ *    Planners on different threads run concurrently.
+ */
+#ifndef KPMP_KPMP_H
+#define KPMP_KPMP_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32)
+#  if defined(KPMP_BUILDING_LIBRARY)
+#    define KPMP_API __declspec(dllexport)
+#  else
+#    define KPMP_API __declspec(dllimport)
+#  endif
+#else
+#  define KPMP_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define KPMP_VERSION_MAJOR 0
+#define KPMP_VERSION_MINOR 1
+#define KPMP_VERSION_PATCH 0
+/** MAJOR*1000000 + MINOR*1000 + PATCH, as kpmp_version_number() returns. */
+#define KPMP_VERSION_NUMBER \
+    (KPMP_VERSION_MAJOR * 1000000 + KPMP_VERSION_MINOR * 1000 + KPMP_VERSION_PATCH)
+/** Changes only when an existing function changes signature or meaning. */
+#define KPMP_ABI_VERSION 1
+
+typedef enum kpmp_status {
+    KPMP_OK = 0,
+    KPMP_E_INVALID_ARGUMENT = -1, /**< NULL pointer, unknown name or out-of-range setting */
+    KPMP_E_STRUCT_SIZE = -2,      /**< struct_size does not match any known layout */
+    KPMP_E_IO = -3,               /**< a file could not be opened or read */
+    KPMP_E_PARSE = -4,            /**< the text is not well-formed JSON or Turtle */
+    KPMP_E_SCENE = -5,            /**< a scene field is missing, of the wrong type or out of range */
+    KPMP_E_ONTOLOGY = -6,         /**< the ontology lacks or contradicts a value */
+    KPMP_E_INDEX = -7,            /**< an index is past the end */
+    KPMP_E_PLANNER = -8,          /**< the planner could not be set up or failed while solving */
+    KPMP_E_NO_MEMORY = -9,        /**< an allocation failed */
+    KPMP_E_INTERNAL = -10         /**< a bug in kpmp: please report it with the message */
+} kpmp_status;
+
+/** Planning modes. KAPPA: knowledge-oriented (state-dependent control range
+ *  and knowledge-aware validity). PLAIN: one fixed control range, and only
+ *  contact with fixed objects is invalid: the baseline. */
+typedef enum kpmp_mode {
+    KPMP_MODE_SCENE_DEFAULT = 0, /**< what the scene's "planner.mode" says */
+    KPMP_MODE_KAPPA = 1,
+    KPMP_MODE_PLAIN = 2
+} kpmp_mode;
+
+/** Where the reasoning process placed the robot at the start of a step. */
+typedef enum kpmp_location {
+    KPMP_LOCATION_MOVE = 0,        /**< C_move: free space, range F */
+    KPMP_LOCATION_INTERACTION = 1, /**< C_int: inside an active mRegion, not touching: alpha*F */
+    KPMP_LOCATION_CONTACT = 2,     /**< touching a manipulatable object: F + mu*m*g */
+    KPMP_LOCATION_PLAIN = 3        /**< plain mode: no reasoning, the fixed range */
+} kpmp_location;
+
+/** Object classes of the manipulation knowledge. */
+typedef enum kpmp_object_class {
+    KPMP_OBJECT_FIXED = 0,       /**< declared fixed: no contact allowed */
+    KPMP_OBJECT_FREE = 1,        /**< free-mObject: mRegions all around */
+    KPMP_OBJECT_CONSTRAINED = 2, /**< co-mObject: mRegions at the ends of its permitted axis */
+    KPMP_OBJECT_TOO_HEAVY = 3    /**< declared manipulatable, reclassified fixed (mu*m*g > robot's largest force) */
+} kpmp_object_class;
+
+typedef struct kpmp_scene kpmp_scene;
+typedef struct kpmp_planner kpmp_planner;
+typedef struct kpmp_solution kpmp_solution;
+
+typedef struct kpmp_pose {
+    double x, y, theta; /**< metres, metres, radians in [-pi, pi] */
+} kpmp_pose;
+
+/* ---- version and errors ------------------------------------------------ */
+
+/** Runtime version: compare with KPMP_VERSION_NUMBER to detect a mismatch. */
+KPMP_API int kpmp_version_number(void);
+KPMP_API const char *kpmp_version_string(void);
+KPMP_API int kpmp_abi_version(void);
+/** The message of the last error on this thread ("" if none). Valid until
+ *  the next kpmp call on the same thread. */
+KPMP_API const char *kpmp_last_error(void);
+/** A constant name such as "KPMP_E_SCENE" for a status. */
+KPMP_API const char *kpmp_status_name(int status);
+/** Releases a string returned through a `char **out` parameter. NULL is a no-op. */
+KPMP_API void kpmp_string_free(char *text);
+
+/* ---- scene --------------------------------------------------------------- */
+
+/** Loads and validates a scene file (JSON, see docs/scene-format.md) and the
+ *  ontology it names (resolved relative to the scene file). */
+KPMP_API kpmp_status kpmp_scene_load_file(kpmp_scene **out, const char *path);
+/** Same from memory. `base_dir` resolves a relative ontology path (NULL: the
+ *  current directory). `json` need not be NUL-terminated. */
+KPMP_API kpmp_status kpmp_scene_load_string(kpmp_scene **out, const char *json, size_t length,
+                                            const char *base_dir);
+KPMP_API void kpmp_scene_destroy(kpmp_scene *scene);
+
+KPMP_API const char *kpmp_scene_name(const kpmp_scene *scene);
+/** Number of movable (manipulatable) objects; they are indexed in file order. */
+KPMP_API size_t kpmp_scene_object_count(const kpmp_scene *scene);
+
+typedef struct kpmp_object_info {
+    size_t struct_size;          /**< set to sizeof(kpmp_object_info) before the call */
+    const char *name;            /**< lives as long as the scene */
+    kpmp_object_class object_class; /**< as inferred by the manipulation knowledge */
+    double mass;                 /**< kg */
+    double ground_friction;      /**< mu against the floor */
+    double push_force;           /**< mu*m*g, N */
+    size_t region_count;         /**< mRegions the knowledge gives it */
+    kpmp_pose start;             /**< initial pose */
+} kpmp_object_info;
+
+KPMP_API kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object_info *out);
+
+/** The manipulation knowledge K_M as a JSON document (classification,
+ *  mRegions, object and robot properties). Free with kpmp_string_free(). */
+KPMP_API kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out);
+
+/* ---- planner ------------------------------------------------------------- */
+
+/** Called from the solving thread about every `progress_interval_s`.
+ *  Return non-zero to stop the solve (it then returns what it has). */
+typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations);
+
+typedef struct kpmp_planner_def {
+    size_t struct_size;        /**< sizeof(kpmp_planner_def), set by kpmp_planner_def_default */
+    const char *planner;       /**< "kpiece", "rrt", "sycloprrt", "syclopest", "est", "pdst", "sst"; NULL: scene default */
+    kpmp_mode mode;            /**< KPMP_MODE_SCENE_DEFAULT: the scene's */
+    uint32_t seed;             /**< 0: the scene's seed */
+    double time_limit_s;       /**< <= 0: the scene's */
+    int min_control_steps;     /**< <= 0: the scene's */
+    int max_control_steps;     /**< <= 0: the scene's */
+    double goal_bias;          /**< < 0: the scene's (or the planner's own default) */
+    kpmp_progress_fn progress; /**< optional */
+    void *progress_user;
+    double progress_interval_s; /**< <= 0: 0.5 s */
+} kpmp_planner_def;
+
+KPMP_API void kpmp_planner_def_default(kpmp_planner_def *def);
+/** Creates a planner for `scene`, which must outlive it. */
+KPMP_API kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene,
+                                         const kpmp_planner_def *def);
+/** Plans until solved, the time limit, cancellation or a progress stop. The
+ *  solution is returned whether or not the goal was reached (see
+ *  kpmp_solution_metrics: solved, exact). Each call starts a fresh search
+ *  with the planner's seed, so repeated calls give the same result. */
+KPMP_API kpmp_status kpmp_planner_solve(kpmp_planner *planner, kpmp_solution **out);
+/** Asks a running solve to stop soon; safe from any thread. The request is
+ *  cleared when the next solve starts. */
+KPMP_API void kpmp_planner_cancel(kpmp_planner *planner);
+KPMP_API void kpmp_planner_destroy(kpmp_planner *planner);
+
+/* ---- solution ------------------------------------------------------------ */
+
+typedef struct kpmp_metrics {
+    size_t struct_size;        /**< set to sizeof(kpmp_metrics) before the call */
+    int solved;                /**< a path was returned (exact or approximate) */
+    int exact;                 /**< the path ends inside the goal region */
+    double goal_distance;      /**< robot's distance to the goal centre at the end, m */
+    double planning_time_s;
+    double power;              /**< sum over steps of f.d / dt, W (paper, eq. power) */
+    double energy_j;           /**< sum over steps of |f.d|, J */
+    double path_duration_s;
+    size_t path_steps;         /**< propagation steps along the path */
+    int replay_ok;             /**< the controls re-simulated in fresh worlds reach the same states and the goal */
+    double replay_max_error;   /**< largest deviation between planned and replayed states */
+    size_t tree_states;        /**< states in the planner's tree */
+    size_t propagations;       /**< propagation steps simulated while planning */
+} kpmp_metrics;
+
+KPMP_API kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
+/** The planner name and mode used, lives as long as the solution. */
+KPMP_API const char *kpmp_solution_planner(const kpmp_solution *solution);
+KPMP_API kpmp_mode kpmp_solution_mode(const kpmp_solution *solution);
+KPMP_API uint32_t kpmp_solution_seed(const kpmp_solution *solution);
+
+/** Number of propagation steps; there is one more state than steps. */
+KPMP_API size_t kpmp_solution_step_count(const kpmp_solution *solution);
+KPMP_API kpmp_status kpmp_solution_robot_pose(const kpmp_solution *solution, size_t state_index,
+                                              kpmp_pose *out);
+KPMP_API kpmp_status kpmp_solution_object_pose(const kpmp_solution *solution, size_t state_index,
+                                               size_t object_index, kpmp_pose *out);
+
+typedef struct kpmp_step_info {
+    size_t struct_size;     /**< set to sizeof(kpmp_step_info) before the call */
+    double force_x, force_y; /**< force applied during the step, N */
+    double duration_s;
+    double range_min, range_max; /**< control range in force for this step, N */
+    kpmp_location location; /**< where the reasoning placed the robot */
+    int contact_object;     /**< index of the object touched, -1 if none */
+    double power;           /**< this step's f.d / dt, W */
+} kpmp_step_info;
+
+KPMP_API kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index,
+                                        kpmp_step_info *out);
+/** The whole solution (metrics, and the path per step) as JSON. */
+KPMP_API kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include_path, char **out);
+KPMP_API void kpmp_solution_destroy(kpmp_solution *solution);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KPMP_KPMP_H */

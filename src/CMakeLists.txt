@@ -1,0 +1,32 @@
+# kpmp_core: the C++ planning kernel. Static and position-independent; the
+# shared library in capi/ wraps it and exports only the C ABI.
+add_library(kpmp_core STATIC
+  scene/json_reader.cpp
+  scene/scene_parser.cpp
+  scene/scene_validator.cpp
+  scene/shape.cpp
+  physics/scene_geometry.cpp
+  physics/physics_world.cpp
+  knowledge/ontology.cpp
+  knowledge/ontology_merge.cpp
+  knowledge/manipulation_knowledge.cpp
+  knowledge/reasoner.cpp
+  planning/push_state_space.cpp
+  planning/seeded_samplers.cpp
+  planning/problem.cpp
+  planning/propagator.cpp
+  planning/validity_checker.cpp
+  planning/goal.cpp
+  planning/planner_factory.cpp
+  planning/loaded_scene.cpp
+  planning/replay.cpp
+  planning/planner_session.cpp
+  planning/solution_json.cpp
+)
+target_include_directories(kpmp_core
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
+  SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(kpmp_core PUBLIC box2d::box2d Eigen3::Eigen nlohmann_json::nlohmann_json
+                                       ${KPMP_OMPL_LIBRARY} PkgConfig::SERD)
+# Bit-reproducible arithmetic: no fused multiply-add contraction.
+target_compile_options(kpmp_core PRIVATE -Wall -Wextra -ffp-contract=off)

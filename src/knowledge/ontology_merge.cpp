@@ -1,0 +1,246 @@
+#include "knowledge/ontology_merge.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "knowledge/ontology.hpp"
+
+namespace kpmp
+{
+    namespace
+    {
+        const std::string &ns()
+        {
+            return vocab::kNs;
+        }
+
+        std::string fmt(double v)
+        {
+            std::ostringstream s;
+            s.precision(12);
+            s << v;
+            return s.str();
+        }
+
+        /// Reads data properties of one individual, naming it in every error.
+        class Individual
+        {
+        public:
+            Individual(const Ontology &o, std::string iri) : o_(o), iri_(std::move(iri))
+            {
+            }
+            std::string name() const
+            {
+                return Ontology::localName(iri_);
+            }
+            /// The number `property` gives, or kUnset when absent.
+            double number(const std::string &property) const
+            {
+                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
+                if (v.empty())
+                    return kUnset;
+                const std::string where = "ontology individual '" + name() + "' property kp:" + property;
+                if (v.size() > 1)
+                    throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
+                const RdfTerm &t = v[0];
+                static const std::set<std::string> numeric{
+                    vocab::kXsd + "double",  vocab::kXsd + "decimal", vocab::kXsd + "float",
+                    vocab::kXsd + "integer", vocab::kXsd + "int",     vocab::kXsd + "long",
+                    vocab::kXsd + "nonNegativeInteger", vocab::kXsd + "positiveInteger"};
+                if (t.kind != RdfTerm::Literal || (!t.datatype.empty() && !numeric.count(t.datatype)))
+                    throw Error(KPMP_E_ONTOLOGY, where + ": expected a number (xsd:double), found " + describe(t));
+                errno = 0;
+                char *end = nullptr;
+                const double d = std::strtod(t.value.c_str(), &end);
+                if (t.value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d))
+                    throw Error(KPMP_E_ONTOLOGY, where + ": \"" + t.value + "\" is not a finite number");
+                return d;
+            }
+            /// The single IRI `property` links to, or "".
+            std::string link(const std::string &property) const
+            {
+                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
+                if (v.empty())
+                    return "";
+                const std::string where = "ontology individual '" + name() + "' property kp:" + property;
+                if (v.size() > 1)
+                    throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
+                if (v[0].kind == RdfTerm::Literal)
+                    throw Error(KPMP_E_ONTOLOGY, where + ": expected an individual, found " + describe(v[0]));
+                return v[0].value;
+            }
+            bool isA(const std::string &cls) const
+            {
+                return o_.isA(iri_, ns() + cls);
+            }
+
+        private:
+            static std::string describe(const RdfTerm &t)
+            {
+                if (t.kind != RdfTerm::Literal)
+                    return "<" + t.value + ">";
+                return "\"" + t.value + "\"" + (t.datatype.empty() ? "" : "^^<" + t.datatype + ">");
+            }
+            const Ontology &o_;
+            std::string iri_;
+        };
+
+        /// One source of truth: take the ontology's value where the scene has
+        /// none, insist on agreement where both have one, fail where neither has.
+        void merge(double &sceneValue, double ontologyValue, const std::string &scenePath, const Individual &ind,
+                   const std::string &property)
+        {
+            if (isUnset(ontologyValue))
+            {
+                if (isUnset(sceneValue))
+                    throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + ind.name() + "' lacks property kp:" +
+                                                     property + " (needed for " + scenePath + ")");
+                return;
+            }
+            if (isUnset(sceneValue))
+            {
+                sceneValue = ontologyValue;
+                return;
+            }
+            const double scale = std::max({1.0, std::fabs(sceneValue), std::fabs(ontologyValue)});
+            if (std::fabs(sceneValue - ontologyValue) > 1e-9 * scale)
+                throw Error(KPMP_E_ONTOLOGY, scenePath + ": the scene says " + fmt(sceneValue) + " but ontology individual '" +
+                                                 ind.name() + "' has kp:" + property + " " + fmt(ontologyValue));
+        }
+
+        /// The scene body each object individual stands for.
+        std::map<std::string, std::string> individualsByName(const Ontology &o, const Scene &scene)
+        {
+            std::set<std::string> bodies{scene.robot.name};
+            for (const FixedObject &f : scene.fixed)
+                bodies.insert(f.name);
+            for (const MovableObject &m : scene.movable)
+                bodies.insert(m.name);
+            std::map<std::string, std::string> byName;
+            for (const std::string &iri : o.individuals())
+            {
+                const bool isObject = o.isA(iri, ns() + "ObjectClassification");
+                const bool isRobot = o.isA(iri, ns() + "Robot");
+                if (!isObject && !isRobot)
+                    continue;
+                const std::string name = Ontology::localName(iri);
+                if (!bodies.count(name))
+                    throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + name +
+                                                     "' names no body of the scene (unknown individual)");
+                if (!byName.emplace(name, iri).second)
+                    throw Error(KPMP_E_ONTOLOGY, "two ontology individuals are named '" + name + "'");
+            }
+            return byName;
+        }
+
+        DeclaredClass classify(const Individual &ind)
+        {
+            const bool fixed = ind.isA("FixedObject");
+            const bool free = ind.isA("FreeManipulatableObject");
+            const bool constrained = ind.isA("ConstraintOrientedManipulatableObject");
+            if (fixed + free + constrained > 1)
+                throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + ind.name() +
+                                                 "' is in more than one of FixedObject, FreeManipulatableObject, "
+                                                 "ConstraintOrientedManipulatableObject");
+            return fixed ? DeclaredClass::Fixed : free ? DeclaredClass::Free : constrained ? DeclaredClass::Constrained
+                                                                                          : DeclaredClass::Unset;
+        }
+
+        MotionAxis axisOf(const Individual &ind)
+        {
+            const std::string c = ind.link("hasManipulationConstraint");
+            if (c.empty())
+                return MotionAxis::None;
+            if (c == ns() + "AlongXAxis")
+                return MotionAxis::X;
+            if (c == ns() + "AlongYAxis")
+                return MotionAxis::Y;
+            throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + ind.name() +
+                                             "' property kp:hasManipulationConstraint: expected kp:AlongXAxis or "
+                                             "kp:AlongYAxis, found <" + c + ">");
+        }
+
+        void completeMovable(MovableObject &m, std::size_t index, const Individual &ind)
+        {
+            const std::string p = "movable[" + std::to_string(index) + "]";
+            merge(m.mass, ind.number("hasMass"), p + ".mass", ind, "hasMass");
+            merge(m.groundFriction, ind.number("hasFriction"), p + ".ground_friction", ind, "hasFriction");
+            if (m.shape.type == ShapeType::Box)
+            {
+                merge(m.shape.width, ind.number("hasWidth"), p + ".shape.width", ind, "hasWidth");
+                merge(m.shape.depth, ind.number("hasDepth"), p + ".shape.depth", ind, "hasDepth");
+            }
+            else if (m.shape.type == ShapeType::Circle)
+                merge(m.shape.radius, ind.number("hasRadius"), p + ".shape.radius", ind, "hasRadius");
+
+            const DeclaredClass declared = classify(ind);
+            if (declared == DeclaredClass::Unset && m.declared == DeclaredClass::Unset)
+                throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + ind.name() +
+                                                 "' has no ObjectClassification class (needed for " + p + ".class)");
+            if (declared != DeclaredClass::Unset && m.declared != DeclaredClass::Unset && declared != m.declared)
+                throw Error(KPMP_E_ONTOLOGY, p + ".class: the scene and ontology individual '" + ind.name() + "' disagree");
+            if (declared != DeclaredClass::Unset)
+                m.declared = declared;
+            const MotionAxis axis = axisOf(ind);
+            if (axis != MotionAxis::None && m.axis != MotionAxis::None && axis != m.axis)
+                throw Error(KPMP_E_ONTOLOGY, p + ".axis: the scene and ontology individual '" + ind.name() + "' disagree");
+            if (axis != MotionAxis::None)
+                m.axis = axis;
+        }
+
+        void completeRobot(Robot &r, const Ontology &o, const Individual &ind)
+        {
+            merge(r.mass, ind.number("hasMass"), "robot.mass", ind, "hasMass");
+            merge(r.groundFriction, ind.number("hasFriction"), "robot.ground_friction", ind, "hasFriction");
+            merge(r.radius, ind.number("hasRadius"), "robot.radius", ind, "hasRadius");
+            const std::string dyn = ind.link("hasDynamicProperties");
+            if (dyn.empty())
+                throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + ind.name() +
+                                                 "' lacks property kp:hasDynamicProperties (the robot's force and speed limits)");
+            const Individual d(o, dyn);
+            merge(r.forceMin, d.number("hasForceRangeMin"), "robot.force_range[0]", d, "hasForceRangeMin");
+            merge(r.forceMax, d.number("hasForceRangeMax"), "robot.force_range[1]", d, "hasForceRangeMax");
+            merge(r.maxForce, d.number("hasMaxForce"), "robot.max_force", d, "hasMaxForce");
+            merge(r.maxSpeed, d.number("hasMaxSpeed"), "robot.max_speed", d, "hasMaxSpeed");
+        }
+    }  // namespace
+
+    void completeFromOntology(Scene &scene)
+    {
+        if (scene.ontologyPath.empty())
+            return;
+        const Ontology o = Ontology::load(scene.ontologyPath);
+        const std::map<std::string, std::string> byName = individualsByName(o, scene);
+
+        const auto robot = byName.find(scene.robot.name);
+        if (robot == byName.end())
+            throw Error(KPMP_E_ONTOLOGY, "the ontology has no individual '" + scene.robot.name + "' of class kp:Robot");
+        completeRobot(scene.robot, o, Individual(o, robot->second));
+
+        for (std::size_t i = 0; i < scene.movable.size(); ++i)
+        {
+            MovableObject &m = scene.movable[i];
+            const auto it = byName.find(m.name);
+            if (it == byName.end())
+                throw Error(KPMP_E_ONTOLOGY, "the ontology has no individual '" + m.name + "' (movable[" +
+                                                 std::to_string(i) + "])");
+            completeMovable(m, i, Individual(o, it->second));
+        }
+        for (std::size_t i = 0; i < scene.fixed.size(); ++i)
+        {
+            const auto it = byName.find(scene.fixed[i].name);
+            if (it == byName.end())
+                continue;  // walls need no individual
+            const DeclaredClass c = classify(Individual(o, it->second));
+            if (c != DeclaredClass::Fixed && c != DeclaredClass::Unset)
+                throw Error(KPMP_E_ONTOLOGY, "fixed[" + std::to_string(i) + "]: the scene lists '" + scene.fixed[i].name +
+                                                 "' as fixed but the ontology makes it manipulatable");
+        }
+    }
+}  // namespace kpmp

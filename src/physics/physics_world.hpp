@@ -1,0 +1,43 @@
+#pragma once
+// A top-down Box2D world built fresh from a WorldState for each propagation.
+// Box2D has no snapshots, and a world restored in place keeps warm-start
+// impulses, joint impulses and a broad-phase shape from its history, so it is
+// not reproducible; a world built from scratch is, bit for bit, and costs less
+// than one step. Gravity is zero; floor friction is a b2FrictionJoint from a
+// static ground body to every dynamic body (max force mu*m*g).
+#include <vector>
+
+#include <box2d/box2d.h>
+
+#include "physics/scene_geometry.hpp"
+#include "physics/world_state.hpp"
+#include "scene/scene.hpp"
+
+namespace kpmp
+{
+    class PhysicsWorld
+    {
+    public:
+        PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state);
+        PhysicsWorld(const PhysicsWorld &) = delete;
+        PhysicsWorld &operator=(const PhysicsWorld &) = delete;
+
+        /// Steps `steps` times with `force` (N, world frame) on the robot's
+        /// centre. Stops early, returning false, on the first step after which
+        /// the robot touches a fixed object: such a state is invalid, and the
+        /// validity checker, which sees only the end state, must not miss it.
+        bool run(Vec2 force, int steps);
+
+        void read(WorldState &out) const;
+
+    private:
+        void addDynamicBody(const b2Shape &shape, const BodyState &s, double mass, double groundFriction,
+                            double surfaceFriction, bool fixedRotation);
+        bool robotTouchesFixed() const;
+
+        const Scene &scene_;
+        b2World world_;
+        b2Body *ground_ = nullptr;
+        std::vector<b2Body *> bodies_;  // 0: robot, 1 + i: movable object i
+    };
+}  // namespace kpmp

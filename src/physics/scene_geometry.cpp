@@ -1,0 +1,59 @@
+#include "physics/scene_geometry.hpp"
+
+#include <cmath>
+
+namespace kpmp
+{
+    std::unique_ptr<b2Shape> makeB2Shape(const Shape &shape)
+    {
+        if (shape.type == ShapeType::Circle)
+        {
+            auto c = std::make_unique<b2CircleShape>();
+            c->m_radius = static_cast<float>(shape.radius);
+            return c;
+        }
+        std::vector<b2Vec2> points;
+        for (const Vec2 &v : shape.outline())
+            points.emplace_back(static_cast<float>(v.x), static_cast<float>(v.y));
+        auto p = std::make_unique<b2PolygonShape>();
+        p->Set(points.data(), static_cast<int32>(points.size()));
+        return p;
+    }
+
+    SceneGeometry::SceneGeometry(const Scene &scene)
+    {
+        Shape disc;
+        disc.type = ShapeType::Circle;
+        disc.radius = scene.robot.radius;
+        robot_ = makeB2Shape(disc);
+        for (const FixedObject &f : scene.fixed)
+        {
+            fixed_.push_back(makeB2Shape(f.shape));
+            fixedRadius_.push_back(f.shape.boundingRadius());
+        }
+        for (const MovableObject &m : scene.movable)
+        {
+            movable_.push_back(makeB2Shape(m.shape));
+            movableRadius_.push_back(m.shape.boundingRadius());
+        }
+    }
+
+    double SceneGeometry::distance(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
+                                   double rb, double cutoff)
+    {
+        const double centres = std::hypot(pa.x - pb.x, pa.y - pb.y);
+        if (centres - ra - rb > cutoff)
+            return centres - ra - rb;
+        b2DistanceInput in;
+        in.proxyA.Set(&a, 0);
+        in.proxyB.Set(&b, 0);
+        in.transformA = toB2Transform(pa);
+        in.transformB = toB2Transform(pb);
+        in.useRadii = true;
+        b2SimplexCache cache;
+        cache.count = 0;
+        b2DistanceOutput out;
+        b2Distance(&out, &cache, &in);
+        return out.distance;
+    }
+}  // namespace kpmp

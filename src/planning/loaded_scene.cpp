@@ -1,0 +1,90 @@
+#include "planning/loaded_scene.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "knowledge/ontology_merge.hpp"
+#include "scene/scene_parser.hpp"
+
+namespace kpmp
+{
+    namespace
+    {
+        constexpr std::size_t kMaxSceneBytes = 16u << 20;
+
+        /// Gap between the cores of two shapes (Box2D's skin left out), so
+        /// bodies placed exactly flush are accepted and overlapping ones are not.
+        double coreGap(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb)
+        {
+            b2DistanceInput in;
+            in.proxyA.Set(&a, 0);
+            in.proxyB.Set(&b, 0);
+            in.transformA = toB2Transform(pa);
+            in.transformB = toB2Transform(pb);
+            in.useRadii = a.m_type == b2Shape::e_circle || b.m_type == b2Shape::e_circle;
+            if (in.useRadii)
+            {
+                // Count a circle's true radius but no polygon skin.
+                in.proxyA.m_radius = a.m_type == b2Shape::e_circle ? a.m_radius : 0.0f;
+                in.proxyB.m_radius = b.m_type == b2Shape::e_circle ? b.m_radius : 0.0f;
+            }
+            b2SimplexCache cache;
+            cache.count = 0;
+            b2DistanceOutput out;
+            b2Distance(&out, &cache, &in);
+            if (out.distance > 0.0f)
+                return out.distance;
+            // Zero also means "overlapping": tell the two apart by a test at a shrunk scale.
+            return b2TestOverlap(&a, 0, &b, 0, in.transformA, in.transformB) ? -1.0 : 0.0;
+        }
+
+        void checkStartOverlaps(const Scene &s, const SceneGeometry &g)
+        {
+            const Pose &robot = s.robot.start;
+            for (std::size_t f = 0; f < s.fixed.size(); ++f)
+                if (coreGap(g.robotShape(), robot, g.fixedShape(f), s.fixed[f].pose) < 0.0)
+                    throw sceneError("robot.start", "the robot overlaps fixed object '" + s.fixed[f].name + "'");
+            for (std::size_t i = 0; i < s.movable.size(); ++i)
+            {
+                const std::string path = "movable[" + std::to_string(i) + "].pose";
+                if (coreGap(g.robotShape(), robot, g.movableShape(i), s.movable[i].pose) < 0.0)
+                    throw sceneError("robot.start", "the robot overlaps '" + s.movable[i].name + "'");
+                for (std::size_t f = 0; f < s.fixed.size(); ++f)
+                    if (coreGap(g.movableShape(i), s.movable[i].pose, g.fixedShape(f), s.fixed[f].pose) < 0.0)
+                        throw sceneError(path, "'" + s.movable[i].name + "' overlaps fixed object '" + s.fixed[f].name + "'");
+                for (std::size_t j = 0; j < i; ++j)
+                    if (coreGap(g.movableShape(i), s.movable[i].pose, g.movableShape(j), s.movable[j].pose) < 0.0)
+                        throw sceneError(path, "'" + s.movable[i].name + "' overlaps '" + s.movable[j].name + "'");
+            }
+        }
+    }  // namespace
+
+    std::shared_ptr<const LoadedScene> loadScene(const std::string &json, const std::string &baseDir)
+    {
+        if (json.size() > kMaxSceneBytes)
+            throw Error(KPMP_E_SCENE, "scene: larger than 16 MiB");
+        auto loaded = std::make_shared<LoadedScene>();
+        loaded->scene = parseScene(json, baseDir);
+        completeFromOntology(loaded->scene);
+        validateScene(loaded->scene);
+        loaded->geometry = std::make_unique<SceneGeometry>(loaded->scene);
+        checkStartOverlaps(loaded->scene, *loaded->geometry);
+        loaded->knowledge = inferManipulationKnowledge(loaded->scene);
+        return loaded;
+    }
+
+    std::shared_ptr<const LoadedScene> loadSceneFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw Error(KPMP_E_IO, "cannot open scene file '" + path + "'");
+        std::ostringstream text;
+        text << in.rdbuf();
+        if (in.bad())
+            throw Error(KPMP_E_IO, "cannot read scene file '" + path + "'");
+        const std::size_t slash = path.find_last_of('/');
+        const std::string dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+        return loadScene(text.str(), dir);
+    }
+}  // namespace kpmp

@@ -1,0 +1,23 @@
+#pragma once
+// A scene ready to plan on: the validated scene, its Box2D shapes and its
+// manipulation knowledge. Immutable once loaded; shared by planners.
+#include <memory>
+#include <string>
+
+#include "knowledge/manipulation_knowledge.hpp"
+#include "physics/scene_geometry.hpp"
+
+namespace kpmp
+{
+    struct LoadedScene
+    {
+        Scene scene;
+        std::unique_ptr<SceneGeometry> geometry;
+        ManipulationKnowledge knowledge;
+    };
+
+    /// Parses, completes from the ontology, validates, checks the start state
+    /// and infers K_M. Throws kpmp::Error naming what is wrong.
+    std::shared_ptr<const LoadedScene> loadScene(const std::string &json, const std::string &baseDir);
+    std::shared_ptr<const LoadedScene> loadSceneFile(const std::string &path);
+}  // namespace kpmp

@@ -1,0 +1,130 @@
+#include "planning/planner_factory.hpp"
+
+#include <algorithm>
+
+#include <ompl/control/planners/est/EST.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/pdst/PDST.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/control/planners/syclop/GridDecomposition.h>
+#include <ompl/control/planners/syclop/SyclopEST.h>
+#include <ompl/control/planners/syclop/SyclopRRT.h>
+
+#include "core/error.hpp"
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace kpmp
+{
+    namespace
+    {
+        constexpr int kSyclopGridCells = 12;          // per side of the workspace grid
+        constexpr int kSyclopFreeVolumeSamples = 2000;  // OMPL's 100000 costs seconds of validity checks
+
+        /// SyCLoP's decomposition: a grid over the workspace, addressed by the robot's position.
+        class WorkspaceGrid : public oc::GridDecomposition
+        {
+        public:
+            WorkspaceGrid(const Problem &problem)
+              : oc::GridDecomposition(kSyclopGridCells, 2, bounds(problem.scene())), space_(problem.space())
+            {
+            }
+            void project(const ob::State *s, std::vector<double> &coord) const override
+            {
+                const Vec2 p = space_.robotPosition(s);
+                coord.assign({p.x, p.y});
+            }
+            void sampleFullState(const ob::StateSamplerPtr &sampler, const std::vector<double> &coord,
+                                 ob::State *s) const override
+            {
+                sampler->sampleUniform(s);
+                WorldState w;
+                space_.read(s, w);
+                w.bodies[0].pose.x = coord[0];
+                w.bodies[0].pose.y = coord[1];
+                space_.write(w, s);
+            }
+
+        private:
+            static ob::RealVectorBounds bounds(const Scene &scene)
+            {
+                ob::RealVectorBounds b(2);
+                b.setLow(0, scene.workspace.min.x);
+                b.setHigh(0, scene.workspace.max.x);
+                b.setLow(1, scene.workspace.min.y);
+                b.setHigh(1, scene.workspace.max.y);
+                return b;
+            }
+            const PushStateSpace &space_;
+        };
+    }  // namespace
+
+    const std::vector<std::string> &plannerNames()
+    {
+        static const std::vector<std::string> names{"kpiece", "rrt", "sycloprrt", "syclopest", "est", "pdst", "sst"};
+        return names;
+    }
+
+    bool isPlannerName(const std::string &name)
+    {
+        const auto &n = plannerNames();
+        return std::find(n.begin(), n.end(), name) != n.end();
+    }
+
+    ob::PlannerPtr makePlanner(const std::string &name, const Problem &problem, double goalBias)
+    {
+        const oc::SpaceInformationPtr &si = problem.si();
+        const bool bias = goalBias >= 0.0;
+        if (name == "kpiece")
+        {
+            auto p = std::make_shared<oc::KPIECE1>(si);
+            if (bias)
+                p->setGoalBias(goalBias);
+            return p;
+        }
+        if (name == "rrt")
+        {
+            auto p = std::make_shared<oc::RRT>(si);
+            if (bias)
+                p->setGoalBias(goalBias);
+            return p;
+        }
+        if (name == "est")
+        {
+            auto p = std::make_shared<oc::EST>(si);
+            if (bias)
+                p->setGoalBias(goalBias);
+            return p;
+        }
+        if (name == "pdst")
+        {
+            auto p = std::make_shared<oc::PDST>(si);
+            if (bias)
+                p->setGoalBias(goalBias);
+            return p;
+        }
+        if (name == "sst")
+        {
+            // SST optimises path length by default (OMPL's objective); it samples
+            // controls with no state, which the normalised control serves.
+            auto p = std::make_shared<oc::SST>(si);
+            if (bias)
+                p->setGoalBias(goalBias);
+            return p;
+        }
+        if (name == "sycloprrt" || name == "syclopest")
+        {
+            auto grid = std::make_shared<WorkspaceGrid>(problem);
+            std::shared_ptr<oc::Syclop> p;
+            if (name == "sycloprrt")
+                p = std::make_shared<oc::SyclopRRT>(si, grid);
+            else
+                p = std::make_shared<oc::SyclopEST>(si, grid);
+            p->setNumFreeVolumeSamples(kSyclopFreeVolumeSamples);
+            return p;
+        }
+        throw Error(KPMP_E_INVALID_ARGUMENT, "planner: unknown name \"" + name + "\"");
+    }
+}  // namespace kpmp

@@ -1,0 +1,183 @@
+#include "planning/planner_session.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "core/error.hpp"
+#include "planning/planner_factory.hpp"
+#include "planning/replay.hpp"
+#include "planning/validity_checker.hpp"
+#include "scene/scene_parser.hpp"
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace kpmp
+{
+    namespace
+    {
+        /// Planners draw their own RNG seeds from OMPL's process-wide seed
+        /// generator when constructed; constructing under this lock right
+        /// after re-seeding it makes those seeds a function of our seed alone.
+        std::mutex &seedMutex()
+        {
+            static std::mutex m;
+            return m;
+        }
+
+        // Replayed states must match the planned ones exactly: both come from
+        // fresh worlds built from identical states.
+        constexpr double kReplayTolerance = 1e-9;
+    }  // namespace
+
+    PlannerSettings resolveSettings(const Scene &scene, const kpmp_planner_def &def)
+    {
+        PlannerSettings s;
+        const PlannerDefaults &d = scene.planner;
+        s.planner = def.planner ? std::string(def.planner) : d.planner;
+        if (!isPlannerName(s.planner))
+            throw Error(KPMP_E_INVALID_ARGUMENT, "planner: unknown planner \"" + s.planner +
+                                                     "\" (kpiece, rrt, sycloprrt, syclopest, est, pdst, sst)");
+        if (def.mode != KPMP_MODE_SCENE_DEFAULT && def.mode != KPMP_MODE_KAPPA && def.mode != KPMP_MODE_PLAIN)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "mode: unknown mode " + std::to_string(static_cast<int>(def.mode)));
+        s.mode = def.mode == KPMP_MODE_SCENE_DEFAULT ? d.mode : def.mode;
+        s.seed = def.seed != 0 ? def.seed : d.seed;
+        if (std::isnan(def.time_limit_s) || def.time_limit_s > limits::kMaxTimeLimit)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "time_limit_s: must be a number up to 86400");
+        s.timeLimit = def.time_limit_s > 0.0 ? def.time_limit_s : d.timeLimit;
+        s.minControlSteps = def.min_control_steps > 0 ? def.min_control_steps : d.minControlSteps;
+        s.maxControlSteps = def.max_control_steps > 0 ? def.max_control_steps : d.maxControlSteps;
+        if (s.maxControlSteps > limits::kMaxControlSteps)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "max_control_steps: at most 10000");
+        if (s.minControlSteps > s.maxControlSteps)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "min_control_steps: greater than max_control_steps (" +
+                                                     std::to_string(s.maxControlSteps) + ")");
+        if (std::isnan(def.goal_bias) || def.goal_bias > 1.0)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "goal_bias: must be in [0, 1] (negative: default)");
+        s.goalBias = def.goal_bias >= 0.0 ? def.goal_bias : d.goalBias;
+        if (std::isnan(def.progress_interval_s))
+            throw Error(KPMP_E_INVALID_ARGUMENT, "progress_interval_s: not a number");
+        s.progress = def.progress;
+        s.progressUser = def.progress_user;
+        s.progressInterval = def.progress_interval_s > 0.0 ? def.progress_interval_s : 0.5;
+        return s;
+    }
+
+    PlannerSession::PlannerSession(std::shared_ptr<const LoadedScene> scene, PlannerSettings settings)
+      : scene_(std::move(scene)), settings_(std::move(settings))
+    {
+    }
+
+    Solution PlannerSession::solve()
+    {
+        cancel_.store(false);
+        const LoadedScene &ls = *scene_;
+        const PlannerSettings &st = settings_;
+        // A fresh problem per solve: repeated solves start from nothing and agree.
+        Problem problem(ls.scene, *ls.geometry, ls.knowledge, st.mode, st.minControlSteps, st.maxControlSteps, st.seed);
+
+        WorldState start;
+        problem.startState(start);
+        const auto *checker = static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
+        const std::string why = checker->whyInvalid(start);
+        if (!why.empty())
+            throw Error(KPMP_E_SCENE, "robot.start: the start state is invalid: " + why);
+
+        ob::PlannerPtr planner;
+        ob::ProblemDefinitionPtr pdef;
+        {
+            std::lock_guard<std::mutex> lock(seedMutex());
+            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // setSeed complains once RNGs exist; expected here
+            ompl::RNG::setSeed(st.seed);
+            ompl::msg::setLogLevel(level);
+            planner = makePlanner(st.planner, problem, st.goalBias);
+            pdef = problem.makeProblemDefinition();
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+        }
+
+        using clock = std::chrono::steady_clock;
+        const auto t0 = clock::now();
+        double nextReport = st.progressInterval;
+        const ob::PlannerTerminationCondition ptc([&]() {
+            if (cancel_.load(std::memory_order_relaxed))
+                return true;
+            const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
+            if (elapsed >= st.timeLimit)
+                return true;
+            if (st.progress && elapsed >= nextReport)
+            {
+                nextReport = elapsed + st.progressInterval;
+                if (st.progress(st.progressUser, elapsed, problem.propagations()) != 0)
+                    cancel_.store(true);
+            }
+            return cancel_.load(std::memory_order_relaxed);
+        });
+        const ob::PlannerStatus status = planner->solve(ptc);
+
+        Solution sol;
+        sol.scene = ls.scene.name;
+        sol.planner = st.planner;
+        sol.mode = st.mode;
+        sol.seed = st.seed;
+        sol.planningTime = std::chrono::duration<double>(clock::now() - t0).count();
+        sol.propagations = problem.propagations();
+        for (const MovableObject &m : ls.scene.movable)
+            sol.objectNames.push_back(m.name);
+        {
+            ob::PlannerData data(problem.si());
+            planner->getPlannerData(data);
+            sol.treeStates = data.numVertices();
+        }
+        if (status == ob::PlannerStatus::CRASH || status == ob::PlannerStatus::INVALID_START ||
+            status == ob::PlannerStatus::INVALID_GOAL || status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+            throw Error(KPMP_E_PLANNER, st.planner + ": " + status.asString());
+
+        sol.solved = status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        sol.exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+        std::vector<WorldState> planned;  // the tree's states at the end of each control
+        if (sol.solved)
+        {
+            auto &path = *pdef->getSolutionPath()->as<oc::PathControl>();
+            sol.pathCheckOk = path.check();
+            const double dt = problem.si()->getPropagationStepSize();
+            for (std::size_t i = 0; i < path.getControlCount(); ++i)
+            {
+                const double *u = path.getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
+                sol.segments.push_back({u[kControlDirection], u[kControlMagnitude],
+                                        static_cast<unsigned>(std::lround(path.getControlDuration(i) / dt))});
+                WorldState w;
+                problem.space().read(path.getState(i + 1), w);
+                planned.push_back(std::move(w));
+            }
+        }
+
+        // The path as an executor sees it: the controls replayed from the start.
+        Replay r = replayPath(ls, st.mode, sol.segments);
+        double worst = 0.0;
+        for (std::size_t i = 0; i < planned.size(); ++i)
+            worst = std::max(worst, stateDeviation(planned[i], r.states[r.segmentEnds[i]]));
+        sol.replayMaxError = worst;
+        sol.states = std::move(r.states);
+        sol.steps = std::move(r.steps);
+        for (const StepRecord &s : sol.steps)
+        {
+            sol.power += s.power;
+            sol.energy += std::fabs(s.work);
+            sol.pathDuration += s.duration;
+        }
+        const Pose &end = sol.states.back().robot().pose;
+        sol.goalDistance = std::hypot(end.x - ls.scene.goal.position.x, end.y - ls.scene.goal.position.y);
+        sol.replayOk = sol.solved && sol.pathCheckOk && worst <= kReplayTolerance &&
+                       (!sol.exact || sol.goalDistance <= ls.scene.goal.tolerance);
+        return sol;
+    }
+}  // namespace kpmp

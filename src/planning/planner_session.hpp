@@ -1,0 +1,49 @@
+#pragma once
+// One planner over a loaded scene: settings resolved against the scene's
+// defaults, and solve() running OMPL to a Solution with its replay check.
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "planning/loaded_scene.hpp"
+#include "planning/solution.hpp"
+
+namespace kpmp
+{
+    struct PlannerSettings
+    {
+        std::string planner;
+        kpmp_mode mode = KPMP_MODE_KAPPA;
+        std::uint32_t seed = 1;
+        double timeLimit = 30.0;
+        int minControlSteps = 1, maxControlSteps = 10;
+        double goalBias = -1.0;
+        kpmp_progress_fn progress = nullptr;
+        void *progressUser = nullptr;
+        double progressInterval = 0.5;
+    };
+
+    /// The scene's defaults overridden by the non-default fields of `def`.
+    /// Throws kpmp::Error (KPMP_E_INVALID_ARGUMENT) naming a bad field.
+    PlannerSettings resolveSettings(const Scene &scene, const kpmp_planner_def &def);
+
+    class PlannerSession
+    {
+    public:
+        PlannerSession(std::shared_ptr<const LoadedScene> scene, PlannerSettings settings);
+        Solution solve();
+        void cancel()
+        {
+            cancel_.store(true);
+        }
+        const PlannerSettings &settings() const
+        {
+            return settings_;
+        }
+
+    private:
+        std::shared_ptr<const LoadedScene> scene_;
+        PlannerSettings settings_;
+        std::atomic<bool> cancel_{false};
+    };
+}  // namespace kpmp

@@ -1,0 +1,92 @@
+#include "planning/problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include "planning/goal.hpp"
+#include "planning/propagator.hpp"
+#include "planning/validity_checker.hpp"
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace kpmp
+{
+    Problem::Problem(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km,
+                     kpmp_mode mode, int minControlSteps, int maxControlSteps, std::uint32_t samplerSeed)
+      : scene_(scene)
+      , geometry_(geometry)
+      , mode_(mode)
+      , reasoner_(scene, geometry, km)
+      , seeds_(std::make_shared<SeedSequence>(samplerSeed))
+    {
+        // Plain mode has no knowledge of which object is pushed, so its one range
+        // must be wide enough for the heaviest movable object from the start.
+        double heaviest = 0.0;
+        for (const MovableObject &m : scene.movable)
+            heaviest = std::max(heaviest, m.groundFriction * m.mass * scene.physics.gravity);
+        plainRange_ = {scene.robot.forceMin, std::min(scene.robot.maxForce, scene.robot.forceMax + heaviest)};
+
+        space_ = std::make_shared<PushStateSpace>(scene);
+        std::shared_ptr<SeedSequence> seeds = seeds_;
+        space_->setStateSamplerAllocator([seeds](const ob::StateSpace *s) -> ob::StateSamplerPtr {
+            return std::make_shared<SeededStateSampler>(s, seeds->next());
+        });
+
+        auto controls = std::make_shared<oc::RealVectorControlSpace>(space_, 2);
+        ob::RealVectorBounds cb(2);
+        cb.setLow(kControlDirection, -M_PI);
+        cb.setHigh(kControlDirection, M_PI);
+        cb.setLow(kControlMagnitude, 0.0);
+        cb.setHigh(kControlMagnitude, 1.0);
+        controls->setBounds(cb);
+        controls->setControlSamplerAllocator([seeds](const oc::ControlSpace *cs) -> oc::ControlSamplerPtr {
+            return std::make_shared<SeededControlSampler>(cs, seeds->next());
+        });
+
+        si_ = std::make_shared<oc::SpaceInformation>(space_, controls);
+        si_->setPropagationStepSize(scene.physics.propagationStep());
+        si_->setMinMaxControlDuration(static_cast<unsigned>(minControlSteps), static_cast<unsigned>(maxControlSteps));
+        si_->setStatePropagator(std::make_shared<KnowledgePropagator>(si_, *this));
+        si_->setStateValidityChecker(std::make_shared<PhysicsValidityChecker>(si_, *this));
+        si_->setup();
+    }
+
+    void Problem::startState(WorldState &out) const
+    {
+        out.bodies.assign(1 + scene_.movable.size(), BodyState{});
+        out.bodies[0].pose = scene_.robot.start;
+        out.bodies[0].pose.theta = 0.0;  // the disc robot does not rotate
+        for (std::size_t i = 0; i < scene_.movable.size(); ++i)
+            out.bodies[1 + i].pose = scene_.movable[i].pose;
+    }
+
+    ob::ProblemDefinitionPtr Problem::makeProblemDefinition() const
+    {
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+        ob::ScopedState<> start(space_);
+        WorldState w;
+        startState(w);
+        space_->write(w, start.get());
+        pdef->addStartState(start);
+        pdef->setGoal(std::make_shared<RobotGoal>(si_, *this, seeds_->next()));
+        return pdef;
+    }
+
+    StepDecision Problem::decide(const WorldState &from, const oc::Control *control) const
+    {
+        const double *u = control->as<oc::RealVectorControlSpace::ControlType>()->values;
+        StepDecision d;
+        if (mode_ == KPMP_MODE_KAPPA)
+            d.kappa = reasoner_.reason(from);
+        else
+        {
+            d.kappa.location = KPMP_LOCATION_PLAIN;
+            d.kappa.range = plainRange_;
+        }
+        d.force = forceFromControl(d.kappa.range, u[kControlDirection], std::clamp(u[kControlMagnitude], 0.0, 1.0));
+        return d;
+    }
+}  // namespace kpmp

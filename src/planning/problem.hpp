@@ -1,0 +1,86 @@
+#pragma once
+// One planning problem: a scene in a mode, turned into OMPL's space
+// information (state space, control space, propagator, validity checker),
+// start state and goal. A planner owns one; a replay builds its own.
+#include <atomic>
+#include <memory>
+
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/base/ProblemDefinition.h>
+
+#include "knowledge/reasoner.hpp"
+#include "physics/scene_geometry.hpp"
+#include "planning/control_mapping.hpp"
+#include "planning/push_state_space.hpp"
+#include "planning/seeded_samplers.hpp"
+
+namespace kpmp
+{
+    class Problem
+    {
+    public:
+        /// `km` is the scene's manipulation knowledge; it must outlive the problem.
+        Problem(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km, kpmp_mode mode,
+                int minControlSteps, int maxControlSteps, std::uint32_t samplerSeed);
+
+        const Scene &scene() const
+        {
+            return scene_;
+        }
+        kpmp_mode mode() const
+        {
+            return mode_;
+        }
+        const ompl::control::SpaceInformationPtr &si() const
+        {
+            return si_;
+        }
+        const PushStateSpace &space() const
+        {
+            return *space_;
+        }
+        const SceneGeometry &geometry() const
+        {
+            return geometry_;
+        }
+        const Reasoner &reasoner() const
+        {
+            return reasoner_;
+        }
+        /// A new problem definition: start state and goal region.
+        ompl::base::ProblemDefinitionPtr makeProblemDefinition() const;
+        void startState(WorldState &out) const;
+
+        /// The force and knowledge one propagation step from `from` applies.
+        StepDecision decide(const WorldState &from, const ompl::control::Control *control) const;
+        /// The fixed range of plain mode: F widened enough to push the heaviest movable object.
+        const ControlRange &plainRange() const
+        {
+            return plainRange_;
+        }
+        /// Propagation steps simulated so far (a planner's progress measure).
+        std::size_t propagations() const
+        {
+            return propagations_.load(std::memory_order_relaxed);
+        }
+        std::uint32_t nextSeed() const
+        {
+            return seeds_->next();
+        }
+        void countPropagation() const
+        {
+            propagations_.fetch_add(1, std::memory_order_relaxed);
+        }
+
+    private:
+        const Scene &scene_;
+        const SceneGeometry &geometry_;
+        kpmp_mode mode_;
+        Reasoner reasoner_;
+        ControlRange plainRange_;
+        std::shared_ptr<SeedSequence> seeds_;
+        std::shared_ptr<PushStateSpace> space_;
+        ompl::control::SpaceInformationPtr si_;
+        mutable std::atomic<std::size_t> propagations_{0};
+    };
+}  // namespace kpmp

@@ -1,0 +1,23 @@
+#pragma once
+// Re-simulates a path's controls from the start state through a problem of
+// its own (its own space information, propagator and fresh Box2D worlds),
+// recording every propagation step: what an executor of the plan would see.
+#include <vector>
+
+#include "planning/loaded_scene.hpp"
+#include "planning/solution.hpp"
+
+namespace kpmp
+{
+    struct Replay
+    {
+        std::vector<WorldState> states;   ///< one per step, plus the start
+        std::vector<StepRecord> steps;
+        std::vector<std::size_t> segmentEnds;  ///< index into states where each segment ends
+    };
+
+    Replay replayPath(const LoadedScene &scene, kpmp_mode mode, const std::vector<Segment> &segments);
+
+    /// Largest coordinate difference between two world states.
+    double stateDeviation(const WorldState &a, const WorldState &b);
+}  // namespace kpmp

@@ -1,0 +1,53 @@
+#pragma once
+// A planning result as the C ABI hands it out: metrics, the path per
+// propagation step (replayed in fresh worlds), and the controls.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "knowledge/reasoner.hpp"
+#include "physics/world_state.hpp"
+
+namespace kpmp
+{
+    struct StepRecord
+    {
+        Vec2 force;          ///< N
+        double duration = 0.0;  ///< s
+        Kappa kappa;         ///< the reasoning's verdict at the step's start
+        double power = 0.0;  ///< f.d / dt, W
+        double work = 0.0;   ///< f.d, J
+    };
+
+    struct Segment  ///< one control of the path, held for `steps` propagation steps
+    {
+        double direction = 0.0, magnitude = 0.0;
+        unsigned steps = 0;
+    };
+
+    struct Solution
+    {
+        std::string scene, planner;
+        kpmp_mode mode = KPMP_MODE_KAPPA;
+        std::uint32_t seed = 0;
+        bool solved = false, exact = false;
+        double goalDistance = 0.0;
+        double planningTime = 0.0;
+        double power = 0.0, energy = 0.0, pathDuration = 0.0;
+        bool replayOk = false, pathCheckOk = false;
+        double replayMaxError = 0.0;
+        std::size_t treeStates = 0, propagations = 0;
+        std::vector<Segment> segments;
+        std::vector<WorldState> states;  ///< steps.size() + 1 states
+        std::vector<StepRecord> steps;
+        std::vector<std::string> objectNames;
+    };
+
+    /// Power of one step (paper, eq. power): f.d / dt.
+    inline double stepPower(Vec2 force, Vec2 displacement, double dt)
+    {
+        return dot(force, displacement) / dt;
+    }
+
+    std::string solutionToJson(const Solution &s, bool includePath);
+}  // namespace kpmp

@@ -1,0 +1,88 @@
+#include <nlohmann/json.hpp>
+
+#include "planning/solution.hpp"
+
+namespace kpmp
+{
+    namespace
+    {
+        const char *locationName(kpmp_location l)
+        {
+            switch (l)
+            {
+                case KPMP_LOCATION_MOVE:
+                    return "move";
+                case KPMP_LOCATION_INTERACTION:
+                    return "interaction";
+                case KPMP_LOCATION_CONTACT:
+                    return "contact";
+                case KPMP_LOCATION_PLAIN:
+                    return "plain";
+            }
+            return "unknown";
+        }
+
+        nlohmann::json poseJson(const Pose &p)
+        {
+            return {p.x, p.y, p.theta};
+        }
+    }  // namespace
+
+    std::string solutionToJson(const Solution &s, bool includePath)
+    {
+        using nlohmann::json;
+        json doc = {{"scene", s.scene},
+                    {"planner", s.planner},
+                    {"mode", s.mode == KPMP_MODE_PLAIN ? "plain" : "kappa"},
+                    {"seed", s.seed},
+                    {"solved", s.solved},
+                    {"exact", s.exact},
+                    {"goal_distance", s.goalDistance},
+                    {"planning_time_s", s.planningTime},
+                    {"power", s.power},
+                    {"energy_j", s.energy},
+                    {"path_duration_s", s.pathDuration},
+                    {"path_steps", s.steps.size()},
+                    {"path_controls", s.segments.size()},
+                    {"replay_ok", s.replayOk},
+                    {"path_check_ok", s.pathCheckOk},
+                    {"replay_max_error", s.replayMaxError},
+                    {"tree_states", s.treeStates},
+                    {"propagations", s.propagations}};
+        if (includePath)
+        {
+            json controls = json::array();
+            for (const Segment &g : s.segments)
+                controls.push_back({{"direction", g.direction}, {"magnitude", g.magnitude}, {"steps", g.steps}});
+            json path = json::array();
+            for (std::size_t i = 0; i < s.states.size(); ++i)
+            {
+                const WorldState &w = s.states[i];
+                json objects = json::object();
+                for (std::size_t o = 0; o + 1 < w.bodies.size(); ++o)
+                    objects[s.objectNames[o]] = poseJson(w.object(o).pose);
+                json entry = {{"t", 0.0}, {"robot", poseJson(w.robot().pose)}, {"objects", objects}};
+                if (i < s.steps.size())
+                {
+                    const StepRecord &r = s.steps[i];
+                    entry["force"] = {r.force.x, r.force.y};
+                    entry["location"] = locationName(r.kappa.location);
+                    entry["range"] = {r.kappa.range.min, r.kappa.range.max};
+                    entry["contact"] = r.kappa.contactObject >= 0 ? json(s.objectNames[r.kappa.contactObject]) : json();
+                    entry["power"] = r.power;
+                }
+                path.push_back(entry);
+            }
+            double t = 0.0;
+            for (std::size_t i = 0; i < path.size(); ++i)
+            {
+                path[i]["t"] = t;
+                if (i < s.steps.size())
+                    t += s.steps[i].duration;
+            }
+            doc["controls"] = controls;
+            doc["path"] = path;
+        }
+        return doc.dump(includePath ? 1 : 2);
+    }
+}  // namespace kpmp

@@ -1,0 +1,164 @@
+#pragma once
+// The scene model: everything a planning problem is made of, validated and
+// complete. Built by scene_parser from JSON, completed from the ontology by
+// the knowledge loader, then never changed: planners share it read-only.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "kpmp/kpmp.h"
+
+namespace kpmp
+{
+    /// Marks a value the scene file left for the ontology to give.
+    constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+    inline bool isUnset(double v)
+    {
+        return v != v;
+    }
+
+    enum class ShapeType
+    {
+        Box,
+        Circle,
+        Polygon
+    };
+
+    struct Shape
+    {
+        ShapeType type = ShapeType::Box;
+        double width = kUnset;   ///< box: extent along the body's x axis
+        double depth = kUnset;   ///< box: extent along the body's y axis
+        double radius = kUnset;  ///< circle
+        std::vector<Vec2> vertices;  ///< polygon, counter-clockwise, body frame
+
+        /// The outline as a convex polygon in the body frame (boxes and polygons).
+        std::vector<Vec2> outline() const;
+        /// Radius of the smallest circle about the body origin holding the shape.
+        double boundingRadius() const;
+        double area() const;
+    };
+
+    struct FixedObject
+    {
+        std::string name;
+        Shape shape;
+        Pose pose;
+    };
+
+    /// What the semantic knowledge declares an object to be (before inference).
+    enum class DeclaredClass
+    {
+        Unset,
+        Fixed,
+        Free,
+        Constrained
+    };
+
+    /// A co-mObject's permitted motion axis, in the object's own frame.
+    enum class MotionAxis
+    {
+        None,
+        X,
+        Y
+    };
+
+    struct MovableObject
+    {
+        std::string name;
+        Shape shape;
+        Pose pose;
+        double mass = kUnset;            ///< kg
+        double groundFriction = kUnset;  ///< mu against the floor
+        double surfaceFriction = 0.5;    ///< Box2D fixture friction against other bodies
+        DeclaredClass declared = DeclaredClass::Unset;
+        MotionAxis axis = MotionAxis::None;
+    };
+
+    enum class RobotType
+    {
+        Disc
+    };
+
+    struct Robot
+    {
+        RobotType type = RobotType::Disc;
+        std::string name = "robot";
+        double radius = kUnset;
+        double mass = kUnset;
+        double groundFriction = kUnset;
+        double surfaceFriction = 0.5;
+        double forceMin = kUnset;  ///< F = [forceMin, forceMax]: free-space range, N
+        double forceMax = kUnset;
+        double maxForce = kUnset;  ///< the robot's largest force, N
+        double maxSpeed = kUnset;  ///< m/s; faster states are invalid
+        Pose start;
+    };
+
+    struct Goal
+    {
+        Vec2 position;
+        double tolerance = 0.0;
+    };
+
+    struct Workspace
+    {
+        Vec2 min, max;
+        bool contains(Vec2 p) const
+        {
+            return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y;
+        }
+    };
+
+    struct Physics
+    {
+        double timeStep = 1.0 / 60.0;
+        int velocityIterations = 8;
+        int positionIterations = 3;
+        int stepsPerPropagation = 6;  ///< Box2D steps in one OMPL propagation step
+        double gravity = 9.81;        ///< for mu*m*g; the world itself is top-down (no gravity)
+        double contactTolerance = 0.01;  ///< gap below which two bodies touch, m
+        double maxLinearSpeed = 10.0;    ///< state-space bound for objects, m/s
+        double maxAngularSpeed = 20.0;   ///< rad/s
+
+        double propagationStep() const
+        {
+            return timeStep * stepsPerPropagation;
+        }
+    };
+
+    struct PlannerDefaults
+    {
+        std::string planner = "kpiece";
+        kpmp_mode mode = KPMP_MODE_KAPPA;
+        std::uint32_t seed = 1;
+        double timeLimit = 30.0;
+        int minControlSteps = 1;
+        int maxControlSteps = 10;
+        double goalBias = -1.0;  ///< < 0: the planner's own default
+    };
+
+    /// Tunables of the reasoning process (paper, section 4.2).
+    struct ReasoningSettings
+    {
+        double alpha = 0.5;         ///< F is scaled by alpha inside an mRegion (alpha < 1)
+        double regionDepth = kUnset;  ///< how far an mRegion reaches out of its face; default: robot diameter
+    };
+
+    struct Scene
+    {
+        int version = 1;
+        std::string name;
+        std::string ontologyPath;  ///< absolute or relative to the working directory; empty: none
+        Workspace workspace;
+        Physics physics;
+        std::vector<FixedObject> fixed;
+        std::vector<MovableObject> movable;
+        Robot robot;
+        Goal goal;
+        PlannerDefaults planner;
+        ReasoningSettings reasoning;
+    };
+}  // namespace kpmp

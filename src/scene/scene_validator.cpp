@@ -1,0 +1,129 @@
+// Checks a complete scene before any value reaches Box2D or OMPL.
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "scene/scene_parser.hpp"
+
+namespace kpmp
+{
+    namespace
+    {
+        std::string idx(const char *array, std::size_t i)
+        {
+            return std::string(array) + "[" + std::to_string(i) + "]";
+        }
+
+        void requireSet(double v, const std::string &path)
+        {
+            if (isUnset(v))
+                throw sceneError(path, "missing (neither the scene nor its ontology gives it)");
+        }
+
+        void requireRange(double v, double lo, double hi, const std::string &path)
+        {
+            requireSet(v, path);
+            if (!(v >= lo && v <= hi))
+                throw sceneError(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
+                                           std::to_string(v));
+        }
+
+        /// Box2D asserts (and aborts the host) on degenerate polygons: reject
+        /// anything that is not strictly convex with well separated vertices.
+        void checkPolygon(const std::vector<Vec2> &v, const std::string &path)
+        {
+            const std::size_t n = v.size();
+            if (n < 3 || n > static_cast<std::size_t>(limits::kMaxPolygonVertices))
+                throw sceneError(path, "a polygon needs 3 to 8 vertices, found " + std::to_string(n));
+            double area2 = 0.0;
+            for (std::size_t i = 0; i < n; ++i)
+                area2 += cross(v[i], v[(i + 1) % n]);
+            if (area2 <= 2.0 * limits::kMinSize * limits::kMinSize)
+                throw sceneError(path, "polygon is degenerate or not counter-clockwise (area " +
+                                           std::to_string(0.5 * area2) + " m^2)");
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const Vec2 a = v[i], b = v[(i + 1) % n], c = v[(i + 2) % n];
+                if (length(b - a) < 0.5 * limits::kMinSize)
+                    throw sceneError(path + "[" + std::to_string((i + 1) % n) + "]",
+                                     "vertex closer than 0.01 m to the previous one");
+                // Strictly left turns only: a straight or reflex corner is not convex.
+                const double turn = cross(b - a, c - b) / (length(b - a) * length(c - b) + 1e-300);
+                if (turn <= 1e-3)
+                    throw sceneError(path + "[" + std::to_string((i + 1) % n) + "]",
+                                     "polygon is not strictly convex at this vertex");
+            }
+        }
+
+        void checkShape(const Shape &s, const std::string &path)
+        {
+            switch (s.type)
+            {
+                case ShapeType::Box:
+                    requireRange(s.width, limits::kMinSize, limits::kMaxSize, path + ".width");
+                    requireRange(s.depth, limits::kMinSize, limits::kMaxSize, path + ".depth");
+                    break;
+                case ShapeType::Circle:
+                    requireRange(s.radius, 0.5 * limits::kMinSize, 0.5 * limits::kMaxSize, path + ".radius");
+                    break;
+                case ShapeType::Polygon:
+                    checkPolygon(s.vertices, path + ".vertices");
+                    if (s.boundingRadius() > limits::kMaxSize)
+                        throw sceneError(path + ".vertices", "polygon larger than 50 m");
+                    break;
+            }
+        }
+
+        void checkInside(const Workspace &ws, Vec2 p, const std::string &path)
+        {
+            if (!ws.contains(p))
+                throw sceneError(path, "lies outside the workspace");
+        }
+    }  // namespace
+
+    void validateScene(const Scene &s)
+    {
+        const Workspace &ws = s.workspace;
+        if (!(ws.min.x < ws.max.x) || !(ws.min.y < ws.max.y))
+            throw sceneError("workspace", "min must be below max on both axes");
+        if (ws.max.x - ws.min.x > limits::kMaxWorkspace || ws.max.y - ws.min.y > limits::kMaxWorkspace ||
+            std::fabs(ws.min.x) > 1e4 || std::fabs(ws.min.y) > 1e4)
+            throw sceneError("workspace", "larger than 500 m or far from the origin");
+
+        for (std::size_t i = 0; i < s.fixed.size(); ++i)
+        {
+            checkShape(s.fixed[i].shape, idx("fixed", i) + ".shape");
+            checkInside(ws, {s.fixed[i].pose.x, s.fixed[i].pose.y}, idx("fixed", i) + ".pose");
+        }
+        for (std::size_t i = 0; i < s.movable.size(); ++i)
+        {
+            const MovableObject &m = s.movable[i];
+            const std::string p = idx("movable", i);
+            checkShape(m.shape, p + ".shape");
+            checkInside(ws, {m.pose.x, m.pose.y}, p + ".pose");
+            requireRange(m.mass, 1e-3, limits::kMaxMass, p + ".mass");
+            requireRange(m.groundFriction, 0.0, limits::kMaxFriction, p + ".ground_friction");
+            if (m.declared == DeclaredClass::Unset)
+                throw sceneError(p + ".class", "missing (neither the scene nor its ontology classifies the object)");
+            if (m.declared == DeclaredClass::Constrained && m.axis == MotionAxis::None)
+                throw sceneError(p + ".axis", "a constrained object needs a motion axis (\"x\" or \"y\")");
+            if (m.declared == DeclaredClass::Constrained && m.shape.type == ShapeType::Circle)
+                throw sceneError(p + ".shape", "a constrained object must be a box or polygon");
+        }
+
+        const Robot &r = s.robot;
+        requireRange(r.radius, 0.5 * limits::kMinSize, 0.5 * limits::kMaxSize, "robot.radius");
+        requireRange(r.mass, 1e-3, limits::kMaxMass, "robot.mass");
+        requireRange(r.groundFriction, 0.0, limits::kMaxFriction, "robot.ground_friction");
+        requireRange(r.maxForce, 1e-6, limits::kMaxForce, "robot.max_force");
+        requireRange(r.forceMin, 0.0, r.maxForce, "robot.force_range[0]");
+        requireRange(r.forceMax, 0.0, r.maxForce, "robot.force_range[1]");
+        if (!(r.forceMin < r.forceMax))
+            throw sceneError("robot.force_range", "minimum must be below maximum");
+        requireRange(r.maxSpeed, 1e-3, s.physics.maxLinearSpeed, "robot.max_speed");
+        checkInside(ws, {r.start.x, r.start.y}, "robot.start");
+        checkInside(ws, s.goal.position, "goal.position");
+        if (!isUnset(s.reasoning.regionDepth))
+            requireRange(s.reasoning.regionDepth, limits::kMinSize, limits::kMaxSize, "reasoning.region_depth");
+    }
+}  // namespace kpmp
