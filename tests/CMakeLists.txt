@@ -1,1 +1,35 @@
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
+# C ABI tests: plain C programs against the shared library, as users link it.
+function(kpmp_c_test name)
+  add_executable(${name} ${name}.c test_support.c)
+  target_link_libraries(${name} PRIVATE kpmp PkgConfig::CMOCKA m)
+  target_compile_definitions(${name} PRIVATE KPMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+# Kernel tests: C++ against the static core, for what the ABI does not expose.
+function(kpmp_core_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE kpmp_core PkgConfig::CMOCKA)
+  target_compile_definitions(${name} PRIVATE KPMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+kpmp_c_test(test_capi)
+kpmp_c_test(test_scene_errors)
+kpmp_c_test(test_planning)
+kpmp_core_test(test_determinism)
+kpmp_core_test(test_knowledge)
+kpmp_core_test(test_ontology)
+
+# The shared library exports the C ABI and nothing else.
+add_test(NAME exported_symbols
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:kpmp>
+                 -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/exported-symbols.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
+
+# The command line: exit codes and the JSON keys users script against.
+add_test(NAME cli_plan_json
+         COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)

@@ -208,6 +208,9 @@ namespace kpmp
             merge(r.forceMax, d.number("hasForceRangeMax"), "robot.force_range[1]", d, "hasForceRangeMax");
             merge(r.maxForce, d.number("hasMaxForce"), "robot.max_force", d, "hasMaxForce");
             merge(r.maxSpeed, d.number("hasMaxSpeed"), "robot.max_speed", d, "hasMaxSpeed");
+            const double damping = d.number("hasLinearDamping");
+            if (!isUnset(damping) || !isUnset(r.linearDamping))
+                merge(r.linearDamping, damping, "robot.linear_damping", d, "hasLinearDamping");
         }
     }  // namespace
 

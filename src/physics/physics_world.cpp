@@ -33,17 +33,18 @@ namespace kpmp
 
         bodies_.reserve(1 + scene.movable.size());
         const Robot &r = scene.robot;
-        addDynamicBody(geometry.robotShape(), state.bodies[0], r.mass, r.groundFriction, r.surfaceFriction, true);
+        addDynamicBody(geometry.robotShape(), state.bodies[0], r.mass, r.groundFriction, r.surfaceFriction,
+                       isUnset(r.linearDamping) ? 0.0 : r.linearDamping, true);
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
             const MovableObject &m = scene.movable[i];
             addDynamicBody(geometry.movableShape(i), state.bodies[1 + i], m.mass, m.groundFriction,
-                           m.surfaceFriction, false);
+                           m.surfaceFriction, 0.0, false);
         }
     }
 
     void PhysicsWorld::addDynamicBody(const b2Shape &shape, const BodyState &s, double mass, double groundFriction,
-                                      double surfaceFriction, bool fixedRotation)
+                                      double surfaceFriction, double linearDamping, bool fixedRotation)
     {
         b2BodyDef def;
         def.type = b2_dynamicBody;
@@ -52,6 +53,7 @@ namespace kpmp
         def.linearVelocity.Set(static_cast<float>(s.vx), static_cast<float>(s.vy));
         def.angularVelocity = fixedRotation ? 0.0f : static_cast<float>(s.w);
         def.fixedRotation = fixedRotation;
+        def.linearDamping = static_cast<float>(linearDamping);
         b2Body *body = world_.CreateBody(&def);
 
         b2FixtureDef fd;

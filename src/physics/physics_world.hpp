@@ -32,7 +32,7 @@ namespace kpmp
 
     private:
         void addDynamicBody(const b2Shape &shape, const BodyState &s, double mass, double groundFriction,
-                            double surfaceFriction, bool fixedRotation);
+                            double surfaceFriction, double linearDamping, bool fixedRotation);
         bool robotTouchesFixed() const;
 
         const Scene &scene_;

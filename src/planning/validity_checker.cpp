@@ -31,9 +31,12 @@ namespace kpmp
             const Pose &p = s.object(i).pose;
             if (!scene.workspace.contains({p.x, p.y}))
                 return "object '" + scene.movable[i].name + "' left the workspace";
-            if (kappa && problem_.reasoner().robotGap(s, i, tolerance) <= tolerance &&
-                !problem_.reasoner().contactAllowed(s, i))
-                return "the robot touches '" + scene.movable[i].name + "' outside its active mRegions";
+            if (!kappa || problem_.reasoner().robotGap(s, i, tolerance) > tolerance ||
+                problem_.reasoner().contactAllowed(s, i))
+                continue;
+            if (!problem_.reasoner().knowledge().objects[i].manipulatable())
+                return "the robot touches '" + scene.movable[i].name + "', which the knowledge classifies as fixed";
+            return "the robot touches '" + scene.movable[i].name + "' outside its active mRegions";
         }
         return "";
     }

@@ -94,6 +94,9 @@ namespace kpmp
         double forceMax = kUnset;
         double maxForce = kUnset;  ///< the robot's largest force, N
         double maxSpeed = kUnset;  ///< m/s; faster states are invalid
+        /// Drive resistance proportional to speed (Box2D linear damping, 1/s):
+        /// what a wheeled base loses in its motors and wheels, beyond floor friction.
+        double linearDamping = kUnset;  ///< optional: 0 when neither scene nor ontology gives it
         Pose start;
     };
 

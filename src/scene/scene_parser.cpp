@@ -85,7 +85,7 @@ namespace kpmp
         void readRobot(const JsonReader &r, Robot &robot)
         {
             r.allowOnly({"type", "name", "radius", "mass", "ground_friction", "surface_friction", "force_range",
-                         "max_force", "max_speed", "start"});
+                         "max_force", "max_speed", "linear_damping", "start"});
             r.choice("type", {"disc"}, "disc");
             robot.type = RobotType::Disc;
             robot.name = r.string("name", "robot");
@@ -101,6 +101,7 @@ namespace kpmp
             }
             robot.maxForce = optionalNumber(r, "max_force", 1e-6, limits::kMaxForce);
             robot.maxSpeed = optionalNumber(r, "max_speed", 1e-3, 100.0);
+            robot.linearDamping = optionalNumber(r, "linear_damping", 0.0, 100.0);
             robot.start = r.pose("start");
         }
 
@@ -148,7 +149,7 @@ namespace kpmp
         {
             doc = nlohmann::json::parse(text);
         }
-        catch (const nlohmann::json::parse_error &e)
+        catch (const nlohmann::json::exception &e)  // parse_error, and out_of_range for 1e400
         {
             // e.what() says where: "parse error at line L, column C: ..."
             std::string what = e.what();

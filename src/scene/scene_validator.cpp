@@ -121,6 +121,8 @@ namespace kpmp
         if (!(r.forceMin < r.forceMax))
             throw sceneError("robot.force_range", "minimum must be below maximum");
         requireRange(r.maxSpeed, 1e-3, s.physics.maxLinearSpeed, "robot.max_speed");
+        if (!isUnset(r.linearDamping))
+            requireRange(r.linearDamping, 0.0, 100.0, "robot.linear_damping");
         checkInside(ws, {r.start.x, r.start.y}, "robot.start");
         checkInside(ws, s.goal.position, "goal.position");
         if (!isUnset(s.reasoning.regionDepth))

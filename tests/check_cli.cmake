@@ -1,0 +1,40 @@
+# The CLI's contract: JSON keys, exit codes, and errors that name the field.
+function(run expected_code)
+  execute_process(COMMAND ${KPMP} ${ARGN} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+  if(NOT rc EQUAL expected_code)
+    message(FATAL_ERROR "kpmp ${ARGN}: exit ${rc}, expected ${expected_code}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()
+
+run(0 plan ${SOURCE}/scenes/holonomic-push.json --planner kpiece --mode plain --seed 1 --time-limit 30 --json)
+foreach(key scene planner mode seed solved exact planning_time_s power energy_j path_duration_s path_steps
+            replay_ok replay_max_error tree_states)
+  string(JSON value ERROR_VARIABLE missing GET "${out}" ${key})
+  if(missing)
+    message(FATAL_ERROR "key ${key} missing from: ${out}")
+  endif()
+endforeach()
+string(JSON solved GET "${out}" solved)
+string(JSON replay GET "${out}" replay_ok)
+if(NOT solved OR NOT replay)
+  message(FATAL_ERROR "expected solved and replay_ok: ${out}")
+endif()
+
+run(0 knowledge ${SOURCE}/scenes/holonomic-push.json --json)
+string(JSON cls GET "${out}" objects 1 classification)
+if(NOT cls STREQUAL "free")
+  message(FATAL_ERROR "purple_cube classified ${cls}")
+endif()
+
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad-scene.json
+  "{\"format\": \"kpmp-scene\", \"version\": 1, \"name\": \"bad\", \"workspace\": {\"min\": [0, 0], \"max\": [\"x\", 4]}}")
+run(2 plan ${CMAKE_CURRENT_BINARY_DIR}/bad-scene.json)
+if(NOT err MATCHES "workspace.max\\[0\\]: expected a number")
+  message(FATAL_ERROR "the error does not name the field: ${err}")
+endif()
+run(2 plan)
+run(2 plan ${SOURCE}/scenes/holonomic-push.json --planner nope)
+# Not solvable in 10 ms: exit 1.
+run(1 plan ${SOURCE}/scenes/holonomic-push.json --time-limit 0.01 --max-steps 1)

@@ -1,0 +1,174 @@
+/* C ABI contract: versions, NULL handles, struct sizes, indices, ownership. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "kpmp/kpmp.h"
+#include "test_support.h"
+
+static void test_version_matches_header(void **state)
+{
+    (void)state;
+    assert_int_equal(kpmp_version_number(), KPMP_VERSION_NUMBER);
+    assert_int_equal(kpmp_abi_version(), KPMP_ABI_VERSION);
+    assert_string_equal(kpmp_version_string(), "0.1.0");
+    assert_string_equal(kpmp_status_name(KPMP_E_SCENE), "KPMP_E_SCENE");
+    assert_string_equal(kpmp_status_name(12345), "KPMP_E_UNKNOWN");
+}
+
+static void test_destroy_null_is_a_no_op(void **state)
+{
+    (void)state;
+    kpmp_scene_destroy(NULL);
+    kpmp_planner_destroy(NULL);
+    kpmp_solution_destroy(NULL);
+    kpmp_string_free(NULL);
+    kpmp_planner_cancel(NULL);
+}
+
+static void test_null_arguments_are_errors(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(NULL, "x"), KPMP_E_INVALID_ARGUMENT);
+    assert_string_equal(kpmp_last_error(), "out: must not be NULL");
+    assert_int_equal(kpmp_scene_load_file(&scene, NULL), KPMP_E_INVALID_ARGUMENT);
+    assert_string_equal(kpmp_last_error(), "path: must not be NULL");
+    assert_int_equal(kpmp_scene_load_string(&scene, NULL, 0, NULL), KPMP_E_INVALID_ARGUMENT);
+
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, NULL, NULL), KPMP_E_INVALID_ARGUMENT);
+    assert_string_equal(kpmp_last_error(), "scene: must not be NULL");
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(NULL, &solution), KPMP_E_INVALID_ARGUMENT);
+    kpmp_metrics m;
+    m.struct_size = sizeof m;
+    assert_int_equal(kpmp_solution_metrics(NULL, &m), KPMP_E_INVALID_ARGUMENT);
+    char *json = NULL;
+    assert_int_equal(kpmp_scene_knowledge_json(NULL, &json), KPMP_E_INVALID_ARGUMENT);
+    assert_null(json);
+    assert_string_equal(kpmp_scene_name(NULL), "");
+    assert_int_equal(kpmp_scene_object_count(NULL), 0);
+}
+
+static void test_missing_file_names_the_path(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, "/nonexistent/scene.json"), KPMP_E_IO);
+    assert_non_null(strstr(kpmp_last_error(), "/nonexistent/scene.json"));
+    assert_null(scene);
+}
+
+static void test_wrong_struct_sizes_are_rejected(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_string(&scene, kMinimalScene, strlen(kMinimalScene), NULL), KPMP_OK);
+
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    assert_int_equal(def.struct_size, sizeof def);
+    def.struct_size = sizeof def - 8;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_E_STRUCT_SIZE);
+    assert_non_null(strstr(kpmp_last_error(), "kpmp_planner_def->struct_size"));
+    assert_null(planner);
+
+    kpmp_object_info info;
+    info.struct_size = 3;
+    assert_int_equal(kpmp_scene_object(scene, 0, &info), KPMP_E_STRUCT_SIZE);
+    info.struct_size = sizeof info;
+    assert_int_equal(kpmp_scene_object(scene, 0, &info), KPMP_OK);
+    assert_string_equal(info.name, "box");
+    assert_int_equal(info.object_class, KPMP_OBJECT_FREE);
+    assert_int_equal(info.region_count, 4);
+    assert_int_equal(kpmp_scene_object(scene, 1, &info), KPMP_E_INDEX);
+    assert_non_null(strstr(kpmp_last_error(), "index: 1 is past the last object"));
+    kpmp_scene_destroy(scene);
+}
+
+static void test_bad_planner_settings_name_the_field(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_string(&scene, kMinimalScene, strlen(kMinimalScene), NULL), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner *planner = NULL;
+
+    kpmp_planner_def_default(&def);
+    def.planner = "prm";
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "unknown planner \"prm\""));
+
+    kpmp_planner_def_default(&def);
+    def.mode = (kpmp_mode)7;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "mode"));
+
+    kpmp_planner_def_default(&def);
+    def.min_control_steps = 20;
+    def.max_control_steps = 5;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "min_control_steps"));
+
+    kpmp_planner_def_default(&def);
+    def.goal_bias = 2.0;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "goal_bias"));
+    assert_null(planner);
+    kpmp_scene_destroy(scene);
+}
+
+static int stop_at_once(void *user, double elapsed, size_t propagations)
+{
+    (void)elapsed;
+    (void)propagations;
+    ++*(int *)user;
+    return 1;
+}
+
+static void test_progress_callback_can_stop_a_solve(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    int calls = 0;
+    def.progress = stop_at_once;
+    def.progress_user = &calls;
+    def.progress_interval_s = 0.001;
+    def.time_limit_s = 60;
+    def.max_control_steps = 1; /* tiny steps: far from solved after 1 ms */
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_metrics m;
+    m.struct_size = sizeof m;
+    assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
+    assert_int_equal(calls, 1);
+    assert_true(m.planning_time_s < 10.0); /* stopped long before the 60 s limit */
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_version_matches_header),
+        cmocka_unit_test(test_destroy_null_is_a_no_op),
+        cmocka_unit_test(test_null_arguments_are_errors),
+        cmocka_unit_test(test_missing_file_names_the_path),
+        cmocka_unit_test(test_wrong_struct_sizes_are_rejected),
+        cmocka_unit_test(test_bad_planner_settings_name_the_field),
+        cmocka_unit_test(test_progress_callback_can_stop_a_solve),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

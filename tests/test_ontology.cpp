@@ -1,0 +1,139 @@
+// The semantic knowledge loader: the bundled ontology, and each way an
+// ontology can be wrong, with the message that says so.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "knowledge/ontology.hpp"
+#include "planning/loaded_scene.hpp"
+
+#include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
+
+using namespace kpmp;
+
+namespace
+{
+    const std::string kDir = KPMP_SOURCE_DIR "/scenes";
+
+    std::string readText(const std::string &path)
+    {
+        std::ifstream in(path);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+
+    void replace(std::string &s, const std::string &from, const std::string &to)
+    {
+        const std::size_t at = s.find(from);
+        assert_true(at != std::string::npos);
+        s.replace(at, from.size(), to);
+    }
+
+    /// Loads the holonomic scene with its ontology text changed by `edit`; returns the error.
+    template <typename Edit>
+    Error loadWithOntology(Edit edit, std::string sceneEdit = "")
+    {
+        std::string ttl = readText(kDir + "/holonomic-push.ttl");
+        replace(ttl, "<ontology/kpmp.ttl>", "<file://" + kDir + "/ontology/kpmp.ttl>");
+        edit(ttl);
+        const std::string path = "test_ontology_case.ttl";
+        std::ofstream(path) << ttl;
+        std::string json = readText(kDir + "/holonomic-push.json");
+        replace(json, "\"holonomic-push.ttl\"", "\"" + path + "\"");
+        if (!sceneEdit.empty())
+            replace(json, "\"start\": [1.5, 3.0]", sceneEdit);
+        try
+        {
+            loadScene(json, ".");
+        }
+        catch (const Error &e)
+        {
+            std::remove(path.c_str());
+            return e;
+        }
+        std::remove(path.c_str());
+        fail_msg("the scene loaded although the ontology was wrong");
+        return Error(KPMP_OK, "");
+    }
+
+    void expect(const Error &e, kpmp_status status, const std::string &text)
+    {
+        if (e.status() != status || std::string(e.what()).find(text) == std::string::npos)
+            fail_msg("got %d \"%s\", expected %d containing \"%s\"", e.status(), e.what(), status, text.c_str());
+    }
+
+    void test_bundled_ontology_gives_the_values(void **)
+    {
+        const auto ls = loadSceneFile(kDir + "/holonomic-push.json");
+        const Scene &s = ls->scene;
+        // Nothing of these is in the scene file: all come from the ontology.
+        assert_true(s.robot.mass == 2.0 && s.robot.radius == 0.2 && s.robot.forceMax == 12.0);
+        assert_true(s.robot.maxForce == 40.0 && s.robot.linearDamping == 6.0);
+        assert_true(s.movable[1].mass == 4.0 && s.movable[1].groundFriction == 0.5);
+        assert_true(s.movable[0].shape.width == 0.6 && s.movable[0].shape.depth == 0.6);
+        // :Cube rdfs:subClassOf kp:FreeManipulatableObject: classified through the subclass chain.
+        assert_int_equal(ls->knowledge.objects[0].objectClass, KPMP_OBJECT_FREE);
+        assert_int_equal(ls->knowledge.objects[1].objectClass, KPMP_OBJECT_FREE);
+        assert_true(std::fabs(ls->knowledge.objects[1].pushForce - 0.5 * 4.0 * 9.81) < 1e-12);
+    }
+
+    void test_missing_property_names_individual_and_property(void **)
+    {
+        const Error e = loadWithOntology([](std::string &t) {
+            replace(t, "    kp:hasMass \"1.0\"^^xsd:double ;\n", "");
+        });
+        expect(e, KPMP_E_ONTOLOGY, "ontology individual 'blue_cube' lacks property kp:hasMass (needed for movable[0].mass)");
+    }
+
+    void test_wrong_type_is_rejected(void **)
+    {
+        const Error e = loadWithOntology([](std::string &t) {
+            replace(t, "kp:hasMass \"4.0\"^^xsd:double", "kp:hasMass \"heavy\"^^xsd:string");
+        });
+        expect(e, KPMP_E_ONTOLOGY, "individual 'purple_cube' property kp:hasMass: expected a number");
+    }
+
+    void test_unknown_individual_is_rejected(void **)
+    {
+        const Error e = loadWithOntology([](std::string &t) {
+            t += "\n:green_cube a owl:NamedIndividual, :Cube ; kp:hasMass \"1.0\"^^xsd:double .\n";
+        });
+        expect(e, KPMP_E_ONTOLOGY, "ontology individual 'green_cube' names no body of the scene");
+    }
+
+    void test_malformed_turtle_gives_line_and_column(void **)
+    {
+        const Error e = loadWithOntology([](std::string &t) {
+            replace(t, "kp:hasRadius \"0.2\"^^xsd:double ;", "kp:hasRadius \"0.2\"^^xsd:double ; ;; }");
+        });
+        expect(e, KPMP_E_PARSE, "test_ontology_case.ttl:15:");
+    }
+
+    void test_scene_and_ontology_must_agree(void **)
+    {
+        const Error e = loadWithOntology([](std::string &) {}, "\"start\": [1.5, 3.0], \"mass\": 3.0");
+        expect(e, KPMP_E_ONTOLOGY, "robot.mass: the scene says 3 but ontology individual 'robot' has kp:hasMass 2");
+    }
+
+    void test_a_manipulatable_class_is_required(void **)
+    {
+        const Error e = loadWithOntology([](std::string &t) { replace(t, ":purple_cube a owl:NamedIndividual, :Cube", ":purple_cube a owl:NamedIndividual"); });
+        // Without a class it is no ObjectClassification individual, so the scene's object has none.
+        expect(e, KPMP_E_ONTOLOGY, "the ontology has no individual 'purple_cube'");
+    }
+}  // namespace
+
+int main()
+{
+    const CMUnitTest tests[] = {
+        cmocka_unit_test(test_bundled_ontology_gives_the_values),
+        cmocka_unit_test(test_missing_property_names_individual_and_property),
+        cmocka_unit_test(test_wrong_type_is_rejected),
+        cmocka_unit_test(test_unknown_individual_is_rejected),
+        cmocka_unit_test(test_malformed_turtle_gives_line_and_column),
+        cmocka_unit_test(test_scene_and_ontology_must_agree),
+        cmocka_unit_test(test_a_manipulatable_class_is_required),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}

@@ -1,0 +1,272 @@
+/* End-to-end planning through the C ABI on the bundled holonomic scene. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "kpmp/kpmp.h"
+#include "test_support.h"
+
+/* Robot force range, largest force and goal of scenes/holonomic-push.(json|ttl). */
+static const double kForceMin = 0.0, kForceMax = 12.0, kAlpha = 0.5;
+static const double kGoalX = 8.5, kGoalY = 3.0, kGoalTolerance = 0.3;
+
+static kpmp_scene *load_holonomic(void)
+{
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    return scene;
+}
+
+static kpmp_solution *plan(const kpmp_scene *scene, const char *planner_name, kpmp_mode mode, uint32_t seed)
+{
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = planner_name;
+    def.mode = mode;
+    def.seed = seed;
+    def.time_limit_s = 60;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_planner_destroy(planner); /* the solution outlives its planner */
+    return solution;
+}
+
+static kpmp_metrics metrics_of(const kpmp_solution *s)
+{
+    kpmp_metrics m;
+    m.struct_size = sizeof m;
+    assert_int_equal(kpmp_solution_metrics(s, &m), KPMP_OK);
+    return m;
+}
+
+static void assert_replays_to_goal(const kpmp_solution *s)
+{
+    const kpmp_metrics m = metrics_of(s);
+    assert_true(m.solved);
+    assert_true(m.exact);
+    assert_true(m.replay_ok);
+    assert_true(m.replay_max_error == 0.0);
+    assert_int_equal(m.path_steps, kpmp_solution_step_count(s));
+    kpmp_pose end;
+    assert_int_equal(kpmp_solution_robot_pose(s, m.path_steps, &end), KPMP_OK);
+    assert_true(hypot(end.x - kGoalX, end.y - kGoalY) <= kGoalTolerance);
+    assert_int_equal(kpmp_solution_robot_pose(s, m.path_steps + 1, &end), KPMP_E_INDEX);
+    /* The start of the replay is the scene's start. */
+    kpmp_pose start;
+    assert_int_equal(kpmp_solution_robot_pose(s, 0, &start), KPMP_OK);
+    assert_true(start.x == 1.5 && start.y == 3.0);
+}
+
+static void test_kappa_kpiece_plan_replays_to_goal(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_holonomic();
+    kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_KAPPA, 1);
+    assert_replays_to_goal(s);
+    assert_string_equal(kpmp_solution_planner(s), "kpiece");
+    assert_int_equal(kpmp_solution_mode(s), KPMP_MODE_KAPPA);
+    kpmp_solution_destroy(s);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_plain_kpiece_plan_replays_to_goal(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_holonomic();
+    kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_PLAIN, 1);
+    assert_replays_to_goal(s);
+    kpmp_solution_destroy(s);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_a_blocked_gap_is_pushed_open(void **state)
+{
+    (void)state;
+    /* No collision-free path exists: some cube must have moved by the end. */
+    kpmp_scene *scene = load_holonomic();
+    kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_KAPPA, 1);
+    const size_t last = kpmp_solution_step_count(s);
+    double moved = 0.0;
+    for (size_t o = 0; o < kpmp_scene_object_count(scene); ++o)
+    {
+        kpmp_pose a, b;
+        assert_int_equal(kpmp_solution_object_pose(s, 0, o, &a), KPMP_OK);
+        assert_int_equal(kpmp_solution_object_pose(s, last, o, &b), KPMP_OK);
+        moved = fmax(moved, hypot(b.x - a.x, b.y - a.y));
+    }
+    assert_true(moved > 0.3);
+    kpmp_pose p;
+    assert_int_equal(kpmp_solution_object_pose(s, 0, 2, &p), KPMP_E_INDEX);
+    kpmp_solution_destroy(s);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_same_seed_same_path_bit_for_bit(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_holonomic();
+    kpmp_solution *a = plan(scene, "kpiece", KPMP_MODE_KAPPA, 3);
+    kpmp_solution *b = plan(scene, "kpiece", KPMP_MODE_KAPPA, 3);
+    const size_t n = kpmp_solution_step_count(a);
+    assert_int_equal(n, kpmp_solution_step_count(b));
+    for (size_t i = 0; i <= n; ++i)
+    {
+        kpmp_pose pa, pb;
+        kpmp_solution_robot_pose(a, i, &pa);
+        kpmp_solution_robot_pose(b, i, &pb);
+        assert_memory_equal(&pa, &pb, sizeof pa);
+        for (size_t o = 0; o < kpmp_scene_object_count(scene); ++o)
+        {
+            kpmp_solution_object_pose(a, i, o, &pa);
+            kpmp_solution_object_pose(b, i, o, &pb);
+            assert_memory_equal(&pa, &pb, sizeof pa);
+        }
+    }
+    const kpmp_metrics ma = metrics_of(a), mb = metrics_of(b);
+    assert_memory_equal(&ma.power, &mb.power, sizeof ma.power);
+    kpmp_solution_destroy(a);
+    kpmp_solution_destroy(b);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_power_follows_from_the_formula(void **state)
+{
+    (void)state;
+    /* P = sum_i f_i . d_i / dt_i and E = sum_i |f_i . d_i|, from the path's own poses and forces. */
+    kpmp_scene *scene = load_holonomic();
+    kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_PLAIN, 2);
+    const kpmp_metrics m = metrics_of(s);
+    double power = 0.0, energy = 0.0, duration = 0.0;
+    for (size_t i = 0; i < m.path_steps; ++i)
+    {
+        kpmp_step_info step;
+        step.struct_size = sizeof step;
+        assert_int_equal(kpmp_solution_step(s, i, &step), KPMP_OK);
+        kpmp_pose a, b;
+        kpmp_solution_robot_pose(s, i, &a);
+        kpmp_solution_robot_pose(s, i + 1, &b);
+        const double work = step.force_x * (b.x - a.x) + step.force_y * (b.y - a.y);
+        assert_true(fabs(step.power - work / step.duration_s) <= 1e-9 * (1.0 + fabs(step.power)));
+        power += work / step.duration_s;
+        energy += fabs(work);
+        duration += step.duration_s;
+    }
+    assert_true(m.power > 0.0);
+    assert_true(fabs(m.power - power) <= 1e-9 * m.power);
+    assert_true(fabs(m.energy_j - energy) <= 1e-9 * m.energy_j);
+    assert_true(fabs(m.path_duration_s - duration) <= 1e-9);
+    kpmp_step_info step;
+    step.struct_size = sizeof step;
+    assert_int_equal(kpmp_solution_step(s, m.path_steps, &step), KPMP_E_INDEX);
+    kpmp_solution_destroy(s);
+    kpmp_scene_destroy(scene);
+}
+
+static double push_force_of(const kpmp_scene *scene, int object)
+{
+    kpmp_object_info info;
+    info.struct_size = sizeof info;
+    assert_int_equal(kpmp_scene_object(scene, (size_t)object, &info), KPMP_OK);
+    return info.push_force;
+}
+
+static void test_each_step_uses_the_range_its_location_calls_for(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_holonomic();
+    kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_KAPPA, 1);
+    int seen[3] = {0, 0, 0};
+    for (size_t i = 0; i < kpmp_solution_step_count(s); ++i)
+    {
+        kpmp_step_info st;
+        st.struct_size = sizeof st;
+        assert_int_equal(kpmp_solution_step(s, i, &st), KPMP_OK);
+        const double f = hypot(st.force_x, st.force_y);
+        assert_true(f >= st.range_min - 1e-9 && f <= st.range_max + 1e-9);
+        switch (st.location)
+        {
+            case KPMP_LOCATION_MOVE:
+                assert_true(st.range_min == kForceMin && st.range_max == kForceMax);
+                break;
+            case KPMP_LOCATION_INTERACTION:
+                assert_true(st.range_min == kAlpha * kForceMin && st.range_max == kAlpha * kForceMax);
+                break;
+            case KPMP_LOCATION_CONTACT:
+            {
+                assert_true(st.contact_object >= 0);
+                const double push = push_force_of(scene, st.contact_object);
+                /* F + mu*m*g of the touched object (at least: two touched cubes add up). */
+                assert_true(st.range_min >= kForceMin + push - 1e-9);
+                assert_true(fabs((st.range_max - st.range_min) - (kForceMax - kForceMin)) < 1e-9);
+                break;
+            }
+            default:
+                fail_msg("step %zu: location %d in kappa mode", i, (int)st.location);
+        }
+        ++seen[st.location];
+    }
+    assert_true(seen[KPMP_LOCATION_MOVE] > 0);
+    assert_true(seen[KPMP_LOCATION_CONTACT] > 0); /* the gap is blocked: it must push */
+    kpmp_solution_destroy(s);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_plain_mode_uses_one_range_wide_enough_for_the_heaviest(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_holonomic();
+    const double heaviest = fmax(push_force_of(scene, 0), push_force_of(scene, 1));
+    kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_PLAIN, 1);
+    for (size_t i = 0; i < kpmp_solution_step_count(s); ++i)
+    {
+        kpmp_step_info st;
+        st.struct_size = sizeof st;
+        kpmp_solution_step(s, i, &st);
+        assert_int_equal(st.location, KPMP_LOCATION_PLAIN);
+        assert_true(st.range_min == kForceMin);
+        assert_true(fabs(st.range_max - (kForceMax + heaviest)) < 1e-9);
+    }
+    kpmp_solution_destroy(s);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_solution_json_has_the_documented_keys(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_holonomic();
+    kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_KAPPA, 1);
+    char *json = NULL;
+    assert_int_equal(kpmp_solution_json(s, 1, &json), KPMP_OK);
+    const char *keys[] = {"\"scene\"", "\"planner\"", "\"mode\"", "\"seed\"", "\"solved\"", "\"exact\"",
+                          "\"planning_time_s\"", "\"power\"", "\"energy_j\"", "\"path_duration_s\"",
+                          "\"path_steps\"", "\"replay_ok\"", "\"replay_max_error\"", "\"tree_states\"",
+                          "\"path\"", "\"location\"", "\"range\""};
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; ++i)
+        if (!strstr(json, keys[i]))
+            fail_msg("key %s missing from the solution JSON", keys[i]);
+    kpmp_string_free(json);
+    kpmp_solution_destroy(s);
+    kpmp_scene_destroy(scene);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_kappa_kpiece_plan_replays_to_goal),
+        cmocka_unit_test(test_plain_kpiece_plan_replays_to_goal),
+        cmocka_unit_test(test_a_blocked_gap_is_pushed_open),
+        cmocka_unit_test(test_same_seed_same_path_bit_for_bit),
+        cmocka_unit_test(test_power_follows_from_the_formula),
+        cmocka_unit_test(test_each_step_uses_the_range_its_location_calls_for),
+        cmocka_unit_test(test_plain_mode_uses_one_range_wide_enough_for_the_heaviest),
+        cmocka_unit_test(test_solution_json_has_the_documented_keys),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
