@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "planning/goal.hpp"
@@ -72,6 +73,8 @@ namespace kpmp
         space_->write(w, start.get());
         pdef->addStartState(start);
         pdef->setGoal(std::make_shared<RobotGoal>(si_, *this, seeds_->next()));
+        // Only SST optimises; made explicit, its objective is OMPL's default: path length.
+        pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si_));
         return pdef;
     }
 
