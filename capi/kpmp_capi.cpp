@@ -10,6 +10,7 @@
 #include <ompl/util/Console.h>
 
 #include "core/error.hpp"
+#include "knowledge/reasoner.hpp"
 #include "kpmp/kpmp.h"
 #include "planning/loaded_scene.hpp"
 #include "planning/planner_session.hpp"
@@ -237,7 +238,9 @@ kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out)
         require(out, "out");
         *out = nullptr;
         require(scene, "scene");
-        *out = copyString(kpmp::knowledgeToJson(scene->rep->knowledge, scene->rep->scene));
+        const kpmp::LoadedScene &ls = *scene->rep;
+        const kpmp::Reasoner reasoner(ls.scene, *ls.geometry, ls.knowledge);
+        *out = copyString(kpmp::knowledgeToJson(ls.knowledge, ls.scene, reasoner, kpmp::startWorldState(ls.scene)));
     });
 }
 

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "knowledge/reasoner.hpp"
+
 namespace kpmp
 {
     namespace
@@ -155,7 +157,8 @@ namespace kpmp
         return km;
     }
 
-    std::string knowledgeToJson(const ManipulationKnowledge &km, const Scene &scene)
+    std::string knowledgeToJson(const ManipulationKnowledge &km, const Scene &scene, const Reasoner &reasoner,
+                                const WorldState &at)
     {
         using nlohmann::json;
         json objects = json::array();
@@ -185,6 +188,24 @@ namespace kpmp
                                  {"depth", o.depth}}},
                                {"regions", regions}});
         }
+        // kappa in the given state: which mRegions are active, and what each object is now.
+        json kappaObjects = json::array();
+        for (std::size_t i = 0; i < km.objects.size(); ++i)
+        {
+            const RegionActivity a = reasoner.regions(at, i);
+            json active = json::array();
+            for (char flag : a.active)
+                active.push_back(flag != 0);
+            const bool manipulatable = km.objects[i].manipulatable();
+            kappaObjects.push_back({{"name", km.objects[i].name},
+                                    {"class_now", !manipulatable ? className(km.objects[i].objectClass)
+                                                  : a.constrained ? "constrained" : "free"},
+                                    {"regions_active", active}});
+        }
+        const Kappa k = reasoner.reason(at);
+        const char *where = k.location == KPMP_LOCATION_CONTACT       ? "contact"
+                            : k.location == KPMP_LOCATION_INTERACTION ? "interaction"
+                                                                      : "move";
         json fixed = json::array();
         for (const FixedObject &f : scene.fixed)
             fixed.push_back(f.name);
@@ -199,7 +220,11 @@ namespace kpmp
                       {"kinematic", json::object()}}},
                     {"reasoning", {{"alpha", km.alpha}, {"region_depth", km.regionDepth}}},
                     {"objects", objects},
-                    {"fixed", fixed}};
+                    {"fixed", fixed},
+                    {"kappa_at_start",
+                     {{"robot_location", where},
+                      {"control_range", {k.range.min, k.range.max}},
+                      {"objects", kappaObjects}}}};
         return doc.dump(2);
     }
 }  // namespace kpmp

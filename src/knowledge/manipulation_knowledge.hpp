@@ -59,6 +59,10 @@ namespace kpmp
     /// with the ontology's).
     ManipulationKnowledge inferManipulationKnowledge(const Scene &scene);
 
-    /// K_M as a JSON document (for `kpmp knowledge` and the C ABI).
-    std::string knowledgeToJson(const ManipulationKnowledge &km, const Scene &scene);
+    class Reasoner;
+    struct WorldState;
+    /// K_M as a JSON document (for `kpmp knowledge` and the C ABI), with the
+    /// instantiated knowledge kappa that `reasoner` gives in state `at`.
+    std::string knowledgeToJson(const ManipulationKnowledge &km, const Scene &scene, const Reasoner &reasoner,
+                                const WorldState &at);
 }  // namespace kpmp

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "scene/scene.hpp"
 
 namespace kpmp
 {
@@ -26,4 +27,16 @@ namespace kpmp
             return bodies[1 + i];
         }
     };
+
+    /// The scene's start: every body at rest at its initial pose.
+    inline WorldState startWorldState(const Scene &scene)
+    {
+        WorldState w;
+        w.bodies.assign(1 + scene.movable.size(), BodyState{});
+        w.bodies[0].pose = scene.robot.start;
+        w.bodies[0].pose.theta = 0.0;  // the disc robot does not rotate
+        for (std::size_t i = 0; i < scene.movable.size(); ++i)
+            w.bodies[1 + i].pose = scene.movable[i].pose;
+        return w;
+    }
 }  // namespace kpmp

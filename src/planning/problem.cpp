@@ -57,11 +57,7 @@ namespace kpmp
 
     void Problem::startState(WorldState &out) const
     {
-        out.bodies.assign(1 + scene_.movable.size(), BodyState{});
-        out.bodies[0].pose = scene_.robot.start;
-        out.bodies[0].pose.theta = 0.0;  // the disc robot does not rotate
-        for (std::size_t i = 0; i < scene_.movable.size(); ++i)
-            out.bodies[1 + i].pose = scene_.movable[i].pose;
+        out = startWorldState(scene_);
     }
 
     ob::ProblemDefinitionPtr Problem::makeProblemDefinition() const
