@@ -46,6 +46,7 @@ add_subdirectory(cli)
 if(KPMP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(bindings)
 endif()
 
 include(CMakePackageConfigHelpers)
@@ -54,6 +55,8 @@ configure_package_config_file(cmake/kpmpConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kpmp)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kpmpConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
+# Relocatable: the prefix is found from where the .pc file lies.
+file(RELATIVE_PATH KPMP_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 configure_file(cmake/kpmp.pc.in ${CMAKE_CURRENT_BINARY_DIR}/kpmp.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kpmpConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/kpmpConfigVersion.cmake

@@ -34,3 +34,19 @@ add_test(NAME exported_symbols
 add_test(NAME cli_plan_json
          COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+
+# The public header alone compiles cleanly as C11 and as C++17.
+add_executable(header_c11 header_c11.c)
+target_link_libraries(header_c11 PRIVATE kpmp)
+target_compile_options(header_c11 PRIVATE -std=c11 -Wall -Wextra -pedantic -Werror)
+add_executable(header_cxx17 header_cxx17.cpp)
+target_link_libraries(header_cxx17 PRIVATE kpmp)
+target_compile_options(header_cxx17 PRIVATE -std=c++17 -Wall -Wextra -pedantic -Werror)
+add_test(NAME header_c11 COMMAND header_c11)
+add_test(NAME header_cxx17 COMMAND header_cxx17)
+
+# A user's program built against the installed library, both ways.
+add_test(NAME install_and_use
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)

@@ -1,0 +1,205 @@
+-- LuaJIT FFI binding of libkpmp, the kappa-PMP planning kernel.
+--
+--   local kpmp = require("kpmp")
+--   local scene = assert(kpmp.load_scene("scenes/holonomic-push.json"))
+--   local solution = assert(kpmp.plan(scene, {planner = "kpiece", mode = "kappa", seed = 1, time_limit = 30}))
+--   for i, p in ipairs(solution.robot) do print(p.x, p.y) end
+--
+-- Functions return a value, or nil and the library's message (Lua style);
+-- handles are released by ffi.gc. The library is found through KPMP_LIBRARY,
+-- then beside this file's checkout (build/capi/libkpmp.so), then the system.
+local ffi = require("ffi")
+
+-- The declarations of include/kpmp/kpmp.h, without its preprocessor lines.
+ffi.cdef [[
+typedef enum kpmp_status {
+    KPMP_OK = 0, KPMP_E_INVALID_ARGUMENT = -1, KPMP_E_STRUCT_SIZE = -2, KPMP_E_IO = -3, KPMP_E_PARSE = -4,
+    KPMP_E_SCENE = -5, KPMP_E_ONTOLOGY = -6, KPMP_E_INDEX = -7, KPMP_E_PLANNER = -8, KPMP_E_NO_MEMORY = -9,
+    KPMP_E_INTERNAL = -10
+} kpmp_status;
+typedef enum kpmp_mode { KPMP_MODE_SCENE_DEFAULT = 0, KPMP_MODE_KAPPA = 1, KPMP_MODE_PLAIN = 2 } kpmp_mode;
+typedef enum kpmp_location {
+    KPMP_LOCATION_MOVE = 0, KPMP_LOCATION_INTERACTION = 1, KPMP_LOCATION_CONTACT = 2, KPMP_LOCATION_PLAIN = 3
+} kpmp_location;
+typedef enum kpmp_object_class {
+    KPMP_OBJECT_FIXED = 0, KPMP_OBJECT_FREE = 1, KPMP_OBJECT_CONSTRAINED = 2, KPMP_OBJECT_TOO_HEAVY = 3
+} kpmp_object_class;
+typedef struct kpmp_scene kpmp_scene;
+typedef struct kpmp_planner kpmp_planner;
+typedef struct kpmp_solution kpmp_solution;
+typedef struct kpmp_pose { double x, y, theta; } kpmp_pose;
+int kpmp_version_number(void);
+const char *kpmp_version_string(void);
+int kpmp_abi_version(void);
+const char *kpmp_last_error(void);
+const char *kpmp_status_name(int status);
+void kpmp_string_free(char *text);
+kpmp_status kpmp_scene_load_file(kpmp_scene **out, const char *path);
+kpmp_status kpmp_scene_load_string(kpmp_scene **out, const char *json, size_t length, const char *base_dir);
+void kpmp_scene_destroy(kpmp_scene *scene);
+const char *kpmp_scene_name(const kpmp_scene *scene);
+size_t kpmp_scene_object_count(const kpmp_scene *scene);
+typedef struct kpmp_object_info {
+    size_t struct_size; const char *name; kpmp_object_class object_class; double mass; double ground_friction;
+    double push_force; size_t region_count; kpmp_pose start;
+} kpmp_object_info;
+kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object_info *out);
+kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out);
+typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations);
+typedef struct kpmp_planner_def {
+    size_t struct_size; const char *planner; kpmp_mode mode; uint32_t seed; double time_limit_s;
+    int min_control_steps; int max_control_steps; double goal_bias; kpmp_progress_fn progress; void *progress_user;
+    double progress_interval_s;
+} kpmp_planner_def;
+void kpmp_planner_def_default(kpmp_planner_def *def);
+kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene, const kpmp_planner_def *def);
+kpmp_status kpmp_planner_solve(kpmp_planner *planner, kpmp_solution **out);
+void kpmp_planner_cancel(kpmp_planner *planner);
+void kpmp_planner_destroy(kpmp_planner *planner);
+typedef struct kpmp_metrics {
+    size_t struct_size; int solved; int exact; double goal_distance; double planning_time_s; double power;
+    double energy_j; double path_duration_s; size_t path_steps; int replay_ok; double replay_max_error;
+    size_t tree_states; size_t propagations;
+} kpmp_metrics;
+kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
+const char *kpmp_solution_planner(const kpmp_solution *solution);
+kpmp_mode kpmp_solution_mode(const kpmp_solution *solution);
+uint32_t kpmp_solution_seed(const kpmp_solution *solution);
+size_t kpmp_solution_step_count(const kpmp_solution *solution);
+kpmp_status kpmp_solution_robot_pose(const kpmp_solution *solution, size_t state_index, kpmp_pose *out);
+kpmp_status kpmp_solution_object_pose(const kpmp_solution *solution, size_t state_index, size_t object_index,
+                                      kpmp_pose *out);
+typedef struct kpmp_step_info {
+    size_t struct_size; double force_x, force_y; double duration_s; double range_min, range_max;
+    kpmp_location location; int contact_object; double power;
+} kpmp_step_info;
+kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index, kpmp_step_info *out);
+kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include_path, char **out);
+void kpmp_solution_destroy(kpmp_solution *solution);
+]]
+
+local ABI_VERSION = 1
+
+local function here()
+  local source = debug.getinfo(1, "S").source
+  return source:match("^@(.*)/[^/]*$") or "."
+end
+
+local function load_library()
+  local tried = {}
+  local candidates = {}
+  if os.getenv("KPMP_LIBRARY") then
+    candidates = {os.getenv("KPMP_LIBRARY")}
+  else
+    candidates = {here() .. "/libkpmp.so", here() .. "/../../build/capi/libkpmp.so", "kpmp"}
+  end
+  for _, path in ipairs(candidates) do
+    local ok, lib = pcall(ffi.load, path)
+    if ok then return lib end
+    tried[#tried + 1] = path .. ": " .. tostring(lib)
+  end
+  error("libkpmp not found (set KPMP_LIBRARY); tried " .. table.concat(tried, "; "))
+end
+
+local C = load_library()
+if C.kpmp_abi_version() ~= ABI_VERSION then
+  error(("libkpmp has ABI %d, this binding needs %d"):format(C.kpmp_abi_version(), ABI_VERSION))
+end
+
+local M = {lib = C}
+local MODES = {scene = 0, kappa = 1, plain = 2}
+local LOCATIONS = {[0] = "move", "interaction", "contact", "plain"}
+local CLASSES = {[0] = "fixed", "free", "constrained", "too_heavy"}
+
+local function failure(status)
+  return nil, ffi.string(C.kpmp_status_name(status)) .. ": " .. ffi.string(C.kpmp_last_error())
+end
+
+function M.version() return ffi.string(C.kpmp_version_string()) end
+
+--- Loads and validates a scene file; returns the scene, or nil and the message.
+function M.load_scene(path)
+  local out = ffi.new("kpmp_scene*[1]")
+  local st = C.kpmp_scene_load_file(out, path)
+  if st ~= 0 then return failure(st) end
+  return ffi.gc(out[0], C.kpmp_scene_destroy)
+end
+
+function M.scene_from_string(text, base_dir)
+  local out = ffi.new("kpmp_scene*[1]")
+  local st = C.kpmp_scene_load_string(out, text, #text, base_dir)
+  if st ~= 0 then return failure(st) end
+  return ffi.gc(out[0], C.kpmp_scene_destroy)
+end
+
+--- The scene's movable objects with their inferred class.
+function M.objects(scene)
+  local list = {}
+  for i = 0, tonumber(C.kpmp_scene_object_count(scene)) - 1 do
+    local info = ffi.new("kpmp_object_info")
+    info.struct_size = ffi.sizeof(info)
+    assert(C.kpmp_scene_object(scene, i, info) == 0)
+    list[#list + 1] = {name = ffi.string(info.name), class = CLASSES[tonumber(info.object_class)],
+                       mass = info.mass, push_force = info.push_force, regions = tonumber(info.region_count)}
+  end
+  return list
+end
+
+--- Plans on `scene`. options: planner, mode ("kappa"|"plain"), seed, time_limit,
+--- min_control_steps, max_control_steps, goal_bias. Returns a plain Lua table
+--- (metrics, robot and object poses per state, steps), or nil and the message.
+function M.plan(scene, options)
+  options = options or {}
+  local def = ffi.new("kpmp_planner_def")
+  C.kpmp_planner_def_default(def)
+  if options.planner then def.planner = options.planner end
+  if options.mode then
+    if not MODES[options.mode] then return nil, "mode: " .. tostring(options.mode) .. " is not kappa or plain" end
+    def.mode = MODES[options.mode]
+  end
+  def.seed = options.seed or 0
+  def.time_limit_s = options.time_limit or 0
+  def.min_control_steps = options.min_control_steps or 0
+  def.max_control_steps = options.max_control_steps or 0
+  def.goal_bias = options.goal_bias or -1
+  local po = ffi.new("kpmp_planner*[1]")
+  local st = C.kpmp_planner_create(po, scene, def)
+  if st ~= 0 then return failure(st) end
+  local planner = ffi.gc(po[0], C.kpmp_planner_destroy)
+  local so = ffi.new("kpmp_solution*[1]")
+  st = C.kpmp_planner_solve(planner, so)
+  if st ~= 0 then return failure(st) end
+  local sol = ffi.gc(so[0], C.kpmp_solution_destroy)
+
+  local m = ffi.new("kpmp_metrics")
+  m.struct_size = ffi.sizeof(m)
+  assert(C.kpmp_solution_metrics(sol, m) == 0)
+  local result = {solved = m.solved ~= 0, exact = m.exact ~= 0, power = m.power, energy = m.energy_j,
+                  planning_time = m.planning_time_s, path_duration = m.path_duration_s,
+                  path_steps = tonumber(m.path_steps), replay_ok = m.replay_ok ~= 0,
+                  replay_max_error = m.replay_max_error, tree_states = tonumber(m.tree_states),
+                  planner = ffi.string(C.kpmp_solution_planner(sol)), robot = {}, objects = {}, steps = {}}
+  local pose = ffi.new("kpmp_pose")
+  local count = tonumber(C.kpmp_scene_object_count(scene))
+  for o = 1, count do result.objects[o] = {} end
+  for i = 0, result.path_steps do
+    assert(C.kpmp_solution_robot_pose(sol, i, pose) == 0)
+    result.robot[#result.robot + 1] = {x = pose.x, y = pose.y, theta = pose.theta}
+    for o = 1, count do
+      assert(C.kpmp_solution_object_pose(sol, i, o - 1, pose) == 0)
+      local trail = result.objects[o]
+      trail[#trail + 1] = {x = pose.x, y = pose.y, theta = pose.theta}
+    end
+  end
+  local step = ffi.new("kpmp_step_info")
+  step.struct_size = ffi.sizeof(step)
+  for i = 0, result.path_steps - 1 do
+    assert(C.kpmp_solution_step(sol, i, step) == 0)
+    result.steps[#result.steps + 1] = {fx = step.force_x, fy = step.force_y, duration = step.duration_s,
+                                       range = {step.range_min, step.range_max},
+                                       location = LOCATIONS[tonumber(step.location)], power = step.power}
+  end
+  return result
+end
+
+return M

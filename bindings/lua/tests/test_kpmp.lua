@@ -1,0 +1,58 @@
+-- The LuaJIT binding against the real library (run by CTest).
+local dir = debug.getinfo(1, "S").source:match("^@(.*)/[^/]*$") or "."
+package.path = dir .. "/../?.lua;" .. package.path
+local kpmp = require("kpmp")
+local root = dir .. "/../../.."
+local failures = 0
+
+local function check(name, fn)
+  local ok, err = pcall(fn)
+  print((ok and "ok   " or "FAIL ") .. name .. (ok and "" or (": " .. tostring(err))))
+  if not ok then failures = failures + 1 end
+end
+
+check("version", function() assert(kpmp.version() == "0.1.0") end)
+
+check("bad scene returns the library's message", function()
+  local scene, err = kpmp.scene_from_string('{"format": "kpmp-scene", "version": 1, "name": "x", ' ..
+                                            '"workspace": {"min": [0, 0], "max": [1, "a"]}}')
+  assert(scene == nil)
+  assert(err:find("KPMP_E_SCENE", 1, true) and err:find("workspace.max[1]: expected a number", 1, true), err)
+end)
+
+check("plan replays to the goal", function()
+  local scene = assert(kpmp.load_scene(root .. "/scenes/holonomic-push.json"))
+  local plan = assert(kpmp.plan(scene, {planner = "kpiece", mode = "kappa", seed = 1, time_limit = 30}))
+  assert(plan.exact and plan.replay_ok)
+  assert(#plan.robot == plan.path_steps + 1 and #plan.steps == plan.path_steps)
+  local last = plan.robot[#plan.robot]
+  assert(math.sqrt((last.x - 8.5) ^ 2 + (last.y - 3.0) ^ 2) <= 0.3)
+  local sum = 0
+  for _, s in ipairs(plan.steps) do sum = sum + s.power end
+  assert(math.abs(sum - plan.power) <= 1e-9 * math.abs(plan.power))
+end)
+
+check("unknown planner is an error, not a crash", function()
+  local scene = assert(kpmp.load_scene(root .. "/scenes/holonomic-push.json"))
+  local plan, err = kpmp.plan(scene, {planner = "prm"})
+  assert(plan == nil and err:find("unknown planner", 1, true), err)
+end)
+
+check("cdef declares exactly the exported functions", function()
+  local source = assert(io.open(dir .. "/../kpmp.lua")):read("*a")
+  local declared = {}
+  for name in source:gmatch("[%w_%*]+%s+%**(kpmp_[%w_]+)%(") do declared[name] = true end
+  local count = 0
+  for line in io.lines(root .. "/tests/exported-symbols.txt") do
+    if line:match("^kpmp_") then
+      count = count + 1
+      assert(declared[line], line .. " not declared")
+      declared[line] = nil
+    end
+  end
+  assert(next(declared) == nil, "declared but not exported: " .. tostring(next(declared)))
+  assert(count > 20)
+end)
+
+print(("%d passed, %d failed"):format(5 - failures, failures))
+os.exit(failures == 0 and 0 or 1)

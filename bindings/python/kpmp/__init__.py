@@ -1,0 +1,213 @@
+"""Python binding of libkpmp, the kappa-PMP planning kernel, over its C ABI.
+
+    import kpmp
+    scene = kpmp.Scene.load("scenes/holonomic-push.json")
+    planner = kpmp.Planner(scene, planner="kpiece", mode="kappa", seed=1)
+    solution = planner.solve(time_limit=30)
+    print(solution.exact, solution.power, solution.replay_ok)
+
+Standard library only. Handles are released by weakref.finalize; a child
+keeps its parent alive (a planner its scene), so any destruction order is safe.
+"""
+import ctypes
+import json
+import weakref
+from dataclasses import dataclass
+
+from ._native import ObjectInfo, PlannerDef, Metrics, Pose, StepInfo, PROGRESS_FN, lib
+from .errors import (KpmpError, InvalidArgumentError, StructSizeError, KpmpIOError, ParseError, SceneError,
+                     OntologyError, KpmpIndexError, PlannerError, KpmpMemoryError, InternalError)
+
+__all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "version", "KpmpError", "InvalidArgumentError",
+           "StructSizeError", "KpmpIOError", "ParseError", "SceneError", "OntologyError", "KpmpIndexError",
+           "PlannerError", "KpmpMemoryError", "InternalError"]
+
+_MODES = {"scene": 0, "kappa": 1, "plain": 2}
+_MODE_NAMES = {v: k for k, v in _MODES.items()}
+_LOCATIONS = {0: "move", 1: "interaction", 2: "contact", 3: "plain"}
+_CLASSES = {0: "fixed", 1: "free", 2: "constrained", 3: "too_heavy"}
+
+
+def version():
+    """The library's version string, e.g. "0.1.0"."""
+    return lib.kpmp_version_string().decode()
+
+
+def _take_string(ptr):
+    """Copies a library-owned char* and frees it."""
+    try:
+        return ctypes.string_at(ptr.value).decode("utf-8")
+    finally:
+        lib.kpmp_string_free(ptr)
+
+
+@dataclass(frozen=True)
+class ObjectClass:
+    name: str
+    object_class: str
+    mass: float
+    ground_friction: float
+    push_force: float
+    region_count: int
+    start: tuple
+
+
+class Scene:
+    """An immutable, validated scene with its manipulation knowledge."""
+
+    def __init__(self, handle):
+        self._handle = handle
+        self._finalizer = weakref.finalize(self, lib.kpmp_scene_destroy, handle)
+
+    @classmethod
+    def load(cls, path):
+        out = ctypes.c_void_p()
+        lib.kpmp_scene_load_file(ctypes.byref(out), str(path).encode())
+        return cls(out)
+
+    @classmethod
+    def from_string(cls, text, base_dir=None):
+        data = text.encode() if isinstance(text, str) else bytes(text)
+        out = ctypes.c_void_p()
+        lib.kpmp_scene_load_string(ctypes.byref(out), data, len(data),
+                                   str(base_dir).encode() if base_dir is not None else None)
+        return cls(out)
+
+    @property
+    def name(self):
+        return lib.kpmp_scene_name(self._handle).decode()
+
+    @property
+    def objects(self):
+        out = []
+        for i in range(lib.kpmp_scene_object_count(self._handle)):
+            info = ObjectInfo(struct_size=ctypes.sizeof(ObjectInfo))
+            lib.kpmp_scene_object(self._handle, i, ctypes.byref(info))
+            out.append(ObjectClass(info.name.decode(), _CLASSES.get(info.object_class, "?"), info.mass,
+                                   info.ground_friction, info.push_force, info.region_count,
+                                   (info.start.x, info.start.y, info.start.theta)))
+        return out
+
+    def knowledge(self):
+        """The manipulation knowledge as a dict (classification, mRegions, robot properties, kappa at start)."""
+        out = ctypes.c_void_p()
+        lib.kpmp_scene_knowledge_json(self._handle, ctypes.byref(out))
+        return json.loads(_take_string(out))
+
+
+@dataclass(frozen=True)
+class Step:
+    force: tuple
+    duration: float
+    range: tuple
+    location: str
+    contact_object: int
+    power: float
+
+
+class Planner:
+    """A planner over a scene. One thread at a time; cancel() from any thread."""
+
+    def __init__(self, scene, planner=None, mode="scene", seed=0, time_limit=0.0, min_control_steps=0,
+                 max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5):
+        if mode not in _MODES:
+            raise InvalidArgumentError(f"mode: {mode!r} is not one of kappa, plain, scene")
+        d = PlannerDef()
+        lib.kpmp_planner_def_default(ctypes.byref(d))
+        self._name = planner.encode() if planner else None  # kept alive for the C side
+        d.planner = self._name
+        d.mode = _MODES[mode]
+        d.seed = seed
+        d.time_limit_s = time_limit
+        d.min_control_steps = min_control_steps
+        d.max_control_steps = max_control_steps
+        d.goal_bias = goal_bias
+        self._progress = None
+        if progress is not None:
+            # progress(elapsed_s, propagations) -> truthy to stop
+            self._progress = PROGRESS_FN(lambda _user, elapsed, n: 1 if progress(elapsed, n) else 0)
+            d.progress = self._progress
+            d.progress_interval_s = progress_interval
+        self._def = d
+        self.scene = scene  # keeps the scene alive as long as the planner
+        out = ctypes.c_void_p()
+        lib.kpmp_planner_create(ctypes.byref(out), scene._handle, ctypes.byref(d))
+        self._handle = out
+        self._finalizer = weakref.finalize(self, lib.kpmp_planner_destroy, out)
+
+    def solve(self, time_limit=None):
+        """Plans and returns a Solution (check .exact). `time_limit` overrides the planner's."""
+        if time_limit is not None:
+            self._recreate(time_limit)
+        out = ctypes.c_void_p()
+        lib.kpmp_planner_solve(self._handle, ctypes.byref(out))
+        return Solution(out, self.scene)
+
+    def cancel(self):
+        """Asks a running solve() to stop soon; safe from any thread."""
+        lib.kpmp_planner_cancel(self._handle)
+
+    def _recreate(self, time_limit):
+        self._def.time_limit_s = time_limit
+        out = ctypes.c_void_p()
+        lib.kpmp_planner_create(ctypes.byref(out), self.scene._handle, ctypes.byref(self._def))
+        self._finalizer()
+        self._handle = out
+        self._finalizer = weakref.finalize(self, lib.kpmp_planner_destroy, out)
+
+
+class Solution:
+    """A planning result: metrics, the replayed path per step, and the controls."""
+
+    def __init__(self, handle, scene):
+        self._handle = handle
+        self.scene = scene
+        self._finalizer = weakref.finalize(self, lib.kpmp_solution_destroy, handle)
+        m = Metrics(struct_size=ctypes.sizeof(Metrics))
+        lib.kpmp_solution_metrics(handle, ctypes.byref(m))
+        self.solved = bool(m.solved)
+        self.exact = bool(m.exact)
+        self.goal_distance = m.goal_distance
+        self.planning_time = m.planning_time_s
+        self.power = m.power
+        self.energy = m.energy_j
+        self.path_duration = m.path_duration_s
+        self.path_steps = m.path_steps
+        self.replay_ok = bool(m.replay_ok)
+        self.replay_max_error = m.replay_max_error
+        self.tree_states = m.tree_states
+        self.propagations = m.propagations
+        self.planner = lib.kpmp_solution_planner(handle).decode()
+        self.mode = _MODE_NAMES.get(lib.kpmp_solution_mode(handle), "?")
+        self.seed = lib.kpmp_solution_seed(handle)
+
+    def robot_poses(self):
+        """(x, y, theta) of the robot at each of the path_steps + 1 states."""
+        out, p = [], Pose()
+        for i in range(self.path_steps + 1):
+            lib.kpmp_solution_robot_pose(self._handle, i, ctypes.byref(p))
+            out.append((p.x, p.y, p.theta))
+        return out
+
+    def object_poses(self, index):
+        """(x, y, theta) of movable object `index` at each state."""
+        out, p = [], Pose()
+        for i in range(self.path_steps + 1):
+            lib.kpmp_solution_object_pose(self._handle, i, index, ctypes.byref(p))
+            out.append((p.x, p.y, p.theta))
+        return out
+
+    def steps(self):
+        """Per propagation step: force, duration, control range, location class, contact, power."""
+        out = []
+        for i in range(self.path_steps):
+            s = StepInfo(struct_size=ctypes.sizeof(StepInfo))
+            lib.kpmp_solution_step(self._handle, i, ctypes.byref(s))
+            out.append(Step((s.force_x, s.force_y), s.duration_s, (s.range_min, s.range_max),
+                            _LOCATIONS.get(s.location, "?"), s.contact_object, s.power))
+        return out
+
+    def to_dict(self, include_path=False):
+        out = ctypes.c_void_p()
+        lib.kpmp_solution_json(self._handle, 1 if include_path else 0, ctypes.byref(out))
+        return json.loads(_take_string(out))

@@ -1,0 +1,130 @@
+"""Loading libkpmp and declaring its C functions, once each, in one table."""
+import ctypes
+import ctypes.util
+import os
+from pathlib import Path
+
+from .errors import raise_for_status
+
+ABI_VERSION = 1
+
+# Mirrors of the public structs (include/kpmp/kpmp.h); sizes are checked by the library.
+class Pose(ctypes.Structure):
+    _fields_ = [("x", ctypes.c_double), ("y", ctypes.c_double), ("theta", ctypes.c_double)]
+
+
+class ObjectInfo(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("name", ctypes.c_char_p), ("object_class", ctypes.c_int),
+                ("mass", ctypes.c_double), ("ground_friction", ctypes.c_double), ("push_force", ctypes.c_double),
+                ("region_count", ctypes.c_size_t), ("start", Pose)]
+
+
+PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t)
+
+
+class PlannerDef(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("planner", ctypes.c_char_p), ("mode", ctypes.c_int),
+                ("seed", ctypes.c_uint32), ("time_limit_s", ctypes.c_double),
+                ("min_control_steps", ctypes.c_int), ("max_control_steps", ctypes.c_int),
+                ("goal_bias", ctypes.c_double), ("progress", PROGRESS_FN), ("progress_user", ctypes.c_void_p),
+                ("progress_interval_s", ctypes.c_double)]
+
+
+class Metrics(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("solved", ctypes.c_int), ("exact", ctypes.c_int),
+                ("goal_distance", ctypes.c_double), ("planning_time_s", ctypes.c_double),
+                ("power", ctypes.c_double), ("energy_j", ctypes.c_double), ("path_duration_s", ctypes.c_double),
+                ("path_steps", ctypes.c_size_t), ("replay_ok", ctypes.c_int), ("replay_max_error", ctypes.c_double),
+                ("tree_states", ctypes.c_size_t), ("propagations", ctypes.c_size_t)]
+
+
+class StepInfo(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("force_x", ctypes.c_double), ("force_y", ctypes.c_double),
+                ("duration_s", ctypes.c_double), ("range_min", ctypes.c_double), ("range_max", ctypes.c_double),
+                ("location", ctypes.c_int), ("contact_object", ctypes.c_int), ("power", ctypes.c_double)]
+
+
+_p = ctypes.c_void_p
+_pp = ctypes.POINTER(ctypes.c_void_p)
+_status = ctypes.c_int
+_str = ctypes.c_char_p
+_out_str = ctypes.POINTER(ctypes.c_void_p)  # char ** (kept as a pointer, freed with kpmp_string_free)
+
+# name: (argument types, result type, checked): `checked` functions return a
+# kpmp_status that is turned into an exception carrying the library's message.
+FUNCTIONS = {
+    "kpmp_version_number": ([], ctypes.c_int, False),
+    "kpmp_version_string": ([], _str, False),
+    "kpmp_abi_version": ([], ctypes.c_int, False),
+    "kpmp_last_error": ([], _str, False),
+    "kpmp_status_name": ([ctypes.c_int], _str, False),
+    "kpmp_string_free": ([_p], None, False),
+    "kpmp_scene_load_file": ([_pp, _str], _status, True),
+    "kpmp_scene_load_string": ([_pp, _str, ctypes.c_size_t, _str], _status, True),
+    "kpmp_scene_destroy": ([_p], None, False),
+    "kpmp_scene_name": ([_p], _str, False),
+    "kpmp_scene_object_count": ([_p], ctypes.c_size_t, False),
+    "kpmp_scene_object": ([_p, ctypes.c_size_t, ctypes.POINTER(ObjectInfo)], _status, True),
+    "kpmp_scene_knowledge_json": ([_p, _out_str], _status, True),
+    "kpmp_planner_def_default": ([ctypes.POINTER(PlannerDef)], None, False),
+    "kpmp_planner_create": ([_pp, _p, ctypes.POINTER(PlannerDef)], _status, True),
+    "kpmp_planner_solve": ([_p, _pp], _status, True),
+    "kpmp_planner_cancel": ([_p], None, False),
+    "kpmp_planner_destroy": ([_p], None, False),
+    "kpmp_solution_metrics": ([_p, ctypes.POINTER(Metrics)], _status, True),
+    "kpmp_solution_planner": ([_p], _str, False),
+    "kpmp_solution_mode": ([_p], ctypes.c_int, False),
+    "kpmp_solution_seed": ([_p], ctypes.c_uint32, False),
+    "kpmp_solution_step_count": ([_p], ctypes.c_size_t, False),
+    "kpmp_solution_robot_pose": ([_p, ctypes.c_size_t, ctypes.POINTER(Pose)], _status, True),
+    "kpmp_solution_object_pose": ([_p, ctypes.c_size_t, ctypes.c_size_t, ctypes.POINTER(Pose)], _status, True),
+    "kpmp_solution_step": ([_p, ctypes.c_size_t, ctypes.POINTER(StepInfo)], _status, True),
+    "kpmp_solution_json": ([_p, ctypes.c_int, _out_str], _status, True),
+    "kpmp_solution_destroy": ([_p], None, False),
+}
+
+
+def _candidates():
+    env = os.environ.get("KPMP_LIBRARY")
+    if env:
+        yield env
+        return
+    here = Path(__file__).resolve().parent
+    yield str(here / "libkpmp.so")                             # installed beside the package
+    yield str(here.parents[2] / "build" / "capi" / "libkpmp.so")  # a source checkout's build/
+    found = ctypes.util.find_library("kpmp")                    # the system
+    if found:
+        yield found
+
+
+def _load():
+    errors = []
+    for path in _candidates():
+        try:
+            lib = ctypes.CDLL(path)
+            break
+        except OSError as e:
+            errors.append(f"{path}: {e}")
+    else:
+        raise OSError("libkpmp not found (set KPMP_LIBRARY to its path); tried: " + "; ".join(errors or ["nothing"]))
+
+    lib.kpmp_abi_version.restype = ctypes.c_int
+    if lib.kpmp_abi_version() != ABI_VERSION:
+        raise OSError(f"libkpmp at {lib._name} has ABI {lib.kpmp_abi_version()}, this binding needs {ABI_VERSION}")
+
+    for name, (argtypes, restype, checked) in FUNCTIONS.items():
+        fn = getattr(lib, name)
+        fn.argtypes = argtypes
+        fn.restype = restype
+        if checked:
+            fn.errcheck = _check
+    return lib
+
+
+def _check(status, func, args):
+    if status != 0:
+        raise_for_status(status, lib.kpmp_last_error().decode("utf-8", "replace"))
+    return status
+
+
+lib = _load()

@@ -1,0 +1,112 @@
+"""The Python binding against the real library (run by CTest with KPMP_LIBRARY set)."""
+import gc
+import math
+import threading
+import time
+import unittest
+from pathlib import Path
+
+import kpmp
+from kpmp import _native
+
+ROOT = Path(__file__).resolve().parents[3]
+SCENE = ROOT / "scenes" / "holonomic-push.json"
+
+
+class SceneTest(unittest.TestCase):
+    def test_load_and_knowledge(self):
+        scene = kpmp.Scene.load(SCENE)
+        self.assertEqual(scene.name, "holonomic-push")
+        names = [o.name for o in scene.objects]
+        self.assertEqual(names, ["blue_cube", "purple_cube"])
+        self.assertAlmostEqual(scene.objects[1].push_force, 0.5 * 4.0 * 9.81)
+        k = scene.knowledge()
+        self.assertEqual(k["objects"][0]["classification"], "free")
+        self.assertEqual(len(k["objects"][0]["regions"]), 4)
+        self.assertEqual(k["robot"]["dynamic"]["force_range"], [0.0, 12.0])
+
+    def test_bad_scene_raises_with_the_library_message(self):
+        with self.assertRaises(kpmp.SceneError) as cm:
+            kpmp.Scene.from_string('{"format": "kpmp-scene", "version": 1, "name": "x", '
+                                   '"workspace": {"min": [0, 0], "max": [1, "a"]}}')
+        self.assertIn("workspace.max[1]: expected a number", str(cm.exception))
+        self.assertEqual(cm.exception.status, -5)
+
+    def test_not_json_and_missing_file(self):
+        with self.assertRaises(kpmp.ParseError):
+            kpmp.Scene.from_string("{nope")
+        with self.assertRaises(kpmp.KpmpIOError) as cm:
+            kpmp.Scene.load("/nonexistent.json")
+        self.assertIn("/nonexistent.json", str(cm.exception))
+
+
+class PlanTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.scene = kpmp.Scene.load(SCENE)
+
+    def test_plan_replays_to_goal(self):
+        s = kpmp.Planner(self.scene, planner="kpiece", mode="kappa", seed=1).solve(time_limit=30)
+        self.assertTrue(s.exact)
+        self.assertTrue(s.replay_ok)
+        self.assertEqual(s.mode, "kappa")
+        poses = s.robot_poses()
+        self.assertEqual(len(poses), s.path_steps + 1)
+        self.assertLessEqual(math.hypot(poses[-1][0] - 8.5, poses[-1][1] - 3.0), 0.3)
+        steps = s.steps()
+        self.assertAlmostEqual(sum(st.power for st in steps), s.power, delta=1e-9 * abs(s.power))
+        self.assertIn("contact", {st.location for st in steps})
+        self.assertEqual(len(s.object_poses(0)), s.path_steps + 1)
+        self.assertTrue(s.to_dict()["replay_ok"])
+        with self.assertRaises(kpmp.KpmpIndexError):
+            s.object_poses(5)
+
+    def test_unknown_planner_raises(self):
+        with self.assertRaises(kpmp.InvalidArgumentError) as cm:
+            kpmp.Planner(self.scene, planner="prm")
+        self.assertIn("prm", str(cm.exception))
+
+    def test_cancel_from_another_thread(self):
+        planner = kpmp.Planner(self.scene, planner="kpiece", seed=1, max_control_steps=1)
+        timer = threading.Timer(0.2, planner.cancel)
+        timer.start()
+        t0 = time.monotonic()
+        s = planner.solve(time_limit=120)
+        timer.join()
+        self.assertLess(time.monotonic() - t0, 30)
+        self.assertLess(s.planning_time, 30)
+
+    def test_progress_callback_stops(self):
+        calls = []
+
+        def progress(elapsed, propagations):
+            calls.append((elapsed, propagations))
+            return True
+
+        s = kpmp.Planner(self.scene, seed=1, max_control_steps=1, progress=progress,
+                         progress_interval=0.01).solve(time_limit=120)
+        self.assertEqual(len(calls), 1)
+        self.assertGreater(calls[0][1], 0)
+        self.assertLess(s.planning_time, 30)
+
+    def test_children_keep_parents_alive(self):
+        planner = kpmp.Planner(kpmp.Scene.load(SCENE), seed=2)
+        gc.collect()
+        solution = planner.solve(time_limit=30)
+        del planner
+        gc.collect()
+        self.assertEqual(len(solution.robot_poses()), solution.path_steps + 1)
+
+
+class AbiTest(unittest.TestCase):
+    def test_table_declares_exactly_the_exported_functions(self):
+        exported = {line.strip() for line in (ROOT / "tests" / "exported-symbols.txt").read_text().splitlines()
+                    if line.strip() and not line.startswith("#")}
+        self.assertEqual(set(_native.FUNCTIONS), exported)
+
+    def test_version(self):
+        self.assertEqual(kpmp.version(), "0.1.0")
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(kpmp_example_plan C)
+find_package(kpmp REQUIRED)
+add_executable(plan plan.c)
+target_link_libraries(plan PRIVATE kpmp::kpmp)
