@@ -18,7 +18,8 @@ namespace
     const char *kUsage =
         "usage:\n"
         "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain] [--seed N] [--time-limit S]\n"
-        "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--json] [--trace] [--progress]\n"
+        "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N]\n"
+        "                  [--json] [--trace] [--progress]\n"
         "  kpmp knowledge SCENE [--json]\n"
         "  kpmp version\n"
         "\n"
@@ -55,9 +56,10 @@ namespace
         return *text && *end == '\0' && errno == 0 && out >= lo && out <= hi;
     }
 
-    int reportProgress(void *, double elapsed, size_t propagations)
+    int reportProgress(void *, double elapsed, size_t propagations, size_t treeStates)
     {
-        std::fprintf(stderr, "\rkpmp: planning %6.1f s, %zu propagations", elapsed, propagations);
+        std::fprintf(stderr, "\rkpmp: planning %6.1f s, %zu tree states, %zu propagations", elapsed, treeStates,
+                     propagations);
         std::fflush(stderr);
         return 0;
     }
@@ -184,6 +186,12 @@ namespace
                 if (!(v = value(a.c_str())) || !parseWhole(v, 1, 10000, n))
                     return usageError(a + " needs a whole number from 1 to 10000");
                 (a == "--min-steps" ? def.min_control_steps : def.max_control_steps) = static_cast<int>(n);
+            }
+            else if (a == "--max-states")
+            {
+                if (!(v = value("--max-states")) || !parseWhole(v, 1, 1000000000LL, n))
+                    return usageError("--max-states needs a whole number from 1 to 1000000000");
+                def.max_tree_states = static_cast<size_t>(n);
             }
             else if (a == "--goal-bias")
             {

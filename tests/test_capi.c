@@ -124,10 +124,11 @@ static void test_bad_planner_settings_name_the_field(void **state)
     kpmp_scene_destroy(scene);
 }
 
-static int stop_at_once(void *user, double elapsed, size_t propagations)
+static int stop_at_once(void *user, double elapsed, size_t propagations, size_t tree_states)
 {
     (void)elapsed;
     (void)propagations;
+    (void)tree_states;
     ++*(int *)user;
     return 1;
 }
@@ -159,6 +160,31 @@ static void test_progress_callback_can_stop_a_solve(void **state)
     kpmp_scene_destroy(scene);
 }
 
+static void test_state_limit_bounds_the_tree(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.time_limit_s = 60;
+    def.max_control_steps = 1;
+    def.max_tree_states = 300;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_metrics m;
+    m.struct_size = sizeof m;
+    assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
+    assert_false(m.exact);
+    assert_true(m.tree_states <= 300 + 10);
+    assert_true(m.planning_time_s < 30.0);
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -169,6 +195,7 @@ int main(void)
         cmocka_unit_test(test_wrong_struct_sizes_are_rejected),
         cmocka_unit_test(test_bad_planner_settings_name_the_field),
         cmocka_unit_test(test_progress_callback_can_stop_a_solve),
+        cmocka_unit_test(test_state_limit_bounds_the_tree),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

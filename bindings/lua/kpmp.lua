@@ -45,11 +45,11 @@ typedef struct kpmp_object_info {
 } kpmp_object_info;
 kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object_info *out);
 kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out);
-typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations);
+typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations, size_t tree_states);
 typedef struct kpmp_planner_def {
     size_t struct_size; const char *planner; kpmp_mode mode; uint32_t seed; double time_limit_s;
     int min_control_steps; int max_control_steps; double goal_bias; kpmp_progress_fn progress; void *progress_user;
-    double progress_interval_s;
+    double progress_interval_s; size_t max_tree_states;
 } kpmp_planner_def;
 void kpmp_planner_def_default(kpmp_planner_def *def);
 kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene, const kpmp_planner_def *def);

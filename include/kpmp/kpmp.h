@@ -148,9 +148,10 @@ KPMP_API kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **o
 
 /* ---- planner ------------------------------------------------------------- */
 
-/** Called from the solving thread about every `progress_interval_s`.
- *  Return non-zero to stop the solve (it then returns what it has). */
-typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations);
+/** Called from the solving thread about every `progress_interval_s` with the
+ *  time spent, the propagation steps simulated and the states alive in the
+ *  planner's tree. Return non-zero to stop the solve (it returns what it has). */
+typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations, size_t tree_states);
 
 typedef struct kpmp_planner_def {
     size_t struct_size;        /**< sizeof(kpmp_planner_def), set by kpmp_planner_def_default */
@@ -164,6 +165,7 @@ typedef struct kpmp_planner_def {
     kpmp_progress_fn progress; /**< optional */
     void *progress_user;
     double progress_interval_s; /**< <= 0: 0.5 s */
+    size_t max_tree_states;    /**< stop when this many states are alive (bounds memory); 0: no limit */
 } kpmp_planner_def;
 
 KPMP_API void kpmp_planner_def_default(kpmp_planner_def *def);

@@ -67,6 +67,7 @@ namespace kpmp
         s.progress = def.progress;
         s.progressUser = def.progress_user;
         s.progressInterval = def.progress_interval_s > 0.0 ? def.progress_interval_s : 0.5;
+        s.maxTreeStates = def.max_tree_states;
         return s;
     }
 
@@ -107,8 +108,18 @@ namespace kpmp
         using clock = std::chrono::steady_clock;
         const auto t0 = clock::now();
         double nextReport = st.progressInterval;
+        // States alive before the search starts are not the tree's.
+        const std::size_t baseStates = problem.space().liveStates();
+        const auto treeStates = [&] {
+            const std::size_t live = problem.space().liveStates();
+            return live > baseStates ? live - baseStates : 0;
+        };
+        // OMPL evaluates this between iterations: every stop request (cancel,
+        // time, state limit, progress) takes effect within one expansion.
         const ob::PlannerTerminationCondition ptc([&]() {
             if (cancel_.load(std::memory_order_relaxed))
+                return true;
+            if (st.maxTreeStates > 0 && treeStates() >= st.maxTreeStates)
                 return true;
             const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
             if (elapsed >= st.timeLimit)
@@ -116,7 +127,7 @@ namespace kpmp
             if (st.progress && elapsed >= nextReport)
             {
                 nextReport = elapsed + st.progressInterval;
-                if (st.progress(st.progressUser, elapsed, problem.propagations()) != 0)
+                if (st.progress(st.progressUser, elapsed, problem.propagations(), treeStates()) != 0)
                     cancel_.store(true);
             }
             return cancel_.load(std::memory_order_relaxed);

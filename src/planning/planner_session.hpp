@@ -21,6 +21,7 @@ namespace kpmp
         kpmp_progress_fn progress = nullptr;
         void *progressUser = nullptr;
         double progressInterval = 0.5;
+        std::size_t maxTreeStates = 0;  ///< 0: no limit
     };
 
     /// The scene's defaults overridden by the non-default fields of `def`.

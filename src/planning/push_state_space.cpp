@@ -87,6 +87,18 @@ namespace kpmp
         return {p.getX(), p.getY()};
     }
 
+    ob::State *PushStateSpace::allocState() const
+    {
+        live_.fetch_add(1, std::memory_order_relaxed);
+        return ob::CompoundStateSpace::allocState();
+    }
+
+    void PushStateSpace::freeState(ob::State *state) const
+    {
+        live_.fetch_sub(1, std::memory_order_relaxed);
+        ob::CompoundStateSpace::freeState(state);
+    }
+
     void PushStateSpace::registerProjections()
     {
         registerDefaultProjection(std::make_shared<RobotPositionProjection>(this, cellSize_));

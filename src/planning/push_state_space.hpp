@@ -7,6 +7,8 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/StateSpace.h>
 
+#include <atomic>
+
 #include "physics/world_state.hpp"
 #include "scene/scene.hpp"
 
@@ -32,10 +34,19 @@ namespace kpmp
 
         void registerProjections() override;
 
+        /// Counted, so a solve can be bounded by the memory its tree holds.
+        ompl::base::State *allocState() const override;
+        void freeState(ompl::base::State *state) const override;
+        std::size_t liveStates() const
+        {
+            return live_.load(std::memory_order_relaxed);
+        }
+
     private:
         const ompl::base::SE2StateSpace::StateType &pose(const ompl::base::State *s, std::size_t body) const;
         std::size_t bodies_;
         double cellSize_;
+        mutable std::atomic<std::size_t> live_{0};
     };
 
     /// Robot (x, y): the projection KPIECE1, EST and PDST discretise and

@@ -109,7 +109,7 @@ class Planner:
     """A planner over a scene. One thread at a time; cancel() from any thread."""
 
     def __init__(self, scene, planner=None, mode="scene", seed=0, time_limit=0.0, min_control_steps=0,
-                 max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5):
+                 max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5, max_tree_states=0):
         if mode not in _MODES:
             raise InvalidArgumentError(f"mode: {mode!r} is not one of kappa, plain, scene")
         d = PlannerDef()
@@ -122,10 +122,11 @@ class Planner:
         d.min_control_steps = min_control_steps
         d.max_control_steps = max_control_steps
         d.goal_bias = goal_bias
+        d.max_tree_states = max_tree_states
         self._progress = None
         if progress is not None:
-            # progress(elapsed_s, propagations) -> truthy to stop
-            self._progress = PROGRESS_FN(lambda _user, elapsed, n: 1 if progress(elapsed, n) else 0)
+            # progress(elapsed_s, propagations, tree_states) -> truthy to stop
+            self._progress = PROGRESS_FN(lambda _user, elapsed, n, states: 1 if progress(elapsed, n, states) else 0)
             d.progress = self._progress
             d.progress_interval_s = progress_interval
         self._def = d

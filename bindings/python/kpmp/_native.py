@@ -19,7 +19,7 @@ class ObjectInfo(ctypes.Structure):
                 ("region_count", ctypes.c_size_t), ("start", Pose)]
 
 
-PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t)
+PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t, ctypes.c_size_t)
 
 
 class PlannerDef(ctypes.Structure):
@@ -27,7 +27,7 @@ class PlannerDef(ctypes.Structure):
                 ("seed", ctypes.c_uint32), ("time_limit_s", ctypes.c_double),
                 ("min_control_steps", ctypes.c_int), ("max_control_steps", ctypes.c_int),
                 ("goal_bias", ctypes.c_double), ("progress", PROGRESS_FN), ("progress_user", ctypes.c_void_p),
-                ("progress_interval_s", ctypes.c_double)]
+                ("progress_interval_s", ctypes.c_double), ("max_tree_states", ctypes.c_size_t)]
 
 
 class Metrics(ctypes.Structure):

@@ -79,14 +79,15 @@ class PlanTest(unittest.TestCase):
     def test_progress_callback_stops(self):
         calls = []
 
-        def progress(elapsed, propagations):
-            calls.append((elapsed, propagations))
+        def progress(elapsed, propagations, tree_states):
+            calls.append((elapsed, propagations, tree_states))
             return True
 
         s = kpmp.Planner(self.scene, seed=1, max_control_steps=1, progress=progress,
                          progress_interval=0.01).solve(time_limit=120)
         self.assertEqual(len(calls), 1)
         self.assertGreater(calls[0][1], 0)
+        self.assertGreater(calls[0][2], 0)
         self.assertLess(s.planning_time, 30)
 
     def test_children_keep_parents_alive(self):
