@@ -1,5 +1,6 @@
 #include "knowledge/ontology.hpp"
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <fstream>
@@ -15,6 +16,38 @@ namespace kpmp
     {
         constexpr std::size_t kMaxOntologyBytes = 16u << 20;
         constexpr int kMaxImportDepth = 8;
+        constexpr int kMaxNesting = 256;
+
+        /// serd reads nested blank nodes and collections recursively: refuse
+        /// nesting deep enough to exhaust the host's stack, before serd sees it.
+        /// Brackets inside strings, IRIs and comments do not count.
+        int nestingDepth(const std::string &t)
+        {
+            int depth = 0, worst = 0;
+            for (std::size_t i = 0; i < t.size(); ++i)
+            {
+                const char c = t[i];
+                if (c == '#')
+                    i = std::min(t.find('\n', i), t.size());
+                else if (c == '<')
+                    i = std::min(t.find('>', i), t.size());
+                else if (c == '"' || c == '\'')
+                {
+                    // Long strings ("""...""") and short ones; a backslash escapes.
+                    const bool lng = t.compare(i, 3, std::string(3, c)) == 0;
+                    const std::string end = lng ? std::string(3, c) : std::string(1, c);
+                    std::size_t j = i + end.size();
+                    while (j < t.size() && t.compare(j, end.size(), end) != 0)
+                        j += t[j] == '\\' ? 2 : 1;
+                    i = std::min(j + end.size() - 1, t.size());
+                }
+                else if (c == '[' || c == '(')
+                    worst = std::max(worst, ++depth);
+                else if ((c == ']' || c == ')') && depth > 0)
+                    --depth;
+            }
+            return worst;
+        }
 
         std::string readFile(const std::string &path)
         {
@@ -138,6 +171,9 @@ namespace kpmp
     {
         if (text.find('\0') != std::string::npos)
             throw Error(KPMP_E_PARSE, name + ": contains a NUL byte (not Turtle text)");
+        if (nestingDepth(text) > kMaxNesting)
+            throw Error(KPMP_E_PARSE, name + ": blank nodes or collections nested deeper than " +
+                                          std::to_string(kMaxNesting));
         // A file IRI as base makes relative IRIs (<#x>, <other.ttl>) well defined.
         const std::string baseIri = "file://" + name;
         SerdNode base = serd_node_from_string(SERD_URI, reinterpret_cast<const uint8_t *>(baseIri.c_str()));

@@ -216,9 +216,12 @@ namespace kpmp
 
     void completeFromOntology(Scene &scene)
     {
-        if (scene.ontologyPath.empty())
-            return;
-        const Ontology o = Ontology::load(scene.ontologyPath);
+        if (!scene.ontologyPath.empty())
+            completeFromOntology(scene, Ontology::load(scene.ontologyPath));
+    }
+
+    void completeFromOntology(Scene &scene, const Ontology &o)
+    {
         const std::map<std::string, std::string> byName = individualsByName(o, scene);
 
         const auto robot = byName.find(scene.robot.name);

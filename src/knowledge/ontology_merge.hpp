@@ -9,4 +9,8 @@ namespace kpmp
     /// every object individual must be a body of the scene. Scenes without an
     /// ontology are left as they are. Throws kpmp::Error.
     void completeFromOntology(Scene &scene);
+
+    class Ontology;
+    /// The same with an ontology already read.
+    void completeFromOntology(Scene &scene, const Ontology &ontology);
 }  // namespace kpmp

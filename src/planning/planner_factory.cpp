@@ -59,6 +59,41 @@ namespace kpmp
             }
             const PushStateSpace &space_;
         };
+        /// OMPL 1.5.2's SST deletes its witnesses without freeing the state and
+        /// control each one allocated (found by the C ABI fuzzer under
+        /// LeakSanitizer): free them before SST's own clean-up runs.
+        class WitnessFreeingSST : public oc::SST
+        {
+        public:
+            using oc::SST::SST;
+            ~WitnessFreeingSST() override
+            {
+                freeWitnessMemory();
+            }
+            void clear() override
+            {
+                freeWitnessMemory();
+                oc::SST::clear();
+            }
+
+        private:
+            void freeWitnessMemory()
+            {
+                if (!witnesses_)
+                    return;
+                std::vector<Motion *> witnesses;
+                witnesses_->list(witnesses);
+                for (Motion *w : witnesses)
+                {
+                    if (w->state_)
+                        si_->freeState(w->state_);
+                    if (w->control_)
+                        siC_->freeControl(w->control_);
+                    w->state_ = nullptr;
+                    w->control_ = nullptr;
+                }
+            }
+        };
     }  // namespace
 
     const std::vector<std::string> &plannerNames()
@@ -109,7 +144,7 @@ namespace kpmp
         {
             // SST optimises path length by default (OMPL's objective); it samples
             // controls with no state, which the normalised control serves.
-            auto p = std::make_shared<oc::SST>(si);
+            auto p = std::make_shared<WitnessFreeingSST>(si);
             if (bias)
                 p->setGoalBias(goalBias);
             return p;

@@ -1,0 +1,22 @@
+# Fuzz targets. With KPMP_FUZZ (clang) they are libFuzzer binaries; otherwise
+# each is linked with replay_main.cpp and replays its corpus as a CTest test.
+set(KPMP_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set(kpmp_fuzz_scene_corpus ${KPMP_CORPUS}/scene ${PROJECT_SOURCE_DIR}/scenes)
+set(kpmp_fuzz_ontology_corpus ${KPMP_CORPUS}/ontology ${PROJECT_SOURCE_DIR}/scenes)
+set(kpmp_fuzz_capi_corpus ${KPMP_CORPUS}/capi)
+
+foreach(target fuzz_scene fuzz_ontology fuzz_capi)
+  add_executable(${target} ${target}.cpp)
+  target_compile_definitions(${target} PRIVATE KPMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(target STREQUAL "fuzz_ontology")
+    target_link_libraries(${target} PRIVATE kpmp_core)
+  else()
+    target_link_libraries(${target} PRIVATE kpmp)
+  endif()
+  if(KPMP_FUZZ)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    target_sources(${target} PRIVATE replay_main.cpp)
+    add_test(NAME ${target}_corpus COMMAND ${target} ${kpmp_${target}_corpus})
+  endif()
+endforeach()

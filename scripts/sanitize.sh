@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Builds and tests under sanitizers. usage: scripts/sanitize.sh address|thread
+#   address: ASan + UBSan (and LeakSanitizer), the whole test suite
+#   thread:  ThreadSanitizer, the concurrency test
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kind=${1:-address}
+bash scripts/install-deps.sh
+case $kind in
+  address) build=build-asan; flags="address,undefined"; tests=() ;;
+  thread)  build=build-tsan; flags="thread"; tests=(-R test_concurrency) ;;
+  *) echo "usage: $0 address|thread" >&2; exit 2 ;;
+esac
+cmake -S . -B "$build" -DKPMP_SANITIZE="$flags" -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build.configure.log"
+cmake --build "$build" -j"$(nproc)"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export TSAN_OPTIONS="halt_on_error=1:suppressions=$PWD/tests/tsan.supp"
+# The Python binding would load an ASan library into an uninstrumented interpreter.
+ctest --test-dir "$build" --output-on-failure -E "python_|lua_" "${tests[@]}"
