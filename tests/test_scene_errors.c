@@ -1,6 +1,8 @@
 /* Malformed scenes: each fails with its own status and a message naming the
  * field (by its JSON path) and what is wrong with it. */
+#define _GNU_SOURCE /* open_memstream */
 #include <setjmp.h>
+#include <stdio.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -62,6 +64,51 @@ static const bad_scene kCases[] = {
      KPMP_E_SCENE, "physics.velocity_iterations: expected a whole number"},
     {"constrained without axis", "\"class\": \"free\"", "\"class\": \"constrained\"", KPMP_E_SCENE,
      "movable[0].axis: a constrained object needs a motion axis"},
+    {"box far too large for Box2D", "\"width\": 0.4, \"depth\": 0.4}, \"pose\": [3, 1]",
+     "\"width\": 100, \"depth\": 0.4}, \"pose\": [3, 1]", KPMP_E_SCENE, "fixed[0].shape.width: must be in [0.02, 50]"},
+    {"box too small for Box2D", "\"width\": 0.4, \"depth\": 0.4}, \"pose\": [3, 1]",
+     "\"width\": 0.001, \"depth\": 0.4}, \"pose\": [3, 1]", KPMP_E_SCENE, "fixed[0].shape.width: must be in"},
+    {"negative robot radius", "\"radius\": 0.2", "\"radius\": -0.2", KPMP_E_SCENE, "robot.radius: must be in"},
+    {"absurd friction", "\"ground_friction\": 0.5", "\"ground_friction\": 50", KPMP_E_SCENE,
+     "movable[0].ground_friction: must be in [0, 10]"},
+    {"NaN literal", "\"tolerance\": 0.3", "\"tolerance\": NaN", KPMP_E_PARSE, "scene is not valid JSON"},
+    {"absurd control steps", "\"planner\": {\"time_limit\": 5}", "\"planner\": {\"max_control_steps\": 100000}",
+     KPMP_E_SCENE, "planner.max_control_steps: must be in [1, 10000]"},
+    {"absurd time limit", "\"planner\": {\"time_limit\": 5}", "\"planner\": {\"time_limit\": 1e9}", KPMP_E_SCENE,
+     "planner.time_limit: must be in"},
+    {"min steps above max steps", "\"planner\": {\"time_limit\": 5}",
+     "\"planner\": {\"min_control_steps\": 8, \"max_control_steps\": 2}", KPMP_E_SCENE,
+     "planner.min_control_steps: greater than max_control_steps"},
+    {"seed zero", "\"planner\": {\"time_limit\": 5}", "\"planner\": {\"seed\": 0}", KPMP_E_SCENE,
+     "planner.seed: must be in [1, 4294967295]"},
+    {"inverted workspace", "\"max\": [4, 4]", "\"max\": [-4, 4]", KPMP_E_SCENE, "workspace: min must be below max"},
+    {"huge workspace", "\"max\": [4, 4]", "\"max\": [4000, 4]", KPMP_E_SCENE, "workspace: larger than 500 m"},
+    {"object overlapping a wall", "\"pose\": [2, 2, 0]", "\"pose\": [3, 1.1, 0]", KPMP_E_SCENE,
+     "movable[0].pose: 'box' overlaps fixed object 'post'"},
+    {"start inside a movable object", "\"start\": [1, 1]", "\"start\": [2, 2]", KPMP_E_SCENE,
+     "robot.start: the robot overlaps 'box'"},
+    {"alpha not below one", "\"planner\":", "\"reasoning\": {\"alpha\": 1.5}, \"planner\":", KPMP_E_SCENE,
+     "reasoning.alpha: must be in"},
+    {"unknown robot type", "\"type\": \"disc\"", "\"type\": \"hovercraft\"", KPMP_E_SCENE,
+     "robot.type: \"hovercraft\" is not one of \"disc\""},
+    {"absurd heading", "\"pose\": [2, 2, 0]", "\"pose\": [2, 2, 1e6]", KPMP_E_SCENE,
+     "movable[0].pose[2]: heading beyond +-1000 rad"},
+    {"polygon vertex far away", "\"shape\": {\"type\": \"box\", \"width\": 0.4, \"depth\": 0.4},   \"pose\": [2, 2, 0]",
+     "\"shape\": {\"type\": \"polygon\", \"vertices\": [[0,0],[1e9,0],[0,0.4]]}, \"pose\": [2, 2, 0]", KPMP_E_SCENE,
+     "movable[0].shape.vertices[1]: coordinates must be finite and within"},
+    {"empty name", "\"name\": \"box\"", "\"name\": \"\"", KPMP_E_SCENE, "movable[0].name: must not be empty"},
+    {"zero goal tolerance", "\"tolerance\": 0.3", "\"tolerance\": 0", KPMP_E_SCENE, "goal.tolerance: must be in"},
+    {"robot faster than the state bounds", "\"max_speed\": 3", "\"max_speed\": 50", KPMP_E_SCENE,
+     "robot.max_speed: must be in"},
+    {"force range above the largest force", "\"force_range\": [0, 5]", "\"force_range\": [0, 50]", KPMP_E_SCENE,
+     "robot.force_range[1]: must be in [0"},
+    {"negative steps per propagation", "\"planner\":", "\"physics\": {\"steps_per_propagation\": -3}, \"planner\":",
+     KPMP_E_SCENE, "physics.steps_per_propagation: must be in [1, 1000]"},
+    {"vertex given as a number", "\"shape\": {\"type\": \"box\", \"width\": 0.4, \"depth\": 0.4},   \"pose\": [2, 2, 0]",
+     "\"shape\": {\"type\": \"polygon\", \"vertices\": [[0,0],7,[0,0.4]]}, \"pose\": [2, 2, 0]", KPMP_E_SCENE,
+     "movable[0].shape.vertices[1]: expected [x, y]"},
+    {"goal not an object", "\"goal\": {\"position\": [3, 3], \"tolerance\": 0.3}", "\"goal\": [3, 3]", KPMP_E_SCENE,
+     "goal: expected an object, found array"},
 };
 
 static void test_minimal_scene_loads(void **state)
@@ -79,7 +126,7 @@ static void test_each_bad_scene_is_rejected_by_name(void **state)
 {
     (void)state;
     const size_t n = sizeof kCases / sizeof kCases[0];
-    assert_true(n >= 10);
+    assert_true(n >= 30);
     for (size_t i = 0; i < n; ++i)
     {
         const bad_scene *c = &kCases[i];
@@ -94,11 +141,35 @@ static void test_each_bad_scene_is_rejected_by_name(void **state)
     }
 }
 
+static void test_absurd_object_count_is_rejected(void **state)
+{
+    (void)state;
+    /* 129 movable objects: one more than the limit. */
+    char *text = NULL;
+    size_t length = 0;
+    FILE *out = open_memstream(&text, &length);
+    fputs("{\"format\": \"kpmp-scene\", \"version\": 1, \"name\": \"crowd\","
+          " \"workspace\": {\"min\": [0, 0], \"max\": [100, 100]},"
+          " \"robot\": {\"radius\": 0.2, \"mass\": 1, \"ground_friction\": 0.1, \"force_range\": [0, 5],"
+          " \"max_force\": 20, \"max_speed\": 3, \"start\": [99, 99]}, \"movable\": [", out);
+    for (int i = 0; i < 129; ++i)
+        fprintf(out, "%s{\"name\": \"b%d\", \"shape\": {\"type\": \"box\", \"width\": 0.2, \"depth\": 0.2},"
+                     " \"pose\": [%d, %d], \"mass\": 1, \"ground_friction\": 0.5, \"class\": \"free\"}",
+                i ? ", " : "", i, 1 + i % 10, 1 + i / 10);
+    fputs("], \"goal\": {\"position\": [50, 50], \"tolerance\": 1}}", out);
+    fclose(out);
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_string(&scene, text, length, NULL), KPMP_E_SCENE);
+    assert_non_null(strstr(kpmp_last_error(), "movable: expected 0 to 128 elements, found 129"));
+    free(text);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_minimal_scene_loads),
         cmocka_unit_test(test_each_bad_scene_is_rejected_by_name),
+        cmocka_unit_test(test_absurd_object_count_is_rejected),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
