@@ -1,6 +1,17 @@
 # The command-line tool links against the C ABI only, as any user's program would.
-add_executable(kpmp_cli kpmp_cli.cpp)
+add_executable(kpmp_cli
+  main.cpp
+  cli_common.cpp
+  plan_command.cpp
+  knowledge_command.cpp
+  bench/bench_command.cpp
+  bench/bench_runner.cpp
+  bench/ompl_log.cpp
+  bench/summary.cpp
+  bench/charts.cpp)
 set_target_properties(kpmp_cli PROPERTIES OUTPUT_NAME kpmp)
-target_link_libraries(kpmp_cli PRIVATE kpmp)
+target_include_directories(kpmp_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/bench)
+find_package(Threads REQUIRED)
+target_link_libraries(kpmp_cli PRIVATE kpmp Threads::Threads)
 target_compile_options(kpmp_cli PRIVATE -Wall -Wextra)
 install(TARGETS kpmp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -53,3 +53,7 @@ add_test(NAME install_and_use
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+
+add_test(NAME bench_smoke
+         COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.cmake)

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 
 #include <ompl/base/PlannerData.h>
@@ -45,9 +46,13 @@ namespace kpmp
         if (!isPlannerName(s.planner))
             throw Error(KPMP_E_INVALID_ARGUMENT, "planner: unknown planner \"" + s.planner +
                                                      "\" (kpiece, rrt, sycloprrt, syclopest, est, pdst, sst)");
-        if (def.mode != KPMP_MODE_SCENE_DEFAULT && def.mode != KPMP_MODE_KAPPA && def.mode != KPMP_MODE_PLAIN)
-            throw Error(KPMP_E_INVALID_ARGUMENT, "mode: unknown mode " + std::to_string(static_cast<int>(def.mode)));
-        s.mode = def.mode == KPMP_MODE_SCENE_DEFAULT ? d.mode : def.mode;
+        // A C caller may store any int in an enum field: read the bytes, not the enum.
+        static_assert(sizeof(kpmp_mode) == sizeof(int), "kpmp_mode is an int-sized enum");
+        int mode = 0;
+        std::memcpy(&mode, &def.mode, sizeof mode);
+        if (mode != KPMP_MODE_SCENE_DEFAULT && mode != KPMP_MODE_KAPPA && mode != KPMP_MODE_PLAIN)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "mode: unknown mode " + std::to_string(mode));
+        s.mode = mode == KPMP_MODE_SCENE_DEFAULT ? d.mode : static_cast<kpmp_mode>(mode);
         s.seed = def.seed != 0 ? def.seed : d.seed;
         if (std::isnan(def.time_limit_s) || def.time_limit_s > limits::kMaxTimeLimit)
             throw Error(KPMP_E_INVALID_ARGUMENT, "time_limit_s: must be a number up to 86400");

@@ -1,132 +1,26 @@
-// kpmp: plan and inspect kappa-PMP scenes from the command line.
-// Uses only the public C header, as any program embedding libkpmp would.
-#include <cerrno>
+// kpmp plan: plans one scene and prints the result (a summary, JSON or a trace).
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
 #include <unistd.h>
 
-#include "kpmp/kpmp.h"
+#include "cli_common.hpp"
 
-namespace
+namespace cli
 {
-    constexpr int kExitSolved = 0, kExitUnsolved = 1, kExitBadInput = 2;
-
-    const char *kUsage =
-        "usage:\n"
-        "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain] [--seed N] [--time-limit S]\n"
-        "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N]\n"
-        "                  [--json] [--trace] [--progress]\n"
-        "  kpmp knowledge SCENE [--json]\n"
-        "  kpmp version\n"
-        "\n"
-        "planners: kpiece rrt sycloprrt syclopest est pdst sst (default: the scene's)\n"
-        "--json prints one JSON object; --trace adds the path with, per step, the force,\n"
-        "the robot's location class and the control range in force.\n"
-        "exit status: 0 solved, 1 not solved in time, 2 bad input or usage\n";
-
-    int usageError(const std::string &message)
+    namespace
     {
-        std::fprintf(stderr, "kpmp: %s\n\n%s", message.c_str(), kUsage);
-        return kExitBadInput;
-    }
-
-    int libraryError(kpmp_status status)
-    {
-        std::fprintf(stderr, "kpmp: %s: %s\n", kpmp_status_name(status), kpmp_last_error());
-        return kExitBadInput;
-    }
-
-    bool parseNumber(const char *text, double &out)
-    {
-        char *end = nullptr;
-        errno = 0;
-        out = std::strtod(text, &end);
-        return *text && *end == '\0' && errno == 0;
-    }
-
-    bool parseWhole(const char *text, long long lo, long long hi, long long &out)
-    {
-        char *end = nullptr;
-        errno = 0;
-        out = std::strtoll(text, &end, 10);
-        return *text && *end == '\0' && errno == 0 && out >= lo && out <= hi;
-    }
-
-    int reportProgress(void *, double elapsed, size_t propagations, size_t treeStates)
-    {
-        std::fprintf(stderr, "\rkpmp: planning %6.1f s, %zu tree states, %zu propagations", elapsed, treeStates,
-                     propagations);
-        std::fflush(stderr);
-        return 0;
-    }
-
-    const char *className(kpmp_object_class c)
-    {
-        switch (c)
+        int reportProgress(void *, double elapsed, size_t propagations, size_t treeStates)
         {
-            case KPMP_OBJECT_FIXED:
-                return "fixed";
-            case KPMP_OBJECT_FREE:
-                return "free-mObject";
-            case KPMP_OBJECT_CONSTRAINED:
-                return "co-mObject";
-            case KPMP_OBJECT_TOO_HEAVY:
-                return "fixed (too heavy to push)";
+            std::fprintf(stderr, "\rkpmp: planning %6.1f s, %zu tree states, %zu propagations", elapsed, treeStates,
+                         propagations);
+            std::fflush(stderr);
+            return 0;
         }
-        return "?";
-    }
 
-    int knowledgeCommand(const std::vector<std::string> &args)
-    {
-        std::string path;
-        bool json = false;
-        for (const std::string &a : args)
-        {
-            if (a == "--json")
-                json = true;
-            else if (!a.empty() && a[0] == '-')
-                return usageError("unknown option " + a);
-            else if (path.empty())
-                path = a;
-            else
-                return usageError("more than one scene given");
-        }
-        if (path.empty())
-            return usageError("knowledge needs a SCENE file");
-        kpmp_scene *scene = nullptr;
-        kpmp_status st = kpmp_scene_load_file(&scene, path.c_str());
-        if (st != KPMP_OK)
-            return libraryError(st);
-        if (json)
-        {
-            char *text = nullptr;
-            st = kpmp_scene_knowledge_json(scene, &text);
-            if (st == KPMP_OK)
-                std::printf("%s\n", text);
-            kpmp_string_free(text);
-        }
-        else
-        {
-            std::printf("scene %s: %zu movable objects\n", kpmp_scene_name(scene), kpmp_scene_object_count(scene));
-            for (size_t i = 0; i < kpmp_scene_object_count(scene); ++i)
-            {
-                kpmp_object_info info;
-                info.struct_size = sizeof info;
-                st = kpmp_scene_object(scene, i, &info);
-                if (st != KPMP_OK)
-                    break;
-                std::printf("  %-16s %-26s mass %6.2f kg  mu %.2f  push force %7.2f N  %zu mRegions\n", info.name,
-                            className(info.object_class), info.mass, info.ground_friction, info.push_force,
-                            info.region_count);
-            }
-        }
-        kpmp_scene_destroy(scene);
-        return st == KPMP_OK ? 0 : libraryError(st);
-    }
+    }  // namespace
 
     int planCommand(const std::vector<std::string> &args)
     {
@@ -266,30 +160,4 @@ namespace
         kpmp_scene_destroy(scene);
         return code;
     }
-}  // namespace
-
-int main(int argc, char **argv)
-{
-    if (kpmp_version_number() != KPMP_VERSION_NUMBER)
-        std::fprintf(stderr, "kpmp: warning: built against libkpmp %d but running %s\n", KPMP_VERSION_NUMBER,
-                     kpmp_version_string());
-    if (argc < 2)
-        return usageError("no command given");
-    const std::string command = argv[1];
-    const std::vector<std::string> args(argv + 2, argv + argc);
-    if (command == "plan")
-        return planCommand(args);
-    if (command == "knowledge")
-        return knowledgeCommand(args);
-    if (command == "version")
-    {
-        std::printf("kpmp %s (ABI %d)\n", kpmp_version_string(), kpmp_abi_version());
-        return 0;
-    }
-    if (command == "--help" || command == "-h" || command == "help")
-    {
-        std::printf("%s", kUsage);
-        return 0;
-    }
-    return usageError("unknown command " + command);
-}
+}  // namespace cli

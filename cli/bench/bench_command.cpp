@@ -1,0 +1,161 @@
+// kpmp bench: every combination of scenes, planners, modes and seeds, run in
+// parallel, written as OMPL benchmark logs, a CSV, a summary and SVG charts.
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bench_runner.hpp"
+#include "cli_common.hpp"
+#include "reports.hpp"
+
+namespace cli
+{
+    namespace
+    {
+        std::vector<std::string> splitList(const std::string &text)
+        {
+            std::vector<std::string> out;
+            std::stringstream in(text);
+            for (std::string item; std::getline(in, item, ',');)
+                if (!item.empty())
+                    out.push_back(item);
+            return out;
+        }
+
+        /// A scene name safe as a file name.
+        std::string fileStem(const std::string &name)
+        {
+            std::string out;
+            for (char c : name)
+                out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+            return out.empty() ? "scene" : out;
+        }
+    }  // namespace
+
+    int benchCommand(const std::vector<std::string> &args)
+    {
+        bench::Settings s;
+        s.planners = {"rrt", "kpiece", "sycloprrt"};
+        s.modes = {"kappa", "plain"};
+        for (std::size_t i = 0; i < args.size(); ++i)
+        {
+            const std::string &a = args[i];
+            const bool hasValue = i + 1 < args.size();
+            double d = 0.0;
+            long long n = 0;
+            if (a == "--planners" && hasValue)
+                s.planners = splitList(args[++i]);
+            else if (a == "--modes" && hasValue)
+                s.modes = splitList(args[++i]);
+            else if (a == "--runs" && hasValue && parseWhole(args[i + 1].c_str(), 1, 100000, n))
+                s.runs = static_cast<int>(n), ++i;
+            else if (a == "--time-limit" && hasValue && parseNumber(args[i + 1].c_str(), d) && d > 0.0 && d <= 86400)
+                s.timeLimit = d, ++i;
+            else if (a == "--seed" && hasValue && parseWhole(args[i + 1].c_str(), 1, 4294967295LL - 100000, n))
+                s.seed = static_cast<std::uint32_t>(n), ++i;
+            else if (a == "--threads" && hasValue && parseWhole(args[i + 1].c_str(), 1, 256, n))
+                s.threads = static_cast<int>(n), ++i;
+            else if (a == "--out" && hasValue)
+                s.out = args[++i];
+            else if (!a.empty() && a[0] == '-')
+                return usageError("bench: bad or incomplete option " + a);
+            else
+                s.scenePaths.push_back(a);
+        }
+        if (s.scenePaths.empty())
+            return usageError("bench needs at least one SCENE");
+        if (s.out.empty())
+            return usageError("bench needs --out DIR");
+        for (const std::string &m : s.modes)
+            if (m != "kappa" && m != "plain")
+                return usageError("--modes: \"" + m + "\" is not kappa or plain");
+        if (s.planners.empty() || s.modes.empty())
+            return usageError("--planners and --modes need at least one name each");
+
+        std::vector<kpmp_scene *> owned;
+        std::vector<const kpmp_scene *> scenes;
+        const auto release = [&owned] {
+            for (kpmp_scene *sc : owned)
+                kpmp_scene_destroy(sc);
+        };
+        for (const std::string &path : s.scenePaths)
+        {
+            kpmp_scene *scene = nullptr;
+            const kpmp_status st = kpmp_scene_load_file(&scene, path.c_str());
+            if (st != KPMP_OK)
+            {
+                std::fprintf(stderr, "kpmp: %s: ", path.c_str());
+                release();
+                return libraryError(st);
+            }
+            owned.push_back(scene);
+            scenes.push_back(scene);
+            s.sceneNames.push_back(kpmp_scene_name(scene));
+        }
+        // A bad planner name fails here, before any run starts.
+        for (const std::string &planner : s.planners)
+        {
+            kpmp_planner_def def;
+            kpmp_planner_def_default(&def);
+            def.planner = planner.c_str();
+            kpmp_planner *p = nullptr;
+            const kpmp_status st = kpmp_planner_create(&p, scenes[0], &def);
+            kpmp_planner_destroy(p);
+            if (st != KPMP_OK)
+            {
+                release();
+                return libraryError(st);
+            }
+        }
+        std::error_code ec;
+        std::filesystem::create_directories(s.out, ec);
+        if (ec)
+        {
+            release();
+            return usageError("--out: cannot create " + s.out + ": " + ec.message());
+        }
+
+        std::vector<bench::RunSpec> specs;
+        for (std::size_t sc = 0; sc < scenes.size(); ++sc)
+            for (const std::string &mode : s.modes)
+                for (const std::string &planner : s.planners)
+                    for (int r = 0; r < s.runs; ++r)
+                        specs.push_back({sc, planner, mode, s.seed + static_cast<std::uint32_t>(r)});
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::vector<bench::RunResult> results = bench::runAll(specs, scenes, s.timeLimit, s.threads);
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+        int failures = 0;
+        for (const bench::RunResult &r : results)
+            if (!r.ok)
+            {
+                ++failures;
+                std::fprintf(stderr, "kpmp bench: %s %s seed %u: %s\n", bench::label(r.spec.mode, r.spec.planner).c_str(),
+                             s.sceneNames[r.spec.scene].c_str(), r.spec.seed, r.error.c_str());
+            }
+        const std::string dir = s.out + "/";
+        bench::writeCsv(dir + "runs.csv", s, results);
+        for (std::size_t sc = 0; sc < scenes.size(); ++sc)
+        {
+            const std::string stem = dir + fileStem(s.sceneNames[sc]);
+            bench::writeOmplLog(stem + ".log", sc, s, results, total);
+            bench::writeBarChart(stem + "-power.svg", "Average power of solved runs", "power (W)", s, results, sc,
+                                 bench::meanPowerOfSolved);
+            bench::writeBarChart(stem + "-time.svg", "Median planning time", "time (s)", s, results, sc,
+                                 bench::medianTime);
+            bench::writeBarChart(stem + "-success.svg", "Success rate (solved and replayed)", "runs (%)", s, results,
+                                 sc, bench::successRate);
+            bench::writePowerAlongPathChart(stem + "-power-along-path.svg", s, results, sc);
+        }
+        const std::string table = bench::summaryTable(s, results);
+        std::ofstream(dir + "summary.md") << table;
+        std::printf("%s", table.c_str());
+        std::printf("%zu runs in %.1f s on %d threads; results in %s\n", results.size(), total, s.threads,
+                    s.out.c_str());
+        release();
+        return failures ? kExitBadInput : 0;
+    }
+}  // namespace cli

@@ -1,0 +1,100 @@
+#include "bench_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include <unistd.h>
+
+namespace cli::bench
+{
+    namespace
+    {
+        RunResult runOne(const RunSpec &spec, const kpmp_scene *scene, double timeLimit)
+        {
+            RunResult r;
+            r.spec = spec;
+            kpmp_planner_def def;
+            kpmp_planner_def_default(&def);
+            def.planner = spec.planner.c_str();
+            def.mode = spec.mode == "plain" ? KPMP_MODE_PLAIN : KPMP_MODE_KAPPA;
+            def.seed = spec.seed;
+            def.time_limit_s = timeLimit;
+            kpmp_planner *planner = nullptr;
+            kpmp_solution *solution = nullptr;
+            if (kpmp_planner_create(&planner, scene, &def) != KPMP_OK ||
+                kpmp_planner_solve(planner, &solution) != KPMP_OK)
+            {
+                r.error = kpmp_last_error();
+                kpmp_planner_destroy(planner);
+                return r;
+            }
+            kpmp_metrics m;
+            m.struct_size = sizeof m;
+            kpmp_solution_metrics(solution, &m);
+            r.ok = true;
+            r.solved = m.solved;
+            r.exact = m.exact;
+            r.replayOk = m.replay_ok;
+            r.planningTime = m.planning_time_s;
+            r.power = m.power;
+            r.energy = m.energy_j;
+            r.pathDuration = m.path_duration_s;
+            r.goalDistance = m.goal_distance;
+            r.pathSteps = m.path_steps;
+            r.treeStates = m.tree_states;
+            r.propagations = m.propagations;
+            for (std::size_t i = 0; i < m.path_steps; ++i)
+            {
+                kpmp_step_info st;
+                st.struct_size = sizeof st;
+                kpmp_solution_step(solution, i, &st);
+                r.stepPower.push_back(st.power);
+                r.stepDuration = st.duration_s;
+            }
+            kpmp_solution_destroy(solution);
+            kpmp_planner_destroy(planner);
+            return r;
+        }
+    }  // namespace
+
+    std::vector<RunResult> runAll(const std::vector<RunSpec> &specs, const std::vector<const kpmp_scene *> &scenes,
+                                  double timeLimit, int threads)
+    {
+        std::vector<RunResult> results(specs.size());
+        std::atomic<std::size_t> next{0}, done{0};
+        std::mutex printMutex;
+        const auto t0 = std::chrono::steady_clock::now();
+        const bool tty = isatty(STDERR_FILENO) != 0;
+        const auto worker = [&] {
+            for (std::size_t i = next.fetch_add(1); i < specs.size(); i = next.fetch_add(1))
+            {
+                results[i] = runOne(specs[i], scenes[specs[i].scene], timeLimit);
+                const std::size_t n = done.fetch_add(1) + 1;
+                const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                const double remaining = elapsed / n * (specs.size() - n);
+                // A terminal gets one line rewritten in place; a log gets a line per tenth.
+                const std::size_t tenth = std::max<std::size_t>(1, specs.size() / 10);
+                if (!tty && n % tenth != 0 && n != specs.size())
+                    continue;
+                std::lock_guard<std::mutex> lock(printMutex);
+                std::fprintf(stderr, "%skpmp bench: %zu/%zu runs, %.0f s elapsed, about %.0f s to go%s", tty ? "\r" : "",
+                             n, specs.size(), elapsed, remaining, tty ? "   " : "\n");
+                std::fflush(stderr);
+            }
+        };
+        std::vector<std::thread> pool;
+        for (int t = 1; t < threads; ++t)
+            pool.emplace_back(worker);
+        worker();
+        for (std::thread &t : pool)
+            t.join();
+        if (tty)
+            std::fprintf(stderr, "\n");
+        return results;
+    }
+}  // namespace cli::bench

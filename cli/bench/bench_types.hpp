@@ -1,0 +1,44 @@
+#pragma once
+// The data of a benchmark: what was run and what each run gave.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cli::bench
+{
+    struct RunSpec
+    {
+        std::size_t scene = 0;  ///< index into the loaded scenes
+        std::string planner;
+        std::string mode;  ///< "kappa" or "plain"
+        std::uint32_t seed = 1;
+    };
+
+    struct RunResult
+    {
+        RunSpec spec;
+        bool ok = false;  ///< the library answered (an error is recorded in `error`)
+        std::string error;
+        bool solved = false, exact = false, replayOk = false;
+        double planningTime = 0.0, power = 0.0, energy = 0.0, pathDuration = 0.0, goalDistance = 0.0;
+        std::size_t pathSteps = 0, treeStates = 0, propagations = 0;
+        std::vector<double> stepPower;  ///< power of each step along the path, W
+        double stepDuration = 0.0;
+    };
+
+    struct Settings
+    {
+        std::vector<std::string> scenePaths, sceneNames, planners, modes;
+        int runs = 10;
+        double timeLimit = 20.0;
+        std::uint32_t seed = 1;
+        int threads = 1;
+        std::string out;
+    };
+
+    /// The configuration label used in logs, tables and charts: "kappa-kpiece".
+    inline std::string label(const std::string &mode, const std::string &planner)
+    {
+        return mode + "-" + planner;
+    }
+}  // namespace cli::bench

@@ -1,0 +1,33 @@
+#pragma once
+// The files a benchmark writes: OMPL benchmark logs, a CSV of all runs, a
+// summary table, and SVG charts.
+#include <string>
+#include <vector>
+
+#include "bench_types.hpp"
+
+namespace cli::bench
+{
+    /// One log per scene in the format ompl_benchmark_statistics reads (the
+    /// one ompl::tools::Benchmark writes), with kpmp's own per-run fields.
+    void writeOmplLog(const std::string &path, std::size_t scene, const Settings &s,
+                      const std::vector<RunResult> &results, double totalSeconds);
+    void writeCsv(const std::string &path, const Settings &s, const std::vector<RunResult> &results);
+    /// Per scene and planner: kappa/plain ratios of mean power and median time, success rates.
+    std::string summaryTable(const Settings &s, const std::vector<RunResult> &results);
+
+    void writeBarChart(const std::string &path, const std::string &title, const std::string &unit,
+                       const Settings &s, const std::vector<RunResult> &results, std::size_t scene,
+                       double (*measure)(const std::vector<const RunResult *> &runs));
+    /// Power along the lowest-power solved path of each configuration, log scale.
+    void writePowerAlongPathChart(const std::string &path, const Settings &s, const std::vector<RunResult> &results,
+                                  std::size_t scene);
+
+    double meanPowerOfSolved(const std::vector<const RunResult *> &runs);
+    double medianTime(const std::vector<const RunResult *> &runs);
+    double successRate(const std::vector<const RunResult *> &runs);
+
+    /// The runs of one scene, planner and mode.
+    std::vector<const RunResult *> select(const std::vector<RunResult> &results, std::size_t scene,
+                                          const std::string &planner, const std::string &mode);
+}  // namespace cli::bench

@@ -1,0 +1,52 @@
+#include "cli_common.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+
+namespace cli
+{
+    const char *kUsage =
+        "usage:\n"
+        "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain] [--seed N] [--time-limit S]\n"
+        "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N]\n"
+        "                  [--json] [--trace] [--progress]\n"
+        "  kpmp knowledge SCENE [--json]\n"
+        "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain] [--runs N]\n"
+        "                  [--time-limit S] [--seed S0] [--threads T]\n"
+        "  kpmp version\n"
+        "\n"
+        "planners: kpiece rrt sycloprrt syclopest est pdst sst (default: the scene's)\n"
+        "--json prints one JSON object; --trace adds the path with, per step, the force,\n"
+        "the robot's location class and the control range in force.\n"
+        "exit status: 0 solved, 1 not solved in time, 2 bad input or usage\n";
+
+    int usageError(const std::string &message)
+    {
+        std::fprintf(stderr, "kpmp: %s\n\n%s", message.c_str(), kUsage);
+        return kExitBadInput;
+    }
+
+    int libraryError(kpmp_status status)
+    {
+        std::fprintf(stderr, "kpmp: %s: %s\n", kpmp_status_name(status), kpmp_last_error());
+        return kExitBadInput;
+    }
+
+    bool parseNumber(const char *text, double &out)
+    {
+        char *end = nullptr;
+        errno = 0;
+        out = std::strtod(text, &end);
+        return *text && *end == '\0' && errno == 0;
+    }
+
+    bool parseWhole(const char *text, long long lo, long long hi, long long &out)
+    {
+        char *end = nullptr;
+        errno = 0;
+        out = std::strtoll(text, &end, 10);
+        return *text && *end == '\0' && errno == 0 && out >= lo && out <= hi;
+    }
+
+}  // namespace cli

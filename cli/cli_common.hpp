@@ -1,0 +1,24 @@
+#pragma once
+// What every kpmp subcommand shares: exit codes, error reporting, number parsing.
+#include <string>
+#include <vector>
+
+#include "kpmp/kpmp.h"
+
+namespace cli
+{
+    constexpr int kExitSolved = 0, kExitUnsolved = 1, kExitBadInput = 2;
+
+    extern const char *kUsage;
+
+    /// Prints `message` and the usage to stderr; returns kExitBadInput.
+    int usageError(const std::string &message);
+    /// Prints the library's status and message to stderr; returns kExitBadInput.
+    int libraryError(kpmp_status status);
+    bool parseNumber(const char *text, double &out);
+    bool parseWhole(const char *text, long long lo, long long hi, long long &out);
+
+    int planCommand(const std::vector<std::string> &args);
+    int knowledgeCommand(const std::vector<std::string> &args);
+    int benchCommand(const std::vector<std::string> &args);
+}  // namespace cli

@@ -1,0 +1,78 @@
+// kpmp knowledge: prints the manipulation knowledge inferred from a scene's ontology.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+
+namespace cli
+{
+    namespace
+    {
+        const char *className(kpmp_object_class c)
+        {
+            switch (c)
+            {
+                case KPMP_OBJECT_FIXED:
+                    return "fixed";
+                case KPMP_OBJECT_FREE:
+                    return "free-mObject";
+                case KPMP_OBJECT_CONSTRAINED:
+                    return "co-mObject";
+                case KPMP_OBJECT_TOO_HEAVY:
+                    return "fixed (too heavy to push)";
+            }
+            return "?";
+        }
+
+    }  // namespace
+
+    int knowledgeCommand(const std::vector<std::string> &args)
+    {
+        std::string path;
+        bool json = false;
+        for (const std::string &a : args)
+        {
+            if (a == "--json")
+                json = true;
+            else if (!a.empty() && a[0] == '-')
+                return usageError("unknown option " + a);
+            else if (path.empty())
+                path = a;
+            else
+                return usageError("more than one scene given");
+        }
+        if (path.empty())
+            return usageError("knowledge needs a SCENE file");
+        kpmp_scene *scene = nullptr;
+        kpmp_status st = kpmp_scene_load_file(&scene, path.c_str());
+        if (st != KPMP_OK)
+            return libraryError(st);
+        if (json)
+        {
+            char *text = nullptr;
+            st = kpmp_scene_knowledge_json(scene, &text);
+            if (st == KPMP_OK)
+                std::printf("%s\n", text);
+            kpmp_string_free(text);
+        }
+        else
+        {
+            std::printf("scene %s: %zu movable objects\n", kpmp_scene_name(scene), kpmp_scene_object_count(scene));
+            for (size_t i = 0; i < kpmp_scene_object_count(scene); ++i)
+            {
+                kpmp_object_info info;
+                info.struct_size = sizeof info;
+                st = kpmp_scene_object(scene, i, &info);
+                if (st != KPMP_OK)
+                    break;
+                std::printf("  %-16s %-26s mass %6.2f kg  mu %.2f  push force %7.2f N  %zu mRegions\n", info.name,
+                            className(info.object_class), info.mass, info.ground_friction, info.push_force,
+                            info.region_count);
+            }
+        }
+        kpmp_scene_destroy(scene);
+        return st == KPMP_OK ? 0 : libraryError(st);
+    }
+
+}  // namespace cli

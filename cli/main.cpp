@@ -1,0 +1,37 @@
+// kpmp: plan, inspect and benchmark kappa-PMP scenes from the command line.
+// Uses only the public C header, as any program embedding libkpmp would.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+
+using namespace cli;
+
+int main(int argc, char **argv)
+{
+    if (kpmp_version_number() != KPMP_VERSION_NUMBER)
+        std::fprintf(stderr, "kpmp: warning: built against libkpmp %d but running %s\n", KPMP_VERSION_NUMBER,
+                     kpmp_version_string());
+    if (argc < 2)
+        return usageError("no command given");
+    const std::string command = argv[1];
+    const std::vector<std::string> args(argv + 2, argv + argc);
+    if (command == "plan")
+        return planCommand(args);
+    if (command == "knowledge")
+        return knowledgeCommand(args);
+    if (command == "bench")
+        return benchCommand(args);
+    if (command == "version")
+    {
+        std::printf("kpmp %s (ABI %d)\n", kpmp_version_string(), kpmp_abi_version());
+        return 0;
+    }
+    if (command == "--help" || command == "-h" || command == "help")
+    {
+        std::printf("%s", kUsage);
+        return 0;
+    }
+    return usageError("unknown command " + command);
+}
