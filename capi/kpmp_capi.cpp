@@ -240,7 +240,8 @@ kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out)
         require(scene, "scene");
         const kpmp::LoadedScene &ls = *scene->rep;
         const kpmp::Reasoner reasoner(ls.scene, *ls.geometry, ls.knowledge);
-        *out = copyString(kpmp::knowledgeToJson(ls.knowledge, ls.scene, reasoner, kpmp::startWorldState(ls.scene)));
+        *out = copyString(kpmp::knowledgeToJson(ls.knowledge, ls.scene, reasoner,
+                                                kpmp::startWorldState(ls.scene, ls.geometry->robot())));
     });
 }
 
@@ -352,11 +353,49 @@ kpmp_status kpmp_solution_object_pose(const kpmp_solution *solution, size_t stat
         require(solution, "solution");
         require(out, "out");
         const kpmp::WorldState &w = stateAt(solution, state_index);
-        if (object_index + 1 >= w.bodies.size())
+        if (object_index >= w.objectCount())
             throw kpmp::Error(KPMP_E_INDEX, "object_index: " + std::to_string(object_index) +
-                                                " is past the last object (" + std::to_string(w.bodies.size() - 1) +
+                                                " is past the last object (" + std::to_string(w.objectCount()) +
                                                 " objects)");
         *out = toPose(w.object(object_index).pose);
+    });
+}
+
+size_t kpmp_solution_robot_body_count(const kpmp_solution *solution)
+{
+    return solution && !solution->rep.states.empty() ? solution->rep.states[0].robotBodies : 0;
+}
+
+kpmp_status kpmp_solution_robot_body_pose(const kpmp_solution *solution, size_t state_index, size_t body_index,
+                                          kpmp_pose *out)
+{
+    return guard([&] {
+        require(solution, "solution");
+        require(out, "out");
+        const kpmp::WorldState &w = stateAt(solution, state_index);
+        if (body_index >= w.robotBodies)
+            throw kpmp::Error(KPMP_E_INDEX, "body_index: " + std::to_string(body_index) + " is past the robot's " +
+                                                std::to_string(w.robotBodies) + " bodies");
+        *out = toPose(w.bodies[body_index].pose);
+    });
+}
+
+kpmp_status kpmp_solution_step_torques(const kpmp_solution *solution, size_t step_index, double *out,
+                                       size_t capacity, size_t *count)
+{
+    return guard([&] {
+        require(solution, "solution");
+        require(count, "count");
+        const auto &steps = solution->rep.steps;
+        if (step_index >= steps.size())
+            throw kpmp::Error(KPMP_E_INDEX, "step_index: " + std::to_string(step_index) + " is past the last step (" +
+                                                std::to_string(steps.size()) + " steps)");
+        const std::vector<double> &t = steps[step_index].actuation.torques;
+        *count = t.size();
+        if (capacity > 0)
+            require(out, "out");
+        for (std::size_t i = 0; i < std::min(capacity, t.size()); ++i)
+            out[i] = t[i];
     });
 }
 
@@ -370,8 +409,8 @@ kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index,
             throw kpmp::Error(KPMP_E_INDEX, "step_index: " + std::to_string(step_index) + " is past the last step (" +
                                                 std::to_string(steps.size()) + " steps)");
         const kpmp::StepRecord &r = steps[step_index];
-        out->force_x = r.force.x;
-        out->force_y = r.force.y;
+        out->force_x = r.actuation.force.x;
+        out->force_y = r.actuation.force.y;
         out->duration_s = r.duration;
         out->range_min = r.kappa.range.min;
         out->range_max = r.kappa.range.max;

@@ -7,6 +7,11 @@ add_library(kpmp_core STATIC
   scene/shape.cpp
   physics/scene_geometry.cpp
   physics/physics_world.cpp
+  robot/robot_model.cpp
+  robot/disc_robot.cpp
+  robot/car_robot.cpp
+  robot/arm_kinematics.cpp
+  robot/arm_robot.cpp
   knowledge/ontology.cpp
   knowledge/ontology_merge.cpp
   knowledge/manipulation_knowledge.cpp

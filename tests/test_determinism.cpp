@@ -26,8 +26,8 @@ namespace
     void setControl(oc::Control *c, double direction, double magnitude)
     {
         double *u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
-        u[kControlDirection] = direction;
-        u[kControlMagnitude] = magnitude;
+        u[0] = direction;  // the disc robot: direction, then normalised magnitude
+        u[1] = magnitude;
     }
 
     void run(kpmp_mode mode)

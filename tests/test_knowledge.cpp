@@ -98,7 +98,7 @@ namespace
         // The bottom face (0.2 m below the centre), reaching 0.42 m out.
         const MRegion &bottom = box.regions[0];
         assert_true(std::fabs(bottom.normal.y + 1.0) < 1e-12);
-        assert_true(std::fabs(bottom.polygon[1].y - (-0.2 - 0.42)) < 1e-12);
+        assert_true(std::fabs(bottom.polygon[1].y - (-0.2 - 0.42)) < 1e-6);  // Box2D keeps the radius in float
 
         Fixture c(scene("constrained", R"(, "axis": "x")"));
         const ObjectKnowledge &co = c.ls->knowledge.objects[0];

@@ -74,6 +74,11 @@ typedef struct kpmp_step_info {
     kpmp_location location; int contact_object; double power;
 } kpmp_step_info;
 kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index, kpmp_step_info *out);
+size_t kpmp_solution_robot_body_count(const kpmp_solution *solution);
+kpmp_status kpmp_solution_robot_body_pose(const kpmp_solution *solution, size_t state_index, size_t body_index,
+                                          kpmp_pose *out);
+kpmp_status kpmp_solution_step_torques(const kpmp_solution *solution, size_t step_index, double *out,
+                                       size_t capacity, size_t *count);
 kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include_path, char **out);
 void kpmp_solution_destroy(kpmp_solution *solution);
 ]]

@@ -213,9 +213,17 @@ KPMP_API kpmp_status kpmp_solution_robot_pose(const kpmp_solution *solution, siz
 KPMP_API kpmp_status kpmp_solution_object_pose(const kpmp_solution *solution, size_t state_index,
                                                size_t object_index, kpmp_pose *out);
 
+/** Bodies of the robot: 1 for a disc; 5 for a car (chassis, then front left,
+ *  front right, rear left, rear right tyre); links + 1 for an arm (the links
+ *  from the base out, then the end effector). kpmp_solution_robot_pose()
+ *  gives the tool: the disc, the chassis, the end effector. */
+KPMP_API size_t kpmp_solution_robot_body_count(const kpmp_solution *solution);
+KPMP_API kpmp_status kpmp_solution_robot_body_pose(const kpmp_solution *solution, size_t state_index,
+                                                   size_t body_index, kpmp_pose *out);
+
 typedef struct kpmp_step_info {
     size_t struct_size;     /**< set to sizeof(kpmp_step_info) before the call */
-    double force_x, force_y; /**< force applied during the step, N */
+    double force_x, force_y; /**< the tool's force during the step, N (a car's: its drive as a push along its heading) */
     double duration_s;
     double range_min, range_max; /**< control range in force for this step, N */
     kpmp_location location; /**< where the reasoning placed the robot */
@@ -225,6 +233,11 @@ typedef struct kpmp_step_info {
 
 KPMP_API kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index,
                                         kpmp_step_info *out);
+/** The torques of a step (car: drive torque per tyre in body order, then the
+ *  steering torque; arm: one per joint; disc: none). Writes at most
+ *  `capacity` values to `out` and the number there are to `*count`. */
+KPMP_API kpmp_status kpmp_solution_step_torques(const kpmp_solution *solution, size_t step_index, double *out,
+                                                size_t capacity, size_t *count);
 /** The whole solution (metrics, and the path per step) as JSON. */
 KPMP_API kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include_path, char **out);
 KPMP_API void kpmp_solution_destroy(kpmp_solution *solution);

@@ -98,17 +98,17 @@ namespace kpmp
         }
     }  // namespace
 
-    ManipulationKnowledge inferManipulationKnowledge(const Scene &scene)
+    ManipulationKnowledge inferManipulationKnowledge(const Scene &scene, double toolRadius)
     {
         ManipulationKnowledge km;
         km.ontology = scene.ontologyPath;
         km.alpha = scene.reasoning.alpha;
         const double contact = scene.physics.contactTolerance;
-        // Deep enough to hold the robot touching the face, with room to approach.
-        km.regionDepth = isUnset(scene.reasoning.regionDepth) ? 2.0 * scene.robot.radius + 2.0 * contact
+        // Deep enough to hold the tool touching the face, with room to approach.
+        km.regionDepth = isUnset(scene.reasoning.regionDepth) ? 2.0 * toolRadius + 2.0 * contact
                                                               : scene.reasoning.regionDepth;
         const Robot &r = scene.robot;
-        km.robot = {r.forceMin, r.forceMax, r.maxForce, r.maxSpeed, r.mass, r.radius};
+        km.robot = {r.forceMin, r.forceMax, r.maxForce, r.maxSpeed, isUnset(r.mass) ? 0.0 : r.mass, toolRadius};
 
         for (const MovableObject &m : scene.movable)
         {
@@ -210,14 +210,28 @@ namespace kpmp
         for (const FixedObject &f : scene.fixed)
             fixed.push_back(f.name);
         const RobotKnowledge &r = km.robot;
+        json kinematic = json::object();
+        if (scene.robot.type == RobotType::Arm)
+        {
+            json limits = json::array();
+            for (const ArmLink &l : scene.robot.arm.links)
+                limits.push_back({l.lower, l.upper});
+            kinematic["joint_limits"] = limits;
+            kinematic["max_joint_speed"] = scene.robot.arm.maxJointSpeed;
+        }
+        if (scene.robot.type == RobotType::Car)
+            kinematic["max_steer_angle"] = scene.robot.car.maxSteerAngle;
         json doc = {{"scene", scene.name},
                     {"ontology", km.ontology},
                     {"robot",
                      {{"name", scene.robot.name},
                       {"dynamic", {{"force_range", {r.forceMin, r.forceMax}}, {"max_force", r.maxForce}, {"max_speed", r.maxSpeed}}},
+                      {"type", scene.robot.type == RobotType::Car   ? "car"
+                               : scene.robot.type == RobotType::Arm ? "arm"
+                                                                    : "disc"},
                       {"mass", r.mass},
-                      {"radius", r.radius},
-                      {"kinematic", json::object()}}},
+                      {"tool_radius", r.radius},
+                      {"kinematic", kinematic}}},
                     {"reasoning", {{"alpha", km.alpha}, {"region_depth", km.regionDepth}}},
                     {"objects", objects},
                     {"fixed", fixed},

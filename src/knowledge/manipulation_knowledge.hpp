@@ -57,7 +57,8 @@ namespace kpmp
 
     /// Infers K_M from a complete, validated scene (its values already merged
     /// with the ontology's).
-    ManipulationKnowledge inferManipulationKnowledge(const Scene &scene);
+    /// `toolRadius` is the bounding radius of the robot's tool (disc, chassis, end effector).
+    ManipulationKnowledge inferManipulationKnowledge(const Scene &scene, double toolRadius);
 
     class Reasoner;
     struct WorldState;

@@ -194,11 +194,23 @@ namespace kpmp
                 m.axis = axis;
         }
 
+        /// For a value only some robots need: merged when either side gives it.
+        void mergeOptional(double &sceneValue, double ontologyValue, const std::string &scenePath,
+                           const Individual &ind, const std::string &property)
+        {
+            if (!isUnset(ontologyValue) || !isUnset(sceneValue))
+                merge(sceneValue, ontologyValue, scenePath, ind, property);
+        }
+
         void completeRobot(Robot &r, const Ontology &o, const Individual &ind)
         {
-            merge(r.mass, ind.number("hasMass"), "robot.mass", ind, "hasMass");
-            merge(r.groundFriction, ind.number("hasFriction"), "robot.ground_friction", ind, "hasFriction");
-            merge(r.radius, ind.number("hasRadius"), "robot.radius", ind, "hasRadius");
+            // What each kind needs: a disc its size, mass and floor friction; a car its mass.
+            const bool disc = r.type == RobotType::Disc;
+            (disc || r.type == RobotType::Car ? merge : mergeOptional)(r.mass, ind.number("hasMass"), "robot.mass", ind,
+                                                                      "hasMass");
+            (disc ? merge : mergeOptional)(r.groundFriction, ind.number("hasFriction"), "robot.ground_friction", ind,
+                                           "hasFriction");
+            (disc ? merge : mergeOptional)(r.radius, ind.number("hasRadius"), "robot.radius", ind, "hasRadius");
             const std::string dyn = ind.link("hasDynamicProperties");
             if (dyn.empty())
                 throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + ind.name() +
@@ -208,9 +220,7 @@ namespace kpmp
             merge(r.forceMax, d.number("hasForceRangeMax"), "robot.force_range[1]", d, "hasForceRangeMax");
             merge(r.maxForce, d.number("hasMaxForce"), "robot.max_force", d, "hasMaxForce");
             merge(r.maxSpeed, d.number("hasMaxSpeed"), "robot.max_speed", d, "hasMaxSpeed");
-            const double damping = d.number("hasLinearDamping");
-            if (!isUnset(damping) || !isUnset(r.linearDamping))
-                merge(r.linearDamping, damping, "robot.linear_damping", d, "hasLinearDamping");
+            mergeOptional(r.linearDamping, d.number("hasLinearDamping"), "robot.linear_damping", d, "hasLinearDamping");
         }
     }  // namespace
 

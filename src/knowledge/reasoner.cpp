@@ -53,7 +53,7 @@ namespace kpmp
 
     double Reasoner::robotGap(const WorldState &state, std::size_t object, double cutoff) const
     {
-        return SceneGeometry::distance(geometry_.robotShape(), state.robot().pose, scene_.robot.radius,
+        return SceneGeometry::distance(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
                                        geometry_.movableShape(object), state.object(object).pose,
                                        geometry_.movableRadius(object), cutoff);
     }

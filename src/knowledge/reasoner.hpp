@@ -9,17 +9,13 @@
 
 #include <box2d/box2d.h>
 
+#include "core/control_range.hpp"
 #include "knowledge/manipulation_knowledge.hpp"
 #include "physics/scene_geometry.hpp"
 #include "physics/world_state.hpp"
 
 namespace kpmp
 {
-    struct ControlRange
-    {
-        double min = 0.0, max = 0.0;  ///< force magnitude, N
-    };
-
     /// Instantiated knowledge kappa for one state.
     struct Kappa
     {

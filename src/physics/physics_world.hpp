@@ -4,7 +4,7 @@
 // impulses, joint impulses and a broad-phase shape from its history, so it is
 // not reproducible; a world built from scratch is, bit for bit, and costs less
 // than one step. Gravity is zero; floor friction is a b2FrictionJoint from a
-// static ground body to every dynamic body (max force mu*m*g).
+// static ground body to every object (and to the disc robot).
 #include <vector>
 
 #include <box2d/box2d.h>
@@ -22,22 +22,23 @@ namespace kpmp
         PhysicsWorld(const PhysicsWorld &) = delete;
         PhysicsWorld &operator=(const PhysicsWorld &) = delete;
 
-        /// Steps `steps` times with `force` (N, world frame) on the robot's
-        /// centre. Stops early, returning false, on the first step after which
-        /// the robot touches a fixed object: such a state is invalid, and the
-        /// validity checker, which sees only the end state, must not miss it.
-        bool run(Vec2 force, int steps);
+        /// Steps `steps` times with the robot actuated by `a`. Stops early,
+        /// returning false, on the first step after which a robot body touches
+        /// a fixed object: such a state is invalid, and the validity checker,
+        /// which sees only the end state, must not miss it.
+        bool run(const Actuation &a, int steps);
 
         void read(WorldState &out) const;
 
     private:
-        void addDynamicBody(const b2Shape &shape, const BodyState &s, double mass, double groundFriction,
-                            double surfaceFriction, double linearDamping, bool fixedRotation);
+        void addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m);
         bool robotTouchesFixed() const;
 
         const Scene &scene_;
+        const RobotModel &robot_;
         b2World world_;
         b2Body *ground_ = nullptr;
-        std::vector<b2Body *> bodies_;  // 0: robot, 1 + i: movable object i
+        std::vector<b2Body *> bodies_;  // the robot's, then movable object i
+        std::size_t robotBodies_ = 0;
     };
 }  // namespace kpmp

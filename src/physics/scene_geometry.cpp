@@ -22,10 +22,8 @@ namespace kpmp
 
     SceneGeometry::SceneGeometry(const Scene &scene)
     {
-        Shape disc;
-        disc.type = ShapeType::Circle;
-        disc.radius = scene.robot.radius;
-        robot_ = makeB2Shape(disc);
+        robot_ = makeRobotModel(scene);
+        robotRadius_ = robot_->bodyRadius(robot_->toolBody());
         for (const FixedObject &f : scene.fixed)
         {
             fixed_.push_back(makeB2Shape(f.shape));

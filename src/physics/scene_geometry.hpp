@@ -8,6 +8,7 @@
 #include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
+#include "robot/robot_model.hpp"
 #include "scene/scene.hpp"
 
 namespace kpmp
@@ -25,9 +26,18 @@ namespace kpmp
     public:
         explicit SceneGeometry(const Scene &scene);
 
-        const b2Shape &robotShape() const
+        const RobotModel &robot() const
         {
             return *robot_;
+        }
+        /// The robot's tool: the body the reasoning and the validity checker look at.
+        const b2Shape &robotShape() const
+        {
+            return robot_->bodyShape(robot_->toolBody());
+        }
+        double robotRadius() const
+        {
+            return robotRadius_;
         }
         const b2Shape &fixedShape(std::size_t i) const
         {
@@ -52,7 +62,8 @@ namespace kpmp
                                double rb, double cutoff);
 
     private:
-        std::unique_ptr<b2Shape> robot_;
+        std::unique_ptr<RobotModel> robot_;
+        double robotRadius_;
         std::vector<std::unique_ptr<b2Shape>> fixed_, movable_;
         std::vector<double> fixedRadius_, movableRadius_;
     };

@@ -1,10 +1,10 @@
 #pragma once
 // The dynamic state of every body that moves, independent of OMPL and Box2D:
-// body 0 is the robot, body 1 + i is the scene's movable object i.
+// the robot's bodies first (robotBodies of them, `tool` among them), then the
+// scene's movable objects in file order.
 #include <vector>
 
 #include "core/geometry.hpp"
-#include "scene/scene.hpp"
 
 namespace kpmp
 {
@@ -17,26 +17,25 @@ namespace kpmp
     struct WorldState
     {
         std::vector<BodyState> bodies;
+        std::size_t robotBodies = 1;  ///< bodies the robot owns, at the front
+        std::size_t tool = 0;         ///< the robot body that may push objects
 
+        /// The robot's tool: the disc, the car's chassis, the arm's end effector.
         const BodyState &robot() const
         {
-            return bodies[0];
+            return bodies[tool];
         }
         const BodyState &object(std::size_t i) const
         {
-            return bodies[1 + i];
+            return bodies[robotBodies + i];
+        }
+        BodyState &object(std::size_t i)
+        {
+            return bodies[robotBodies + i];
+        }
+        std::size_t objectCount() const
+        {
+            return bodies.size() - robotBodies;
         }
     };
-
-    /// The scene's start: every body at rest at its initial pose.
-    inline WorldState startWorldState(const Scene &scene)
-    {
-        WorldState w;
-        w.bodies.assign(1 + scene.movable.size(), BodyState{});
-        w.bodies[0].pose = scene.robot.start;
-        w.bodies[0].pose.theta = 0.0;  // the disc robot does not rotate
-        for (std::size_t i = 0; i < scene.movable.size(); ++i)
-            w.bodies[1 + i].pose = scene.movable[i].pose;
-        return w;
-    }
 }  // namespace kpmp

@@ -1,5 +1,6 @@
 #include "planning/goal.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace kpmp
@@ -12,9 +13,17 @@ namespace kpmp
 
     double RobotGoal::distanceGoal(const ompl::base::State *state) const
     {
-        const Vec2 p = problem_.space().robotPosition(state);
-        const Vec2 g = problem_.scene().goal.position;
-        return std::hypot(p.x - g.x, p.y - g.y);
+        thread_local WorldState w;
+        problem_.space().read(state, w);
+        const kpmp::Goal &goal = problem_.scene().goal;
+        const Pose &tool = w.robot().pose;
+        const double d = std::hypot(tool.x - goal.position.x, tool.y - goal.position.y);
+        if (std::isnan(goal.heading))
+            return d;
+        // Scaled so that the distance is within the tolerance exactly when the
+        // position and the heading both are.
+        const double headingError = std::fabs(std::remainder(tool.theta - goal.heading, 2.0 * M_PI));
+        return std::max(d, goal.tolerance * headingError / goal.headingTolerance);
     }
 
     void RobotGoal::sampleGoal(ompl::base::State *state) const
@@ -24,9 +33,10 @@ namespace kpmp
         const kpmp::Goal &goal = problem_.scene().goal;
         const double r = goal.tolerance * std::sqrt(rng_.uniform01());
         const double a = rng_.uniformReal(-M_PI, M_PI);
-        w.bodies[0].pose.x = goal.position.x + r * std::cos(a);
-        w.bodies[0].pose.y = goal.position.y + r * std::sin(a);
-        w.bodies[0].vx = w.bodies[0].vy = 0.0;
+        problem_.robot().placeTool(w, {goal.position.x + r * std::cos(a), goal.position.y + r * std::sin(a)},
+                                   std::isnan(goal.heading) ? goal.heading
+                                                            : goal.heading + rng_.uniformReal(-1.0, 1.0) *
+                                                                                 goal.headingTolerance);
         problem_.space().write(w, state);
         si_->enforceBounds(state);
     }

@@ -41,15 +41,24 @@ namespace kpmp
 
         void checkStartOverlaps(const Scene &s, const SceneGeometry &g)
         {
-            const Pose &robot = s.robot.start;
-            for (std::size_t f = 0; f < s.fixed.size(); ++f)
-                if (coreGap(g.robotShape(), robot, g.fixedShape(f), s.fixed[f].pose) < 0.0)
-                    throw sceneError("robot.start", "the robot overlaps fixed object '" + s.fixed[f].name + "'");
+            const RobotModel &robot = g.robot();
+            const WorldState start = startWorldState(s, robot);
+            const char *where = s.robot.type == RobotType::Arm ? "robot.links" : "robot.start";
+            for (std::size_t b = 0; b < robot.bodyCount(); ++b)
+            {
+                if (!robot.bodyCollides(b))
+                    continue;
+                const Pose &pose = start.bodies[b].pose;
+                for (std::size_t f = 0; f < s.fixed.size(); ++f)
+                    if (coreGap(robot.bodyShape(b), pose, g.fixedShape(f), s.fixed[f].pose) < 0.0)
+                        throw sceneError(where, "the robot overlaps fixed object '" + s.fixed[f].name + "'");
+                for (std::size_t i = 0; i < s.movable.size(); ++i)
+                    if (coreGap(robot.bodyShape(b), pose, g.movableShape(i), s.movable[i].pose) < 0.0)
+                        throw sceneError(where, "the robot overlaps '" + s.movable[i].name + "'");
+            }
             for (std::size_t i = 0; i < s.movable.size(); ++i)
             {
                 const std::string path = "movable[" + std::to_string(i) + "].pose";
-                if (coreGap(g.robotShape(), robot, g.movableShape(i), s.movable[i].pose) < 0.0)
-                    throw sceneError("robot.start", "the robot overlaps '" + s.movable[i].name + "'");
                 for (std::size_t f = 0; f < s.fixed.size(); ++f)
                     if (coreGap(g.movableShape(i), s.movable[i].pose, g.fixedShape(f), s.fixed[f].pose) < 0.0)
                         throw sceneError(path, "'" + s.movable[i].name + "' overlaps fixed object '" + s.fixed[f].name + "'");
@@ -70,7 +79,7 @@ namespace kpmp
         validateScene(loaded->scene);
         loaded->geometry = std::make_unique<SceneGeometry>(loaded->scene);
         checkStartOverlaps(loaded->scene, *loaded->geometry);
-        loaded->knowledge = inferManipulationKnowledge(loaded->scene);
+        loaded->knowledge = inferManipulationKnowledge(loaded->scene, loaded->geometry->robotRadius());
         return loaded;
     }
 

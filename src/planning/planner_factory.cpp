@@ -1,6 +1,7 @@
 #include "planning/planner_factory.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <ompl/control/planners/est/EST.h>
 #include <ompl/control/planners/kpiece/KPIECE1.h>
@@ -33,7 +34,7 @@ namespace kpmp
             }
             void project(const ob::State *s, std::vector<double> &coord) const override
             {
-                const Vec2 p = space_.robotPosition(s);
+                const Vec2 p = space_.toolPosition(s);
                 coord.assign({p.x, p.y});
             }
             void sampleFullState(const ob::StateSamplerPtr &sampler, const std::vector<double> &coord,
@@ -42,8 +43,7 @@ namespace kpmp
                 sampler->sampleUniform(s);
                 WorldState w;
                 space_.read(s, w);
-                w.bodies[0].pose.x = coord[0];
-                w.bodies[0].pose.y = coord[1];
+                space_.robot().placeTool(w, {coord[0], coord[1]}, std::nan(""));
                 space_.write(w, s);
             }
 

@@ -168,7 +168,8 @@ namespace kpmp
             for (std::size_t i = 0; i < path.getControlCount(); ++i)
             {
                 const double *u = path.getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
-                sol.segments.push_back({u[kControlDirection], u[kControlMagnitude],
+                const unsigned dims = problem.robot().controlDimension();
+                sol.segments.push_back({std::vector<double>(u, u + dims),
                                         static_cast<unsigned>(std::lround(path.getControlDuration(i) / dt))});
                 WorldState w;
                 problem.space().read(path.getState(i + 1), w);

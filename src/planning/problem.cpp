@@ -30,19 +30,14 @@ namespace kpmp
             heaviest = std::max(heaviest, m.groundFriction * m.mass * scene.physics.gravity);
         plainRange_ = {scene.robot.forceMin, std::min(scene.robot.maxForce, scene.robot.forceMax + heaviest)};
 
-        space_ = std::make_shared<PushStateSpace>(scene);
+        space_ = std::make_shared<PushStateSpace>(scene, geometry.robot());
         std::shared_ptr<SeedSequence> seeds = seeds_;
         space_->setStateSamplerAllocator([seeds](const ob::StateSpace *s) -> ob::StateSamplerPtr {
             return std::make_shared<SeededStateSampler>(s, seeds->next());
         });
 
-        auto controls = std::make_shared<oc::RealVectorControlSpace>(space_, 2);
-        ob::RealVectorBounds cb(2);
-        cb.setLow(kControlDirection, -M_PI);
-        cb.setHigh(kControlDirection, M_PI);
-        cb.setLow(kControlMagnitude, 0.0);
-        cb.setHigh(kControlMagnitude, 1.0);
-        controls->setBounds(cb);
+        auto controls = std::make_shared<oc::RealVectorControlSpace>(space_, geometry.robot().controlDimension());
+        controls->setBounds(geometry.robot().controlBounds());
         controls->setControlSamplerAllocator([seeds](const oc::ControlSpace *cs) -> oc::ControlSamplerPtr {
             return std::make_shared<SeededControlSampler>(cs, seeds->next());
         });
@@ -57,7 +52,7 @@ namespace kpmp
 
     void Problem::startState(WorldState &out) const
     {
-        out = startWorldState(scene_);
+        out = startWorldState(scene_, geometry_.robot());
     }
 
     ob::ProblemDefinitionPtr Problem::makeProblemDefinition() const
@@ -85,7 +80,7 @@ namespace kpmp
             d.kappa.location = KPMP_LOCATION_PLAIN;
             d.kappa.range = plainRange_;
         }
-        d.force = forceFromControl(d.kappa.range, u[kControlDirection], std::clamp(u[kControlMagnitude], 0.0, 1.0));
+        d.actuation = geometry_.robot().actuation(from, d.kappa.range, u);
         return d;
     }
 }  // namespace kpmp

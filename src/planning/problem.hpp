@@ -10,12 +10,24 @@
 
 #include "knowledge/reasoner.hpp"
 #include "physics/scene_geometry.hpp"
-#include "planning/control_mapping.hpp"
 #include "planning/push_state_space.hpp"
 #include "planning/seeded_samplers.hpp"
 
 namespace kpmp
 {
+    /// What one propagation step applies, and why. Every OMPL control planner
+    /// samples controls differently (KPIECE1 sampleNext, RRT/EST/PDST/SyclopRRT
+    /// sampleTo, SyclopEST sample(c, state), SST sample(c) with no state at
+    /// all), so the state-dependent range cannot live in a sampler. Instead a
+    /// control is normalised, and the propagator maps it into the range the
+    /// reasoning process gives for the state being propagated: every planner
+    /// thereby gets the kappa range.
+    struct StepDecision
+    {
+        Actuation actuation;
+        Kappa kappa;  ///< location class and range in force
+    };
+
     class Problem
     {
     public:
@@ -42,6 +54,10 @@ namespace kpmp
         const SceneGeometry &geometry() const
         {
             return geometry_;
+        }
+        const RobotModel &robot() const
+        {
+            return geometry_.robot();
         }
         const Reasoner &reasoner() const
         {

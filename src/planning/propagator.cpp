@@ -16,7 +16,7 @@ namespace kpmp
         const Physics &p = problem_.scene().physics;
         const int steps = static_cast<int>(std::lround(duration / p.timeStep));
         PhysicsWorld world(problem_.scene(), problem_.geometry(), scratch);
-        world.run(d.force, steps);
+        world.run(d.actuation, steps);
         world.read(scratch);
         space.write(scratch, result);
         problem_.countPropagation();

@@ -1,15 +1,16 @@
 #pragma once
-// The OMPL state space of a pushing problem: for every moving body (robot
-// first, then each movable object) an SE(2) pose and a 3-vector of linear and
-// angular velocity. The default projection is the robot's position, with cell
-// sizes set so that StateSpace::setup() cannot swap in a random projection.
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/base/StateSpace.h>
-
+// The OMPL state space of a pushing problem: the robot's part (its model's
+// subspaces: a disc's or car's body poses and velocities, an arm's joint
+// angles and speeds), then for every movable object an SE(2) pose and a
+// 3-vector of linear and angular velocity. The default projection is the
+// position of the robot's tool, with cell sizes set so that
+// StateSpace::setup() cannot swap in a random projection.
 #include <atomic>
 
+#include <ompl/base/StateSpace.h>
+
 #include "physics/world_state.hpp"
+#include "robot/robot_model.hpp"
 #include "scene/scene.hpp"
 
 namespace kpmp
@@ -17,19 +18,16 @@ namespace kpmp
     class PushStateSpace : public ompl::base::CompoundStateSpace
     {
     public:
-        explicit PushStateSpace(const Scene &scene);
+        PushStateSpace(const Scene &scene, const RobotModel &robot);
 
-        std::size_t bodyCount() const
-        {
-            return bodies_;
-        }
         void read(const ompl::base::State *state, WorldState &out) const;
         void write(const WorldState &in, ompl::base::State *state) const;
-        Vec2 robotPosition(const ompl::base::State *state) const;
-        /// Cell size of the robot-position projection, m.
-        double projectionCellSize() const
+        /// Where the robot's tool is (the projection KPIECE1, EST and PDST
+        /// discretise and SyCLoP decomposes).
+        Vec2 toolPosition(const ompl::base::State *state) const;
+        const RobotModel &robot() const
         {
-            return cellSize_;
+            return robot_;
         }
 
         void registerProjections() override;
@@ -43,18 +41,16 @@ namespace kpmp
         }
 
     private:
-        const ompl::base::SE2StateSpace::StateType &pose(const ompl::base::State *s, std::size_t body) const;
-        std::size_t bodies_;
+        const RobotModel &robot_;
+        std::size_t objects_;
         double cellSize_;
         mutable std::atomic<std::size_t> live_{0};
     };
 
-    /// Robot (x, y): the projection KPIECE1, EST and PDST discretise and
-    /// SyCLoP decomposes.
-    class RobotPositionProjection : public ompl::base::ProjectionEvaluator
+    class ToolPositionProjection : public ompl::base::ProjectionEvaluator
     {
     public:
-        RobotPositionProjection(const PushStateSpace *space, double cellSize);
+        ToolPositionProjection(const PushStateSpace *space, double cellSize);
         unsigned int getDimension() const override
         {
             return 2;

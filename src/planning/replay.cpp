@@ -29,21 +29,19 @@ namespace kpmp
         for (const Segment &seg : segments)
         {
             double *u = control->as<oc::RealVectorControlSpace::ControlType>()->values;
-            u[kControlDirection] = seg.direction;
-            u[kControlMagnitude] = seg.magnitude;
+            std::copy(seg.control.begin(), seg.control.end(), u);
             for (unsigned k = 0; k < seg.steps; ++k)
             {
                 const WorldState &before = r.states.back();
                 StepRecord rec;
                 const StepDecision d = problem.decide(before, control);
-                rec.force = d.force;
+                rec.actuation = d.actuation;
                 rec.kappa = d.kappa;
                 rec.duration = dt;
                 si->getStatePropagator()->propagate(from, control, dt, to);
                 problem.space().read(to, w);
-                const Vec2 disp{w.robot().pose.x - before.robot().pose.x, w.robot().pose.y - before.robot().pose.y};
-                rec.work = dot(rec.force, disp);
-                rec.power = stepPower(rec.force, disp, dt);
+                rec.power = problem.robot().stepPower(before, w, d.actuation, dt);
+                rec.work = rec.power * dt;
                 r.steps.push_back(rec);
                 r.states.push_back(w);
                 std::swap(from, to);

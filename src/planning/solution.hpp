@@ -7,12 +7,13 @@
 
 #include "knowledge/reasoner.hpp"
 #include "physics/world_state.hpp"
+#include "robot/robot_model.hpp"
 
 namespace kpmp
 {
     struct StepRecord
     {
-        Vec2 force;          ///< N
+        Actuation actuation;  ///< the tool force (disc, arm) and torques (car, arm)
         double duration = 0.0;  ///< s
         Kappa kappa;         ///< the reasoning's verdict at the step's start
         double power = 0.0;  ///< f.d / dt, W
@@ -21,7 +22,7 @@ namespace kpmp
 
     struct Segment  ///< one control of the path, held for `steps` propagation steps
     {
-        double direction = 0.0, magnitude = 0.0;
+        std::vector<double> control;  ///< normalised, as the robot model reads it
         unsigned steps = 0;
     };
 
@@ -42,12 +43,6 @@ namespace kpmp
         std::vector<StepRecord> steps;
         std::vector<std::string> objectNames;
     };
-
-    /// Power of one step (paper, eq. power): f.d / dt.
-    inline double stepPower(Vec2 force, Vec2 displacement, double dt)
-    {
-        return dot(force, displacement) / dt;
-    }
 
     std::string solutionToJson(const Solution &s, bool includePath);
 }  // namespace kpmp

@@ -53,19 +53,25 @@ namespace kpmp
         {
             json controls = json::array();
             for (const Segment &g : s.segments)
-                controls.push_back({{"direction", g.direction}, {"magnitude", g.magnitude}, {"steps", g.steps}});
+                controls.push_back({{"control", g.control}, {"steps", g.steps}});
             json path = json::array();
             for (std::size_t i = 0; i < s.states.size(); ++i)
             {
                 const WorldState &w = s.states[i];
                 json objects = json::object();
-                for (std::size_t o = 0; o + 1 < w.bodies.size(); ++o)
+                for (std::size_t o = 0; o < w.objectCount(); ++o)
                     objects[s.objectNames[o]] = poseJson(w.object(o).pose);
-                json entry = {{"t", 0.0}, {"robot", poseJson(w.robot().pose)}, {"objects", objects}};
+                json bodies = json::array();
+                for (std::size_t b = 0; b < w.robotBodies; ++b)
+                    bodies.push_back(poseJson(w.bodies[b].pose));
+                json entry = {{"t", 0.0}, {"robot", poseJson(w.robot().pose)}, {"robot_bodies", bodies},
+                              {"objects", objects}};
                 if (i < s.steps.size())
                 {
                     const StepRecord &r = s.steps[i];
-                    entry["force"] = {r.force.x, r.force.y};
+                    entry["force"] = {r.actuation.force.x, r.actuation.force.y};
+                    if (!r.actuation.torques.empty())
+                        entry["torques"] = r.actuation.torques;
                     entry["location"] = locationName(r.kappa.location);
                     entry["range"] = {r.kappa.range.min, r.kappa.range.max};
                     entry["contact"] = r.kappa.contactObject >= 0 ? json(s.objectNames[r.kappa.contactObject]) : json();

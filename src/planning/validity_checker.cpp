@@ -18,14 +18,28 @@ namespace kpmp
         const Scene &scene = problem_.scene();
         const SceneGeometry &g = problem_.geometry();
         const double tolerance = scene.physics.contactTolerance;
-        const BodyState &robot = s.robot();
-        if (std::hypot(robot.vx, robot.vy) > scene.robot.maxSpeed)
-            return "the robot is faster than robot.max_speed";
-        for (std::size_t f = 0; f < scene.fixed.size(); ++f)
-            if (SceneGeometry::distance(g.robotShape(), robot.pose, scene.robot.radius, g.fixedShape(f),
-                                        scene.fixed[f].pose, g.fixedRadius(f), tolerance) <= tolerance)
-                return "the robot touches fixed object '" + scene.fixed[f].name + "'";
+        const RobotModel &robot = g.robot();
+        const char *limit = robot.violatesLimits(s);
+        if (*limit)
+            return limit;
         const bool kappa = problem_.mode() == KPMP_MODE_KAPPA;
+        for (std::size_t b = 0; b < robot.bodyCount(); ++b)
+        {
+            if (!robot.bodyCollides(b))
+                continue;
+            const Pose &pose = s.bodies[b].pose;
+            const double radius = robot.bodyRadius(b);
+            for (std::size_t f = 0; f < scene.fixed.size(); ++f)
+                if (SceneGeometry::distance(robot.bodyShape(b), pose, radius, g.fixedShape(f), scene.fixed[f].pose,
+                                            g.fixedRadius(f), tolerance) <= tolerance)
+                    return "the robot touches fixed object '" + scene.fixed[f].name + "'";
+            // Only the tool may touch objects: no arm link other than the end effector.
+            if (kappa && b != robot.toolBody())
+                for (std::size_t i = 0; i < scene.movable.size(); ++i)
+                    if (SceneGeometry::distance(robot.bodyShape(b), pose, radius, g.movableShape(i), s.object(i).pose,
+                                                g.movableRadius(i), tolerance) <= tolerance)
+                        return "a robot link other than the end effector touches '" + scene.movable[i].name + "'";
+        }
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
             const Pose &p = s.object(i).pose;

@@ -112,9 +112,13 @@ namespace kpmp
         }
 
         const Robot &r = s.robot;
-        requireRange(r.radius, 0.5 * limits::kMinSize, 0.5 * limits::kMaxSize, "robot.radius");
-        requireRange(r.mass, 1e-3, limits::kMaxMass, "robot.mass");
-        requireRange(r.groundFriction, 0.0, limits::kMaxFriction, "robot.ground_friction");
+        if (r.type == RobotType::Disc)
+        {
+            requireRange(r.radius, 0.5 * limits::kMinSize, 0.5 * limits::kMaxSize, "robot.radius");
+            requireRange(r.groundFriction, 0.0, limits::kMaxFriction, "robot.ground_friction");
+        }
+        if (r.type != RobotType::Arm)
+            requireRange(r.mass, 1e-3, limits::kMaxMass, "robot.mass");
         requireRange(r.maxForce, 1e-6, limits::kMaxForce, "robot.max_force");
         requireRange(r.forceMin, 0.0, r.maxForce, "robot.force_range[0]");
         requireRange(r.forceMax, 0.0, r.maxForce, "robot.force_range[1]");
@@ -123,7 +127,7 @@ namespace kpmp
         requireRange(r.maxSpeed, 1e-3, s.physics.maxLinearSpeed, "robot.max_speed");
         if (!isUnset(r.linearDamping))
             requireRange(r.linearDamping, 0.0, 100.0, "robot.linear_damping");
-        checkInside(ws, {r.start.x, r.start.y}, "robot.start");
+        checkInside(ws, {r.start.x, r.start.y}, r.type == RobotType::Arm ? "robot.base" : "robot.start");
         checkInside(ws, s.goal.position, "goal.position");
         if (!isUnset(s.reasoning.regionDepth))
             requireRange(s.reasoning.regionDepth, limits::kMinSize, limits::kMaxSize, "reasoning.region_depth");

@@ -79,6 +79,10 @@ FUNCTIONS = {
     "kpmp_solution_robot_pose": ([_p, ctypes.c_size_t, ctypes.POINTER(Pose)], _status, True),
     "kpmp_solution_object_pose": ([_p, ctypes.c_size_t, ctypes.c_size_t, ctypes.POINTER(Pose)], _status, True),
     "kpmp_solution_step": ([_p, ctypes.c_size_t, ctypes.POINTER(StepInfo)], _status, True),
+    "kpmp_solution_robot_body_count": ([_p], ctypes.c_size_t, False),
+    "kpmp_solution_robot_body_pose": ([_p, ctypes.c_size_t, ctypes.c_size_t, ctypes.POINTER(Pose)], _status, True),
+    "kpmp_solution_step_torques": ([_p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_double), ctypes.c_size_t,
+                                    ctypes.POINTER(ctypes.c_size_t)], _status, True),
     "kpmp_solution_json": ([_p, ctypes.c_int, _out_str], _status, True),
     "kpmp_solution_destroy": ([_p], None, False),
 }

@@ -1,0 +1,239 @@
+#include "robot/arm_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+namespace ob = ompl::base;
+
+namespace kpmp
+{
+    namespace
+    {
+        constexpr double kAngleWeight = 1.0, kSpeedWeight = 0.1;
+        constexpr unsigned kDirection = 0, kMagnitude = 1, kMoment = 2;
+        constexpr int kIkIterations = 100;
+        constexpr double kIkDamping = 0.05;
+
+        b2PolygonShape box(double length, double width, Vec2 centre)
+        {
+            b2PolygonShape s;
+            s.SetAsBox(static_cast<float>(0.5 * length), static_cast<float>(0.5 * width),
+                       b2Vec2(static_cast<float>(centre.x), static_cast<float>(centre.y)), 0.0f);
+            return s;
+        }
+    }  // namespace
+
+    ArmRobot::ArmRobot(const Scene &scene) : RobotModel(scene), kinematics_(scene.robot.arm)
+    {
+        const ArmSpec &a = scene.robot.arm;
+        for (const ArmLink &l : a.links)
+            links_.push_back(box(l.length, l.width, {0.0, 0.0}));
+        effector_ = box(a.effectorLength, a.effectorWidth, {0.0, 0.0});
+    }
+
+    void ArmRobot::joints(const WorldState &w, Eigen::VectorXd &q, Eigen::VectorXd &dq) const
+    {
+        const std::size_t n = links_.size();
+        q.resize(static_cast<Eigen::Index>(n));
+        dq.resize(static_cast<Eigen::Index>(n));
+        double theta = 0.0, omega = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const auto k = static_cast<Eigen::Index>(i);
+            q[k] = std::remainder(w.bodies[i].pose.theta - theta, 2.0 * M_PI);
+            dq[k] = w.bodies[i].w - omega;
+            theta = w.bodies[i].pose.theta;
+            omega = w.bodies[i].w;
+        }
+    }
+
+    void ArmRobot::setJoints(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, WorldState &w) const
+    {
+        std::vector<Pose> links;
+        Pose effector;
+        kinematics_.poses(q, links, effector);
+        double omega = 0.0;
+        for (std::size_t i = 0; i < links_.size(); ++i)
+        {
+            omega += dq[static_cast<Eigen::Index>(i)];
+            const Vec2 v = kinematics_.pointVelocity(q, dq, i, {links[i].x, links[i].y});
+            w.bodies[i] = {links[i], v.x, v.y, omega};
+        }
+        const Vec2 v = kinematics_.pointVelocity(q, dq, links_.size() - 1, {effector.x, effector.y});
+        w.bodies[links_.size()] = {effector, v.x, v.y, omega};
+    }
+
+    void ArmRobot::build(b2World &world, b2Body *, const WorldState &state, std::vector<b2Body *> &bodies) const
+    {
+        const ArmSpec &a = scene_.robot.arm;
+        b2BodyDef baseDef;
+        baseDef.position.Set(static_cast<float>(a.base.x), static_cast<float>(a.base.y));
+        b2Body *base = world.CreateBody(&baseDef);
+        b2Filter noSelfContact;
+        noSelfContact.groupIndex = -1;  // the arm's bodies never collide with each other
+        Eigen::VectorXd q, dq;
+        joints(state, q, dq);
+        const std::vector<Vec2> joints = kinematics_.jointPositions(q);
+        b2Body *previous = base;
+        for (std::size_t i = 0; i <= links_.size(); ++i)
+        {
+            const bool effector = i == links_.size();
+            b2Body *b = makeBody(world, bodyShape(i), state.bodies[i], effector ? a.effectorMass : a.links[i].mass, true,
+                                 false);
+            b->GetFixtureList()->SetFilterData(noSelfContact);
+            bodies.push_back(b);
+            const Vec2 anchor = joints[std::min(i, links_.size())];
+            if (effector)
+            {
+                b2WeldJointDef wd;
+                wd.Initialize(previous, b, b2Vec2(static_cast<float>(anchor.x), static_cast<float>(anchor.y)));
+                world.CreateJoint(&wd);
+                break;
+            }
+            b2RevoluteJointDef jd;
+            jd.Initialize(previous, b, b2Vec2(static_cast<float>(anchor.x), static_cast<float>(anchor.y)));
+            jd.referenceAngle = 0.0f;  // joint angle = link angle - previous link angle
+            jd.enableLimit = true;
+            jd.lowerAngle = static_cast<float>(a.links[i].lower);
+            jd.upperAngle = static_cast<float>(a.links[i].upper);
+            jd.enableMotor = true;  // at rest: the joint's friction
+            jd.motorSpeed = 0.0f;
+            jd.maxMotorTorque = static_cast<float>(a.jointFriction);
+            world.CreateJoint(&jd);
+            previous = b;
+        }
+    }
+
+    void ArmRobot::actuate(const std::vector<b2Body *> &bodies, const Actuation &a) const
+    {
+        // Joint j's motor turns link j and reacts on link j - 1 (the base takes the first reaction).
+        for (std::size_t j = 0; j < links_.size(); ++j)
+        {
+            const float tau = static_cast<float>(a.torques[j]);
+            bodies[j]->ApplyTorque(tau, true);
+            if (j > 0)
+                bodies[j - 1]->ApplyTorque(-tau, true);
+        }
+    }
+
+    void ArmRobot::addSubspaces(ob::CompoundStateSpace &space, const Scene &scene) const
+    {
+        const ArmSpec &a = scene.robot.arm;
+        const auto n = static_cast<unsigned>(a.links.size());
+        auto angles = std::make_shared<ob::RealVectorStateSpace>(n);
+        auto speeds = std::make_shared<ob::RealVectorStateSpace>(n);
+        ob::RealVectorBounds ab(n), sb(n);
+        for (unsigned i = 0; i < n; ++i)
+        {
+            ab.setLow(i, a.links[i].lower);
+            ab.setHigh(i, a.links[i].upper);
+        }
+        sb.setLow(-a.maxJointSpeed);
+        sb.setHigh(a.maxJointSpeed);
+        angles->setBounds(ab);
+        speeds->setBounds(sb);
+        space.addSubspace(angles, kAngleWeight);
+        space.addSubspace(speeds, kSpeedWeight);
+    }
+
+    void ArmRobot::read(const ob::CompoundState *state, WorldState &out) const
+    {
+        const auto n = static_cast<Eigen::Index>(links_.size());
+        const double *qv = state->as<ob::RealVectorStateSpace::StateType>(0)->values;
+        const double *dqv = state->as<ob::RealVectorStateSpace::StateType>(1)->values;
+        setJoints(Eigen::Map<const Eigen::VectorXd>(qv, n), Eigen::Map<const Eigen::VectorXd>(dqv, n), out);
+    }
+
+    void ArmRobot::write(const WorldState &in, ob::CompoundState *state) const
+    {
+        Eigen::VectorXd q, dq;
+        joints(in, q, dq);
+        double *qv = state->as<ob::RealVectorStateSpace::StateType>(0)->values;
+        double *dqv = state->as<ob::RealVectorStateSpace::StateType>(1)->values;
+        const ArmSpec &a = scene_.robot.arm;
+        for (std::size_t i = 0; i < links_.size(); ++i)
+        {
+            // Box2D's limits are soft: a joint a hair past its stop is at the stop.
+            qv[i] = std::clamp(q[static_cast<Eigen::Index>(i)], a.links[i].lower, a.links[i].upper);
+            dqv[i] = dq[static_cast<Eigen::Index>(i)];
+        }
+    }
+
+    void ArmRobot::start(WorldState &out) const
+    {
+        const auto n = static_cast<Eigen::Index>(links_.size());
+        Eigen::VectorXd q(n);
+        for (Eigen::Index i = 0; i < n; ++i)
+            q[i] = scene_.robot.arm.links[static_cast<std::size_t>(i)].start;
+        setJoints(q, Eigen::VectorXd::Zero(n), out);
+    }
+
+    void ArmRobot::placeTool(WorldState &w, Vec2 p, double heading) const
+    {
+        // Damped least squares, from where the arm is, within the joint limits.
+        Eigen::VectorXd q, dq;
+        joints(w, q, dq);
+        const ArmSpec &a = scene_.robot.arm;
+        const bool withHeading = !std::isnan(heading);
+        for (int it = 0; it < kIkIterations; ++it)
+        {
+            const Pose e = kinematics_.effector(q);
+            Eigen::Vector3d err(p.x - e.x, p.y - e.y, withHeading ? std::remainder(heading - e.theta, 2.0 * M_PI) : 0.0);
+            Eigen::MatrixXd j = kinematics_.jacobian(q);
+            if (!withHeading)
+                j.row(2).setZero();
+            const Eigen::Matrix3d jjt = j * j.transpose() + kIkDamping * kIkDamping * Eigen::Matrix3d::Identity();
+            q += j.transpose() * jjt.ldlt().solve(err);
+            for (std::size_t i = 0; i < links_.size(); ++i)
+                q[static_cast<Eigen::Index>(i)] = std::clamp(q[static_cast<Eigen::Index>(i)], a.links[i].lower, a.links[i].upper);
+        }
+        setJoints(q, Eigen::VectorXd::Zero(q.size()), w);
+    }
+
+    ob::RealVectorBounds ArmRobot::controlBounds() const
+    {
+        ob::RealVectorBounds b(3);
+        b.setLow(kDirection, -M_PI);
+        b.setHigh(kDirection, M_PI);
+        b.setLow(kMagnitude, 0.0);
+        b.setHigh(kMagnitude, 1.0);
+        b.setLow(kMoment, -1.0);
+        b.setHigh(kMoment, 1.0);
+        return b;
+    }
+
+    Actuation ArmRobot::actuation(const WorldState &state, const ControlRange &range, const double *u) const
+    {
+        const ArmSpec &arm = scene_.robot.arm;
+        Actuation a;
+        const double f = range.min + std::clamp(u[kMagnitude], 0.0, 1.0) * (range.max - range.min);
+        a.force = {f * std::cos(u[kDirection]), f * std::sin(u[kDirection])};
+        a.moment = std::clamp(u[kMoment], -1.0, 1.0) * arm.maxMoment;
+        Eigen::VectorXd q, dq;
+        joints(state, q, dq);
+        const Eigen::VectorXd tau = kinematics_.jacobian(q).transpose() * Eigen::Vector3d(a.force.x, a.force.y, a.moment);
+        for (Eigen::Index i = 0; i < tau.size(); ++i)
+            a.torques.push_back(std::clamp(tau[i], -arm.maxJointTorque, arm.maxJointTorque));
+        return a;
+    }
+
+    double ArmRobot::stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double) const
+    {
+        // Paper, eq. (mpower): sum of tau . omega over the joints (mean joint speed over the step).
+        Eigen::VectorXd q0, dq0, q1, dq1;
+        joints(before, q0, dq0);
+        joints(after, q1, dq1);
+        double p = 0.0;
+        for (Eigen::Index i = 0; i < dq0.size(); ++i)
+            p += a.torques[static_cast<std::size_t>(i)] * 0.5 * (dq0[i] + dq1[i]);
+        return p;
+    }
+
+    const char *ArmRobot::violatesLimits(const WorldState &w) const
+    {
+        const BodyState &e = w.bodies[links_.size()];
+        return std::hypot(e.vx, e.vy) > scene_.robot.maxSpeed ? "the end effector is faster than robot.max_speed" : "";
+    }
+}  // namespace kpmp

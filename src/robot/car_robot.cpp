@@ -1,0 +1,183 @@
+#include "robot/car_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kpmp
+{
+    namespace
+    {
+        constexpr double kChassisPoseWeight = 1.0, kChassisVelocityWeight = 0.1;
+        constexpr double kTyreWeight = 1e-3;  // tyres follow the chassis: they barely matter for distance
+        constexpr double kTyreMassShare = 0.05;
+        constexpr unsigned kDrive = 0, kSteer = 1;
+    }  // namespace
+
+    CarRobot::CarRobot(const Scene &scene) : RobotModel(scene)
+    {
+        const CarSpec &c = scene.robot.car;
+        chassis_.SetAsBox(static_cast<float>(0.5 * c.length), static_cast<float>(0.5 * c.width));
+        const double tyreLength = std::max(2.0 * c.wheelRadius, 0.02), tyreWidth = std::max(0.15 * c.width, 0.02);
+        tyre_.SetAsBox(static_cast<float>(0.5 * tyreLength), static_cast<float>(0.5 * tyreWidth));
+        const double x = 0.3 * c.length, y = 0.5 * c.width - 0.5 * tyreWidth;
+        mounts_ = {Vec2{x, y}, Vec2{x, -y}, Vec2{-x, y}, Vec2{-x, -y}};
+        tyreMass_ = kTyreMassShare * scene.robot.mass;
+        chassisMass_ = scene.robot.mass - kTyres * tyreMass_;
+    }
+
+    void CarRobot::build(b2World &world, b2Body *, const WorldState &state, std::vector<b2Body *> &bodies) const
+    {
+        const CarSpec &c = scene_.robot.car;
+        b2Body *chassis = makeBody(world, chassis_, state.bodies[0], chassisMass_, true, false);
+        bodies.push_back(chassis);
+        for (std::size_t k = 0; k < kTyres; ++k)
+        {
+            b2Body *tyre = makeBody(world, tyre_, state.bodies[1 + k], tyreMass_, false, false);
+            bodies.push_back(tyre);
+            b2RevoluteJointDef jd;
+            jd.bodyA = chassis;
+            jd.bodyB = tyre;
+            jd.localAnchorA.Set(static_cast<float>(mounts_[k].x), static_cast<float>(mounts_[k].y));
+            jd.localAnchorB.SetZero();
+            jd.referenceAngle = 0.0f;  // straight ahead, whatever the tyre's angle now
+            jd.enableLimit = true;
+            const bool front = k < 2;
+            jd.lowerAngle = front ? static_cast<float>(-c.maxSteerAngle) : 0.0f;
+            jd.upperAngle = front ? static_cast<float>(c.maxSteerAngle) : 0.0f;
+            // A motor at rest is the steering's friction: torque must overcome it.
+            jd.enableMotor = front;
+            jd.motorSpeed = 0.0f;
+            jd.maxMotorTorque = static_cast<float>(c.steerFriction);
+            world.CreateJoint(&jd);
+        }
+    }
+
+    void CarRobot::actuate(const std::vector<b2Body *> &bodies, const Actuation &a) const
+    {
+        const CarSpec &c = scene_.robot.car;
+        for (std::size_t k = 0; k < kTyres; ++k)
+        {
+            b2Body *tyre = bodies[1 + k];
+            const b2Vec2 forward = tyre->GetWorldVector(b2Vec2(1.0f, 0.0f));
+            const b2Vec2 right = tyre->GetWorldVector(b2Vec2(0.0f, 1.0f));
+            const b2Vec2 v = tyre->GetLinearVelocity();
+            // Grip: cancel the sideways velocity, up to what the tyre can hold.
+            b2Vec2 impulse = -tyre->GetMass() * b2Dot(right, v) * right;
+            const float cap = static_cast<float>(c.maxLateralImpulse);
+            if (impulse.Length() > cap)
+                impulse *= cap / impulse.Length();
+            tyre->ApplyLinearImpulse(impulse, tyre->GetWorldCenter(), true);
+            // Drive (torque / wheel radius) and rolling resistance, along the tyre.
+            const float drive = static_cast<float>(a.torques[k] / c.wheelRadius);
+            const float rolling = static_cast<float>(-c.rollingResistance) * b2Dot(forward, v);
+            tyre->ApplyForceToCenter((drive + rolling) * forward, true);
+        }
+        // Steering: a torque between the chassis and each front tyre.
+        const float steer = static_cast<float>(a.torques[kSteerTorque]);
+        bodies[1]->ApplyTorque(steer, true);
+        bodies[2]->ApplyTorque(steer, true);
+        bodies[0]->ApplyTorque(-2.0f * steer, true);
+    }
+
+    void CarRobot::addSubspaces(ompl::base::CompoundStateSpace &space, const Scene &scene) const
+    {
+        addBodySubspaces(space, scene, kChassisPoseWeight, kChassisVelocityWeight);
+        for (std::size_t k = 0; k < kTyres; ++k)
+            addBodySubspaces(space, scene, kTyreWeight, kTyreWeight);
+    }
+
+    void CarRobot::read(const ompl::base::CompoundState *state, WorldState &out) const
+    {
+        for (unsigned b = 0; b < 5; ++b)
+            readBody(state, 2 * b, out.bodies[b]);
+    }
+
+    void CarRobot::write(const WorldState &in, ompl::base::CompoundState *state) const
+    {
+        for (unsigned b = 0; b < 5; ++b)
+            writeBody(in.bodies[b], state, 2 * b);
+    }
+
+    void CarRobot::placeTyres(WorldState &w) const
+    {
+        const BodyState &c = w.bodies[0];
+        for (std::size_t k = 0; k < kTyres; ++k)
+        {
+            const Vec2 p = toWorld(c.pose, mounts_[k]);
+            w.bodies[1 + k] = BodyState{};
+            w.bodies[1 + k].pose = {p.x, p.y, c.pose.theta};
+            // A rigid car: each tyre moves with the chassis.
+            const Vec2 r = rotate(c.pose.theta, mounts_[k]);
+            w.bodies[1 + k].vx = c.vx - c.w * r.y;
+            w.bodies[1 + k].vy = c.vy + c.w * r.x;
+            w.bodies[1 + k].w = c.w;
+        }
+    }
+
+    void CarRobot::start(WorldState &out) const
+    {
+        out.bodies[0] = BodyState{};
+        out.bodies[0].pose = scene_.robot.start;
+        placeTyres(out);
+    }
+
+    void CarRobot::placeTool(WorldState &w, Vec2 p, double heading) const
+    {
+        w.bodies[0] = BodyState{};
+        w.bodies[0].pose = {p.x, p.y, std::isnan(heading) ? w.bodies[0].pose.theta : heading};
+        placeTyres(w);
+    }
+
+    ompl::base::RealVectorBounds CarRobot::controlBounds() const
+    {
+        ompl::base::RealVectorBounds b(2);
+        b.setLow(-1.0);
+        b.setHigh(1.0);
+        return b;
+    }
+
+    Actuation CarRobot::actuation(const WorldState &state, const ControlRange &range, const double *u) const
+    {
+        const CarSpec &c = scene_.robot.car;
+        const double drive = std::clamp(u[kDrive], -1.0, 1.0);
+        // The push force the range allows, made wheel torque, shared by the four tyres.
+        const double force = range.min + std::fabs(drive) * (range.max - range.min);
+        const double perTyre = (drive < 0.0 ? -1.0 : 1.0) * force * c.wheelRadius / kTyres;
+        Actuation a;
+        const double heading = state.bodies[0].pose.theta, push = drive < 0.0 ? -force : force;
+        a.force = {push * std::cos(heading), push * std::sin(heading)};  // the drive, as a push along the heading
+        a.torques.assign(kTyres, perTyre);
+        a.torques.push_back(std::clamp(u[kSteer], -1.0, 1.0) * c.maxSteerTorque);
+        return a;
+    }
+
+    double CarRobot::tyreForwardSpeed(const WorldState &w, std::size_t k) const
+    {
+        const BodyState &t = w.bodies[k];
+        return std::cos(t.pose.theta) * t.vx + std::sin(t.pose.theta) * t.vy;
+    }
+
+    double CarRobot::steerAngle(const WorldState &w, std::size_t k)
+    {
+        return std::remainder(w.bodies[k].pose.theta - w.bodies[0].pose.theta, 2.0 * M_PI);
+    }
+
+    double CarRobot::stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double dt) const
+    {
+        // Paper, eq. (rotpower): sum of tau . omega, the wheels' omega = forward speed / wheel radius
+        // (mean over the step), plus the steering torque times the steering rate.
+        const double r = scene_.robot.car.wheelRadius;
+        double p = 0.0;
+        for (std::size_t k = 0; k < kTyres; ++k)
+            p += a.torques[k] * 0.5 * (tyreForwardSpeed(before, 1 + k) + tyreForwardSpeed(after, 1 + k)) / r;
+        for (std::size_t k = 1; k <= 2; ++k)
+            p += a.torques[kSteerTorque] * std::remainder(steerAngle(after, k) - steerAngle(before, k), 2.0 * M_PI) / dt;
+        return p;
+    }
+
+    const char *CarRobot::violatesLimits(const WorldState &w) const
+    {
+        return std::hypot(w.bodies[0].vx, w.bodies[0].vy) > scene_.robot.maxSpeed ? "the car is faster than robot.max_speed"
+                                                                                   : "";
+    }
+}  // namespace kpmp

@@ -1,0 +1,93 @@
+#include "robot/disc_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/floor_friction.hpp"
+
+namespace kpmp
+{
+    namespace
+    {
+        // Nearest-neighbour planners judge progress mostly by where the robot is.
+        constexpr double kPoseWeight = 1.0, kVelocityWeight = 0.1;
+        constexpr unsigned kDirection = 0, kMagnitude = 1;
+    }  // namespace
+
+    DiscRobot::DiscRobot(const Scene &scene) : RobotModel(scene)
+    {
+        shape_.m_radius = static_cast<float>(scene.robot.radius);
+    }
+
+    void DiscRobot::build(b2World &world, b2Body *ground, const WorldState &state, std::vector<b2Body *> &bodies) const
+    {
+        const Robot &r = scene_.robot;
+        b2Body *body = makeBody(world, shape_, state.bodies[0], r.mass, true, true);
+        body->SetLinearDamping(static_cast<float>(isUnset(r.linearDamping) ? 0.0 : r.linearDamping));
+        addFloorFriction(world, ground, body, r.groundFriction, scene_.physics.gravity);
+        bodies.push_back(body);
+    }
+
+    void DiscRobot::actuate(const std::vector<b2Body *> &bodies, const Actuation &a) const
+    {
+        bodies[0]->ApplyForceToCenter(b2Vec2(static_cast<float>(a.force.x), static_cast<float>(a.force.y)), true);
+    }
+
+    void DiscRobot::addSubspaces(ompl::base::CompoundStateSpace &space, const Scene &scene) const
+    {
+        addBodySubspaces(space, scene, kPoseWeight, kVelocityWeight);
+    }
+
+    void DiscRobot::read(const ompl::base::CompoundState *state, WorldState &out) const
+    {
+        readBody(state, 0, out.bodies[0]);
+    }
+
+    void DiscRobot::write(const WorldState &in, ompl::base::CompoundState *state) const
+    {
+        writeBody(in.bodies[0], state, 0);
+    }
+
+    void DiscRobot::start(WorldState &out) const
+    {
+        out.bodies[0] = BodyState{};
+        out.bodies[0].pose = {scene_.robot.start.x, scene_.robot.start.y, 0.0};  // it does not rotate
+    }
+
+    void DiscRobot::placeTool(WorldState &w, Vec2 p, double) const
+    {
+        w.bodies[0].pose.x = p.x;
+        w.bodies[0].pose.y = p.y;
+        w.bodies[0].vx = w.bodies[0].vy = 0.0;
+    }
+
+    ompl::base::RealVectorBounds DiscRobot::controlBounds() const
+    {
+        ompl::base::RealVectorBounds b(2);
+        b.setLow(kDirection, -M_PI);
+        b.setHigh(kDirection, M_PI);
+        b.setLow(kMagnitude, 0.0);
+        b.setHigh(kMagnitude, 1.0);
+        return b;
+    }
+
+    Actuation DiscRobot::actuation(const WorldState &, const ControlRange &range, const double *u) const
+    {
+        const double f = range.min + std::clamp(u[kMagnitude], 0.0, 1.0) * (range.max - range.min);
+        Actuation a;
+        a.force = {f * std::cos(u[kDirection]), f * std::sin(u[kDirection])};
+        return a;
+    }
+
+    double DiscRobot::stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double dt) const
+    {
+        const Vec2 d{after.bodies[0].pose.x - before.bodies[0].pose.x, after.bodies[0].pose.y - before.bodies[0].pose.y};
+        return dot(a.force, d) / dt;  // paper, eq. (power): f.d / dt
+    }
+
+    const char *DiscRobot::violatesLimits(const WorldState &w) const
+    {
+        return std::hypot(w.bodies[0].vx, w.bodies[0].vy) > scene_.robot.maxSpeed ? "the robot is faster than robot.max_speed"
+                                                                                   : "";
+    }
+}  // namespace kpmp

@@ -1,0 +1,122 @@
+#include "robot/robot_model.hpp"
+
+#include <cmath>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+#include "robot/arm_robot.hpp"
+#include "robot/car_robot.hpp"
+#include "robot/disc_robot.hpp"
+
+namespace ob = ompl::base;
+
+namespace kpmp
+{
+    double RobotModel::bodyRadius(std::size_t body) const
+    {
+        const b2Shape &s = bodyShape(body);
+        if (s.m_type == b2Shape::e_circle)
+            return s.m_radius;
+        const auto &p = static_cast<const b2PolygonShape &>(s);
+        double r = 0.0;
+        for (int i = 0; i < p.m_count; ++i)
+            r = std::max(r, static_cast<double>(p.m_vertices[i].Length()));
+        return r + p.m_radius;
+    }
+
+    b2Body *RobotModel::makeBody(b2World &world, const b2Shape &shape, const BodyState &s, double mass, bool collides,
+                                 bool fixedRotation) const
+    {
+        b2BodyDef def;
+        def.type = b2_dynamicBody;
+        def.position.Set(static_cast<float>(s.pose.x), static_cast<float>(s.pose.y));
+        def.angle = static_cast<float>(s.pose.theta);
+        def.linearVelocity.Set(static_cast<float>(s.vx), static_cast<float>(s.vy));
+        def.angularVelocity = fixedRotation ? 0.0f : static_cast<float>(s.w);
+        def.fixedRotation = fixedRotation;
+        b2Body *body = world.CreateBody(&def);
+        b2FixtureDef fd;
+        fd.shape = &shape;
+        fd.friction = static_cast<float>(scene_.robot.surfaceFriction);
+        fd.density = 1.0f;
+        if (!collides)
+            fd.filter.maskBits = 0;
+        body->CreateFixture(&fd);
+        b2MassData md;
+        body->GetMassData(&md);
+        const float scale = static_cast<float>(mass) / md.mass;
+        md.mass = static_cast<float>(mass);
+        md.I *= scale;
+        body->SetMassData(&md);
+        return body;
+    }
+
+    std::unique_ptr<RobotModel> makeRobotModel(const Scene &scene)
+    {
+        switch (scene.robot.type)
+        {
+            case RobotType::Car:
+                return std::make_unique<CarRobot>(scene);
+            case RobotType::Arm:
+                return std::make_unique<ArmRobot>(scene);
+            case RobotType::Disc:
+                break;
+        }
+        return std::make_unique<DiscRobot>(scene);
+    }
+
+    WorldState startWorldState(const Scene &scene, const RobotModel &robot)
+    {
+        WorldState w;
+        w.robotBodies = robot.bodyCount();
+        w.tool = robot.toolBody();
+        w.bodies.assign(w.robotBodies + scene.movable.size(), BodyState{});
+        robot.start(w);
+        for (std::size_t i = 0; i < scene.movable.size(); ++i)
+            w.object(i).pose = scene.movable[i].pose;
+        return w;
+    }
+
+    void addBodySubspaces(ob::CompoundStateSpace &space, const Scene &scene, double poseWeight, double velocityWeight)
+    {
+        const Workspace &ws = scene.workspace;
+        auto se2 = std::make_shared<ob::SE2StateSpace>();
+        ob::RealVectorBounds pb(2);
+        pb.setLow(0, ws.min.x);
+        pb.setHigh(0, ws.max.x);
+        pb.setLow(1, ws.min.y);
+        pb.setHigh(1, ws.max.y);
+        se2->setBounds(pb);
+        auto vel = std::make_shared<ob::RealVectorStateSpace>(3);
+        ob::RealVectorBounds vb(3);
+        vb.setLow(-scene.physics.maxLinearSpeed);
+        vb.setHigh(scene.physics.maxLinearSpeed);
+        vb.setLow(2, -scene.physics.maxAngularSpeed);
+        vb.setHigh(2, scene.physics.maxAngularSpeed);
+        vel->setBounds(vb);
+        space.addSubspace(se2, poseWeight);
+        space.addSubspace(vel, velocityWeight);
+    }
+
+    void readBody(const ob::CompoundState *state, unsigned subspace, BodyState &s)
+    {
+        const auto *p = state->as<ob::SE2StateSpace::StateType>(subspace);
+        const double *v = state->as<ob::RealVectorStateSpace::StateType>(subspace + 1)->values;
+        s.pose = {p->getX(), p->getY(), p->getYaw()};
+        s.vx = v[0];
+        s.vy = v[1];
+        s.w = v[2];
+    }
+
+    void writeBody(const BodyState &s, ob::CompoundState *state, unsigned subspace)
+    {
+        auto *p = state->as<ob::SE2StateSpace::StateType>(subspace);
+        p->setXY(s.pose.x, s.pose.y);
+        p->setYaw(s.pose.theta);
+        double *v = state->as<ob::RealVectorStateSpace::StateType>(subspace + 1)->values;
+        v[0] = s.vx;
+        v[1] = s.vy;
+        v[2] = s.w;
+    }
+}  // namespace kpmp

@@ -1,0 +1,94 @@
+#pragma once
+// What differs between the robot kinds (disc, car, arm), behind one interface,
+// so that the physics world, the state space, the reasoning process, the
+// validity checker and the power figures treat every robot alike.
+//
+// A robot owns the first bodies of a WorldState; one of them is its tool, the
+// body that may push objects (the disc, the car's chassis, the arm's end
+// effector). The reasoning process gives a force range for the tool; the
+// robot turns a normalised control and that range into actuation (a force,
+// wheel torques, joint torques through the transposed Jacobian).
+#include <memory>
+#include <vector>
+
+#include <box2d/box2d.h>
+#include <ompl/base/StateSpace.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
+
+#include "core/control_range.hpp"
+#include "physics/world_state.hpp"
+#include "scene/scene.hpp"
+
+namespace kpmp
+{
+    /// What the robot's actuators apply during one propagation step.
+    struct Actuation
+    {
+        Vec2 force;                  ///< disc: on its centre; arm: the end-effector force f, N
+        double moment = 0.0;         ///< arm: the end-effector moment, N m
+        std::vector<double> torques; ///< car: drive torque per tyre, then steering torque; arm: joint torques, N m
+    };
+
+    class RobotModel
+    {
+    public:
+        virtual ~RobotModel() = default;
+
+        // ---- bodies in the world
+        virtual std::size_t bodyCount() const = 0;
+        virtual std::size_t toolBody() const = 0;
+        virtual const b2Shape &bodyShape(std::size_t body) const = 0;
+        /// Does this body collide (a car's tyres, under its chassis, do not)?
+        virtual bool bodyCollides(std::size_t body) const = 0;
+        double bodyRadius(std::size_t body) const;
+        /// Creates the robot's bodies and joints in `world` at `state`; appends them to `bodies`.
+        virtual void build(b2World &world, b2Body *ground, const WorldState &state,
+                           std::vector<b2Body *> &bodies) const = 0;
+        /// Applies `a` for one Box2D step (Box2D clears forces after each step).
+        virtual void actuate(const std::vector<b2Body *> &bodies, const Actuation &a) const = 0;
+
+        // ---- the robot's part of the OMPL state (the first subspaces)
+        virtual void addSubspaces(ompl::base::CompoundStateSpace &space, const Scene &scene) const = 0;
+        virtual unsigned subspaceCount() const = 0;
+        virtual void read(const ompl::base::CompoundState *state, WorldState &out) const = 0;
+        virtual void write(const WorldState &in, ompl::base::CompoundState *state) const = 0;
+        /// The robot's bodies at the start of the scene.
+        virtual void start(WorldState &out) const = 0;
+        /// Moves the robot so that its tool is at `p` (best effort for an arm): goal and SyCLoP sampling.
+        virtual void placeTool(WorldState &w, Vec2 p, double heading) const = 0;
+
+        // ---- controls and power
+        virtual unsigned controlDimension() const = 0;
+        virtual ompl::base::RealVectorBounds controlBounds() const = 0;
+        /// The actuation of normalised control `u` when the tool's force lies in `range`.
+        virtual Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const = 0;
+        /// Power of one step from `before` to `after` (paper: f.d/dt for the disc, sum tau.omega otherwise).
+        virtual double stepPower(const WorldState &before, const WorldState &after, const Actuation &a,
+                                 double dt) const = 0;
+        /// Is `w` within the robot's own bounds (speeds, joint limits)? "" when it is.
+        virtual const char *violatesLimits(const WorldState &w) const = 0;
+
+    protected:
+        explicit RobotModel(const Scene &scene) : scene_(scene)
+        {
+        }
+        /// A dynamic body with the given shape, pose and velocity, mass set exactly.
+        b2Body *makeBody(b2World &world, const b2Shape &shape, const BodyState &s, double mass, bool collides,
+                         bool fixedRotation) const;
+        const Scene &scene_;
+    };
+
+    std::unique_ptr<RobotModel> makeRobotModel(const Scene &scene);
+
+    /// Fixed bodies carry this tag, so a contact check needs no lookup.
+    constexpr uintptr_t kFixedBodyTag = 1;
+
+    /// The scene's start state: the robot's start, every object at rest at its pose.
+    WorldState startWorldState(const Scene &scene, const RobotModel &robot);
+
+    /// Helpers for robots whose state is body poses and velocities.
+    void addBodySubspaces(ompl::base::CompoundStateSpace &space, const Scene &scene, double poseWeight,
+                          double velocityWeight);
+    void readBody(const ompl::base::CompoundState *state, unsigned subspace, BodyState &out);
+    void writeBody(const BodyState &in, ompl::base::CompoundState *state, unsigned subspace);
+}  // namespace kpmp
