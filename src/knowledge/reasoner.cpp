@@ -9,11 +9,17 @@ namespace kpmp
     {
         constexpr double kOccupancyInset = 0.03;  // m
 
-        bool insideConvex(const std::vector<Vec2> &poly, Vec2 p)
+        constexpr double kFaceSlack = 0.02;  // m: Box2D's skin and contact overlap
+
+        /// Inside a convex counter-clockwise polygon, or within `slack` of it.
+        bool insideConvex(const std::vector<Vec2> &poly, Vec2 p, double slack)
         {
             for (std::size_t i = 0; i < poly.size(); ++i)
-                if (cross(poly[(i + 1) % poly.size()] - poly[i], p - poly[i]) < 0.0)
+            {
+                const Vec2 e = poly[(i + 1) % poly.size()] - poly[i];
+                if (cross(e, p - poly[i]) < -slack * length(e))
                     return false;
+            }
             return true;
         }
     }  // namespace
@@ -21,6 +27,9 @@ namespace kpmp
     Reasoner::Reasoner(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km)
       : scene_(scene), geometry_(geometry), km_(km)
     {
+        // The tool is near a face when it could reach it: what is left of the
+        // region's depth once the tool itself is in it.
+        nearGap_ = std::max(km.regionDepth - geometry.robotRadius(), 2.0 * scene.physics.contactTolerance);
         for (const ObjectKnowledge &o : km.objects)
         {
             std::vector<b2PolygonShape> shapes;
@@ -58,11 +67,19 @@ namespace kpmp
                                        geometry_.movableRadius(object), cutoff);
     }
 
-    bool Reasoner::robotInRegion(const WorldState &state, std::size_t object, std::size_t region) const
+    SceneGeometry::Closest Reasoner::probe(const WorldState &state, std::size_t object, double cutoff) const
     {
-        const Pose &op = state.object(object).pose;
-        const Pose &rp = state.robot().pose;
-        return insideConvex(km_.objects[object].regions[region].polygon, toLocal(op, {rp.x, rp.y}));
+        SceneGeometry::Closest c =
+            SceneGeometry::closest(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
+                                   geometry_.movableShape(object), state.object(object).pose,
+                                   geometry_.movableRadius(object), cutoff);
+        c.onB = toLocal(state.object(object).pose, c.onB);
+        return c;
+    }
+
+    bool Reasoner::facesRegion(Vec2 nearestLocal, std::size_t object, std::size_t region) const
+    {
+        return insideConvex(km_.objects[object].regions[region].polygon, nearestLocal, kFaceSlack);
     }
 
     bool Reasoner::regionOccupied(const WorldState &state, std::size_t object, std::size_t region) const
@@ -117,8 +134,9 @@ namespace kpmp
     {
         if (!km_.objects[object].manipulatable())
             return false;
+        const Vec2 at = probe(state, object, nearGap_).onB;
         for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
-            if (robotInRegion(state, object, r) && regionActive(state, object, r))
+            if (facesRegion(at, object, r) && regionActive(state, object, r))
                 return true;
         return false;
     }
@@ -131,8 +149,9 @@ namespace kpmp
         double pushForce = 0.0;
         for (std::size_t i = 0; i < km_.objects.size(); ++i)
         {
-            const double gap = robotGap(state, i, km_.regionDepth);
-            if (gap > km_.regionDepth)
+            const SceneGeometry::Closest c = probe(state, i, nearGap_);
+            const double gap = c.gap;
+            if (gap > nearGap_)
                 continue;
             if (gap <= tolerance)
             {
@@ -144,7 +163,7 @@ namespace kpmp
             if (k.nearObject >= 0 || !km_.objects[i].manipulatable())
                 continue;
             for (std::size_t r = 0; r < km_.objects[i].regions.size(); ++r)
-                if (robotInRegion(state, i, r) && regionActive(state, i, r))
+                if (facesRegion(c.onB, i, r) && regionActive(state, i, r))
                 {
                     k.nearObject = static_cast<int>(i);
                     k.nearRegion = static_cast<int>(r);

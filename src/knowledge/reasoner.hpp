@@ -58,7 +58,12 @@ namespace kpmp
     private:
         bool regionOccupied(const WorldState &state, std::size_t object, std::size_t region) const;
         bool regionActive(const WorldState &state, std::size_t object, std::size_t region) const;
-        bool robotInRegion(const WorldState &state, std::size_t object, std::size_t region) const;
+        /// Does the tool face mRegion `region`? True when the point of the
+        /// object nearest to the tool lies on that region's face (for a disc,
+        /// when its centre is in front of the face; for a box-shaped tool,
+        /// where it actually meets the object).
+        bool facesRegion(Vec2 nearestLocal, std::size_t object, std::size_t region) const;
+        SceneGeometry::Closest probe(const WorldState &state, std::size_t object, double cutoff) const;
 
         const Scene &scene_;
         const SceneGeometry &geometry_;
@@ -67,5 +72,6 @@ namespace kpmp
         // for overlap tests (a neighbour merely touching its rim does not occupy it).
         std::vector<std::vector<b2PolygonShape>> occupancyShapes_;
         std::vector<std::vector<double>> occupancyRadius_;
+        double nearGap_;  ///< gap under which the tool is near an object's face
     };
 }  // namespace kpmp

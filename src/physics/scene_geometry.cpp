@@ -39,9 +39,15 @@ namespace kpmp
     double SceneGeometry::distance(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
                                    double rb, double cutoff)
     {
+        return closest(a, pa, ra, b, pb, rb, cutoff).gap;
+    }
+
+    SceneGeometry::Closest SceneGeometry::closest(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b,
+                                                  const Pose &pb, double rb, double cutoff)
+    {
         const double centres = std::hypot(pa.x - pb.x, pa.y - pb.y);
         if (centres - ra - rb > cutoff)
-            return centres - ra - rb;
+            return {centres - ra - rb, {pb.x, pb.y}};
         b2DistanceInput in;
         in.proxyA.Set(&a, 0);
         in.proxyB.Set(&b, 0);
@@ -52,6 +58,6 @@ namespace kpmp
         cache.count = 0;
         b2DistanceOutput out;
         b2Distance(&out, &cache, &in);
-        return out.distance;
+        return {out.distance, {out.pointB.x, out.pointB.y}};
     }
 }  // namespace kpmp

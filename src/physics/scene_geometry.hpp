@@ -61,6 +61,14 @@ namespace kpmp
         static double distance(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
                                double rb, double cutoff);
 
+        struct Closest
+        {
+            double gap;   ///< as distance()
+            Vec2 onB;     ///< the point of b nearest to a, world frame (valid when gap <= cutoff)
+        };
+        static Closest closest(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
+                               double rb, double cutoff);
+
     private:
         std::unique_ptr<RobotModel> robot_;
         double robotRadius_;
