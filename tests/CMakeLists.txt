@@ -26,6 +26,7 @@ target_link_libraries(test_concurrency PRIVATE Threads::Threads)
 kpmp_core_test(test_determinism)
 kpmp_core_test(test_knowledge)
 kpmp_core_test(test_ontology)
+kpmp_core_test(test_robots)
 
 # The shared library exports the C ABI and nothing else.
 add_test(NAME exported_symbols

@@ -256,6 +256,38 @@ static void test_solution_json_has_the_documented_keys(void **state)
     kpmp_scene_destroy(scene);
 }
 
+static void plan_scene_replays_in_kappa(const char *file, size_t robot_bodies)
+{
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path(file)), KPMP_OK);
+    kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_KAPPA, 1);
+    const kpmp_metrics m = metrics_of(s);
+    if (!(m.exact && m.replay_ok && m.replay_max_error == 0.0))
+        fail_msg("%s: exact %d replay_ok %d error %g", file, m.exact, m.replay_ok, m.replay_max_error);
+    assert_int_equal(kpmp_solution_robot_body_count(s), robot_bodies);
+    kpmp_pose p;
+    assert_int_equal(kpmp_solution_robot_body_pose(s, m.path_steps, robot_bodies - 1, &p), KPMP_OK);
+    assert_int_equal(kpmp_solution_robot_body_pose(s, 0, robot_bodies, &p), KPMP_E_INDEX);
+    size_t count = 0;
+    double torques[8];
+    assert_int_equal(kpmp_solution_step_torques(s, 0, torques, 8, &count), KPMP_OK);
+    assert_true(count > 0);
+    kpmp_solution_destroy(s);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_car_scene_is_solved_and_replays(void **state)
+{
+    (void)state;
+    plan_scene_replays_in_kappa("scenes/car-push.json", 5); /* chassis and four tyres */
+}
+
+static void test_arm_scene_is_solved_and_replays(void **state)
+{
+    (void)state;
+    plan_scene_replays_in_kappa("scenes/arm-push.json", 4); /* three links and the end effector */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -267,6 +299,8 @@ int main(void)
         cmocka_unit_test(test_each_step_uses_the_range_its_location_calls_for),
         cmocka_unit_test(test_plain_mode_uses_one_range_wide_enough_for_the_heaviest),
         cmocka_unit_test(test_solution_json_has_the_documented_keys),
+        cmocka_unit_test(test_car_scene_is_solved_and_replays),
+        cmocka_unit_test(test_arm_scene_is_solved_and_replays),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

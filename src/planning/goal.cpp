@@ -11,19 +11,33 @@ namespace kpmp
         setThreshold(problem.scene().goal.tolerance);
     }
 
+    Pose goalPose(const Goal &goal, const WorldState &w)
+    {
+        if (goal.objectIndex < 0)
+            return {goal.position.x, goal.position.y, goal.heading};
+        const Pose &o = w.object(static_cast<std::size_t>(goal.objectIndex)).pose;
+        const Vec2 p = toWorld(o, goal.position);
+        return {p.x, p.y, std::isnan(goal.heading) ? goal.heading : std::remainder(o.theta + goal.heading, 2.0 * M_PI)};
+    }
+
+    double goalDistance(const Goal &goal, const WorldState &w)
+    {
+        const Pose target = goalPose(goal, w);
+        const Pose &tool = w.robot().pose;
+        const double d = std::hypot(tool.x - target.x, tool.y - target.y);
+        if (std::isnan(target.theta))
+            return d;
+        // Scaled so that the distance is within the tolerance exactly when the
+        // position and the heading both are.
+        const double headingError = std::fabs(std::remainder(tool.theta - target.theta, 2.0 * M_PI));
+        return std::max(d, goal.tolerance * headingError / goal.headingTolerance);
+    }
+
     double RobotGoal::distanceGoal(const ompl::base::State *state) const
     {
         thread_local WorldState w;
         problem_.space().read(state, w);
-        const kpmp::Goal &goal = problem_.scene().goal;
-        const Pose &tool = w.robot().pose;
-        const double d = std::hypot(tool.x - goal.position.x, tool.y - goal.position.y);
-        if (std::isnan(goal.heading))
-            return d;
-        // Scaled so that the distance is within the tolerance exactly when the
-        // position and the heading both are.
-        const double headingError = std::fabs(std::remainder(tool.theta - goal.heading, 2.0 * M_PI));
-        return std::max(d, goal.tolerance * headingError / goal.headingTolerance);
+        return goalDistance(problem_.scene().goal, w);
     }
 
     void RobotGoal::sampleGoal(ompl::base::State *state) const
@@ -31,11 +45,12 @@ namespace kpmp
         WorldState w;
         problem_.startState(w);
         const kpmp::Goal &goal = problem_.scene().goal;
+        const Pose target = goalPose(goal, w);
         const double r = goal.tolerance * std::sqrt(rng_.uniform01());
         const double a = rng_.uniformReal(-M_PI, M_PI);
-        problem_.robot().placeTool(w, {goal.position.x + r * std::cos(a), goal.position.y + r * std::sin(a)},
-                                   std::isnan(goal.heading) ? goal.heading
-                                                            : goal.heading + rng_.uniformReal(-1.0, 1.0) *
+        problem_.robot().placeTool(w, {target.x + r * std::cos(a), target.y + r * std::sin(a)},
+                                   std::isnan(target.theta) ? target.theta
+                                                            : target.theta + rng_.uniformReal(-1.0, 1.0) *
                                                                                  goal.headingTolerance);
         problem_.space().write(w, state);
         si_->enforceBounds(state);

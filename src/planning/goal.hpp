@@ -1,7 +1,8 @@
 #pragma once
-// The goal region: the robot's position within `tolerance` of the goal point,
-// whatever the objects do. Sampleable, as SyCLoP requires: a goal sample is
-// the start state with the robot moved into the goal disc.
+// The goal region: the robot's tool within `tolerance` of the goal point (and
+// of its heading, when one is given), the point fixed in the workspace or
+// attached to an object (a grasp pose). Sampleable, as SyCLoP requires: a goal
+// sample is the start state with the tool moved into the goal.
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -9,6 +10,12 @@
 
 namespace kpmp
 {
+    /// Where the tool must be in `w` (heading NaN: any).
+    Pose goalPose(const Goal &goal, const WorldState &w);
+    /// The tool's distance to the goal in `w`, heading included: at most
+    /// goal.tolerance exactly when the goal is reached.
+    double goalDistance(const Goal &goal, const WorldState &w);
+
     class RobotGoal : public ompl::base::GoalSampleableRegion
     {
     public:

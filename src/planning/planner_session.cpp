@@ -12,6 +12,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "core/error.hpp"
+#include "planning/goal.hpp"
 #include "planning/planner_factory.hpp"
 #include "planning/replay.hpp"
 #include "planning/validity_checker.hpp"
@@ -191,8 +192,7 @@ namespace kpmp
             sol.energy += std::fabs(s.work);
             sol.pathDuration += s.duration;
         }
-        const Pose &end = sol.states.back().robot().pose;
-        sol.goalDistance = std::hypot(end.x - ls.scene.goal.position.x, end.y - ls.scene.goal.position.y);
+        sol.goalDistance = goalDistance(ls.scene.goal, sol.states.back());
         sol.replayOk = sol.solved && sol.pathCheckOk && worst <= kReplayTolerance &&
                        (!sol.exact || sol.goalDistance <= ls.scene.goal.tolerance);
         return sol;

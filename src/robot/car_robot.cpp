@@ -61,8 +61,9 @@ namespace kpmp
             const b2Vec2 forward = tyre->GetWorldVector(b2Vec2(1.0f, 0.0f));
             const b2Vec2 right = tyre->GetWorldVector(b2Vec2(0.0f, 1.0f));
             const b2Vec2 v = tyre->GetLinearVelocity();
-            // Grip: cancel the sideways velocity, up to what the tyre can hold.
-            b2Vec2 impulse = -tyre->GetMass() * b2Dot(right, v) * right;
+            // Grip: cancel the sideways velocity of the quarter of the car the
+            // tyre carries, up to what the tyre can hold (beyond it, it skids).
+            b2Vec2 impulse = -static_cast<float>(scene_.robot.mass / kTyres) * b2Dot(right, v) * right;
             const float cap = static_cast<float>(c.maxLateralImpulse);
             if (impulse.Length() > cap)
                 impulse *= cap / impulse.Length();

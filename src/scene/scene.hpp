@@ -140,6 +140,10 @@ namespace kpmp
 
     struct Goal
     {
+        /// Optional: a movable object the goal is attached to (a grasp pose);
+        /// position and heading are then in that object's frame, wherever it is.
+        std::string object;
+        int objectIndex = -1;
         Vec2 position;          ///< of the robot's tool: disc centre, chassis centre, end effector
         double tolerance = 0.0;
         double heading = kUnset;  ///< optional: the tool's heading must be within headingTolerance

@@ -294,7 +294,16 @@ namespace kpmp
         }
 
         const JsonReader goal = root.object("goal");
-        goal.allowOnly({"position", "tolerance", "heading", "heading_tolerance"});
+        goal.allowOnly({"position", "tolerance", "heading", "heading_tolerance", "object"});
+        if (goal.has("object"))
+        {
+            scene.goal.object = goal.string("object");
+            for (std::size_t i = 0; i < scene.movable.size(); ++i)
+                if (scene.movable[i].name == scene.goal.object)
+                    scene.goal.objectIndex = static_cast<int>(i);
+            if (scene.goal.objectIndex < 0)
+                throw sceneError("goal.object", "\"" + scene.goal.object + "\" is not a movable object of the scene");
+        }
         scene.goal.position = goal.vec2("position");
         scene.goal.tolerance = goal.number("tolerance", 1e-3, limits::kMaxWorkspace);
         if (goal.has("heading"))

@@ -128,7 +128,10 @@ namespace kpmp
         if (!isUnset(r.linearDamping))
             requireRange(r.linearDamping, 0.0, 100.0, "robot.linear_damping");
         checkInside(ws, {r.start.x, r.start.y}, r.type == RobotType::Arm ? "robot.base" : "robot.start");
-        checkInside(ws, s.goal.position, "goal.position");
+        if (s.goal.objectIndex < 0)
+            checkInside(ws, s.goal.position, "goal.position");
+        else if (length(s.goal.position) > limits::kMaxSize)
+            throw sceneError("goal.position", "more than 50 m from its object");
         if (!isUnset(s.reasoning.regionDepth))
             requireRange(s.reasoning.regionDepth, limits::kMinSize, limits::kMaxSize, "reasoning.region_depth");
     }
