@@ -53,6 +53,7 @@ pkg_check_modules(SERD REQUIRED IMPORTED_TARGET serd-0)
 add_subdirectory(src)
 add_subdirectory(capi)
 add_subdirectory(cli)
+add_subdirectory(bench)
 
 if(KPMP_BUILD_TESTS)
   enable_testing()
