@@ -245,6 +245,16 @@ kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out)
     });
 }
 
+kpmp_status kpmp_scene_geometry_json(const kpmp_scene *scene, char **out)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(scene, "scene");
+        *out = copyString(kpmp::sceneGeometryJson(*scene->rep));
+    });
+}
+
 void kpmp_planner_def_default(kpmp_planner_def *def)
 {
     if (!def)
@@ -420,13 +430,14 @@ kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index,
     });
 }
 
-kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include_path, char **out)
+kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include, char **out)
 {
     return guard([&] {
         require(out, "out");
         *out = nullptr;
         require(solution, "solution");
-        *out = copyString(kpmp::solutionToJson(solution->rep, include_path != 0));
+        *out = copyString(kpmp::solutionToJson(solution->rep, (include & KPMP_JSON_PATH) != 0,
+                                               (include & KPMP_JSON_TREE) != 0));
     });
 }
 

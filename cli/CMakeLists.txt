@@ -8,10 +8,13 @@ add_executable(kpmp_cli
   bench/bench_runner.cpp
   bench/ompl_log.cpp
   bench/summary.cpp
-  bench/charts.cpp)
+  bench/charts.cpp
+  render_command.cpp
+  render/svg.cpp
+  render/html.cpp)
 set_target_properties(kpmp_cli PROPERTIES OUTPUT_NAME kpmp)
 target_include_directories(kpmp_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 find_package(Threads REQUIRED)
-target_link_libraries(kpmp_cli PRIVATE kpmp Threads::Threads)
+target_link_libraries(kpmp_cli PRIVATE kpmp Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(kpmp_cli PRIVATE -Wall -Wextra)
 install(TARGETS kpmp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

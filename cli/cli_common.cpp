@@ -14,6 +14,8 @@ namespace cli
         "  kpmp knowledge SCENE [--json]\n"
         "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain] [--runs N]\n"
         "                  [--time-limit S] [--seed S0] [--threads T]\n"
+        "  kpmp render SCENE --out FILE.svg [--plan [--planner P] [--mode M] [--seed N] [--time-limit S] [--tree]\n"
+        "                  | --result PLAN.json] [--animate FILE.html]\n"
         "  kpmp version\n"
         "\n"
         "planners: kpiece rrt sycloprrt syclopest est pdst sst (default: the scene's)\n"

@@ -21,4 +21,5 @@ namespace cli
     int planCommand(const std::vector<std::string> &args);
     int knowledgeCommand(const std::vector<std::string> &args);
     int benchCommand(const std::vector<std::string> &args);
+    int renderCommand(const std::vector<std::string> &args);
 }  // namespace cli

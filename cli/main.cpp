@@ -23,6 +23,8 @@ int main(int argc, char **argv)
         return knowledgeCommand(args);
     if (command == "bench")
         return benchCommand(args);
+    if (command == "render")
+        return renderCommand(args);
     if (command == "version")
     {
         std::printf("kpmp %s (ABI %d)\n", kpmp_version_string(), kpmp_abi_version());

@@ -137,7 +137,7 @@ namespace cli
             if (json || trace)
             {
                 char *text = nullptr;
-                st = kpmp_solution_json(solution, trace, &text);
+                st = kpmp_solution_json(solution, trace ? KPMP_JSON_PATH : 0, &text);
                 if (st == KPMP_OK)
                     std::printf("%s\n", text);
                 kpmp_string_free(text);

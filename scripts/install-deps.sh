@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libbox2d-dev libompl-dev libeigen3-dev
-  libcmocka-dev nlohmann-json3-dev libserd-dev
+  libcmocka-dev nlohmann-json3-dev libserd-dev libode-dev libbenchmark-dev
   python3 luajit ompl-demos
 )
 

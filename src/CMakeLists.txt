@@ -27,6 +27,7 @@ add_library(kpmp_core STATIC
   planning/replay.cpp
   planning/planner_session.cpp
   planning/solution_json.cpp
+  planning/scene_json.cpp
 )
 target_include_directories(kpmp_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include

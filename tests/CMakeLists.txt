@@ -58,3 +58,11 @@ add_test(NAME install_and_use
 add_test(NAME bench_smoke
          COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.cmake)
+
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME render_pictures
+           COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DPYTHON=${Python3_EXECUTABLE} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render-check
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render.cmake)
+endif()

@@ -45,6 +45,7 @@ typedef struct kpmp_object_info {
 } kpmp_object_info;
 kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object_info *out);
 kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out);
+kpmp_status kpmp_scene_geometry_json(const kpmp_scene *scene, char **out);
 typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations, size_t tree_states);
 typedef struct kpmp_planner_def {
     size_t struct_size; const char *planner; kpmp_mode mode; uint32_t seed; double time_limit_s;
@@ -79,7 +80,7 @@ kpmp_status kpmp_solution_robot_body_pose(const kpmp_solution *solution, size_t 
                                           kpmp_pose *out);
 kpmp_status kpmp_solution_step_torques(const kpmp_solution *solution, size_t step_index, double *out,
                                        size_t capacity, size_t *count);
-kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include_path, char **out);
+kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include, char **out);
 void kpmp_solution_destroy(kpmp_solution *solution);
 ]]
 

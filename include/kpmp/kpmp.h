@@ -145,6 +145,9 @@ KPMP_API kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kp
 /** The manipulation knowledge K_M as a JSON document (classification,
  *  mRegions, object and robot properties). Free with kpmp_string_free(). */
 KPMP_API kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out);
+/** The scene's geometry as JSON: the workspace, every body's outline in its
+ *  own frame and start pose (the robot's bodies too), the goal. */
+KPMP_API kpmp_status kpmp_scene_geometry_json(const kpmp_scene *scene, char **out);
 
 /* ---- planner ------------------------------------------------------------- */
 
@@ -238,8 +241,11 @@ KPMP_API kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t st
  *  `capacity` values to `out` and the number there are to `*count`. */
 KPMP_API kpmp_status kpmp_solution_step_torques(const kpmp_solution *solution, size_t step_index, double *out,
                                                 size_t capacity, size_t *count);
-/** The whole solution (metrics, and the path per step) as JSON. */
-KPMP_API kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include_path, char **out);
+#define KPMP_JSON_PATH 1 /**< kpmp_solution_json: add the path, per step */
+#define KPMP_JSON_TREE 2 /**< kpmp_solution_json: add the search tree projected on the workspace */
+/** The whole solution as JSON: metrics, and what `include` (a bitwise or of
+ *  KPMP_JSON_PATH and KPMP_JSON_TREE, or 0) asks for. */
+KPMP_API kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include, char **out);
 KPMP_API void kpmp_solution_destroy(kpmp_solution *solution);
 
 #ifdef __cplusplus

@@ -20,4 +20,7 @@ namespace kpmp
     /// and infers K_M. Throws kpmp::Error naming what is wrong.
     std::shared_ptr<const LoadedScene> loadScene(const std::string &json, const std::string &baseDir);
     std::shared_ptr<const LoadedScene> loadSceneFile(const std::string &path);
+
+    /// The scene's geometry as JSON: outlines, start poses, goal.
+    std::string sceneGeometryJson(const LoadedScene &scene);
 }  // namespace kpmp

@@ -153,6 +153,17 @@ namespace kpmp
             ob::PlannerData data(problem.si());
             planner->getPlannerData(data);
             sol.treeStates = data.numVertices();
+            std::vector<unsigned int> out;
+            for (unsigned int v = 0; v < data.numVertices(); ++v)
+            {
+                const Vec2 a = problem.space().toolPosition(data.getVertex(v).getState());
+                data.getEdges(v, out);
+                for (unsigned int e : out)
+                {
+                    const Vec2 b = problem.space().toolPosition(data.getVertex(e).getState());
+                    sol.treeEdges.push_back({a.x, a.y, b.x, b.y});
+                }
+            }
         }
         if (status == ob::PlannerStatus::CRASH || status == ob::PlannerStatus::INVALID_START ||
             status == ob::PlannerStatus::INVALID_GOAL || status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)

@@ -1,6 +1,7 @@
 #pragma once
 // A planning result as the C ABI hands it out: metrics, the path per
 // propagation step (replayed in fresh worlds), and the controls.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -42,7 +43,11 @@ namespace kpmp
         std::vector<WorldState> states;  ///< steps.size() + 1 states
         std::vector<StepRecord> steps;
         std::vector<std::string> objectNames;
+        /// The search tree projected on the workspace: the tool's position at
+        /// both ends of every edge (x0, y0, x1, y1).
+        std::vector<std::array<double, 4>> treeEdges;
     };
 
-    std::string solutionToJson(const Solution &s, bool includePath);
+    /// `includePath` adds the path per step; `includeTree` the projected tree.
+    std::string solutionToJson(const Solution &s, bool includePath, bool includeTree = false);
 }  // namespace kpmp

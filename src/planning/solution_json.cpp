@@ -28,7 +28,7 @@ namespace kpmp
         }
     }  // namespace
 
-    std::string solutionToJson(const Solution &s, bool includePath)
+    std::string solutionToJson(const Solution &s, bool includePath, bool includeTree)
     {
         using nlohmann::json;
         json doc = {{"scene", s.scene},
@@ -89,6 +89,8 @@ namespace kpmp
             doc["controls"] = controls;
             doc["path"] = path;
         }
-        return doc.dump(includePath ? 1 : 2);
+        if (includeTree)
+            doc["tree"] = s.treeEdges;
+        return doc.dump(includePath || includeTree ? 1 : 2);
     }
 }  // namespace kpmp

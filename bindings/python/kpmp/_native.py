@@ -66,6 +66,7 @@ FUNCTIONS = {
     "kpmp_scene_object_count": ([_p], ctypes.c_size_t, False),
     "kpmp_scene_object": ([_p, ctypes.c_size_t, ctypes.POINTER(ObjectInfo)], _status, True),
     "kpmp_scene_knowledge_json": ([_p, _out_str], _status, True),
+    "kpmp_scene_geometry_json": ([_p, _out_str], _status, True),
     "kpmp_planner_def_default": ([ctypes.POINTER(PlannerDef)], None, False),
     "kpmp_planner_create": ([_pp, _p, ctypes.POINTER(PlannerDef)], _status, True),
     "kpmp_planner_solve": ([_p, _pp], _status, True),
