@@ -88,6 +88,12 @@ class Scene:
                                    (info.start.x, info.start.y, info.start.theta)))
         return out
 
+    def geometry(self):
+        """The scene's geometry as a dict: workspace, outlines and start poses of every body, goal."""
+        out = ctypes.c_void_p()
+        lib.kpmp_scene_geometry_json(self._handle, ctypes.byref(out))
+        return json.loads(_take_string(out))
+
     def knowledge(self):
         """The manipulation knowledge as a dict (classification, mRegions, robot properties, kappa at start)."""
         out = ctypes.c_void_p()
@@ -210,5 +216,5 @@ class Solution:
 
     def to_dict(self, include_path=False):
         out = ctypes.c_void_p()
-        lib.kpmp_solution_json(self._handle, 1 if include_path else 0, ctypes.byref(out))
+        lib.kpmp_solution_json(self._handle, 1 if include_path else 0, ctypes.byref(out))  # KPMP_JSON_PATH
         return json.loads(_take_string(out))

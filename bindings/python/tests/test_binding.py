@@ -24,6 +24,9 @@ class SceneTest(unittest.TestCase):
         self.assertEqual(k["objects"][0]["classification"], "free")
         self.assertEqual(len(k["objects"][0]["regions"]), 4)
         self.assertEqual(k["robot"]["dynamic"]["force_range"], [0.0, 12.0])
+        g = scene.geometry()
+        self.assertEqual(g["robot"]["type"], "disc")
+        self.assertEqual(len(g["movable"]), 2)
 
     def test_bad_scene_raises_with_the_library_message(self):
         with self.assertRaises(kpmp.SceneError) as cm:
