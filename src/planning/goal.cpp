@@ -45,6 +45,18 @@ namespace kpmp
         WorldState w;
         problem_.startState(w);
         const kpmp::Goal &goal = problem_.scene().goal;
+        // Objects are where they start in half the samples and anywhere in the
+        // others: a goal that is only reachable once objects have been pushed
+        // away (the arm's grasp pose behind the yellow box) still has valid
+        // samples, which SyCLoP needs. The goal's own object stays put.
+        if (rng_.uniform01() < 0.5)
+        {
+            const Workspace &ws = problem_.scene().workspace;
+            for (std::size_t i = 0; i < w.objectCount(); ++i)
+                if (static_cast<int>(i) != goal.objectIndex)
+                    w.object(i).pose = {rng_.uniformReal(ws.min.x, ws.max.x), rng_.uniformReal(ws.min.y, ws.max.y),
+                                        rng_.uniformReal(-M_PI, M_PI)};
+        }
         const Pose target = goalPose(goal, w);
         const double r = goal.tolerance * std::sqrt(rng_.uniform01());
         const double a = rng_.uniformReal(-M_PI, M_PI);

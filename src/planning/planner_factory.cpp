@@ -94,6 +94,16 @@ namespace kpmp
                 }
             }
         };
+
+        /// A planner of type P; `goalBias` < 0 keeps its own default.
+        template <typename P>
+        ob::PlannerPtr withGoalBias(const oc::SpaceInformationPtr &si, double goalBias)
+        {
+            auto p = std::make_shared<P>(si);
+            if (goalBias >= 0.0)
+                p->setGoalBias(goalBias);
+            return p;
+        }
     }  // namespace
 
     const std::vector<std::string> &plannerNames()
@@ -111,44 +121,18 @@ namespace kpmp
     ob::PlannerPtr makePlanner(const std::string &name, const Problem &problem, double goalBias)
     {
         const oc::SpaceInformationPtr &si = problem.si();
-        const bool bias = goalBias >= 0.0;
         if (name == "kpiece")
-        {
-            auto p = std::make_shared<oc::KPIECE1>(si);
-            if (bias)
-                p->setGoalBias(goalBias);
-            return p;
-        }
+            return withGoalBias<oc::KPIECE1>(si, goalBias);
         if (name == "rrt")
-        {
-            auto p = std::make_shared<oc::RRT>(si);
-            if (bias)
-                p->setGoalBias(goalBias);
-            return p;
-        }
+            return withGoalBias<oc::RRT>(si, goalBias);
         if (name == "est")
-        {
-            auto p = std::make_shared<oc::EST>(si);
-            if (bias)
-                p->setGoalBias(goalBias);
-            return p;
-        }
+            return withGoalBias<oc::EST>(si, goalBias);
         if (name == "pdst")
-        {
-            auto p = std::make_shared<oc::PDST>(si);
-            if (bias)
-                p->setGoalBias(goalBias);
-            return p;
-        }
+            return withGoalBias<oc::PDST>(si, goalBias);
         if (name == "sst")
-        {
-            // SST optimises path length by default (OMPL's objective); it samples
-            // controls with no state, which the normalised control serves.
-            auto p = std::make_shared<WitnessFreeingSST>(si);
-            if (bias)
-                p->setGoalBias(goalBias);
-            return p;
-        }
+            // SST optimises path length (OMPL's default objective, set explicitly by
+            // the problem); it samples controls with no state, which the normalised control serves.
+            return withGoalBias<WitnessFreeingSST>(si, goalBias);
         if (name == "sycloprrt" || name == "syclopest")
         {
             auto grid = std::make_shared<WorkspaceGrid>(problem);
