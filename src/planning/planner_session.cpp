@@ -25,15 +25,6 @@ namespace kpmp
 {
     namespace
     {
-        /// Planners draw their own RNG seeds from OMPL's process-wide seed
-        /// generator when constructed; constructing under this lock right
-        /// after re-seeding it makes those seeds a function of our seed alone.
-        std::mutex &seedMutex()
-        {
-            static std::mutex m;
-            return m;
-        }
-
         // Replayed states must match the planned ones exactly: both come from
         // fresh worlds built from identical states.
         constexpr double kReplayTolerance = 1e-9;
@@ -100,7 +91,10 @@ namespace kpmp
         ob::PlannerPtr planner;
         ob::ProblemDefinitionPtr pdef;
         {
-            std::lock_guard<std::mutex> lock(seedMutex());
+            // Planners draw their RNG seeds from OMPL's process-wide generator when
+            // constructed: right after re-seeding it, under the lock, those seeds
+            // are a function of our seed alone.
+            std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
             const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // setSeed complains once RNGs exist; expected here
             ompl::RNG::setSeed(st.seed);

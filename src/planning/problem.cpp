@@ -33,12 +33,14 @@ namespace kpmp
         space_ = std::make_shared<PushStateSpace>(scene, geometry.robot());
         std::shared_ptr<SeedSequence> seeds = seeds_;
         space_->setStateSamplerAllocator([seeds](const ob::StateSpace *s) -> ob::StateSamplerPtr {
+            std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
             return std::make_shared<SeededStateSampler>(s, seeds->next());
         });
 
         auto controls = std::make_shared<oc::RealVectorControlSpace>(space_, geometry.robot().controlDimension());
         controls->setBounds(geometry.robot().controlBounds());
         controls->setControlSamplerAllocator([seeds](const oc::ControlSpace *cs) -> oc::ControlSamplerPtr {
+            std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
             return std::make_shared<SeededControlSampler>(cs, seeds->next());
         });
 

@@ -2,6 +2,12 @@
 
 namespace kpmp
 {
+    std::recursive_mutex &rngConstructionMutex()
+    {
+        static std::recursive_mutex m;
+        return m;
+    }
+
     std::uint32_t SeedSequence::next()
     {
         // splitmix-style mixing: nearby seeds and counters give unrelated streams.

@@ -3,6 +3,7 @@
 // than from OMPL's process-wide seed generator, so that a solve's result does
 // not depend on what other planners in the process (or on other threads) did.
 #include <atomic>
+#include <mutex>
 #include <cstdint>
 
 #include <ompl/base/StateSampler.h>
@@ -10,6 +11,14 @@
 
 namespace kpmp
 {
+    /// Held while OMPL's process-wide seed generator is re-seeded and a
+    /// planner is constructed, and while any of our samplers is constructed.
+    /// Every ompl::RNG draws a seed from that generator when constructed: a
+    /// sampler made on one thread between another thread's re-seeding and its
+    /// planner's construction would shift that planner's seed, and a seed's
+    /// result would depend on what ran beside it.
+    std::recursive_mutex &rngConstructionMutex();
+
     /// Hands out a distinct, reproducible seed per sampler allocation.
     class SeedSequence
     {
