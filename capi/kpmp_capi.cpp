@@ -107,11 +107,12 @@ namespace
         return {p.x, p.y, p.theta};
     }
 
-    /// OMPL's informational chatter goes to stderr of the host; keep warnings and errors.
+    /// OMPL's informational chatter and its warnings (such as the goal samples
+    /// SyCLoP skips, which kpmp expects) would go to the host's stderr: keep errors.
     void quietOmpl()
     {
         static std::once_flag once;
-        std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
+        std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); });
     }
 }  // namespace
 
@@ -263,6 +264,8 @@ void kpmp_planner_def_default(kpmp_planner_def *def)
     def->struct_size = sizeof *def;
     def->mode = KPMP_MODE_SCENE_DEFAULT;
     def->goal_bias = -1.0;
+    def->selection_radius = -1.0;
+    def->pruning_radius = -1.0;
 }
 
 kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene, const kpmp_planner_def *def)

@@ -9,7 +9,7 @@ namespace cli
     const char *kUsage =
         "usage:\n"
         "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain] [--seed N] [--time-limit S]\n"
-        "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N]\n"
+        "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
         "                  [--json] [--trace] [--progress]\n"
         "  kpmp knowledge SCENE [--json]\n"
         "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain] [--runs N]\n"

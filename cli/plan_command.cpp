@@ -81,6 +81,12 @@ namespace cli
                     return usageError(a + " needs a whole number from 1 to 10000");
                 (a == "--min-steps" ? def.min_control_steps : def.max_control_steps) = static_cast<int>(n);
             }
+            else if (a == "--grid")
+            {
+                if (!(v = value("--grid")) || !parseWhole(v, 2, 200, n))
+                    return usageError("--grid needs a whole number from 2 to 200 (SyCLoP cells per side)");
+                def.grid_cells = static_cast<int>(n);
+            }
             else if (a == "--max-states")
             {
                 if (!(v = value("--max-states")) || !parseWhole(v, 1, 1000000000LL, n))

@@ -117,6 +117,11 @@ static void test_bad_planner_settings_name_the_field(void **state)
     assert_non_null(strstr(kpmp_last_error(), "min_control_steps"));
 
     kpmp_planner_def_default(&def);
+    def.grid_cells = 500;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "grid_cells"));
+
+    kpmp_planner_def_default(&def);
     def.goal_bias = 2.0;
     assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_E_INVALID_ARGUMENT);
     assert_non_null(strstr(kpmp_last_error(), "goal_bias"));

@@ -50,7 +50,8 @@ typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagation
 typedef struct kpmp_planner_def {
     size_t struct_size; const char *planner; kpmp_mode mode; uint32_t seed; double time_limit_s;
     int min_control_steps; int max_control_steps; double goal_bias; kpmp_progress_fn progress; void *progress_user;
-    double progress_interval_s; size_t max_tree_states;
+    double progress_interval_s; size_t max_tree_states; int grid_cells; double selection_radius;
+    double pruning_radius;
 } kpmp_planner_def;
 void kpmp_planner_def_default(kpmp_planner_def *def);
 kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene, const kpmp_planner_def *def);

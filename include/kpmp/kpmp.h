@@ -169,6 +169,9 @@ typedef struct kpmp_planner_def {
     void *progress_user;
     double progress_interval_s; /**< <= 0: 0.5 s */
     size_t max_tree_states;    /**< stop when this many states are alive (bounds memory); 0: no limit */
+    int grid_cells;            /**< SyCLoP: cells per side of the workspace grid; <= 0: the scene's (default 12) */
+    double selection_radius;   /**< SST: selection radius; < 0: the scene's (default OMPL's, 0.2) */
+    double pruning_radius;     /**< SST: pruning radius; < 0: the scene's (default OMPL's, 0.1) */
 } kpmp_planner_def;
 
 KPMP_API void kpmp_planner_def_default(kpmp_planner_def *def);

@@ -21,15 +21,14 @@ namespace kpmp
 {
     namespace
     {
-        constexpr int kSyclopGridCells = 12;          // per side of the workspace grid
         constexpr int kSyclopFreeVolumeSamples = 2000;  // OMPL's 100000 costs seconds of validity checks
 
         /// SyCLoP's decomposition: a grid over the workspace, addressed by the robot's position.
         class WorkspaceGrid : public oc::GridDecomposition
         {
         public:
-            WorkspaceGrid(const Problem &problem)
-              : oc::GridDecomposition(kSyclopGridCells, 2, bounds(problem.scene())), space_(problem.space())
+            WorkspaceGrid(const Problem &problem, int cells)
+              : oc::GridDecomposition(cells, 2, bounds(problem.scene())), space_(problem.space())
             {
             }
             void project(const ob::State *s, std::vector<double> &coord) const override
@@ -118,8 +117,9 @@ namespace kpmp
         return std::find(n.begin(), n.end(), name) != n.end();
     }
 
-    ob::PlannerPtr makePlanner(const std::string &name, const Problem &problem, double goalBias)
+    ob::PlannerPtr makePlanner(const std::string &name, const Problem &problem, const PlannerParameters &params)
     {
+        const double goalBias = params.goalBias;
         const oc::SpaceInformationPtr &si = problem.si();
         if (name == "kpiece")
             return withGoalBias<oc::KPIECE1>(si, goalBias);
@@ -130,12 +130,21 @@ namespace kpmp
         if (name == "pdst")
             return withGoalBias<oc::PDST>(si, goalBias);
         if (name == "sst")
+        {
             // SST optimises path length (OMPL's default objective, set explicitly by
             // the problem); it samples controls with no state, which the normalised control serves.
-            return withGoalBias<WitnessFreeingSST>(si, goalBias);
+            auto p = std::make_shared<WitnessFreeingSST>(si);
+            if (goalBias >= 0.0)
+                p->setGoalBias(goalBias);
+            if (params.selectionRadius > 0.0)
+                p->setSelectionRadius(params.selectionRadius);
+            if (params.pruningRadius > 0.0)
+                p->setPruningRadius(params.pruningRadius);
+            return p;
+        }
         if (name == "sycloprrt" || name == "syclopest")
         {
-            auto grid = std::make_shared<WorkspaceGrid>(problem);
+            auto grid = std::make_shared<WorkspaceGrid>(problem, params.gridCells);
             std::shared_ptr<oc::Syclop> p;
             if (name == "sycloprrt")
                 p = std::make_shared<oc::SyclopRRT>(si, grid);

@@ -65,6 +65,14 @@ namespace kpmp
         s.progressUser = def.progress_user;
         s.progressInterval = def.progress_interval_s > 0.0 ? def.progress_interval_s : 0.5;
         s.maxTreeStates = def.max_tree_states;
+        if (def.grid_cells > 200)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "grid_cells: at most 200");
+        s.gridCells = def.grid_cells >= 2 ? def.grid_cells : d.gridCells;
+        if (std::isnan(def.selection_radius) || std::isnan(def.pruning_radius) || def.selection_radius > 1e3 ||
+            def.pruning_radius > 1e3)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "selection_radius, pruning_radius: numbers up to 1000 (negative: default)");
+        s.selectionRadius = def.selection_radius > 0.0 ? def.selection_radius : d.selectionRadius;
+        s.pruningRadius = def.pruning_radius > 0.0 ? def.pruning_radius : d.pruningRadius;
         return s;
     }
 
@@ -99,7 +107,7 @@ namespace kpmp
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // setSeed complains once RNGs exist; expected here
             ompl::RNG::setSeed(st.seed);
             ompl::msg::setLogLevel(level);
-            planner = makePlanner(st.planner, problem, st.goalBias);
+            planner = makePlanner(st.planner, problem, {st.goalBias, st.gridCells, st.selectionRadius, st.pruningRadius});
             pdef = problem.makeProblemDefinition();
             planner->setProblemDefinition(pdef);
             planner->setup();

@@ -22,6 +22,8 @@ namespace kpmp
         void *progressUser = nullptr;
         double progressInterval = 0.5;
         std::size_t maxTreeStates = 0;  ///< 0: no limit
+        int gridCells = 12;             ///< SyCLoP
+        double selectionRadius = -1.0, pruningRadius = -1.0;  ///< SST; < 0: OMPL's defaults
     };
 
     /// The scene's defaults overridden by the non-default fields of `def`.

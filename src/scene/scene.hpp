@@ -185,6 +185,9 @@ namespace kpmp
         int minControlSteps = 1;
         int maxControlSteps = 10;
         double goalBias = -1.0;  ///< < 0: the planner's own default
+        int gridCells = 12;            ///< SyCLoP's workspace grid, cells per side
+        double selectionRadius = -1.0;  ///< SST; < 0: OMPL's default
+        double pruningRadius = -1.0;    ///< SST; < 0: OMPL's default
     };
 
     /// Tunables of the reasoning process (paper, section 4.2).

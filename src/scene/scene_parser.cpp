@@ -188,7 +188,11 @@ namespace kpmp
 
         void readPlanner(const JsonReader &r, PlannerDefaults &p)
         {
-            r.allowOnly({"name", "mode", "seed", "time_limit", "min_control_steps", "max_control_steps", "goal_bias"});
+            r.allowOnly({"name", "mode", "seed", "time_limit", "min_control_steps", "max_control_steps", "goal_bias",
+                         "grid_cells", "selection_radius", "pruning_radius"});
+            p.gridCells = static_cast<int>(r.integer("grid_cells", 2, 200, p.gridCells));
+            p.selectionRadius = r.number("selection_radius", 1e-4, 1e3, p.selectionRadius);
+            p.pruningRadius = r.number("pruning_radius", 1e-4, 1e3, p.pruningRadius);
             p.planner = r.choice("name", {"kpiece", "rrt", "sycloprrt", "syclopest", "est", "pdst", "sst"}, p.planner);
             p.mode = r.choice("mode", {"kappa", "plain"}, "kappa") == "plain" ? KPMP_MODE_PLAIN : KPMP_MODE_KAPPA;
             p.seed = static_cast<std::uint32_t>(r.integer("seed", 1, 4294967295LL, p.seed));

@@ -27,7 +27,9 @@ class PlannerDef(ctypes.Structure):
                 ("seed", ctypes.c_uint32), ("time_limit_s", ctypes.c_double),
                 ("min_control_steps", ctypes.c_int), ("max_control_steps", ctypes.c_int),
                 ("goal_bias", ctypes.c_double), ("progress", PROGRESS_FN), ("progress_user", ctypes.c_void_p),
-                ("progress_interval_s", ctypes.c_double), ("max_tree_states", ctypes.c_size_t)]
+                ("progress_interval_s", ctypes.c_double), ("max_tree_states", ctypes.c_size_t),
+                ("grid_cells", ctypes.c_int), ("selection_radius", ctypes.c_double),
+                ("pruning_radius", ctypes.c_double)]
 
 
 class Metrics(ctypes.Structure):
