@@ -115,7 +115,8 @@ class Planner:
     """A planner over a scene. One thread at a time; cancel() from any thread."""
 
     def __init__(self, scene, planner=None, mode="scene", seed=0, time_limit=0.0, min_control_steps=0,
-                 max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5, max_tree_states=0):
+                 max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5, max_tree_states=0,
+                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0):
         if mode not in _MODES:
             raise InvalidArgumentError(f"mode: {mode!r} is not one of kappa, plain, scene")
         d = PlannerDef()
@@ -129,6 +130,9 @@ class Planner:
         d.max_control_steps = max_control_steps
         d.goal_bias = goal_bias
         d.max_tree_states = max_tree_states
+        d.grid_cells = grid_cells
+        d.selection_radius = selection_radius
+        d.pruning_radius = pruning_radius
         self._progress = None
         if progress is not None:
             # progress(elapsed_s, propagations, tree_states) -> truthy to stop
