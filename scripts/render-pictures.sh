@@ -6,6 +6,5 @@ cd "$(dirname "$0")/.."
 kpmp=${KPMP:-build/cli/kpmp}
 mkdir -p docs/pictures
 for scene in holonomic-push car-push arm-push; do
-  "$kpmp" render "scenes/$scene.json" --plan --seed 1 --time-limit 60 \
-    --out "docs/pictures/$scene.svg" --animate "docs/pictures/$scene.html"
+  "$kpmp" render "scenes/$scene.json" --plan --seed 1 --time-limit 60 --out "docs/pictures/$scene.svg"
 done
