@@ -1,5 +1,5 @@
 #pragma once
-// Top-down friction against the floor: a b2FrictionJoint from the static
+// Body mass, and top-down friction against the floor: a b2FrictionJoint from the static
 // ground body, max force mu*m*g and max torque mu*m*g*r with r = sqrt(2 I / m),
 // the torque an evenly loaded contact patch resists with.
 #include <algorithm>
@@ -9,6 +9,17 @@
 
 namespace kpmp
 {
+    /// Gives a body (made with unit density) exactly `mass`; its inertia scales with it.
+    inline void setExactMass(b2Body *body, double mass)
+    {
+        b2MassData md;
+        body->GetMassData(&md);
+        const float scale = static_cast<float>(mass) / md.mass;
+        md.mass = static_cast<float>(mass);
+        md.I *= scale;
+        body->SetMassData(&md);
+    }
+
     inline void addFloorFriction(b2World &world, b2Body *ground, b2Body *body, double mu, double gravity)
     {
         b2FrictionJointDef jd;

@@ -48,13 +48,7 @@ namespace kpmp
         fd.friction = static_cast<float>(m.surfaceFriction);
         fd.density = 1.0f;
         body->CreateFixture(&fd);
-        // Set the mass exactly; the inertia scales with it from the unit-density shape.
-        b2MassData md;
-        body->GetMassData(&md);
-        const float scale = static_cast<float>(m.mass) / md.mass;
-        md.mass = static_cast<float>(m.mass);
-        md.I *= scale;
-        body->SetMassData(&md);
+        setExactMass(body, m.mass);
         addFloorFriction(world_, ground_, body, m.groundFriction, scene_.physics.gravity);
         bodies_.push_back(body);
     }

@@ -5,6 +5,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include "physics/floor_friction.hpp"
 #include "robot/arm_robot.hpp"
 #include "robot/car_robot.hpp"
 #include "robot/disc_robot.hpp"
@@ -43,12 +44,7 @@ namespace kpmp
         if (!collides)
             fd.filter.maskBits = 0;
         body->CreateFixture(&fd);
-        b2MassData md;
-        body->GetMassData(&md);
-        const float scale = static_cast<float>(mass) / md.mass;
-        md.mass = static_cast<float>(mass);
-        md.I *= scale;
-        body->SetMassData(&md);
+        setExactMass(body, mass);
         return body;
     }
 
