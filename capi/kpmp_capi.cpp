@@ -1,6 +1,7 @@
 // The C ABI over the C++ kernel. Every entry point runs inside guard(), which
 // turns each exception into a status code and the thread's last-error
 // message: nothing thrown inside crosses this boundary.
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -76,13 +77,51 @@ namespace
             throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, std::string(name) + ": must not be NULL");
     }
 
+    /// The sizes of every released layout of a struct, oldest first. Fields are
+    /// only added at the end, so an older layout is a prefix of today's.
     template <typename T>
-    void requireStruct(const T *p, const char *name)
+    struct Layouts
     {
-        require(p, name);
-        if (p->struct_size != sizeof(T))
-            throw kpmp::Error(KPMP_E_STRUCT_SIZE, std::string(name) + "->struct_size: " + std::to_string(p->struct_size) +
-                                                      " is not sizeof(" + name + ") = " + std::to_string(sizeof(T)));
+        static constexpr std::size_t sizes[] = {sizeof(T)};
+    };
+    template <>
+    struct Layouts<kpmp_planner_def>
+    {
+        static constexpr std::size_t sizes[] = {offsetof(kpmp_planner_def, max_propagations),  // 0.1
+                                                sizeof(kpmp_planner_def)};
+    };
+
+    template <typename T>
+    void requireLayout(std::size_t size, const char *name)
+    {
+        std::string known;
+        for (std::size_t s : Layouts<T>::sizes)
+        {
+            if (s == size)
+                return;
+            known += (known.empty() ? "" : ", ") + std::to_string(s);
+        }
+        throw kpmp::Error(KPMP_E_STRUCT_SIZE, std::string(name) + "->struct_size: " + std::to_string(size) +
+                                                  " is not the size of any layout of " + name + " (" + known +
+                                                  "; this header's is " + std::to_string(sizeof(T)) + ")");
+    }
+
+    /// A caller's definition of any released layout, widened to today's: the
+    /// fields its layout lacks take their defaults.
+    kpmp_planner_def readDefinition(const kpmp_planner_def *def);
+
+    /// Fills a result struct of any released layout: `fill` writes today's
+    /// layout, and only the bytes the caller's layout has are copied out.
+    template <typename T, typename F>
+    void writeResult(T *out, const char *name, F &&fill)
+    {
+        require(out, name);
+        const std::size_t size = out->struct_size;
+        requireLayout<T>(size, name);
+        T full{};
+        fill(full);
+        full.struct_size = size;
+        std::memcpy(static_cast<void *>(out), &full, size);
     }
 
     char *copyString(const std::string &s)
@@ -114,6 +153,17 @@ namespace
         static std::once_flag once;
         std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); });
     }
+    kpmp_planner_def readDefinition(const kpmp_planner_def *def)
+    {
+        kpmp_planner_def full;
+        kpmp_planner_def_init(&full, sizeof full);
+        if (!def)
+            return full;
+        requireLayout<kpmp_planner_def>(def->struct_size, "kpmp_planner_def");
+        std::memcpy(static_cast<void *>(&full), def, def->struct_size);
+        full.struct_size = sizeof full;
+        return full;
+    }
 }  // namespace
 
 extern "C" {
@@ -125,7 +175,7 @@ int kpmp_version_number(void)
 
 const char *kpmp_version_string(void)
 {
-    return "0.1.0";
+    return "0.2.0";
 }
 
 int kpmp_abi_version(void)
@@ -217,19 +267,20 @@ kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object
 {
     return guard([&] {
         require(scene, "scene");
-        requireStruct(out, "kpmp_object_info");
         const auto &objects = scene->rep->knowledge.objects;
         if (index >= objects.size())
             throw kpmp::Error(KPMP_E_INDEX, "index: " + std::to_string(index) + " is past the last object (" +
                                                 std::to_string(objects.size()) + " objects)");
         const kpmp::ObjectKnowledge &o = objects[index];
-        out->name = o.name.c_str();
-        out->object_class = o.objectClass;
-        out->mass = o.mass;
-        out->ground_friction = o.groundFriction;
-        out->push_force = o.pushForce;
-        out->region_count = o.regions.size();
-        out->start = toPose(scene->rep->scene.movable[index].pose);
+        writeResult(out, "kpmp_object_info", [&](kpmp_object_info &i) {
+            i.name = o.name.c_str();
+            i.object_class = o.objectClass;
+            i.mass = o.mass;
+            i.ground_friction = o.groundFriction;
+            i.push_force = o.pushForce;
+            i.region_count = o.regions.size();
+            i.start = toPose(scene->rep->scene.movable[index].pose);
+        });
     });
 }
 
@@ -256,16 +307,26 @@ kpmp_status kpmp_scene_geometry_json(const kpmp_scene *scene, char **out)
     });
 }
 
-void kpmp_planner_def_default(kpmp_planner_def *def)
+kpmp_status kpmp_planner_def_init(kpmp_planner_def *def, size_t struct_size)
 {
-    if (!def)
-        return;
-    std::memset(def, 0, sizeof *def);
-    def->struct_size = sizeof *def;
-    def->mode = KPMP_MODE_SCENE_DEFAULT;
-    def->goal_bias = -1.0;
-    def->selection_radius = -1.0;
-    def->pruning_radius = -1.0;
+    return guard([&] {
+        require(def, "def");
+        requireLayout<kpmp_planner_def>(struct_size, "kpmp_planner_def");
+        kpmp_planner_def full;
+        std::memset(&full, 0, sizeof full);
+        full.struct_size = struct_size;
+        full.mode = KPMP_MODE_SCENE_DEFAULT;
+        full.goal_bias = -1.0;
+        full.selection_radius = -1.0;
+        full.pruning_radius = -1.0;
+        std::memcpy(static_cast<void *>(def), &full, struct_size);
+    });
+}
+
+void(kpmp_planner_def_default)(kpmp_planner_def *def)
+{
+    if (def)
+        kpmp_planner_def_init(def, Layouts<kpmp_planner_def>::sizes[0]);
 }
 
 kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene, const kpmp_planner_def *def)
@@ -274,14 +335,11 @@ kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene, con
         require(out, "out");
         *out = nullptr;
         require(scene, "scene");
-        kpmp_planner_def defaults;
-        kpmp_planner_def_default(&defaults);
-        if (def)
-            requireStruct(def, "kpmp_planner_def");
+        const kpmp_planner_def full = readDefinition(def);
         quietOmpl();
         auto planner = std::make_unique<kpmp_planner>();
-        planner->session = std::make_unique<kpmp::PlannerSession>(
-            scene->rep, kpmp::resolveSettings(scene->rep->scene, def ? *def : defaults));
+        planner->session =
+            std::make_unique<kpmp::PlannerSession>(scene->rep, kpmp::resolveSettings(scene->rep->scene, full));
         *out = planner.release();
     });
 }
@@ -313,20 +371,21 @@ kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *o
 {
     return guard([&] {
         require(solution, "solution");
-        requireStruct(out, "kpmp_metrics");
         const kpmp::Solution &s = solution->rep;
-        out->solved = s.solved;
-        out->exact = s.exact;
-        out->goal_distance = s.goalDistance;
-        out->planning_time_s = s.planningTime;
-        out->power = s.power;
-        out->energy_j = s.energy;
-        out->path_duration_s = s.pathDuration;
-        out->path_steps = s.steps.size();
-        out->replay_ok = s.replayOk;
-        out->replay_max_error = s.replayMaxError;
-        out->tree_states = s.treeStates;
-        out->propagations = s.propagations;
+        writeResult(out, "kpmp_metrics", [&](kpmp_metrics &m) {
+            m.solved = s.solved;
+            m.exact = s.exact;
+            m.goal_distance = s.goalDistance;
+            m.planning_time_s = s.planningTime;
+            m.power = s.power;
+            m.energy_j = s.energy;
+            m.path_duration_s = s.pathDuration;
+            m.path_steps = s.steps.size();
+            m.replay_ok = s.replayOk;
+            m.replay_max_error = s.replayMaxError;
+            m.tree_states = s.treeStates;
+            m.propagations = s.propagations;
+        });
     });
 }
 
@@ -416,20 +475,21 @@ kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index,
 {
     return guard([&] {
         require(solution, "solution");
-        requireStruct(out, "kpmp_step_info");
         const auto &steps = solution->rep.steps;
         if (step_index >= steps.size())
             throw kpmp::Error(KPMP_E_INDEX, "step_index: " + std::to_string(step_index) + " is past the last step (" +
                                                 std::to_string(steps.size()) + " steps)");
         const kpmp::StepRecord &r = steps[step_index];
-        out->force_x = r.actuation.force.x;
-        out->force_y = r.actuation.force.y;
-        out->duration_s = r.duration;
-        out->range_min = r.kappa.range.min;
-        out->range_max = r.kappa.range.max;
-        out->location = r.kappa.location;
-        out->contact_object = r.kappa.contactObject;
-        out->power = r.power;
+        writeResult(out, "kpmp_step_info", [&](kpmp_step_info &i) {
+            i.force_x = r.actuation.force.x;
+            i.force_y = r.actuation.force.y;
+            i.duration_s = r.duration;
+            i.range_min = r.kappa.range.min;
+            i.range_max = r.kappa.range.max;
+            i.location = r.kappa.location;
+            i.contact_object = r.kappa.contactObject;
+            i.power = r.power;
+        });
     });
 }
 

@@ -10,10 +10,10 @@ namespace cli
         "usage:\n"
         "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain] [--seed N] [--time-limit S]\n"
         "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
-        "                  [--json] [--trace] [--progress]\n"
+        "                  [--max-propagations N] [--json] [--trace] [--progress]\n"
         "  kpmp knowledge SCENE [--json]\n"
         "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain] [--runs N]\n"
-        "                  [--time-limit S] [--seed S0] [--threads T]\n"
+        "                  [--time-limit S] [--max-propagations N] [--seed S0] [--threads T]\n"
         "  kpmp render SCENE --out FILE.svg [--plan [--planner P] [--mode M] [--seed N] [--time-limit S] [--tree]\n"
         "                  | --result PLAN.json] [--animate FILE.html]\n"
         "  kpmp version\n"
@@ -21,6 +21,7 @@ namespace cli
         "planners: kpiece rrt sycloprrt syclopest est pdst sst (default: the scene's)\n"
         "--json prints one JSON object; --trace adds the path with, per step, the force,\n"
         "the robot's location class and the control range in force.\n"
+        "--max-propagations is a work budget: a run it ends gives the same result on any machine.\n"
         "exit status: 0 solved, 1 not solved in time, 2 bad input or usage\n";
 
     int usageError(const std::string &message)

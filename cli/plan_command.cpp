@@ -93,6 +93,12 @@ namespace cli
                     return usageError("--max-states needs a whole number from 1 to 1000000000");
                 def.max_tree_states = static_cast<size_t>(n);
             }
+            else if (a == "--max-propagations")
+            {
+                if (!(v = value("--max-propagations")) || !parseWhole(v, 1, 1000000000000LL, n))
+                    return usageError("--max-propagations needs a whole number from 1 to 1000000000000");
+                def.max_propagations = static_cast<size_t>(n);
+            }
             else if (a == "--goal-bias")
             {
                 if (!(v = value("--goal-bias")) || !parseNumber(v, d) || d < 0.0 || d > 1.0)

@@ -16,8 +16,6 @@ cmake --build "$build" -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export TSAN_OPTIONS="halt_on_error=1:suppressions=$PWD/tests/tsan.supp"
-# ThreadSanitizer looks for races; bit-identical results are the gcc run's business.
-export KPMP_CONCURRENCY_RACES_ONLY=1
 # Left out: the bindings (they would load an instrumented library into an
 # uninstrumented interpreter) and the install check (its example is not instrumented).
 ctest --test-dir "$build" --output-on-failure -E "python_|lua_|install_and_use" "${tests[@]}"

@@ -17,6 +17,7 @@ function(kpmp_core_test name)
 endfunction()
 
 kpmp_c_test(test_capi)
+kpmp_c_test(test_abi_layouts)
 kpmp_c_test(test_scene_errors)
 kpmp_c_test(test_planning)
 kpmp_c_test(test_planners)

@@ -15,7 +15,7 @@ static void test_version_matches_header(void **state)
     (void)state;
     assert_int_equal(kpmp_version_number(), KPMP_VERSION_NUMBER);
     assert_int_equal(kpmp_abi_version(), KPMP_ABI_VERSION);
-    assert_string_equal(kpmp_version_string(), "0.1.0");
+    assert_string_equal(kpmp_version_string(), "0.2.0");
     assert_string_equal(kpmp_status_name(KPMP_E_SCENE), "KPMP_E_SCENE");
     assert_string_equal(kpmp_status_name(12345), "KPMP_E_UNKNOWN");
 }
@@ -73,7 +73,7 @@ static void test_wrong_struct_sizes_are_rejected(void **state)
     kpmp_planner_def def;
     kpmp_planner_def_default(&def);
     assert_int_equal(def.struct_size, sizeof def);
-    def.struct_size = sizeof def - 8;
+    def.struct_size = sizeof def - 4; /* no released layout has this size */
     kpmp_planner *planner = NULL;
     assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_E_STRUCT_SIZE);
     assert_non_null(strstr(kpmp_last_error(), "kpmp_planner_def->struct_size"));

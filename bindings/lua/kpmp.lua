@@ -51,8 +51,9 @@ typedef struct kpmp_planner_def {
     size_t struct_size; const char *planner; kpmp_mode mode; uint32_t seed; double time_limit_s;
     int min_control_steps; int max_control_steps; double goal_bias; kpmp_progress_fn progress; void *progress_user;
     double progress_interval_s; size_t max_tree_states; int grid_cells; double selection_radius;
-    double pruning_radius;
+    double pruning_radius; size_t max_propagations;
 } kpmp_planner_def;
+kpmp_status kpmp_planner_def_init(kpmp_planner_def *def, size_t struct_size);
 void kpmp_planner_def_default(kpmp_planner_def *def);
 kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene, const kpmp_planner_def *def);
 kpmp_status kpmp_planner_solve(kpmp_planner *planner, kpmp_solution **out);
@@ -153,12 +154,13 @@ function M.objects(scene)
 end
 
 --- Plans on `scene`. options: planner, mode ("kappa"|"plain"), seed, time_limit,
---- min_control_steps, max_control_steps, goal_bias. Returns a plain Lua table
+--- min_control_steps, max_control_steps, goal_bias, max_tree_states, max_propagations
+--- (the work budget: a solve it ends is the same on any machine). Returns a plain Lua table
 --- (metrics, robot and object poses per state, steps), or nil and the message.
 function M.plan(scene, options)
   options = options or {}
   local def = ffi.new("kpmp_planner_def")
-  C.kpmp_planner_def_default(def)
+  assert(C.kpmp_planner_def_init(def, ffi.sizeof(def)) == 0)
   if options.planner then def.planner = options.planner end
   if options.mode then
     if not MODES[options.mode] then return nil, "mode: " .. tostring(options.mode) .. " is not kappa or plain" end
@@ -169,6 +171,8 @@ function M.plan(scene, options)
   def.min_control_steps = options.min_control_steps or 0
   def.max_control_steps = options.max_control_steps or 0
   def.goal_bias = options.goal_bias or -1
+  def.max_tree_states = options.max_tree_states or 0
+  def.max_propagations = options.max_propagations or 0
   local po = ffi.new("kpmp_planner*[1]")
   local st = C.kpmp_planner_create(po, scene, def)
   if st ~= 0 then return failure(st) end

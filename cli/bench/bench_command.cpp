@@ -54,6 +54,8 @@ namespace cli
                 s.runs = static_cast<int>(n), ++i;
             else if (a == "--time-limit" && hasValue && parseNumber(args[i + 1].c_str(), d) && d > 0.0 && d <= 86400)
                 s.timeLimit = d, ++i;
+            else if (a == "--max-propagations" && hasValue && parseWhole(args[i + 1].c_str(), 1, 1000000000000LL, n))
+                s.maxPropagations = static_cast<std::size_t>(n), ++i;
             else if (a == "--seed" && hasValue && parseWhole(args[i + 1].c_str(), 1, 4294967295LL - 100000, n))
                 s.seed = static_cast<std::uint32_t>(n), ++i;
             else if (a == "--threads" && hasValue && parseWhole(args[i + 1].c_str(), 1, 256, n))
@@ -125,7 +127,7 @@ namespace cli
                     for (int r = 0; r < s.runs; ++r)
                         specs.push_back({sc, planner, mode, s.seed + static_cast<std::uint32_t>(r)});
         const auto t0 = std::chrono::steady_clock::now();
-        const std::vector<bench::RunResult> results = bench::runAll(specs, scenes, s.timeLimit, s.threads);
+        const std::vector<bench::RunResult> results = bench::runAll(specs, scenes, s);
         const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
         int failures = 0;

@@ -14,7 +14,7 @@ namespace cli::bench
 {
     namespace
     {
-        RunResult runOne(const RunSpec &spec, const kpmp_scene *scene, double timeLimit)
+        RunResult runOne(const RunSpec &spec, const kpmp_scene *scene, const Settings &settings)
         {
             RunResult r;
             r.spec = spec;
@@ -23,7 +23,8 @@ namespace cli::bench
             def.planner = spec.planner.c_str();
             def.mode = spec.mode == "plain" ? KPMP_MODE_PLAIN : KPMP_MODE_KAPPA;
             def.seed = spec.seed;
-            def.time_limit_s = timeLimit;
+            def.time_limit_s = settings.timeLimit;
+            def.max_propagations = settings.maxPropagations;
             kpmp_planner *planner = nullptr;
             kpmp_solution *solution = nullptr;
             if (kpmp_planner_create(&planner, scene, &def) != KPMP_OK ||
@@ -63,7 +64,7 @@ namespace cli::bench
     }  // namespace
 
     std::vector<RunResult> runAll(const std::vector<RunSpec> &specs, const std::vector<const kpmp_scene *> &scenes,
-                                  double timeLimit, int threads)
+                                  const Settings &settings)
     {
         std::vector<RunResult> results(specs.size());
         std::atomic<std::size_t> next{0}, done{0};
@@ -73,7 +74,7 @@ namespace cli::bench
         const auto worker = [&] {
             for (std::size_t i = next.fetch_add(1); i < specs.size(); i = next.fetch_add(1))
             {
-                results[i] = runOne(specs[i], scenes[specs[i].scene], timeLimit);
+                results[i] = runOne(specs[i], scenes[specs[i].scene], settings);
                 const std::size_t n = done.fetch_add(1) + 1;
                 const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 const double remaining = elapsed / n * (specs.size() - n);
@@ -88,7 +89,7 @@ namespace cli::bench
             }
         };
         std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t)
+        for (int t = 1; t < settings.threads; ++t)
             pool.emplace_back(worker);
         worker();
         for (std::thread &t : pool)

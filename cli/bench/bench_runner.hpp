@@ -6,10 +6,12 @@
 
 namespace cli::bench
 {
-    /// Runs every spec on `threads` threads, each run with its own planner
-    /// (and so its own worlds) on the shared, read-only scenes. Results come
-    /// back in spec order; a run's result depends only on its spec. Prints a
+    /// Runs every spec on `settings.threads` threads, each run with its own
+    /// planner (and so its own worlds) on the shared, read-only scenes, within
+    /// the settings' time limit and work budget. Results come back in spec
+    /// order; a run's result depends only on its spec (and, when the time limit
+    /// ends it rather than the budget, on the machine's speed). Prints a
     /// progress line on stderr.
     std::vector<RunResult> runAll(const std::vector<RunSpec> &specs, const std::vector<const kpmp_scene *> &scenes,
-                                  double timeLimit, int threads);
+                                  const Settings &settings);
 }  // namespace cli::bench

@@ -31,6 +31,7 @@ namespace cli::bench
         std::vector<std::string> scenePaths, sceneNames, planners, modes;
         int runs = 10;
         double timeLimit = 20.0;
+        std::size_t maxPropagations = 0;  ///< the work budget per run; 0: the time limit alone
         std::uint32_t seed = 1;
         int threads = 1;
         std::string out;

@@ -17,7 +17,10 @@
  *    owned by the caller and released with kpmp_string_free().
  *  - Definition and result structs carry their own size in `struct_size`:
  *    fill a definition with its _default() function, then change fields, so
- *    that a program compiled against an older header keeps working.
+ *    that a program compiled against an older header keeps working. Fields
+ *    are only ever added at the end ("since" marks when); a struct_size of
+ *    any earlier layout is accepted, and only the fields it covers are read
+ *    or written (a definition's later fields take their defaults).
  *  - Threads: a kpmp_scene is immutable once loaded and may be shared by any
  *    number of threads and planners. A kpmp_planner is used by one thread at
  *    a time, except kpmp_planner_cancel(), which any thread may call at any
@@ -45,7 +48,7 @@ extern "C" {
 #endif
 
 #define KPMP_VERSION_MAJOR 0
-#define KPMP_VERSION_MINOR 1
+#define KPMP_VERSION_MINOR 2
 #define KPMP_VERSION_PATCH 0
 /** MAJOR*1000000 + MINOR*1000 + PATCH, as kpmp_version_number() returns. */
 #define KPMP_VERSION_NUMBER \
@@ -157,7 +160,7 @@ KPMP_API kpmp_status kpmp_scene_geometry_json(const kpmp_scene *scene, char **ou
 typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations, size_t tree_states);
 
 typedef struct kpmp_planner_def {
-    size_t struct_size;        /**< sizeof(kpmp_planner_def), set by kpmp_planner_def_default */
+    size_t struct_size;        /**< sizeof(kpmp_planner_def), set by kpmp_planner_def_default / _init */
     const char *planner;       /**< "kpiece", "rrt", "sycloprrt", "syclopest", "est", "pdst", "sst"; NULL: scene default */
     kpmp_mode mode;            /**< KPMP_MODE_SCENE_DEFAULT: the scene's */
     uint32_t seed;             /**< 0: the scene's seed */
@@ -172,9 +175,19 @@ typedef struct kpmp_planner_def {
     int grid_cells;            /**< SyCLoP: cells per side of the workspace grid; <= 0: the scene's (default 12) */
     double selection_radius;   /**< SST: selection radius; < 0: the scene's (default OMPL's, 0.2) */
     double pruning_radius;     /**< SST: pruning radius; < 0: the scene's (default OMPL's, 0.1) */
+    /* since 0.2 */
+    size_t max_propagations;   /**< work budget: stop after this many propagation steps; 0: no limit.
+                                    A solve ended by it gives the same result on any machine. */
 } kpmp_planner_def;
 
+/** Fills `def` with defaults ("use the scene's") for the layout of
+ *  `struct_size` bytes, which must be the size of a released layout of
+ *  kpmp_planner_def; nothing past it is written. */
+KPMP_API kpmp_status kpmp_planner_def_init(kpmp_planner_def *def, size_t struct_size);
+/** The 0.1 entry point, kept for programs built against 0.1: it fills the 0.1
+ *  layout only. Source code gets the macro below, which fills this header's. */
 KPMP_API void kpmp_planner_def_default(kpmp_planner_def *def);
+#define kpmp_planner_def_default(def) ((void)kpmp_planner_def_init((def), sizeof *(def)))
 /** Creates a planner for `scene`, which must outlive it. */
 KPMP_API kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene,
                                          const kpmp_planner_def *def);

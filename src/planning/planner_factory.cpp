@@ -94,11 +94,27 @@ namespace kpmp
             }
         };
 
-        /// A planner of type P; `goalBias` < 0 keeps its own default.
+        /// Planner P whose own random stream is seeded from the planner's seed.
+        /// OMPL seeds a planner's `rng_` from its process-wide seed generator,
+        /// which every RNG constructed anywhere in the process draws from: on
+        /// its own, a seed's result would depend on what other threads
+        /// constructed at the same moment.
         template <typename P>
-        ob::PlannerPtr withGoalBias(const oc::SpaceInformationPtr &si, double goalBias)
+        class Seeded : public P
         {
-            auto p = std::make_shared<P>(si);
+        public:
+            template <typename... Args>
+            explicit Seeded(std::uint32_t seed, Args &&...args) : P(std::forward<Args>(args)...)
+            {
+                this->rng_.setLocalSeed(seed);
+            }
+        };
+
+        /// A seeded planner of type P; `goalBias` < 0 keeps its own default.
+        template <typename P>
+        std::shared_ptr<Seeded<P>> withGoalBias(const Problem &problem, double goalBias)
+        {
+            auto p = std::make_shared<Seeded<P>>(problem.nextSeed(), problem.si());
             if (goalBias >= 0.0)
                 p->setGoalBias(goalBias);
             return p;
@@ -122,20 +138,18 @@ namespace kpmp
         const double goalBias = params.goalBias;
         const oc::SpaceInformationPtr &si = problem.si();
         if (name == "kpiece")
-            return withGoalBias<oc::KPIECE1>(si, goalBias);
+            return withGoalBias<oc::KPIECE1>(problem, goalBias);
         if (name == "rrt")
-            return withGoalBias<oc::RRT>(si, goalBias);
+            return withGoalBias<oc::RRT>(problem, goalBias);
         if (name == "est")
-            return withGoalBias<oc::EST>(si, goalBias);
+            return withGoalBias<oc::EST>(problem, goalBias);
         if (name == "pdst")
-            return withGoalBias<oc::PDST>(si, goalBias);
+            return withGoalBias<oc::PDST>(problem, goalBias);
         if (name == "sst")
         {
             // SST optimises path length (OMPL's default objective, set explicitly by
             // the problem); it samples controls with no state, which the normalised control serves.
-            auto p = std::make_shared<WitnessFreeingSST>(si);
-            if (goalBias >= 0.0)
-                p->setGoalBias(goalBias);
+            auto p = withGoalBias<WitnessFreeingSST>(problem, goalBias);
             if (params.selectionRadius > 0.0)
                 p->setSelectionRadius(params.selectionRadius);
             if (params.pruningRadius > 0.0)
@@ -147,9 +161,9 @@ namespace kpmp
             auto grid = std::make_shared<WorkspaceGrid>(problem, params.gridCells);
             std::shared_ptr<oc::Syclop> p;
             if (name == "sycloprrt")
-                p = std::make_shared<oc::SyclopRRT>(si, grid);
+                p = std::make_shared<Seeded<oc::SyclopRRT>>(problem.nextSeed(), si, grid);
             else
-                p = std::make_shared<oc::SyclopEST>(si, grid);
+                p = std::make_shared<Seeded<oc::SyclopEST>>(problem.nextSeed(), si, grid);
             p->setNumFreeVolumeSamples(kSyclopFreeVolumeSamples);
             return p;
         }

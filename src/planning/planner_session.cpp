@@ -65,6 +65,7 @@ namespace kpmp
         s.progressUser = def.progress_user;
         s.progressInterval = def.progress_interval_s > 0.0 ? def.progress_interval_s : 0.5;
         s.maxTreeStates = def.max_tree_states;
+        s.maxPropagations = def.max_propagations;
         if (def.grid_cells > 200)
             throw Error(KPMP_E_INVALID_ARGUMENT, "grid_cells: at most 200");
         s.gridCells = def.grid_cells >= 2 ? def.grid_cells : d.gridCells;
@@ -99,9 +100,12 @@ namespace kpmp
         ob::PlannerPtr planner;
         ob::ProblemDefinitionPtr pdef;
         {
-            // Planners draw their RNG seeds from OMPL's process-wide generator when
-            // constructed: right after re-seeding it, under the lock, those seeds
-            // are a function of our seed alone.
+            // The planner's, its samplers' and the goal's random streams are
+            // seeded from our seed alone (setLocalSeed). What OMPL keeps private
+            // (SyCLoP's region picker, the nearest-neighbour structures' pivot
+            // choice) draws from the process-wide generator when constructed:
+            // re-seeded here, under the lock that every RNG construction in kpmp
+            // holds, those draws are a function of our seed too.
             std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
             const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // setSeed complains once RNGs exist; expected here
@@ -123,11 +127,15 @@ namespace kpmp
             return live > baseStates ? live - baseStates : 0;
         };
         // OMPL evaluates this between iterations: every stop request (cancel,
-        // time, state limit, progress) takes effect within one expansion.
+        // time, state limit, work budget, progress) takes effect within one
+        // expansion. The state limit and the work budget are counted, not timed:
+        // a solve they end is the same on any machine.
         const ob::PlannerTerminationCondition ptc([&]() {
             if (cancel_.load(std::memory_order_relaxed))
                 return true;
             if (st.maxTreeStates > 0 && treeStates() >= st.maxTreeStates)
+                return true;
+            if (st.maxPropagations > 0 && problem.propagations() >= st.maxPropagations)
                 return true;
             const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
             if (elapsed >= st.timeLimit)

@@ -21,7 +21,8 @@ namespace kpmp
         kpmp_progress_fn progress = nullptr;
         void *progressUser = nullptr;
         double progressInterval = 0.5;
-        std::size_t maxTreeStates = 0;  ///< 0: no limit
+        std::size_t maxTreeStates = 0;    ///< 0: no limit
+        std::size_t maxPropagations = 0;  ///< the work budget; 0: no limit
         int gridCells = 12;             ///< SyCLoP
         double selectionRadius = -1.0, pruningRadius = -1.0;  ///< SST; < 0: OMPL's defaults
     };

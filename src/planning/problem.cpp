@@ -23,6 +23,10 @@ namespace kpmp
       , reasoner_(scene, geometry, km)
       , seeds_(std::make_shared<SeedSequence>(samplerSeed))
     {
+        // Setting up the state space constructs RNGs (OMPL's random projections
+        // of the velocity subspaces) that draw from the process-wide seed
+        // generator: never while another thread builds a planner from it.
+        std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
         // Plain mode has no knowledge of which object is pushed, so its one range
         // must be wide enough for the heaviest movable object from the start.
         double heaviest = 0.0;

@@ -11,12 +11,12 @@
 
 namespace kpmp
 {
-    /// Held while OMPL's process-wide seed generator is re-seeded and a
-    /// planner is constructed, and while any of our samplers is constructed.
-    /// Every ompl::RNG draws a seed from that generator when constructed: a
-    /// sampler made on one thread between another thread's re-seeding and its
-    /// planner's construction would shift that planner's seed, and a seed's
-    /// result would depend on what ran beside it.
+    /// Held wherever kpmp constructs OMPL objects that own an ompl::RNG: while
+    /// the process-wide seed generator is re-seeded and a planner is built, while
+    /// a problem's state space is set up, and while a sampler is made. Every
+    /// RNG draws a seed from that generator when constructed; streams we can
+    /// reach are re-seeded locally, and the lock keeps the draws of those we
+    /// cannot (OMPL's private ones) from depending on other threads.
     std::recursive_mutex &rngConstructionMutex();
 
     /// Hands out a distinct, reproducible seed per sampler allocation.

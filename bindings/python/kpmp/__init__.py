@@ -116,11 +116,11 @@ class Planner:
 
     def __init__(self, scene, planner=None, mode="scene", seed=0, time_limit=0.0, min_control_steps=0,
                  max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5, max_tree_states=0,
-                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0):
+                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0, max_propagations=0):
         if mode not in _MODES:
             raise InvalidArgumentError(f"mode: {mode!r} is not one of kappa, plain, scene")
         d = PlannerDef()
-        lib.kpmp_planner_def_default(ctypes.byref(d))
+        lib.kpmp_planner_def_init(ctypes.byref(d), ctypes.sizeof(d))
         self._name = planner.encode() if planner else None  # kept alive for the C side
         d.planner = self._name
         d.mode = _MODES[mode]
@@ -130,6 +130,7 @@ class Planner:
         d.max_control_steps = max_control_steps
         d.goal_bias = goal_bias
         d.max_tree_states = max_tree_states
+        d.max_propagations = max_propagations  # the work budget: the same result on any machine
         d.grid_cells = grid_cells
         d.selection_radius = selection_radius
         d.pruning_radius = pruning_radius

@@ -29,7 +29,7 @@ class PlannerDef(ctypes.Structure):
                 ("goal_bias", ctypes.c_double), ("progress", PROGRESS_FN), ("progress_user", ctypes.c_void_p),
                 ("progress_interval_s", ctypes.c_double), ("max_tree_states", ctypes.c_size_t),
                 ("grid_cells", ctypes.c_int), ("selection_radius", ctypes.c_double),
-                ("pruning_radius", ctypes.c_double)]
+                ("pruning_radius", ctypes.c_double), ("max_propagations", ctypes.c_size_t)]
 
 
 class Metrics(ctypes.Structure):
@@ -69,6 +69,7 @@ FUNCTIONS = {
     "kpmp_scene_object": ([_p, ctypes.c_size_t, ctypes.POINTER(ObjectInfo)], _status, True),
     "kpmp_scene_knowledge_json": ([_p, _out_str], _status, True),
     "kpmp_scene_geometry_json": ([_p, _out_str], _status, True),
+    "kpmp_planner_def_init": ([ctypes.POINTER(PlannerDef), ctypes.c_size_t], _status, True),
     "kpmp_planner_def_default": ([ctypes.POINTER(PlannerDef)], None, False),
     "kpmp_planner_create": ([_pp, _p, ctypes.POINTER(PlannerDef)], _status, True),
     "kpmp_planner_solve": ([_p, _pp], _status, True),

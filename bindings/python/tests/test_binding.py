@@ -109,7 +109,7 @@ class AbiTest(unittest.TestCase):
         self.assertEqual(set(_native.FUNCTIONS), exported)
 
     def test_version(self):
-        self.assertEqual(kpmp.version(), "0.1.0")
+        self.assertEqual(kpmp.version(), "0.2.0")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,133 @@
+/* Forward compatibility of the C ABI: a program compiled against an older
+ * header passes structs of an older layout. Here such a program is imitated
+ * with copies of the released layouts, each followed by guard bytes: the
+ * library must accept them, read and write only the fields they have, and
+ * never touch a byte past their struct_size. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "kpmp/kpmp.h"
+#include "test_support.h"
+
+/* kpmp_planner_def as released in 0.1 (include/kpmp/kpmp.h of that version). */
+typedef struct planner_def_0_1 {
+    size_t struct_size;
+    const char *planner;
+    kpmp_mode mode;
+    uint32_t seed;
+    double time_limit_s;
+    int min_control_steps;
+    int max_control_steps;
+    double goal_bias;
+    kpmp_progress_fn progress;
+    void *progress_user;
+    double progress_interval_s;
+    size_t max_tree_states;
+    int grid_cells;
+    double selection_radius;
+    double pruning_radius;
+} planner_def_0_1;
+
+typedef struct
+{
+    planner_def_0_1 def;
+    unsigned char guard[64];
+} guarded_def_0_1;
+
+static void fill_guard(unsigned char *g, size_t n)
+{
+    memset(g, 0xA5, n);
+}
+
+static void assert_guard_intact(const unsigned char *g, size_t n)
+{
+    for (size_t i = 0; i < n; ++i)
+        assert_int_equal(g[i], 0xA5);
+}
+
+static void test_the_0_1_entry_point_fills_the_0_1_layout_only(void **state)
+{
+    (void)state;
+    guarded_def_0_1 old;
+    fill_guard((unsigned char *)&old, sizeof old);
+    (kpmp_planner_def_default)((kpmp_planner_def *)&old.def); /* the exported 0.1 function, not the macro */
+    assert_int_equal(old.def.struct_size, sizeof(planner_def_0_1));
+    assert_null(old.def.planner);
+    assert_true(old.def.goal_bias < 0.0);
+    assert_guard_intact(old.guard, sizeof old.guard);
+
+    fill_guard((unsigned char *)&old, sizeof old);
+    assert_int_equal(kpmp_planner_def_init((kpmp_planner_def *)&old.def, sizeof old.def), KPMP_OK);
+    assert_int_equal(old.def.struct_size, sizeof(planner_def_0_1));
+    assert_guard_intact(old.guard, sizeof old.guard);
+}
+
+static void test_a_0_1_definition_plans_and_later_fields_take_defaults(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    guarded_def_0_1 old;
+    (kpmp_planner_def_default)((kpmp_planner_def *)&old.def);
+    /* Bytes where today's layout has max_propagations: an old program knows
+     * nothing of them, so they must not be read as a work budget. */
+    memset(old.guard, 0x01, sizeof old.guard);
+    old.def.planner = "kpiece";
+    old.def.mode = KPMP_MODE_KAPPA;
+    old.def.seed = 1;
+    old.def.time_limit_s = 60;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, (const kpmp_planner_def *)&old.def), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_metrics m = {.struct_size = sizeof m};
+    assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
+    assert_true(m.exact && m.replay_ok);
+    assert_true(m.propagations > 0x0101); /* not stopped by the guard bytes read as a budget */
+
+    /* The same plan through today's layout is the same plan. */
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.mode = KPMP_MODE_KAPPA;
+    def.seed = 1;
+    def.time_limit_s = 60;
+    kpmp_planner *planner2 = NULL;
+    kpmp_solution *solution2 = NULL;
+    assert_int_equal(kpmp_planner_create(&planner2, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner2, &solution2), KPMP_OK);
+    kpmp_metrics m2 = {.struct_size = sizeof m2};
+    kpmp_solution_metrics(solution2, &m2);
+    assert_int_equal(m.path_steps, m2.path_steps);
+    assert_memory_equal(&m.power, &m2.power, sizeof m.power);
+
+    kpmp_solution_destroy(solution2);
+    kpmp_planner_destroy(planner2);
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_unknown_sizes_are_rejected_with_the_known_ones(void **state)
+{
+    (void)state;
+    kpmp_planner_def def;
+    assert_int_equal(kpmp_planner_def_init(&def, sizeof def + 8), KPMP_E_STRUCT_SIZE);
+    assert_non_null(strstr(kpmp_last_error(), "kpmp_planner_def->struct_size"));
+    assert_int_equal(kpmp_planner_def_init(NULL, sizeof def), KPMP_E_INVALID_ARGUMENT);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_the_0_1_entry_point_fills_the_0_1_layout_only),
+        cmocka_unit_test(test_a_0_1_definition_plans_and_later_fields_take_defaults),
+        cmocka_unit_test(test_unknown_sizes_are_rejected_with_the_known_ones),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
