@@ -10,9 +10,9 @@
 #include <benchmark/benchmark.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
-#include "physics/physics_world.hpp"
-#include "planning/loaded_scene.hpp"
-#include "planning/planner_session.hpp"
+#include "world/physics_world.hpp"
+#include "app/loaded_scene.hpp"
+#include "app/planner_session.hpp"
 #include "planning/problem.hpp"
 
 namespace oc = ompl::control;

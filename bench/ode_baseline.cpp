@@ -22,7 +22,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "kpmp/kpmp.h"
-#include "planning/loaded_scene.hpp"
+#include "app/loaded_scene.hpp"
+#include "robot/disc_robot.hpp"
 #include "planning/problem.hpp"
 
 namespace ob = ompl::base;
@@ -249,7 +250,7 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     dInitODE2(0);
     const auto ls = kpmp::loadSceneFile(argv[1]);
-    if (ls->scene.robot.type != kpmp::RobotType::Disc)
+    if (ls->scene.robot.kind != &kpmp::discKind())
     {
         std::fprintf(stderr, "ode_baseline: the ODE rebuild covers the holonomic disc scene only\n");
         return 2;

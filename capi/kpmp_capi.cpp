@@ -13,8 +13,9 @@
 #include "core/error.hpp"
 #include "knowledge/reasoner.hpp"
 #include "kpmp/kpmp.h"
-#include "planning/loaded_scene.hpp"
-#include "planning/planner_session.hpp"
+#include "app/loaded_scene.hpp"
+#include "app/planner_session.hpp"
+#include "report/reports.hpp"
 
 struct kpmp_scene
 {

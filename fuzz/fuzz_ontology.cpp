@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "knowledge/ontology.hpp"
 #include "knowledge/ontology_merge.hpp"
-#include "scene/scene_parser.hpp"
+#include "app/loaded_scene.hpp"
 
 namespace
 {
@@ -35,11 +35,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             std::abort();
         return 0;
     }
-    kpmp::Scene scene = kpmp::parseScene(kScene, ".");
+    kpmp::Scene scene = kpmp::readScene(kScene, ".");
     try
     {
         kpmp::completeFromOntology(scene, ontology);
-        kpmp::validateScene(scene);
+        kpmp::checkScene(scene);
     }
     catch (const kpmp::Error &e)
     {

@@ -5,13 +5,15 @@ add_library(kpmp_core STATIC
   scene/scene_parser.cpp
   scene/scene_validator.cpp
   scene/shape.cpp
-  physics/scene_geometry.cpp
-  physics/physics_world.cpp
+  physics/shapes.cpp
   robot/robot_model.cpp
+  robot/robot_kinds.cpp
   robot/disc_robot.cpp
   robot/car_robot.cpp
   robot/arm_kinematics.cpp
   robot/arm_robot.cpp
+  world/scene_geometry.cpp
+  world/physics_world.cpp
   knowledge/ontology.cpp
   knowledge/ontology_merge.cpp
   knowledge/manipulation_knowledge.cpp
@@ -23,11 +25,12 @@ add_library(kpmp_core STATIC
   planning/validity_checker.cpp
   planning/goal.cpp
   planning/planner_factory.cpp
-  planning/loaded_scene.cpp
-  planning/replay.cpp
-  planning/planner_session.cpp
-  planning/solution_json.cpp
-  planning/scene_json.cpp
+  app/loaded_scene.cpp
+  app/replay.cpp
+  app/planner_session.cpp
+  report/knowledge_json.cpp
+  report/solution_json.cpp
+  report/scene_json.cpp
 )
 target_include_directories(kpmp_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include

@@ -6,7 +6,7 @@
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
-#include "planning/loaded_scene.hpp"
+#include "app/loaded_scene.hpp"
 #include "planning/problem.hpp"
 
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "planning/loaded_scene.hpp"
+#include "app/loaded_scene.hpp"
 #include "planning/problem.hpp"
 #include "planning/validity_checker.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "knowledge/ontology.hpp"
-#include "planning/loaded_scene.hpp"
+#include "app/loaded_scene.hpp"
 
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 

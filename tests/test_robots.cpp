@@ -5,7 +5,7 @@
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
-#include "planning/loaded_scene.hpp"
+#include "app/loaded_scene.hpp"
 #include "planning/problem.hpp"
 #include "robot/arm_robot.hpp"
 #include "robot/car_robot.hpp"
@@ -109,7 +109,7 @@ namespace
     void test_arm_kinematics_match_finite_differences(void **)
     {
         const auto ls = loadSceneFile(KPMP_SOURCE_DIR "/scenes/arm-push.json");
-        const ArmKinematics k(ls->scene.robot.arm);
+        const ArmKinematics k(armSpec(ls->scene.robot));
         std::mt19937 rng(7);
         std::uniform_real_distribution<double> angle(-2.0, 2.0);
         for (int trial = 0; trial < 20; ++trial)

@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <nlohmann/json.hpp>
-
-#include "knowledge/reasoner.hpp"
 
 namespace kpmp
 {
@@ -81,21 +78,6 @@ namespace kpmp
             }
         }
 
-        const char *className(kpmp_object_class c)
-        {
-            switch (c)
-            {
-                case KPMP_OBJECT_FIXED:
-                    return "fixed";
-                case KPMP_OBJECT_FREE:
-                    return "free";
-                case KPMP_OBJECT_CONSTRAINED:
-                    return "constrained";
-                case KPMP_OBJECT_TOO_HEAVY:
-                    return "too_heavy";
-            }
-            return "unknown";
-        }
     }  // namespace
 
     ManipulationKnowledge inferManipulationKnowledge(const Scene &scene, double toolRadius)
@@ -157,88 +139,4 @@ namespace kpmp
         return km;
     }
 
-    std::string knowledgeToJson(const ManipulationKnowledge &km, const Scene &scene, const Reasoner &reasoner,
-                                const WorldState &at)
-    {
-        using nlohmann::json;
-        json objects = json::array();
-        for (const ObjectKnowledge &o : km.objects)
-        {
-            json regions = json::array();
-            for (std::size_t i = 0; i < o.regions.size(); ++i)
-            {
-                const MRegion &r = o.regions[i];
-                json poly = json::array();
-                for (const Vec2 &v : r.polygon)
-                    poly.push_back({v.x, v.y});
-                regions.push_back({{"index", i},
-                                   {"face", r.face},
-                                   {"normal", {r.normal.x, r.normal.y}},
-                                   {"opposite", r.opposite},
-                                   {"polygon", poly}});
-            }
-            objects.push_back({{"name", o.name},
-                               {"classification", className(o.objectClass)},
-                               {"axis", o.axis == MotionAxis::X ? "x" : o.axis == MotionAxis::Y ? "y" : "none"},
-                               {"properties",
-                                {{"mass", o.mass},
-                                 {"friction", o.groundFriction},
-                                 {"push_force", o.pushForce},
-                                 {"width", o.width},
-                                 {"depth", o.depth}}},
-                               {"regions", regions}});
-        }
-        // kappa in the given state: which mRegions are active, and what each object is now.
-        json kappaObjects = json::array();
-        for (std::size_t i = 0; i < km.objects.size(); ++i)
-        {
-            const RegionActivity a = reasoner.regions(at, i);
-            json active = json::array();
-            for (char flag : a.active)
-                active.push_back(flag != 0);
-            const bool manipulatable = km.objects[i].manipulatable();
-            kappaObjects.push_back({{"name", km.objects[i].name},
-                                    {"class_now", !manipulatable ? className(km.objects[i].objectClass)
-                                                  : a.constrained ? "constrained" : "free"},
-                                    {"regions_active", active}});
-        }
-        const Kappa k = reasoner.reason(at);
-        const char *where = k.location == KPMP_LOCATION_CONTACT       ? "contact"
-                            : k.location == KPMP_LOCATION_INTERACTION ? "interaction"
-                                                                      : "move";
-        json fixed = json::array();
-        for (const FixedObject &f : scene.fixed)
-            fixed.push_back(f.name);
-        const RobotKnowledge &r = km.robot;
-        json kinematic = json::object();
-        if (scene.robot.type == RobotType::Arm)
-        {
-            json limits = json::array();
-            for (const ArmLink &l : scene.robot.arm.links)
-                limits.push_back({l.lower, l.upper});
-            kinematic["joint_limits"] = limits;
-            kinematic["max_joint_speed"] = scene.robot.arm.maxJointSpeed;
-        }
-        if (scene.robot.type == RobotType::Car)
-            kinematic["max_steer_angle"] = scene.robot.car.maxSteerAngle;
-        json doc = {{"scene", scene.name},
-                    {"ontology", km.ontology},
-                    {"robot",
-                     {{"name", scene.robot.name},
-                      {"dynamic", {{"force_range", {r.forceMin, r.forceMax}}, {"max_force", r.maxForce}, {"max_speed", r.maxSpeed}}},
-                      {"type", scene.robot.type == RobotType::Car   ? "car"
-                               : scene.robot.type == RobotType::Arm ? "arm"
-                                                                    : "disc"},
-                      {"mass", r.mass},
-                      {"tool_radius", r.radius},
-                      {"kinematic", kinematic}}},
-                    {"reasoning", {{"alpha", km.alpha}, {"region_depth", km.regionDepth}}},
-                    {"objects", objects},
-                    {"fixed", fixed},
-                    {"kappa_at_start",
-                     {{"robot_location", where},
-                      {"control_range", {k.range.min, k.range.max}},
-                      {"objects", kappaObjects}}}};
-        return doc.dump(2);
-    }
 }  // namespace kpmp

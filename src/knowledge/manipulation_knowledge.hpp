@@ -60,10 +60,4 @@ namespace kpmp
     /// `toolRadius` is the bounding radius of the robot's tool (disc, chassis, end effector).
     ManipulationKnowledge inferManipulationKnowledge(const Scene &scene, double toolRadius);
 
-    class Reasoner;
-    struct WorldState;
-    /// K_M as a JSON document (for `kpmp knowledge` and the C ABI), with the
-    /// instantiated knowledge kappa that `reasoner` gives in state `at`.
-    std::string knowledgeToJson(const ManipulationKnowledge &km, const Scene &scene, const Reasoner &reasoner,
-                                const WorldState &at);
 }  // namespace kpmp

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "knowledge/ontology.hpp"
+#include "robot/robot_kind.hpp"
 
 namespace kpmp
 {
@@ -204,13 +205,13 @@ namespace kpmp
 
         void completeRobot(Robot &r, const Ontology &o, const Individual &ind)
         {
-            // What each kind needs: a disc its size, mass and floor friction; a car its mass.
-            const bool disc = r.type == RobotType::Disc;
-            (disc || r.type == RobotType::Car ? merge : mergeOptional)(r.mass, ind.number("hasMass"), "robot.mass", ind,
-                                                                      "hasMass");
-            (disc ? merge : mergeOptional)(r.groundFriction, ind.number("hasFriction"), "robot.ground_friction", ind,
-                                           "hasFriction");
-            (disc ? merge : mergeOptional)(r.radius, ind.number("hasRadius"), "robot.radius", ind, "hasRadius");
+            // What each kind needs (a disc its size, mass and floor friction; a car its mass) must be given.
+            const RobotKind &kind = *r.kind;
+            (kind.needsMass ? merge : mergeOptional)(r.mass, ind.number("hasMass"), "robot.mass", ind, "hasMass");
+            (kind.needsGroundFriction ? merge : mergeOptional)(r.groundFriction, ind.number("hasFriction"),
+                                                               "robot.ground_friction", ind, "hasFriction");
+            (kind.needsRadius ? merge : mergeOptional)(r.radius, ind.number("hasRadius"), "robot.radius", ind,
+                                                       "hasRadius");
             const std::string dyn = ind.link("hasDynamicProperties");
             if (dyn.empty())
                 throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + ind.name() +

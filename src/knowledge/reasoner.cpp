@@ -62,15 +62,15 @@ namespace kpmp
 
     double Reasoner::robotGap(const WorldState &state, std::size_t object, double cutoff) const
     {
-        return SceneGeometry::distance(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
+        return shapeDistance(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
                                        geometry_.movableShape(object), state.object(object).pose,
                                        geometry_.movableRadius(object), cutoff);
     }
 
-    SceneGeometry::Closest Reasoner::probe(const WorldState &state, std::size_t object, double cutoff) const
+    Closest Reasoner::probe(const WorldState &state, std::size_t object, double cutoff) const
     {
-        SceneGeometry::Closest c =
-            SceneGeometry::closest(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
+        Closest c =
+            closestPoints(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
                                    geometry_.movableShape(object), state.object(object).pose,
                                    geometry_.movableRadius(object), cutoff);
         c.onB = toLocal(state.object(object).pose, c.onB);
@@ -92,11 +92,11 @@ namespace kpmp
             if (!scene_.workspace.contains(toWorld(op, {shape.m_vertices[i].x, shape.m_vertices[i].y})))
                 return true;
         for (std::size_t f = 0; f < scene_.fixed.size(); ++f)
-            if (SceneGeometry::distance(shape, op, radius, geometry_.fixedShape(f), scene_.fixed[f].pose,
+            if (shapeDistance(shape, op, radius, geometry_.fixedShape(f), scene_.fixed[f].pose,
                                         geometry_.fixedRadius(f), 0.0) <= 0.0)
                 return true;
         for (std::size_t m = 0; m < scene_.movable.size(); ++m)
-            if (m != object && SceneGeometry::distance(shape, op, radius, geometry_.movableShape(m),
+            if (m != object && shapeDistance(shape, op, radius, geometry_.movableShape(m),
                                                        state.object(m).pose, geometry_.movableRadius(m), 0.0) <= 0.0)
                 return true;
         return false;
@@ -149,7 +149,7 @@ namespace kpmp
         double pushForce = 0.0;
         for (std::size_t i = 0; i < km_.objects.size(); ++i)
         {
-            const SceneGeometry::Closest c = probe(state, i, nearGap_);
+            const Closest c = probe(state, i, nearGap_);
             const double gap = c.gap;
             if (gap > nearGap_)
                 continue;

@@ -11,7 +11,7 @@
 
 #include "core/control_range.hpp"
 #include "knowledge/manipulation_knowledge.hpp"
-#include "physics/scene_geometry.hpp"
+#include "world/scene_geometry.hpp"
 #include "physics/world_state.hpp"
 
 namespace kpmp
@@ -63,7 +63,7 @@ namespace kpmp
         /// when its centre is in front of the face; for a box-shaped tool,
         /// where it actually meets the object).
         bool facesRegion(Vec2 nearestLocal, std::size_t object, std::size_t region) const;
-        SceneGeometry::Closest probe(const WorldState &state, std::size_t object, double cutoff) const;
+        Closest probe(const WorldState &state, std::size_t object, double cutoff) const;
 
         const Scene &scene_;
         const SceneGeometry &geometry_;

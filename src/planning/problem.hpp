@@ -9,7 +9,7 @@
 #include <ompl/base/ProblemDefinition.h>
 
 #include "knowledge/reasoner.hpp"
-#include "physics/scene_geometry.hpp"
+#include "world/scene_geometry.hpp"
 #include "planning/push_state_space.hpp"
 #include "planning/seeded_samplers.hpp"
 

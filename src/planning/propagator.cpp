@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "physics/physics_world.hpp"
+#include "world/physics_world.hpp"
 
 namespace kpmp
 {

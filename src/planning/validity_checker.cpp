@@ -30,13 +30,13 @@ namespace kpmp
             const Pose &pose = s.bodies[b].pose;
             const double radius = robot.bodyRadius(b);
             for (std::size_t f = 0; f < scene.fixed.size(); ++f)
-                if (SceneGeometry::distance(robot.bodyShape(b), pose, radius, g.fixedShape(f), scene.fixed[f].pose,
+                if (shapeDistance(robot.bodyShape(b), pose, radius, g.fixedShape(f), scene.fixed[f].pose,
                                             g.fixedRadius(f), tolerance) <= tolerance)
                     return "the robot touches fixed object '" + scene.fixed[f].name + "'";
             // Only the tool may touch objects: no arm link other than the end effector.
             if (kappa && b != robot.toolBody())
                 for (std::size_t i = 0; i < scene.movable.size(); ++i)
-                    if (SceneGeometry::distance(robot.bodyShape(b), pose, radius, g.movableShape(i), s.object(i).pose,
+                    if (shapeDistance(robot.bodyShape(b), pose, radius, g.movableShape(i), s.object(i).pose,
                                                 g.movableRadius(i), tolerance) <= tolerance)
                         return "a robot link other than the end effector touches '" + scene.movable[i].name + "'";
         }

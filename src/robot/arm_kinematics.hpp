@@ -1,5 +1,6 @@
 #pragma once
 // Forward kinematics and the Jacobian of a planar serial arm (Eigen).
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -9,6 +10,32 @@
 
 namespace kpmp
 {
+    struct ArmLink
+    {
+        double length = 0.0, width = 0.0, mass = 0.0;
+        double lower = -M_PI, upper = M_PI;  ///< joint limits, rad
+        double start = 0.0;                  ///< joint angle at the start, rad
+    };
+
+    /// A planar manipulator: revolute joints on a fixed base, the last link
+    /// carrying the end effector (the gripper), the only part that may touch.
+    struct ArmSpec : RobotSpec
+    {
+        Vec2 base;
+        std::vector<ArmLink> links;
+        double effectorLength = 0.1, effectorWidth = 0.08, effectorMass = 0.2;
+        double maxJointTorque = 20.0;  ///< N m per joint
+        double maxMoment = 1.0;        ///< N m, bound of the end-effector moment the controls ask for
+        double jointFriction = 0.05;   ///< N m resisting joint motion
+        double maxJointSpeed = 4.0;    ///< rad/s, the state bound
+    };
+
+    /// The arm spec of a scene whose robot is an arm.
+    inline const ArmSpec &armSpec(const Robot &robot)
+    {
+        return static_cast<const ArmSpec &>(*robot.spec);
+    }
+
     class ArmKinematics
     {
     public:

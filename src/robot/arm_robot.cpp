@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <nlohmann/json.hpp>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "core/error.hpp"
+#include "scene/scene_parser.hpp"
 
 namespace ob = ompl::base;
 
@@ -15,6 +19,58 @@ namespace kpmp
         constexpr unsigned kDirection = 0, kMagnitude = 1, kMoment = 2;
         constexpr int kIkIterations = 100;
         constexpr double kIkDamping = 0.05;
+        using limits::kMaxSize;
+        using limits::kMinSize;
+
+        void readArm(const JsonReader &r, Robot &robot)
+        {
+            auto spec = std::make_shared<ArmSpec>();
+            ArmSpec &a = *spec;
+            a.base = r.vec2("base");
+            const std::size_t n = r.arraySize("links", 1, 8);
+            const JsonReader links = r.array("links");
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const JsonReader l = links.element(i);
+                l.allowOnly({"length", "width", "mass", "limits", "start"});
+                ArmLink link;
+                link.length = l.number("length", kMinSize, kMaxSize);
+                link.width = l.number("width", kMinSize, kMaxSize);
+                link.mass = l.number("mass", 1e-3, limits::kMaxMass);
+                const Vec2 lim = l.vec2("limits");
+                if (!(lim.x < lim.y) || lim.x < -M_PI || lim.y > M_PI)
+                    throw sceneError(l.childPath("limits"), "must be [lower, upper] with -pi <= lower < upper <= pi");
+                link.lower = lim.x;
+                link.upper = lim.y;
+                link.start = l.number("start", lim.x, lim.y, 0.0 < lim.x || 0.0 > lim.y ? lim.x : 0.0);
+                a.links.push_back(link);
+            }
+            if (r.has("effector"))
+            {
+                const JsonReader e = r.object("effector");
+                e.allowOnly({"length", "width", "mass"});
+                a.effectorLength = e.number("length", kMinSize, kMaxSize, a.effectorLength);
+                a.effectorWidth = e.number("width", kMinSize, kMaxSize, a.effectorWidth);
+                a.effectorMass = e.number("mass", 1e-3, limits::kMaxMass, a.effectorMass);
+            }
+            a.maxJointTorque = r.number("max_joint_torque", 1e-4, limits::kMaxForce, a.maxJointTorque);
+            a.maxMoment = r.number("max_moment", 0.0, limits::kMaxForce, a.maxMoment);
+            a.jointFriction = r.number("joint_friction", 0.0, limits::kMaxForce, a.jointFriction);
+            a.maxJointSpeed = r.number("max_joint_speed", 0.01, 100.0, a.maxJointSpeed);
+            robot.start = {a.base.x, a.base.y, 0.0};
+            robot.spec = std::move(spec);
+        }
+
+        void describeArm(const Robot &robot, nlohmann::json &out)
+        {
+            const ArmSpec &a = armSpec(robot);
+            nlohmann::json limits = nlohmann::json::array();
+            for (const ArmLink &l : a.links)
+                limits.push_back({l.lower, l.upper});
+            out["joint_limits"] = limits;
+            out["max_joint_speed"] = a.maxJointSpeed;
+            out["base"] = {a.base.x, a.base.y};
+        }
 
         b2PolygonShape box(double length, double width, Vec2 centre)
         {
@@ -25,9 +81,29 @@ namespace kpmp
         }
     }  // namespace
 
-    ArmRobot::ArmRobot(const Scene &scene) : RobotModel(scene), kinematics_(scene.robot.arm)
+    const RobotKind &armKind()
     {
-        const ArmSpec &a = scene.robot.arm;
+        static const RobotKind kind{"arm",
+                                    {"base", "links", "effector", "max_joint_torque", "max_moment", "joint_friction",
+                                     "max_joint_speed"},
+                                    "robot.base",
+                                    "robot.links",
+                                    false,
+                                    false,
+                                    false,
+                                    readArm,
+                                    nullptr,
+                                    describeArm,
+                                    [](const Scene &scene) -> std::unique_ptr<RobotModel> {
+                                        return std::make_unique<ArmRobot>(scene);
+                                    }};
+        return kind;
+    }
+
+    ArmRobot::ArmRobot(const Scene &scene)
+      : RobotModel(scene), arm_(armSpec(scene.robot)), kinematics_(arm_)
+    {
+        const ArmSpec &a = arm_;
         for (const ArmLink &l : a.links)
             links_.push_back(box(l.length, l.width, {0.0, 0.0}));
         effector_ = box(a.effectorLength, a.effectorWidth, {0.0, 0.0});
@@ -67,7 +143,7 @@ namespace kpmp
 
     void ArmRobot::build(b2World &world, b2Body *, const WorldState &state, std::vector<b2Body *> &bodies) const
     {
-        const ArmSpec &a = scene_.robot.arm;
+        const ArmSpec &a = arm_;
         b2BodyDef baseDef;
         baseDef.position.Set(static_cast<float>(a.base.x), static_cast<float>(a.base.y));
         b2Body *base = world.CreateBody(&baseDef);
@@ -120,7 +196,7 @@ namespace kpmp
 
     void ArmRobot::addSubspaces(ob::CompoundStateSpace &space, const Scene &scene) const
     {
-        const ArmSpec &a = scene.robot.arm;
+        const ArmSpec &a = arm_;
         const auto n = static_cast<unsigned>(a.links.size());
         auto angles = std::make_shared<ob::RealVectorStateSpace>(n);
         auto speeds = std::make_shared<ob::RealVectorStateSpace>(n);
@@ -152,7 +228,7 @@ namespace kpmp
         joints(in, q, dq);
         double *qv = state->as<ob::RealVectorStateSpace::StateType>(0)->values;
         double *dqv = state->as<ob::RealVectorStateSpace::StateType>(1)->values;
-        const ArmSpec &a = scene_.robot.arm;
+        const ArmSpec &a = arm_;
         for (std::size_t i = 0; i < links_.size(); ++i)
         {
             // Box2D's limits are soft: a joint a hair past its stop is at the stop.
@@ -166,7 +242,7 @@ namespace kpmp
         const auto n = static_cast<Eigen::Index>(links_.size());
         Eigen::VectorXd q(n);
         for (Eigen::Index i = 0; i < n; ++i)
-            q[i] = scene_.robot.arm.links[static_cast<std::size_t>(i)].start;
+            q[i] = arm_.links[static_cast<std::size_t>(i)].start;
         setJoints(q, Eigen::VectorXd::Zero(n), out);
     }
 
@@ -175,7 +251,7 @@ namespace kpmp
         // Damped least squares, from where the arm is, within the joint limits.
         Eigen::VectorXd q, dq;
         joints(w, q, dq);
-        const ArmSpec &a = scene_.robot.arm;
+        const ArmSpec &a = arm_;
         const bool withHeading = !std::isnan(heading);
         for (int it = 0; it < kIkIterations; ++it)
         {
@@ -206,9 +282,9 @@ namespace kpmp
 
     Actuation ArmRobot::actuation(const WorldState &state, const ControlRange &range, const double *u) const
     {
-        const ArmSpec &arm = scene_.robot.arm;
+        const ArmSpec &arm = arm_;
         Actuation a;
-        const double f = range.min + std::clamp(u[kMagnitude], 0.0, 1.0) * (range.max - range.min);
+        const double f = forceInRange(range.min, range.max, std::clamp(u[kMagnitude], 0.0, 1.0));
         a.force = {f * std::cos(u[kDirection]), f * std::sin(u[kDirection])};
         a.moment = std::clamp(u[kMoment], -1.0, 1.0) * arm.maxMoment;
         Eigen::VectorXd q, dq;
@@ -234,6 +310,6 @@ namespace kpmp
     const char *ArmRobot::violatesLimits(const WorldState &w) const
     {
         const BodyState &e = w.bodies[links_.size()];
-        return std::hypot(e.vx, e.vy) > scene_.robot.maxSpeed ? "the end effector is faster than robot.max_speed" : "";
+        return fasterThan(e, scene_.robot.maxSpeed, "the end effector is faster than robot.max_speed");
     }
 }  // namespace kpmp

@@ -1,5 +1,6 @@
 #pragma once
 #include "robot/arm_kinematics.hpp"
+#include "robot/robot_kind.hpp"
 #include "robot/robot_model.hpp"
 
 namespace kpmp
@@ -9,6 +10,8 @@ namespace kpmp
     /// State: joint angles and joint speeds. Controls: an end-effector force
     /// (direction, normalised magnitude in the range) and moment, turned into
     /// joint torques by the transposed Jacobian, tau = J^T (f, m).
+    const RobotKind &armKind();
+
     class ArmRobot : public RobotModel
     {
     public:
@@ -59,6 +62,7 @@ namespace kpmp
         void setJoints(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, WorldState &w) const;
 
     private:
+        const ArmSpec &arm_;
         ArmKinematics kinematics_;
         std::vector<b2PolygonShape> links_;
         b2PolygonShape effector_;

@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "scene/scene_parser.hpp"
+
 namespace kpmp
 {
     namespace
@@ -11,11 +16,57 @@ namespace kpmp
         constexpr double kTyreWeight = 1e-3;  // tyres follow the chassis: they barely matter for distance
         constexpr double kTyreMassShare = 0.05;
         constexpr unsigned kDrive = 0, kSteer = 1;
+        using limits::kMaxSize;
+        using limits::kMinSize;
+
+        void readCar(const JsonReader &r, Robot &robot)
+        {
+            auto spec = std::make_shared<CarSpec>();
+            CarSpec &c = *spec;
+            const JsonReader chassis = r.object("chassis");
+            chassis.allowOnly({"length", "width"});
+            c.length = chassis.number("length", kMinSize, kMaxSize);
+            c.width = chassis.number("width", kMinSize, kMaxSize);
+            c.wheelRadius = r.number("wheel_radius", 0.005, 5.0, c.wheelRadius);
+            c.maxSteerAngle = r.number("max_steer_angle", 0.01, 1.4, c.maxSteerAngle);
+            c.maxSteerTorque = r.number("max_steer_torque", 1e-4, limits::kMaxForce, c.maxSteerTorque);
+            c.steerFriction = r.number("steer_friction", 0.0, limits::kMaxForce, c.steerFriction);
+            c.maxLateralImpulse = r.number("max_lateral_impulse", 0.0, limits::kMaxForce, c.maxLateralImpulse);
+            c.rollingResistance = r.number("rolling_resistance", 0.0, 1000.0, c.rollingResistance);
+            robot.spec = std::move(spec);
+            robot.start = r.pose("start");
+        }
+
+        void describeCar(const Robot &robot, nlohmann::json &out)
+        {
+            out["max_steer_angle"] = static_cast<const CarSpec &>(*robot.spec).maxSteerAngle;
+        }
+
     }  // namespace
 
-    CarRobot::CarRobot(const Scene &scene) : RobotModel(scene)
+    const RobotKind &carKind()
     {
-        const CarSpec &c = scene.robot.car;
+        static const RobotKind kind{"car",
+                                    {"mass", "start", "chassis", "wheel_radius", "max_steer_angle", "max_steer_torque",
+                                     "steer_friction", "max_lateral_impulse", "rolling_resistance"},
+                                    "robot.start",
+                                    "robot.start",
+                                    true,
+                                    false,
+                                    false,
+                                    readCar,
+                                    nullptr,
+                                    describeCar,
+                                    [](const Scene &scene) -> std::unique_ptr<RobotModel> {
+                                        return std::make_unique<CarRobot>(scene);
+                                    }};
+        return kind;
+    }
+
+    CarRobot::CarRobot(const Scene &scene)
+      : RobotModel(scene), car_(static_cast<const CarSpec &>(*scene.robot.spec))
+    {
+        const CarSpec &c = car_;
         chassis_.SetAsBox(static_cast<float>(0.5 * c.length), static_cast<float>(0.5 * c.width));
         const double tyreLength = std::max(2.0 * c.wheelRadius, 0.02), tyreWidth = std::max(0.15 * c.width, 0.02);
         tyre_.SetAsBox(static_cast<float>(0.5 * tyreLength), static_cast<float>(0.5 * tyreWidth));
@@ -27,7 +78,7 @@ namespace kpmp
 
     void CarRobot::build(b2World &world, b2Body *, const WorldState &state, std::vector<b2Body *> &bodies) const
     {
-        const CarSpec &c = scene_.robot.car;
+        const CarSpec &c = car_;
         b2Body *chassis = makeBody(world, chassis_, state.bodies[0], chassisMass_, true, false);
         bodies.push_back(chassis);
         for (std::size_t k = 0; k < kTyres; ++k)
@@ -54,7 +105,7 @@ namespace kpmp
 
     void CarRobot::actuate(const std::vector<b2Body *> &bodies, const Actuation &a) const
     {
-        const CarSpec &c = scene_.robot.car;
+        const CarSpec &c = car_;
         for (std::size_t k = 0; k < kTyres; ++k)
         {
             b2Body *tyre = bodies[1 + k];
@@ -139,10 +190,10 @@ namespace kpmp
 
     Actuation CarRobot::actuation(const WorldState &state, const ControlRange &range, const double *u) const
     {
-        const CarSpec &c = scene_.robot.car;
+        const CarSpec &c = car_;
         const double drive = std::clamp(u[kDrive], -1.0, 1.0);
         // The push force the range allows, made wheel torque, shared by the four tyres.
-        const double force = range.min + std::fabs(drive) * (range.max - range.min);
+        const double force = forceInRange(range.min, range.max, std::fabs(drive));
         const double perTyre = (drive < 0.0 ? -1.0 : 1.0) * force * c.wheelRadius / kTyres;
         Actuation a;
         const double heading = state.bodies[0].pose.theta, push = drive < 0.0 ? -force : force;
@@ -167,7 +218,7 @@ namespace kpmp
     {
         // Paper, eq. (rotpower): sum of tau . omega, the wheels' omega = forward speed / wheel radius
         // (mean over the step), plus the steering torque times the steering rate.
-        const double r = scene_.robot.car.wheelRadius;
+        const double r = car_.wheelRadius;
         double p = 0.0;
         for (std::size_t k = 0; k < kTyres; ++k)
             p += a.torques[k] * 0.5 * (tyreForwardSpeed(before, 1 + k) + tyreForwardSpeed(after, 1 + k)) / r;
@@ -178,7 +229,6 @@ namespace kpmp
 
     const char *CarRobot::violatesLimits(const WorldState &w) const
     {
-        return std::hypot(w.bodies[0].vx, w.bodies[0].vy) > scene_.robot.maxSpeed ? "the car is faster than robot.max_speed"
-                                                                                   : "";
+        return fasterThan(w.bodies[0], scene_.robot.maxSpeed, "the car is faster than robot.max_speed");
     }
 }  // namespace kpmp

@@ -1,10 +1,26 @@
 #pragma once
 #include <array>
 
+#include "robot/robot_kind.hpp"
 #include "robot/robot_model.hpp"
 
 namespace kpmp
 {
+    /// A top-down car-like robot. Tyres sit under the chassis (they do not
+    /// collide); the chassis is what pushes.
+    struct CarSpec : RobotSpec
+    {
+        double length = kUnset, width = kUnset;  ///< chassis, m (x along the heading)
+        double wheelRadius = 0.05;               ///< m: drive torque = force * wheel radius
+        double maxSteerAngle = 0.5;              ///< rad, the front tyres' joint limit
+        double maxSteerTorque = 2.0;             ///< N m, steering torque bound
+        double steerFriction = 0.2;              ///< N m resisting steering (joint motor at rest)
+        double maxLateralImpulse = 2.0;          ///< N s per step a tyre's grip can cancel: beyond it, it skids
+        double rollingResistance = 0.5;          ///< N per (m/s) of forward speed, per tyre
+    };
+
+    const RobotKind &carKind();
+
     /// A top-down car: a chassis (the tool) and four tyres on revolute joints,
     /// the front ones steered. Controls: drive in [-1, 1] (sign and normalised
     /// magnitude of the push force, turned into wheel torque by the wheel
@@ -63,6 +79,7 @@ namespace kpmp
         void placeTyres(WorldState &w) const;
         b2PolygonShape chassis_, tyre_;
         std::array<Vec2, kTyres> mounts_;  ///< tyre centres in the chassis frame
+        const CarSpec &car_;
         double tyreMass_, chassisMass_;
     };
 }  // namespace kpmp

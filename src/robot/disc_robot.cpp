@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "physics/floor_friction.hpp"
+#include <nlohmann/json.hpp>
+
+#include "physics/body_helpers.hpp"
 
 namespace kpmp
 {
@@ -12,7 +14,35 @@ namespace kpmp
         // Nearest-neighbour planners judge progress mostly by where the robot is.
         constexpr double kPoseWeight = 1.0, kVelocityWeight = 0.1;
         constexpr unsigned kDirection = 0, kMagnitude = 1;
+
+        void readDisc(const JsonReader &r, Robot &robot)
+        {
+            robot.spec = std::make_shared<DiscSpec>();
+            robot.start = r.pose("start");
+        }
+
+        void describeDisc(const Robot &, nlohmann::json &)
+        {
+        }
     }  // namespace
+
+    const RobotKind &discKind()
+    {
+        static const RobotKind kind{"disc",
+                                    {"radius", "mass", "ground_friction", "linear_damping", "start"},
+                                    "robot.start",
+                                    "robot.start",
+                                    true,
+                                    true,
+                                    true,
+                                    readDisc,
+                                    nullptr,
+                                    describeDisc,
+                                    [](const Scene &scene) -> std::unique_ptr<RobotModel> {
+                                        return std::make_unique<DiscRobot>(scene);
+                                    }};
+        return kind;
+    }
 
     DiscRobot::DiscRobot(const Scene &scene) : RobotModel(scene)
     {
@@ -73,7 +103,7 @@ namespace kpmp
 
     Actuation DiscRobot::actuation(const WorldState &, const ControlRange &range, const double *u) const
     {
-        const double f = range.min + std::clamp(u[kMagnitude], 0.0, 1.0) * (range.max - range.min);
+        const double f = forceInRange(range.min, range.max, std::clamp(u[kMagnitude], 0.0, 1.0));
         Actuation a;
         a.force = {f * std::cos(u[kDirection]), f * std::sin(u[kDirection])};
         return a;
@@ -87,7 +117,6 @@ namespace kpmp
 
     const char *DiscRobot::violatesLimits(const WorldState &w) const
     {
-        return std::hypot(w.bodies[0].vx, w.bodies[0].vy) > scene_.robot.maxSpeed ? "the robot is faster than robot.max_speed"
-                                                                                   : "";
+        return fasterThan(w.bodies[0], scene_.robot.maxSpeed, "the robot is faster than robot.max_speed");
     }
 }  // namespace kpmp

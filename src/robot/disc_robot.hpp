@@ -1,8 +1,17 @@
 #pragma once
+#include "robot/robot_kind.hpp"
 #include "robot/robot_model.hpp"
 
 namespace kpmp
 {
+    /// The disc needs nothing beyond what every robot has (its radius, mass,
+    /// floor friction and drive resistance are common fields the ontology may give).
+    struct DiscSpec : RobotSpec
+    {
+    };
+
+    const RobotKind &discKind();
+
     /// The holonomic disc: one body, pushed by a planar force at its centre.
     /// Control: a direction and a normalised magnitude in the force range.
     class DiscRobot : public RobotModel

@@ -5,10 +5,9 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
-#include "physics/floor_friction.hpp"
-#include "robot/arm_robot.hpp"
-#include "robot/car_robot.hpp"
-#include "robot/disc_robot.hpp"
+#include "physics/body_helpers.hpp"
+#include "physics/shapes.hpp"
+#include "robot/robot_kind.hpp"
 
 namespace ob = ompl::base;
 
@@ -16,14 +15,7 @@ namespace kpmp
 {
     double RobotModel::bodyRadius(std::size_t body) const
     {
-        const b2Shape &s = bodyShape(body);
-        if (s.m_type == b2Shape::e_circle)
-            return s.m_radius;
-        const auto &p = static_cast<const b2PolygonShape &>(s);
-        double r = 0.0;
-        for (int i = 0; i < p.m_count; ++i)
-            r = std::max(r, static_cast<double>(p.m_vertices[i].Length()));
-        return r + p.m_radius;
+        return shapeRadius(bodyShape(body));
     }
 
     b2Body *RobotModel::makeBody(b2World &world, const b2Shape &shape, const BodyState &s, double mass, bool collides,
@@ -50,16 +42,7 @@ namespace kpmp
 
     std::unique_ptr<RobotModel> makeRobotModel(const Scene &scene)
     {
-        switch (scene.robot.type)
-        {
-            case RobotType::Car:
-                return std::make_unique<CarRobot>(scene);
-            case RobotType::Arm:
-                return std::make_unique<ArmRobot>(scene);
-            case RobotType::Disc:
-                break;
-        }
-        return std::make_unique<DiscRobot>(scene);
+        return scene.robot.kind->makeModel(scene);
     }
 
     WorldState startWorldState(const Scene &scene, const RobotModel &robot)

@@ -8,6 +8,7 @@
 // effector). The reasoning process gives a force range for the tool; the
 // robot turns a normalised control and that range into actuation (a force,
 // wheel torques, joint torques through the transposed Jacobian).
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -82,6 +83,13 @@ namespace kpmp
 
     /// Fixed bodies carry this tag, so a contact check needs no lookup.
     constexpr uintptr_t kFixedBodyTag = 1;
+
+    /// Shared by the kinds' limit checks: `message` when `body` moves faster
+    /// than `maxSpeed`, "" otherwise.
+    inline const char *fasterThan(const BodyState &body, double maxSpeed, const char *message)
+    {
+        return std::hypot(body.vx, body.vy) > maxSpeed ? message : "";
+    }
 
     /// The scene's start state: the robot's start, every object at rest at its pose.
     WorldState startWorldState(const Scene &scene, const RobotModel &robot);

@@ -30,6 +30,11 @@ namespace kpmp
 
     void JsonReader::allowOnly(std::initializer_list<const char *> allowed) const
     {
+        allowOnly(std::vector<const char *>(allowed));
+    }
+
+    void JsonReader::allowOnly(const std::vector<const char *> &allowed) const
+    {
         if (!node_.is_object())
             throw sceneError(path_.empty() ? "(document)" : path_, "expected an object, found " + typeName(node_));
         for (auto it = node_.begin(); it != node_.end(); ++it)

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -29,6 +30,7 @@ namespace kpmp
         bool has(const char *key) const;
         /// Rejects keys not in `allowed`, so a misspelt field is not silently ignored.
         void allowOnly(std::initializer_list<const char *> allowed) const;
+        void allowOnly(const std::vector<const char *> &allowed) const;
 
         JsonReader object(const char *key) const;  ///< a required object member
         JsonReader element(std::size_t index) const;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -78,49 +79,20 @@ namespace kpmp
         MotionAxis axis = MotionAxis::None;
     };
 
-    enum class RobotType
+    struct RobotKind;  // src/robot/robot_kind.hpp: what a robot kind reads, checks and builds
+
+    /// The parameters of one robot kind (a car's chassis, an arm's links),
+    /// defined beside that kind's model in src/robot/.
+    struct RobotSpec
     {
-        Disc,  ///< holonomic disc pushed by a planar force
-        Car,   ///< top-down car: chassis and four tyres, drive and steering torques
-        Arm    ///< planar manipulator: revolute links on a fixed base, joint torques
+        virtual ~RobotSpec() = default;
     };
 
-    /// A top-down car-like robot. Tyres sit under the chassis (they do not
-    /// collide); the chassis is what pushes.
-    struct CarSpec
-    {
-        double length = kUnset, width = kUnset;  ///< chassis, m (x along the heading)
-        double wheelRadius = 0.05;               ///< m: drive torque = force * wheel radius
-        double maxSteerAngle = 0.5;              ///< rad, the front tyres' joint limit
-        double maxSteerTorque = 2.0;             ///< N m, steering torque bound
-        double steerFriction = 0.2;              ///< N m resisting steering (joint motor at rest)
-        double maxLateralImpulse = 2.0;          ///< N s per step a tyre's grip can cancel: beyond it, it skids
-        double rollingResistance = 0.5;          ///< N per (m/s) of forward speed, per tyre
-    };
-
-    struct ArmLink
-    {
-        double length = 0.0, width = 0.0, mass = 0.0;
-        double lower = -M_PI, upper = M_PI;  ///< joint limits, rad
-        double start = 0.0;                  ///< joint angle at the start, rad
-    };
-
-    /// A planar manipulator: revolute joints on a fixed base, the last link
-    /// carrying the end effector (the gripper), the only part that may touch.
-    struct ArmSpec
-    {
-        Vec2 base;
-        std::vector<ArmLink> links;
-        double effectorLength = 0.1, effectorWidth = 0.08, effectorMass = 0.2;
-        double maxJointTorque = 20.0;  ///< N m per joint
-        double maxMoment = 1.0;        ///< N m, bound of the end-effector moment the controls ask for
-        double jointFriction = 0.05;   ///< N m resisting joint motion
-        double maxJointSpeed = 4.0;    ///< rad/s, the state bound
-    };
-
+    /// What every robot has, and the parameters of its one kind.
     struct Robot
     {
-        RobotType type = RobotType::Disc;
+        const RobotKind *kind = nullptr;  ///< set by the robot reader; never null in a parsed scene
+        std::shared_ptr<const RobotSpec> spec;
         std::string name = "robot";
         double radius = kUnset;
         double mass = kUnset;
@@ -133,9 +105,7 @@ namespace kpmp
         /// Drive resistance proportional to speed (Box2D linear damping, 1/s):
         /// what a wheeled base loses in its motors and wheels, beyond floor friction.
         double linearDamping = kUnset;  ///< optional: 0 when neither scene nor ontology gives it
-        Pose start;  ///< disc and car (an arm starts at its links' start angles)
-        CarSpec car;
-        ArmSpec arm;
+        Pose start;  ///< where the robot stands (an arm: its base; its links start at their start angles)
     };
 
     struct Goal

@@ -82,95 +82,6 @@ namespace kpmp
             return r.has(key) ? r.number(key, lo, hi) : kUnset;
         }
 
-        void readCar(const JsonReader &r, CarSpec &c)
-        {
-            const JsonReader chassis = r.object("chassis");
-            chassis.allowOnly({"length", "width"});
-            c.length = chassis.number("length", kMinSize, kMaxSize);
-            c.width = chassis.number("width", kMinSize, kMaxSize);
-            c.wheelRadius = r.number("wheel_radius", 0.005, 5.0, c.wheelRadius);
-            c.maxSteerAngle = r.number("max_steer_angle", 0.01, 1.4, c.maxSteerAngle);
-            c.maxSteerTorque = r.number("max_steer_torque", 1e-4, limits::kMaxForce, c.maxSteerTorque);
-            c.steerFriction = r.number("steer_friction", 0.0, limits::kMaxForce, c.steerFriction);
-            c.maxLateralImpulse = r.number("max_lateral_impulse", 0.0, limits::kMaxForce, c.maxLateralImpulse);
-            c.rollingResistance = r.number("rolling_resistance", 0.0, 1000.0, c.rollingResistance);
-        }
-
-        void readArm(const JsonReader &r, ArmSpec &a)
-        {
-            a.base = r.vec2("base");
-            const std::size_t n = r.arraySize("links", 1, 8);
-            const JsonReader links = r.array("links");
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                const JsonReader l = links.element(i);
-                l.allowOnly({"length", "width", "mass", "limits", "start"});
-                ArmLink link;
-                link.length = l.number("length", kMinSize, kMaxSize);
-                link.width = l.number("width", kMinSize, kMaxSize);
-                link.mass = l.number("mass", 1e-3, limits::kMaxMass);
-                const Vec2 lim = l.vec2("limits");
-                if (!(lim.x < lim.y) || lim.x < -M_PI || lim.y > M_PI)
-                    throw sceneError(l.childPath("limits"), "must be [lower, upper] with -pi <= lower < upper <= pi");
-                link.lower = lim.x;
-                link.upper = lim.y;
-                link.start = l.number("start", lim.x, lim.y, 0.0 < lim.x || 0.0 > lim.y ? lim.x : 0.0);
-                a.links.push_back(link);
-            }
-            if (r.has("effector"))
-            {
-                const JsonReader e = r.object("effector");
-                e.allowOnly({"length", "width", "mass"});
-                a.effectorLength = e.number("length", kMinSize, kMaxSize, a.effectorLength);
-                a.effectorWidth = e.number("width", kMinSize, kMaxSize, a.effectorWidth);
-                a.effectorMass = e.number("mass", 1e-3, limits::kMaxMass, a.effectorMass);
-            }
-            a.maxJointTorque = r.number("max_joint_torque", 1e-4, limits::kMaxForce, a.maxJointTorque);
-            a.maxMoment = r.number("max_moment", 0.0, limits::kMaxForce, a.maxMoment);
-            a.jointFriction = r.number("joint_friction", 0.0, limits::kMaxForce, a.jointFriction);
-            a.maxJointSpeed = r.number("max_joint_speed", 0.01, 100.0, a.maxJointSpeed);
-        }
-
-        void readRobot(const JsonReader &r, Robot &robot)
-        {
-            const std::string type = r.choice("type", {"disc", "car", "arm"}, "disc");
-            robot.type = type == "car" ? RobotType::Car : type == "arm" ? RobotType::Arm : RobotType::Disc;
-            if (robot.type == RobotType::Disc)
-                r.allowOnly({"type", "name", "radius", "mass", "ground_friction", "surface_friction", "force_range",
-                             "max_force", "max_speed", "linear_damping", "start"});
-            else if (robot.type == RobotType::Car)
-                r.allowOnly({"type", "name", "mass", "surface_friction", "force_range", "max_force", "max_speed",
-                             "start", "chassis", "wheel_radius", "max_steer_angle", "max_steer_torque",
-                             "steer_friction", "max_lateral_impulse", "rolling_resistance"});
-            else
-                r.allowOnly({"type", "name", "surface_friction", "force_range", "max_force", "max_speed", "base",
-                             "links", "effector", "max_joint_torque", "max_moment", "joint_friction",
-                             "max_joint_speed"});
-            robot.name = r.string("name", "robot");
-            robot.radius = optionalNumber(r, "radius", 0.5 * kMinSize, 0.5 * kMaxSize);
-            robot.mass = optionalNumber(r, "mass", 1e-3, limits::kMaxMass);
-            robot.groundFriction = optionalNumber(r, "ground_friction", 0.0, limits::kMaxFriction);
-            robot.surfaceFriction = r.number("surface_friction", 0.0, limits::kMaxFriction, 0.5);
-            if (r.has("force_range"))
-            {
-                const Vec2 f = r.vec2("force_range");
-                robot.forceMin = f.x;
-                robot.forceMax = f.y;
-            }
-            robot.maxForce = optionalNumber(r, "max_force", 1e-6, limits::kMaxForce);
-            robot.maxSpeed = optionalNumber(r, "max_speed", 1e-3, 100.0);
-            robot.linearDamping = optionalNumber(r, "linear_damping", 0.0, 100.0);
-            if (robot.type == RobotType::Car)
-                readCar(r, robot.car);
-            if (robot.type == RobotType::Arm)
-            {
-                readArm(r, robot.arm);
-                robot.start = {robot.arm.base.x, robot.arm.base.y, 0.0};
-            }
-            else
-                robot.start = r.pose("start");
-        }
-
         void readPhysics(const JsonReader &r, Physics &p)
         {
             r.allowOnly({"time_step", "velocity_iterations", "position_iterations", "steps_per_propagation",
@@ -212,7 +123,7 @@ namespace kpmp
         }
     }  // namespace
 
-    Scene parseScene(const std::string &text, const std::string &baseDir)
+    Scene parseScene(const std::string &text, const std::string &baseDir, RobotReader readRobot)
     {
         nlohmann::json doc;
         try

@@ -9,11 +9,19 @@ namespace kpmp
     /// may give (masses, frictions, sizes, robot limits, classes) stay unset;
     /// completeKnowledge() fills them and validateScene() checks the result.
     /// `baseDir` resolves a relative "ontology" path. Throws kpmp::Error.
-    Scene parseScene(const std::string &text, const std::string &baseDir);
+    /// The robot object is read by `readRobot` (the robot layer's reader:
+    /// kinds live above the scene model).
+    class JsonReader;
+    using RobotReader = void (*)(const JsonReader &robot, Robot &out);
+    Scene parseScene(const std::string &text, const std::string &baseDir, RobotReader readRobot);
 
     /// Range and consistency checks on a complete scene, before Box2D or
-    /// OMPL sees any value. Throws kpmp::Error naming the field.
+    /// OMPL sees any value; the robot's own are the robot layer's
+    /// (validateRobot). Throws kpmp::Error naming the field.
     void validateScene(const Scene &scene);
+
+    /// Throws a scene error naming `path` unless `v` is set and in [lo, hi].
+    void requireInRange(double v, double lo, double hi, const std::string &path);
 
     /// Limits that keep Box2D within the sizes it is built for and keep the
     /// planner's work bounded.

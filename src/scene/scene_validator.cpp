@@ -14,20 +14,6 @@ namespace kpmp
             return std::string(array) + "[" + std::to_string(i) + "]";
         }
 
-        void requireSet(double v, const std::string &path)
-        {
-            if (isUnset(v))
-                throw sceneError(path, "missing (neither the scene nor its ontology gives it)");
-        }
-
-        void requireRange(double v, double lo, double hi, const std::string &path)
-        {
-            requireSet(v, path);
-            if (!(v >= lo && v <= hi))
-                throw sceneError(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
-                                           std::to_string(v));
-        }
-
         /// Box2D asserts (and aborts the host) on degenerate polygons: reject
         /// anything that is not strictly convex with well separated vertices.
         void checkPolygon(const std::vector<Vec2> &v, const std::string &path)
@@ -60,11 +46,11 @@ namespace kpmp
             switch (s.type)
             {
                 case ShapeType::Box:
-                    requireRange(s.width, limits::kMinSize, limits::kMaxSize, path + ".width");
-                    requireRange(s.depth, limits::kMinSize, limits::kMaxSize, path + ".depth");
+                    requireInRange(s.width, limits::kMinSize, limits::kMaxSize, path + ".width");
+                    requireInRange(s.depth, limits::kMinSize, limits::kMaxSize, path + ".depth");
                     break;
                 case ShapeType::Circle:
-                    requireRange(s.radius, 0.5 * limits::kMinSize, 0.5 * limits::kMaxSize, path + ".radius");
+                    requireInRange(s.radius, 0.5 * limits::kMinSize, 0.5 * limits::kMaxSize, path + ".radius");
                     break;
                 case ShapeType::Polygon:
                     checkPolygon(s.vertices, path + ".vertices");
@@ -80,6 +66,15 @@ namespace kpmp
                 throw sceneError(path, "lies outside the workspace");
         }
     }  // namespace
+
+    void requireInRange(double v, double lo, double hi, const std::string &path)
+    {
+        if (isUnset(v))
+            throw sceneError(path, "missing (neither the scene nor its ontology gives it)");
+        if (!(v >= lo && v <= hi))
+            throw sceneError(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
+                                       std::to_string(v));
+    }
 
     void validateScene(const Scene &s)
     {
@@ -101,8 +96,8 @@ namespace kpmp
             const std::string p = idx("movable", i);
             checkShape(m.shape, p + ".shape");
             checkInside(ws, {m.pose.x, m.pose.y}, p + ".pose");
-            requireRange(m.mass, 1e-3, limits::kMaxMass, p + ".mass");
-            requireRange(m.groundFriction, 0.0, limits::kMaxFriction, p + ".ground_friction");
+            requireInRange(m.mass, 1e-3, limits::kMaxMass, p + ".mass");
+            requireInRange(m.groundFriction, 0.0, limits::kMaxFriction, p + ".ground_friction");
             if (m.declared == DeclaredClass::Unset)
                 throw sceneError(p + ".class", "missing (neither the scene nor its ontology classifies the object)");
             if (m.declared == DeclaredClass::Constrained && m.axis == MotionAxis::None)
@@ -111,28 +106,11 @@ namespace kpmp
                 throw sceneError(p + ".shape", "a constrained object must be a box or polygon");
         }
 
-        const Robot &r = s.robot;
-        if (r.type == RobotType::Disc)
-        {
-            requireRange(r.radius, 0.5 * limits::kMinSize, 0.5 * limits::kMaxSize, "robot.radius");
-            requireRange(r.groundFriction, 0.0, limits::kMaxFriction, "robot.ground_friction");
-        }
-        if (r.type != RobotType::Arm)
-            requireRange(r.mass, 1e-3, limits::kMaxMass, "robot.mass");
-        requireRange(r.maxForce, 1e-6, limits::kMaxForce, "robot.max_force");
-        requireRange(r.forceMin, 0.0, r.maxForce, "robot.force_range[0]");
-        requireRange(r.forceMax, 0.0, r.maxForce, "robot.force_range[1]");
-        if (!(r.forceMin < r.forceMax))
-            throw sceneError("robot.force_range", "minimum must be below maximum");
-        requireRange(r.maxSpeed, 1e-3, s.physics.maxLinearSpeed, "robot.max_speed");
-        if (!isUnset(r.linearDamping))
-            requireRange(r.linearDamping, 0.0, 100.0, "robot.linear_damping");
-        checkInside(ws, {r.start.x, r.start.y}, r.type == RobotType::Arm ? "robot.base" : "robot.start");
         if (s.goal.objectIndex < 0)
             checkInside(ws, s.goal.position, "goal.position");
         else if (length(s.goal.position) > limits::kMaxSize)
             throw sceneError("goal.position", "more than 50 m from its object");
         if (!isUnset(s.reasoning.regionDepth))
-            requireRange(s.reasoning.regionDepth, limits::kMinSize, limits::kMaxSize, "reasoning.region_depth");
+            requireInRange(s.reasoning.regionDepth, limits::kMinSize, limits::kMaxSize, "reasoning.region_depth");
     }
 }  // namespace kpmp

@@ -1,27 +1,12 @@
 #include <nlohmann/json.hpp>
 
-#include "planning/solution.hpp"
+#include "core/names.hpp"
+#include "report/reports.hpp"
 
 namespace kpmp
 {
     namespace
     {
-        const char *locationName(kpmp_location l)
-        {
-            switch (l)
-            {
-                case KPMP_LOCATION_MOVE:
-                    return "move";
-                case KPMP_LOCATION_INTERACTION:
-                    return "interaction";
-                case KPMP_LOCATION_CONTACT:
-                    return "contact";
-                case KPMP_LOCATION_PLAIN:
-                    return "plain";
-            }
-            return "unknown";
-        }
-
         nlohmann::json poseJson(const Pose &p)
         {
             return {p.x, p.y, p.theta};
@@ -33,7 +18,7 @@ namespace kpmp
         using nlohmann::json;
         json doc = {{"scene", s.scene},
                     {"planner", s.planner},
-                    {"mode", s.mode == KPMP_MODE_PLAIN ? "plain" : "kappa"},
+                    {"mode", modeName(s.mode)},
                     {"seed", s.seed},
                     {"solved", s.solved},
                     {"exact", s.exact},

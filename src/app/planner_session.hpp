@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "planning/loaded_scene.hpp"
-#include "planning/solution.hpp"
+#include "app/loaded_scene.hpp"
+#include "app/solution.hpp"
 
 namespace kpmp
 {

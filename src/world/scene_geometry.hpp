@@ -1,26 +1,18 @@
 #pragma once
-// Box2D shapes of every body in a scene, built once and shared read-only by
-// the world builder, the validity checker and the reasoning process, with the
-// distance queries they need (no world is involved in a query).
+// The scene's bodies as the world builder, the validity checker and the
+// reasoning process see them: the robot model and the Box2D shapes of every
+// object, built once per loaded scene and shared read-only.
 #include <memory>
 #include <vector>
 
-#include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
+#include "physics/shapes.hpp"
 #include "robot/robot_model.hpp"
 #include "scene/scene.hpp"
 
 namespace kpmp
 {
-    /// A b2Shape from a validated scene shape (the caller owns it).
-    std::unique_ptr<b2Shape> makeB2Shape(const Shape &shape);
-
-    inline b2Transform toB2Transform(const Pose &p)
-    {
-        return b2Transform(b2Vec2(static_cast<float>(p.x), static_cast<float>(p.y)), b2Rot(static_cast<float>(p.theta)));
-    }
-
     class SceneGeometry
     {
     public:
@@ -55,19 +47,6 @@ namespace kpmp
         {
             return movableRadius_[i];
         }
-
-        /// Gap between two shapes (0 when they overlap). Bounding circles
-        /// answer first, so far-apart pairs cost no GJK call.
-        static double distance(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
-                               double rb, double cutoff);
-
-        struct Closest
-        {
-            double gap;   ///< as distance()
-            Vec2 onB;     ///< the point of b nearest to a, world frame (valid when gap <= cutoff)
-        };
-        static Closest closest(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
-                               double rb, double cutoff);
 
     private:
         std::unique_ptr<RobotModel> robot_;

@@ -1,6 +1,8 @@
-#include "physics/scene_geometry.hpp"
+#include "physics/shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace kpmp
 {
@@ -20,30 +22,19 @@ namespace kpmp
         return p;
     }
 
-    SceneGeometry::SceneGeometry(const Scene &scene)
+    double shapeRadius(const b2Shape &s)
     {
-        robot_ = makeRobotModel(scene);
-        robotRadius_ = robot_->bodyRadius(robot_->toolBody());
-        for (const FixedObject &f : scene.fixed)
-        {
-            fixed_.push_back(makeB2Shape(f.shape));
-            fixedRadius_.push_back(f.shape.boundingRadius());
-        }
-        for (const MovableObject &m : scene.movable)
-        {
-            movable_.push_back(makeB2Shape(m.shape));
-            movableRadius_.push_back(m.shape.boundingRadius());
-        }
+        if (s.m_type == b2Shape::e_circle)
+            return s.m_radius;
+        const auto &p = static_cast<const b2PolygonShape &>(s);
+        double r = 0.0;
+        for (int i = 0; i < p.m_count; ++i)
+            r = std::max(r, static_cast<double>(p.m_vertices[i].Length()));
+        return r + p.m_radius;
     }
 
-    double SceneGeometry::distance(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
-                                   double rb, double cutoff)
-    {
-        return closest(a, pa, ra, b, pb, rb, cutoff).gap;
-    }
-
-    SceneGeometry::Closest SceneGeometry::closest(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b,
-                                                  const Pose &pb, double rb, double cutoff)
+    Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
+                          double cutoff)
     {
         const double centres = std::hypot(pa.x - pb.x, pa.y - pb.y);
         if (centres - ra - rb > cutoff)

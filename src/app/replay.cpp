@@ -1,4 +1,4 @@
-#include "planning/replay.hpp"
+#include "app/replay.hpp"
 
 #include <algorithm>
 #include <cmath>

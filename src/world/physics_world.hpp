@@ -9,7 +9,7 @@
 
 #include <box2d/box2d.h>
 
-#include "physics/scene_geometry.hpp"
+#include "world/scene_geometry.hpp"
 #include "physics/world_state.hpp"
 #include "scene/scene.hpp"
 

@@ -47,7 +47,4 @@ namespace kpmp
         /// both ends of every edge (x0, y0, x1, y1).
         std::vector<std::array<double, 4>> treeEdges;
     };
-
-    /// `includePath` adds the path per step; `includeTree` the projected tree.
-    std::string solutionToJson(const Solution &s, bool includePath, bool includeTree = false);
 }  // namespace kpmp

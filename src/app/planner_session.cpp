@@ -1,4 +1,4 @@
-#include "planning/planner_session.hpp"
+#include "app/planner_session.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "core/error.hpp"
 #include "planning/goal.hpp"
 #include "planning/planner_factory.hpp"
-#include "planning/replay.hpp"
+#include "app/replay.hpp"
 #include "planning/validity_checker.hpp"
 #include "scene/scene_parser.hpp"
 

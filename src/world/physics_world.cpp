@@ -1,8 +1,8 @@
-#include "physics/physics_world.hpp"
+#include "world/physics_world.hpp"
 
 #include <cmath>
 
-#include "physics/floor_friction.hpp"
+#include "physics/body_helpers.hpp"
 
 namespace kpmp
 {

@@ -1,10 +1,11 @@
-#include "planning/loaded_scene.hpp"
+#include "app/loaded_scene.hpp"
 
 #include <fstream>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "knowledge/ontology_merge.hpp"
+#include "robot/robot_kind.hpp"
 #include "scene/scene_parser.hpp"
 
 namespace kpmp
@@ -43,7 +44,7 @@ namespace kpmp
         {
             const RobotModel &robot = g.robot();
             const WorldState start = startWorldState(s, robot);
-            const char *where = s.robot.type == RobotType::Arm ? "robot.links" : "robot.start";
+            const char *where = s.robot.kind->bodiesField;
             for (std::size_t b = 0; b < robot.bodyCount(); ++b)
             {
                 if (!robot.bodyCollides(b))
@@ -69,14 +70,25 @@ namespace kpmp
         }
     }  // namespace
 
+    Scene readScene(const std::string &json, const std::string &baseDir)
+    {
+        return parseScene(json, baseDir, readRobot);
+    }
+
+    void checkScene(const Scene &scene)
+    {
+        validateScene(scene);
+        validateRobot(scene);
+    }
+
     std::shared_ptr<const LoadedScene> loadScene(const std::string &json, const std::string &baseDir)
     {
         if (json.size() > kMaxSceneBytes)
             throw Error(KPMP_E_SCENE, "scene: larger than 16 MiB");
         auto loaded = std::make_shared<LoadedScene>();
-        loaded->scene = parseScene(json, baseDir);
+        loaded->scene = readScene(json, baseDir);
         completeFromOntology(loaded->scene);
-        validateScene(loaded->scene);
+        checkScene(loaded->scene);
         loaded->geometry = std::make_unique<SceneGeometry>(loaded->scene);
         checkStartOverlaps(loaded->scene, *loaded->geometry);
         loaded->knowledge = inferManipulationKnowledge(loaded->scene, loaded->geometry->robotRadius());

@@ -4,7 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planning/loaded_scene.hpp"
+#include "report/reports.hpp"
+#include "robot/robot_kind.hpp"
 
 namespace kpmp
 {
@@ -46,7 +47,7 @@ namespace kpmp
                               {"pose", pose(start.bodies[b].pose)},
                               {"tool", b == robot.toolBody()},
                               {"collides", robot.bodyCollides(b)}});
-        const char *type = s.robot.type == RobotType::Car ? "car" : s.robot.type == RobotType::Arm ? "arm" : "disc";
+        const char *type = s.robot.kind->name;
         json goal = {{"position", {s.goal.position.x, s.goal.position.y}}, {"tolerance", s.goal.tolerance}};
         if (!std::isnan(s.goal.heading))
             goal["heading"] = s.goal.heading;
@@ -58,8 +59,7 @@ namespace kpmp
                     {"movable", movable},
                     {"robot", {{"type", type}, {"name", s.robot.name}, {"bodies", bodies}}},
                     {"goal", goal}};
-        if (s.robot.type == RobotType::Arm)
-            doc["robot"]["base"] = {s.robot.arm.base.x, s.robot.arm.base.y};
+        s.robot.kind->describe(s.robot, doc["robot"]);  // an arm's base, for instance
         return doc.dump(1);
     }
 }  // namespace kpmp

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "knowledge/manipulation_knowledge.hpp"
-#include "physics/scene_geometry.hpp"
+#include "world/scene_geometry.hpp"
 
 namespace kpmp
 {
@@ -16,11 +16,13 @@ namespace kpmp
         ManipulationKnowledge knowledge;
     };
 
+    /// The scene file parsed (robot kinds included), not yet completed from the ontology.
+    Scene readScene(const std::string &json, const std::string &baseDir);
+    /// Every range and consistency check of a complete scene, the robot's included.
+    void checkScene(const Scene &scene);
+
     /// Parses, completes from the ontology, validates, checks the start state
     /// and infers K_M. Throws kpmp::Error naming what is wrong.
     std::shared_ptr<const LoadedScene> loadScene(const std::string &json, const std::string &baseDir);
     std::shared_ptr<const LoadedScene> loadSceneFile(const std::string &path);
-
-    /// The scene's geometry as JSON: outlines, start poses, goal.
-    std::string sceneGeometryJson(const LoadedScene &scene);
 }  // namespace kpmp

@@ -4,8 +4,8 @@
 // recording every propagation step: what an executor of the plan would see.
 #include <vector>
 
-#include "planning/loaded_scene.hpp"
-#include "planning/solution.hpp"
+#include "app/loaded_scene.hpp"
+#include "app/solution.hpp"
 
 namespace kpmp
 {

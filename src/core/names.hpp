@@ -1,0 +1,53 @@
+#pragma once
+// The one place where the C ABI's enums get their names: the JSON documents,
+// the command line and the bindings (through kpmp_*_name) all say these.
+#include "kpmp/kpmp.h"
+
+namespace kpmp
+{
+    inline const char *objectClassName(int c)
+    {
+        switch (c)
+        {
+            case KPMP_OBJECT_FIXED:
+                return "fixed";
+            case KPMP_OBJECT_FREE:
+                return "free";
+            case KPMP_OBJECT_CONSTRAINED:
+                return "constrained";
+            case KPMP_OBJECT_TOO_HEAVY:
+                return "too_heavy";
+        }
+        return "unknown";
+    }
+
+    inline const char *locationName(int l)
+    {
+        switch (l)
+        {
+            case KPMP_LOCATION_MOVE:
+                return "move";
+            case KPMP_LOCATION_INTERACTION:
+                return "interaction";
+            case KPMP_LOCATION_CONTACT:
+                return "contact";
+            case KPMP_LOCATION_PLAIN:
+                return "plain";
+        }
+        return "unknown";
+    }
+
+    inline const char *modeName(int m)
+    {
+        switch (m)
+        {
+            case KPMP_MODE_SCENE_DEFAULT:
+                return "scene";
+            case KPMP_MODE_KAPPA:
+                return "kappa";
+            case KPMP_MODE_PLAIN:
+                return "plain";
+        }
+        return "unknown";
+    }
+}  // namespace kpmp

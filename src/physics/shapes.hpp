@@ -1,0 +1,41 @@
+#pragma once
+// Box2D shapes from scene shapes, and the distance queries between two posed
+// shapes that the reasoning, the validity checker and the load checks use (no
+// world is involved in a query).
+#include <memory>
+
+#include <box2d/b2_distance.h>
+#include <box2d/box2d.h>
+
+#include "core/geometry.hpp"
+#include "scene/scene.hpp"
+
+namespace kpmp
+{
+    /// A b2Shape from a validated scene shape (the caller owns it).
+    std::unique_ptr<b2Shape> makeB2Shape(const Shape &shape);
+
+    inline b2Transform toB2Transform(const Pose &p)
+    {
+        return b2Transform(b2Vec2(static_cast<float>(p.x), static_cast<float>(p.y)), b2Rot(static_cast<float>(p.theta)));
+    }
+
+    /// Radius of the smallest circle about the body origin holding a Box2D shape.
+    double shapeRadius(const b2Shape &s);
+
+    struct Closest
+    {
+        double gap;  ///< as shapeDistance()
+        Vec2 onB;    ///< the point of b nearest to a, world frame (valid when gap <= cutoff)
+    };
+
+    /// Gap between two shapes (0 when they overlap). Bounding circles (radii
+    /// ra, rb) answer first, so far-apart pairs cost no GJK call.
+    Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
+                          double cutoff);
+    inline double shapeDistance(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
+                                double rb, double cutoff)
+    {
+        return closestPoints(a, pa, ra, b, pb, rb, cutoff).gap;
+    }
+}  // namespace kpmp

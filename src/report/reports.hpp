@@ -1,0 +1,20 @@
+#pragma once
+// The JSON documents kpmp writes, in one place: the manipulation knowledge,
+// the scene's geometry and a planning result.
+#include <string>
+
+#include "app/loaded_scene.hpp"
+#include "app/solution.hpp"
+
+namespace kpmp
+{
+    class Reasoner;
+
+    /// K_M with the instantiated knowledge kappa that `reasoner` gives in state `at`.
+    std::string knowledgeToJson(const ManipulationKnowledge &km, const Scene &scene, const Reasoner &reasoner,
+                                const WorldState &at);
+    /// The scene's geometry: the workspace, every body's outline in its own frame and start pose, the goal.
+    std::string sceneGeometryJson(const LoadedScene &scene);
+    /// A result: metrics; `includePath` adds the path per step, `includeTree` the projected search tree.
+    std::string solutionToJson(const Solution &s, bool includePath, bool includeTree = false);
+}  // namespace kpmp
