@@ -11,10 +11,12 @@
 #include <ompl/util/Console.h>
 
 #include "core/error.hpp"
+#include "core/names.hpp"
 #include "knowledge/reasoner.hpp"
 #include "kpmp/kpmp.h"
 #include "app/loaded_scene.hpp"
 #include "app/planner_session.hpp"
+#include "planning/planner_table.hpp"
 #include "report/reports.hpp"
 
 struct kpmp_scene
@@ -220,6 +222,21 @@ const char *kpmp_status_name(int status)
     }
 }
 
+const char *kpmp_object_class_name(int object_class)
+{
+    return kpmp::objectClassName(object_class);
+}
+
+const char *kpmp_location_name(int location)
+{
+    return kpmp::locationName(location);
+}
+
+const char *kpmp_mode_name(int mode)
+{
+    return kpmp::modeName(mode);
+}
+
 void kpmp_string_free(char *text)
 {
     std::free(text);
@@ -354,6 +371,24 @@ kpmp_status kpmp_planner_solve(kpmp_planner *planner, kpmp_solution **out)
         auto solution = std::make_unique<kpmp_solution>();
         solution->rep = planner->session->solve();
         *out = solution.release();
+    });
+}
+
+kpmp_status kpmp_planner_set_param(kpmp_planner *planner, const char *key, double value)
+{
+    return guard([&] {
+        require(planner, "planner");
+        require(key, "key");
+        planner->session->setParameter(key, value);
+    });
+}
+
+kpmp_status kpmp_planners_json(char **out)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        *out = copyString(kpmp::plannerTableJson());
     });
 }
 

@@ -4,6 +4,7 @@ add_executable(kpmp_cli
   cli_common.cpp
   plan_command.cpp
   knowledge_command.cpp
+  planners_command.cpp
   bench/bench_command.cpp
   bench/bench_runner.cpp
   bench/ompl_log.cpp

@@ -7,26 +7,6 @@
 
 namespace cli
 {
-    namespace
-    {
-        const char *className(kpmp_object_class c)
-        {
-            switch (c)
-            {
-                case KPMP_OBJECT_FIXED:
-                    return "fixed";
-                case KPMP_OBJECT_FREE:
-                    return "free-mObject";
-                case KPMP_OBJECT_CONSTRAINED:
-                    return "co-mObject";
-                case KPMP_OBJECT_TOO_HEAVY:
-                    return "fixed (too heavy to push)";
-            }
-            return "?";
-        }
-
-    }  // namespace
-
     int knowledgeCommand(const std::vector<std::string> &args)
     {
         std::string path;
@@ -67,7 +47,7 @@ namespace cli
                 if (st != KPMP_OK)
                     break;
                 std::printf("  %-16s %-26s mass %6.2f kg  mu %.2f  push force %7.2f N  %zu mRegions\n", info.name,
-                            className(info.object_class), info.mass, info.ground_friction, info.push_force,
+                            kpmp_object_class_name(info.object_class), info.mass, info.ground_friction, info.push_force,
                             info.region_count);
             }
         }

@@ -25,6 +25,8 @@ int main(int argc, char **argv)
         return benchCommand(args);
     if (command == "render")
         return renderCommand(args);
+    if (command == "planners")
+        return plannersCommand(args);
     if (command == "version")
     {
         std::printf("kpmp %s (ABI %d)\n", kpmp_version_string(), kpmp_abi_version());

@@ -27,6 +27,7 @@ namespace cli
         kpmp_planner_def def;
         kpmp_planner_def_default(&def);
         std::string path, planner;
+        std::vector<std::pair<std::string, double>> params;
         bool json = false, trace = false, progress = isatty(STDERR_FILENO) != 0;
         for (std::size_t i = 0; i < args.size(); ++i)
         {
@@ -99,6 +100,13 @@ namespace cli
                     return usageError("--max-propagations needs a whole number from 1 to 1000000000000");
                 def.max_propagations = static_cast<size_t>(n);
             }
+            else if (a == "--param")
+            {
+                std::string key;
+                if (!(v = value("--param")) || !parseParam(v, key, d))
+                    return usageError("--param needs KEY=VALUE with a number (kpmp planners lists the keys)");
+                params.emplace_back(key, d);
+            }
             else if (a == "--goal-bias")
             {
                 if (!(v = value("--goal-bias")) || !parseNumber(v, d) || d < 0.0 || d > 1.0)
@@ -133,6 +141,13 @@ namespace cli
             kpmp_scene_destroy(scene);
             return libraryError(st);
         }
+        for (const auto &[key, number] : params)
+            if ((st = kpmp_planner_set_param(p, key.c_str(), number)) != KPMP_OK)
+            {
+                kpmp_planner_destroy(p);
+                kpmp_scene_destroy(scene);
+                return libraryError(st);
+            }
         kpmp_solution *solution = nullptr;
         st = kpmp_planner_solve(p, &solution);
         if (progress)
@@ -158,7 +173,7 @@ namespace cli
             {
                 std::printf("%s: %s with %s in %s mode, seed %u, in %.2f s\n", kpmp_scene_name(scene),
                             m.exact ? "solved" : m.solved ? "approximate path only" : "not solved",
-                            kpmp_solution_planner(solution), kpmp_solution_mode(solution) == KPMP_MODE_PLAIN ? "plain" : "kappa",
+                            kpmp_solution_planner(solution), kpmp_mode_name(kpmp_solution_mode(solution)),
                             kpmp_solution_seed(solution), m.planning_time_s);
                 std::printf("  path: %zu steps, %.2f s, ends %.3f m from the goal\n", m.path_steps, m.path_duration_s,
                             m.goal_distance);

@@ -24,7 +24,7 @@ add_library(kpmp_core STATIC
   planning/propagator.cpp
   planning/validity_checker.cpp
   planning/goal.cpp
-  planning/planner_factory.cpp
+  planning/planner_table.cpp
   app/loaded_scene.cpp
   app/replay.cpp
   app/planner_session.cpp

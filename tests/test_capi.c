@@ -129,6 +129,43 @@ static void test_bad_planner_settings_name_the_field(void **state)
     kpmp_scene_destroy(scene);
 }
 
+static void test_planner_parameters_by_key(void **state)
+{
+    (void)state;
+    char *table = NULL;
+    assert_int_equal(kpmp_planners_json(&table), KPMP_OK);
+    assert_non_null(strstr(table, "\"grid_cells\""));
+    assert_non_null(strstr(table, "\"selection_radius\""));
+    kpmp_string_free(table);
+
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_string(&scene, kMinimalScene, strlen(kMinimalScene), NULL), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "sycloprrt";
+    def.max_propagations = 500;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_param(planner, "grid_cells", 6), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_param(planner, "grid_cells", 6.5), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "grid_cells: must be a whole number in [2, 200]"));
+    assert_int_equal(kpmp_planner_set_param(planner, "grid_cells", 1000), KPMP_E_INVALID_ARGUMENT);
+    assert_int_equal(kpmp_planner_set_param(planner, "goal_bias", 0.1), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "sycloprrt has no parameter \"goal_bias\""));
+    assert_int_equal(kpmp_planner_set_param(planner, NULL, 1), KPMP_E_INVALID_ARGUMENT);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
+
+    /* A scene's planner object sets parameters by the same keys, checked the same way. */
+    assert_string_equal(kpmp_object_class_name(KPMP_OBJECT_FREE), "free");
+    assert_string_equal(kpmp_location_name(KPMP_LOCATION_CONTACT), "contact");
+    assert_string_equal(kpmp_mode_name(KPMP_MODE_PLAIN), "plain");
+    assert_string_equal(kpmp_mode_name(42), "unknown");
+    kpmp_scene_destroy(scene);
+}
+
 static int stop_at_once(void *user, double elapsed, size_t propagations, size_t tree_states)
 {
     (void)elapsed;
@@ -199,6 +236,7 @@ int main(void)
         cmocka_unit_test(test_missing_file_names_the_path),
         cmocka_unit_test(test_wrong_struct_sizes_are_rejected),
         cmocka_unit_test(test_bad_planner_settings_name_the_field),
+        cmocka_unit_test(test_planner_parameters_by_key),
         cmocka_unit_test(test_progress_callback_can_stop_a_solve),
         cmocka_unit_test(test_state_limit_bounds_the_tree),
     };

@@ -33,6 +33,9 @@ const char *kpmp_version_string(void);
 int kpmp_abi_version(void);
 const char *kpmp_last_error(void);
 const char *kpmp_status_name(int status);
+const char *kpmp_object_class_name(int object_class);
+const char *kpmp_location_name(int location);
+const char *kpmp_mode_name(int mode);
 void kpmp_string_free(char *text);
 kpmp_status kpmp_scene_load_file(kpmp_scene **out, const char *path);
 kpmp_status kpmp_scene_load_string(kpmp_scene **out, const char *json, size_t length, const char *base_dir);
@@ -57,6 +60,8 @@ kpmp_status kpmp_planner_def_init(kpmp_planner_def *def, size_t struct_size);
 void kpmp_planner_def_default(kpmp_planner_def *def);
 kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene, const kpmp_planner_def *def);
 kpmp_status kpmp_planner_solve(kpmp_planner *planner, kpmp_solution **out);
+kpmp_status kpmp_planner_set_param(kpmp_planner *planner, const char *key, double value);
+kpmp_status kpmp_planners_json(char **out);
 void kpmp_planner_cancel(kpmp_planner *planner);
 void kpmp_planner_destroy(kpmp_planner *planner);
 typedef struct kpmp_metrics {
@@ -115,9 +120,11 @@ if C.kpmp_abi_version() ~= ABI_VERSION then
 end
 
 local M = {lib = C}
-local MODES = {scene = 0, kappa = 1, plain = 2}
-local LOCATIONS = {[0] = "move", "interaction", "contact", "plain"}
-local CLASSES = {[0] = "fixed", "free", "constrained", "too_heavy"}
+-- Enum names come from the library, the one place that names them.
+local MODES, LOCATIONS, CLASSES = {}, {}, {}
+for v = 0, 2 do MODES[ffi.string(C.kpmp_mode_name(v))] = v end
+for v = 0, 3 do LOCATIONS[v] = ffi.string(C.kpmp_location_name(v)) end
+for v = 0, 3 do CLASSES[v] = ffi.string(C.kpmp_object_class_name(v)) end
 
 local function failure(status)
   return nil, ffi.string(C.kpmp_status_name(status)) .. ": " .. ffi.string(C.kpmp_last_error())
@@ -153,9 +160,20 @@ function M.objects(scene)
   return list
 end
 
+--- Every planner and its parameters, as the library's JSON document.
+function M.planners_json()
+  local out = ffi.new("char*[1]")
+  local st = C.kpmp_planners_json(out)
+  if st ~= 0 then return failure(st) end
+  local text = ffi.string(out[0])
+  C.kpmp_string_free(out[0])
+  return text
+end
+
 --- Plans on `scene`. options: planner, mode ("kappa"|"plain"), seed, time_limit,
 --- min_control_steps, max_control_steps, goal_bias, max_tree_states, max_propagations
---- (the work budget: a solve it ends is the same on any machine). Returns a plain Lua table
+--- (the work budget: a solve it ends is the same on any machine), params (a table of planner
+--- parameters by key: see M.planners_json()). Returns a plain Lua table
 --- (metrics, robot and object poses per state, steps), or nil and the message.
 function M.plan(scene, options)
   options = options or {}
@@ -177,6 +195,10 @@ function M.plan(scene, options)
   local st = C.kpmp_planner_create(po, scene, def)
   if st ~= 0 then return failure(st) end
   local planner = ffi.gc(po[0], C.kpmp_planner_destroy)
+  for key, value in pairs(options.params or {}) do
+    st = C.kpmp_planner_set_param(planner, key, value)
+    if st ~= 0 then return failure(st) end
+  end
   local so = ffi.new("kpmp_solution*[1]")
   st = C.kpmp_planner_solve(planner, so)
   if st ~= 0 then return failure(st) end

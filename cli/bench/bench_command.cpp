@@ -56,6 +56,13 @@ namespace cli
                 s.timeLimit = d, ++i;
             else if (a == "--max-propagations" && hasValue && parseWhole(args[i + 1].c_str(), 1, 1000000000000LL, n))
                 s.maxPropagations = static_cast<std::size_t>(n), ++i;
+            else if (a == "--param" && hasValue)
+            {
+                std::string key;
+                if (!parseParam(args[++i], key, d))
+                    return usageError("--param needs KEY=VALUE with a number (kpmp planners lists the keys)");
+                s.params.emplace_back(key, d);
+            }
             else if (a == "--seed" && hasValue && parseWhole(args[i + 1].c_str(), 1, 4294967295LL - 100000, n))
                 s.seed = static_cast<std::uint32_t>(n), ++i;
             else if (a == "--threads" && hasValue && parseWhole(args[i + 1].c_str(), 1, 256, n))

@@ -27,8 +27,13 @@ namespace cli::bench
             def.max_propagations = settings.maxPropagations;
             kpmp_planner *planner = nullptr;
             kpmp_solution *solution = nullptr;
-            if (kpmp_planner_create(&planner, scene, &def) != KPMP_OK ||
-                kpmp_planner_solve(planner, &solution) != KPMP_OK)
+            bool ok = kpmp_planner_create(&planner, scene, &def) == KPMP_OK;
+            // A parameter applies to the planners that have it (a grid size to SyCLoP only).
+            for (const auto &[key, value] : settings.params)
+                if (ok && kpmp_planner_set_param(planner, key.c_str(), value) != KPMP_OK &&
+                    std::string(kpmp_last_error()).find("has no parameter") == std::string::npos)
+                    ok = false;
+            if (!ok || kpmp_planner_solve(planner, &solution) != KPMP_OK)
             {
                 r.error = kpmp_last_error();
                 kpmp_planner_destroy(planner);

@@ -2,6 +2,7 @@
 // The data of a benchmark: what was run and what each run gave.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cli::bench
@@ -32,6 +33,7 @@ namespace cli::bench
         int runs = 10;
         double timeLimit = 20.0;
         std::size_t maxPropagations = 0;  ///< the work budget per run; 0: the time limit alone
+        std::vector<std::pair<std::string, double>> params;  ///< planner parameters (--param), for every planner that has them
         std::uint32_t seed = 1;
         int threads = 1;
         std::string out;

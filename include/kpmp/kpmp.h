@@ -114,6 +114,12 @@ KPMP_API int kpmp_abi_version(void);
 KPMP_API const char *kpmp_last_error(void);
 /** A constant name such as "KPMP_E_SCENE" for a status. */
 KPMP_API const char *kpmp_status_name(int status);
+/** The names every kpmp document uses for the enums below ("free",
+ *  "contact", "kappa", ...); "unknown" for a value that is none of them.
+ *  Since 0.2. */
+KPMP_API const char *kpmp_object_class_name(int object_class);
+KPMP_API const char *kpmp_location_name(int location);
+KPMP_API const char *kpmp_mode_name(int mode);
 /** Releases a string returned through a `char **out` parameter. NULL is a no-op. */
 KPMP_API void kpmp_string_free(char *text);
 
@@ -172,6 +178,8 @@ typedef struct kpmp_planner_def {
     void *progress_user;
     double progress_interval_s; /**< <= 0: 0.5 s */
     size_t max_tree_states;    /**< stop when this many states are alive (bounds memory); 0: no limit */
+    /* The planner parameters below are the 0.1 fields, kept for programs
+     * built against 0.1; kpmp_planner_set_param() sets these and every other. */
     int grid_cells;            /**< SyCLoP: cells per side of the workspace grid; <= 0: the scene's (default 12) */
     double selection_radius;   /**< SST: selection radius; < 0: the scene's (default OMPL's, 0.2) */
     double pruning_radius;     /**< SST: pruning radius; < 0: the scene's (default OMPL's, 0.1) */
@@ -191,6 +199,16 @@ KPMP_API void kpmp_planner_def_default(kpmp_planner_def *def);
 /** Creates a planner for `scene`, which must outlive it. */
 KPMP_API kpmp_status kpmp_planner_create(kpmp_planner **out, const kpmp_scene *scene,
                                          const kpmp_planner_def *def);
+/** Sets a parameter of the planner's algorithm by key (see kpmp_planners_json
+ *  for every planner's keys, types, ranges and defaults; docs/planners.md
+ *  lists them too). KPMP_E_INVALID_ARGUMENT, naming the key, when the planner
+ *  has no such parameter or the value is out of range. Takes effect at the
+ *  next solve. Since 0.2. */
+KPMP_API kpmp_status kpmp_planner_set_param(kpmp_planner *planner, const char *key, double value);
+/** Every planner and its parameters as JSON: {"planners": [{"name", "doc",
+ *  "parameters": [{"key", "type", "min", "max", "default", "doc"}]}]}; a null
+ *  default is the planner's own. Free with kpmp_string_free(). Since 0.2. */
+KPMP_API kpmp_status kpmp_planners_json(char **out);
 /** Plans until solved, the time limit, cancellation or a progress stop. The
  *  solution is returned whether or not the goal was reached (see
  *  kpmp_solution_metrics: solved, exact). Each call starts a fresh search

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "knowledge/ontology_merge.hpp"
+#include "planning/planner_table.hpp"
 #include "robot/robot_kind.hpp"
 #include "scene/scene_parser.hpp"
 
@@ -79,6 +80,16 @@ namespace kpmp
     {
         validateScene(scene);
         validateRobot(scene);
+        const PlannerDefaults &p = scene.planner;
+        if (!findPlanner(p.planner))
+            throw sceneError("planner.name", "\"" + p.planner + "\" is not one of " + plannerNameList());
+        for (const auto &[key, value] : p.parameters)
+        {
+            const PlannerParameter *param = findParameter(key);
+            if (!param)
+                throw sceneError("planner." + key, "unknown field");
+            checkParameter(*param, value, "planner." + key, KPMP_E_SCENE);
+        }
     }
 
     std::shared_ptr<const LoadedScene> loadScene(const std::string &json, const std::string &baseDir)

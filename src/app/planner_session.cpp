@@ -13,7 +13,6 @@
 
 #include "core/error.hpp"
 #include "planning/goal.hpp"
-#include "planning/planner_factory.hpp"
 #include "app/replay.hpp"
 #include "planning/validity_checker.hpp"
 #include "scene/scene_parser.hpp"
@@ -35,9 +34,9 @@ namespace kpmp
         PlannerSettings s;
         const PlannerDefaults &d = scene.planner;
         s.planner = def.planner ? std::string(def.planner) : d.planner;
-        if (!isPlannerName(s.planner))
-            throw Error(KPMP_E_INVALID_ARGUMENT, "planner: unknown planner \"" + s.planner +
-                                                     "\" (kpiece, rrt, sycloprrt, syclopest, est, pdst, sst)");
+        if (!findPlanner(s.planner))
+            throw Error(KPMP_E_INVALID_ARGUMENT,
+                        "planner: unknown planner \"" + s.planner + "\" (" + plannerNameList() + ")");
         // A C caller may store any int in an enum field: read the bytes, not the enum.
         static_assert(sizeof(kpmp_mode) == sizeof(int), "kpmp_mode is an int-sized enum");
         int mode = 0;
@@ -58,7 +57,6 @@ namespace kpmp
                                                      std::to_string(s.maxControlSteps) + ")");
         if (std::isnan(def.goal_bias) || def.goal_bias > 1.0)
             throw Error(KPMP_E_INVALID_ARGUMENT, "goal_bias: must be in [0, 1] (negative: default)");
-        s.goalBias = def.goal_bias >= 0.0 ? def.goal_bias : d.goalBias;
         if (std::isnan(def.progress_interval_s))
             throw Error(KPMP_E_INVALID_ARGUMENT, "progress_interval_s: not a number");
         s.progress = def.progress;
@@ -66,15 +64,39 @@ namespace kpmp
         s.progressInterval = def.progress_interval_s > 0.0 ? def.progress_interval_s : 0.5;
         s.maxTreeStates = def.max_tree_states;
         s.maxPropagations = def.max_propagations;
-        if (def.grid_cells > 200)
-            throw Error(KPMP_E_INVALID_ARGUMENT, "grid_cells: at most 200");
-        s.gridCells = def.grid_cells >= 2 ? def.grid_cells : d.gridCells;
+        // The scene's parameters, then the ones the definition's 0.1 fields set
+        // (kpmp_planner_set_param sets any parameter after creation).
+        s.parameters = d.parameters;
+        if (def.goal_bias >= 0.0)
+            s.parameters["goal_bias"] = def.goal_bias;
+        if (def.grid_cells > 0)
+        {
+            checkParameter(*findParameter("grid_cells"), def.grid_cells, "grid_cells", KPMP_E_INVALID_ARGUMENT);
+            s.parameters["grid_cells"] = def.grid_cells;
+        }
         if (std::isnan(def.selection_radius) || std::isnan(def.pruning_radius) || def.selection_radius > 1e3 ||
             def.pruning_radius > 1e3)
             throw Error(KPMP_E_INVALID_ARGUMENT, "selection_radius, pruning_radius: numbers up to 1000 (negative: default)");
-        s.selectionRadius = def.selection_radius > 0.0 ? def.selection_radius : d.selectionRadius;
-        s.pruningRadius = def.pruning_radius > 0.0 ? def.pruning_radius : d.pruningRadius;
+        if (def.selection_radius > 0.0)
+            s.parameters["selection_radius"] = def.selection_radius;
+        if (def.pruning_radius > 0.0)
+            s.parameters["pruning_radius"] = def.pruning_radius;
         return s;
+    }
+
+    void PlannerSession::setParameter(const std::string &key, double value)
+    {
+        const PlannerRow &row = *findPlanner(settings_.planner);
+        if (!hasParameter(row, key))
+        {
+            std::string keys;
+            for (const PlannerParameter *p : row.parameters)
+                keys += std::string(keys.empty() ? "" : ", ") + p->key;
+            throw Error(KPMP_E_INVALID_ARGUMENT,
+                        std::string("key: ") + row.name + " has no parameter \"" + key + "\" (it has: " + keys + ")");
+        }
+        checkParameter(*findParameter(key), value, key, KPMP_E_INVALID_ARGUMENT);
+        settings_.parameters[key] = value;
     }
 
     PlannerSession::PlannerSession(std::shared_ptr<const LoadedScene> scene, PlannerSettings settings)
@@ -111,7 +133,7 @@ namespace kpmp
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // setSeed complains once RNGs exist; expected here
             ompl::RNG::setSeed(st.seed);
             ompl::msg::setLogLevel(level);
-            planner = makePlanner(st.planner, problem, {st.goalBias, st.gridCells, st.selectionRadius, st.pruningRadius});
+            planner = findPlanner(st.planner)->make(problem, st.parameters);
             pdef = problem.makeProblemDefinition();
             planner->setProblemDefinition(pdef);
             planner->setup();

@@ -7,6 +7,7 @@
 
 #include "app/loaded_scene.hpp"
 #include "app/solution.hpp"
+#include "planning/planner_table.hpp"
 
 namespace kpmp
 {
@@ -23,8 +24,7 @@ namespace kpmp
         double progressInterval = 0.5;
         std::size_t maxTreeStates = 0;    ///< 0: no limit
         std::size_t maxPropagations = 0;  ///< the work budget; 0: no limit
-        int gridCells = 12;             ///< SyCLoP
-        double selectionRadius = -1.0, pruningRadius = -1.0;  ///< SST; < 0: OMPL's defaults
+        ParameterValues parameters;       ///< the planner's parameters (planner table keys)
     };
 
     /// The scene's defaults overridden by the non-default fields of `def`.
@@ -44,6 +44,10 @@ namespace kpmp
         {
             return settings_;
         }
+        /// Sets one of the planner's parameters (a key of its planner table row).
+        /// Throws KPMP_E_INVALID_ARGUMENT naming the key when the planner has no
+        /// such parameter or the value is out of its range.
+        void setParameter(const std::string &key, double value);
 
     private:
         std::shared_ptr<const LoadedScene> scene_;

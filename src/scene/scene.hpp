@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -154,10 +155,9 @@ namespace kpmp
         double timeLimit = 30.0;
         int minControlSteps = 1;
         int maxControlSteps = 10;
-        double goalBias = -1.0;  ///< < 0: the planner's own default
-        int gridCells = 12;            ///< SyCLoP's workspace grid, cells per side
-        double selectionRadius = -1.0;  ///< SST; < 0: OMPL's default
-        double pruningRadius = -1.0;    ///< SST; < 0: OMPL's default
+        /// The planner parameters the scene sets (goal_bias, grid_cells, ...),
+        /// checked against the planner table when the scene is loaded.
+        std::map<std::string, double> parameters;
     };
 
     /// Tunables of the reasoning process (paper, section 4.2).

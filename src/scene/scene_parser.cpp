@@ -99,12 +99,16 @@ namespace kpmp
 
         void readPlanner(const JsonReader &r, PlannerDefaults &p)
         {
-            r.allowOnly({"name", "mode", "seed", "time_limit", "min_control_steps", "max_control_steps", "goal_bias",
-                         "grid_cells", "selection_radius", "pruning_radius"});
-            p.gridCells = static_cast<int>(r.integer("grid_cells", 2, 200, p.gridCells));
-            p.selectionRadius = r.number("selection_radius", 1e-4, 1e3, p.selectionRadius);
-            p.pruningRadius = r.number("pruning_radius", 1e-4, 1e3, p.pruningRadius);
-            p.planner = r.choice("name", {"kpiece", "rrt", "sycloprrt", "syclopest", "est", "pdst", "sst"}, p.planner);
+            if (!r.node().is_object())
+                r.allowOnly({});  // says "expected an object"
+            // Any other member is a planner parameter: numbers here, checked
+            // against the planner table when the scene is loaded.
+            static const std::set<std::string> common{"name", "mode", "seed", "time_limit", "min_control_steps",
+                                                      "max_control_steps"};
+            for (auto it = r.node().begin(); it != r.node().end(); ++it)
+                if (!common.count(it.key()))
+                    p.parameters[it.key()] = r.number(it.key().c_str());
+            p.planner = r.string("name", p.planner);
             p.mode = r.choice("mode", {"kappa", "plain"}, "kappa") == "plain" ? KPMP_MODE_PLAIN : KPMP_MODE_KAPPA;
             p.seed = static_cast<std::uint32_t>(r.integer("seed", 1, 4294967295LL, p.seed));
             p.timeLimit = r.number("time_limit", 1e-3, limits::kMaxTimeLimit, p.timeLimit);
@@ -112,7 +116,6 @@ namespace kpmp
             p.maxControlSteps = static_cast<int>(r.integer("max_control_steps", 1, limits::kMaxControlSteps, p.maxControlSteps));
             if (p.minControlSteps > p.maxControlSteps)
                 throw sceneError(r.childPath("min_control_steps"), "greater than max_control_steps");
-            p.goalBias = r.number("goal_bias", 0.0, 1.0, p.goalBias);
         }
 
         std::string resolvePath(const std::string &baseDir, const std::string &path)

@@ -22,10 +22,11 @@ __all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "version", "Kp
            "StructSizeError", "KpmpIOError", "ParseError", "SceneError", "OntologyError", "KpmpIndexError",
            "PlannerError", "KpmpMemoryError", "InternalError"]
 
-_MODES = {"scene": 0, "kappa": 1, "plain": 2}
+# Enum names come from the library, the one place that names them.
+_MODES = {lib.kpmp_mode_name(v).decode(): v for v in (0, 1, 2)}
 _MODE_NAMES = {v: k for k, v in _MODES.items()}
-_LOCATIONS = {0: "move", 1: "interaction", 2: "contact", 3: "plain"}
-_CLASSES = {0: "fixed", 1: "free", 2: "constrained", 3: "too_heavy"}
+_LOCATIONS = {v: lib.kpmp_location_name(v).decode() for v in (0, 1, 2, 3)}
+_CLASSES = {v: lib.kpmp_object_class_name(v).decode() for v in (0, 1, 2, 3)}
 
 
 def version():
@@ -111,12 +112,19 @@ class Step:
     power: float
 
 
+def planners():
+    """Every planner with its parameters (key, type, min, max, default, doc), as the library's table says."""
+    out = ctypes.c_void_p()
+    lib.kpmp_planners_json(ctypes.byref(out))
+    return json.loads(_take_string(out))["planners"]
+
+
 class Planner:
     """A planner over a scene. One thread at a time; cancel() from any thread."""
 
     def __init__(self, scene, planner=None, mode="scene", seed=0, time_limit=0.0, min_control_steps=0,
                  max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5, max_tree_states=0,
-                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0, max_propagations=0):
+                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0, max_propagations=0, params=None):
         if mode not in _MODES:
             raise InvalidArgumentError(f"mode: {mode!r} is not one of kappa, plain, scene")
         d = PlannerDef()
@@ -142,10 +150,21 @@ class Planner:
             d.progress_interval_s = progress_interval
         self._def = d
         self.scene = scene  # keeps the scene alive as long as the planner
+        self._params = dict(params or {})  # any planner parameter by key: see kpmp.planners()
         out = ctypes.c_void_p()
         lib.kpmp_planner_create(ctypes.byref(out), scene._handle, ctypes.byref(d))
         self._handle = out
         self._finalizer = weakref.finalize(self, lib.kpmp_planner_destroy, out)
+        self._apply_params()
+
+    def _apply_params(self):
+        for key, value in self._params.items():
+            lib.kpmp_planner_set_param(self._handle, key.encode(), float(value))
+
+    def set_param(self, key, value):
+        """Sets one planner parameter (a key of kpmp.planners()); raises InvalidArgumentError naming it."""
+        lib.kpmp_planner_set_param(self._handle, key.encode(), float(value))
+        self._params[key] = value
 
     def solve(self, time_limit=None):
         """Plans and returns a Solution (check .exact). `time_limit` overrides the planner's."""
@@ -166,6 +185,7 @@ class Planner:
         self._finalizer()
         self._handle = out
         self._finalizer = weakref.finalize(self, lib.kpmp_planner_destroy, out)
+        self._apply_params()
 
 
 class Solution:

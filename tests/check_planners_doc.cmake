@@ -1,0 +1,10 @@
+# docs/planners.md is generated from the planner table: fail when it is stale.
+execute_process(COMMAND ${KPMP} planners --markdown OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "kpmp planners --markdown failed")
+endif()
+file(READ ${SOURCE}/docs/planners.md committed)
+if(NOT generated STREQUAL committed)
+  message(FATAL_ERROR "docs/planners.md is out of date: run `build/cli/kpmp planners --markdown > docs/planners.md`")
+endif()
+message(STATUS "docs/planners.md matches the planner table")
