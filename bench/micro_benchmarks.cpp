@@ -47,7 +47,7 @@ namespace
         oc::Control *control;
 
         Bench(std::shared_ptr<const LoadedScene> scene, kpmp_mode mode)
-          : ls(std::move(scene)), problem(ls->scene, *ls->geometry, ls->knowledge, mode, 1, 10, 1)
+          : ls(std::move(scene)), problem(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 1)
         {
             const auto &si = problem.si();
             from = si->allocState();
@@ -122,7 +122,7 @@ namespace
         Bench b(bundled("holonomic-push.json"), KPMP_MODE_KAPPA);
         WorldState w;
         b.problem.space().read(b.from, w);
-        const StepDecision d = b.problem.decide(w, b.control);
+        const StepDecision d = b.problem.decide(w, b.control->as<oc::RealVectorControlSpace::ControlType>()->values);
         for (auto _ : state)
         {
             PhysicsWorld world(b.ls->scene, *b.ls->geometry, w);
@@ -176,7 +176,7 @@ namespace
         Bench b(ls, KPMP_MODE_KAPPA);
         WorldState w;
         b.problem.space().read(b.from, w);
-        const StepDecision d = b.problem.decide(w, b.control);
+        const StepDecision d = b.problem.decide(w, b.control->as<oc::RealVectorControlSpace::ControlType>()->values);
         constexpr int kCalls = 2000;
         const auto t0 = std::chrono::steady_clock::now();
         for (int i = 0; i < kCalls; ++i)

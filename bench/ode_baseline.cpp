@@ -255,7 +255,7 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "ode_baseline: the ODE rebuild covers the holonomic disc scene only\n");
         return 2;
     }
-    kpmp::Problem box2d(ls->scene, *ls->geometry, ls->knowledge, KPMP_MODE_PLAIN, 1, 10, 1);
+    kpmp::Problem box2d(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_PLAIN, 1, 10, 1);
     const double forceMax = box2d.plainRange().max;
     const int substeps = ls->scene.physics.stepsPerPropagation;
 

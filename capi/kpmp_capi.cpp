@@ -309,8 +309,7 @@ kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out)
         *out = nullptr;
         require(scene, "scene");
         const kpmp::LoadedScene &ls = *scene->rep;
-        const kpmp::Reasoner reasoner(ls.scene, *ls.geometry, ls.knowledge);
-        *out = copyString(kpmp::knowledgeToJson(ls.knowledge, ls.scene, reasoner,
+        *out = copyString(kpmp::knowledgeToJson(ls.knowledge, ls.scene, *ls.reasoner,
                                                 kpmp::startWorldState(ls.scene, ls.geometry->robot())));
     });
 }

@@ -22,6 +22,7 @@ add_library(kpmp_core STATIC
   planning/seeded_samplers.cpp
   planning/problem.cpp
   planning/propagator.cpp
+  planning/step.cpp
   planning/validity_checker.cpp
   planning/goal.cpp
   planning/planner_table.cpp

@@ -33,7 +33,7 @@ namespace
     void run(kpmp_mode mode)
     {
         const auto ls = loadSceneFile(KPMP_SOURCE_DIR "/scenes/holonomic-push.json");
-        Problem problem(ls->scene, *ls->geometry, ls->knowledge, mode, 1, 10, 1);
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 1);
         const auto &si = problem.si();
         const double dt = si->getPropagationStepSize();
 
@@ -68,7 +68,7 @@ namespace
         assert_true(after.object(0).pose.x > 5.0);
 
         // A second problem (fresh space information) agrees too: that is what a replay relies on.
-        Problem again(ls->scene, *ls->geometry, ls->knowledge, mode, 1, 10, 99);
+        Problem again(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 99);
         ompl::base::State *s2 = again.si()->allocState(), *c2 = again.si()->allocState();
         again.space().write(w, s2);
         again.si()->getStatePropagator()->propagate(s2, push, dt, c2);

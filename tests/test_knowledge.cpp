@@ -48,7 +48,7 @@ namespace
 
         explicit Fixture(const std::string &json, kpmp_mode mode = KPMP_MODE_KAPPA)
           : ls(loadScene(json, "."))
-          , problem(std::make_unique<Problem>(ls->scene, *ls->geometry, ls->knowledge, mode, 1, 10, 1))
+          , problem(std::make_unique<Problem>(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 1))
         {
             problem->startState(w);
         }

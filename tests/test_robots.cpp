@@ -26,7 +26,7 @@ namespace
 
         explicit Sim(const char *scene)
           : ls(loadSceneFile(std::string(KPMP_SOURCE_DIR "/scenes/") + scene))
-          , problem(std::make_unique<Problem>(ls->scene, *ls->geometry, ls->knowledge, KPMP_MODE_PLAIN, 1, 10, 1))
+          , problem(std::make_unique<Problem>(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_PLAIN, 1, 10, 1))
         {
             problem->startState(w);
         }
@@ -203,7 +203,7 @@ namespace
     void test_yellow_box_is_constrained_while_the_green_one_blocks_it(void **)
     {
         const auto ls = loadSceneFile(KPMP_SOURCE_DIR "/scenes/arm-push.json");
-        const Reasoner reasoner(ls->scene, *ls->geometry, ls->knowledge);
+        const Reasoner &reasoner = *ls->reasoner;
         WorldState w = startWorldState(ls->scene, ls->geometry->robot());
         // Declared free; the green box beside it switches off its regions along x.
         assert_int_equal(ls->knowledge.objects[0].objectClass, KPMP_OBJECT_FREE);

@@ -103,6 +103,7 @@ namespace kpmp
         loaded->geometry = std::make_unique<SceneGeometry>(loaded->scene);
         checkStartOverlaps(loaded->scene, *loaded->geometry);
         loaded->knowledge = inferManipulationKnowledge(loaded->scene, loaded->geometry->robotRadius());
+        loaded->reasoner = std::make_unique<Reasoner>(loaded->scene, *loaded->geometry, loaded->knowledge);
         return loaded;
     }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "knowledge/manipulation_knowledge.hpp"
+#include "knowledge/reasoner.hpp"
 #include "world/scene_geometry.hpp"
 
 namespace kpmp
@@ -14,6 +15,8 @@ namespace kpmp
         Scene scene;
         std::unique_ptr<SceneGeometry> geometry;
         ManipulationKnowledge knowledge;
+        /// The reasoning process over this scene (its region shapes built once, here).
+        std::unique_ptr<Reasoner> reasoner;
     };
 
     /// The scene file parsed (robot kinds included), not yet completed from the ontology.

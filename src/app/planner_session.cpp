@@ -110,7 +110,7 @@ namespace kpmp
         const LoadedScene &ls = *scene_;
         const PlannerSettings &st = settings_;
         // A fresh problem per solve: repeated solves start from nothing and agree.
-        Problem problem(ls.scene, *ls.geometry, ls.knowledge, st.mode, st.minControlSteps, st.maxControlSteps, st.seed);
+        Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps, st.maxControlSteps, st.seed);
 
         WorldState start;
         problem.startState(start);

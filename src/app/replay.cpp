@@ -3,54 +3,39 @@
 #include <algorithm>
 #include <cmath>
 
-#include <ompl/control/spaces/RealVectorControlSpace.h>
 
-#include "planning/problem.hpp"
+#include "planning/step.hpp"
 
-namespace oc = ompl::control;
 
 namespace kpmp
 {
     Replay replayPath(const LoadedScene &ls, kpmp_mode mode, const std::vector<Segment> &segments)
     {
         // The sampler seed does not matter: a replay samples nothing.
-        Problem problem(ls.scene, *ls.geometry, ls.knowledge, mode, 1, 1, 1);
-        const oc::SpaceInformationPtr &si = problem.si();
-        const double dt = si->getPropagationStepSize();
+        Problem problem(ls.scene, *ls.geometry, *ls.reasoner, mode, 1, 1, 1);
+        const Physics &physics = ls.scene.physics;
         Replay r;
         WorldState w;
         problem.startState(w);
+        problem.space().settle(w);  // the start as the planner's tree holds it
         r.states.push_back(w);
-
-        ompl::base::State *from = si->allocState();
-        ompl::base::State *to = si->allocState();
-        oc::Control *control = si->allocControl();
-        problem.space().write(w, from);
         for (const Segment &seg : segments)
         {
-            double *u = control->as<oc::RealVectorControlSpace::ControlType>()->values;
-            std::copy(seg.control.begin(), seg.control.end(), u);
             for (unsigned k = 0; k < seg.steps; ++k)
             {
-                const WorldState &before = r.states.back();
+                const StepOutcome out = step(problem, r.states.back(), seg.control.data(), physics.stepsPerPropagation,
+                                             w, {true, true});
                 StepRecord rec;
-                const StepDecision d = problem.decide(before, control);
-                rec.actuation = d.actuation;
-                rec.kappa = d.kappa;
-                rec.duration = dt;
-                si->getStatePropagator()->propagate(from, control, dt, to);
-                problem.space().read(to, w);
-                rec.power = problem.robot().stepPower(before, w, d.actuation, dt);
-                rec.work = rec.power * dt;
-                r.steps.push_back(rec);
+                rec.actuation = out.decision.actuation;
+                rec.kappa = out.decision.kappa;
+                rec.duration = physics.propagationStep();
+                rec.power = out.power;
+                rec.work = rec.power * rec.duration;
+                r.steps.push_back(std::move(rec));
                 r.states.push_back(w);
-                std::swap(from, to);
             }
             r.segmentEnds.push_back(r.states.size() - 1);
         }
-        si->freeState(from);
-        si->freeState(to);
-        si->freeControl(control);
         return r;
     }
 

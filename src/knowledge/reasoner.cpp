@@ -141,6 +141,20 @@ namespace kpmp
         return false;
     }
 
+    Reasoner::Touch Reasoner::touch(const WorldState &state, std::size_t object) const
+    {
+        const double tolerance = scene_.physics.contactTolerance;
+        if (robotGap(state, object, tolerance) > tolerance)
+            return Touch::None;
+        const Closest c = probe(state, object, nearGap_);
+        if (!km_.objects[object].manipulatable())
+            return Touch::NotManipulable;
+        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
+            if (facesRegion(c.onB, object, r) && regionActive(state, object, r))
+                return Touch::Allowed;
+        return Touch::OutsideRegions;
+    }
+
     Kappa Reasoner::reason(const WorldState &state) const
     {
         const RobotKnowledge &rk = km_.robot;

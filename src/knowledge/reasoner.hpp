@@ -47,6 +47,16 @@ namespace kpmp
         /// May the robot touch `object` in this state? (validity checker F)
         bool contactAllowed(const WorldState &state, std::size_t object) const;
 
+        enum class Touch
+        {
+            None,            ///< the tool does not touch the object
+            Allowed,         ///< it touches it from an active mRegion
+            NotManipulable,  ///< it touches an object the knowledge classifies as fixed
+            OutsideRegions   ///< it touches it outside the active mRegions
+        };
+        /// The validity checker's question, with one distance query per object.
+        Touch touch(const WorldState &state, std::size_t object) const;
+
         /// Gap between the robot and movable object `object`, m.
         double robotGap(const WorldState &state, std::size_t object, double cutoff) const;
 

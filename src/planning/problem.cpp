@@ -15,12 +15,12 @@ namespace oc = ompl::control;
 
 namespace kpmp
 {
-    Problem::Problem(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km,
-                     kpmp_mode mode, int minControlSteps, int maxControlSteps, std::uint32_t samplerSeed)
+    Problem::Problem(const Scene &scene, const SceneGeometry &geometry, const Reasoner &reasoner, kpmp_mode mode,
+                     int minControlSteps, int maxControlSteps, std::uint32_t samplerSeed)
       : scene_(scene)
       , geometry_(geometry)
       , mode_(mode)
-      , reasoner_(scene, geometry, km)
+      , reasoner_(reasoner)
       , seeds_(std::make_shared<SeedSequence>(samplerSeed))
     {
         // Setting up the state space constructs RNGs (OMPL's random projections
@@ -75,9 +75,52 @@ namespace kpmp
         return pdef;
     }
 
-    StepDecision Problem::decide(const WorldState &from, const oc::Control *control) const
+    namespace
     {
-        const double *u = control->as<oc::RealVectorControlSpace::ControlType>()->values;
+        /// The last step on this thread that touched a fixed object part-way.
+        struct TouchedStep
+        {
+            const Problem *problem = nullptr;
+            const ob::State *state = nullptr;
+            WorldState end;
+        };
+        thread_local TouchedStep lastTouch;
+
+        bool sameBodies(const WorldState &a, const WorldState &b)
+        {
+            if (a.bodies.size() != b.bodies.size())
+                return false;
+            for (std::size_t i = 0; i < a.bodies.size(); ++i)
+            {
+                const BodyState &p = a.bodies[i], &q = b.bodies[i];
+                if (p.pose.x != q.pose.x || p.pose.y != q.pose.y || p.pose.theta != q.pose.theta || p.vx != q.vx ||
+                    p.vy != q.vy || p.w != q.w)
+                    return false;
+            }
+            return true;
+        }
+    }  // namespace
+
+    void Problem::noteStepEnd(const ob::State *result, const WorldState &end, bool touchedFixed) const
+    {
+        if (touchedFixed)
+        {
+            lastTouch.problem = this;
+            lastTouch.state = result;
+            lastTouch.end = end;
+        }
+        else if (lastTouch.state == result)
+            lastTouch.state = nullptr;  // that state now holds a step that touched nothing
+    }
+
+    bool Problem::touchedFixedOnTheWay(const ob::State *state, const WorldState &w) const
+    {
+        // The contents are compared too: OMPL may have copied another state into this memory since.
+        return lastTouch.problem == this && lastTouch.state == state && sameBodies(lastTouch.end, w);
+    }
+
+    StepDecision Problem::decide(const WorldState &from, const double *u) const
+    {
         StepDecision d;
         if (mode_ == KPMP_MODE_KAPPA)
             d.kappa = reasoner_.reason(from);

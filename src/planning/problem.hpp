@@ -31,8 +31,9 @@ namespace kpmp
     class Problem
     {
     public:
-        /// `km` is the scene's manipulation knowledge; it must outlive the problem.
-        Problem(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km, kpmp_mode mode,
+        /// `reasoner` is the loaded scene's (its occupancy shapes are built once
+        /// per scene); it must outlive the problem.
+        Problem(const Scene &scene, const SceneGeometry &geometry, const Reasoner &reasoner, kpmp_mode mode,
                 int minControlSteps, int maxControlSteps, std::uint32_t samplerSeed);
 
         const Scene &scene() const
@@ -67,8 +68,9 @@ namespace kpmp
         ompl::base::ProblemDefinitionPtr makeProblemDefinition() const;
         void startState(WorldState &out) const;
 
-        /// The force and knowledge one propagation step from `from` applies.
-        StepDecision decide(const WorldState &from, const ompl::control::Control *control) const;
+        /// The force and knowledge one propagation step from `from` applies
+        /// under normalised control `u` (see step.hpp, which simulates it).
+        StepDecision decide(const WorldState &from, const double *u) const;
         /// The fixed range of plain mode: F widened enough to push the heaviest movable object.
         const ControlRange &plainRange() const
         {
@@ -87,12 +89,18 @@ namespace kpmp
         {
             propagations_.fetch_add(1, std::memory_order_relaxed);
         }
+        /// The propagator notes where a step ended and whether a robot body
+        /// touched a fixed object on the way, so that the validity checker,
+        /// which OMPL hands only the end state, does not miss that touch.
+        void noteStepEnd(const ompl::base::State *result, const WorldState &end, bool touchedFixed) const;
+        /// Did the step that wrote `state` (still holding `w`) touch a fixed object part-way?
+        bool touchedFixedOnTheWay(const ompl::base::State *state, const WorldState &w) const;
 
     private:
         const Scene &scene_;
         const SceneGeometry &geometry_;
         kpmp_mode mode_;
-        Reasoner reasoner_;
+        const Reasoner &reasoner_;
         ControlRange plainRange_;
         std::shared_ptr<SeedSequence> seeds_;
         std::shared_ptr<PushStateSpace> space_;

@@ -2,23 +2,22 @@
 
 #include <cmath>
 
-#include "world/physics_world.hpp"
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include "planning/step.hpp"
 
 namespace kpmp
 {
     void KnowledgePropagator::propagate(const ompl::base::State *state, const ompl::control::Control *control,
                                         double duration, ompl::base::State *result) const
     {
-        thread_local WorldState scratch;
+        thread_local WorldState from, to;
         const PushStateSpace &space = problem_.space();
-        space.read(state, scratch);
-        const StepDecision d = problem_.decide(scratch, control);
-        const Physics &p = problem_.scene().physics;
-        const int steps = static_cast<int>(std::lround(duration / p.timeStep));
-        PhysicsWorld world(problem_.scene(), problem_.geometry(), scratch);
-        world.run(d.actuation, steps);
-        world.read(scratch);
-        space.write(scratch, result);
-        problem_.countPropagation();
+        space.read(state, from);
+        const double *u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+        const int steps = static_cast<int>(std::lround(duration / problem_.scene().physics.timeStep));
+        const StepOutcome out = step(problem_, from, u, steps, to);
+        space.write(to, result);
+        problem_.noteStepEnd(result, to, out.touchedFixed);
     }
 }  // namespace kpmp

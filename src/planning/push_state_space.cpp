@@ -46,6 +46,14 @@ namespace kpmp
             writeBody(in.object(i), cs, first + 2 * static_cast<unsigned>(i));
     }
 
+    void PushStateSpace::settle(WorldState &w) const
+    {
+        ob::State *s = ob::CompoundStateSpace::allocState();
+        write(w, s);
+        read(s, w);
+        ob::CompoundStateSpace::freeState(s);
+    }
+
     Vec2 PushStateSpace::toolPosition(const ob::State *state) const
     {
         thread_local WorldState scratch;

@@ -22,6 +22,9 @@ namespace kpmp
 
         void read(const ompl::base::State *state, WorldState &out) const;
         void write(const WorldState &in, ompl::base::State *state) const;
+        /// `w` as this space holds it (write, then read): an arm's state is its
+        /// joints, so its bodies are where the joints put them.
+        void settle(WorldState &w) const;
         /// Where the robot's tool is (the projection KPIECE1, EST and PDST
         /// discretise and SyCLoP decomposes).
         Vec2 toolPosition(const ompl::base::State *state) const;

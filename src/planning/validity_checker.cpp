@@ -10,6 +10,8 @@ namespace kpmp
             return false;
         thread_local WorldState scratch;
         problem_.space().read(state, scratch);
+        if (problem_.touchedFixedOnTheWay(state, scratch))
+            return false;
         return whyInvalid(scratch).empty();
     }
 
@@ -45,12 +47,18 @@ namespace kpmp
             const Pose &p = s.object(i).pose;
             if (!scene.workspace.contains({p.x, p.y}))
                 return "object '" + scene.movable[i].name + "' left the workspace";
-            if (!kappa || problem_.reasoner().robotGap(s, i, tolerance) > tolerance ||
-                problem_.reasoner().contactAllowed(s, i))
+            if (!kappa)
                 continue;
-            if (!problem_.reasoner().knowledge().objects[i].manipulatable())
-                return "the robot touches '" + scene.movable[i].name + "', which the knowledge classifies as fixed";
-            return "the robot touches '" + scene.movable[i].name + "' outside its active mRegions";
+            switch (problem_.reasoner().touch(s, i))
+            {
+                case Reasoner::Touch::None:
+                case Reasoner::Touch::Allowed:
+                    break;
+                case Reasoner::Touch::NotManipulable:
+                    return "the robot touches '" + scene.movable[i].name + "', which the knowledge classifies as fixed";
+                case Reasoner::Touch::OutsideRegions:
+                    return "the robot touches '" + scene.movable[i].name + "' outside its active mRegions";
+            }
         }
         return "";
     }

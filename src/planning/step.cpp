@@ -1,0 +1,23 @@
+#include "planning/step.hpp"
+
+#include "world/physics_world.hpp"
+
+namespace kpmp
+{
+    StepOutcome step(const Problem &problem, const WorldState &from, const double *u, int boxSteps, WorldState &to,
+                     StepExtras extras)
+    {
+        StepOutcome out;
+        out.decision = problem.decide(from, u);
+        PhysicsWorld world(problem.scene(), problem.geometry(), from);
+        out.touchedFixed = !world.run(out.decision.actuation, boxSteps);
+        world.read(to);
+        if (extras.settle)
+            problem.space().settle(to);
+        if (extras.power)
+            out.power = problem.robot().stepPower(from, to, out.decision.actuation,
+                                                  problem.scene().physics.propagationStep());
+        problem.countPropagation();
+        return out;
+    }
+}  // namespace kpmp

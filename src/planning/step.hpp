@@ -1,0 +1,30 @@
+#pragma once
+// One propagation step, the one place it is decided and simulated:
+// q_{t+1} = f(q_t, u(kappa_t)), with kappa_t = xi(K_M, q_t) the reasoning on
+// the state being propagated and f a fresh Box2D world built from it (so a
+// step never depends on what was simulated before it). The OMPL propagator,
+// the validity checker (through the step's verdict) and replay all use it.
+#include "planning/problem.hpp"
+
+namespace kpmp
+{
+    struct StepOutcome
+    {
+        StepDecision decision;      ///< the reasoning's verdict at `from` and the actuation it allowed
+        bool touchedFixed = false;  ///< a robot body touched a fixed object part-way: the run stopped there
+        double power = 0.0;         ///< the step's power, W (when asked for)
+    };
+
+    /// What a caller outside the search wants besides the next state.
+    struct StepExtras
+    {
+        /// Leave `to` as the state space holds it (the OMPL propagator writes
+        /// its result into the tree, which does the same).
+        bool settle = false;
+        bool power = false;  ///< compute the step's power (replay and reports need it; the search does not)
+    };
+
+    /// Propagates `from` under normalised control `u` for `boxSteps` Box2D steps into `to`.
+    StepOutcome step(const Problem &problem, const WorldState &from, const double *u, int boxSteps, WorldState &to,
+                     StepExtras extras = {});
+}  // namespace kpmp
