@@ -68,6 +68,8 @@ add_test(NAME bench_smoke
 
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
+  add_test(NAME include_graph
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_include_graph.py ${PROJECT_SOURCE_DIR}/src)
   add_test(NAME render_pictures
            COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
                    -DPYTHON=${Python3_EXECUTABLE} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render-check

@@ -69,6 +69,16 @@ class PlanTest(unittest.TestCase):
             kpmp.Planner(self.scene, planner="prm")
         self.assertIn("prm", str(cm.exception))
 
+    def test_planner_parameters_and_work_budget(self):
+        names = {p["name"]: {q["key"] for q in p["parameters"]} for p in kpmp.planners()}
+        self.assertIn("grid_cells", names["sycloprrt"])
+        s = kpmp.Planner(self.scene, planner="sycloprrt", seed=1, params={"grid_cells": 6},
+                         max_propagations=400).solve(time_limit=120)
+        self.assertLessEqual(s.propagations, 400 + 50)  # stops within one expansion of the budget
+        with self.assertRaises(kpmp.InvalidArgumentError) as cm:
+            kpmp.Planner(self.scene, planner="rrt", params={"grid_cells": 6})
+        self.assertIn("grid_cells", str(cm.exception))
+
     def test_cancel_from_another_thread(self):
         planner = kpmp.Planner(self.scene, planner="kpiece", seed=1, max_control_steps=1)
         timer = threading.Timer(0.2, planner.cancel)
