@@ -6,6 +6,7 @@ add_library(kpmp_core STATIC
   scene/scene_validator.cpp
   scene/shape.cpp
   physics/shapes.cpp
+  physics/goal_pose.cpp
   robot/robot_model.cpp
   robot/robot_kinds.cpp
   robot/disc_robot.cpp

@@ -27,13 +27,15 @@ namespace
          "mass": 1.0, "ground_friction": 0.5, "class": "CLASS" AXIS},
         {"name": "blocker", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": [3.5, 3.5, 0],
          "mass": MASS, "ground_friction": 0.5, "class": "free"}],
-      "goal": {"position": [3, 3], "tolerance": 0.3}})";
+      "goal": {"position": [3, 3], "tolerance": 0.3}, "reasoning": {"rule": "RULE"}})";
 
     constexpr double kPush = 0.5 * 1.0 * 9.81;  // mu m g of "box"
 
-    std::string scene(const std::string &cls = "free", const std::string &axis = "", const std::string &blockerMass = "1.0")
+    std::string scene(const std::string &cls = "free", const std::string &axis = "", const std::string &blockerMass = "1.0",
+                      const std::string &rule = "chain")
     {
         std::string s = kScene;
+        s.replace(s.find("RULE"), 4, rule);
         s.replace(s.find("CLASS"), 5, cls);
         s.replace(s.find("AXIS"), 4, axis);
         s.replace(s.find("MASS"), 4, blockerMass);
@@ -145,7 +147,7 @@ namespace
 
     void test_occupied_region_and_its_opposite_switch_off(void **)
     {
-        Fixture f(scene());
+        Fixture f(scene("free", "", "1.0", "paper"));  // the paper's rule: any neighbour blocks
         // The blocker sits in the box's east region (x 2.2 .. 2.62).
         f.w.bodies[2].pose = {2.45, 2.0, 0.0};
         const RegionActivity a = f.problem->reasoner().regions(f.w, 0);
@@ -174,7 +176,7 @@ namespace
 
     void test_constrained_object_loses_both_ends(void **)
     {
-        Fixture f(scene("constrained", R"(, "axis": "x")"));
+        Fixture f(scene("constrained", R"(, "axis": "x")", "1.0", "paper"));
         f.w.bodies[2].pose = {2.45, 2.0, 0.0};  // east end blocked
         const RegionActivity a = f.problem->reasoner().regions(f.w, 0);
         assert_int_equal(a.active.size(), 2);
@@ -210,6 +212,126 @@ namespace
         h.robotAt(2.0 - 0.1 - 0.2 - 0.005, 3.0);
         assert_true(h.why().find("touches 'blocker', which the knowledge classifies as fixed") != std::string::npos);
     }
+
+    void test_chain_push_keeps_regions_and_sums_the_range(void **)
+    {
+        Fixture f(scene());  // chain pushes: the default rule
+        f.w.bodies[2].pose = {2.45, 2.0, 0.0};  // the 1 kg blocker in the box's east region
+        const RegionActivity a = f.problem->reasoner().regions(f.w, 0);
+        for (std::size_t r = 0; r < a.active.size(); ++r)
+            assert_true(a.active[r]);  // the blocker can be pushed along: nothing switches off
+        f.robotAt(1.595, 2.0);         // touching the box from the west, the blocker ahead of it
+        assert_string_equal(f.why().c_str(), "");
+        const Kappa k = f.reason();
+        assert_int_equal(k.location, KPMP_LOCATION_CONTACT);
+        const double blocker = 0.5 * 1.0 * 9.81;
+        assert_true(std::fabs(k.range.min - (kPush + blocker)) < 1e-9);      // F + the summed mu m g
+        assert_true(std::fabs(k.range.max - (5.0 + kPush + blocker)) < 1e-9);
+        // A neighbour too heavy to push still blocks: 4 kg of it (19.6 N) with the box exceeds 20 N.
+        Fixture g(scene("free", "", "4.0"));
+        g.w.bodies[2].pose = {2.45, 2.0, 0.0};
+        const RegionActivity b = g.problem->reasoner().regions(g.w, 0);
+        for (std::size_t r = 0; r < b.active.size(); ++r)
+            assert_int_equal(b.active[r], std::fabs(g.ls->knowledge.objects[0].regions[r].normal.x) < 0.5);
+    }
+
+    void test_a_corner_touch_counts_for_no_region(void **)
+    {
+        Fixture f(scene());
+        f.robotAt(1.8 - 0.1412, 2.2 + 0.1412);  // touching the box's north-west corner
+        assert_true(f.why().find("outside its active mRegions") != std::string::npos);
+        f.robotAt(1.595, 2.15);  // in front of the west face, 5 cm inside its end: counts
+        assert_string_equal(f.why().c_str(), "");
+        f.robotAt(1.595, 2.195);  // in front of the west face but at its end: does not
+        assert_true(f.why().find("outside its active mRegions") != std::string::npos);
+    }
+
+    void test_a_constrained_object_stays_on_its_axis(void **)
+    {
+        Fixture f(scene("constrained", R"(, "axis": "x")"));
+        f.w.bodies[1].pose = {2.3, 2.03, 0.0};  // along x, 3 cm off: within the 5 cm default
+        assert_string_equal(f.why().c_str(), "");
+        f.w.bodies[1].pose = {2.3, 2.08, 0.0};
+        assert_true(f.why().find("'box' drifted off its axis") != std::string::npos);
+        f.w.bodies[1].pose = {2.3, 2.0, 0.2};  // turned by more than 0.15 rad
+        assert_true(f.why().find("'box' turned") != std::string::npos);
+    }
+
+    void test_plain_range_counts_only_pushable_objects(void **)
+    {
+        // The 5 kg blocker (24.5 N) is too heavy to push: plain mode's one range
+        // is F widened by the box's 4.9 N, not by the blocker's.
+        Fixture f(scene("free", "", "5.0"), KPMP_MODE_PLAIN);
+        assert_true(std::fabs(f.problem->plainRange().max - (5.0 + kPush)) < 1e-9);
+        assert_true(std::fabs(f.problem->plainRange().min) < 1e-12);
+    }
+
+    void test_a_fixed_touch_part_way_makes_the_step_invalid(void **)
+    {
+        Fixture f(scene());
+        const auto &si = f.problem->si();
+        ompl::base::State *from = si->allocState(), *to = si->allocState();
+        ompl::control::Control *c = si->allocControl();
+        double *u = c->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+        u[0] = 0.0;  // east, at full force, towards the post
+        u[1] = 1.0;
+        u[2] = 0.99;  // uniform (not directed)
+        f.robotAt(3.5 - 0.4 - 0.03, 0.5);
+        f.w.bodies[0].vx = 2.0;
+        f.problem->space().write(f.w, from);
+        si->getStatePropagator()->propagate(from, c, si->getPropagationStepSize(), to);
+        WorldState end;
+        f.problem->space().read(to, end);
+        assert_true(f.problem->touchedFixedOnTheWay(to, end));
+        assert_false(si->isValid(to));
+        // The same memory, then holding a step that touches nothing, is judged by its state alone.
+        f.robotAt(1.0, 1.0);
+        f.w.bodies[0].vx = 0.0;
+        f.problem->space().write(f.w, from);
+        si->getStatePropagator()->propagate(from, c, si->getPropagationStepSize(), to);
+        f.problem->space().read(to, end);
+        assert_false(f.problem->touchedFixedOnTheWay(to, end));
+        assert_true(si->isValid(to));
+        si->freeState(from);
+        si->freeState(to);
+        si->freeControl(c);
+    }
+
+    void test_directed_controls_stay_inside_their_cone(void **)
+    {
+        Fixture f(scene());
+        const ReasoningSettings &rs = f.ls->knowledge.settings;
+        f.robotAt(0.5, 0.5);  // free space; the goal is at (3, 3)
+        const double toGoal = std::atan2(3.0 - 0.5, 3.0 - 0.5);
+        int directed = 0;
+        for (int k = 0; k < 200; ++k)
+        {
+            const double u[3] = {-M_PI + 2.0 * M_PI * k / 200.0, 1.0, 0.5 * rs.steerShare * k / 200.0};
+            const StepDecision d = f.problem->decide(f.w, u);
+            assert_true(d.directed);
+            assert_int_equal(d.hold, rs.freeSpaceHold);  // held long in free space
+            const double heading = std::atan2(d.actuation.force.y, d.actuation.force.x);
+            assert_true(std::fabs(std::remainder(heading - toGoal, 2.0 * M_PI)) <= rs.steerCone + 1e-9);
+            ++directed;
+        }
+        assert_int_equal(directed, 200);
+        // In contact from the west region: along the push direction (east), within the cone.
+        f.robotAt(1.595, 2.0);
+        for (int k = 0; k < 50; ++k)
+        {
+            const double u[3] = {0.0, 0.5, rs.steerShare * k / 50.0};
+            const StepDecision d = f.problem->decide(f.w, u);
+            assert_int_equal(d.kappa.location, KPMP_LOCATION_CONTACT);
+            assert_int_equal(d.hold, 1);  // short near objects
+            const double heading = std::atan2(d.actuation.force.y, d.actuation.force.x);
+            assert_true(std::fabs(heading) <= rs.steerCone + 1e-9);
+        }
+        // Above the share the control stays as sampled (uniform).
+        const double u[3] = {2.0, 1.0, 0.99};
+        const StepDecision d = f.problem->decide(f.w, u);
+        assert_false(d.directed);
+        assert_true(std::fabs(std::atan2(d.actuation.force.y, d.actuation.force.x) - 2.0) < 1e-12);
+    }
 }  // namespace
 
 int main()
@@ -222,6 +344,12 @@ int main()
         cmocka_unit_test(test_occupied_region_and_its_opposite_switch_off),
         cmocka_unit_test(test_constrained_object_loses_both_ends),
         cmocka_unit_test(test_validity_rules),
+        cmocka_unit_test(test_chain_push_keeps_regions_and_sums_the_range),
+        cmocka_unit_test(test_a_corner_touch_counts_for_no_region),
+        cmocka_unit_test(test_a_constrained_object_stays_on_its_axis),
+        cmocka_unit_test(test_plain_range_counts_only_pushable_objects),
+        cmocka_unit_test(test_a_fixed_touch_part_way_makes_the_step_invalid),
+        cmocka_unit_test(test_directed_controls_stay_inside_their_cone),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

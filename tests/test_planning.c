@@ -139,9 +139,13 @@ static void test_same_seed_same_path_bit_for_bit(void **state)
 static void test_power_follows_from_the_formula(void **state)
 {
     (void)state;
-    /* P = sum_i f_i . d_i / dt_i and E = sum_i |f_i . d_i|, from the path's own poses and forces. */
+    /* P = sum_i |f_i . d_i| / dt_i and E = sum_i |f_i . d_i|, from the path's own poses and
+     * forces (a motor spends energy braking too), in both modes: kappa's steps last longer
+     * in free space, so each step's own duration counts. */
     kpmp_scene *scene = load_holonomic();
-    kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_PLAIN, 2);
+    for (int mode = KPMP_MODE_KAPPA; mode <= KPMP_MODE_PLAIN; ++mode)
+    {
+    kpmp_solution *s = plan(scene, "kpiece", (kpmp_mode)mode, 2);
     const kpmp_metrics m = metrics_of(s);
     double power = 0.0, energy = 0.0, duration = 0.0;
     for (size_t i = 0; i < m.path_steps; ++i)
@@ -153,8 +157,8 @@ static void test_power_follows_from_the_formula(void **state)
         kpmp_solution_robot_pose(s, i, &a);
         kpmp_solution_robot_pose(s, i + 1, &b);
         const double work = step.force_x * (b.x - a.x) + step.force_y * (b.y - a.y);
-        assert_true(fabs(step.power - work / step.duration_s) <= 1e-9 * (1.0 + fabs(step.power)));
-        power += work / step.duration_s;
+        assert_true(fabs(step.power - fabs(work) / step.duration_s) <= 1e-9 * (1.0 + fabs(step.power)));
+        power += fabs(work) / step.duration_s;
         energy += fabs(work);
         duration += step.duration_s;
     }
@@ -166,6 +170,7 @@ static void test_power_follows_from_the_formula(void **state)
     step.struct_size = sizeof step;
     assert_int_equal(kpmp_solution_step(s, m.path_steps, &step), KPMP_E_INDEX);
     kpmp_solution_destroy(s);
+    }
     kpmp_scene_destroy(scene);
 }
 

@@ -167,6 +167,8 @@ namespace
             Actuation f;
             f.force = {2.0, 0.0};
             assert_true(std::fabs(disc.stepPower(a, b, f, 0.1) - 6.0) < 1e-12);
+            f.force = {-2.0, 0.0};  // braking: the motor spends |f.d| too
+            assert_true(std::fabs(disc.stepPower(a, b, f, 0.1) - 6.0) < 1e-12);
         }
         {  // car: 4 tyres x 1 N m x (mean 2 m/s / 0.05 m) + 2 x 0.5 N m x (0.1 rad / 0.1 s) = 161 W
             const auto ls = loadSceneFile(KPMP_SOURCE_DIR "/scenes/car-push.json");
@@ -186,8 +188,10 @@ namespace
             Actuation tau;
             tau.torques = {1.0, 1.0, 1.0, 1.0, 0.5};
             assert_true(std::fabs(car.stepPower(a, b, tau, 0.1) - 161.0) < 1e-9);
+            tau.torques = {-1.0, -1.0, -1.0, -1.0, -0.5};  // braking and steering back: the same |tau . omega|
+            assert_true(std::fabs(car.stepPower(a, b, tau, 0.1) - 161.0) < 1e-9);
         }
-        {  // arm: tau (1, 2, 3) . mean joint speeds (2, 1, 0) = 4 W
+        {  // arm: |tau| (1, 2, 3) . |mean joint speeds| (2, 1, 0) = 4 W, one motor braking or not
             const auto ls = loadSceneFile(KPMP_SOURCE_DIR "/scenes/arm-push.json");
             const auto &arm = static_cast<const ArmRobot &>(ls->geometry->robot());
             WorldState a = startWorldState(ls->scene, arm), b = a;
@@ -196,6 +200,8 @@ namespace
             arm.setJoints(q, Eigen::Vector3d(3.0, 2.0, 0.0), b);
             Actuation tau;
             tau.torques = {1.0, 2.0, 3.0};
+            assert_true(std::fabs(arm.stepPower(a, b, tau, 0.1) - 4.0) < 1e-9);
+            tau.torques = {1.0, -2.0, 3.0};
             assert_true(std::fabs(arm.stepPower(a, b, tau, 0.1) - 4.0) < 1e-9);
         }
     }

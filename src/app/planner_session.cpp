@@ -212,7 +212,7 @@ namespace kpmp
             for (std::size_t i = 0; i < path.getControlCount(); ++i)
             {
                 const double *u = path.getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
-                const unsigned dims = problem.robot().controlDimension();
+                const unsigned dims = problem.controlDimension();
                 sol.segments.push_back({std::vector<double>(u, u + dims),
                                         static_cast<unsigned>(std::lround(path.getControlDuration(i) / dt))});
                 WorldState w;

@@ -28,7 +28,7 @@ namespace kpmp
                 StepRecord rec;
                 rec.actuation = out.decision.actuation;
                 rec.kappa = out.decision.kappa;
-                rec.duration = physics.propagationStep();
+                rec.duration = physics.propagationStep() * out.decision.hold;
                 rec.power = out.power;
                 rec.work = rec.power * rec.duration;
                 r.steps.push_back(std::move(rec));

@@ -43,6 +43,7 @@ namespace kpmp
                 const double mid = k * M_PI / 2.0;
                 MRegion r;
                 r.face = k;
+                r.sector = true;
                 r.normal = {std::cos(mid), std::sin(mid)};
                 r.polygon.push_back({0.0, 0.0});
                 for (int j = 0; j < 3; ++j)
@@ -85,6 +86,7 @@ namespace kpmp
         ManipulationKnowledge km;
         km.ontology = scene.ontologyPath;
         km.alpha = scene.reasoning.alpha;
+        km.settings = scene.reasoning;
         const double contact = scene.physics.contactTolerance;
         // Deep enough to hold the tool touching the face, with room to approach.
         km.regionDepth = isUnset(scene.reasoning.regionDepth) ? 2.0 * toolRadius + 2.0 * contact

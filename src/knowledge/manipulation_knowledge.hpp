@@ -20,6 +20,16 @@ namespace kpmp
         Vec2 normal;                 ///< outward normal of that face: the robot pushes along -normal
         std::vector<Vec2> polygon;   ///< convex, counter-clockwise, object frame
         int opposite = -1;           ///< index of the region on the opposite face, -1 if none
+        bool sector = false;         ///< a circle's sector (no straight face): polygon[0] is the centre
+        /// The face's ends, object frame (polygon[0] and polygon[3] of a face region).
+        Vec2 faceStart() const
+        {
+            return polygon[0];
+        }
+        Vec2 faceEnd() const
+        {
+            return polygon[3];
+        }
     };
 
     struct ObjectKnowledge
@@ -51,6 +61,7 @@ namespace kpmp
         std::vector<ObjectKnowledge> objects;  ///< one per movable object, scene order
         RobotKnowledge robot;
         double alpha = 0.5;        ///< scale of F inside an mRegion
+        ReasoningSettings settings;  ///< the scene's reasoning and steering settings
         double regionDepth = 0.0;  ///< how far an mRegion reaches out of its face, m
         std::string ontology;      ///< the file it was inferred from ("" when the scene gave everything)
     };

@@ -10,6 +10,9 @@ namespace kpmp
         constexpr double kOccupancyInset = 0.03;  // m
 
         constexpr double kFaceSlack = 0.02;  // m: Box2D's skin and contact overlap
+        /// The tool must stand this far inside a face's ends for a touch to count
+        /// for that face's region: at a corner it would push the object sideways.
+        constexpr double kFaceEndMargin = 0.02;  // m
 
         /// Inside a convex counter-clockwise polygon, or within `slack` of it.
         bool insideConvex(const std::vector<Vec2> &poly, Vec2 p, double slack)
@@ -60,56 +63,80 @@ namespace kpmp
         }
     }
 
-    double Reasoner::robotGap(const WorldState &state, std::size_t object, double cutoff) const
+
+
+    bool Reasoner::facesRegion(Vec2 nearestLocal, Vec2 toolLocal, std::size_t object, std::size_t region) const
     {
-        return shapeDistance(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
-                                       geometry_.movableShape(object), state.object(object).pose,
-                                       geometry_.movableRadius(object), cutoff);
+        const MRegion &r = km_.objects[object].regions[region];
+        if (r.sector)
+            return insideConvex(r.polygon, nearestLocal, kFaceSlack);
+        const Vec2 a = r.faceStart(), e = r.faceEnd() - a;
+        const double len = length(e);
+        const Vec2 along = (1.0 / len) * e;
+        // The tool stands in front of the face, between its ends less a margin:
+        // then (the object being convex) what it meets is that face, not a
+        // corner or a neighbouring face. (The nearest point itself is no guide
+        // once the bodies overlap within Box2D's skin: it is then the midpoint
+        // of the two cores.)
+        const double t = dot(toolLocal - a, along);
+        return dot(toolLocal - a, r.normal) > 0.0 && t > kFaceEndMargin && t < len - kFaceEndMargin;
     }
 
-    Closest Reasoner::probe(const WorldState &state, std::size_t object, double cutoff) const
+    Occupancy Reasoner::occupancy(const WorldState &state, std::size_t object, std::size_t region) const
     {
-        Closest c =
-            closestPoints(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
-                                   geometry_.movableShape(object), state.object(object).pose,
-                                   geometry_.movableRadius(object), cutoff);
-        c.onB = toLocal(state.object(object).pose, c.onB);
-        return c;
-    }
-
-    bool Reasoner::facesRegion(Vec2 nearestLocal, std::size_t object, std::size_t region) const
-    {
-        return insideConvex(km_.objects[object].regions[region].polygon, nearestLocal, kFaceSlack);
-    }
-
-    bool Reasoner::regionOccupied(const WorldState &state, std::size_t object, std::size_t region) const
-    {
+        Occupancy occ;
         const Pose &op = state.object(object).pose;
         const b2PolygonShape &shape = occupancyShapes_[object][region];
         const double radius = occupancyRadius_[object][region];
         // The region leaves the workspace: nothing can stand there.
         for (int i = 0; i < shape.m_count; ++i)
             if (!scene_.workspace.contains(toWorld(op, {shape.m_vertices[i].x, shape.m_vertices[i].y})))
-                return true;
+            {
+                occ.blocked = true;
+                return occ;
+            }
         for (std::size_t f = 0; f < scene_.fixed.size(); ++f)
-            if (shapeDistance(shape, op, radius, geometry_.fixedShape(f), scene_.fixed[f].pose,
-                                        geometry_.fixedRadius(f), 0.0) <= 0.0)
-                return true;
+            if (shapeDistance(shape, op, radius, geometry_.fixedShape(f), scene_.fixed[f].pose, geometry_.fixedRadius(f),
+                              0.0) <= 0.0)
+            {
+                occ.blocked = true;
+                return occ;
+            }
         for (std::size_t m = 0; m < scene_.movable.size(); ++m)
-            if (m != object && shapeDistance(shape, op, radius, geometry_.movableShape(m),
-                                                       state.object(m).pose, geometry_.movableRadius(m), 0.0) <= 0.0)
-                return true;
-        return false;
+        {
+            if (m == object || shapeDistance(shape, op, radius, geometry_.movableShape(m), state.object(m).pose,
+                                             geometry_.movableRadius(m), 0.0) > 0.0)
+                continue;
+            // A neighbour that can itself be pushed leaves the region usable (a
+            // chain push); a fixed, too heavy or goal-carrying one does not.
+            const bool pushable = km_.settings.chainPushes && km_.objects[m].manipulatable() &&
+                                  static_cast<int>(m) != scene_.goal.objectIndex;
+            if (!pushable)
+            {
+                occ.blocked = true;
+                return occ;
+            }
+            occ.pushable += km_.objects[m].pushForce;
+        }
+        // Pushing the object and what stands there together must be within the
+        // robot's force; beyond it the neighbour blocks as in the paper's rule.
+        if (km_.objects[object].pushForce + occ.pushable > km_.robot.maxForce)
+            occ.blocked = true;
+        return occ;
     }
 
     bool Reasoner::regionActive(const WorldState &state, std::size_t object, std::size_t region) const
     {
         // Blocked regions are switched off, and so are their opposites: pushing
         // from there would drive the object into whatever blocks the other side.
-        if (regionOccupied(state, object, region))
+        if (occupancy(state, object, region).blocked)
             return false;
         const int opposite = km_.objects[object].regions[region].opposite;
-        return opposite < 0 || !regionOccupied(state, object, static_cast<std::size_t>(opposite));
+        if (opposite < 0)
+            return true;
+        // Pushing from here drives the object into what stands ahead: allowed
+        // unless that blocks (occupancy() counts the force it takes).
+        return !occupancy(state, object, static_cast<std::size_t>(opposite)).blocked;
     }
 
     RegionActivity Reasoner::regions(const WorldState &state, std::size_t object) const
@@ -118,27 +145,36 @@ namespace kpmp
         RegionActivity a;
         a.occupied.resize(n);
         a.active.resize(n);
+        std::vector<Occupancy> occ(n);
         for (std::size_t r = 0; r < n; ++r)
-            a.occupied[r] = regionOccupied(state, object, r);
+        {
+            occ[r] = occupancy(state, object, r);
+            a.occupied[r] = occ[r].blocked || occ[r].pushable > 0.0;
+        }
         for (std::size_t r = 0; r < n; ++r)
         {
             const int opp = km_.objects[object].regions[r].opposite;
-            a.active[r] = !a.occupied[r] && (opp < 0 || !a.occupied[static_cast<std::size_t>(opp)]);
+            a.active[r] = !occ[r].blocked && (opp < 0 || !occ[static_cast<std::size_t>(opp)].blocked);
             a.constrained = a.constrained || !a.active[r];
         }
         a.constrained = a.constrained || km_.objects[object].objectClass == KPMP_OBJECT_CONSTRAINED;
         return a;
     }
 
+    int Reasoner::activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const
+    {
+        const Vec2 tool = toLocal(state.object(object).pose, {state.robot().pose.x, state.robot().pose.y});
+        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
+            if (facesRegion(c.onB, tool, object, r) && regionActive(state, object, r))
+                return static_cast<int>(r);
+        return -1;
+    }
+
     bool Reasoner::contactAllowed(const WorldState &state, std::size_t object) const
     {
         if (!km_.objects[object].manipulatable())
             return false;
-        const Vec2 at = probe(state, object, nearGap_).onB;
-        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
-            if (facesRegion(at, object, r) && regionActive(state, object, r))
-                return true;
-        return false;
+        return activeFacedRegion(state, object, probe(state, object, nearGap_)) >= 0;
     }
 
     Reasoner::Touch Reasoner::touch(const WorldState &state, std::size_t object) const
@@ -146,13 +182,10 @@ namespace kpmp
         const double tolerance = scene_.physics.contactTolerance;
         if (robotGap(state, object, tolerance) > tolerance)
             return Touch::None;
-        const Closest c = probe(state, object, nearGap_);
         if (!km_.objects[object].manipulatable())
             return Touch::NotManipulable;
-        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
-            if (facesRegion(c.onB, object, r) && regionActive(state, object, r))
-                return Touch::Allowed;
-        return Touch::OutsideRegions;
+        return activeFacedRegion(state, object, probe(state, object, nearGap_)) >= 0 ? Touch::Allowed
+                                                                                   : Touch::OutsideRegions;
     }
 
     Kappa Reasoner::reason(const WorldState &state) const
@@ -169,20 +202,30 @@ namespace kpmp
                 continue;
             if (gap <= tolerance)
             {
-                if (k.contactObject < 0)
-                    k.contactObject = static_cast<int>(i);
                 pushForce += km_.objects[i].pushForce;  // several touched objects are pushed together
+                const int region = km_.objects[i].manipulatable() ? activeFacedRegion(state, i, c) : -1;
+                if (region >= 0)
+                {
+                    // What stands ahead of the push is pushed along: its mu*m*g too.
+                    const int ahead = km_.objects[i].regions[static_cast<std::size_t>(region)].opposite;
+                    if (ahead >= 0)
+                        pushForce += occupancy(state, i, static_cast<std::size_t>(ahead)).pushable;
+                }
+                if (k.contactObject < 0)
+                {
+                    k.contactObject = static_cast<int>(i);
+                    k.contactRegion = region;
+                }
                 continue;
             }
             if (k.nearObject >= 0 || !km_.objects[i].manipulatable())
                 continue;
-            for (std::size_t r = 0; r < km_.objects[i].regions.size(); ++r)
-                if (facesRegion(c.onB, i, r) && regionActive(state, i, r))
-                {
-                    k.nearObject = static_cast<int>(i);
-                    k.nearRegion = static_cast<int>(r);
-                    break;
-                }
+            const int region = activeFacedRegion(state, i, c);
+            if (region >= 0)
+            {
+                k.nearObject = static_cast<int>(i);
+                k.nearRegion = region;
+            }
         }
         if (k.contactObject >= 0)
         {
@@ -202,5 +245,79 @@ namespace kpmp
         k.range.min = std::min(k.range.min, rk.maxForce);
         k.range.max = std::min(k.range.max, rk.maxForce);
         return k;
+    }
+
+    double Reasoner::aim(const WorldState &state, const Kappa &kappa, double selector, Vec2 goal) const
+    {
+        const Pose &tool = state.robot().pose;
+        const auto heading = [&](Vec2 to) { return std::atan2(to.y - tool.y, to.x - tool.x); };
+        const auto pushDirection = [&](int object, int region) {
+            const Vec2 n = km_.objects[static_cast<std::size_t>(object)].regions[static_cast<std::size_t>(region)].normal;
+            const double th = state.object(static_cast<std::size_t>(object)).pose.theta;
+            return std::atan2(-(std::sin(th) * n.x + std::cos(th) * n.y), -(std::cos(th) * n.x - std::sin(th) * n.y));
+        };
+        if (kappa.location == KPMP_LOCATION_CONTACT && kappa.contactRegion >= 0)
+            return pushDirection(kappa.contactObject, kappa.contactRegion);
+        if (kappa.location == KPMP_LOCATION_INTERACTION)
+            return pushDirection(kappa.nearObject, kappa.nearRegion);
+        if (selector < 0.5 * km_.settings.steerShare)
+            return heading(goal);
+        // An object in the way: its centre within reach of the segment tool -> goal.
+        const Vec2 from{tool.x, tool.y}, way = goal - from;
+        const double wayLength2 = dot(way, way);
+        int best = -1;
+        double bestT = 2.0;
+        for (std::size_t i = 0; i < km_.objects.size(); ++i)
+        {
+            if (!km_.objects[i].manipulatable() || static_cast<int>(i) == scene_.goal.objectIndex || wayLength2 <= 0.0)
+                continue;
+            const Vec2 c{state.object(i).pose.x, state.object(i).pose.y};
+            const double t = dot(c - from, way) / wayLength2;
+            const Vec2 foot = from + t * way;
+            if (t > 0.0 && t < bestT && length(c - foot) <= geometry_.movableRadius(i) + geometry_.robotRadius() + km_.regionDepth)
+            {
+                best = static_cast<int>(i);
+                bestT = t;
+            }
+        }
+        if (best < 0)
+            return heading(goal);
+        // Of its active regions, the one whose push points most along the way to the goal.
+        const std::size_t i = static_cast<std::size_t>(best);
+        const Pose &op = state.object(i).pose;
+        double bestAlign = -2.0;
+        Vec2 approach = goal;
+        for (std::size_t r = 0; r < km_.objects[i].regions.size(); ++r)
+        {
+            if (!regionActive(state, i, r))
+                continue;
+            const double push = pushDirection(best, static_cast<int>(r));
+            const double align = std::cos(push - heading(goal));
+            if (align > bestAlign)
+            {
+                bestAlign = align;
+                Vec2 centre{0.0, 0.0};
+                for (const Vec2 &v : km_.objects[i].regions[r].polygon)
+                    centre = centre + v;
+                approach = toWorld(op, (1.0 / km_.objects[i].regions[r].polygon.size()) * centre);
+            }
+        }
+        return heading(approach);
+    }
+
+    Closest Reasoner::probe(const WorldState &state, std::size_t object, double cutoff) const
+    {
+        Closest c = closestPoints(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
+                                  geometry_.movableShape(object), state.object(object).pose,
+                                  geometry_.movableRadius(object), cutoff);
+        c.onB = toLocal(state.object(object).pose, c.onB);
+        return c;
+    }
+
+    double Reasoner::robotGap(const WorldState &state, std::size_t object, double cutoff) const
+    {
+        return shapeDistance(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
+                             geometry_.movableShape(object), state.object(object).pose,
+                             geometry_.movableRadius(object), cutoff);
     }
 }  // namespace kpmp

@@ -21,8 +21,16 @@ namespace kpmp
     {
         kpmp_location location = KPMP_LOCATION_MOVE;
         int contactObject = -1;  ///< first object touched, -1 if none
+        int contactRegion = -1;  ///< the active mRegion of contactObject the tool pushes from, -1 if none
         int nearObject = -1, nearRegion = -1;  ///< the active mRegion the robot is in (C_int)
         ControlRange range;
+    };
+
+    /// What a region of an object is occupied by.
+    struct Occupancy
+    {
+        bool blocked = false;   ///< a fixed body, the workspace edge, an object too heavy to push, the goal's object
+        double pushable = 0.0;  ///< mu*m*g of the movable neighbours in it that could be pushed along (chain pushes)
     };
 
     /// The state of one object's mRegions in one state of the world.
@@ -65,15 +73,29 @@ namespace kpmp
             return km_;
         }
 
-    private:
-        bool regionOccupied(const WorldState &state, std::size_t object, std::size_t region) const;
+        /// Where a directed control heads in `state` (world frame, rad), given
+        /// kappa there: along the push direction of the mRegion the tool is in
+        /// or pushes from; in free space towards the goal when `selector` is
+        /// below half the steering share, else towards the approach side of an
+        /// active mRegion of an object standing between the tool and the goal
+        /// (the goal when there is none). `goal` is the tool's goal position.
+        double aim(const WorldState &state, const Kappa &kappa, double selector, Vec2 goal) const;
+
+        /// What occupies region `region` of `object` in `state`.
+        Occupancy occupancy(const WorldState &state, std::size_t object, std::size_t region) const;
+        /// Is the region usable: neither it nor its opposite blocked, and the
+        /// object with what it would push along within the robot's force?
         bool regionActive(const WorldState &state, std::size_t object, std::size_t region) const;
-        /// Does the tool face mRegion `region`? True when the point of the
-        /// object nearest to the tool lies on that region's face (for a disc,
-        /// when its centre is in front of the face; for a box-shaped tool,
-        /// where it actually meets the object).
-        bool facesRegion(Vec2 nearestLocal, std::size_t object, std::size_t region) const;
+        /// Does the tool face mRegion `region`? For a face region: the tool's
+        /// centre lies in front of the face, between its ends less a margin, so
+        /// a corner or the end of a neighbouring face does not count. For a
+        /// circle's sector: the object's point nearest to the tool lies in it.
+        bool facesRegion(Vec2 nearestLocal, Vec2 toolLocal, std::size_t object, std::size_t region) const;
+
+    private:
         Closest probe(const WorldState &state, std::size_t object, double cutoff) const;
+        /// The region of `object` the tool faces and may push from, or -1.
+        int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
 
         const Scene &scene_;
         const SceneGeometry &geometry_;

@@ -6,16 +6,11 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "physics/goal_pose.hpp"
 #include "planning/problem.hpp"
 
 namespace kpmp
 {
-    /// Where the tool must be in `w` (heading NaN: any).
-    Pose goalPose(const Goal &goal, const WorldState &w);
-    /// The tool's distance to the goal in `w`, heading included: at most
-    /// goal.tolerance exactly when the goal is reached.
-    double goalDistance(const Goal &goal, const WorldState &w);
-
     class RobotGoal : public ompl::base::GoalSampleableRegion
     {
     public:

@@ -6,6 +6,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
+#include "physics/goal_pose.hpp"
 #include "planning/goal.hpp"
 #include "planning/propagator.hpp"
 #include "planning/validity_checker.hpp"
@@ -30,8 +31,9 @@ namespace kpmp
         // Plain mode has no knowledge of which object is pushed, so its one range
         // must be wide enough for the heaviest movable object from the start.
         double heaviest = 0.0;
-        for (const MovableObject &m : scene.movable)
-            heaviest = std::max(heaviest, m.groundFriction * m.mass * scene.physics.gravity);
+        for (const ObjectKnowledge &o : reasoner.knowledge().objects)
+            if (o.manipulatable())  // objects too heavy to push are not what plain mode must push
+                heaviest = std::max(heaviest, o.pushForce);
         plainRange_ = {scene.robot.forceMin, std::min(scene.robot.maxForce, scene.robot.forceMax + heaviest)};
 
         space_ = std::make_shared<PushStateSpace>(scene, geometry.robot());
@@ -41,8 +43,14 @@ namespace kpmp
             return std::make_shared<SeededStateSampler>(s, seeds->next());
         });
 
-        auto controls = std::make_shared<oc::RealVectorControlSpace>(space_, geometry.robot().controlDimension());
-        controls->setBounds(geometry.robot().controlBounds());
+        auto controls = std::make_shared<oc::RealVectorControlSpace>(space_, controlDimension());
+        ob::RealVectorBounds bounds = geometry.robot().controlBounds();
+        if (mode_ == KPMP_MODE_KAPPA)
+        {
+            bounds.low.push_back(0.0);
+            bounds.high.push_back(1.0);
+        }
+        controls->setBounds(bounds);
         controls->setControlSamplerAllocator([seeds](const oc::ControlSpace *cs) -> oc::ControlSamplerPtr {
             std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
             return std::make_shared<SeededControlSampler>(cs, seeds->next());
@@ -122,14 +130,47 @@ namespace kpmp
     StepDecision Problem::decide(const WorldState &from, const double *u) const
     {
         StepDecision d;
-        if (mode_ == KPMP_MODE_KAPPA)
-            d.kappa = reasoner_.reason(from);
-        else
+        const RobotModel &robot = geometry_.robot();
+        if (mode_ != KPMP_MODE_KAPPA)
         {
             d.kappa.location = KPMP_LOCATION_PLAIN;
             d.kappa.range = plainRange_;
+            d.actuation = robot.actuation(from, d.kappa.range, u);
+            return d;
         }
-        d.actuation = geometry_.robot().actuation(from, d.kappa.range, u);
+        d.kappa = reasoner_.reason(from);
+        const ReasoningSettings &rs = reasoner_.knowledge().settings;
+        // Controls are held long in free space and short near objects.
+        d.hold = d.kappa.location == KPMP_LOCATION_MOVE ? rs.freeSpaceHold : 1;
+        // Directed sampling: a share of the controls (the selector, the last
+        // control dimension, below the share) head where the knowledge points,
+        // spread over a cone; the others stay uniform, so every planner stays
+        // probabilistically complete. The magnitude still comes from kappa's range.
+        const unsigned dims = robot.controlDimension();
+        const double selector = u[dims];
+        const bool pushing = d.kappa.location == KPMP_LOCATION_INTERACTION ||
+                             (d.kappa.location == KPMP_LOCATION_CONTACT && d.kappa.contactRegion >= 0);
+        if (selector < rs.steerShare && (pushing || d.kappa.location == KPMP_LOCATION_MOVE))
+        {
+            // Where in its band the selector falls spreads the heading over the cone.
+            const double band = pushing ? rs.steerShare : 0.5 * rs.steerShare;
+            const double spread = 2.0 * std::fmod(selector, band) / band - 1.0;
+            const Pose target = goalPose(scene_.goal, from);
+            const Vec2 goal{target.x, target.y};
+            const double heading = reasoner_.aim(from, d.kappa, selector, goal) + rs.steerCone * spread;
+            double aimed[kMaxControlDimension];
+            std::copy(u, u + dims, aimed);
+            robot.aim(from, heading, aimed);
+            d.directed = true;
+            d.actuation = robot.actuation(from, d.kappa.range, aimed);
+            return d;
+        }
+        d.actuation = robot.actuation(from, d.kappa.range, u);
         return d;
+    }
+
+    unsigned Problem::controlDimension() const
+    {
+        return geometry_.robot().controlDimension() + (mode_ == KPMP_MODE_KAPPA ? 1u : 0u);
     }
 }  // namespace kpmp

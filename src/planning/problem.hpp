@@ -25,7 +25,9 @@ namespace kpmp
     struct StepDecision
     {
         Actuation actuation;
-        Kappa kappa;  ///< location class and range in force
+        Kappa kappa;         ///< location class and range in force
+        int hold = 1;        ///< the step lasts hold x steps_per_propagation Box2D steps
+        bool directed = false;  ///< the control was aimed by the knowledge (directed sampling)
     };
 
     class Problem
@@ -71,7 +73,10 @@ namespace kpmp
         /// The force and knowledge one propagation step from `from` applies
         /// under normalised control `u` (see step.hpp, which simulates it).
         StepDecision decide(const WorldState &from, const double *u) const;
-        /// The fixed range of plain mode: F widened enough to push the heaviest movable object.
+        /// Control dimensions: the robot's, and in kappa mode one more, the
+        /// selector of directed sampling (below the steering share: aimed).
+        unsigned controlDimension() const;
+        /// The fixed range of plain mode: F widened enough to push the heaviest pushable object.
         const ControlRange &plainRange() const
         {
             return plainRange_;

@@ -10,13 +10,13 @@ namespace kpmp
         StepOutcome out;
         out.decision = problem.decide(from, u);
         PhysicsWorld world(problem.scene(), problem.geometry(), from);
-        out.touchedFixed = !world.run(out.decision.actuation, boxSteps);
+        out.touchedFixed = !world.run(out.decision.actuation, boxSteps * out.decision.hold);
         world.read(to);
         if (extras.settle)
             problem.space().settle(to);
         if (extras.power)
             out.power = problem.robot().stepPower(from, to, out.decision.actuation,
-                                                  problem.scene().physics.propagationStep());
+                                                  problem.scene().physics.propagationStep() * out.decision.hold);
         problem.countPropagation();
         return out;
     }

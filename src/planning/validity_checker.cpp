@@ -49,6 +49,19 @@ namespace kpmp
                 return "object '" + scene.movable[i].name + "' left the workspace";
             if (!kappa)
                 continue;
+            const ObjectKnowledge &o = problem_.reasoner().knowledge().objects[i];
+            if (o.objectClass == KPMP_OBJECT_CONSTRAINED)
+            {
+                // A co-mObject moves along its axis: off it by more than the knowledge's tolerances is invalid.
+                const ReasoningSettings &rs = problem_.reasoner().knowledge().settings;
+                const Pose &p0 = scene.movable[i].pose;
+                const double axis = p0.theta + (o.axis == MotionAxis::Y ? 0.5 * M_PI : 0.0);
+                const double drift = std::fabs(-std::sin(axis) * (p.x - p0.x) + std::cos(axis) * (p.y - p0.y));
+                if (drift > rs.driftTolerance)
+                    return "constrained object '" + scene.movable[i].name + "' drifted off its axis";
+                if (std::fabs(std::remainder(p.theta - p0.theta, 2.0 * M_PI)) > rs.rotationTolerance)
+                    return "constrained object '" + scene.movable[i].name + "' turned";
+            }
             switch (problem_.reasoner().touch(s, i))
             {
                 case Reasoner::Touch::None:

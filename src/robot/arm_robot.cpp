@@ -280,6 +280,11 @@ namespace kpmp
         return b;
     }
 
+    void ArmRobot::aim(const WorldState &, double heading, double *u) const
+    {
+        u[kDirection] = std::remainder(heading, 2.0 * M_PI);  // the end-effector force's direction
+    }
+
     Actuation ArmRobot::actuation(const WorldState &state, const ControlRange &range, const double *u) const
     {
         const ArmSpec &arm = arm_;
@@ -303,7 +308,7 @@ namespace kpmp
         joints(after, q1, dq1);
         double p = 0.0;
         for (Eigen::Index i = 0; i < dq0.size(); ++i)
-            p += a.torques[static_cast<std::size_t>(i)] * 0.5 * (dq0[i] + dq1[i]);
+            p += std::fabs(a.torques[static_cast<std::size_t>(i)] * 0.5 * (dq0[i] + dq1[i]));  // |tau . omega| per joint
         return p;
     }
 

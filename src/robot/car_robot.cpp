@@ -188,6 +188,20 @@ namespace kpmp
         return b;
     }
 
+    void CarRobot::aim(const WorldState &state, double heading, double *u) const
+    {
+        // Drive forwards when the heading lies ahead, backwards when behind, and
+        // steer the front tyres towards it (reversing, the other way).
+        double error = std::remainder(heading - state.bodies[0].pose.theta, 2.0 * M_PI);
+        const bool ahead = std::fabs(error) <= 0.5 * M_PI;
+        if (!ahead)
+            error = std::remainder(error + M_PI, 2.0 * M_PI);
+        u[kDrive] = (ahead ? 1.0 : -1.0) * std::fabs(u[kDrive]);
+        const double target = std::clamp(error, -car_.maxSteerAngle, car_.maxSteerAngle) * (ahead ? 1.0 : -1.0);
+        const double steer = 0.5 * (steerAngle(state, 1) + steerAngle(state, 2));
+        u[kSteer] = std::clamp((target - steer) / car_.maxSteerAngle, -1.0, 1.0);
+    }
+
     Actuation CarRobot::actuation(const WorldState &state, const ControlRange &range, const double *u) const
     {
         const CarSpec &c = car_;
@@ -220,10 +234,12 @@ namespace kpmp
         // (mean over the step), plus the steering torque times the steering rate.
         const double r = car_.wheelRadius;
         double p = 0.0;
+        // Each motor counts |tau . omega|: it spends energy braking too.
         for (std::size_t k = 0; k < kTyres; ++k)
-            p += a.torques[k] * 0.5 * (tyreForwardSpeed(before, 1 + k) + tyreForwardSpeed(after, 1 + k)) / r;
+            p += std::fabs(a.torques[k] * 0.5 * (tyreForwardSpeed(before, 1 + k) + tyreForwardSpeed(after, 1 + k)) / r);
         for (std::size_t k = 1; k <= 2; ++k)
-            p += a.torques[kSteerTorque] * std::remainder(steerAngle(after, k) - steerAngle(before, k), 2.0 * M_PI) / dt;
+            p += std::fabs(a.torques[kSteerTorque] *
+                           std::remainder(steerAngle(after, k) - steerAngle(before, k), 2.0 * M_PI) / dt);
         return p;
     }
 

@@ -101,6 +101,11 @@ namespace kpmp
         return b;
     }
 
+    void DiscRobot::aim(const WorldState &, double heading, double *u) const
+    {
+        u[kDirection] = std::remainder(heading, 2.0 * M_PI);
+    }
+
     Actuation DiscRobot::actuation(const WorldState &, const ControlRange &range, const double *u) const
     {
         const double f = forceInRange(range.min, range.max, std::clamp(u[kMagnitude], 0.0, 1.0));
@@ -112,7 +117,8 @@ namespace kpmp
     double DiscRobot::stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double dt) const
     {
         const Vec2 d{after.bodies[0].pose.x - before.bodies[0].pose.x, after.bodies[0].pose.y - before.bodies[0].pose.y};
-        return dot(a.force, d) / dt;  // paper, eq. (power): f.d / dt
+        // Paper, eq. (power): f.d / dt, counted as |f.d|: a motor spends energy braking too.
+        return std::fabs(dot(a.force, d)) / dt;
     }
 
     const char *DiscRobot::violatesLimits(const WorldState &w) const

@@ -30,6 +30,10 @@ namespace kpmp
         std::vector<double> torques; ///< car: drive torque per tyre, then steering torque; arm: joint torques, N m
     };
 
+    /// More control dimensions than any robot kind has, with room for the
+    /// selector that directed sampling adds.
+    constexpr unsigned kMaxControlDimension = 8;
+
     class RobotModel
     {
     public:
@@ -61,6 +65,10 @@ namespace kpmp
         // ---- controls and power
         virtual unsigned controlDimension() const = 0;
         virtual ompl::base::RealVectorBounds controlBounds() const = 0;
+        /// Rewrites the heading part of normalised control `u` so that the tool
+        /// pushes (or drives) along world heading `heading` (rad); the magnitude
+        /// part stays as sampled. Directed control sampling calls it.
+        virtual void aim(const WorldState &state, double heading, double *u) const = 0;
         /// The actuation of normalised control `u` when the tool's force lies in `range`.
         virtual Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const = 0;
         /// Power of one step from `before` to `after` (paper: f.d/dt for the disc, sum tau.omega otherwise).

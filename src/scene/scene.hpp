@@ -160,11 +160,26 @@ namespace kpmp
         std::map<std::string, double> parameters;
     };
 
-    /// Tunables of the reasoning process (paper, section 4.2).
+    /// Tunables of the reasoning process (paper, section 4.2) and of the
+    /// control sampling the knowledge steers (docs/scene-format.md).
     struct ReasoningSettings
     {
         double alpha = 0.5;         ///< F is scaled by alpha inside an mRegion (alpha < 1)
         double regionDepth = kUnset;  ///< how far an mRegion reaches out of its face; default: robot diameter
+        /// Share of the sampled controls that head somewhere useful (the goal, an
+        /// active mRegion of an object in the way, into an object along its
+        /// region's push direction); the rest stay uniform.
+        double steerShare = 0.5;
+        double steerCone = 0.6;  ///< rad: half-angle of the cone around a directed control's heading
+        /// A propagation step in free space simulates this many times the scene's
+        /// steps_per_propagation: controls are held long in free space, short near objects.
+        int freeSpaceHold = 3;
+        /// Chain pushes: a region occupied by a movable neighbour that can itself be
+        /// pushed stays active, and so does its opposite, with the neighbour's
+        /// mu*m*g added to the contact range. Off: the paper's rule exactly.
+        bool chainPushes = true;
+        double driftTolerance = 0.05;     ///< m: a constrained object's sideways drift off its axis
+        double rotationTolerance = 0.15;  ///< rad: a constrained object's rotation
     };
 
     struct Scene

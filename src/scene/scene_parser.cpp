@@ -233,9 +233,17 @@ namespace kpmp
         if (root.has("reasoning"))
         {
             const JsonReader r = root.object("reasoning");
-            r.allowOnly({"alpha", "region_depth"});
-            scene.reasoning.alpha = r.number("alpha", 0.01, 0.99, scene.reasoning.alpha);
-            scene.reasoning.regionDepth = optionalNumber(r, "region_depth", kMinSize, kMaxSize);
+            r.allowOnly({"alpha", "region_depth", "steer_share", "steer_cone", "free_space_hold", "rule",
+                         "drift_tolerance", "rotation_tolerance"});
+            ReasoningSettings &k = scene.reasoning;
+            k.alpha = r.number("alpha", 0.01, 0.99, k.alpha);
+            k.regionDepth = optionalNumber(r, "region_depth", kMinSize, kMaxSize);
+            k.steerShare = r.number("steer_share", 0.0, 0.95, k.steerShare);
+            k.steerCone = r.number("steer_cone", 0.0, M_PI, k.steerCone);
+            k.freeSpaceHold = static_cast<int>(r.integer("free_space_hold", 1, 20, k.freeSpaceHold));
+            k.chainPushes = r.choice("rule", {"chain", "paper"}, "chain") == "chain";
+            k.driftTolerance = r.number("drift_tolerance", 1e-3, kMaxSize, k.driftTolerance);
+            k.rotationTolerance = r.number("rotation_tolerance", 1e-3, M_PI, k.rotationTolerance);
         }
         return scene;
     }
