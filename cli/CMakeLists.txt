@@ -5,6 +5,7 @@ add_executable(kpmp_cli
   plan_command.cpp
   knowledge_command.cpp
   planners_command.cpp
+  generate_command.cpp
   bench/bench_command.cpp
   bench/bench_runner.cpp
   bench/ompl_log.cpp

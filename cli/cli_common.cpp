@@ -18,6 +18,8 @@ namespace cli
         "  kpmp render SCENE --out FILE.svg [--plan [--planner P] [--mode M] [--seed N] [--time-limit S] [--tree]\n"
         "                  | --result PLAN.json] [--animate FILE.html]\n"
         "  kpmp planners [--markdown | --json]\n"
+        "  kpmp generate corridor|goal-ring --out DIR [--objects N] [--seed S] [--name NAME]\n"
+        "                  [--base-ontology IRI]\n"
         "  kpmp version\n"
         "\n"
         "planners: kpiece rrt sycloprrt syclopest est pdst sst (default: the scene's);\n"

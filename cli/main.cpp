@@ -27,6 +27,8 @@ int main(int argc, char **argv)
         return renderCommand(args);
     if (command == "planners")
         return plannersCommand(args);
+    if (command == "generate")
+        return generateCommand(args);
     if (command == "version")
     {
         std::printf("kpmp %s (ABI %d)\n", kpmp_version_string(), kpmp_abi_version());

@@ -1,0 +1,235 @@
+// kpmp generate: clutter scenes with N movable boxes, deterministic by seed,
+// written as a scene file and its ontology. Two families:
+//   corridor   a walled corridor strewn with boxes between the robot and the goal;
+//   goal-ring  a goal in the middle of a room, surrounded by rings of boxes.
+// The robot is the bundled holonomic disc (scenes/holonomic-push.ttl gives the
+// sources of its parameters); the boxes are light cubes of the bundled scenes'
+// floor friction (0.5), 0.5 to 1.5 kg, 0.3 to 0.5 m.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+
+namespace cli
+{
+    namespace
+    {
+        /// splitmix64: the same stream on every platform and compiler (the
+        /// standard library's distributions are not).
+        class Stream
+        {
+        public:
+            explicit Stream(std::uint64_t seed) : state_(seed * 0x9E3779B97F4A7C15ull + 1)
+            {
+            }
+            double uniform(double lo, double hi)
+            {
+                std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+                z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+                z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+                z ^= z >> 31;
+                return lo + (hi - lo) * static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+            }
+
+        private:
+            std::uint64_t state_;
+        };
+
+        struct Box
+        {
+            double x, y, theta, size, mass;
+        };
+
+        /// Two boxes (as circles around their corners) keep `gap` apart.
+        bool clear(const std::vector<Box> &boxes, const Box &b, double gap)
+        {
+            for (const Box &o : boxes)
+                if (std::hypot(o.x - b.x, o.y - b.y) < (o.size + b.size) * M_SQRT1_2 + gap)
+                    return false;
+            return true;
+        }
+
+        struct Layout
+        {
+            double width, height;
+            double startX, startY, goalX, goalY;
+            std::vector<Box> boxes;
+        };
+
+        constexpr double kWall = 0.2, kRobotRadius = 0.2, kGap = 0.05;
+
+        Box randomBox(Stream &rng, double x, double y)
+        {
+            return {x, y, rng.uniform(-M_PI, M_PI), rng.uniform(0.3, 0.5), rng.uniform(0.5, 1.5)};
+        }
+
+        /// Boxes anywhere in the corridor between x = 2.5 and 10.5, clear of the start and goal.
+        bool corridor(Stream &rng, int n, Layout &l)
+        {
+            l = {13.0, 4.0, 1.0, 2.0, 12.0, 2.0, {}};
+            for (int i = 0, tries = 0; i < n; ++tries)
+            {
+                if (tries > 20000)
+                    return false;
+                const Box b = randomBox(rng, rng.uniform(2.5, 10.5), rng.uniform(kWall + 0.3, l.height - kWall - 0.3));
+                if (clear(l.boxes, b, kGap))
+                    l.boxes.push_back(b), ++i;
+            }
+            return true;
+        }
+
+        /// Rings of boxes around the goal in the middle of a square room.
+        bool goalRing(Stream &rng, int n, Layout &l)
+        {
+            const double side = 10.0;
+            l = {side, side, 1.0, 1.0, 0.5 * side, 0.5 * side, {}};
+            const double first = 0.9, spacing = 0.75;
+            for (int ring = 0, placed = 0; placed < n; ++ring)
+            {
+                const double r = first + spacing * ring;
+                if (r > 0.5 * side - kWall - 0.5)
+                    return false;
+                const int slots = static_cast<int>(std::floor(2.0 * M_PI * r / 0.65));
+                const double offset = rng.uniform(0.0, 2.0 * M_PI);
+                for (int k = 0; k < slots && placed < n; ++k)
+                {
+                    const double a = offset + 2.0 * M_PI * k / slots;
+                    const Box b = randomBox(rng, l.goalX + r * std::cos(a) + rng.uniform(-0.05, 0.05),
+                                            l.goalY + r * std::sin(a) + rng.uniform(-0.05, 0.05));
+                    if (clear(l.boxes, b, kGap))
+                        l.boxes.push_back(b), ++placed;
+                }
+            }
+            return true;
+        }
+
+        nlohmann::json sceneJson(const std::string &name, const Layout &l)
+        {
+            using nlohmann::json;
+            const auto wall = [](const char *n, double w, double d, double x, double y) {
+                return json{{"name", n}, {"shape", {{"type", "box"}, {"width", w}, {"depth", d}}}, {"pose", {x, y}}};
+            };
+            json fixed = json::array({wall("wall_south", l.width, kWall, 0.5 * l.width, 0.5 * kWall),
+                                      wall("wall_north", l.width, kWall, 0.5 * l.width, l.height - 0.5 * kWall),
+                                      wall("wall_west", kWall, l.height - 2 * kWall, 0.5 * kWall, 0.5 * l.height),
+                                      wall("wall_east", kWall, l.height - 2 * kWall, l.width - 0.5 * kWall,
+                                           0.5 * l.height)});
+            json movable = json::array();
+            for (std::size_t i = 0; i < l.boxes.size(); ++i)
+                movable.push_back({{"name", "box_" + std::to_string(i)},
+                                   {"shape", {{"type", "box"}}},
+                                   {"pose", {l.boxes[i].x, l.boxes[i].y, l.boxes[i].theta}}});
+            return {{"format", "kpmp-scene"},
+                    {"version", 1},
+                    {"name", name},
+                    {"ontology", name + ".ttl"},
+                    {"workspace", {{"min", {0, 0}}, {"max", {l.width, l.height}}}},
+                    {"robot", {{"type", "disc"}, {"name", "robot"}, {"start", {l.startX, l.startY}}}},
+                    {"fixed", fixed},
+                    {"movable", movable},
+                    {"goal", {{"position", {l.goalX, l.goalY}}, {"tolerance", 0.3}}},
+                    {"planner", {{"name", "kpiece"}, {"mode", "kappa"}, {"seed", 1}, {"time_limit", 60}}}};
+        }
+
+        std::string ontologyTurtle(const std::string &name, const std::string &family, int n, std::uint64_t seed,
+                                   const std::string &base, const Layout &l)
+        {
+            std::string t;
+            char line[512];
+            std::snprintf(line, sizeof line,
+                          "# Generated by `kpmp generate %s --objects %d --seed %llu`: semantic knowledge of %s.json.\n",
+                          family.c_str(), n, static_cast<unsigned long long>(seed), name.c_str());
+            t += line;
+            t += "@prefix :     <urn:kpmp:scene:" + name + "#> .\n"
+                 "@prefix kp:   <urn:kpmp:ontology#> .\n"
+                 "@prefix owl:  <http://www.w3.org/2002/07/owl#> .\n"
+                 "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
+                 "@prefix xsd:  <http://www.w3.org/2001/XMLSchema#> .\n\n"
+                 "<urn:kpmp:scene:" + name + "> a owl:Ontology ;\n    owl:imports <" + base + "> .\n\n"
+                 "# The holonomic disc of scenes/holonomic-push.ttl (the sources of its values are given there).\n"
+                 ":robot a owl:NamedIndividual, kp:Robot ;\n"
+                 "    kp:hasRadius \"0.2\"^^xsd:double ;\n"
+                 "    kp:hasMass \"2.0\"^^xsd:double ;\n"
+                 "    kp:hasFriction \"0.05\"^^xsd:double ;\n"
+                 "    kp:hasDynamicProperties :robot_dynamics .\n\n"
+                 ":robot_dynamics a owl:NamedIndividual, kp:DynamicProperties ;\n"
+                 "    kp:hasForceRangeMin \"0.0\"^^xsd:double ;\n"
+                 "    kp:hasForceRangeMax \"12.0\"^^xsd:double ;\n"
+                 "    kp:hasMaxForce \"40.0\"^^xsd:double ;\n"
+                 "    kp:hasMaxSpeed \"4.0\"^^xsd:double ;\n"
+                 "    kp:hasLinearDamping \"6.0\"^^xsd:double .\n\n"
+                 "# Light boxes, free-mObjects, with the bundled cubes' floor friction.\n";
+            for (std::size_t i = 0; i < l.boxes.size(); ++i)
+            {
+                const Box &b = l.boxes[i];
+                std::snprintf(line, sizeof line,
+                              ":box_%zu a owl:NamedIndividual, kp:FreeManipulatableObject ;\n"
+                              "    kp:hasWidth \"%.4f\"^^xsd:double ;\n    kp:hasDepth \"%.4f\"^^xsd:double ;\n"
+                              "    kp:hasHeight \"%.4f\"^^xsd:double ;\n    kp:hasMass \"%.4f\"^^xsd:double ;\n"
+                              "    kp:hasFriction \"0.5\"^^xsd:double ;\n    kp:hasGravity true .\n",
+                              i, b.size, b.size, b.size, b.mass);
+                t += line;
+            }
+            return t;
+        }
+    }  // namespace
+
+    int generateCommand(const std::vector<std::string> &args)
+    {
+        if (args.empty() || (args[0] != "corridor" && args[0] != "goal-ring"))
+            return usageError("generate needs a family: corridor or goal-ring");
+        const std::string family = args[0];
+        long long n = 10, seed = 1;
+        std::string out, name, base = "../ontology/kpmp.ttl";
+        for (std::size_t i = 1; i < args.size(); ++i)
+        {
+            const std::string &a = args[i];
+            const bool hasValue = i + 1 < args.size();
+            if (a == "--objects" && hasValue && parseWhole(args[i + 1].c_str(), 0, 128, n))
+                ++i;
+            else if (a == "--seed" && hasValue && parseWhole(args[i + 1].c_str(), 0, 4294967295LL, seed))
+                ++i;
+            else if (a == "--out" && hasValue)
+                out = args[++i];
+            else if (a == "--name" && hasValue)
+                name = args[++i];
+            else if (a == "--base-ontology" && hasValue)
+                base = args[++i];
+            else
+                return usageError("generate: bad or incomplete option " + a);
+        }
+        if (out.empty())
+            return usageError("generate needs --out DIR");
+        if (name.empty())
+            name = family + "-" + std::to_string(n);
+        Stream rng(static_cast<std::uint64_t>(seed));
+        Layout layout;
+        const bool ok = family == "corridor" ? corridor(rng, static_cast<int>(n), layout)
+                                             : goalRing(rng, static_cast<int>(n), layout);
+        if (!ok)
+            return usageError("generate: " + std::to_string(n) + " boxes do not fit a " + family + " scene");
+        std::error_code ec;
+        std::filesystem::create_directories(out, ec);
+        if (ec)
+            return usageError("--out: cannot create " + out + ": " + ec.message());
+        const std::string scenePath = out + "/" + name + ".json", ontologyPath = out + "/" + name + ".ttl";
+        std::ofstream(scenePath) << sceneJson(name, layout).dump(2) << "\n";
+        std::ofstream(ontologyPath) << ontologyTurtle(name, family, static_cast<int>(n),
+                                                      static_cast<std::uint64_t>(seed), base, layout);
+        // The generated pair must load: check it the way every user of the scene will.
+        kpmp_scene *scene = nullptr;
+        const kpmp_status st = kpmp_scene_load_file(&scene, scenePath.c_str());
+        kpmp_scene_destroy(scene);
+        if (st != KPMP_OK)
+            return libraryError(st);
+        std::printf("%s\n%s\n", scenePath.c_str(), ontologyPath.c_str());
+        return 0;
+    }
+}  // namespace cli
