@@ -88,6 +88,12 @@ namespace
         static constexpr std::size_t sizes[] = {sizeof(T)};
     };
     template <>
+    struct Layouts<kpmp_metrics>
+    {
+        static constexpr std::size_t sizes[] = {offsetof(kpmp_metrics, propagations_move),  // 0.1
+                                                sizeof(kpmp_metrics)};
+    };
+    template <>
     struct Layouts<kpmp_planner_def>
     {
         static constexpr std::size_t sizes[] = {offsetof(kpmp_planner_def, max_propagations),  // 0.1
@@ -420,6 +426,9 @@ kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *o
             m.replay_max_error = s.replayMaxError;
             m.tree_states = s.treeStates;
             m.propagations = s.propagations;
+            m.propagations_move = s.propagationsMove;
+            m.propagations_interaction = s.propagationsInteraction;
+            m.propagations_contact = s.propagationsContact;
         });
     });
 }

@@ -187,7 +187,7 @@ namespace cli
             return usageError("generate needs a family: corridor or goal-ring");
         const std::string family = args[0];
         long long n = 10, seed = 1;
-        std::string out, name, base = "../ontology/kpmp.ttl";
+        std::string out, name, base = "scenes/ontology/kpmp.ttl";
         for (std::size_t i = 1; i < args.size(); ++i)
         {
             const std::string &a = args[i];
@@ -219,10 +219,19 @@ namespace cli
         std::filesystem::create_directories(out, ec);
         if (ec)
             return usageError("--out: cannot create " + out + ": " + ec.message());
+        // The scene's ontology imports the base vocabulary by a path relative to itself.
+        if (!std::filesystem::is_regular_file(base))
+            return usageError("--base-ontology: " + base +
+                              " is not a file (give the path of the base ontology, scenes/ontology/kpmp.ttl)");
+        const std::string import = std::filesystem::relative(std::filesystem::absolute(base),
+                                                             std::filesystem::absolute(out), ec)
+                                       .generic_string();
+        if (ec || import.empty())
+            return usageError("--base-ontology: cannot reach " + base + " from " + out);
         const std::string scenePath = out + "/" + name + ".json", ontologyPath = out + "/" + name + ".ttl";
         std::ofstream(scenePath) << sceneJson(name, layout).dump(2) << "\n";
         std::ofstream(ontologyPath) << ontologyTurtle(name, family, static_cast<int>(n),
-                                                      static_cast<std::uint64_t>(seed), base, layout);
+                                                      static_cast<std::uint64_t>(seed), import, layout);
         // The generated pair must load: check it the way every user of the scene will.
         kpmp_scene *scene = nullptr;
         const kpmp_status st = kpmp_scene_load_file(&scene, scenePath.c_str());

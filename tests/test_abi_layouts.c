@@ -113,6 +113,53 @@ static void test_a_0_1_definition_plans_and_later_fields_take_defaults(void **st
     kpmp_scene_destroy(scene);
 }
 
+/* kpmp_metrics as released in 0.1. */
+typedef struct metrics_0_1 {
+    size_t struct_size;
+    int solved, exact;
+    double goal_distance, planning_time_s, power, energy_j, path_duration_s;
+    size_t path_steps;
+    int replay_ok;
+    double replay_max_error;
+    size_t tree_states, propagations;
+} metrics_0_1;
+
+static void test_a_0_1_metrics_struct_gets_its_fields_only(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "rrt";
+    def.seed = 1;
+    def.max_propagations = 2000;
+    kpmp_planner *planner = NULL;
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    struct
+    {
+        metrics_0_1 m;
+        unsigned char guard[64];
+    } old;
+    fill_guard((unsigned char *)&old, sizeof old);
+    old.m.struct_size = sizeof old.m;
+    assert_int_equal(kpmp_solution_metrics(solution, (kpmp_metrics *)&old.m), KPMP_OK);
+    assert_guard_intact(old.guard, sizeof old.guard);
+    kpmp_metrics now = {.struct_size = sizeof now};
+    assert_int_equal(kpmp_solution_metrics(solution, &now), KPMP_OK);
+    assert_int_equal(old.m.struct_size, sizeof old.m);
+    assert_int_equal(old.m.path_steps, now.path_steps);
+    assert_int_equal(old.m.propagations, now.propagations);
+    assert_memory_equal(&old.m.power, &now.power, sizeof now.power);
+    assert_int_equal(now.propagations_move + now.propagations_interaction + now.propagations_contact,
+                     now.propagations);
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 static void test_unknown_sizes_are_rejected_with_the_known_ones(void **state)
 {
     (void)state;
@@ -127,6 +174,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_the_0_1_entry_point_fills_the_0_1_layout_only),
         cmocka_unit_test(test_a_0_1_definition_plans_and_later_fields_take_defaults),
+        cmocka_unit_test(test_a_0_1_metrics_struct_gets_its_fields_only),
         cmocka_unit_test(test_unknown_sizes_are_rejected_with_the_known_ones),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

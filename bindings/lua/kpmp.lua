@@ -68,6 +68,7 @@ typedef struct kpmp_metrics {
     size_t struct_size; int solved; int exact; double goal_distance; double planning_time_s; double power;
     double energy_j; double path_duration_s; size_t path_steps; int replay_ok; double replay_max_error;
     size_t tree_states; size_t propagations;
+    size_t propagations_move; size_t propagations_interaction; size_t propagations_contact;
 } kpmp_metrics;
 kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
 const char *kpmp_solution_planner(const kpmp_solution *solution);

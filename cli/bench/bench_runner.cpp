@@ -54,6 +54,9 @@ namespace cli::bench
             r.pathSteps = m.path_steps;
             r.treeStates = m.tree_states;
             r.propagations = m.propagations;
+            r.propagationsMove = m.propagations_move;
+            r.propagationsInteraction = m.propagations_interaction;
+            r.propagationsContact = m.propagations_contact;
             for (std::size_t i = 0; i < m.path_steps; ++i)
             {
                 kpmp_step_info st;

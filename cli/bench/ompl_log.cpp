@@ -25,6 +25,9 @@ namespace cli::bench
                                        "path steps INTEGER",
                                        "power REAL",
                                        "propagations INTEGER",
+                                       "propagations contact INTEGER",
+                                       "propagations interaction INTEGER",
+                                       "propagations move INTEGER",
                                        "replay ok BOOLEAN",
                                        "seed INTEGER",
                                        "solved BOOLEAN",
@@ -80,7 +83,8 @@ namespace cli::bench
                     const int status = !r->ok ? kCrash : r->exact ? kExact : r->solved ? kApproximate : kTimeout;
                     out << (r->solved && !r->exact) << "; " << r->energy << "; " << r->goalDistance << "; "
                         << r->treeStates << "; " << mode << "; " << r->pathDuration << "; " << r->pathSteps << "; "
-                        << r->power << "; " << r->propagations << "; " << r->replayOk << "; " << r->spec.seed << "; "
+                        << r->power << "; " << r->propagations << "; " << r->propagationsContact << "; "
+                        << r->propagationsInteraction << "; " << r->propagationsMove << "; " << r->replayOk << "; " << r->spec.seed << "; "
                         << r->exact << "; " << status << "; " << r->planningTime << "; \n";
                 }
                 out << ".\n";
@@ -92,7 +96,8 @@ namespace cli::bench
         std::ofstream out(path);
         out.precision(17);
         out << "scene,planner,mode,seed,solved,exact,planning_time_s,power,energy_j,path_duration_s,path_steps,"
-               "replay_ok,tree_states,propagations,error\n";
+               "replay_ok,tree_states,propagations,propagations_move,propagations_interaction,propagations_contact,"
+               "error\n";
         for (const RunResult &r : results)
         {
             std::string error = r.error;
@@ -102,7 +107,8 @@ namespace cli::bench
             out << s.sceneNames[r.spec.scene] << "," << r.spec.planner << "," << r.spec.mode << "," << r.spec.seed
                 << "," << r.solved << "," << r.exact << "," << r.planningTime << "," << r.power << "," << r.energy
                 << "," << r.pathDuration << "," << r.pathSteps << "," << r.replayOk << "," << r.treeStates << ","
-                << r.propagations << "," << error << "\n";
+                << r.propagations << "," << r.propagationsMove << "," << r.propagationsInteraction << ","
+                << r.propagationsContact << "," << error << "\n";
         }
     }
 }  // namespace cli::bench

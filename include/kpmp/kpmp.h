@@ -227,14 +227,18 @@ typedef struct kpmp_metrics {
     int exact;                 /**< the path ends inside the goal region */
     double goal_distance;      /**< robot's distance to the goal centre at the end, m */
     double planning_time_s;
-    double power;              /**< sum over steps of f.d / dt, W (paper, eq. power) */
-    double energy_j;           /**< sum over steps of |f.d|, J */
+    double power;              /**< sum over steps of |f.d| / dt (|tau.omega| per motor), W (paper, eq. power) */
+    double energy_j;           /**< sum over steps of |f.d| (|tau.omega| dt per motor), J */
     double path_duration_s;
     size_t path_steps;         /**< propagation steps along the path */
     int replay_ok;             /**< the controls re-simulated in fresh worlds reach the same states and the goal */
     double replay_max_error;   /**< largest deviation between planned and replayed states */
     size_t tree_states;        /**< states in the planner's tree */
     size_t propagations;       /**< propagation steps simulated while planning */
+    /* since 0.2 */
+    size_t propagations_move;        /**< of them, steps that started in free space (C_move); 0 in plain mode */
+    size_t propagations_interaction; /**< started inside an active mRegion, not touching (C_int) */
+    size_t propagations_contact;     /**< started touching an object */
 } kpmp_metrics;
 
 KPMP_API kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
@@ -261,11 +265,11 @@ KPMP_API kpmp_status kpmp_solution_robot_body_pose(const kpmp_solution *solution
 typedef struct kpmp_step_info {
     size_t struct_size;     /**< set to sizeof(kpmp_step_info) before the call */
     double force_x, force_y; /**< the tool's force during the step, N (a car's: its drive as a push along its heading) */
-    double duration_s;
+    double duration_s;      /**< kappa mode holds free-space steps longer (reasoning.free_space_hold) */
     double range_min, range_max; /**< control range in force for this step, N */
     kpmp_location location; /**< where the reasoning placed the robot */
     int contact_object;     /**< index of the object touched, -1 if none */
-    double power;           /**< this step's f.d / dt, W */
+    double power;           /**< this step's |f.d| / dt (|tau.omega| per motor), W */
 } kpmp_step_info;
 
 KPMP_API kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index,

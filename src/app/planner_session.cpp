@@ -179,6 +179,9 @@ namespace kpmp
         sol.seed = st.seed;
         sol.planningTime = std::chrono::duration<double>(clock::now() - t0).count();
         sol.propagations = problem.propagations();
+        sol.propagationsMove = problem.propagations(KPMP_LOCATION_MOVE);
+        sol.propagationsInteraction = problem.propagations(KPMP_LOCATION_INTERACTION);
+        sol.propagationsContact = problem.propagations(KPMP_LOCATION_CONTACT);
         for (const MovableObject &m : ls.scene.movable)
             sol.objectNames.push_back(m.name);
         {

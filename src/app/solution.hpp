@@ -39,6 +39,8 @@ namespace kpmp
         bool replayOk = false, pathCheckOk = false;
         double replayMaxError = 0.0;
         std::size_t treeStates = 0, propagations = 0;
+        /// Propagation steps while planning by where they started: free space, near an mRegion, in contact.
+        std::size_t propagationsMove = 0, propagationsInteraction = 0, propagationsContact = 0;
         std::vector<Segment> segments;
         std::vector<WorldState> states;  ///< steps.size() + 1 states
         std::vector<StepRecord> steps;

@@ -2,6 +2,7 @@
 // One planning problem: a scene in a mode, turned into OMPL's space
 // information (state space, control space, propagator, validity checker),
 // start state and goal. A planner owns one; a replay builds its own.
+#include <array>
 #include <atomic>
 #include <memory>
 
@@ -90,9 +91,16 @@ namespace kpmp
         {
             return seeds_->next();
         }
-        void countPropagation() const
+        /// Counts one propagation step that started where the reasoning placed the robot at `where`.
+        void countPropagation(kpmp_location where) const
         {
             propagations_.fetch_add(1, std::memory_order_relaxed);
+            byLocation_[static_cast<std::size_t>(where)].fetch_add(1, std::memory_order_relaxed);
+        }
+        /// Propagation steps that started at location `where` (move, interaction, contact, plain).
+        std::size_t propagations(kpmp_location where) const
+        {
+            return byLocation_[static_cast<std::size_t>(where)].load(std::memory_order_relaxed);
         }
         /// The propagator notes where a step ended and whether a robot body
         /// touched a fixed object on the way, so that the validity checker,
@@ -111,5 +119,6 @@ namespace kpmp
         std::shared_ptr<PushStateSpace> space_;
         ompl::control::SpaceInformationPtr si_;
         mutable std::atomic<std::size_t> propagations_{0};
+        mutable std::array<std::atomic<std::size_t>, 4> byLocation_{};
     };
 }  // namespace kpmp

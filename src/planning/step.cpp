@@ -17,7 +17,7 @@ namespace kpmp
         if (extras.power)
             out.power = problem.robot().stepPower(from, to, out.decision.actuation,
                                                   problem.scene().physics.propagationStep() * out.decision.hold);
-        problem.countPropagation();
+        problem.countPropagation(out.decision.kappa.location);
         return out;
     }
 }  // namespace kpmp

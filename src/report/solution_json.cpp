@@ -33,7 +33,11 @@ namespace kpmp
                     {"path_check_ok", s.pathCheckOk},
                     {"replay_max_error", s.replayMaxError},
                     {"tree_states", s.treeStates},
-                    {"propagations", s.propagations}};
+                    {"propagations", s.propagations},
+                    {"propagations_by_location",
+                     {{"move", s.propagationsMove},
+                      {"interaction", s.propagationsInteraction},
+                      {"contact", s.propagationsContact}}}};
         if (includePath)
         {
             json controls = json::array();

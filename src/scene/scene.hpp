@@ -169,11 +169,11 @@ namespace kpmp
         /// Share of the sampled controls that head somewhere useful (the goal, an
         /// active mRegion of an object in the way, into an object along its
         /// region's push direction); the rest stay uniform.
-        double steerShare = 0.5;
+        double steerShare = 0.7;  // chosen by measurement: bench/README.md, "Steering defaults"
         double steerCone = 0.6;  ///< rad: half-angle of the cone around a directed control's heading
         /// A propagation step in free space simulates this many times the scene's
         /// steps_per_propagation: controls are held long in free space, short near objects.
-        int freeSpaceHold = 3;
+        int freeSpaceHold = 3;  // chosen by measurement, as steerShare
         /// Chain pushes: a region occupied by a movable neighbour that can itself be
         /// pushed stays active, and so does its opposite, with the neighbour's
         /// mu*m*g added to the contact range. Off: the paper's rule exactly.

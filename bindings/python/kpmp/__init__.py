@@ -209,6 +209,8 @@ class Solution:
         self.replay_max_error = m.replay_max_error
         self.tree_states = m.tree_states
         self.propagations = m.propagations
+        self.propagations_by_location = {"move": m.propagations_move, "interaction": m.propagations_interaction,
+                                         "contact": m.propagations_contact}
         self.planner = lib.kpmp_solution_planner(handle).decode()
         self.mode = _MODE_NAMES.get(lib.kpmp_solution_mode(handle), "?")
         self.seed = lib.kpmp_solution_seed(handle)

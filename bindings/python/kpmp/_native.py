@@ -37,7 +37,9 @@ class Metrics(ctypes.Structure):
                 ("goal_distance", ctypes.c_double), ("planning_time_s", ctypes.c_double),
                 ("power", ctypes.c_double), ("energy_j", ctypes.c_double), ("path_duration_s", ctypes.c_double),
                 ("path_steps", ctypes.c_size_t), ("replay_ok", ctypes.c_int), ("replay_max_error", ctypes.c_double),
-                ("tree_states", ctypes.c_size_t), ("propagations", ctypes.c_size_t)]
+                ("tree_states", ctypes.c_size_t), ("propagations", ctypes.c_size_t),
+                ("propagations_move", ctypes.c_size_t), ("propagations_interaction", ctypes.c_size_t),
+                ("propagations_contact", ctypes.c_size_t)]
 
 
 class StepInfo(ctypes.Structure):

@@ -1,0 +1,37 @@
+# kpmp generate: the same family, count and seed give the same files, byte for
+# byte, as the bundled ones; another seed gives another scene; both load.
+file(REMOVE_RECURSE ${WORK})
+foreach(family corridor goal-ring)
+  foreach(n 5 40)
+    execute_process(COMMAND ${KPMP} generate ${family} --objects ${n} --seed 1 --out ${WORK}
+                    --base-ontology ${SOURCE}/scenes/ontology/kpmp.ttl
+                    RESULT_VARIABLE rc OUTPUT_QUIET)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "kpmp generate ${family} --objects ${n} failed")
+    endif()
+    foreach(ext json ttl)
+      # The ontology's import names the base by a path relative to its folder: compare the rest.
+      file(READ ${WORK}/${family}-${n}.${ext} made)
+      file(READ ${SOURCE}/scenes/clutter/${family}-${n}.${ext} bundled)
+      string(REGEX REPLACE "owl:imports <[^>]*>" "owl:imports <base>" made "${made}")
+      string(REGEX REPLACE "owl:imports <[^>]*>" "owl:imports <base>" bundled "${bundled}")
+      if(NOT made STREQUAL bundled)
+        message(FATAL_ERROR "${family}-${n}.${ext} differs from scenes/clutter/: not deterministic, or the bundled file is stale")
+      endif()
+    endforeach()
+  endforeach()
+  execute_process(COMMAND ${KPMP} generate ${family} --objects 10 --seed 2 --name other --out ${WORK}
+                  --base-ontology ${SOURCE}/scenes/ontology/kpmp.ttl
+                  RESULT_VARIABLE rc OUTPUT_QUIET)
+  file(READ ${WORK}/other.json other)
+  file(READ ${SOURCE}/scenes/clutter/${family}-10.json seed1)
+  if(NOT rc EQUAL 0 OR other STREQUAL seed1)
+    message(FATAL_ERROR "${family}: seed 2 failed or gave the seed-1 scene")
+  endif()
+endforeach()
+execute_process(COMMAND ${KPMP} generate goal-ring --objects 128 --out ${WORK}
+                --base-ontology ${SOURCE}/scenes/ontology/kpmp.ttl RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "do not fit")
+  message(FATAL_ERROR "an impossible count must fail with exit 2 and say why: ${rc} ${err}")
+endif()
+message(STATUS "kpmp generate is deterministic and its scenes load")
