@@ -26,10 +26,12 @@ namespace
     }
 
     /// n boxes in a row, the disc robot pressed against the first.
-    std::shared_ptr<const LoadedScene> boxes(int n)
+    /// A row of n boxes 5 cm apart, the robot touching the first.
+    std::shared_ptr<const LoadedScene> boxes(int n, bool culling = true)
     {
         std::ostringstream s;
         s << R"({"format": "kpmp-scene", "version": 1, "name": "boxes", "workspace": {"min": [0, 0], "max": [60, 4]},
+          "physics": {"culling": ")" << (culling ? "on" : "off") << R"("},
           "robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12], "max_force": 40,
                     "max_speed": 4, "start": [0.79, 2]}, "movable": [)";
         for (int i = 0; i < n; ++i)
@@ -101,6 +103,13 @@ namespace
     void BM_PropagateStep_Boxes(benchmark::State &state)
     {
         Bench b(boxes(static_cast<int>(state.range(0))), KPMP_MODE_KAPPA);
+        for (auto _ : state)
+            b.propagate();
+    }
+
+    void BM_PropagateStep_BoxesNoCulling(benchmark::State &state)
+    {
+        Bench b(boxes(static_cast<int>(state.range(0)), false), KPMP_MODE_KAPPA);
         for (auto _ : state)
             b.propagate();
     }
@@ -204,7 +213,8 @@ BENCHMARK(BM_PropagateStep_Holonomic_Kappa);
 BENCHMARK(BM_PropagateStep_Holonomic_Plain);
 BENCHMARK(BM_PropagateStep_Car_Kappa);
 BENCHMARK(BM_PropagateStep_Arm_Kappa);
-BENCHMARK(BM_PropagateStep_Boxes)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32);
+BENCHMARK(BM_PropagateStep_Boxes)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64);
+BENCHMARK(BM_PropagateStep_BoxesNoCulling)->Arg(1)->Arg(64);
 BENCHMARK(BM_WorldBuild_Holonomic);
 BENCHMARK(BM_WorldBuildAndStep_Holonomic);
 BENCHMARK(BM_Reason_HolonomicContact);

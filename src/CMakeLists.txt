@@ -15,6 +15,7 @@ add_library(kpmp_core STATIC
   robot/arm_robot.cpp
   world/scene_geometry.cpp
   world/physics_world.cpp
+  world/reach.cpp
   knowledge/ontology.cpp
   knowledge/ontology_merge.cpp
   knowledge/manipulation_knowledge.cpp

@@ -1,13 +1,21 @@
 // The propagator is a pure function of (state, control, duration): the same
 // inputs give bit-identical results whatever was propagated before, even in
 // contact, where a world restored in place would not be reproducible.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "app/loaded_scene.hpp"
 #include "planning/problem.hpp"
+#include "planning/step.hpp"
+#include "world/reach.hpp"
 
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 
@@ -83,6 +91,66 @@ namespace
         si->freeControl(other);
     }
 
+    std::string readText(const std::string &path)
+    {
+        std::ifstream in(path);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
+    double deviation(const WorldState &a, const WorldState &b)
+    {
+        double worst = 0.0;
+        for (std::size_t i = 0; i < a.bodies.size(); ++i)
+            worst = std::max({worst, std::fabs(a.bodies[i].pose.x - b.bodies[i].pose.x),
+                              std::fabs(a.bodies[i].pose.y - b.bodies[i].pose.y),
+                              std::fabs(std::remainder(a.bodies[i].pose.theta - b.bodies[i].pose.theta, 2 * M_PI)),
+                              std::fabs(a.bodies[i].vx - b.bodies[i].vx), std::fabs(a.bodies[i].vy - b.bodies[i].vy),
+                              std::fabs(a.bodies[i].w - b.bodies[i].w)});
+        return worst;
+    }
+
+    /// Culling is conservative: along a random walk of pushes through a box-strewn
+    /// corridor, every step with culling ends where the same step without it
+    /// does (Box2D computes in float: to its rounding), although it left bodies out.
+    void test_culling_matches_the_full_world(void **)
+    {
+        const std::string dir = KPMP_SOURCE_DIR "/scenes/clutter";
+        std::string json = readText(dir + "/corridor-20.json");
+        const std::string on = json, key = "\"workspace\"";
+        json.replace(json.find(key), key.size(), "\"physics\": {\"culling\": \"off\"}, " + key);
+        const auto culled = loadScene(on, dir), full = loadScene(json, dir);
+        assert_true(culled->scene.physics.culling && !full->scene.physics.culling);
+        Problem pc(culled->scene, *culled->geometry, *culled->reasoner, KPMP_MODE_PLAIN, 1, 10, 1);
+        Problem pf(full->scene, *full->geometry, *full->reasoner, KPMP_MODE_PLAIN, 1, 10, 1);
+        WorldState w, a, b;
+        pf.startState(w);
+        std::uint64_t lcg = 12345;
+        const auto next = [&lcg] {
+            lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+            return static_cast<double>(lcg >> 11) / 9007199254740992.0;
+        };
+        std::size_t leftOut = 0;
+        double worst = 0.0;
+        for (int k = 0; k < 400; ++k)
+        {
+            // Mostly east, at any force: the robot ploughs into the boxes.
+            const double u[2] = {-1.2 + 2.4 * next(), next()};
+            SimulatedBodies sim;
+            bodiesInReach(culled->scene, *culled->geometry, w, 0.1, sim);
+            leftOut += sim.culled;
+            step(pc, w, u, culled->scene.physics.stepsPerPropagation, a);
+            step(pf, w, u, full->scene.physics.stepsPerPropagation, b);
+            worst = std::max(worst, deviation(a, b));
+            w = b;
+            if (!full->scene.workspace.contains({w.robot().pose.x, w.robot().pose.y}) || w.robot().pose.x > 11.0)
+                pf.startState(w);  // back to the start when it leaves or arrives
+        }
+        assert_true(leftOut > 1000);  // the test means something: bodies were left out
+        assert_true(worst < 1e-5);
+    }
+
     void test_kappa_propagation_is_bit_identical(void **)
     {
         run(KPMP_MODE_KAPPA);
@@ -99,6 +167,7 @@ int main()
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_kappa_propagation_is_bit_identical),
         cmocka_unit_test(test_plain_propagation_is_bit_identical),
+        cmocka_unit_test(test_culling_matches_the_full_world),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

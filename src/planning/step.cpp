@@ -9,8 +9,11 @@ namespace kpmp
     {
         StepOutcome out;
         out.decision = problem.decide(from, u);
-        PhysicsWorld world(problem.scene(), problem.geometry(), from);
-        out.touchedFixed = !world.run(out.decision.actuation, boxSteps * out.decision.hold);
+        const int steps = boxSteps * out.decision.hold;
+        thread_local SimulatedBodies simulated;
+        bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep, simulated);
+        PhysicsWorld world(problem.scene(), problem.geometry(), from, &simulated);
+        out.touchedFixed = !world.run(out.decision.actuation, steps);
         world.read(to);
         if (extras.settle)
             problem.space().settle(to);

@@ -280,6 +280,17 @@ namespace kpmp
         return b;
     }
 
+    RobotModel::Sweep ArmRobot::sweep(const WorldState &, double, double) const
+    {
+        Sweep s;
+        s.centre = arm_.base;
+        s.radius = std::hypot(arm_.effectorLength, arm_.effectorWidth);
+        for (const ArmLink &l : arm_.links)
+            s.radius += std::hypot(l.length, l.width);
+        s.travel = 2.0 * s.radius;  // anywhere within its reach
+        return s;
+    }
+
     void ArmRobot::aim(const WorldState &, double heading, double *u) const
     {
         u[kDirection] = std::remainder(heading, 2.0 * M_PI);  // the end-effector force's direction

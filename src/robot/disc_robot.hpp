@@ -51,6 +51,10 @@ namespace kpmp
         }
         ompl::base::RealVectorBounds controlBounds() const override;
         void aim(const WorldState &state, double heading, double *u) const override;
+        bool rotates() const override
+        {
+            return false;  // a fixed-rotation body
+        }
         Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const override;
         double stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double dt) const override;
         const char *violatesLimits(const WorldState &w) const override;

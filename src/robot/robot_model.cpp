@@ -1,5 +1,6 @@
 #include "robot/robot_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -38,6 +39,20 @@ namespace kpmp
         body->CreateFixture(&fd);
         setExactMass(body, mass);
         return body;
+    }
+
+    RobotModel::Sweep RobotModel::sweep(const WorldState &w, double seconds, double extraSpeed) const
+    {
+        const BodyState &tool = w.bodies[toolBody()];
+        Sweep s;
+        s.centre = {tool.pose.x, tool.pose.y};
+        for (std::size_t b = 0; b < bodyCount(); ++b)
+            s.radius = std::max(s.radius, std::hypot(w.bodies[b].pose.x - tool.pose.x, w.bodies[b].pose.y - tool.pose.y) +
+                                              bodyRadius(b));
+        const double speed = std::hypot(tool.vx, tool.vy) + extraSpeed;
+        const double accel = scene_.robot.maxForce / scene_.robot.mass;
+        s.travel = speed * seconds + 0.5 * accel * seconds * seconds + (rotates() ? 2.0 * s.radius : 0.0);
+        return s;
     }
 
     std::unique_ptr<RobotModel> makeRobotModel(const Scene &scene)

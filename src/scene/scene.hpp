@@ -140,6 +140,8 @@ namespace kpmp
         double contactTolerance = 0.01;  ///< gap below which two bodies touch, m
         double maxLinearSpeed = 10.0;    ///< state-space bound for objects, m/s
         double maxAngularSpeed = 20.0;   ///< rad/s
+        /// Build and step only the bodies a propagation can touch (world/reach.hpp); off: all of them.
+        bool culling = true;
 
         double propagationStep() const
         {

@@ -85,7 +85,7 @@ namespace kpmp
         void readPhysics(const JsonReader &r, Physics &p)
         {
             r.allowOnly({"time_step", "velocity_iterations", "position_iterations", "steps_per_propagation",
-                         "gravity", "contact_tolerance", "max_linear_speed", "max_angular_speed"});
+                         "gravity", "contact_tolerance", "max_linear_speed", "max_angular_speed", "culling"});
             p.timeStep = r.number("time_step", 1e-4, 0.1, p.timeStep);
             p.velocityIterations = static_cast<int>(r.integer("velocity_iterations", 1, 100, p.velocityIterations));
             p.positionIterations = static_cast<int>(r.integer("position_iterations", 1, 100, p.positionIterations));
@@ -95,6 +95,7 @@ namespace kpmp
             p.contactTolerance = r.number("contact_tolerance", 1e-4, 0.5, p.contactTolerance);
             p.maxLinearSpeed = r.number("max_linear_speed", 0.01, 100.0, p.maxLinearSpeed);
             p.maxAngularSpeed = r.number("max_angular_speed", 0.01, 1000.0, p.maxAngularSpeed);
+            p.culling = r.choice("culling", {"on", "off"}, "on") == "on";
         }
 
         void readPlanner(const JsonReader &r, PlannerDefaults &p)

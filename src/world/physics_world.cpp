@@ -6,8 +6,9 @@
 
 namespace kpmp
 {
-    PhysicsWorld::PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state)
-      : scene_(scene), robot_(geometry.robot()), world_(b2Vec2(0.0f, 0.0f))
+    PhysicsWorld::PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state,
+                               const SimulatedBodies *simulate)
+      : scene_(scene), robot_(geometry.robot()), world_(b2Vec2(0.0f, 0.0f)), start_(state)
     {
         world_.SetAllowSleeping(false);
         b2BodyDef groundDef;
@@ -15,6 +16,8 @@ namespace kpmp
 
         for (std::size_t i = 0; i < scene.fixed.size(); ++i)
         {
+            if (simulate && !simulate->fixed[i])
+                continue;
             b2BodyDef def;
             def.type = b2_staticBody;
             def.position.Set(static_cast<float>(scene.fixed[i].pose.x), static_cast<float>(scene.fixed[i].pose.y));
@@ -31,7 +34,12 @@ namespace kpmp
         robot_.build(world_, ground_, state, bodies_);
         robotBodies_ = bodies_.size();
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
-            addObject(geometry.movableShape(i), state.object(i), scene.movable[i]);
+        {
+            if (simulate && !simulate->objects[i])
+                bodies_.push_back(nullptr);
+            else
+                addObject(geometry.movableShape(i), state.object(i), scene.movable[i]);
+        }
     }
 
     void PhysicsWorld::addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m)
@@ -84,6 +92,11 @@ namespace kpmp
         {
             const b2Body *b = bodies_[i];
             BodyState &s = out.bodies[i];
+            if (!b)
+            {
+                s = start_.bodies[i];  // out of reach: at rest where it was
+                continue;
+            }
             s.pose.x = b->GetPosition().x;
             s.pose.y = b->GetPosition().y;
             s.pose.theta = std::remainder(static_cast<double>(b->GetAngle()), 2.0 * M_PI);

@@ -11,6 +11,7 @@
 
 #include "world/scene_geometry.hpp"
 #include "physics/world_state.hpp"
+#include "world/reach.hpp"
 #include "scene/scene.hpp"
 
 namespace kpmp
@@ -18,7 +19,10 @@ namespace kpmp
     class PhysicsWorld
     {
     public:
-        PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state);
+        /// Builds the robot and, of the scene's objects, those `simulate` marks
+        /// (all when it is null); the others are copied through by read().
+        PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state,
+                     const SimulatedBodies *simulate = nullptr);
         PhysicsWorld(const PhysicsWorld &) = delete;
         PhysicsWorld &operator=(const PhysicsWorld &) = delete;
 
@@ -38,7 +42,8 @@ namespace kpmp
         const RobotModel &robot_;
         b2World world_;
         b2Body *ground_ = nullptr;
-        std::vector<b2Body *> bodies_;  // the robot's, then movable object i
+        std::vector<b2Body *> bodies_;  // the robot's, then movable object i (null when not simulated)
+        const WorldState &start_;       // what the bodies left out keep
         std::size_t robotBodies_ = 0;
     };
 }  // namespace kpmp

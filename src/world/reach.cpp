@@ -1,0 +1,100 @@
+#include "world/reach.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kpmp
+{
+    namespace
+    {
+        /// Box2D's polygon skin on both bodies, and the scene's contact gap.
+        double margin(const Scene &scene)
+        {
+            return 2.0 * 0.01 + scene.physics.contactTolerance;
+        }
+
+        double centreGap(const Pose &a, double ra, const Pose &b, double rb)
+        {
+            return std::hypot(a.x - b.x, a.y - b.y) - ra - rb;
+        }
+    }  // namespace
+
+    void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
+                       SimulatedBodies &out)
+    {
+        const std::size_t n = scene.movable.size(), nf = scene.fixed.size();
+        out.objects.assign(n, 1);
+        out.fixed.assign(nf, 1);
+        out.culled = 0;
+        if (!scene.physics.culling)
+            return;
+        const double m = margin(scene);
+        double fastest = 0.0;  // the fastest point of any object
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const BodyState &o = state.object(i);
+            fastest = std::max(fastest, std::hypot(o.vx, o.vy) + std::fabs(o.w) * geometry.movableRadius(i));
+        }
+        const RobotModel::Sweep robot = geometry.robot().sweep(state, seconds, fastest);
+        const Pose robotAt{robot.centre.x, robot.centre.y, 0.0};
+
+        // budget[i]: how far object i may move during the step (< 0: it cannot
+        // be touched). The robot moves it at most as far as the robot travels,
+        // less the gap it must close first (no restitution: a pushed body is
+        // never faster than its pusher); it moves the next one at most as far,
+        // less that gap; a moving object may coast as far as its speed takes it.
+        std::vector<double> budget(n, -1.0);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const BodyState &o = state.object(i);
+            const double coast = (std::hypot(o.vx, o.vy) + std::fabs(o.w) * geometry.movableRadius(i)) * seconds;
+            const double gap = std::max(0.0, centreGap(o.pose, geometry.movableRadius(i), robotAt, robot.radius) - m);
+            budget[i] = std::max(robot.travel - gap, coast > 0.0 ? coast : -1.0);
+            if (gap > robot.travel && coast <= 0.0)
+                budget[i] = -1.0;
+        }
+        // Pass budgets on along object-object gaps, largest budget first (as in
+        // Dijkstra's shortest paths): each object in play is expanded once.
+        const double tol = scene.physics.contactTolerance;
+        std::vector<char> done(n, 0);
+        for (;;)
+        {
+            std::size_t i = n;
+            for (std::size_t k = 0; k < n; ++k)
+                if (!done[k] && budget[k] >= 0.0 && (i == n || budget[k] > budget[i]))
+                    i = k;
+            if (i == n)
+                break;
+            done[i] = 1;
+            for (std::size_t j = 0; j < n; ++j)
+            {
+                if (done[j] || budget[j] >= budget[i])
+                    continue;
+                // The shape distance counts Box2D's skins already: only the contact gap is added.
+                const double g = std::max(
+                    0.0, shapeDistance(geometry.movableShape(i), state.object(i).pose, geometry.movableRadius(i),
+                                       geometry.movableShape(j), state.object(j).pose, geometry.movableRadius(j),
+                                       budget[i] + m) -
+                             tol);
+                if (g <= budget[i])
+                    budget[j] = std::max(budget[j], budget[i] - g);
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            out.objects[i] = budget[i] >= 0.0;
+            out.culled += !out.objects[i];
+        }
+        for (std::size_t f = 0; f < nf; ++f)
+        {
+            const Pose &p = scene.fixed[f].pose;
+            bool reached = centreGap(p, geometry.fixedRadius(f), robotAt, robot.radius) <= robot.travel + m;
+            for (std::size_t i = 0; i < n && !reached; ++i)
+                reached = budget[i] >= 0.0 &&
+                          centreGap(p, geometry.fixedRadius(f), state.object(i).pose, geometry.movableRadius(i)) <=
+                              budget[i] + m;
+            out.fixed[f] = reached;
+            out.culled += !reached;
+        }
+    }
+}  // namespace kpmp

@@ -1,0 +1,33 @@
+#pragma once
+// Which bodies one propagation can touch. A robot moving for a fraction of a
+// second disturbs only what lies within its reach, so a step builds and
+// simulates just those bodies: the robot, every object within a conservative
+// bound of where the robot can be (and, in turn, whatever those objects can
+// reach), every object already moving, and the fixed bodies any of them can
+// meet. Everything else is at rest out of reach and is copied through.
+//
+// The bound (docs/architecture.md, "Culling"): the robot stays within
+// RobotModel::sweep() (its speed, plus what collisions with moving objects
+// could add, and its largest force over the step); an object it pushes moves
+// at most as far as the robot can reach (the fixtures have no restitution, so
+// a pushed body is never faster than its pusher) plus the fastest object's
+// travel; contact margins are added to every radius.
+#include <vector>
+
+#include "physics/world_state.hpp"
+#include "scene/scene.hpp"
+#include "world/scene_geometry.hpp"
+
+namespace kpmp
+{
+    struct SimulatedBodies
+    {
+        std::vector<char> objects;  ///< per movable object: built and stepped
+        std::vector<char> fixed;    ///< per fixed object: built
+        std::size_t culled = 0;     ///< bodies left out
+    };
+
+    /// The bodies a propagation of `seconds` from `state` must simulate.
+    void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
+                       SimulatedBodies &out);
+}  // namespace kpmp
