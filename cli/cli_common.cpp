@@ -10,11 +10,12 @@ namespace cli
         "usage:\n"
         "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain] [--seed N] [--time-limit S]\n"
         "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
-        "                  [--max-propagations N] [--param KEY=VALUE]... [--json] [--trace] [--progress]\n"
+        "                  [--max-propagations N] [--param KEY=VALUE]... [--threads N]\n"
+        "                  [--json] [--trace] [--progress]\n"
         "  kpmp knowledge SCENE [--json]\n"
         "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain] [--runs N]\n"
         "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
-        "                  [--threads T]\n"
+        "                  [--threads T] [--search-threads N]\n"
         "  kpmp render SCENE --out FILE.svg [--plan [--planner P] [--mode M] [--seed N] [--time-limit S] [--tree]\n"
         "                  | --result PLAN.json] [--animate FILE.html]\n"
         "  kpmp planners [--markdown | --json]\n"
@@ -28,6 +29,9 @@ namespace cli
         "--json prints one JSON object; --trace adds the path with, per step, the force,\n"
         "the robot's location class and the control range in force.\n"
         "--max-propagations is a work budget: a run it ends gives the same result on any machine.\n"
+        "plan --threads N (bench --search-threads N) races N searches with derived seeds on the\n"
+        "query; the first exact solution wins and its seed is reported (bench --threads T runs T\n"
+        "campaign runs at a time).\n"
         "exit status: 0 solved, 1 not solved in time, 2 bad input or usage\n";
 
     int usageError(const std::string &message)

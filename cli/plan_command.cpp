@@ -100,6 +100,12 @@ namespace cli
                     return usageError("--max-propagations needs a whole number from 1 to 1000000000000");
                 def.max_propagations = static_cast<size_t>(n);
             }
+            else if (a == "--threads")
+            {
+                if (!(v = value("--threads")) || !parseWhole(v, 1, 256, n))
+                    return usageError("--threads needs a whole number from 1 to 256");
+                def.threads = static_cast<unsigned>(n);
+            }
             else if (a == "--param")
             {
                 std::string key;

@@ -38,6 +38,23 @@ static kpmp_solution *plan(const kpmp_scene *scene, const char *planner_name, kp
     return solution;
 }
 
+static kpmp_solution *plan_racing(const kpmp_scene *scene, uint32_t seed, unsigned threads)
+{
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.mode = KPMP_MODE_KAPPA;
+    def.seed = seed;
+    def.time_limit_s = 60;
+    def.threads = threads;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_planner_destroy(planner);
+    return solution;
+}
+
 static kpmp_metrics metrics_of(const kpmp_solution *s)
 {
     kpmp_metrics m;
@@ -133,6 +150,35 @@ static void test_same_seed_same_path_bit_for_bit(void **state)
     assert_memory_equal(&ma.power, &mb.power, sizeof ma.power);
     kpmp_solution_destroy(a);
     kpmp_solution_destroy(b);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_racing_searches_report_a_reproducible_winner(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_holonomic();
+    for (uint32_t seed = 1; seed <= 3; ++seed)
+    {
+        kpmp_solution *raced = plan_racing(scene, seed, 3);
+        const kpmp_metrics r = metrics_of(raced);
+        assert_true(r.exact && r.replay_ok);
+        const uint32_t winner = kpmp_solution_seed(raced);
+        /* The winning seed alone plans the same path, bit for bit. */
+        kpmp_solution *alone = plan_racing(scene, winner, 1);
+        const kpmp_metrics a = metrics_of(alone);
+        assert_int_equal(kpmp_solution_seed(alone), winner);
+        assert_int_equal(a.path_steps, r.path_steps);
+        assert_memory_equal(&a.power, &r.power, sizeof a.power);
+        for (size_t i = 0; i <= a.path_steps; ++i)
+        {
+            kpmp_pose p, q;
+            kpmp_solution_robot_pose(alone, i, &p);
+            kpmp_solution_robot_pose(raced, i, &q);
+            assert_memory_equal(&p, &q, sizeof p);
+        }
+        kpmp_solution_destroy(alone);
+        kpmp_solution_destroy(raced);
+    }
     kpmp_scene_destroy(scene);
 }
 
@@ -301,6 +347,7 @@ int main(void)
         cmocka_unit_test(test_a_blocked_gap_is_pushed_open),
         cmocka_unit_test(test_same_seed_same_path_bit_for_bit),
         cmocka_unit_test(test_power_follows_from_the_formula),
+        cmocka_unit_test(test_racing_searches_report_a_reproducible_winner),
         cmocka_unit_test(test_each_step_uses_the_range_its_location_calls_for),
         cmocka_unit_test(test_plain_mode_uses_one_range_wide_enough_for_the_heaviest),
         cmocka_unit_test(test_solution_json_has_the_documented_keys),

@@ -54,7 +54,7 @@ typedef struct kpmp_planner_def {
     size_t struct_size; const char *planner; kpmp_mode mode; uint32_t seed; double time_limit_s;
     int min_control_steps; int max_control_steps; double goal_bias; kpmp_progress_fn progress; void *progress_user;
     double progress_interval_s; size_t max_tree_states; int grid_cells; double selection_radius;
-    double pruning_radius; size_t max_propagations;
+    double pruning_radius; size_t max_propagations; unsigned threads;
 } kpmp_planner_def;
 kpmp_status kpmp_planner_def_init(kpmp_planner_def *def, size_t struct_size);
 void kpmp_planner_def_default(kpmp_planner_def *def);
@@ -173,7 +173,8 @@ end
 
 --- Plans on `scene`. options: planner, mode ("kappa"|"plain"), seed, time_limit,
 --- min_control_steps, max_control_steps, goal_bias, max_tree_states, max_propagations
---- (the work budget: a solve it ends is the same on any machine), params (a table of planner
+--- (the work budget: a solve it ends is the same on any machine), threads (searches racing on
+--- the query; the result's seed is the winner's), params (a table of planner
 --- parameters by key: see M.planners_json()). Returns a plain Lua table
 --- (metrics, robot and object poses per state, steps), or nil and the message.
 function M.plan(scene, options)
@@ -192,6 +193,7 @@ function M.plan(scene, options)
   def.goal_bias = options.goal_bias or -1
   def.max_tree_states = options.max_tree_states or 0
   def.max_propagations = options.max_propagations or 0
+  def.threads = options.threads or 1
   local po = ffi.new("kpmp_planner*[1]")
   local st = C.kpmp_planner_create(po, scene, def)
   if st ~= 0 then return failure(st) end

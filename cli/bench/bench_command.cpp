@@ -67,6 +67,8 @@ namespace cli
                 s.seed = static_cast<std::uint32_t>(n), ++i;
             else if (a == "--threads" && hasValue && parseWhole(args[i + 1].c_str(), 1, 256, n))
                 s.threads = static_cast<int>(n), ++i;
+            else if (a == "--search-threads" && hasValue && parseWhole(args[i + 1].c_str(), 1, 256, n))
+                s.searchThreads = static_cast<unsigned>(n), ++i;
             else if (a == "--out" && hasValue)
                 s.out = args[++i];
             else if (!a.empty() && a[0] == '-')

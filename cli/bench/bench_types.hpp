@@ -37,6 +37,7 @@ namespace cli::bench
         std::vector<std::pair<std::string, double>> params;  ///< planner parameters (--param), for every planner that has them
         std::uint32_t seed = 1;
         int threads = 1;
+        unsigned searchThreads = 1;  ///< searches racing within each run
         std::string out;
     };
 

@@ -186,6 +186,10 @@ typedef struct kpmp_planner_def {
     /* since 0.2 */
     size_t max_propagations;   /**< work budget: stop after this many propagation steps; 0: no limit.
                                     A solve ended by it gives the same result on any machine. */
+    unsigned threads;          /**< searches racing on the query, each on a thread of its own with a
+                                    derived seed; the first exact solution wins and the others stop.
+                                    kpmp_solution_seed() tells the winning seed: planning it alone
+                                    gives the same path. 0 or 1: one search, with `seed`. */
 } kpmp_planner_def;
 
 /** Fills `def` with defaults ("use the scene's") for the layout of
@@ -245,6 +249,8 @@ KPMP_API kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_m
 /** The planner name and mode used, lives as long as the solution. */
 KPMP_API const char *kpmp_solution_planner(const kpmp_solution *solution);
 KPMP_API kpmp_mode kpmp_solution_mode(const kpmp_solution *solution);
+/** The seed whose search gave this solution: the planner's, or with `threads` > 1 the winning
+ *  search's derived seed (a planner with that seed and one thread gives the same path). */
 KPMP_API uint32_t kpmp_solution_seed(const kpmp_solution *solution);
 
 /** Number of propagation steps; there is one more state than steps. */

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <optional>
+#include <thread>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/control/PathControl.h>
@@ -64,6 +66,9 @@ namespace kpmp
         s.progressInterval = def.progress_interval_s > 0.0 ? def.progress_interval_s : 0.5;
         s.maxTreeStates = def.max_tree_states;
         s.maxPropagations = def.max_propagations;
+        if (def.threads > 256)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "threads: at most 256");
+        s.threads = def.threads > 0 ? def.threads : 1;
         // The scene's parameters, then the ones the definition's 0.1 fields set
         // (kpmp_planner_set_param sets any parameter after creation).
         s.parameters = d.parameters;
@@ -104,13 +109,69 @@ namespace kpmp
     {
     }
 
+    std::uint32_t raceSeed(std::uint32_t seed, unsigned k)
+    {
+        if (k == 0)
+            return seed;
+        // splitmix64 of (seed, k): nearby seeds and indices give unrelated streams.
+        std::uint64_t z = (static_cast<std::uint64_t>(seed) << 32 | k) + 0x9E3779B97F4A7C15ull;
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        z ^= z >> 31;
+        const auto s = static_cast<std::uint32_t>(z);
+        return s == 0 ? 1u : s;
+    }
+
     Solution PlannerSession::solve()
     {
         cancel_.store(false);
+        const unsigned n = settings_.threads > 1 ? settings_.threads : 1;
+        Race race;
+        if (n == 1)
+            return *solveOne(settings_.seed, 0, race);
+        // N searches with derived seeds race on the query; the first exact
+        // solution wins and stops the others within one expansion. Each search
+        // is exactly a solve with its seed alone (nothing a planner draws
+        // depends on other threads), so the winning seed reproduces the path.
+        std::vector<std::optional<Solution>> results(n);
+        std::vector<std::exception_ptr> errors(n);
+        const auto run = [&](unsigned k) {
+            try
+            {
+                results[k] = solveOne(raceSeed(settings_.seed, k), k, race);
+            }
+            catch (...)
+            {
+                errors[k] = std::current_exception();
+                race.over.store(true);
+            }
+        };
+        std::vector<std::thread> others;
+        for (unsigned k = 1; k < n; ++k)
+            others.emplace_back(run, k);
+        run(0);
+        for (std::thread &t : others)
+            t.join();
+        for (const std::exception_ptr &e : errors)
+            if (e)
+                std::rethrow_exception(e);
+        const int w = race.winner.load();
+        if (w >= 0)
+            return std::move(*results[static_cast<std::size_t>(w)]);
+        // No exact solution: the approximate one that ends nearest the goal (the lowest index on a tie).
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < n; ++k)
+            if (results[k] && (!results[best] || results[k]->goalDistance < results[best]->goalDistance))
+                best = k;
+        return std::move(*results[best]);
+    }
+
+    std::optional<Solution> PlannerSession::solveOne(std::uint32_t seed, unsigned index, Race &race)
+    {
         const LoadedScene &ls = *scene_;
         const PlannerSettings &st = settings_;
         // A fresh problem per solve: repeated solves start from nothing and agree.
-        Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps, st.maxControlSteps, st.seed);
+        Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps, st.maxControlSteps, seed);
 
         WorldState start;
         problem.startState(start);
@@ -131,7 +192,7 @@ namespace kpmp
             std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
             const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // setSeed complains once RNGs exist; expected here
-            ompl::RNG::setSeed(st.seed);
+            ompl::RNG::setSeed(seed);
             ompl::msg::setLogLevel(level);
             planner = findPlanner(st.planner)->make(problem, st.parameters);
             pdef = problem.makeProblemDefinition();
@@ -153,7 +214,7 @@ namespace kpmp
         // expansion. The state limit and the work budget are counted, not timed:
         // a solve they end is the same on any machine.
         const ob::PlannerTerminationCondition ptc([&]() {
-            if (cancel_.load(std::memory_order_relaxed))
+            if (cancel_.load(std::memory_order_relaxed) || race.over.load(std::memory_order_relaxed))
                 return true;
             if (st.maxTreeStates > 0 && treeStates() >= st.maxTreeStates)
                 return true;
@@ -162,7 +223,7 @@ namespace kpmp
             const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
             if (elapsed >= st.timeLimit)
                 return true;
-            if (st.progress && elapsed >= nextReport)
+            if (st.progress && index == 0 && elapsed >= nextReport)
             {
                 nextReport = elapsed + st.progressInterval;
                 if (st.progress(st.progressUser, elapsed, problem.propagations(), treeStates()) != 0)
@@ -171,12 +232,20 @@ namespace kpmp
             return cancel_.load(std::memory_order_relaxed);
         });
         const ob::PlannerStatus status = planner->solve(ptc);
+        if (status == ob::PlannerStatus::EXACT_SOLUTION)
+        {
+            int none = -1;
+            if (race.winner.compare_exchange_strong(none, static_cast<int>(index)))
+                race.over.store(true);  // the others stop within one expansion
+        }
+        else if (race.winner.load() >= 0)
+            return std::nullopt;  // another search won: nothing of this one is wanted
 
         Solution sol;
         sol.scene = ls.scene.name;
         sol.planner = st.planner;
         sol.mode = st.mode;
-        sol.seed = st.seed;
+        sol.seed = seed;
         sol.planningTime = std::chrono::duration<double>(clock::now() - t0).count();
         sol.propagations = problem.propagations();
         sol.propagationsMove = problem.propagations(KPMP_LOCATION_MOVE);

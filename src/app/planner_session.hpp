@@ -3,6 +3,7 @@
 // defaults, and solve() running OMPL to a Solution with its replay check.
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/loaded_scene.hpp"
@@ -25,7 +26,11 @@ namespace kpmp
         std::size_t maxTreeStates = 0;    ///< 0: no limit
         std::size_t maxPropagations = 0;  ///< the work budget; 0: no limit
         ParameterValues parameters;       ///< the planner's parameters (planner table keys)
+        unsigned threads = 1;             ///< searches racing on the query (derived seeds)
     };
+
+    /// The seed of racing search `k` of a solve with `seed` (k = 0: the seed itself).
+    std::uint32_t raceSeed(std::uint32_t seed, unsigned k);
 
     /// The scene's defaults overridden by the non-default fields of `def`.
     /// Throws kpmp::Error (KPMP_E_INVALID_ARGUMENT) naming a bad field.
@@ -50,6 +55,14 @@ namespace kpmp
         void setParameter(const std::string &key, double value);
 
     private:
+        struct Race
+        {
+            std::atomic<bool> over{false};
+            std::atomic<int> winner{-1};  ///< index of the search whose exact solution won
+        };
+        /// One search with `seed`; nullopt when another search of the race won first.
+        std::optional<Solution> solveOne(std::uint32_t seed, unsigned index, Race &race);
+
         std::shared_ptr<const LoadedScene> scene_;
         PlannerSettings settings_;
         std::atomic<bool> cancel_{false};

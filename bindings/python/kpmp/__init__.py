@@ -124,7 +124,7 @@ class Planner:
 
     def __init__(self, scene, planner=None, mode="scene", seed=0, time_limit=0.0, min_control_steps=0,
                  max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5, max_tree_states=0,
-                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0, max_propagations=0, params=None):
+                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0, max_propagations=0, params=None, threads=1):
         if mode not in _MODES:
             raise InvalidArgumentError(f"mode: {mode!r} is not one of kappa, plain, scene")
         d = PlannerDef()
@@ -139,6 +139,7 @@ class Planner:
         d.goal_bias = goal_bias
         d.max_tree_states = max_tree_states
         d.max_propagations = max_propagations  # the work budget: the same result on any machine
+        d.threads = threads  # searches racing on the query; Solution.seed tells the winner
         d.grid_cells = grid_cells
         d.selection_radius = selection_radius
         d.pruning_radius = pruning_radius

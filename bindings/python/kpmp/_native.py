@@ -29,7 +29,8 @@ class PlannerDef(ctypes.Structure):
                 ("goal_bias", ctypes.c_double), ("progress", PROGRESS_FN), ("progress_user", ctypes.c_void_p),
                 ("progress_interval_s", ctypes.c_double), ("max_tree_states", ctypes.c_size_t),
                 ("grid_cells", ctypes.c_int), ("selection_radius", ctypes.c_double),
-                ("pruning_radius", ctypes.c_double), ("max_propagations", ctypes.c_size_t)]
+                ("pruning_radius", ctypes.c_double), ("max_propagations", ctypes.c_size_t),
+                ("threads", ctypes.c_uint)]
 
 
 class Metrics(ctypes.Structure):
