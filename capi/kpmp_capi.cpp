@@ -429,6 +429,7 @@ kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *o
             m.propagations_move = s.propagationsMove;
             m.propagations_interaction = s.propagationsInteraction;
             m.propagations_contact = s.propagationsContact;
+            m.approximate = s.approximate;
         });
     });
 }

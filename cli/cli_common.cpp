@@ -16,7 +16,7 @@ namespace cli
         "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain] [--runs N]\n"
         "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
         "                  [--threads T] [--search-threads N]\n"
-        "  kpmp render SCENE --out FILE.svg [--plan [--planner P] [--mode M] [--seed N] [--time-limit S] [--tree]\n"
+        "  kpmp render SCENE [--out FILE.svg] [--plan [--planner P] [--mode M] [--seed N] [--time-limit S] [--tree]\n"
         "                  | --result PLAN.json] [--animate FILE.html]\n"
         "  kpmp planners [--markdown | --json]\n"
         "  kpmp generate corridor|goal-ring --out DIR [--objects N] [--seed S] [--name NAME]\n"

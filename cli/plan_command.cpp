@@ -166,7 +166,7 @@ namespace cli
             kpmp_metrics m;
             m.struct_size = sizeof m;
             kpmp_solution_metrics(solution, &m);
-            code = m.exact ? kExitSolved : kExitUnsolved;
+            code = m.solved ? kExitSolved : kExitUnsolved;
             if (json || trace)
             {
                 char *text = nullptr;
@@ -178,7 +178,7 @@ namespace cli
             else
             {
                 std::printf("%s: %s with %s in %s mode, seed %u, in %.2f s\n", kpmp_scene_name(scene),
-                            m.exact ? "solved" : m.solved ? "approximate path only" : "not solved",
+                            m.solved ? "solved" : m.approximate ? "not solved (approximate path only)" : "not solved",
                             kpmp_solution_planner(solution), kpmp_mode_name(kpmp_solution_mode(solution)),
                             kpmp_solution_seed(solution), m.planning_time_s);
                 std::printf("  path: %zu steps, %.2f s, ends %.3f m from the goal\n", m.path_steps, m.path_duration_s,

@@ -78,8 +78,8 @@ namespace cli
             else
                 return usageError("render: more than one scene given");
         }
-        if (scenePath.empty() || out.empty())
-            return usageError("render needs a SCENE and --out FILE.svg");
+        if (scenePath.empty() || (out.empty() && animate.empty()))
+            return usageError("render needs a SCENE and --out FILE.svg, --animate FILE.html or both");
         if (plan && !resultPath.empty())
             return usageError("render: --plan and --result exclude each other");
         if (!animate.empty() && !plan && resultPath.empty())
@@ -132,11 +132,11 @@ namespace cli
             if (in.solution.value("scene", "") != in.geometry.value("name", ""))
                 return usageError("--result: it is a plan of scene \"" + in.solution.value("scene", "") + "\"");
         }
-        if (!writeFile(out, render::sceneSvg(in)))
+        if (!out.empty() && !writeFile(out, render::sceneSvg(in)))
             return usageError("--out: cannot write " + out);
         if (!animate.empty() && !writeFile(animate, render::animationHtml(in)))
             return usageError("--animate: cannot write " + animate);
-        std::printf("wrote %s%s%s\n", out.c_str(), animate.empty() ? "" : " and ", animate.c_str());
+        std::printf("wrote %s%s%s\n", out.c_str(), out.empty() || animate.empty() ? "" : " and ", animate.c_str());
         return 0;
     }
 }  // namespace cli

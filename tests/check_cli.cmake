@@ -38,3 +38,18 @@ run(2 plan)
 run(2 plan ${SOURCE}/scenes/holonomic-push.json --planner nope)
 # Not solvable in 10 ms: exit 1.
 run(1 plan ${SOURCE}/scenes/holonomic-push.json --time-limit 0.01 --max-steps 1)
+
+# A run that ends with an approximate path is not solved: "solved" false, "approximate" true, exit 1.
+run(1 plan ${SOURCE}/scenes/holonomic-push.json --max-propagations 60 --json)
+string(JSON solved GET "${out}" solved)
+string(JSON approximate GET "${out}" approximate)
+string(JSON distance GET "${out}" goal_distance)
+if(solved OR NOT approximate OR NOT distance GREATER 0.3)
+  message(FATAL_ERROR "an approximate path must say so: ${out}")
+endif()
+# --animate works without --out.
+file(REMOVE ${CMAKE_CURRENT_BINARY_DIR}/alone.html)
+run(0 render ${SOURCE}/scenes/holonomic-push.json --plan --seed 1 --animate ${CMAKE_CURRENT_BINARY_DIR}/alone.html)
+if(NOT EXISTS ${CMAKE_CURRENT_BINARY_DIR}/alone.html)
+  message(FATAL_ERROR "render --animate alone wrote nothing")
+endif()

@@ -54,7 +54,7 @@ static uint64_t plan_hash(const kpmp_scene *scene, const char *planner_name, kpm
     assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
     kpmp_metrics m = {.struct_size = sizeof m};
     assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
-    if (m.solved)
+    if (m.solved || m.approximate)
         assert_true(m.replay_ok);
     uint64_t h = 1469598103934665603ull;
     h = fnv1a(h, &m.exact, sizeof m.exact);

@@ -62,7 +62,7 @@ static void run_planner(const planner_case *c, kpmp_mode mode)
                  m.exact, m.replay_ok);
     /* Whatever it returned replays exactly, and every step's force lies in
      * the range the reasoning gave for that step. */
-    if (m.solved)
+    if (m.solved || m.approximate)
     {
         assert_true(m.replay_max_error == 0.0);
         for (size_t i = 0; i < m.path_steps; ++i)

@@ -68,7 +68,7 @@ typedef struct kpmp_metrics {
     size_t struct_size; int solved; int exact; double goal_distance; double planning_time_s; double power;
     double energy_j; double path_duration_s; size_t path_steps; int replay_ok; double replay_max_error;
     size_t tree_states; size_t propagations;
-    size_t propagations_move; size_t propagations_interaction; size_t propagations_contact;
+    size_t propagations_move; size_t propagations_interaction; size_t propagations_contact; int approximate;
 } kpmp_metrics;
 kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
 const char *kpmp_solution_planner(const kpmp_solution *solution);
@@ -210,7 +210,7 @@ function M.plan(scene, options)
   local m = ffi.new("kpmp_metrics")
   m.struct_size = ffi.sizeof(m)
   assert(C.kpmp_solution_metrics(sol, m) == 0)
-  local result = {solved = m.solved ~= 0, exact = m.exact ~= 0, power = m.power, energy = m.energy_j,
+  local result = {solved = m.solved ~= 0, exact = m.exact ~= 0, approximate = m.approximate ~= 0, power = m.power, energy = m.energy_j,
                   planning_time = m.planning_time_s, path_duration = m.path_duration_s,
                   path_steps = tonumber(m.path_steps), replay_ok = m.replay_ok ~= 0,
                   replay_max_error = m.replay_max_error, tree_states = tonumber(m.tree_states),

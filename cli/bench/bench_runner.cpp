@@ -45,6 +45,7 @@ namespace cli::bench
             kpmp_solution_metrics(solution, &m);
             r.ok = true;
             r.solved = m.solved;
+            r.approximate = m.approximate;
             r.exact = m.exact;
             r.replayOk = m.replay_ok;
             r.planningTime = m.planning_time_s;

@@ -20,7 +20,7 @@ namespace cli::bench
         RunSpec spec;
         bool ok = false;  ///< the library answered (an error is recorded in `error`)
         std::string error;
-        bool solved = false, exact = false, replayOk = false;
+        bool solved = false, exact = false, approximate = false, replayOk = false;
         double planningTime = 0.0, power = 0.0, energy = 0.0, pathDuration = 0.0, goalDistance = 0.0;
         std::size_t pathSteps = 0, treeStates = 0, propagations = 0;
         std::size_t propagationsMove = 0, propagationsInteraction = 0, propagationsContact = 0;

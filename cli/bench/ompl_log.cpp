@@ -80,8 +80,8 @@ namespace cli::bench
                 out << runs.size() << " runs\n";
                 for (const RunResult *r : runs)
                 {
-                    const int status = !r->ok ? kCrash : r->exact ? kExact : r->solved ? kApproximate : kTimeout;
-                    out << (r->solved && !r->exact) << "; " << r->energy << "; " << r->goalDistance << "; "
+                    const int status = !r->ok ? kCrash : r->exact ? kExact : r->approximate ? kApproximate : kTimeout;
+                    out << r->approximate << "; " << r->energy << "; " << r->goalDistance << "; "
                         << r->treeStates << "; " << mode << "; " << r->pathDuration << "; " << r->pathSteps << "; "
                         << r->power << "; " << r->propagations << "; " << r->propagationsContact << "; "
                         << r->propagationsInteraction << "; " << r->propagationsMove << "; " << r->replayOk << "; " << r->spec.seed << "; "
@@ -95,7 +95,7 @@ namespace cli::bench
     {
         std::ofstream out(path);
         out.precision(17);
-        out << "scene,planner,mode,seed,solved,exact,planning_time_s,power,energy_j,path_duration_s,path_steps,"
+        out << "scene,planner,mode,seed,solved,exact,approximate,planning_time_s,power,energy_j,path_duration_s,path_steps,"
                "replay_ok,tree_states,propagations,propagations_move,propagations_interaction,propagations_contact,"
                "error\n";
         for (const RunResult &r : results)
@@ -105,7 +105,7 @@ namespace cli::bench
                 if (c == ',' || c == '\n' || c == '"')
                     c = ' ';
             out << s.sceneNames[r.spec.scene] << "," << r.spec.planner << "," << r.spec.mode << "," << r.spec.seed
-                << "," << r.solved << "," << r.exact << "," << r.planningTime << "," << r.power << "," << r.energy
+                << "," << r.solved << "," << r.exact << "," << r.approximate << "," << r.planningTime << "," << r.power << "," << r.energy
                 << "," << r.pathDuration << "," << r.pathSteps << "," << r.replayOk << "," << r.treeStates << ","
                 << r.propagations << "," << r.propagationsMove << "," << r.propagationsInteraction << ","
                 << r.propagationsContact << "," << error << "\n";

@@ -227,8 +227,8 @@ KPMP_API void kpmp_planner_destroy(kpmp_planner *planner);
 
 typedef struct kpmp_metrics {
     size_t struct_size;        /**< set to sizeof(kpmp_metrics) before the call */
-    int solved;                /**< a path was returned (exact or approximate) */
-    int exact;                 /**< the path ends inside the goal region */
+    int solved;                /**< the path reaches the goal region (since 0.2; 0.1: any path was returned) */
+    int exact;                 /**< the path ends inside the goal region (the same as solved) */
     double goal_distance;      /**< robot's distance to the goal centre at the end, m */
     double planning_time_s;
     double power;              /**< sum over steps of |f.d| / dt (|tau.omega| per motor), W (paper, eq. power) */
@@ -243,6 +243,7 @@ typedef struct kpmp_metrics {
     size_t propagations_move;        /**< of them, steps that started in free space (C_move); 0 in plain mode */
     size_t propagations_interaction; /**< started inside an active mRegion, not touching (C_int) */
     size_t propagations_contact;     /**< started touching an object */
+    int approximate;           /**< a path was returned that ends short of the goal, goal_distance from it */
 } kpmp_metrics;
 
 KPMP_API kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);

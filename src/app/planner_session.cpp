@@ -273,10 +273,13 @@ namespace kpmp
             status == ob::PlannerStatus::INVALID_GOAL || status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
             throw Error(KPMP_E_PLANNER, st.planner + ": " + status.asString());
 
-        sol.solved = status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        // "solved" means the goal is reached; an approximate path is reported as such.
         sol.exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+        sol.solved = sol.exact;
+        sol.approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        const bool hasPath = sol.exact || sol.approximate;
         std::vector<WorldState> planned;  // the tree's states at the end of each control
-        if (sol.solved)
+        if (hasPath)
         {
             auto &path = *pdef->getSolutionPath()->as<oc::PathControl>();
             sol.pathCheckOk = path.check();
@@ -308,7 +311,7 @@ namespace kpmp
             sol.pathDuration += s.duration;
         }
         sol.goalDistance = goalDistance(ls.scene.goal, sol.states.back());
-        sol.replayOk = sol.solved && sol.pathCheckOk && worst <= kReplayTolerance &&
+        sol.replayOk = hasPath && sol.pathCheckOk && worst <= kReplayTolerance &&
                        (!sol.exact || sol.goalDistance <= ls.scene.goal.tolerance);
         return sol;
     }

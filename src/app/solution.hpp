@@ -32,7 +32,9 @@ namespace kpmp
         std::string scene, planner;
         kpmp_mode mode = KPMP_MODE_KAPPA;
         std::uint32_t seed = 0;
-        bool solved = false, exact = false;
+        bool solved = false;       ///< the path reaches the goal (the same as exact)
+        bool exact = false;
+        bool approximate = false;  ///< a path was returned that ends short of the goal (goalDistance says how far)
         double goalDistance = 0.0;
         double planningTime = 0.0;
         double power = 0.0, energy = 0.0, pathDuration = 0.0;

@@ -21,6 +21,7 @@ namespace kpmp
                     {"mode", modeName(s.mode)},
                     {"seed", s.seed},
                     {"solved", s.solved},
+                    {"approximate", s.approximate},
                     {"exact", s.exact},
                     {"goal_distance", s.goalDistance},
                     {"planning_time_s", s.planningTime},

@@ -198,7 +198,8 @@ class Solution:
         self._finalizer = weakref.finalize(self, lib.kpmp_solution_destroy, handle)
         m = Metrics(struct_size=ctypes.sizeof(Metrics))
         lib.kpmp_solution_metrics(handle, ctypes.byref(m))
-        self.solved = bool(m.solved)
+        self.solved = bool(m.solved)  # the goal is reached
+        self.approximate = bool(m.approximate)  # a path that ends short of the goal
         self.exact = bool(m.exact)
         self.goal_distance = m.goal_distance
         self.planning_time = m.planning_time_s

@@ -40,7 +40,7 @@ class Metrics(ctypes.Structure):
                 ("path_steps", ctypes.c_size_t), ("replay_ok", ctypes.c_int), ("replay_max_error", ctypes.c_double),
                 ("tree_states", ctypes.c_size_t), ("propagations", ctypes.c_size_t),
                 ("propagations_move", ctypes.c_size_t), ("propagations_interaction", ctypes.c_size_t),
-                ("propagations_contact", ctypes.c_size_t)]
+                ("propagations_contact", ctypes.c_size_t), ("approximate", ctypes.c_int)]
 
 
 class StepInfo(ctypes.Structure):
