@@ -430,6 +430,11 @@ kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *o
             m.propagations_interaction = s.propagationsInteraction;
             m.propagations_contact = s.propagationsContact;
             m.approximate = s.approximate;
+            m.power_before = s.before.power;
+            m.path_duration_before_s = s.before.pathDuration;
+            m.path_steps_before = s.before.pathSteps;
+            m.shortcut_time_s = s.shortcutTime;
+            m.shortcut_edits = s.shortcutEdits;
         });
     });
 }

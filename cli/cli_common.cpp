@@ -11,6 +11,7 @@ namespace cli
         "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain] [--seed N] [--time-limit S]\n"
         "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
         "                  [--max-propagations N] [--param KEY=VALUE]... [--threads N]\n"
+        "                  [--no-shortcut | --shortcut-budget N]\n"
         "                  [--json] [--trace] [--progress]\n"
         "  kpmp knowledge SCENE [--json]\n"
         "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain] [--runs N]\n"

@@ -100,6 +100,14 @@ namespace cli
                     return usageError("--max-propagations needs a whole number from 1 to 1000000000000");
                 def.max_propagations = static_cast<size_t>(n);
             }
+            else if (a == "--no-shortcut")
+                def.shortcut_budget = -1;
+            else if (a == "--shortcut-budget")
+            {
+                if (!(v = value("--shortcut-budget")) || !parseWhole(v, 1, 1000000000000LL, n))
+                    return usageError("--shortcut-budget needs a whole number of propagation steps");
+                def.shortcut_budget = n;
+            }
             else if (a == "--threads")
             {
                 if (!(v = value("--threads")) || !parseWhole(v, 1, 256, n))
@@ -184,6 +192,9 @@ namespace cli
                 std::printf("  path: %zu steps, %.2f s, ends %.3f m from the goal\n", m.path_steps, m.path_duration_s,
                             m.goal_distance);
                 std::printf("  power %.2f W, energy %.2f J\n", m.power, m.energy_j);
+                if (m.shortcut_edits > 0)
+                    std::printf("  shortcut: %zu edits in %.2f s, from %zu steps, %.2f s, %.2f W\n", m.shortcut_edits,
+                                m.shortcut_time_s, m.path_steps_before, m.path_duration_before_s, m.power_before);
                 std::printf("  replay %s (largest deviation %.3g), %zu tree states, %zu propagations\n",
                             m.replay_ok ? "ok" : "FAILED", m.replay_max_error, m.tree_states, m.propagations);
             }

@@ -30,6 +30,7 @@ add_library(kpmp_core STATIC
   planning/planner_table.cpp
   app/loaded_scene.cpp
   app/replay.cpp
+  app/shortcut.cpp
   app/planner_session.cpp
   report/knowledge_json.cpp
   report/solution_json.cpp

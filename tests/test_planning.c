@@ -182,6 +182,47 @@ static void test_racing_searches_report_a_reproducible_winner(void **state)
     kpmp_scene_destroy(scene);
 }
 
+static void test_shortcutting_shortens_and_replays(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_holonomic();
+    size_t shortened = 0;
+    for (uint32_t seed = 1; seed <= 3; ++seed)
+    {
+        kpmp_planner_def def;
+        kpmp_planner_def_default(&def);
+        def.planner = "kpiece";
+        def.seed = seed;
+        def.time_limit_s = 60;
+        kpmp_planner *planner = NULL;
+        kpmp_solution *cut = NULL, *raw = NULL;
+        assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+        assert_int_equal(kpmp_planner_solve(planner, &cut), KPMP_OK);
+        kpmp_planner_destroy(planner);
+        def.shortcut_budget = -1; /* off */
+        assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+        assert_int_equal(kpmp_planner_solve(planner, &raw), KPMP_OK);
+        kpmp_planner_destroy(planner);
+        const kpmp_metrics c = metrics_of(cut), r = metrics_of(raw);
+        assert_true(c.solved && c.replay_ok && r.solved && r.replay_ok); /* replayed exactly, PathControl::check() too */
+        /* The same search; the shortcut path is never longer, and says what it started from. */
+        assert_int_equal(c.path_steps_before, r.path_steps);
+        assert_memory_equal(&c.power_before, &r.power, sizeof r.power);
+        assert_true(c.path_duration_s <= r.path_duration_s);
+        assert_int_equal(r.shortcut_edits, 0);
+        assert_true(r.shortcut_time_s == 0.0);
+        if (c.shortcut_edits > 0)
+        {
+            assert_true(c.path_duration_s < r.path_duration_s);
+            ++shortened;
+        }
+        kpmp_solution_destroy(cut);
+        kpmp_solution_destroy(raw);
+    }
+    assert_true(shortened > 0);
+    kpmp_scene_destroy(scene);
+}
+
 static void test_power_follows_from_the_formula(void **state)
 {
     (void)state;
@@ -348,6 +389,7 @@ int main(void)
         cmocka_unit_test(test_same_seed_same_path_bit_for_bit),
         cmocka_unit_test(test_power_follows_from_the_formula),
         cmocka_unit_test(test_racing_searches_report_a_reproducible_winner),
+        cmocka_unit_test(test_shortcutting_shortens_and_replays),
         cmocka_unit_test(test_each_step_uses_the_range_its_location_calls_for),
         cmocka_unit_test(test_plain_mode_uses_one_range_wide_enough_for_the_heaviest),
         cmocka_unit_test(test_solution_json_has_the_documented_keys),

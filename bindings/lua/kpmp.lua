@@ -54,7 +54,7 @@ typedef struct kpmp_planner_def {
     size_t struct_size; const char *planner; kpmp_mode mode; uint32_t seed; double time_limit_s;
     int min_control_steps; int max_control_steps; double goal_bias; kpmp_progress_fn progress; void *progress_user;
     double progress_interval_s; size_t max_tree_states; int grid_cells; double selection_radius;
-    double pruning_radius; size_t max_propagations; unsigned threads;
+    double pruning_radius; size_t max_propagations; long long shortcut_budget; unsigned threads;
 } kpmp_planner_def;
 kpmp_status kpmp_planner_def_init(kpmp_planner_def *def, size_t struct_size);
 void kpmp_planner_def_default(kpmp_planner_def *def);
@@ -69,6 +69,8 @@ typedef struct kpmp_metrics {
     double energy_j; double path_duration_s; size_t path_steps; int replay_ok; double replay_max_error;
     size_t tree_states; size_t propagations;
     size_t propagations_move; size_t propagations_interaction; size_t propagations_contact; int approximate;
+    double power_before; double path_duration_before_s; size_t path_steps_before; double shortcut_time_s;
+    size_t shortcut_edits;
 } kpmp_metrics;
 kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
 const char *kpmp_solution_planner(const kpmp_solution *solution);
@@ -194,6 +196,7 @@ function M.plan(scene, options)
   def.max_tree_states = options.max_tree_states or 0
   def.max_propagations = options.max_propagations or 0
   def.threads = options.threads or 1
+  def.shortcut_budget = options.shortcut_budget or 0
   local po = ffi.new("kpmp_planner*[1]")
   local st = C.kpmp_planner_create(po, scene, def)
   if st ~= 0 then return failure(st) end

@@ -46,6 +46,9 @@ namespace cli::bench
             r.ok = true;
             r.solved = m.solved;
             r.approximate = m.approximate;
+            r.powerBefore = m.power_before;
+            r.pathDurationBefore = m.path_duration_before_s;
+            r.shortcutTime = m.shortcut_time_s;
             r.exact = m.exact;
             r.replayOk = m.replay_ok;
             r.planningTime = m.planning_time_s;

@@ -24,6 +24,7 @@ namespace cli::bench
         double planningTime = 0.0, power = 0.0, energy = 0.0, pathDuration = 0.0, goalDistance = 0.0;
         std::size_t pathSteps = 0, treeStates = 0, propagations = 0;
         std::size_t propagationsMove = 0, propagationsInteraction = 0, propagationsContact = 0;
+        double powerBefore = 0.0, pathDurationBefore = 0.0, shortcutTime = 0.0;  ///< before shortcutting
         std::vector<double> stepPower;  ///< power of each step along the path, W
         double stepDuration = 0.0;
     };

@@ -97,7 +97,7 @@ namespace cli::bench
         out.precision(17);
         out << "scene,planner,mode,seed,solved,exact,approximate,planning_time_s,power,energy_j,path_duration_s,path_steps,"
                "replay_ok,tree_states,propagations,propagations_move,propagations_interaction,propagations_contact,"
-               "error\n";
+               "power_before,path_duration_before_s,shortcut_time_s,error\n";
         for (const RunResult &r : results)
         {
             std::string error = r.error;
@@ -108,7 +108,8 @@ namespace cli::bench
                 << "," << r.solved << "," << r.exact << "," << r.approximate << "," << r.planningTime << "," << r.power << "," << r.energy
                 << "," << r.pathDuration << "," << r.pathSteps << "," << r.replayOk << "," << r.treeStates << ","
                 << r.propagations << "," << r.propagationsMove << "," << r.propagationsInteraction << ","
-                << r.propagationsContact << "," << error << "\n";
+                << r.propagationsContact << "," << r.powerBefore << "," << r.pathDurationBefore << ","
+                << r.shortcutTime << "," << error << "\n";
         }
     }
 }  // namespace cli::bench

@@ -186,6 +186,9 @@ typedef struct kpmp_planner_def {
     /* since 0.2 */
     size_t max_propagations;   /**< work budget: stop after this many propagation steps; 0: no limit.
                                     A solve ended by it gives the same result on any machine. */
+    long long shortcut_budget; /**< shortcutting of an exact path by re-simulation (kpmp_metrics tells the
+                                    figures before and after): at most this many re-simulated propagation
+                                    steps; 0: as many as the search propagated; < 0: off */
     unsigned threads;          /**< searches racing on the query, each on a thread of its own with a
                                     derived seed; the first exact solution wins and the others stop.
                                     kpmp_solution_seed() tells the winning seed: planning it alone
@@ -244,6 +247,11 @@ typedef struct kpmp_metrics {
     size_t propagations_interaction; /**< started inside an active mRegion, not touching (C_int) */
     size_t propagations_contact;     /**< started touching an object */
     int approximate;           /**< a path was returned that ends short of the goal, goal_distance from it */
+    double power_before;       /**< power of the path as the planner found it, before shortcutting, W */
+    double path_duration_before_s; /**< its duration, s */
+    size_t path_steps_before;  /**< its propagation steps */
+    double shortcut_time_s;    /**< time spent shortcutting, s (0 when off) */
+    size_t shortcut_edits;     /**< edits kept */
 } kpmp_metrics;
 
 KPMP_API kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);

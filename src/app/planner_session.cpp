@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "planning/goal.hpp"
 #include "app/replay.hpp"
+#include "app/shortcut.hpp"
 #include "planning/validity_checker.hpp"
 #include "scene/scene_parser.hpp"
 
@@ -69,6 +70,7 @@ namespace kpmp
         if (def.threads > 256)
             throw Error(KPMP_E_INVALID_ARGUMENT, "threads: at most 256");
         s.threads = def.threads > 0 ? def.threads : 1;
+        s.shortcutBudget = def.shortcut_budget;
         // The scene's parameters, then the ones the definition's 0.1 fields set
         // (kpmp_planner_set_param sets any parameter after creation).
         s.parameters = d.parameters;
@@ -108,6 +110,31 @@ namespace kpmp
       : scene_(std::move(scene)), settings_(std::move(settings))
     {
     }
+
+    namespace
+    {
+        /// OMPL's own check of a path given as replayed states and controls:
+        /// it re-propagates every control and compares with the states.
+        bool checkPath(const Problem &problem, const Replay &r, const std::vector<Segment> &segments)
+        {
+            const oc::SpaceInformationPtr &si = problem.si();
+            oc::PathControl path(si);
+            ob::State *s = si->allocState();
+            problem.space().write(r.states.front(), s);
+            path.append(s);
+            for (std::size_t i = 0; i < segments.size(); ++i)
+            {
+                oc::Control *c = si->allocControl();
+                double *u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+                std::copy(segments[i].control.begin(), segments[i].control.end(), u);
+                problem.space().write(r.states[r.segmentEnds[i]], s);
+                path.append(s, c, segments[i].steps * si->getPropagationStepSize());
+                si->freeControl(c);
+            }
+            si->freeState(s);
+            return path.check();
+        }
+    }  // namespace
 
     std::uint32_t raceSeed(std::uint32_t seed, unsigned k)
     {
@@ -302,14 +329,38 @@ namespace kpmp
         for (std::size_t i = 0; i < planned.size(); ++i)
             worst = std::max(worst, stateDeviation(planned[i], r.states[r.segmentEnds[i]]));
         sol.replayMaxError = worst;
+        const auto totals = [](const std::vector<StepRecord> &steps, double &power, double &energy, double &duration) {
+            power = energy = duration = 0.0;
+            for (const StepRecord &s : steps)
+            {
+                power += s.power;
+                energy += std::fabs(s.work);
+                duration += s.duration;
+            }
+        };
+        totals(r.steps, sol.power, sol.energy, sol.pathDuration);
+        sol.before = {sol.power, sol.energy, sol.pathDuration, r.steps.size()};
+        // Shortcutting by re-simulation, within a budget of re-simulated steps
+        // (by default as many as the search propagated: it costs about as much again at most).
+        if (sol.exact && st.shortcutBudget >= 0 && worst <= kReplayTolerance)
+        {
+            const auto s0 = clock::now();
+            const std::size_t budget =
+                st.shortcutBudget > 0 ? static_cast<std::size_t>(st.shortcutBudget) : sol.propagations;
+            ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget);
+            sol.shortcutEdits = cut.accepted;
+            sol.shortcutSteps = cut.steps;
+            if (cut.accepted > 0)
+            {
+                sol.segments = std::move(cut.segments);
+                r = replayPath(ls, st.mode, sol.segments);
+                totals(r.steps, sol.power, sol.energy, sol.pathDuration);
+                sol.pathCheckOk = checkPath(problem, r, sol.segments);
+            }
+            sol.shortcutTime = std::chrono::duration<double>(clock::now() - s0).count();
+        }
         sol.states = std::move(r.states);
         sol.steps = std::move(r.steps);
-        for (const StepRecord &s : sol.steps)
-        {
-            sol.power += s.power;
-            sol.energy += std::fabs(s.work);
-            sol.pathDuration += s.duration;
-        }
         sol.goalDistance = goalDistance(ls.scene.goal, sol.states.back());
         sol.replayOk = hasPath && sol.pathCheckOk && worst <= kReplayTolerance &&
                        (!sol.exact || sol.goalDistance <= ls.scene.goal.tolerance);

@@ -27,6 +27,7 @@ namespace kpmp
         std::size_t maxPropagations = 0;  ///< the work budget; 0: no limit
         ParameterValues parameters;       ///< the planner's parameters (planner table keys)
         unsigned threads = 1;             ///< searches racing on the query (derived seeds)
+        long long shortcutBudget = 0;     ///< re-simulated steps for shortcutting; 0: the search's propagations; < 0: off
     };
 
     /// The seed of racing search `k` of a solve with `seed` (k = 0: the seed itself).

@@ -43,6 +43,14 @@ namespace kpmp
         std::size_t treeStates = 0, propagations = 0;
         /// Propagation steps while planning by where they started: free space, near an mRegion, in contact.
         std::size_t propagationsMove = 0, propagationsInteraction = 0, propagationsContact = 0;
+        /// The path's figures as the planner found it, before shortcutting.
+        struct Figures
+        {
+            double power = 0.0, energy = 0.0, pathDuration = 0.0;
+            std::size_t pathSteps = 0;
+        } before;
+        std::size_t shortcutEdits = 0, shortcutSteps = 0;  ///< edits kept, propagation steps re-simulated
+        double shortcutTime = 0.0;                         ///< s spent shortcutting
         std::vector<Segment> segments;
         std::vector<WorldState> states;  ///< steps.size() + 1 states
         std::vector<StepRecord> steps;

@@ -124,7 +124,7 @@ class Planner:
 
     def __init__(self, scene, planner=None, mode="scene", seed=0, time_limit=0.0, min_control_steps=0,
                  max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5, max_tree_states=0,
-                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0, max_propagations=0, params=None, threads=1):
+                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0, max_propagations=0, params=None, threads=1, shortcut_budget=0):
         if mode not in _MODES:
             raise InvalidArgumentError(f"mode: {mode!r} is not one of kappa, plain, scene")
         d = PlannerDef()
@@ -140,6 +140,7 @@ class Planner:
         d.max_tree_states = max_tree_states
         d.max_propagations = max_propagations  # the work budget: the same result on any machine
         d.threads = threads  # searches racing on the query; Solution.seed tells the winner
+        d.shortcut_budget = shortcut_budget  # re-simulated steps for shortcutting; 0: default; < 0: off
         d.grid_cells = grid_cells
         d.selection_radius = selection_radius
         d.pruning_radius = pruning_radius
@@ -200,6 +201,10 @@ class Solution:
         lib.kpmp_solution_metrics(handle, ctypes.byref(m))
         self.solved = bool(m.solved)  # the goal is reached
         self.approximate = bool(m.approximate)  # a path that ends short of the goal
+        self.before_shortcut = {"power": m.power_before, "path_duration": m.path_duration_before_s,
+                                "path_steps": m.path_steps_before}
+        self.shortcut_time = m.shortcut_time_s
+        self.shortcut_edits = m.shortcut_edits
         self.exact = bool(m.exact)
         self.goal_distance = m.goal_distance
         self.planning_time = m.planning_time_s

@@ -30,7 +30,7 @@ class PlannerDef(ctypes.Structure):
                 ("progress_interval_s", ctypes.c_double), ("max_tree_states", ctypes.c_size_t),
                 ("grid_cells", ctypes.c_int), ("selection_radius", ctypes.c_double),
                 ("pruning_radius", ctypes.c_double), ("max_propagations", ctypes.c_size_t),
-                ("threads", ctypes.c_uint)]
+                ("shortcut_budget", ctypes.c_longlong), ("threads", ctypes.c_uint)]
 
 
 class Metrics(ctypes.Structure):
@@ -40,7 +40,10 @@ class Metrics(ctypes.Structure):
                 ("path_steps", ctypes.c_size_t), ("replay_ok", ctypes.c_int), ("replay_max_error", ctypes.c_double),
                 ("tree_states", ctypes.c_size_t), ("propagations", ctypes.c_size_t),
                 ("propagations_move", ctypes.c_size_t), ("propagations_interaction", ctypes.c_size_t),
-                ("propagations_contact", ctypes.c_size_t), ("approximate", ctypes.c_int)]
+                ("propagations_contact", ctypes.c_size_t), ("approximate", ctypes.c_int),
+                ("power_before", ctypes.c_double), ("path_duration_before_s", ctypes.c_double),
+                ("path_steps_before", ctypes.c_size_t), ("shortcut_time_s", ctypes.c_double),
+                ("shortcut_edits", ctypes.c_size_t)]
 
 
 class StepInfo(ctypes.Structure):

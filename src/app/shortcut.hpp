@@ -1,0 +1,29 @@
+#pragma once
+// Path shortcutting by re-simulation. OMPL cannot shorten control paths, but
+// kpmp's propagation is exact, so any edit of a path can be re-simulated from
+// the start and checked: an edit is kept when every state stays valid, the
+// goal is still reached (the path ends at the first state inside the goal)
+// and the path's duration falls. Edits, latest segment first, in passes until
+// one changes nothing: drop a segment, halve its duration, merge it into its
+// predecessor's control. The work is bounded by a count of re-simulated
+// propagation steps, not by time, so the result is the same on any machine.
+#include <cstddef>
+#include <vector>
+
+#include "app/loaded_scene.hpp"
+#include "app/solution.hpp"
+
+namespace kpmp
+{
+    struct ShortcutResult
+    {
+        std::vector<Segment> segments;  ///< the shortened path's controls
+        std::size_t accepted = 0;       ///< edits kept
+        std::size_t tried = 0;          ///< edits re-simulated
+        std::size_t steps = 0;          ///< propagation steps re-simulated
+    };
+
+    /// Shortens `segments` (an exact path of `mode` on `scene`) within `budget` re-simulated steps.
+    ShortcutResult shortcutPath(const LoadedScene &scene, kpmp_mode mode, const std::vector<Segment> &segments,
+                                std::size_t budget);
+}  // namespace kpmp
