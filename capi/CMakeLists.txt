@@ -14,5 +14,6 @@ set_target_properties(kpmp PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kpmp.map)
 install(TARGETS kpmp EXPORT kpmpTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/include/kpmp/kpmp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kpmp)
+install(FILES ${PROJECT_SOURCE_DIR}/include/kpmp/kpmp.h ${PROJECT_SOURCE_DIR}/include/kpmp/kpmp.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kpmp)
 install(EXPORT kpmpTargets NAMESPACE kpmp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kpmp)

@@ -1,0 +1,63 @@
+// The C++ header (include/kpmp/kpmp.hpp) alone: a program built against the
+// shared library with nothing but that header plans a bundled scene.
+#include <string>
+
+#include "kpmp/kpmp.hpp"
+
+#include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
+
+namespace
+{
+    void test_plans_a_bundled_scene(void **)
+    {
+        const kpmp::Scene scene = kpmp::Scene::load(KPMP_SOURCE_DIR "/scenes/holonomic-push.json");
+        assert_string_equal(scene.name().c_str(), "holonomic-push");
+        assert_int_equal(scene.objectCount(), 2);
+        kpmp::Planner planner(scene, "kpiece", KPMP_MODE_KAPPA, 1);
+        planner.definition().time_limit_s = 60;
+        const kpmp::Solution s = planner.solve();
+        assert_true(s.solved() && s.metrics().replay_ok);
+        const std::vector<kpmp::Pose> path = s.robotPoses();
+        assert_int_equal(path.size(), s.metrics().path_steps + 1);
+        assert_true(path.back().x > 8.0);  // at the goal, (8.5, 3) within 0.3 m
+        assert_int_equal(s.objectPoses(0).size(), path.size());
+        assert_true(s.json().find("\"path\"") != std::string::npos);
+        assert_int_equal(s.seed(), 1);
+    }
+
+    void test_errors_carry_status_and_message(void **)
+    {
+        try
+        {
+            kpmp::Scene::load("/no/such/scene.json");
+            fail();
+        }
+        catch (const kpmp::Error &e)
+        {
+            assert_int_equal(e.status(), KPMP_E_IO);
+            assert_true(std::string(e.what()).find("/no/such/scene.json") != std::string::npos);
+        }
+        const kpmp::Scene scene = kpmp::Scene::load(KPMP_SOURCE_DIR "/scenes/holonomic-push.json");
+        kpmp::Planner planner(scene, "rrt");
+        planner.param("grid_cells", 8);  // SyCLoP's, not RRT's
+        try
+        {
+            planner.solve();
+            fail();
+        }
+        catch (const kpmp::Error &e)
+        {
+            assert_int_equal(e.status(), KPMP_E_INVALID_ARGUMENT);
+            assert_true(std::string(e.what()).find("grid_cells") != std::string::npos);
+        }
+    }
+}  // namespace
+
+int main()
+{
+    const CMUnitTest tests[] = {
+        cmocka_unit_test(test_plans_a_bundled_scene),
+        cmocka_unit_test(test_errors_carry_status_and_message),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
