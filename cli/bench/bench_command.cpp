@@ -1,5 +1,6 @@
 // kpmp bench: every combination of scenes, planners, modes and seeds, run in
 // parallel, written as OMPL benchmark logs, a CSV, a summary and SVG charts.
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "bench_runner.hpp"
 #include "cli_common.hpp"
 #include "reports.hpp"
+#include "run_store.hpp"
 
 namespace cli
 {
@@ -32,6 +34,74 @@ namespace cli
             for (char c : name)
                 out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
             return out.empty() ? "scene" : out;
+        }
+    }  // namespace
+
+    namespace
+    {
+        /// Every report of a campaign (or a shard, or merged shards) into s.out.
+        int writeReports(const bench::Settings &s, const std::vector<bench::RunResult> &results, double total)
+        {
+            int failures = 0;
+            for (const bench::RunResult &r : results)
+                if (!r.ok)
+                {
+                    ++failures;
+                    std::fprintf(stderr, "kpmp bench: %s %s seed %u: %s\n",
+                                 bench::label(r.spec.mode, r.spec.planner).c_str(), s.sceneNames[r.spec.scene].c_str(),
+                                 r.spec.seed, r.error.c_str());
+                }
+            std::error_code ec;
+            std::filesystem::create_directories(s.out, ec);
+            const std::string dir = s.out + "/";
+            bench::writeCsv(dir + "runs.csv", s, results);
+            bench::writeRuns(dir + "runs.json", s, results, total);
+            for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
+            {
+                const std::string stem = dir + fileStem(s.sceneNames[sc]);
+                bench::writeOmplLog(stem + ".log", sc, s, results, total);
+                bench::writeBarChart(stem + "-power.svg", "Average power of solved runs", "power (W)", s, results, sc,
+                                     bench::meanPowerOfSolved);
+                bench::writeBarChart(stem + "-time.svg", "Median planning time", "time (s)", s, results, sc,
+                                     bench::medianTime);
+                bench::writeBarChart(stem + "-success.svg", "Success rate (solved and replayed)", "runs (%)", s,
+                                     results, sc, bench::successRate);
+                bench::writePowerAlongPathChart(stem + "-power-along-path.svg", s, results, sc);
+            }
+            const std::string table = bench::summaryTable(s, results);
+            std::ofstream(dir + "summary.md") << table;
+            std::printf("%s", table.c_str());
+            std::printf("%zu runs in %.1f s on %d threads%s; results in %s\n", results.size(), total, s.threads,
+                        s.shards > 1 ? (", shard " + std::to_string(s.shard) + "/" + std::to_string(s.shards)).c_str()
+                                     : "",
+                        s.out.c_str());
+            return failures;
+        }
+
+        /// --merge: the shards' runs.json joined, in campaign order, into one set of reports.
+        int mergeShards(bench::Settings s)
+        {
+            std::vector<bench::RunResult> results;
+            double seconds = 0.0;
+            bench::Settings merged;
+            for (const std::string &dir : s.merge)
+            {
+                std::string error;
+                if (!bench::readRuns(dir + "/runs.json", merged, results, seconds, error))
+                    return usageError("--merge: " + error);
+            }
+            std::sort(results.begin(), results.end(),
+                      [](const bench::RunResult &a, const bench::RunResult &b) { return a.index < b.index; });
+            for (std::size_t k = 1; k < results.size(); ++k)
+                if (results[k].index == results[k - 1].index)
+                    return usageError("--merge: run " + std::to_string(results[k].index) + " is in two shards");
+            const std::size_t expected = merged.sceneNames.size() * merged.modes.size() * merged.planners.size() *
+                                         static_cast<std::size_t>(merged.runs);
+            if (results.size() != expected)
+                std::fprintf(stderr, "kpmp bench: --merge: %zu of the campaign's %zu runs\n", results.size(), expected);
+            merged.out = s.out;
+            merged.threads = s.threads;
+            return writeReports(merged, results, seconds) ? kExitBadInput : 0;
         }
     }  // namespace
 
@@ -71,15 +141,35 @@ namespace cli
                 s.searchThreads = static_cast<unsigned>(n), ++i;
             else if (a == "--out" && hasValue)
                 s.out = args[++i];
+            else if (a == "--shard" && hasValue)
+            {
+                const std::string v = args[++i];
+                const std::size_t slash = v.find('/');
+                long long k = 0, of = 0;
+                if (slash == std::string::npos || !parseWhole(v.substr(0, slash).c_str(), 1, 100000, k) ||
+                    !parseWhole(v.substr(slash + 1).c_str(), 1, 100000, of) || k > of)
+                    return usageError("--shard needs K/N with 1 <= K <= N");
+                s.shard = static_cast<std::size_t>(k);
+                s.shards = static_cast<std::size_t>(of);
+            }
+            else if (a == "--merge")
+            {
+                while (i + 1 < args.size() && !(args[i + 1].size() > 1 && args[i + 1][0] == '-'))
+                    s.merge.push_back(args[++i]);
+                if (s.merge.empty())
+                    return usageError("--merge needs the folders of the shards to join");
+            }
             else if (!a.empty() && a[0] == '-')
                 return usageError("bench: bad or incomplete option " + a);
             else
                 s.scenePaths.push_back(a);
         }
-        if (s.scenePaths.empty())
-            return usageError("bench needs at least one SCENE");
         if (s.out.empty())
             return usageError("bench needs --out DIR");
+        if (!s.merge.empty())
+            return mergeShards(s);
+        if (s.scenePaths.empty())
+            return usageError("bench needs at least one SCENE");
         for (const std::string &m : s.modes)
             if (m != "kappa" && m != "plain")
                 return usageError("--modes: \"" + m + "\" is not kappa or plain");
@@ -130,42 +220,23 @@ namespace cli
         }
 
         std::vector<bench::RunSpec> specs;
+        std::vector<std::size_t> indices;  // each spec's place in the whole campaign
+        std::size_t index = 0;
         for (std::size_t sc = 0; sc < scenes.size(); ++sc)
             for (const std::string &mode : s.modes)
                 for (const std::string &planner : s.planners)
-                    for (int r = 0; r < s.runs; ++r)
-                        specs.push_back({sc, planner, mode, s.seed + static_cast<std::uint32_t>(r)});
+                    for (int r = 0; r < s.runs; ++r, ++index)
+                        if (s.shards <= 1 || index % s.shards == s.shard - 1)
+                        {
+                            specs.push_back({sc, planner, mode, s.seed + static_cast<std::uint32_t>(r)});
+                            indices.push_back(index);
+                        }
         const auto t0 = std::chrono::steady_clock::now();
-        const std::vector<bench::RunResult> results = bench::runAll(specs, scenes, s);
+        std::vector<bench::RunResult> results = bench::runAll(specs, scenes, s);
         const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-        int failures = 0;
-        for (const bench::RunResult &r : results)
-            if (!r.ok)
-            {
-                ++failures;
-                std::fprintf(stderr, "kpmp bench: %s %s seed %u: %s\n", bench::label(r.spec.mode, r.spec.planner).c_str(),
-                             s.sceneNames[r.spec.scene].c_str(), r.spec.seed, r.error.c_str());
-            }
-        const std::string dir = s.out + "/";
-        bench::writeCsv(dir + "runs.csv", s, results);
-        for (std::size_t sc = 0; sc < scenes.size(); ++sc)
-        {
-            const std::string stem = dir + fileStem(s.sceneNames[sc]);
-            bench::writeOmplLog(stem + ".log", sc, s, results, total);
-            bench::writeBarChart(stem + "-power.svg", "Average power of solved runs", "power (W)", s, results, sc,
-                                 bench::meanPowerOfSolved);
-            bench::writeBarChart(stem + "-time.svg", "Median planning time", "time (s)", s, results, sc,
-                                 bench::medianTime);
-            bench::writeBarChart(stem + "-success.svg", "Success rate (solved and replayed)", "runs (%)", s, results,
-                                 sc, bench::successRate);
-            bench::writePowerAlongPathChart(stem + "-power-along-path.svg", s, results, sc);
-        }
-        const std::string table = bench::summaryTable(s, results);
-        std::ofstream(dir + "summary.md") << table;
-        std::printf("%s", table.c_str());
-        std::printf("%zu runs in %.1f s on %d threads; results in %s\n", results.size(), total, s.threads,
-                    s.out.c_str());
+        for (std::size_t k = 0; k < results.size(); ++k)
+            results[k].index = indices[k];
+        const int failures = writeReports(s, results, total);
         release();
         return failures ? kExitBadInput : 0;
     }

@@ -17,6 +17,7 @@ namespace cli::bench
 
     struct RunResult
     {
+        std::size_t index = 0;  ///< the run's place in the whole campaign (shards keep it)
         RunSpec spec;
         bool ok = false;  ///< the library answered (an error is recorded in `error`)
         std::string error;
@@ -40,6 +41,8 @@ namespace cli::bench
         int threads = 1;
         unsigned searchThreads = 1;  ///< searches racing within each run
         std::string out;
+        std::size_t shard = 0, shards = 1;  ///< run the shard-th (1-based) of `shards` disjoint slices
+        std::vector<std::string> merge;     ///< --merge: shard folders to join
     };
 
     /// The configuration label used in logs, tables and charts: "kappa-kpiece".

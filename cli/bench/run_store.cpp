@@ -1,0 +1,128 @@
+// runs.json: every run of a campaign (or of one shard of it) with the
+// campaign's settings, so shards run on other machines can be merged into one
+// set of reports (kpmp bench --merge).
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "run_store.hpp"
+
+namespace cli::bench
+{
+    using nlohmann::json;
+
+    namespace
+    {
+        json settingsJson(const Settings &s)
+        {
+            return {{"scenes", s.sceneNames}, {"scene_paths", s.scenePaths}, {"planners", s.planners},
+                    {"modes", s.modes},       {"runs", s.runs},               {"time_limit", s.timeLimit},
+                    {"seed", s.seed},         {"max_propagations", s.maxPropagations}};
+        }
+    }  // namespace
+
+    void writeRuns(const std::string &path, const Settings &s, const std::vector<RunResult> &results, double seconds)
+    {
+        json runs = json::array();
+        for (const RunResult &r : results)
+            runs.push_back({{"index", r.index},
+                            {"scene", r.spec.scene},
+                            {"planner", r.spec.planner},
+                            {"mode", r.spec.mode},
+                            {"seed", r.spec.seed},
+                            {"ok", r.ok},
+                            {"error", r.error},
+                            {"solved", r.solved},
+                            {"exact", r.exact},
+                            {"approximate", r.approximate},
+                            {"replay_ok", r.replayOk},
+                            {"planning_time_s", r.planningTime},
+                            {"power", r.power},
+                            {"energy_j", r.energy},
+                            {"path_duration_s", r.pathDuration},
+                            {"goal_distance", r.goalDistance},
+                            {"path_steps", r.pathSteps},
+                            {"tree_states", r.treeStates},
+                            {"propagations", r.propagations},
+                            {"propagations_move", r.propagationsMove},
+                            {"propagations_interaction", r.propagationsInteraction},
+                            {"propagations_contact", r.propagationsContact},
+                            {"power_before", r.powerBefore},
+                            {"path_duration_before_s", r.pathDurationBefore},
+                            {"shortcut_time_s", r.shortcutTime},
+                            {"step_power", r.stepPower},
+                            {"step_duration_s", r.stepDuration}});
+        std::ofstream(path) << json{{"settings", settingsJson(s)}, {"seconds", seconds}, {"runs", runs}}.dump(1);
+    }
+
+    bool readRuns(const std::string &path, Settings &s, std::vector<RunResult> &results, double &seconds,
+                  std::string &error)
+    {
+        std::ifstream in(path);
+        const json doc = json::parse(in, nullptr, false);
+        if (!in || doc.is_discarded() || !doc.contains("settings") || !doc.contains("runs"))
+        {
+            error = path + ": not the runs.json of a kpmp bench run";
+            return false;
+        }
+        try
+        {
+            const json &g = doc["settings"];
+            Settings read = s;
+            read.sceneNames = g.at("scenes").get<std::vector<std::string>>();
+            read.scenePaths = g.at("scene_paths").get<std::vector<std::string>>();
+            read.planners = g.at("planners").get<std::vector<std::string>>();
+            read.modes = g.at("modes").get<std::vector<std::string>>();
+            read.runs = g.at("runs").get<int>();
+            read.timeLimit = g.at("time_limit").get<double>();
+            read.seed = g.at("seed").get<std::uint32_t>();
+            read.maxPropagations = g.at("max_propagations").get<std::size_t>();
+            if (!s.sceneNames.empty() &&
+                (read.sceneNames != s.sceneNames || read.planners != s.planners || read.modes != s.modes ||
+                 read.runs != s.runs || read.seed != s.seed || read.timeLimit != s.timeLimit ||
+                 read.maxPropagations != s.maxPropagations))
+            {
+                error = path + ": a shard of another campaign (scenes, planners, modes, runs, seed or limits differ)";
+                return false;
+            }
+            s = read;
+            seconds += doc.value("seconds", 0.0);
+            for (const json &j : doc["runs"])
+            {
+                RunResult r;
+                r.index = j.at("index").get<std::size_t>();
+                r.spec = {j.at("scene").get<std::size_t>(), j.at("planner").get<std::string>(),
+                          j.at("mode").get<std::string>(), j.at("seed").get<std::uint32_t>()};
+                r.ok = j.at("ok");
+                r.error = j.at("error");
+                r.solved = j.at("solved");
+                r.exact = j.at("exact");
+                r.approximate = j.at("approximate");
+                r.replayOk = j.at("replay_ok");
+                r.planningTime = j.at("planning_time_s");
+                r.power = j.at("power");
+                r.energy = j.at("energy_j");
+                r.pathDuration = j.at("path_duration_s");
+                r.goalDistance = j.at("goal_distance");
+                r.pathSteps = j.at("path_steps");
+                r.treeStates = j.at("tree_states");
+                r.propagations = j.at("propagations");
+                r.propagationsMove = j.at("propagations_move");
+                r.propagationsInteraction = j.at("propagations_interaction");
+                r.propagationsContact = j.at("propagations_contact");
+                r.powerBefore = j.at("power_before");
+                r.pathDurationBefore = j.at("path_duration_before_s");
+                r.shortcutTime = j.at("shortcut_time_s");
+                r.stepPower = j.at("step_power").get<std::vector<double>>();
+                r.stepDuration = j.at("step_duration_s");
+                results.push_back(std::move(r));
+            }
+        }
+        catch (const json::exception &e)
+        {
+            error = path + ": " + e.what();
+            return false;
+        }
+        return true;
+    }
+}  // namespace cli::bench
