@@ -5,6 +5,10 @@ if(Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python/tests -v)
   set_tests_properties(python_binding PROPERTIES ENVIRONMENT
     "KPMP_LIBRARY=$<TARGET_FILE:kpmp>;PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/python")
+  add_test(NAME python_package
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DLIBRARY=$<TARGET_FILE:kpmp> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/python-package
+                   -P ${PROJECT_SOURCE_DIR}/tests/check_python_package.cmake)
   add_test(NAME python_example
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/examples/plan.py
                    ${PROJECT_SOURCE_DIR}/scenes/holonomic-push.json)

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libbox2d-dev libompl-dev libeigen3-dev
   libcmocka-dev nlohmann-json3-dev libserd-dev libode-dev libbenchmark-dev
-  python3 luajit ompl-demos
+  python3 python3-venv luajit ompl-demos
 )
 
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi

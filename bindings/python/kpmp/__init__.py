@@ -6,12 +6,17 @@
     solution = planner.solve(time_limit=30)
     print(solution.exact, solution.power, solution.replay_ok)
 
-Standard library only. Handles are released by weakref.finalize; a child
+Standard library only (NumPy, when installed, makes poses arrays). Handles are released by weakref.finalize; a child
 keeps its parent alive (a planner its scene), so any destruction order is safe.
 """
 import ctypes
 import json
 import weakref
+
+try:  # optional: poses as arrays
+    import numpy as _np
+except ImportError:
+    _np = None
 from dataclasses import dataclass
 
 from ._native import ObjectInfo, PlannerDef, Metrics, Pose, StepInfo, PROGRESS_FN, lib
@@ -222,21 +227,23 @@ class Solution:
         self.mode = _MODE_NAMES.get(lib.kpmp_solution_mode(handle), "?")
         self.seed = lib.kpmp_solution_seed(handle)
 
-    def robot_poses(self):
-        """(x, y, theta) of the robot at each of the path_steps + 1 states."""
-        out, p = [], Pose()
-        for i in range(self.path_steps + 1):
-            lib.kpmp_solution_robot_pose(self._handle, i, ctypes.byref(p))
-            out.append((p.x, p.y, p.theta))
-        return out
+    def _poses(self, fetch):
+        n = self.path_steps + 1
+        buffer = (Pose * n)()
+        for i in range(n):
+            fetch(i, ctypes.byref(buffer[i]))
+        if _np is not None:  # one copy of the whole buffer
+            return _np.frombuffer(buffer, dtype=_np.float64).reshape(n, 3).copy()
+        return [(p.x, p.y, p.theta) for p in buffer]
 
-    def object_poses(self, index):
-        """(x, y, theta) of movable object `index` at each state."""
-        out, p = [], Pose()
-        for i in range(self.path_steps + 1):
-            lib.kpmp_solution_object_pose(self._handle, i, index, ctypes.byref(p))
-            out.append((p.x, p.y, p.theta))
-        return out
+    def robot_poses(self):
+        """(x, y, theta) of the robot at each of the path_steps + 1 states: an (n, 3) NumPy
+        array when NumPy is installed, else a list of tuples."""
+        return self._poses(lambda i, out: lib.kpmp_solution_robot_pose(self._handle, i, out))
+
+    def object_poses(self, index: int):
+        """(x, y, theta) of movable object `index` at each state (NumPy array or list, as robot_poses)."""
+        return self._poses(lambda i, out: lib.kpmp_solution_object_pose(self._handle, i, index, out))
 
     def steps(self):
         """Per propagation step: force, duration, control range, location class, contact, power."""
