@@ -8,6 +8,7 @@ packages=(
   libbox2d-dev libompl-dev libeigen3-dev
   libcmocka-dev nlohmann-json3-dev libserd-dev libode-dev libbenchmark-dev
   python3 python3-venv luajit ompl-demos
+  love lua-cjson xvfb xauth libgl1-mesa-dri
 )
 
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi

@@ -18,4 +18,4 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export TSAN_OPTIONS="halt_on_error=1:suppressions=$PWD/tests/tsan.supp"
 # Left out: the bindings (they would load an instrumented library into an
 # uninstrumented interpreter) and the install check (its example is not instrumented).
-ctest --test-dir "$build" --output-on-failure -E "python_|lua_|install_and_use" "${tests[@]}"
+ctest --test-dir "$build" --output-on-failure -E "python_|lua_|love_|install_and_use|example_cpp" "${tests[@]}"

@@ -91,3 +91,13 @@ if(Python3_FOUND)
                    -DPYTHON=${Python3_EXECUTABLE} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render-check
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render.cmake)
 endif()
+
+# The LÖVE demo (examples/love), headless, where LÖVE and Xvfb are installed.
+find_program(LOVE_EXECUTABLE love)
+find_program(XVFB_RUN xvfb-run)
+if(LOVE_EXECUTABLE AND XVFB_RUN)
+  add_test(NAME love_demo
+           COMMAND ${CMAKE_COMMAND} -DLOVE=${LOVE_EXECUTABLE} -DXVFB_RUN=${XVFB_RUN} -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DSHOT=${CMAKE_CURRENT_BINARY_DIR}/love-demo.png -P ${CMAKE_CURRENT_SOURCE_DIR}/check_love.cmake)
+  set_tests_properties(love_demo PROPERTIES ENVIRONMENT "KPMP_LIBRARY=$<TARGET_FILE:kpmp>")
+endif()

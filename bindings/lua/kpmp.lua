@@ -163,6 +163,28 @@ function M.objects(scene)
   return list
 end
 
+local function take_string(out)
+  local text = ffi.string(out[0])
+  C.kpmp_string_free(out[0])
+  return text
+end
+
+--- The scene's geometry (outlines, start poses, goal) as a JSON string.
+function M.geometry_json(scene)
+  local out = ffi.new("char*[1]")
+  local st = C.kpmp_scene_geometry_json(scene, out)
+  if st ~= 0 then return failure(st) end
+  return take_string(out)
+end
+
+--- The manipulation knowledge (classes, mRegions, kappa at the start) as a JSON string.
+function M.knowledge_json(scene)
+  local out = ffi.new("char*[1]")
+  local st = C.kpmp_scene_knowledge_json(scene, out)
+  if st ~= 0 then return failure(st) end
+  return take_string(out)
+end
+
 --- Every planner and its parameters, as the library's JSON document.
 function M.planners_json()
   local out = ffi.new("char*[1]")
@@ -174,7 +196,8 @@ function M.planners_json()
 end
 
 --- Plans on `scene`. options: planner, mode ("kappa"|"plain"), seed, time_limit,
---- min_control_steps, max_control_steps, goal_bias, max_tree_states, max_propagations
+--- min_control_steps, max_control_steps, goal_bias, max_tree_states, max_propagations,
+--- progress (function(elapsed, propagations, tree_states), true to stop), progress_interval
 --- (the work budget: a solve it ends is the same on any machine), threads (searches racing on
 --- the query; the result's seed is the winner's), params (a table of planner
 --- parameters by key: see M.planners_json()). Returns a plain Lua table
@@ -197,6 +220,15 @@ function M.plan(scene, options)
   def.max_propagations = options.max_propagations or 0
   def.threads = options.threads or 1
   def.shortcut_budget = options.shortcut_budget or 0
+  -- progress(elapsed_s, propagations, tree_states) -> true to stop; called on this thread.
+  local callback
+  if options.progress then
+    callback = ffi.cast("kpmp_progress_fn", function(_, elapsed, propagations, states)
+      return options.progress(elapsed, tonumber(propagations), tonumber(states)) and 1 or 0
+    end)
+    def.progress = callback
+    def.progress_interval_s = options.progress_interval or 0.1
+  end
   local po = ffi.new("kpmp_planner*[1]")
   local st = C.kpmp_planner_create(po, scene, def)
   if st ~= 0 then return failure(st) end
@@ -207,6 +239,7 @@ function M.plan(scene, options)
   end
   local so = ffi.new("kpmp_solution*[1]")
   st = C.kpmp_planner_solve(planner, so)
+  if callback then callback:free() end
   if st ~= 0 then return failure(st) end
   local sol = ffi.gc(so[0], C.kpmp_solution_destroy)
 
