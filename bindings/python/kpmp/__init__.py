@@ -12,6 +12,7 @@ keeps its parent alive (a planner its scene), so any destruction order is safe.
 import ctypes
 import json
 import weakref
+from typing import Any, Callable, Dict, List, Optional
 
 try:  # optional: poses as arrays
     import numpy as _np
@@ -34,7 +35,7 @@ _LOCATIONS = {v: lib.kpmp_location_name(v).decode() for v in (0, 1, 2, 3)}
 _CLASSES = {v: lib.kpmp_object_class_name(v).decode() for v in (0, 1, 2, 3)}
 
 
-def version():
+def version() -> str:
     """The library's version string, e.g. "0.1.0"."""
     return lib.kpmp_version_string().decode()
 
@@ -66,13 +67,13 @@ class Scene:
         self._finalizer = weakref.finalize(self, lib.kpmp_scene_destroy, handle)
 
     @classmethod
-    def load(cls, path):
+    def load(cls, path: str) -> "Scene":
         out = ctypes.c_void_p()
         lib.kpmp_scene_load_file(ctypes.byref(out), str(path).encode())
         return cls(out)
 
     @classmethod
-    def from_string(cls, text, base_dir=None):
+    def from_string(cls, text: str, base_dir: Optional[str] = None) -> "Scene":
         data = text.encode() if isinstance(text, str) else bytes(text)
         out = ctypes.c_void_p()
         lib.kpmp_scene_load_string(ctypes.byref(out), data, len(data),
@@ -80,11 +81,11 @@ class Scene:
         return cls(out)
 
     @property
-    def name(self):
+    def name(self) -> str:
         return lib.kpmp_scene_name(self._handle).decode()
 
     @property
-    def objects(self):
+    def objects(self) -> List["ObjectClass"]:
         out = []
         for i in range(lib.kpmp_scene_object_count(self._handle)):
             info = ObjectInfo(struct_size=ctypes.sizeof(ObjectInfo))
@@ -94,13 +95,13 @@ class Scene:
                                    (info.start.x, info.start.y, info.start.theta)))
         return out
 
-    def geometry(self):
+    def geometry(self) -> Dict[str, Any]:
         """The scene's geometry as a dict: workspace, outlines and start poses of every body, goal."""
         out = ctypes.c_void_p()
         lib.kpmp_scene_geometry_json(self._handle, ctypes.byref(out))
         return json.loads(_take_string(out))
 
-    def knowledge(self):
+    def knowledge(self) -> Dict[str, Any]:
         """The manipulation knowledge as a dict (classification, mRegions, robot properties, kappa at start)."""
         out = ctypes.c_void_p()
         lib.kpmp_scene_knowledge_json(self._handle, ctypes.byref(out))
@@ -117,7 +118,7 @@ class Step:
     power: float
 
 
-def planners():
+def planners() -> List[Dict[str, Any]]:
     """Every planner with its parameters (key, type, min, max, default, doc), as the library's table says."""
     out = ctypes.c_void_p()
     lib.kpmp_planners_json(ctypes.byref(out))
@@ -127,9 +128,12 @@ def planners():
 class Planner:
     """A planner over a scene. One thread at a time; cancel() from any thread."""
 
-    def __init__(self, scene, planner=None, mode="scene", seed=0, time_limit=0.0, min_control_steps=0,
-                 max_control_steps=0, goal_bias=-1.0, progress=None, progress_interval=0.5, max_tree_states=0,
-                 grid_cells=0, selection_radius=-1.0, pruning_radius=-1.0, max_propagations=0, params=None, threads=1, shortcut_budget=0):
+    def __init__(self, scene: Scene, planner: Optional[str] = None, mode: str = "scene", seed: int = 0,
+                 time_limit: float = 0.0, min_control_steps: int = 0, max_control_steps: int = 0,
+                 goal_bias: float = -1.0, progress: Optional[Callable[[float, int, int], bool]] = None,
+                 progress_interval: float = 0.5, max_tree_states: int = 0, grid_cells: int = 0,
+                 selection_radius: float = -1.0, pruning_radius: float = -1.0, max_propagations: int = 0,
+                 params: Optional[Dict[str, float]] = None, threads: int = 1, shortcut_budget: int = 0):
         if mode not in _MODES:
             raise InvalidArgumentError(f"mode: {mode!r} is not one of kappa, plain, scene")
         d = PlannerDef()
@@ -168,12 +172,12 @@ class Planner:
         for key, value in self._params.items():
             lib.kpmp_planner_set_param(self._handle, key.encode(), float(value))
 
-    def set_param(self, key, value):
+    def set_param(self, key: str, value: float) -> None:
         """Sets one planner parameter (a key of kpmp.planners()); raises InvalidArgumentError naming it."""
         lib.kpmp_planner_set_param(self._handle, key.encode(), float(value))
         self._params[key] = value
 
-    def solve(self, time_limit=None):
+    def solve(self, time_limit: Optional[float] = None) -> "Solution":
         """Plans and returns a Solution (check .exact). `time_limit` overrides the planner's."""
         if time_limit is not None:
             self._recreate(time_limit)
@@ -181,7 +185,7 @@ class Planner:
         lib.kpmp_planner_solve(self._handle, ctypes.byref(out))
         return Solution(out, self.scene)
 
-    def cancel(self):
+    def cancel(self) -> None:
         """Asks a running solve() to stop soon; safe from any thread."""
         lib.kpmp_planner_cancel(self._handle)
 
@@ -245,7 +249,7 @@ class Solution:
         """(x, y, theta) of movable object `index` at each state (NumPy array or list, as robot_poses)."""
         return self._poses(lambda i, out: lib.kpmp_solution_object_pose(self._handle, i, index, out))
 
-    def steps(self):
+    def steps(self) -> List[Step]:
         """Per propagation step: force, duration, control range, location class, contact, power."""
         out = []
         for i in range(self.path_steps):
@@ -255,7 +259,7 @@ class Solution:
                             _LOCATIONS.get(s.location, "?"), s.contact_object, s.power))
         return out
 
-    def to_dict(self, include_path=False):
+    def to_dict(self, include_path: bool = False) -> Dict[str, Any]:
         out = ctypes.c_void_p()
         lib.kpmp_solution_json(self._handle, 1 if include_path else 0, ctypes.byref(out))  # KPMP_JSON_PATH
         return json.loads(_take_string(out))

@@ -55,6 +55,13 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(s.mode, "kappa")
         poses = s.robot_poses()
         self.assertEqual(len(poses), s.path_steps + 1)
+        try:
+            import numpy
+        except ImportError:
+            self.assertIsInstance(poses, list)
+        else:  # with NumPy: one (n, 3) array, the same numbers the ABI gives pose by pose
+            self.assertIsInstance(poses, numpy.ndarray)
+            self.assertEqual(poses.shape, (s.path_steps + 1, 3))
         self.assertLessEqual(math.hypot(poses[-1][0] - 8.5, poses[-1][1] - 3.0), 0.3)
         steps = s.steps()
         self.assertAlmostEqual(sum(st.power for st in steps), s.power, delta=1e-9 * abs(s.power))
