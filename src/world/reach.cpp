@@ -43,7 +43,9 @@ namespace kpmp
         // less the gap it must close first (no restitution: a pushed body is
         // never faster than its pusher); it moves the next one at most as far,
         // less that gap; a moving object may coast as far as its speed takes it.
-        std::vector<double> budget(n, -1.0);
+        thread_local std::vector<double> budget;  // scratch, reused: this runs on every propagation
+        thread_local std::vector<char> done;
+        budget.assign(n, -1.0);
         for (std::size_t i = 0; i < n; ++i)
         {
             const BodyState &o = state.object(i);
@@ -56,7 +58,7 @@ namespace kpmp
         // Pass budgets on along object-object gaps, largest budget first (as in
         // Dijkstra's shortest paths): each object in play is expanded once.
         const double tol = scene.physics.contactTolerance;
-        std::vector<char> done(n, 0);
+        done.assign(n, 0);
         for (;;)
         {
             std::size_t i = n;
