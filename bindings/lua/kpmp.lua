@@ -163,7 +163,12 @@ function M.objects(scene)
   return list
 end
 
-local function take_string(out)
+--- The text a C function returns through `char **out` (call(out) gives its status),
+--- or nil and the message.
+local function text_from(call)
+  local out = ffi.new("char*[1]")
+  local st = call(out)
+  if st ~= 0 then return failure(st) end
   local text = ffi.string(out[0])
   C.kpmp_string_free(out[0])
   return text
@@ -171,28 +176,17 @@ end
 
 --- The scene's geometry (outlines, start poses, goal) as a JSON string.
 function M.geometry_json(scene)
-  local out = ffi.new("char*[1]")
-  local st = C.kpmp_scene_geometry_json(scene, out)
-  if st ~= 0 then return failure(st) end
-  return take_string(out)
+  return text_from(function(out) return C.kpmp_scene_geometry_json(scene, out) end)
 end
 
 --- The manipulation knowledge (classes, mRegions, kappa at the start) as a JSON string.
 function M.knowledge_json(scene)
-  local out = ffi.new("char*[1]")
-  local st = C.kpmp_scene_knowledge_json(scene, out)
-  if st ~= 0 then return failure(st) end
-  return take_string(out)
+  return text_from(function(out) return C.kpmp_scene_knowledge_json(scene, out) end)
 end
 
 --- Every planner and its parameters, as the library's JSON document.
 function M.planners_json()
-  local out = ffi.new("char*[1]")
-  local st = C.kpmp_planners_json(out)
-  if st ~= 0 then return failure(st) end
-  local text = ffi.string(out[0])
-  C.kpmp_string_free(out[0])
-  return text
+  return text_from(C.kpmp_planners_json)
 end
 
 --- Plans on `scene`. options: planner, mode ("kappa"|"plain"), seed, time_limit,

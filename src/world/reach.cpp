@@ -29,11 +29,15 @@ namespace kpmp
         if (!scene.physics.culling)
             return;
         const double m = margin(scene);
+        thread_local std::vector<double> speed, budget;  // scratch, reused: this runs on every propagation
+        thread_local std::vector<char> done;
+        speed.resize(n);
         double fastest = 0.0;  // the fastest point of any object
         for (std::size_t i = 0; i < n; ++i)
         {
             const BodyState &o = state.object(i);
-            fastest = std::max(fastest, std::hypot(o.vx, o.vy) + std::fabs(o.w) * geometry.movableRadius(i));
+            speed[i] = std::hypot(o.vx, o.vy) + std::fabs(o.w) * geometry.movableRadius(i);
+            fastest = std::max(fastest, speed[i]);
         }
         const RobotModel::Sweep robot = geometry.robot().sweep(state, seconds, fastest);
         const Pose robotAt{robot.centre.x, robot.centre.y, 0.0};
@@ -43,17 +47,14 @@ namespace kpmp
         // less the gap it must close first (no restitution: a pushed body is
         // never faster than its pusher); it moves the next one at most as far,
         // less that gap; a moving object may coast as far as its speed takes it.
-        thread_local std::vector<double> budget;  // scratch, reused: this runs on every propagation
-        thread_local std::vector<char> done;
-        budget.assign(n, -1.0);
+        budget.resize(n);
         for (std::size_t i = 0; i < n; ++i)
         {
-            const BodyState &o = state.object(i);
-            const double coast = (std::hypot(o.vx, o.vy) + std::fabs(o.w) * geometry.movableRadius(i)) * seconds;
-            const double gap = std::max(0.0, centreGap(o.pose, geometry.movableRadius(i), robotAt, robot.radius) - m);
-            budget[i] = std::max(robot.travel - gap, coast > 0.0 ? coast : -1.0);
-            if (gap > robot.travel && coast <= 0.0)
-                budget[i] = -1.0;
+            const double coast = speed[i] * seconds;
+            const double gap =
+                std::max(0.0, centreGap(state.object(i).pose, geometry.movableRadius(i), robotAt, robot.radius) - m);
+            const double pushed = gap <= robot.travel ? robot.travel - gap : -1.0;
+            budget[i] = coast > 0.0 ? std::max(pushed, coast) : pushed;
         }
         // Pass budgets on along object-object gaps, largest budget first (as in
         // Dijkstra's shortest paths): each object in play is expanded once.
