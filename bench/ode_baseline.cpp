@@ -256,7 +256,7 @@ int main(int argc, char **argv)
         return 2;
     }
     kpmp::Problem box2d(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_PLAIN, 1, 10, 1);
-    const double forceMax = box2d.plainRange().max;
+    const double forceMax = kpmp::baselineRange(ls->scene, ls->reasoner->knowledge(), KPMP_MODE_PLAIN).max;
     const int substeps = ls->scene.physics.stepsPerPropagation;
 
     // 1. Cost of one physics step of 1/60 s, the robot pushing the first cube.

@@ -91,6 +91,7 @@ namespace
     struct Layouts<kpmp_metrics>
     {
         static constexpr std::size_t sizes[] = {offsetof(kpmp_metrics, propagations_move),  // 0.1
+                                                offsetof(kpmp_metrics, mean_power_w),       // 0.2
                                                 sizeof(kpmp_metrics)};
     };
     template <>
@@ -184,7 +185,7 @@ int kpmp_version_number(void)
 
 const char *kpmp_version_string(void)
 {
-    return "0.2.0";
+    return "0.3.0";
 }
 
 int kpmp_abi_version(void)
@@ -241,6 +242,25 @@ const char *kpmp_location_name(int location)
 const char *kpmp_mode_name(int mode)
 {
     return kpmp::modeName(mode);
+}
+
+kpmp_status kpmp_mode_from_name(const char *name, kpmp_mode *out)
+{
+    return guard([&] {
+        require(name, "name");
+        require(out, "out");
+        std::string names;
+        for (kpmp_mode m : kpmp::kModes)
+        {
+            if (std::strcmp(name, kpmp::modeName(m)) == 0)
+            {
+                *out = m;
+                return;
+            }
+            names += std::string(names.empty() ? "" : ", ") + kpmp::modeName(m);
+        }
+        throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, std::string("name: \"") + name + "\" is not a mode (" + names + ")");
+    });
 }
 
 void kpmp_string_free(char *text)
@@ -418,10 +438,10 @@ kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *o
             m.exact = s.exact;
             m.goal_distance = s.goalDistance;
             m.planning_time_s = s.planningTime;
-            m.power = s.power;
-            m.energy_j = s.energy;
-            m.path_duration_s = s.pathDuration;
-            m.path_steps = s.steps.size();
+            m.power = s.figures.power;
+            m.energy_j = s.figures.energy;
+            m.path_duration_s = s.figures.duration;
+            m.path_steps = s.figures.steps;
             m.replay_ok = s.replayOk;
             m.replay_max_error = s.replayMaxError;
             m.tree_states = s.treeStates;
@@ -431,10 +451,15 @@ kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *o
             m.propagations_contact = s.propagationsContact;
             m.approximate = s.approximate;
             m.power_before = s.before.power;
-            m.path_duration_before_s = s.before.pathDuration;
-            m.path_steps_before = s.before.pathSteps;
+            m.path_duration_before_s = s.before.duration;
+            m.path_steps_before = s.before.steps;
             m.shortcut_time_s = s.shortcutTime;
             m.shortcut_edits = s.shortcutEdits;
+            m.mean_power_w = s.figures.meanPower;
+            m.peak_step_power_w = s.figures.peakStepPower;
+            m.object_travel_m = s.figures.objectTravel;
+            m.peak_object_speed_m_s = s.figures.peakObjectSpeed;
+            m.contact_time_s = s.figures.contactTime;
         });
     });
 }

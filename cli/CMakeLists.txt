@@ -8,6 +8,7 @@ add_executable(kpmp_cli
   generate_command.cpp
   bench/bench_command.cpp
   bench/bench_runner.cpp
+  bench/run_fields.cpp
   bench/run_store.cpp
   bench/ompl_log.cpp
   bench/summary.cpp

@@ -8,13 +8,13 @@ namespace cli
 {
     const char *kUsage =
         "usage:\n"
-        "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain] [--seed N] [--time-limit S]\n"
+        "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain|plain-narrow] [--seed N] [--time-limit S]\n"
         "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
         "                  [--max-propagations N] [--param KEY=VALUE]... [--threads N]\n"
         "                  [--no-shortcut | --shortcut-budget N]\n"
         "                  [--json] [--trace] [--progress]\n"
         "  kpmp knowledge SCENE [--json]\n"
-        "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain] [--runs N]\n"
+        "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain,plain-narrow] [--runs N]\n"
         "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
         "                  [--threads T] [--search-threads N] [--shard K/N]\n"
         "  kpmp bench --merge DIR... --out DIR\n"

@@ -56,13 +56,9 @@ namespace cli
             else if (a == "--mode")
             {
                 if (!(v = value("--mode")))
-                    return usageError("--mode needs kappa or plain");
-                if (std::strcmp(v, "kappa") == 0)
-                    def.mode = KPMP_MODE_KAPPA;
-                else if (std::strcmp(v, "plain") == 0)
-                    def.mode = KPMP_MODE_PLAIN;
-                else
-                    return usageError(std::string("--mode: \"") + v + "\" is not kappa or plain");
+                    return usageError("--mode needs kappa, plain or plain-narrow");
+                if (kpmp_mode_from_name(v, &def.mode) != KPMP_OK)
+                    return usageError(std::string("--mode: ") + kpmp_last_error());
             }
             else if (a == "--seed")
             {

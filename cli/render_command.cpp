@@ -62,10 +62,8 @@ namespace cli
                 planner = args[++i];
             else if (a == "--mode" && hasValue)
             {
-                const std::string m = args[++i];
-                if (m != "kappa" && m != "plain")
-                    return usageError("--mode: \"" + m + "\" is not kappa or plain");
-                def.mode = m == "plain" ? KPMP_MODE_PLAIN : KPMP_MODE_KAPPA;
+                if (kpmp_mode_from_name(args[++i].c_str(), &def.mode) != KPMP_OK)
+                    return usageError(std::string("--mode: ") + kpmp_last_error());
             }
             else if (a == "--seed" && hasValue && parseWhole(args[i + 1].c_str(), 1, 4294967295LL, n))
                 def.seed = static_cast<uint32_t>(n), ++i;

@@ -29,6 +29,7 @@ add_library(kpmp_core STATIC
   planning/goal.cpp
   planning/planner_table.cpp
   app/loaded_scene.cpp
+  app/path_figures.cpp
   app/replay.cpp
   app/shortcut.cpp
   app/planner_session.cpp

@@ -33,12 +33,12 @@ run(campaign + ["--shard", "1/2", "--out", str(work / "s1")])
 run(campaign + ["--shard", "2/2", "--out", str(work / "s2")])
 run([kpmp, "bench", "--merge", str(work / "s1"), str(work / "s2"), "--out", str(work / "merged")])
 whole, merged, first = rows(work / "whole"), rows(work / "merged"), rows(work / "s1")
-if len(whole) != 8 or len(first) != 4:
-    sys.exit(f"expected 8 runs, 4 per shard: {len(whole)}, {len(first)}")
+if len(whole) != 12 or len(first) != 6:
+    sys.exit(f"expected 12 runs, 6 per shard: {len(whole)}, {len(first)}")
 if whole != merged:
     sys.exit("merged shards differ from the whole campaign:\n" + "\n".join(map(str, whole)) + "\n--\n" +
              "\n".join(map(str, merged)))
 for f in ("summary.md", "holonomic-push.log", "holonomic-push-power.svg"):
     if not (work / "merged" / f).exists():
         sys.exit(f"--merge did not write {f}")
-print("2 shards merged equal the whole campaign (8 runs)")
+print("2 shards merged equal the whole campaign (12 runs)")

@@ -160,6 +160,51 @@ static void test_a_0_1_metrics_struct_gets_its_fields_only(void **state)
     kpmp_scene_destroy(scene);
 }
 
+/* kpmp_metrics as released in 0.2. */
+typedef struct metrics_0_2 {
+    metrics_0_1 v0_1;
+    size_t propagations_move, propagations_interaction, propagations_contact;
+    int approximate;
+    double power_before, path_duration_before_s;
+    size_t path_steps_before;
+    double shortcut_time_s;
+    size_t shortcut_edits;
+} metrics_0_2;
+
+static void test_a_0_2_metrics_struct_gets_its_fields_only(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.seed = 1;
+    def.max_propagations = 20000;
+    kpmp_planner *planner = NULL;
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    struct
+    {
+        metrics_0_2 m;
+        unsigned char guard[64];
+    } old;
+    fill_guard((unsigned char *)&old, sizeof old);
+    old.m.v0_1.struct_size = sizeof old.m;
+    assert_int_equal(kpmp_solution_metrics(solution, (kpmp_metrics *)&old.m), KPMP_OK);
+    assert_guard_intact(old.guard, sizeof old.guard);
+    kpmp_metrics now = {.struct_size = sizeof now};
+    assert_int_equal(kpmp_solution_metrics(solution, &now), KPMP_OK);
+    assert_int_equal(old.m.shortcut_edits, now.shortcut_edits);
+    assert_int_equal(old.m.path_steps_before, now.path_steps_before);
+    assert_memory_equal(&old.m.power_before, &now.power_before, sizeof now.power_before);
+    assert_true(now.mean_power_w > 0.0);
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 static void test_unknown_sizes_are_rejected_with_the_known_ones(void **state)
 {
     (void)state;
@@ -175,6 +220,7 @@ int main(void)
         cmocka_unit_test(test_the_0_1_entry_point_fills_the_0_1_layout_only),
         cmocka_unit_test(test_a_0_1_definition_plans_and_later_fields_take_defaults),
         cmocka_unit_test(test_a_0_1_metrics_struct_gets_its_fields_only),
+        cmocka_unit_test(test_a_0_2_metrics_struct_gets_its_fields_only),
         cmocka_unit_test(test_unknown_sizes_are_rejected_with_the_known_ones),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -15,7 +15,7 @@ static void test_version_matches_header(void **state)
     (void)state;
     assert_int_equal(kpmp_version_number(), KPMP_VERSION_NUMBER);
     assert_int_equal(kpmp_abi_version(), KPMP_ABI_VERSION);
-    assert_string_equal(kpmp_version_string(), "0.2.0");
+    assert_string_equal(kpmp_version_string(), "0.3.0");
     assert_string_equal(kpmp_status_name(KPMP_E_SCENE), "KPMP_E_SCENE");
     assert_string_equal(kpmp_status_name(12345), "KPMP_E_UNKNOWN");
 }
@@ -163,6 +163,21 @@ static void test_planner_parameters_by_key(void **state)
     assert_string_equal(kpmp_location_name(KPMP_LOCATION_CONTACT), "contact");
     assert_string_equal(kpmp_mode_name(KPMP_MODE_PLAIN), "plain");
     assert_string_equal(kpmp_mode_name(42), "unknown");
+    assert_string_equal(kpmp_mode_name(KPMP_MODE_PLAIN_NARROW), "plain-narrow");
+    /* Names back to modes, each way round; an unknown name lists the known ones. */
+    for (int m = KPMP_MODE_SCENE_DEFAULT; m <= KPMP_MODE_PLAIN_NARROW; ++m)
+    {
+        kpmp_mode back = (kpmp_mode)-1;
+        assert_int_equal(kpmp_mode_from_name(kpmp_mode_name(m), &back), KPMP_OK);
+        assert_int_equal(back, m);
+    }
+    kpmp_mode none = KPMP_MODE_KAPPA;
+    assert_int_equal(kpmp_mode_from_name("narrow", &none), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "\"narrow\" is not a mode"));
+    assert_non_null(strstr(kpmp_last_error(), "plain-narrow"));
+    assert_int_equal(none, KPMP_MODE_KAPPA);
+    assert_int_equal(kpmp_mode_from_name(NULL, &none), KPMP_E_INVALID_ARGUMENT);
+    assert_int_equal(kpmp_mode_from_name("kappa", NULL), KPMP_E_INVALID_ARGUMENT);
     kpmp_scene_destroy(scene);
 }
 

@@ -262,8 +262,20 @@ namespace
         // The 5 kg blocker (24.5 N) is too heavy to push: plain mode's one range
         // is F widened by the box's 4.9 N, not by the blocker's.
         Fixture f(scene("free", "", "5.0"), KPMP_MODE_PLAIN);
-        assert_true(std::fabs(f.problem->plainRange().max - (5.0 + kPush)) < 1e-9);
-        assert_true(std::fabs(f.problem->plainRange().min) < 1e-12);
+        const ManipulationKnowledge &km = f.ls->reasoner->knowledge();
+        const ControlRange plain = baselineRange(f.ls->scene, km, KPMP_MODE_PLAIN);
+        assert_true(std::fabs(plain.max - (5.0 + kPush)) < 1e-9);
+        assert_true(std::fabs(plain.min) < 1e-12);
+        // The narrow baseline: just above the box's friction, by the default 25 % margin.
+        const ControlRange narrow = baselineRange(f.ls->scene, km, KPMP_MODE_PLAIN_NARROW);
+        assert_true(std::fabs(narrow.max - 1.25 * kPush) < 1e-9);
+        assert_true(std::fabs(narrow.min) < 1e-12);
+        // And the step the narrow mode takes uses it: full control, full range.
+        Fixture n(scene("free", "", "5.0"), KPMP_MODE_PLAIN_NARROW);
+        const double u[kMaxControlDimension] = {1.0, 0.0, 0.0};
+        const StepDecision d = n.problem->decide(n.w, u);
+        assert_int_equal(d.kappa.location, KPMP_LOCATION_PLAIN);
+        assert_true(std::fabs(d.kappa.range.max - 1.25 * kPush) < 1e-9);
     }
 
     void test_a_fixed_touch_part_way_makes_the_step_invalid(void **)

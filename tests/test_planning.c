@@ -261,6 +261,49 @@ static void test_power_follows_from_the_formula(void **state)
     kpmp_scene_destroy(scene);
 }
 
+static void test_path_figures_follow_from_the_path(void **state)
+{
+    (void)state;
+    /* docs/metrics.md: mean power = E / duration, peak step power = the largest step power,
+     * object travel = the summed distance the objects' centres move from state to state, the
+     * peak object speed is at least every step's mean object speed, and the robot touches
+     * an object for a while whenever one moves. In every mode. */
+    kpmp_scene *scene = load_holonomic();
+    const size_t objects = kpmp_scene_object_count(scene);
+    for (int mode = KPMP_MODE_KAPPA; mode <= KPMP_MODE_PLAIN_NARROW; ++mode)
+    {
+        kpmp_solution *s = plan(scene, "kpiece", (kpmp_mode)mode, 1);
+        const kpmp_metrics m = metrics_of(s);
+        assert_true(m.exact);
+        double peak = 0.0, travel = 0.0, fastest = 0.0;
+        for (size_t i = 0; i < m.path_steps; ++i)
+        {
+            kpmp_step_info step;
+            step.struct_size = sizeof step;
+            assert_int_equal(kpmp_solution_step(s, i, &step), KPMP_OK);
+            peak = fmax(peak, step.power);
+            for (size_t o = 0; o < objects; ++o)
+            {
+                kpmp_pose a, b;
+                kpmp_solution_object_pose(s, i, o, &a);
+                kpmp_solution_object_pose(s, i + 1, o, &b);
+                const double d = hypot(b.x - a.x, b.y - a.y);
+                travel += d;
+                fastest = fmax(fastest, d / step.duration_s);
+            }
+        }
+        assert_true(fabs(m.mean_power_w - m.energy_j / m.path_duration_s) <= 1e-9 * m.mean_power_w);
+        assert_true(m.peak_step_power_w == peak);
+        assert_true(fabs(m.object_travel_m - travel) <= 1e-9 * (1.0 + travel));
+        assert_true(m.peak_object_speed_m_s >= fastest * (1.0 - 1e-5));
+        assert_true(m.contact_time_s >= 0.0 && m.contact_time_s <= m.path_duration_s + 1e-9);
+        if (travel > 1e-3)
+            assert_true(m.contact_time_s > 0.0);
+        kpmp_solution_destroy(s);
+    }
+    kpmp_scene_destroy(scene);
+}
+
 static double push_force_of(const kpmp_scene *scene, int object)
 {
     kpmp_object_info info;
@@ -339,7 +382,9 @@ static void test_solution_json_has_the_documented_keys(void **state)
     const char *keys[] = {"\"scene\"", "\"planner\"", "\"mode\"", "\"seed\"", "\"solved\"", "\"exact\"",
                           "\"planning_time_s\"", "\"power\"", "\"energy_j\"", "\"path_duration_s\"",
                           "\"path_steps\"", "\"replay_ok\"", "\"replay_max_error\"", "\"tree_states\"",
-                          "\"path\"", "\"location\"", "\"range\""};
+                          "\"path\"", "\"location\"", "\"range\"", "\"mean_power_w\"",
+                          "\"peak_step_power_w\"", "\"object_travel_m\"", "\"peak_object_speed_m_s\"",
+                          "\"contact_time_s\""};
     for (size_t i = 0; i < sizeof keys / sizeof keys[0]; ++i)
         if (!strstr(json, keys[i]))
             fail_msg("key %s missing from the solution JSON", keys[i]);
@@ -388,6 +433,7 @@ int main(void)
         cmocka_unit_test(test_a_blocked_gap_is_pushed_open),
         cmocka_unit_test(test_same_seed_same_path_bit_for_bit),
         cmocka_unit_test(test_power_follows_from_the_formula),
+        cmocka_unit_test(test_path_figures_follow_from_the_path),
         cmocka_unit_test(test_racing_searches_report_a_reproducible_winner),
         cmocka_unit_test(test_shortcutting_shortens_and_replays),
         cmocka_unit_test(test_each_step_uses_the_range_its_location_calls_for),

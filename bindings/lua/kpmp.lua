@@ -17,7 +17,9 @@ typedef enum kpmp_status {
     KPMP_E_SCENE = -5, KPMP_E_ONTOLOGY = -6, KPMP_E_INDEX = -7, KPMP_E_PLANNER = -8, KPMP_E_NO_MEMORY = -9,
     KPMP_E_INTERNAL = -10
 } kpmp_status;
-typedef enum kpmp_mode { KPMP_MODE_SCENE_DEFAULT = 0, KPMP_MODE_KAPPA = 1, KPMP_MODE_PLAIN = 2 } kpmp_mode;
+typedef enum kpmp_mode {
+    KPMP_MODE_SCENE_DEFAULT = 0, KPMP_MODE_KAPPA = 1, KPMP_MODE_PLAIN = 2, KPMP_MODE_PLAIN_NARROW = 3
+} kpmp_mode;
 typedef enum kpmp_location {
     KPMP_LOCATION_MOVE = 0, KPMP_LOCATION_INTERACTION = 1, KPMP_LOCATION_CONTACT = 2, KPMP_LOCATION_PLAIN = 3
 } kpmp_location;
@@ -36,6 +38,7 @@ const char *kpmp_status_name(int status);
 const char *kpmp_object_class_name(int object_class);
 const char *kpmp_location_name(int location);
 const char *kpmp_mode_name(int mode);
+kpmp_status kpmp_mode_from_name(const char *name, kpmp_mode *out);
 void kpmp_string_free(char *text);
 kpmp_status kpmp_scene_load_file(kpmp_scene **out, const char *path);
 kpmp_status kpmp_scene_load_string(kpmp_scene **out, const char *json, size_t length, const char *base_dir);
@@ -71,6 +74,8 @@ typedef struct kpmp_metrics {
     size_t propagations_move; size_t propagations_interaction; size_t propagations_contact; int approximate;
     double power_before; double path_duration_before_s; size_t path_steps_before; double shortcut_time_s;
     size_t shortcut_edits;
+    double mean_power_w; double peak_step_power_w; double object_travel_m; double peak_object_speed_m_s;
+    double contact_time_s;
 } kpmp_metrics;
 kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
 const char *kpmp_solution_planner(const kpmp_solution *solution);
@@ -125,7 +130,7 @@ end
 local M = {lib = C}
 -- Enum names come from the library, the one place that names them.
 local MODES, LOCATIONS, CLASSES = {}, {}, {}
-for v = 0, 2 do MODES[ffi.string(C.kpmp_mode_name(v))] = v end
+for v = 0, 3 do MODES[ffi.string(C.kpmp_mode_name(v))] = v end
 for v = 0, 3 do LOCATIONS[v] = ffi.string(C.kpmp_location_name(v)) end
 for v = 0, 3 do CLASSES[v] = ffi.string(C.kpmp_object_class_name(v)) end
 
@@ -189,7 +194,7 @@ function M.planners_json()
   return text_from(C.kpmp_planners_json)
 end
 
---- Plans on `scene`. options: planner, mode ("kappa"|"plain"), seed, time_limit,
+--- Plans on `scene`. options: planner, mode ("kappa"|"plain"|"plain-narrow"), seed, time_limit,
 --- min_control_steps, max_control_steps, goal_bias, max_tree_states, max_propagations,
 --- progress (function(elapsed, propagations, tree_states), true to stop), progress_interval
 --- (the work budget: a solve it ends is the same on any machine), threads (searches racing on
@@ -202,8 +207,10 @@ function M.plan(scene, options)
   assert(C.kpmp_planner_def_init(def, ffi.sizeof(def)) == 0)
   if options.planner then def.planner = options.planner end
   if options.mode then
-    if not MODES[options.mode] then return nil, "mode: " .. tostring(options.mode) .. " is not kappa or plain" end
-    def.mode = MODES[options.mode]
+    local chosen = ffi.new("kpmp_mode[1]")
+    local st = C.kpmp_mode_from_name(tostring(options.mode), chosen)
+    if st ~= 0 then return failure(st) end  -- the library's message lists the modes
+    def.mode = chosen[0]
   end
   def.seed = options.seed or 0
   def.time_limit_s = options.time_limit or 0
@@ -240,8 +247,14 @@ function M.plan(scene, options)
   local m = ffi.new("kpmp_metrics")
   m.struct_size = ffi.sizeof(m)
   assert(C.kpmp_solution_metrics(sol, m) == 0)
+  -- docs/metrics.md defines each figure.
   local result = {solved = m.solved ~= 0, exact = m.exact ~= 0, approximate = m.approximate ~= 0, power = m.power, energy = m.energy_j,
                   planning_time = m.planning_time_s, path_duration = m.path_duration_s,
+                  mean_power = m.mean_power_w, peak_step_power = m.peak_step_power_w,
+                  object_travel = m.object_travel_m, peak_object_speed = m.peak_object_speed_m_s,
+                  contact_time = m.contact_time_s,
+                  before_shortcut = {power = m.power_before, path_duration = m.path_duration_before_s,
+                                     path_steps = tonumber(m.path_steps_before)},
                   path_steps = tonumber(m.path_steps), replay_ok = m.replay_ok ~= 0,
                   replay_max_error = m.replay_max_error, tree_states = tonumber(m.tree_states),
                   planner = ffi.string(C.kpmp_solution_planner(sol)), robot = {}, objects = {}, steps = {}}

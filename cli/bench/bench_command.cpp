@@ -109,7 +109,7 @@ namespace cli
     {
         bench::Settings s;
         s.planners = {"rrt", "kpiece", "sycloprrt"};
-        s.modes = {"kappa", "plain"};
+        s.modes = {"kappa", "plain", "plain-narrow"};
         for (std::size_t i = 0; i < args.size(); ++i)
         {
             const std::string &a = args[i];
@@ -171,8 +171,11 @@ namespace cli
         if (s.scenePaths.empty())
             return usageError("bench needs at least one SCENE");
         for (const std::string &m : s.modes)
-            if (m != "kappa" && m != "plain")
-                return usageError("--modes: \"" + m + "\" is not kappa or plain");
+        {
+            kpmp_mode mode;
+            if (m == "scene" || kpmp_mode_from_name(m.c_str(), &mode) != KPMP_OK)
+                return usageError("--modes: \"" + m + "\" is not kappa, plain or plain-narrow");
+        }
         if (s.planners.empty() || s.modes.empty())
             return usageError("--planners and --modes need at least one name each");
 

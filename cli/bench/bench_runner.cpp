@@ -21,7 +21,7 @@ namespace cli::bench
             kpmp_planner_def def;
             kpmp_planner_def_default(&def);
             def.planner = spec.planner.c_str();
-            def.mode = spec.mode == "plain" ? KPMP_MODE_PLAIN : KPMP_MODE_KAPPA;
+            kpmp_mode_from_name(spec.mode.c_str(), &def.mode);  // checked when the campaign was read
             def.seed = spec.seed;
             def.time_limit_s = settings.timeLimit;
             def.max_propagations = settings.maxPropagations;
@@ -40,35 +40,16 @@ namespace cli::bench
                 kpmp_planner_destroy(planner);
                 return r;
             }
-            kpmp_metrics m;
-            m.struct_size = sizeof m;
-            kpmp_solution_metrics(solution, &m);
+            r.m.struct_size = sizeof r.m;
+            kpmp_solution_metrics(solution, &r.m);
             r.ok = true;
-            r.solved = m.solved;
-            r.approximate = m.approximate;
-            r.powerBefore = m.power_before;
-            r.pathDurationBefore = m.path_duration_before_s;
-            r.shortcutTime = m.shortcut_time_s;
-            r.exact = m.exact;
-            r.replayOk = m.replay_ok;
-            r.planningTime = m.planning_time_s;
-            r.power = m.power;
-            r.energy = m.energy_j;
-            r.pathDuration = m.path_duration_s;
-            r.goalDistance = m.goal_distance;
-            r.pathSteps = m.path_steps;
-            r.treeStates = m.tree_states;
-            r.propagations = m.propagations;
-            r.propagationsMove = m.propagations_move;
-            r.propagationsInteraction = m.propagations_interaction;
-            r.propagationsContact = m.propagations_contact;
-            for (std::size_t i = 0; i < m.path_steps; ++i)
+            for (std::size_t i = 0; i < r.m.path_steps; ++i)
             {
                 kpmp_step_info st;
                 st.struct_size = sizeof st;
                 kpmp_solution_step(solution, i, &st);
                 r.stepPower.push_back(st.power);
-                r.stepDuration = st.duration_s;
+                r.stepDuration.push_back(st.duration_s);
             }
             kpmp_solution_destroy(solution);
             kpmp_planner_destroy(planner);

@@ -5,13 +5,15 @@
 #include <utility>
 #include <vector>
 
+#include "kpmp/kpmp.h"
+
 namespace cli::bench
 {
     struct RunSpec
     {
         std::size_t scene = 0;  ///< index into the loaded scenes
         std::string planner;
-        std::string mode;  ///< "kappa" or "plain"
+        std::string mode;  ///< "kappa", "plain" or "plain-narrow"
         std::uint32_t seed = 1;
     };
 
@@ -21,13 +23,9 @@ namespace cli::bench
         RunSpec spec;
         bool ok = false;  ///< the library answered (an error is recorded in `error`)
         std::string error;
-        bool solved = false, exact = false, approximate = false, replayOk = false;
-        double planningTime = 0.0, power = 0.0, energy = 0.0, pathDuration = 0.0, goalDistance = 0.0;
-        std::size_t pathSteps = 0, treeStates = 0, propagations = 0;
-        std::size_t propagationsMove = 0, propagationsInteraction = 0, propagationsContact = 0;
-        double powerBefore = 0.0, pathDurationBefore = 0.0, shortcutTime = 0.0;  ///< before shortcutting
-        std::vector<double> stepPower;  ///< power of each step along the path, W
-        double stepDuration = 0.0;
+        kpmp_metrics m{};  ///< what kpmp_solution_metrics gave (run_fields.hpp lists what is recorded)
+        std::vector<double> stepPower;     ///< power of each step along the path, W
+        std::vector<double> stepDuration;  ///< duration of each step, s (kappa holds free-space steps longer)
     };
 
     struct Settings

@@ -134,12 +134,12 @@ namespace cli::bench
             {
                 const RunResult *best = nullptr;
                 for (const RunResult *r : select(results, scene, planner, mode))
-                    if (r->exact && (!best || r->power < best->power))
+                    if (r->m.exact && (!best || r->m.power < best->m.power))
                         best = r;
                 if (!best)
                     continue;
                 series.push_back({label(mode, planner), best});
-                tMax = std::max(tMax, best->stepPower.size() * best->stepDuration);
+                tMax = std::max(tMax, best->m.path_duration_s);
                 for (double p : best->stepPower)
                     pMax = std::max(pMax, std::fabs(p));
             }
@@ -165,14 +165,16 @@ namespace cli::bench
         {
             const RunResult &r = *series[i].run;
             o << "<polyline fill=\"none\" stroke-width=\"1.2\" stroke=\"" << kColours[i % 7] << "\" points=\"";
-            for (std::size_t k = 0; k < r.stepPower.size(); ++k)
+            double t = 0.0;  // steps last as long as they were held
+            for (std::size_t k = 0; k < r.stepPower.size() && k < r.stepDuration.size(); ++k)
             {
                 const double p = std::max(std::fabs(r.stepPower[k]), kFloor);
-                o << kLeft + plotW * (k + 0.5) * r.stepDuration / tMax << ","
+                o << kLeft + plotW * (t + 0.5 * r.stepDuration[k]) / tMax << ","
                   << kHeight - kBottom - plotH * (std::log10(p) - lo) / (hi - lo) << " ";
+                t += r.stepDuration[k];
             }
-            o << "\"><title>" << escape(series[i].name) << ": P = " << num(r.power) << " W</title></polyline>\n";
-            names.push_back(series[i].name + " (" + num(r.power) + " W)");
+            o << "\"><title>" << escape(series[i].name) << ": P = " << num(r.m.power) << " W</title></polyline>\n";
+            names.push_back(series[i].name + " (" + num(r.m.power) + " W)");
         }
         legend(o, names);
         if (series.empty())

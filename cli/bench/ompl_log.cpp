@@ -1,9 +1,11 @@
 #include <ctime>
+#include <iterator>
 #include <fstream>
 #include <unistd.h>
 
 #include "kpmp/kpmp.h"
 #include "reports.hpp"
+#include "run_fields.hpp"
 
 namespace cli::bench
 {
@@ -15,24 +17,8 @@ namespace cli::bench
             "solution|Exact solution|Crash|Abort";
         constexpr int kTimeout = 4, kApproximate = 5, kExact = 6, kCrash = 7;
 
-        // Per-run fields: name and SQL type, as ompl_benchmark_statistics expects.
-        const char *const kFields[] = {"approximate solution BOOLEAN",
-                                       "energy REAL",
-                                       "goal distance REAL",
-                                       "graph states INTEGER",
-                                       "mode VARCHAR(16)",
-                                       "path duration REAL",
-                                       "path steps INTEGER",
-                                       "power REAL",
-                                       "propagations INTEGER",
-                                       "propagations contact INTEGER",
-                                       "propagations interaction INTEGER",
-                                       "propagations move INTEGER",
-                                       "replay ok BOOLEAN",
-                                       "seed INTEGER",
-                                       "solved BOOLEAN",
-                                       "status ENUM",
-                                       "time REAL"};
+        // The per-run properties besides runFields(): the configuration's and OMPL's status.
+        const char *const kRunSpecFields[] = {"mode VARCHAR(16)", "seed INTEGER", "status ENUM"};
 
         std::string hostName()
         {
@@ -73,19 +59,20 @@ namespace cli::bench
             {
                 out << label(mode, planner) << "\n";
                 out << "0 common properties\n";
-                out << sizeof kFields / sizeof kFields[0] << " properties for each run\n";
-                for (const char *f : kFields)
+                out << runFields().size() + std::size(kRunSpecFields) << " properties for each run\n";
+                for (const RunField &f : runFields())
+                    out << f.omplName << "\n";
+                for (const char *f : kRunSpecFields)
                     out << f << "\n";
                 const std::vector<const RunResult *> runs = select(results, scene, planner, mode);
                 out << runs.size() << " runs\n";
                 for (const RunResult *r : runs)
                 {
-                    const int status = !r->ok ? kCrash : r->exact ? kExact : r->approximate ? kApproximate : kTimeout;
-                    out << r->approximate << "; " << r->energy << "; " << r->goalDistance << "; "
-                        << r->treeStates << "; " << mode << "; " << r->pathDuration << "; " << r->pathSteps << "; "
-                        << r->power << "; " << r->propagations << "; " << r->propagationsContact << "; "
-                        << r->propagationsInteraction << "; " << r->propagationsMove << "; " << r->replayOk << "; " << r->spec.seed << "; "
-                        << r->exact << "; " << status << "; " << r->planningTime << "; \n";
+                    const int status =
+                        !r->ok ? kCrash : r->m.exact ? kExact : r->m.approximate ? kApproximate : kTimeout;
+                    for (const RunField &f : runFields())
+                        out << f.value(r->m) << "; ";
+                    out << mode << "; " << r->spec.seed << "; " << status << "; \n";
                 }
                 out << ".\n";
             }
@@ -95,21 +82,20 @@ namespace cli::bench
     {
         std::ofstream out(path);
         out.precision(17);
-        out << "scene,planner,mode,seed,solved,exact,approximate,planning_time_s,power,energy_j,path_duration_s,path_steps,"
-               "replay_ok,tree_states,propagations,propagations_move,propagations_interaction,propagations_contact,"
-               "power_before,path_duration_before_s,shortcut_time_s,error\n";
+        out << "scene,planner,mode,seed";
+        for (const RunField &f : runFields())
+            out << "," << f.key;
+        out << ",error\n";
         for (const RunResult &r : results)
         {
             std::string error = r.error;
             for (char &c : error)
                 if (c == ',' || c == '\n' || c == '"')
                     c = ' ';
-            out << s.sceneNames[r.spec.scene] << "," << r.spec.planner << "," << r.spec.mode << "," << r.spec.seed
-                << "," << r.solved << "," << r.exact << "," << r.approximate << "," << r.planningTime << "," << r.power << "," << r.energy
-                << "," << r.pathDuration << "," << r.pathSteps << "," << r.replayOk << "," << r.treeStates << ","
-                << r.propagations << "," << r.propagationsMove << "," << r.propagationsInteraction << ","
-                << r.propagationsContact << "," << r.powerBefore << "," << r.pathDurationBefore << ","
-                << r.shortcutTime << "," << error << "\n";
+            out << s.sceneNames[r.spec.scene] << "," << r.spec.planner << "," << r.spec.mode << "," << r.spec.seed;
+            for (const RunField &f : runFields())
+                out << "," << f.value(r.m);
+            out << "," << error << "\n";
         }
     }
 }  // namespace cli::bench

@@ -13,7 +13,8 @@ namespace cli::bench
     void writeOmplLog(const std::string &path, std::size_t scene, const Settings &s,
                       const std::vector<RunResult> &results, double totalSeconds);
     void writeCsv(const std::string &path, const Settings &s, const std::vector<RunResult> &results);
-    /// Per scene and planner: kappa/plain ratios of mean power and median time, success rates.
+    /// summary.md: per configuration the figures of docs/metrics.md, kappa against each baseline
+    /// with the paper's claims checked, and shortcutting before and after.
     std::string summaryTable(const Settings &s, const std::vector<RunResult> &results);
 
     void writeBarChart(const std::string &path, const std::string &title, const std::string &unit,

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run_fields.hpp"
 #include "run_store.hpp"
 
 namespace cli::bench
@@ -25,33 +26,14 @@ namespace cli::bench
     {
         json runs = json::array();
         for (const RunResult &r : results)
-            runs.push_back({{"index", r.index},
-                            {"scene", r.spec.scene},
-                            {"planner", r.spec.planner},
-                            {"mode", r.spec.mode},
-                            {"seed", r.spec.seed},
-                            {"ok", r.ok},
-                            {"error", r.error},
-                            {"solved", r.solved},
-                            {"exact", r.exact},
-                            {"approximate", r.approximate},
-                            {"replay_ok", r.replayOk},
-                            {"planning_time_s", r.planningTime},
-                            {"power", r.power},
-                            {"energy_j", r.energy},
-                            {"path_duration_s", r.pathDuration},
-                            {"goal_distance", r.goalDistance},
-                            {"path_steps", r.pathSteps},
-                            {"tree_states", r.treeStates},
-                            {"propagations", r.propagations},
-                            {"propagations_move", r.propagationsMove},
-                            {"propagations_interaction", r.propagationsInteraction},
-                            {"propagations_contact", r.propagationsContact},
-                            {"power_before", r.powerBefore},
-                            {"path_duration_before_s", r.pathDurationBefore},
-                            {"shortcut_time_s", r.shortcutTime},
-                            {"step_power", r.stepPower},
-                            {"step_duration_s", r.stepDuration}});
+        {
+            json j = {{"index", r.index},   {"scene", r.spec.scene}, {"planner", r.spec.planner},
+                      {"mode", r.spec.mode}, {"seed", r.spec.seed},  {"ok", r.ok},
+                      {"error", r.error},    {"step_power", r.stepPower}, {"step_duration_s", r.stepDuration}};
+            for (const RunField &f : runFields())
+                j[f.key] = f.value(r.m);
+            runs.push_back(std::move(j));
+        }
         std::ofstream(path) << json{{"settings", settingsJson(s)}, {"seconds", seconds}, {"runs", runs}}.dump(1);
     }
 
@@ -95,26 +77,11 @@ namespace cli::bench
                           j.at("mode").get<std::string>(), j.at("seed").get<std::uint32_t>()};
                 r.ok = j.at("ok");
                 r.error = j.at("error");
-                r.solved = j.at("solved");
-                r.exact = j.at("exact");
-                r.approximate = j.at("approximate");
-                r.replayOk = j.at("replay_ok");
-                r.planningTime = j.at("planning_time_s");
-                r.power = j.at("power");
-                r.energy = j.at("energy_j");
-                r.pathDuration = j.at("path_duration_s");
-                r.goalDistance = j.at("goal_distance");
-                r.pathSteps = j.at("path_steps");
-                r.treeStates = j.at("tree_states");
-                r.propagations = j.at("propagations");
-                r.propagationsMove = j.at("propagations_move");
-                r.propagationsInteraction = j.at("propagations_interaction");
-                r.propagationsContact = j.at("propagations_contact");
-                r.powerBefore = j.at("power_before");
-                r.pathDurationBefore = j.at("path_duration_before_s");
-                r.shortcutTime = j.at("shortcut_time_s");
+                r.m.struct_size = sizeof r.m;
+                for (const RunField &f : runFields())
+                    f.set(r.m, j.at(f.key).get<double>());
                 r.stepPower = j.at("step_power").get<std::vector<double>>();
-                r.stepDuration = j.at("step_duration_s");
+                r.stepDuration = j.at("step_duration_s").get<std::vector<double>>();
                 results.push_back(std::move(r));
             }
         }

@@ -1,12 +1,74 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 
 #include "reports.hpp"
 
 namespace cli::bench
 {
+    namespace
+    {
+        constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+        bool has(const Settings &s, const char *mode)
+        {
+            return std::find(s.modes.begin(), s.modes.end(), mode) != s.modes.end();
+        }
+
+        double median(std::vector<double> v)
+        {
+            if (v.empty())
+                return kNaN;
+            std::sort(v.begin(), v.end());
+            return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+        }
+
+        /// The median of a metric over the solved runs.
+        double medianOfSolved(const std::vector<const RunResult *> &runs, double kpmp_metrics::*field)
+        {
+            std::vector<double> v;
+            for (const RunResult *r : runs)
+                if (r->m.exact)
+                    v.push_back(r->m.*field);
+            return median(v);
+        }
+
+        std::string cell(double v, const char *format)
+        {
+            if (std::isnan(v))
+                return "-";
+            char text[64];
+            std::snprintf(text, sizeof text, format, v);
+            return text;
+        }
+
+        std::string row(const std::vector<std::string> &cells)
+        {
+            std::string out = "|";
+            for (const std::string &c : cells)
+                out += " " + c + " |";
+            return out + "\n";
+        }
+
+        std::string rule(std::size_t columns)
+        {
+            std::string out = "|";
+            for (std::size_t i = 0; i < columns; ++i)
+                out += "---|";
+            return out + "\n";
+        }
+
+        /// A claim of the paper checked on one pair: "yes", "no", or "-" when a side has no solved run.
+        std::string verdict(double kappa, double baseline, const std::function<bool(double, double)> &holds)
+        {
+            if (std::isnan(kappa) || std::isnan(baseline))
+                return "-";
+            return holds(kappa, baseline) ? "yes" : "no";
+        }
+    }  // namespace
+
     std::vector<const RunResult *> select(const std::vector<RunResult> &results, std::size_t scene,
                                           const std::string &planner, const std::string &mode)
     {
@@ -22,61 +84,107 @@ namespace cli::bench
         double sum = 0.0;
         int n = 0;
         for (const RunResult *r : runs)
-            if (r->exact)
-                sum += r->power, ++n;
-        return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+            if (r->m.exact)
+                sum += r->m.power, ++n;
+        return n ? sum / n : kNaN;
     }
 
     double medianTime(const std::vector<const RunResult *> &runs)
     {
         std::vector<double> t;
         for (const RunResult *r : runs)
-            t.push_back(r->planningTime);
-        if (t.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(t.begin(), t.end());
-        return t.size() % 2 ? t[t.size() / 2] : 0.5 * (t[t.size() / 2 - 1] + t[t.size() / 2]);
+            t.push_back(r->m.planning_time_s);
+        return median(t);
     }
 
     double successRate(const std::vector<const RunResult *> &runs)
     {
         int ok = 0;
         for (const RunResult *r : runs)
-            ok += r->exact && r->replayOk;
-        return runs.empty() ? std::numeric_limits<double>::quiet_NaN() : 100.0 * ok / runs.size();
+            ok += r->m.exact && r->m.replay_ok;
+        return runs.empty() ? kNaN : 100.0 * ok / runs.size();
     }
 
     std::string summaryTable(const Settings &s, const std::vector<RunResult> &results)
     {
-        std::string out;
-        char line[512];
-        const bool both = std::find(s.modes.begin(), s.modes.end(), "kappa") != s.modes.end() &&
-                          std::find(s.modes.begin(), s.modes.end(), "plain") != s.modes.end();
-        std::snprintf(line, sizeof line, "| %-16s | %-10s | %-5s | %9s | %12s | %12s |%s\n", "scene", "planner", "mode",
-                      "solved %", "mean power W", "median time s", both ? " power k/p | time k/p |" : "");
-        out += line;
-        out += std::string("|") + std::string(18, '-') + "|" + std::string(12, '-') + "|" + std::string(7, '-') + "|" +
-               std::string(11, '-') + "|" + std::string(14, '-') + "|" + std::string(14, '-') + "|" +
-               (both ? std::string(11, '-') + "|" + std::string(10, '-') + "|" : "") + "\n";
+        // docs/metrics.md defines each figure.
+        std::string out = "## Runs\n\nMedians over the solved runs; P averaged over them as in the paper.\n\n";
+        out += row({"scene", "planner", "mode", "solved %", "P W (avg)", "median time s", "mean power W",
+                    "peak step power W", "path duration s", "object travel m", "peak object speed m/s",
+                    "contact time s"});
+        out += rule(12);
         for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
             for (const std::string &planner : s.planners)
                 for (const std::string &mode : s.modes)
                 {
                     const auto runs = select(results, sc, planner, mode);
-                    std::string ratios;
-                    if (both && mode == "kappa")
+                    out += row({s.sceneNames[sc], planner, mode, cell(successRate(runs), "%.0f"),
+                                cell(meanPowerOfSolved(runs), "%.1f"), cell(medianTime(runs), "%.3f"),
+                                cell(medianOfSolved(runs, &kpmp_metrics::mean_power_w), "%.2f"),
+                                cell(medianOfSolved(runs, &kpmp_metrics::peak_step_power_w), "%.1f"),
+                                cell(medianOfSolved(runs, &kpmp_metrics::path_duration_s), "%.1f"),
+                                cell(medianOfSolved(runs, &kpmp_metrics::object_travel_m), "%.2f"),
+                                cell(medianOfSolved(runs, &kpmp_metrics::peak_object_speed_m_s), "%.2f"),
+                                cell(medianOfSolved(runs, &kpmp_metrics::contact_time_s), "%.1f")});
+                }
+
+        // The paper's claims, kappa against each baseline the campaign ran.
+        if (has(s, "kappa"))
+            for (const char *baseline : {"plain", "plain-narrow"})
+            {
+                if (!has(s, baseline))
+                    continue;
+                out += std::string("\n## kappa against ") + baseline +
+                       "\n\nRatios kappa / baseline. Claims: less power (P and mean power), planning time no longer, "
+                       "success no lower, objects pushed smoothly (peak object speed at most half).\n\n";
+                out += row({"scene", "planner", "P k/b", "mean power k/b", "time k/b", "solved % k - b",
+                            "peak object speed k/b", "object travel k/b", "less power", "time <=", "success >=",
+                            "speed <= 1/2"});
+                out += rule(12);
+                for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
+                    for (const std::string &planner : s.planners)
                     {
-                        const auto plain = select(results, sc, planner, "plain");
-                        std::snprintf(line, sizeof line, " %9.3f | %8.3f |", meanPowerOfSolved(runs) / meanPowerOfSolved(plain),
-                                      medianTime(runs) / medianTime(plain));
-                        ratios = line;
+                        const auto k = select(results, sc, planner, "kappa");
+                        const auto b = select(results, sc, planner, baseline);
+                        const double pk = meanPowerOfSolved(k), pb = meanPowerOfSolved(b);
+                        const double mk = medianOfSolved(k, &kpmp_metrics::mean_power_w),
+                                     mb = medianOfSolved(b, &kpmp_metrics::mean_power_w);
+                        const double tk = medianTime(k), tb = medianTime(b);
+                        const double vk = medianOfSolved(k, &kpmp_metrics::peak_object_speed_m_s),
+                                     vb = medianOfSolved(b, &kpmp_metrics::peak_object_speed_m_s);
+                        const double dk = medianOfSolved(k, &kpmp_metrics::object_travel_m),
+                                     db = medianOfSolved(b, &kpmp_metrics::object_travel_m);
+                        const double sk = successRate(k), sb = successRate(b);
+                        const bool lessPower = pk < pb && mk < mb;
+                        out += row({s.sceneNames[sc], planner, cell(pk / pb, "%.2f"), cell(mk / mb, "%.2f"),
+                                    cell(tk / tb, "%.2f"), cell(sk - sb, "%+.0f"), cell(vk / vb, "%.2f"),
+                                    cell(dk / db, "%.2f"),
+                                    std::isnan(pk + pb + mk + mb) ? "-" : lessPower ? "yes" : "no",
+                                    verdict(tk, tb, std::less_equal<double>()),
+                                    verdict(sk, sb, std::greater_equal<double>()),
+                                    verdict(vk, vb, [](double a, double c) { return a <= 0.5 * c; })});
                     }
-                    else if (both)
-                        ratios = std::string(11, ' ') + "|" + std::string(10, ' ') + "|";
-                    std::snprintf(line, sizeof line, "| %-16s | %-10s | %-5s | %9.0f | %12.1f | %12.3f |%s\n",
-                                  s.sceneNames[sc].c_str(), planner.c_str(), mode.c_str(), successRate(runs),
-                                  meanPowerOfSolved(runs), medianTime(runs), ratios.c_str());
-                    out += line;
+            }
+
+        // Shortcutting: the path as the planner found it against the final one.
+        out += "\n## Shortcutting\n\nMedians over the solved runs.\n\n";
+        out += row({"scene", "planner", "mode", "duration before s", "after s", "change %", "P before W", "after W",
+                    "change %", "shortcut time s", "planning time s"});
+        out += rule(11);
+        for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
+            for (const std::string &planner : s.planners)
+                for (const std::string &mode : s.modes)
+                {
+                    const auto runs = select(results, sc, planner, mode);
+                    const double d0 = medianOfSolved(runs, &kpmp_metrics::path_duration_before_s),
+                                 d1 = medianOfSolved(runs, &kpmp_metrics::path_duration_s);
+                    const double p0 = medianOfSolved(runs, &kpmp_metrics::power_before),
+                                 p1 = medianOfSolved(runs, &kpmp_metrics::power);
+                    out += row({s.sceneNames[sc], planner, mode, cell(d0, "%.1f"), cell(d1, "%.1f"),
+                                cell(100.0 * (d1 / d0 - 1.0), "%+.0f"), cell(p0, "%.1f"), cell(p1, "%.1f"),
+                                cell(100.0 * (p1 / p0 - 1.0), "%+.0f"),
+                                cell(medianOfSolved(runs, &kpmp_metrics::shortcut_time_s), "%.3f"),
+                                cell(medianTime(runs), "%.3f")});
                 }
         return out;
     }

@@ -48,7 +48,7 @@ extern "C" {
 #endif
 
 #define KPMP_VERSION_MAJOR 0
-#define KPMP_VERSION_MINOR 2
+#define KPMP_VERSION_MINOR 3
 #define KPMP_VERSION_PATCH 0
 /** MAJOR*1000000 + MINOR*1000 + PATCH, as kpmp_version_number() returns. */
 #define KPMP_VERSION_NUMBER \
@@ -71,12 +71,16 @@ typedef enum kpmp_status {
 } kpmp_status;
 
 /** Planning modes. KAPPA: knowledge-oriented (state-dependent control range
- *  and knowledge-aware validity). PLAIN: one fixed control range, and only
- *  contact with fixed objects is invalid: the baseline. */
+ *  and knowledge-aware validity). The baselines have one fixed control range,
+ *  and only contact with fixed objects is invalid: PLAIN as the paper has it,
+ *  F + the heaviest pushable object's mu*m*g; PLAIN_NARROW the narrowest
+ *  range that still pushes that object, (1 + planner.narrow_margin) * mu*m*g
+ *  (docs/metrics.md, "Baselines"). */
 typedef enum kpmp_mode {
     KPMP_MODE_SCENE_DEFAULT = 0, /**< what the scene's "planner.mode" says */
     KPMP_MODE_KAPPA = 1,
-    KPMP_MODE_PLAIN = 2
+    KPMP_MODE_PLAIN = 2,
+    KPMP_MODE_PLAIN_NARROW = 3   /**< since 0.3 */
 } kpmp_mode;
 
 /** Where the reasoning process placed the robot at the start of a step. */
@@ -120,6 +124,9 @@ KPMP_API const char *kpmp_status_name(int status);
 KPMP_API const char *kpmp_object_class_name(int object_class);
 KPMP_API const char *kpmp_location_name(int location);
 KPMP_API const char *kpmp_mode_name(int mode);
+/** The mode a name gives ("kappa", "plain", "plain-narrow", "scene"):
+ *  KPMP_E_INVALID_ARGUMENT, listing the names, for any other. Since 0.3. */
+KPMP_API kpmp_status kpmp_mode_from_name(const char *name, kpmp_mode *out);
 /** Releases a string returned through a `char **out` parameter. NULL is a no-op. */
 KPMP_API void kpmp_string_free(char *text);
 
@@ -252,6 +259,12 @@ typedef struct kpmp_metrics {
     size_t path_steps_before;  /**< its propagation steps */
     double shortcut_time_s;    /**< time spent shortcutting, s (0 when off) */
     size_t shortcut_edits;     /**< edits kept */
+    /* since 0.3 (docs/metrics.md defines each) */
+    double mean_power_w;       /**< energy_j / path_duration_s, W */
+    double peak_step_power_w;  /**< the largest step power along the path, W */
+    double object_travel_m;    /**< distance the objects' centres travel along the path, summed over the objects, m */
+    double peak_object_speed_m_s; /**< largest linear speed of any object after any Box2D step of the path, m/s */
+    double contact_time_s;     /**< time the robot touches an object along the path, s */
 } kpmp_metrics;
 
 KPMP_API kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);

@@ -1,5 +1,6 @@
 #include "app/planner_session.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -14,6 +15,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "core/error.hpp"
+#include "core/names.hpp"
 #include "planning/goal.hpp"
 #include "app/replay.hpp"
 #include "app/shortcut.hpp"
@@ -44,7 +46,7 @@ namespace kpmp
         static_assert(sizeof(kpmp_mode) == sizeof(int), "kpmp_mode is an int-sized enum");
         int mode = 0;
         std::memcpy(&mode, &def.mode, sizeof mode);
-        if (mode != KPMP_MODE_SCENE_DEFAULT && mode != KPMP_MODE_KAPPA && mode != KPMP_MODE_PLAIN)
+        if (std::find(std::begin(kModes), std::end(kModes), mode) == std::end(kModes))
             throw Error(KPMP_E_INVALID_ARGUMENT, "mode: unknown mode " + std::to_string(mode));
         s.mode = mode == KPMP_MODE_SCENE_DEFAULT ? d.mode : static_cast<kpmp_mode>(mode);
         s.seed = def.seed != 0 ? def.seed : d.seed;
@@ -329,17 +331,8 @@ namespace kpmp
         for (std::size_t i = 0; i < planned.size(); ++i)
             worst = std::max(worst, stateDeviation(planned[i], r.states[r.segmentEnds[i]]));
         sol.replayMaxError = worst;
-        const auto totals = [](const std::vector<StepRecord> &steps, double &power, double &energy, double &duration) {
-            power = energy = duration = 0.0;
-            for (const StepRecord &s : steps)
-            {
-                power += s.power;
-                energy += std::fabs(s.work);
-                duration += s.duration;
-            }
-        };
-        totals(r.steps, sol.power, sol.energy, sol.pathDuration);
-        sol.before = {sol.power, sol.energy, sol.pathDuration, r.steps.size()};
+        sol.figures = pathFigures(r);
+        sol.before = sol.figures;
         // Shortcutting by re-simulation, within a budget of re-simulated steps
         // (by default as many as the search propagated: it costs about as much again at most).
         if (sol.exact && st.shortcutBudget >= 0 && worst <= kReplayTolerance)
@@ -354,7 +347,7 @@ namespace kpmp
             {
                 sol.segments = std::move(cut.segments);
                 r = replayPath(ls, st.mode, sol.segments);
-                totals(r.steps, sol.power, sol.energy, sol.pathDuration);
+                sol.figures = pathFigures(r);
                 sol.pathCheckOk = checkPath(problem, r, sol.segments);
             }
             sol.shortcutTime = std::chrono::duration<double>(clock::now() - s0).count();

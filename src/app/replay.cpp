@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-
 #include "planning/step.hpp"
-
 
 namespace kpmp
 {
@@ -24,13 +22,15 @@ namespace kpmp
             for (unsigned k = 0; k < seg.steps; ++k)
             {
                 const StepOutcome out = step(problem, r.states.back(), seg.control.data(), physics.stepsPerPropagation,
-                                             w, {true, true});
+                                             w, {true, true, true});
                 StepRecord rec;
                 rec.actuation = out.decision.actuation;
                 rec.kappa = out.decision.kappa;
                 rec.duration = physics.propagationStep() * out.decision.hold;
                 rec.power = out.power;
                 rec.work = rec.power * rec.duration;
+                rec.peakObjectSpeed = out.watch.peakObjectSpeed;
+                rec.contactTime = out.watch.contactSteps * physics.timeStep;
                 r.steps.push_back(std::move(rec));
                 r.states.push_back(w);
             }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/path_figures.hpp"
 #include "knowledge/reasoner.hpp"
 #include "physics/world_state.hpp"
 #include "robot/robot_model.hpp"
@@ -17,8 +18,10 @@ namespace kpmp
         Actuation actuation;  ///< the tool force (disc, arm) and torques (car, arm)
         double duration = 0.0;  ///< s
         Kappa kappa;         ///< the reasoning's verdict at the step's start
-        double power = 0.0;  ///< f.d / dt, W
-        double work = 0.0;   ///< f.d, J
+        double power = 0.0;  ///< |f.d| / dt, W
+        double work = 0.0;   ///< |f.d|, J
+        double peakObjectSpeed = 0.0;  ///< largest object speed after any of the step's Box2D steps, m/s
+        double contactTime = 0.0;      ///< of the step's time, how long the robot touched an object, s
     };
 
     struct Segment  ///< one control of the path, held for `steps` propagation steps
@@ -37,18 +40,13 @@ namespace kpmp
         bool approximate = false;  ///< a path was returned that ends short of the goal (goalDistance says how far)
         double goalDistance = 0.0;
         double planningTime = 0.0;
-        double power = 0.0, energy = 0.0, pathDuration = 0.0;
+        PathFigures figures;  ///< the final path's
         bool replayOk = false, pathCheckOk = false;
         double replayMaxError = 0.0;
         std::size_t treeStates = 0, propagations = 0;
         /// Propagation steps while planning by where they started: free space, near an mRegion, in contact.
         std::size_t propagationsMove = 0, propagationsInteraction = 0, propagationsContact = 0;
-        /// The path's figures as the planner found it, before shortcutting.
-        struct Figures
-        {
-            double power = 0.0, energy = 0.0, pathDuration = 0.0;
-            std::size_t pathSteps = 0;
-        } before;
+        PathFigures before;  ///< the path's figures as the planner found it, before shortcutting
         std::size_t shortcutEdits = 0, shortcutSteps = 0;  ///< edits kept, propagation steps re-simulated
         double shortcutTime = 0.0;                         ///< s spent shortcutting
         std::vector<Segment> segments;

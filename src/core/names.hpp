@@ -47,7 +47,13 @@ namespace kpmp
                 return "kappa";
             case KPMP_MODE_PLAIN:
                 return "plain";
+            case KPMP_MODE_PLAIN_NARROW:
+                return "plain-narrow";
         }
         return "unknown";
     }
+
+    /// Every mode a scene or a caller may name, KPMP_MODE_SCENE_DEFAULT first.
+    constexpr kpmp_mode kModes[] = {KPMP_MODE_SCENE_DEFAULT, KPMP_MODE_KAPPA, KPMP_MODE_PLAIN,
+                                    KPMP_MODE_PLAIN_NARROW};
 }  // namespace kpmp

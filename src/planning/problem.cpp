@@ -28,13 +28,7 @@ namespace kpmp
         // of the velocity subspaces) that draw from the process-wide seed
         // generator: never while another thread builds a planner from it.
         std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
-        // Plain mode has no knowledge of which object is pushed, so its one range
-        // must be wide enough for the heaviest movable object from the start.
-        double heaviest = 0.0;
-        for (const ObjectKnowledge &o : reasoner.knowledge().objects)
-            if (o.manipulatable())  // objects too heavy to push are not what plain mode must push
-                heaviest = std::max(heaviest, o.pushForce);
-        plainRange_ = {scene.robot.forceMin, std::min(scene.robot.maxForce, scene.robot.forceMax + heaviest)};
+        baselineRange_ = baselineRange(scene, reasoner.knowledge(), mode);
 
         space_ = std::make_shared<PushStateSpace>(scene, geometry.robot());
         std::shared_ptr<SeedSequence> seeds = seeds_;
@@ -62,6 +56,24 @@ namespace kpmp
         si_->setStatePropagator(std::make_shared<KnowledgePropagator>(si_, *this));
         si_->setStateValidityChecker(std::make_shared<PhysicsValidityChecker>(si_, *this));
         si_->setup();
+    }
+
+    ControlRange baselineRange(const Scene &scene, const ManipulationKnowledge &km, kpmp_mode mode)
+    {
+        // A baseline has no knowledge of which object is pushed, so its one
+        // range must push the heaviest one from the start (objects too heavy
+        // to push are not what it must push).
+        double heaviest = 0.0;
+        for (const ObjectKnowledge &o : km.objects)
+            if (o.manipulatable())
+                heaviest = std::max(heaviest, o.pushForce);
+        const RobotKnowledge &r = km.robot;
+        if (mode != KPMP_MODE_PLAIN_NARROW)  // the paper's: free-space F plus that object's mu*m*g
+            return {r.forceMin, std::min(r.maxForce, r.forceMax + heaviest)};
+        if (heaviest == 0.0)  // nothing to push: the free-space range is the narrowest that moves the robot
+            return {r.forceMin, r.forceMax};
+        // Just above the heaviest object's friction, by the scene's documented margin.
+        return {r.forceMin, std::max(r.forceMin, std::min(r.maxForce, (1.0 + scene.planner.narrowMargin) * heaviest))};
     }
 
     void Problem::startState(WorldState &out) const
@@ -134,7 +146,7 @@ namespace kpmp
         if (mode_ != KPMP_MODE_KAPPA)
         {
             d.kappa.location = KPMP_LOCATION_PLAIN;
-            d.kappa.range = plainRange_;
+            d.kappa.range = baselineRange_;
             d.actuation = robot.actuation(from, d.kappa.range, u);
             return d;
         }

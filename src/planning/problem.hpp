@@ -31,6 +31,11 @@ namespace kpmp
         bool directed = false;  ///< the control was aimed by the knowledge (directed sampling)
     };
 
+    /// The one fixed range of a baseline mode (plain, plain-narrow): the
+    /// paper's F + the heaviest pushable object's mu*m*g, or the narrowest
+    /// range that still pushes that object (docs/metrics.md, "Baselines").
+    ControlRange baselineRange(const Scene &scene, const ManipulationKnowledge &km, kpmp_mode mode);
+
     class Problem
     {
     public:
@@ -77,11 +82,6 @@ namespace kpmp
         /// Control dimensions: the robot's, and in kappa mode one more, the
         /// selector of directed sampling (below the steering share: aimed).
         unsigned controlDimension() const;
-        /// The fixed range of plain mode: F widened enough to push the heaviest pushable object.
-        const ControlRange &plainRange() const
-        {
-            return plainRange_;
-        }
         /// Propagation steps simulated so far (a planner's progress measure).
         std::size_t propagations() const
         {
@@ -114,7 +114,7 @@ namespace kpmp
         const SceneGeometry &geometry_;
         kpmp_mode mode_;
         const Reasoner &reasoner_;
-        ControlRange plainRange_;
+        ControlRange baselineRange_;  ///< the baselines' one fixed range (unused in kappa mode)
         std::shared_ptr<SeedSequence> seeds_;
         std::shared_ptr<PushStateSpace> space_;
         ompl::control::SpaceInformationPtr si_;

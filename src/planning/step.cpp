@@ -13,7 +13,7 @@ namespace kpmp
         thread_local SimulatedBodies simulated;
         bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep, simulated);
         PhysicsWorld world(problem.scene(), problem.geometry(), from, &simulated);
-        out.touchedFixed = !world.run(out.decision.actuation, steps);
+        out.touchedFixed = !world.run(out.decision.actuation, steps, extras.watch ? &out.watch : nullptr);
         world.read(to);
         if (extras.settle)
             problem.space().settle(to);

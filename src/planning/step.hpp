@@ -5,6 +5,7 @@
 // step never depends on what was simulated before it). The OMPL propagator,
 // the validity checker (through the step's verdict) and replay all use it.
 #include "planning/problem.hpp"
+#include "world/physics_world.hpp"
 
 namespace kpmp
 {
@@ -13,6 +14,7 @@ namespace kpmp
         StepDecision decision;      ///< the reasoning's verdict at `from` and the actuation it allowed
         bool touchedFixed = false;  ///< a robot body touched a fixed object part-way: the run stopped there
         double power = 0.0;         ///< the step's power, W (when asked for)
+        RunWatch watch;             ///< object speeds and robot contacts seen during the step (when asked for)
     };
 
     /// What a caller outside the search wants besides the next state.
@@ -22,6 +24,7 @@ namespace kpmp
         /// its result into the tree, which does the same).
         bool settle = false;
         bool power = false;  ///< compute the step's power (replay and reports need it; the search does not)
+        bool watch = false;  ///< watch object speeds and robot contacts between Box2D steps (replay)
     };
 
     /// Propagates `from` under normalised control `u` for `boxSteps` Box2D steps into `to`.

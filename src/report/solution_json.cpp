@@ -11,6 +11,20 @@ namespace kpmp
         {
             return {p.x, p.y, p.theta};
         }
+
+        /// The path's figures (docs/metrics.md), by the names kpmp_metrics gives them.
+        void addFigures(nlohmann::json &doc, const PathFigures &f)
+        {
+            doc["power"] = f.power;
+            doc["energy_j"] = f.energy;
+            doc["path_duration_s"] = f.duration;
+            doc["path_steps"] = f.steps;
+            doc["mean_power_w"] = f.meanPower;
+            doc["peak_step_power_w"] = f.peakStepPower;
+            doc["object_travel_m"] = f.objectTravel;
+            doc["peak_object_speed_m_s"] = f.peakObjectSpeed;
+            doc["contact_time_s"] = f.contactTime;
+        }
     }  // namespace
 
     std::string solutionToJson(const Solution &s, bool includePath, bool includeTree)
@@ -27,15 +41,11 @@ namespace kpmp
                       {"time_s", s.shortcutTime},
                       {"steps_resimulated", s.shortcutSteps},
                       {"power_before", s.before.power},
-                      {"path_duration_before_s", s.before.pathDuration},
-                      {"path_steps_before", s.before.pathSteps}}},
+                      {"path_duration_before_s", s.before.duration},
+                      {"path_steps_before", s.before.steps}}},
                     {"exact", s.exact},
                     {"goal_distance", s.goalDistance},
                     {"planning_time_s", s.planningTime},
-                    {"power", s.power},
-                    {"energy_j", s.energy},
-                    {"path_duration_s", s.pathDuration},
-                    {"path_steps", s.steps.size()},
                     {"path_controls", s.segments.size()},
                     {"replay_ok", s.replayOk},
                     {"path_check_ok", s.pathCheckOk},
@@ -46,6 +56,10 @@ namespace kpmp
                      {{"move", s.propagationsMove},
                       {"interaction", s.propagationsInteraction},
                       {"contact", s.propagationsContact}}}};
+        addFigures(doc, s.figures);
+        json before = json::object();
+        addFigures(before, s.before);
+        doc["shortcut"]["before"] = before;
         if (includePath)
         {
             json controls = json::array();

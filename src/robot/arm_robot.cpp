@@ -194,7 +194,7 @@ namespace kpmp
         }
     }
 
-    void ArmRobot::addSubspaces(ob::CompoundStateSpace &space, const Scene &scene) const
+    void ArmRobot::addSubspaces(ob::CompoundStateSpace &space, const Scene &) const
     {
         const ArmSpec &a = arm_;
         const auto n = static_cast<unsigned>(a.links.size());

@@ -108,8 +108,9 @@ namespace kpmp
 
     std::unique_ptr<RobotModel> makeRobotModel(const Scene &scene);
 
-    /// Fixed bodies carry this tag, so a contact check needs no lookup.
+    /// Fixed bodies and movable objects carry these tags, so a contact check needs no lookup.
     constexpr uintptr_t kFixedBodyTag = 1;
+    constexpr uintptr_t kObjectBodyTag = 2;
 
     /// Shared by the kinds' limit checks: `message` when `body` moves faster
     /// than `maxSpeed`, "" otherwise.

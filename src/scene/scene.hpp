@@ -157,6 +157,10 @@ namespace kpmp
         double timeLimit = 30.0;
         int minControlSteps = 1;
         int maxControlSteps = 10;
+        /// The plain-narrow baseline's range reaches (1 + narrowMargin) times the
+        /// heaviest pushable object's mu*m*g: the force above friction that
+        /// accelerates the robot and the object (docs/metrics.md, "Baselines").
+        double narrowMargin = 0.25;
         /// The planner parameters the scene sets (goal_bias, grid_cells, ...),
         /// checked against the planner table when the scene is loaded.
         std::map<std::string, double> parameters;

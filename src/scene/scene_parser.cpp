@@ -105,12 +105,14 @@ namespace kpmp
             // Any other member is a planner parameter: numbers here, checked
             // against the planner table when the scene is loaded.
             static const std::set<std::string> common{"name", "mode", "seed", "time_limit", "min_control_steps",
-                                                      "max_control_steps"};
+                                                      "max_control_steps", "narrow_margin"};
             for (auto it = r.node().begin(); it != r.node().end(); ++it)
                 if (!common.count(it.key()))
                     p.parameters[it.key()] = r.number(it.key().c_str());
             p.planner = r.string("name", p.planner);
-            p.mode = r.choice("mode", {"kappa", "plain"}, "kappa") == "plain" ? KPMP_MODE_PLAIN : KPMP_MODE_KAPPA;
+            const std::string mode = r.choice("mode", {"kappa", "plain", "plain-narrow"}, "kappa");
+            p.mode = mode == "plain" ? KPMP_MODE_PLAIN : mode == "plain-narrow" ? KPMP_MODE_PLAIN_NARROW : KPMP_MODE_KAPPA;
+            p.narrowMargin = r.number("narrow_margin", 0.0, 10.0, p.narrowMargin);
             p.seed = static_cast<std::uint32_t>(r.integer("seed", 1, 4294967295LL, p.seed));
             p.timeLimit = r.number("time_limit", 1e-3, limits::kMaxTimeLimit, p.timeLimit);
             p.minControlSteps = static_cast<int>(r.integer("min_control_steps", 1, limits::kMaxControlSteps, p.minControlSteps));

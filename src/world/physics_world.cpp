@@ -1,5 +1,6 @@
 #include "world/physics_world.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/body_helpers.hpp"
@@ -50,6 +51,7 @@ namespace kpmp
         def.angle = static_cast<float>(s.pose.theta);
         def.linearVelocity.Set(static_cast<float>(s.vx), static_cast<float>(s.vy));
         def.angularVelocity = static_cast<float>(s.w);
+        def.userData.pointer = kObjectBodyTag;
         b2Body *body = world_.CreateBody(&def);
         b2FixtureDef fd;
         fd.shape = &shape;
@@ -61,23 +63,34 @@ namespace kpmp
         bodies_.push_back(body);
     }
 
-    bool PhysicsWorld::robotTouchesFixed() const
+    bool PhysicsWorld::robotTouches(uintptr_t tag) const
     {
         for (std::size_t b = 0; b < robotBodies_; ++b)
             for (const b2ContactEdge *e = bodies_[b]->GetContactList(); e; e = e->next)
-                if (e->contact->IsTouching() && e->other->GetUserData().pointer == kFixedBodyTag)
+                if (e->contact->IsTouching() && e->other->GetUserData().pointer == tag)
                     return true;
         return false;
     }
 
-    bool PhysicsWorld::run(const Actuation &a, int steps)
+    void PhysicsWorld::observe(RunWatch &watch) const
+    {
+        for (std::size_t i = robotBodies_; i < bodies_.size(); ++i)
+            if (bodies_[i])
+                watch.peakObjectSpeed =
+                    std::max(watch.peakObjectSpeed, static_cast<double>(bodies_[i]->GetLinearVelocity().Length()));
+        watch.contactSteps += robotTouches(kObjectBodyTag) ? 1 : 0;
+    }
+
+    bool PhysicsWorld::run(const Actuation &a, int steps, RunWatch *watch)
     {
         const Physics &p = scene_.physics;
         for (int i = 0; i < steps; ++i)
         {
             robot_.actuate(bodies_, a);
             world_.Step(static_cast<float>(p.timeStep), p.velocityIterations, p.positionIterations);
-            if (robotTouchesFixed())
+            if (watch)
+                observe(*watch);
+            if (robotTouches(kFixedBodyTag))
                 return false;
         }
         return true;

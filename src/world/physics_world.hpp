@@ -16,6 +16,14 @@
 
 namespace kpmp
 {
+    /// What a run saw between its Box2D steps, for the path's figures
+    /// (kpmp_metrics): replay asks for it, the search does not.
+    struct RunWatch
+    {
+        double peakObjectSpeed = 0.0;  ///< largest linear speed of any object after any Box2D step, m/s
+        int contactSteps = 0;          ///< Box2D steps after which the robot touched an object
+    };
+
     class PhysicsWorld
     {
     public:
@@ -29,14 +37,16 @@ namespace kpmp
         /// Steps `steps` times with the robot actuated by `a`. Stops early,
         /// returning false, on the first step after which a robot body touches
         /// a fixed object: such a state is invalid, and the validity checker,
-        /// which sees only the end state, must not miss it.
-        bool run(const Actuation &a, int steps);
+        /// which sees only the end state, must not miss it. `watch`, when
+        /// given, records the objects' speeds and the robot's contacts.
+        bool run(const Actuation &a, int steps, RunWatch *watch = nullptr);
 
         void read(WorldState &out) const;
 
     private:
         void addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m);
-        bool robotTouchesFixed() const;
+        bool robotTouches(uintptr_t tag) const;
+        void observe(RunWatch &watch) const;
 
         const Scene &scene_;
         const RobotModel &robot_;

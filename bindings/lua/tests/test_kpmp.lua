@@ -11,7 +11,7 @@ local function check(name, fn)
   if not ok then failures = failures + 1 end
 end
 
-check("version", function() assert(kpmp.version() == "0.2.0") end)
+check("version", function() assert(kpmp.version() == "0.3.0") end)
 
 check("bad scene returns the library's message", function()
   local scene, err = kpmp.scene_from_string('{"format": "kpmp-scene", "version": 1, "name": "x", ' ..
@@ -30,6 +30,18 @@ check("plan replays to the goal", function()
   local sum = 0
   for _, s in ipairs(plan.steps) do sum = sum + s.power end
   assert(math.abs(sum - plan.power) <= 1e-9 * math.abs(plan.power))
+end)
+
+check("the narrow baseline and the path figures", function()
+  local scene = assert(kpmp.load_scene(root .. "/scenes/holonomic-push.json"))
+  local plan = assert(kpmp.plan(scene, {planner = "kpiece", mode = "plain-narrow", seed = 1, max_propagations = 40000}))
+  assert(plan.exact and plan.replay_ok)
+  assert(math.abs(plan.mean_power - plan.energy / plan.path_duration) <= 1e-9 * plan.mean_power)
+  local peak = 0
+  for _, s in ipairs(plan.steps) do peak = math.max(peak, s.power) end
+  assert(plan.peak_step_power == peak)
+  local none, err = kpmp.plan(scene, {mode = "narrow"})
+  assert(none == nil and err:find("plain-narrow", 1, true), err)
 end)
 
 check("unknown planner is an error, not a crash", function()

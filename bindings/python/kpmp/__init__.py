@@ -29,7 +29,7 @@ __all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "version", "Kp
            "PlannerError", "KpmpMemoryError", "InternalError"]
 
 # Enum names come from the library, the one place that names them.
-_MODES = {lib.kpmp_mode_name(v).decode(): v for v in (0, 1, 2)}
+_MODES = {lib.kpmp_mode_name(v).decode(): v for v in (0, 1, 2, 3)}
 _MODE_NAMES = {v: k for k, v in _MODES.items()}
 _LOCATIONS = {v: lib.kpmp_location_name(v).decode() for v in (0, 1, 2, 3)}
 _CLASSES = {v: lib.kpmp_object_class_name(v).decode() for v in (0, 1, 2, 3)}
@@ -134,13 +134,13 @@ class Planner:
                  progress_interval: float = 0.5, max_tree_states: int = 0, grid_cells: int = 0,
                  selection_radius: float = -1.0, pruning_radius: float = -1.0, max_propagations: int = 0,
                  params: Optional[Dict[str, float]] = None, threads: int = 1, shortcut_budget: int = 0):
-        if mode not in _MODES:
-            raise InvalidArgumentError(f"mode: {mode!r} is not one of kappa, plain, scene")
+        chosen = ctypes.c_int()
+        lib.kpmp_mode_from_name(mode.encode(), ctypes.byref(chosen))  # raises, listing the modes
         d = PlannerDef()
         lib.kpmp_planner_def_init(ctypes.byref(d), ctypes.sizeof(d))
         self._name = planner.encode() if planner else None  # kept alive for the C side
         d.planner = self._name
-        d.mode = _MODES[mode]
+        d.mode = chosen.value
         d.seed = seed
         d.time_limit_s = time_limit
         d.min_control_steps = min_control_steps
@@ -221,6 +221,12 @@ class Solution:
         self.energy = m.energy_j
         self.path_duration = m.path_duration_s
         self.path_steps = m.path_steps
+        # docs/metrics.md defines each figure.
+        self.mean_power = m.mean_power_w
+        self.peak_step_power = m.peak_step_power_w
+        self.object_travel = m.object_travel_m
+        self.peak_object_speed = m.peak_object_speed_m_s
+        self.contact_time = m.contact_time_s
         self.replay_ok = bool(m.replay_ok)
         self.replay_max_error = m.replay_max_error
         self.tree_states = m.tree_states

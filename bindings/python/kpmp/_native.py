@@ -43,7 +43,9 @@ class Metrics(ctypes.Structure):
                 ("propagations_contact", ctypes.c_size_t), ("approximate", ctypes.c_int),
                 ("power_before", ctypes.c_double), ("path_duration_before_s", ctypes.c_double),
                 ("path_steps_before", ctypes.c_size_t), ("shortcut_time_s", ctypes.c_double),
-                ("shortcut_edits", ctypes.c_size_t)]
+                ("shortcut_edits", ctypes.c_size_t), ("mean_power_w", ctypes.c_double),
+                ("peak_step_power_w", ctypes.c_double), ("object_travel_m", ctypes.c_double),
+                ("peak_object_speed_m_s", ctypes.c_double), ("contact_time_s", ctypes.c_double)]
 
 
 class StepInfo(ctypes.Structure):
@@ -69,6 +71,7 @@ FUNCTIONS = {
     "kpmp_object_class_name": ([ctypes.c_int], _str, False),
     "kpmp_location_name": ([ctypes.c_int], _str, False),
     "kpmp_mode_name": ([ctypes.c_int], _str, False),
+    "kpmp_mode_from_name": ([_str, ctypes.POINTER(ctypes.c_int)], _status, True),
     "kpmp_string_free": ([_p], None, False),
     "kpmp_scene_load_file": ([_pp, _str], _status, True),
     "kpmp_scene_load_string": ([_pp, _str, ctypes.c_size_t, _str], _status, True),

@@ -71,6 +71,18 @@ class PlanTest(unittest.TestCase):
         with self.assertRaises(kpmp.KpmpIndexError):
             s.object_poses(5)
 
+    def test_the_narrow_baseline_and_the_path_figures(self):
+        s = kpmp.Planner(self.scene, planner="kpiece", mode="plain-narrow", seed=1, max_propagations=40000).solve()
+        self.assertEqual(s.mode, "plain-narrow")
+        self.assertTrue(s.exact and s.replay_ok)
+        self.assertAlmostEqual(s.mean_power, s.energy / s.path_duration, delta=1e-9 * s.mean_power)
+        self.assertEqual(s.peak_step_power, max(st.power for st in s.steps()))
+        self.assertGreaterEqual(s.contact_time, 0.0)
+        self.assertLessEqual(s.contact_time, s.path_duration + 1e-9)
+        with self.assertRaises(kpmp.InvalidArgumentError) as cm:
+            kpmp.Planner(self.scene, mode="narrow")
+        self.assertIn("plain-narrow", str(cm.exception))
+
     def test_unknown_planner_raises(self):
         with self.assertRaises(kpmp.InvalidArgumentError) as cm:
             kpmp.Planner(self.scene, planner="prm")
@@ -126,7 +138,7 @@ class AbiTest(unittest.TestCase):
         self.assertEqual(set(_native.FUNCTIONS), exported)
 
     def test_version(self):
-        self.assertEqual(kpmp.version(), "0.2.0")
+        self.assertEqual(kpmp.version(), "0.3.0")
 
 
 if __name__ == "__main__":
