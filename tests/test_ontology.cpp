@@ -1,7 +1,9 @@
 // The semantic knowledge loader: the bundled ontology, and each way an
 // ontology can be wrong, with the message that says so.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -102,12 +104,33 @@ namespace
         expect(e, KPMP_E_ONTOLOGY, "ontology individual 'green_cube' names no body of the scene");
     }
 
+    void test_a_relative_import_climbs_from_the_importing_file(void **)
+    {
+        // A scene in import_case/deep/ whose ontology imports <../../base.ttl>,
+        // loaded by a relative path: the import resolves against the importing
+        // file's folder (the working directory here), whatever the path looks like.
+        std::filesystem::create_directories("import_case/deep");
+        std::ofstream("base.ttl") << readText(kDir + "/ontology/kpmp.ttl");
+        std::string ttl = readText(kDir + "/holonomic-push.ttl");
+        replace(ttl, "<ontology/kpmp.ttl>", "<../../base.ttl>");
+        std::ofstream("import_case/deep/case.ttl") << ttl;
+        std::string json = readText(kDir + "/holonomic-push.json");
+        replace(json, "\"holonomic-push.ttl\"", "\"case.ttl\"");
+        const auto ls = loadScene(json, "import_case/deep");
+        assert_int_equal(ls->scene.movable.size(), 2);
+        std::filesystem::remove_all("import_case");
+        std::remove("base.ttl");
+    }
+
     void test_malformed_turtle_gives_line_and_column(void **)
     {
-        const Error e = loadWithOntology([](std::string &t) {
-            replace(t, "kp:hasRadius \"0.2\"^^xsd:double ;", "kp:hasRadius \"0.2\"^^xsd:double ; ;; }");
+        const std::string marker = "kp:hasRadius \"0.2\"^^xsd:double ;";
+        std::size_t line = 0;  // the marker's line in the bundled file
+        const Error e = loadWithOntology([&](std::string &t) {
+            line = 1 + static_cast<std::size_t>(std::count(t.begin(), t.begin() + t.find(marker), '\n'));
+            replace(t, marker, marker + " ;; }");
         });
-        expect(e, KPMP_E_PARSE, "test_ontology_case.ttl:15:");
+        expect(e, KPMP_E_PARSE, "test_ontology_case.ttl:" + std::to_string(line) + ":");
     }
 
     void test_scene_and_ontology_must_agree(void **)
@@ -134,6 +157,7 @@ int main()
         cmocka_unit_test(test_malformed_turtle_gives_line_and_column),
         cmocka_unit_test(test_scene_and_ontology_must_agree),
         cmocka_unit_test(test_a_manipulatable_class_is_required),
+        cmocka_unit_test(test_a_relative_import_climbs_from_the_importing_file),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

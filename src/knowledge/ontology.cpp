@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -174,8 +175,12 @@ namespace kpmp
         if (nestingDepth(text) > kMaxNesting)
             throw Error(KPMP_E_PARSE, name + ": blank nodes or collections nested deeper than " +
                                           std::to_string(kMaxNesting));
-        // A file IRI as base makes relative IRIs (<#x>, <other.ttl>) well defined.
-        const std::string baseIri = "file://" + name;
+        // A file IRI as base makes relative IRIs (<#x>, <other.ttl>, <../other.ttl>)
+        // well defined. It must be absolute: "file://" + "scenes/x.ttl" would make
+        // "scenes" the IRI's host, and a "../" import would resolve against the wrong path.
+        std::error_code ec;
+        const std::filesystem::path absolute = std::filesystem::absolute(name, ec).lexically_normal();
+        const std::string baseIri = "file://" + (ec ? name : absolute.generic_string());
         SerdNode base = serd_node_from_string(SERD_URI, reinterpret_cast<const uint8_t *>(baseIri.c_str()));
         SerdHandler handler{this, serd_env_new(&base), name, "", {}};
         SerdReader *reader = serd_reader_new(SERD_TURTLE, &handler, nullptr, &SerdHandler::onBase,
