@@ -209,6 +209,8 @@ static void test_shortcutting_shortens_and_replays(void **state)
         assert_int_equal(c.path_steps_before, r.path_steps);
         assert_memory_equal(&c.power_before, &r.power, sizeof r.power);
         assert_true(c.path_duration_s <= r.path_duration_s);
+        /* The edit rule: shorter and no more power (P summed over the final path's steps). */
+        assert_true(c.power <= r.power * (1.0 + 1e-12));
         assert_int_equal(r.shortcut_edits, 0);
         assert_true(r.shortcut_time_s == 0.0);
         if (c.shortcut_edits > 0)

@@ -1,5 +1,7 @@
 #include "app/shortcut.hpp"
 
+#include <cmath>
+
 #include <ompl/base/State.h>
 
 #include "physics/goal_pose.hpp"
@@ -10,9 +12,36 @@ namespace kpmp
 {
     namespace
     {
-        /// Re-simulates a path from `prefixStart` (the state where segment
-        /// `first` begins) and checks it: valid throughout and inside the goal
-        /// at the end, where the path is cut at the first state in the goal.
+        /// A run towards a later point of the path ends this near it, m (the rest of the
+        /// path starts from wherever the run ends and is re-simulated from there).
+        constexpr double kRunTolerance = 0.05;
+        /// The efforts a run tries, fastest first: a slower run may be the one that costs no more power.
+        constexpr double kRunEfforts[] = {1.0, 0.5, 0.25};
+
+        /// What a stretch of path costs: its duration and its share of P.
+        struct Cost
+        {
+            double time = 0.0;   ///< s
+            double power = 0.0;  ///< W, summed over steps as P is
+
+            /// The edit rule: shorter, and no more power.
+            bool betterThan(const Cost &o) const
+            {
+                return time < o.time && power <= o.power;
+            }
+        };
+
+        /// Where each segment of a path starts and what the path has cost by then.
+        struct Trace
+        {
+            std::vector<WorldState> starts;
+            std::vector<Cost> costs;  ///< at each segment's start
+            Cost total;
+        };
+
+        /// Re-simulates a path from a segment on and checks it: valid
+        /// throughout and inside the goal at the end, where the path is cut at
+        /// the first state in the goal.
         class Simulator
         {
         public:
@@ -35,36 +64,29 @@ namespace kpmp
                 problem_.space().settle(w);
             }
 
-            /// Re-simulates `path` from segment `first` on, starting at `from`,
-            /// after `elapsed` seconds: records where (and when) each segment
-            /// starts and the total duration. False when a state is invalid or
-            /// the goal is never reached; the path is cut where it is first reached.
-            bool run(std::vector<Segment> &path, std::size_t first, const WorldState &from, double elapsed,
-                     std::vector<WorldState> &starts, std::vector<double> &startTimes, double &total,
-                     std::size_t &steps)
+            /// Re-simulates `path` from segment `first` on, whose start `trace`
+            /// already holds, and records the rest of the trace. False when a
+            /// state is invalid or the goal is never reached.
+            bool run(std::vector<Segment> &path, std::size_t first, Trace &trace, std::size_t &steps)
             {
-                WorldState w = from, next;
-                starts.resize(first);
-                startTimes.resize(first);
-                const Physics &physics = ls_.scene.physics;
+                WorldState w = trace.starts[first], next;
+                Cost cost = trace.costs[first];
+                trace.starts.resize(first);
+                trace.costs.resize(first);
                 for (std::size_t i = first; i < path.size(); ++i)
                 {
-                    starts.push_back(w);
-                    startTimes.push_back(elapsed);
+                    trace.starts.push_back(w);
+                    trace.costs.push_back(cost);
                     for (unsigned k = 0; k < path[i].steps; ++k)
                     {
-                        const StepOutcome out =
-                            step(problem_, w, path[i].control.data(), physics.stepsPerPropagation, next, {true, false});
-                        ++steps;
-                        elapsed += physics.propagationStep() * out.decision.hold;
-                        if (out.touchedFixed || !valid(next))
+                        if (!advance(w, path[i].control.data(), next, cost, steps))
                             return false;
                         w = next;
                         if (goalDistance(ls_.scene.goal, w) <= ls_.scene.goal.tolerance)
                         {
                             path[i].steps = k + 1;
                             path.resize(i + 1);
-                            total = elapsed;
+                            trace.total = cost;
                             return true;
                         }
                     }
@@ -72,7 +94,68 @@ namespace kpmp
                 return false;
             }
 
+            /// A straight run from `from` towards `target` (the goal when null):
+            /// one-step controls, each aimed from the state it starts in at the
+            /// target at `effort` of the range, until the robot is as near the
+            /// target as it gets (within `tolerance`, or the next step would take
+            /// it farther), the goal is reached, or it has cost as much time or
+            /// power as `limit` (then false: the run is no shortcut). Only the run
+            /// is returned; the caller re-simulates the whole edited path.
+            bool runTowards(const WorldState &from, const Vec2 *target, double effort, const Cost &limit,
+                            std::vector<Segment> &run, std::size_t &steps)
+            {
+                const RobotModel &robot = problem_.robot();
+                const double lead = ls_.scene.physics.propagationStep();
+                const unsigned dims = problem_.controlDimension();
+                const auto aimPoint = [&](const WorldState &s) {
+                    return target ? *target : Vec2{goalPose(ls_.scene.goal, s).x, goalPose(ls_.scene.goal, s).y};
+                };
+                const auto distance = [&](const WorldState &s) {
+                    const Vec2 g = aimPoint(s);
+                    return std::hypot(g.x - s.robot().pose.x, g.y - s.robot().pose.y);
+                };
+                WorldState w = from, next;
+                Cost cost;
+                double last = distance(w);
+                run.clear();
+                while (cost.time < limit.time && cost.power <= limit.power)
+                {
+                    // Aimed a step ahead of where the robot's speed carries it, so it does not orbit the target.
+                    const Vec2 g = aimPoint(w);
+                    const BodyState &tool = w.robot();
+                    const double heading =
+                        std::atan2(g.y - tool.pose.y - tool.vy * lead, g.x - tool.pose.x - tool.vx * lead);
+                    std::vector<double> u(dims, 0.0);
+                    if (dims > robot.controlDimension())
+                        u.back() = 1.0;  // kappa's selector: the control as given, not re-aimed by the knowledge
+                    robot.setEffort(effort, u.data());
+                    robot.aim(w, heading, u.data());
+                    if (!advance(w, u.data(), next, cost, steps))
+                        return false;
+                    const double d = distance(next);
+                    if (target && d > last)
+                        return !run.empty();  // the nearest it gets: stop before moving away
+                    run.push_back({u, 1});
+                    w = next;
+                    last = d;
+                    if (goalDistance(ls_.scene.goal, w) <= ls_.scene.goal.tolerance || (target && d <= kRunTolerance))
+                        return true;
+                }
+                return false;
+            }
+
         private:
+            /// One propagation step from `w` under `u` into `next`, its cost added; false when it is invalid.
+            bool advance(const WorldState &w, const double *u, WorldState &next, Cost &cost, std::size_t &steps)
+            {
+                const StepOutcome out = step(problem_, w, u, ls_.scene.physics.stepsPerPropagation, next,
+                                             {true, true, false});
+                ++steps;
+                cost.time += ls_.scene.physics.propagationStep() * out.decision.hold;
+                cost.power += out.power;
+                return !out.touchedFixed && valid(next);
+            }
+
             bool valid(const WorldState &w)
             {
                 problem_.space().write(w, scratch_);
@@ -85,6 +168,82 @@ namespace kpmp
             ompl::base::State *scratch_;
         };
 
+        /// Keeps `candidate` (re-simulated from segment `from`) when it beats the current path.
+        bool tryEdit(Simulator &sim, std::vector<Segment> &candidate, std::size_t from, ShortcutResult &r, Trace &trace)
+        {
+            ++r.tried;
+            if (from >= trace.starts.size())
+                return false;
+            Trace trial = trace;
+            if (!sim.run(candidate, from, trial, r.steps) || !trial.total.betterThan(trace.total))
+                return false;
+            r.segments = std::move(candidate);
+            trace = std::move(trial);
+            ++r.accepted;
+            return true;
+        }
+
+        /// A straight run from the start of segment i to `target` (the goal
+        /// when null, or where segment j starts, the path going on from there),
+        /// fastest first, kept when it beats the path.
+        bool tryRun(Simulator &sim, std::size_t i, std::size_t j, ShortcutResult &r, Trace &trace, std::size_t budget)
+        {
+            const std::size_t n = r.segments.size();
+            const bool toGoal = j >= n;
+            // What the run replaces: it must cost less time and no more power.
+            const Cost &end = toGoal ? trace.total : trace.costs[j];
+            const Cost replaced{end.time - trace.costs[i].time, end.power - trace.costs[i].power};
+            const Vec2 to = toGoal ? Vec2{} : Vec2{trace.starts[j].robot().pose.x, trace.starts[j].robot().pose.y};
+            for (double effort : kRunEfforts)
+            {
+                if (r.steps >= budget)
+                    return false;
+                std::vector<Segment> run;
+                if (!sim.runTowards(trace.starts[i], toGoal ? nullptr : &to, effort, replaced, run, r.steps))
+                    continue;
+                std::vector<Segment> candidate(r.segments.begin(), r.segments.begin() + static_cast<std::ptrdiff_t>(i));
+                candidate.insert(candidate.end(), run.begin(), run.end());
+                if (!toGoal)
+                    candidate.insert(candidate.end(), r.segments.begin() + static_cast<std::ptrdiff_t>(j),
+                                     r.segments.end());
+                if (tryEdit(sim, candidate, i, r, trace))
+                    return true;
+            }
+            return false;
+        }
+
+        /// Local edits of segment i: drop it, halve its duration, hold the previous control through it.
+        bool tryLocalEdits(Simulator &sim, std::size_t i, ShortcutResult &r, Trace &trace, std::size_t budget)
+        {
+            for (int edit = 0; edit < 3 && r.steps < budget; ++edit)
+            {
+                std::vector<Segment> candidate = r.segments;
+                std::size_t from = i;
+                if (edit == 0)  // drop the segment
+                {
+                    if (candidate.size() < 2)
+                        continue;
+                    candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(i));
+                }
+                else if (edit == 1)  // halve its duration
+                {
+                    if (candidate[i].steps < 2)
+                        continue;
+                    candidate[i].steps /= 2;
+                }
+                else  // hold the previous segment's control through it instead
+                {
+                    if (i == 0)
+                        continue;
+                    candidate[i - 1].steps += candidate[i].steps;
+                    candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(i));
+                    from = i - 1;
+                }
+                if (tryEdit(sim, candidate, from, r, trace))
+                    return true;
+            }
+            return false;
+        }
     }  // namespace
 
     ShortcutResult shortcutPath(const LoadedScene &ls, kpmp_mode mode, const std::vector<Segment> &segments,
@@ -93,63 +252,41 @@ namespace kpmp
         ShortcutResult r;
         r.segments = segments;
         Simulator sim(ls, mode);
-        WorldState start;
-        sim.start(start);
-        std::vector<WorldState> starts;
-        std::vector<double> startTimes;
-        double total = 0.0;
-        if (!sim.run(r.segments, 0, start, 0.0, starts, startTimes, total, r.steps))
+        Trace trace;
+        trace.starts.resize(1);
+        trace.costs.resize(1);
+        sim.start(trace.starts[0]);
+        if (!sim.run(r.segments, 0, trace, r.steps))
             return r;  // not an exact path as given: nothing to shorten
+        // A path that wanders is mostly replaced by runs. First to the goal:
+        // from the start (when nothing is in the way, one run is the whole
+        // path), then from the last segment back: runs near the goal are short
+        // and cheap, each kept one shortens the path's end, and a run from
+        // earlier on replaces the runs after it when it beats them. A run that
+        // meets a wall, or costs what it would replace, stops within a few steps. ...
+        if (!tryRun(sim, 0, r.segments.size(), r, trace, budget))
+            for (std::size_t i = r.segments.size(); i-- > 1 && r.steps < budget;)
+                tryRun(sim, i, r.segments.size(), r, trace, budget);
+        // ... then to where a later segment starts, the rest following (every
+        // trial re-simulates that rest): a quarter, half, three quarters of the way on.
+        for (std::size_t i = 0; i + 2 < r.segments.size() && r.steps < budget; ++i)
+            for (double share : {0.25, 0.5, 0.75})
+            {
+                const std::size_t n = r.segments.size();
+                const std::size_t j = i + 2 + static_cast<std::size_t>(share * static_cast<double>(n - i - 2));
+                if (j < n && tryRun(sim, i, j, r, trace, budget))
+                    break;
+            }
+        // Then local edits, latest segment first, in passes until one changes nothing.
         for (bool improved = true; improved && r.steps < budget;)
         {
             improved = false;
             for (std::size_t i = r.segments.size(); i-- > 0 && r.steps < budget;)
-            {
-                if (i >= r.segments.size())
-                    continue;  // an accepted edit cut the path short of i
-                for (int edit = 0; edit < 3 && r.steps < budget; ++edit)
+                if (i < r.segments.size() && tryLocalEdits(sim, i, r, trace, budget))
                 {
-                    std::vector<Segment> candidate = r.segments;
-                    std::size_t from = i;
-                    if (edit == 0)  // drop the segment
-                    {
-                        if (candidate.size() < 2)
-                            continue;
-                        candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(i));
-                    }
-                    else if (edit == 1)  // halve its duration
-                    {
-                        if (candidate[i].steps < 2)
-                            continue;
-                        candidate[i].steps /= 2;
-                    }
-                    else  // hold the previous segment's control through it instead
-                    {
-                        if (i == 0)
-                            continue;
-                        candidate[i - 1].steps += candidate[i].steps;
-                        candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(i));
-                        from = i - 1;
-                    }
-                    ++r.tried;
-                    std::vector<WorldState> trialStarts = starts;
-                    std::vector<double> trialTimes = startTimes;
-                    double trialTotal = 0.0;
-                    if (from < starts.size() &&
-                        sim.run(candidate, from, starts[from], startTimes[from], trialStarts, trialTimes, trialTotal,
-                                r.steps) &&
-                        trialTotal < total)
-                    {
-                        r.segments = std::move(candidate);
-                        starts = std::move(trialStarts);
-                        startTimes = std::move(trialTimes);
-                        total = trialTotal;
-                        ++r.accepted;
-                        improved = true;
-                        break;
-                    }
+                    improved = true;
+                    break;
                 }
-            }
         }
         return r;
     }

@@ -2,9 +2,13 @@
 // Path shortcutting by re-simulation. OMPL cannot shorten control paths, but
 // kpmp's propagation is exact, so any edit of a path can be re-simulated from
 // the start and checked: an edit is kept when every state stays valid, the
-// goal is still reached (the path ends at the first state inside the goal)
-// and the path's duration falls. Edits, latest segment first, in passes until
-// one changes nothing: drop a segment, halve its duration, merge it into its
+// goal is still reached (the path ends at the first state inside the goal),
+// the path's duration falls and its power P does not rise. First straight
+// runs: one-step controls, each aimed from its own state at the goal (or at
+// where a later segment starts, the rest of the path following), at full,
+// half or quarter effort; to the goal from the start, then from the last
+// segment back. Then local edits, latest segment first, in passes until one
+// changes nothing: drop a segment, halve its duration, merge it into its
 // predecessor's control. The work is bounded by a count of re-simulated
 // propagation steps, not by time, so the result is the same on any machine.
 #include <cstddef>

@@ -296,6 +296,11 @@ namespace kpmp
         u[kDirection] = std::remainder(heading, 2.0 * M_PI);  // the end-effector force's direction
     }
 
+    void ArmRobot::setEffort(double effort, double *u) const
+    {
+        u[kMagnitude] = effort;
+    }
+
     Actuation ArmRobot::actuation(const WorldState &state, const ControlRange &range, const double *u) const
     {
         const ArmSpec &arm = arm_;

@@ -49,6 +49,7 @@ namespace kpmp
         }
         ompl::base::RealVectorBounds controlBounds() const override;
         void aim(const WorldState &state, double heading, double *u) const override;
+        void setEffort(double effort, double *u) const override;
         /// The arm never leaves the circle of its reach about its base.
         Sweep sweep(const WorldState &w, double seconds, double extraSpeed) const override;
         Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const override;

@@ -202,6 +202,11 @@ namespace kpmp
         u[kSteer] = std::clamp((target - steer) / car_.maxSteerAngle, -1.0, 1.0);
     }
 
+    void CarRobot::setEffort(double effort, double *u) const
+    {
+        u[kDrive] = u[kDrive] < 0.0 ? -effort : effort;  // forwards or backwards as it was
+    }
+
     Actuation CarRobot::actuation(const WorldState &state, const ControlRange &range, const double *u) const
     {
         const CarSpec &c = car_;

@@ -64,6 +64,7 @@ namespace kpmp
         }
         ompl::base::RealVectorBounds controlBounds() const override;
         void aim(const WorldState &state, double heading, double *u) const override;
+        void setEffort(double effort, double *u) const override;
         Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const override;
         double stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double dt) const override;
         const char *violatesLimits(const WorldState &w) const override;

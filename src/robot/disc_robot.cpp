@@ -106,6 +106,11 @@ namespace kpmp
         u[kDirection] = std::remainder(heading, 2.0 * M_PI);
     }
 
+    void DiscRobot::setEffort(double effort, double *u) const
+    {
+        u[kMagnitude] = effort;
+    }
+
     Actuation DiscRobot::actuation(const WorldState &, const ControlRange &range, const double *u) const
     {
         const double f = forceInRange(range.min, range.max, std::clamp(u[kMagnitude], 0.0, 1.0));

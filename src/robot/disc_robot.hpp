@@ -51,6 +51,7 @@ namespace kpmp
         }
         ompl::base::RealVectorBounds controlBounds() const override;
         void aim(const WorldState &state, double heading, double *u) const override;
+        void setEffort(double effort, double *u) const override;
         bool rotates() const override
         {
             return false;  // a fixed-rotation body

@@ -70,6 +70,9 @@ namespace kpmp
         /// pushes (or drives) along world heading `heading` (rad); the magnitude
         /// part stays as sampled. Directed control sampling calls it.
         virtual void aim(const WorldState &state, double heading, double *u) const = 0;
+        /// Sets the magnitude part of normalised control `u` to `effort` in [0, 1]
+        /// of the range (the heading part stays): shortcutting's runs use it.
+        virtual void setEffort(double effort, double *u) const = 0;
         /// The actuation of normalised control `u` when the tool's force lies in `range`.
         virtual Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const = 0;
         /// Power of one step from `before` to `after` (paper: f.d/dt for the disc, sum tau.omega otherwise).
