@@ -2,6 +2,7 @@
 # shared library in capi/ wraps it and exports only the C ABI.
 add_library(kpmp_core STATIC
   scene/json_reader.cpp
+  scene/reasoning_fields.cpp
   scene/scene_parser.cpp
   scene/scene_validator.cpp
   scene/shape.cpp

@@ -122,6 +122,64 @@ namespace
         std::remove("base.ttl");
     }
 
+    /// The holonomic scene with `individual` (Turtle) added to its ontology and
+    /// its "reasoning" object replaced by `reasoning`, loaded.
+    std::shared_ptr<const LoadedScene> loadWithReasoning(const std::string &individual, const std::string &reasoning)
+    {
+        std::string ttl = readText(kDir + "/holonomic-push.ttl");
+        replace(ttl, "<ontology/kpmp.ttl>", "<file://" + kDir + "/ontology/kpmp.ttl>");
+        ttl += "\n" + individual + "\n";
+        std::ofstream("test_reasoning_case.ttl") << ttl;
+        std::string json = readText(kDir + "/holonomic-push.json");
+        replace(json, "\"holonomic-push.ttl\"", "\"test_reasoning_case.ttl\"");
+        replace(json, "\"reasoning\": { \"alpha\": 0.5 }", "\"reasoning\": " + reasoning);
+        return loadScene(json, ".");
+    }
+
+    void test_reasoning_settings_come_from_the_ontology_too(void **)
+    {
+        const std::string settings =
+            ":tuning a owl:NamedIndividual, kp:ReasoningSettings ; kp:hasSteerShare \"0.4\"^^xsd:double ; "
+            "kp:hasFreeSpaceHold \"2\"^^xsd:integer ; kp:hasReasoningRule \"paper\" .";
+        // The ontology gives what the scene does not; agreeing values are fine.
+        const auto ls = loadWithReasoning(settings, R"({ "alpha": 0.5, "steer_share": 0.4 })");
+        const ReasoningSettings &k = ls->reasoner->knowledge().settings;
+        assert_true(k.steerShare == 0.4);
+        assert_int_equal(k.freeSpaceHold, 2);
+        assert_false(k.chainPushes);
+        assert_true(k.alpha == 0.5);
+        assert_true(k.steerCone == 0.6);  // neither gives it: the default
+        // A disagreement names both sides; a value out of range names the property.
+        try
+        {
+            loadWithReasoning(settings, R"({ "steer_share": 0.5 })");
+            fail_msg("a disagreeing steer_share loaded");
+        }
+        catch (const Error &e)
+        {
+            expect(e, KPMP_E_ONTOLOGY, "reasoning.steer_share: the scene says 0.5 but ontology individual 'tuning' has kp:hasSteerShare 0.4");
+        }
+        try
+        {
+            loadWithReasoning(":tuning a owl:NamedIndividual, kp:ReasoningSettings ; kp:hasSteerCone \"7\"^^xsd:double .", "{}");
+            fail_msg("an out-of-range steer cone loaded");
+        }
+        catch (const Error &e)
+        {
+            expect(e, KPMP_E_ONTOLOGY, "ontology individual 'tuning' property kp:hasSteerCone: 7 must be in [0, 3.14159265359]");
+        }
+        try
+        {
+            loadWithReasoning(":tuning a owl:NamedIndividual, kp:ReasoningSettings ; kp:hasReasoningRule \"greedy\" .", "{}");
+            fail_msg("an unknown rule loaded");
+        }
+        catch (const Error &e)
+        {
+            expect(e, KPMP_E_ONTOLOGY, "kp:hasReasoningRule: \"greedy\" is not one of");
+        }
+        std::remove("test_reasoning_case.ttl");
+    }
+
     void test_malformed_turtle_gives_line_and_column(void **)
     {
         const std::string marker = "kp:hasRadius \"0.2\"^^xsd:double ;";
@@ -158,6 +216,7 @@ int main()
         cmocka_unit_test(test_scene_and_ontology_must_agree),
         cmocka_unit_test(test_a_manipulatable_class_is_required),
         cmocka_unit_test(test_a_relative_import_climbs_from_the_importing_file),
+        cmocka_unit_test(test_reasoning_settings_come_from_the_ontology_too),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

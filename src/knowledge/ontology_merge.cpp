@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "knowledge/ontology.hpp"
 #include "robot/robot_kind.hpp"
+#include "scene/reasoning_fields.hpp"
 
 namespace kpmp
 {
@@ -74,6 +75,20 @@ namespace kpmp
                     throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
                 if (v[0].kind == RdfTerm::Literal)
                     throw Error(KPMP_E_ONTOLOGY, where + ": expected an individual, found " + describe(v[0]));
+                return v[0].value;
+            }
+            /// The plain string `property` gives, or "" when absent.
+            std::string text(const std::string &property) const
+            {
+                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
+                if (v.empty())
+                    return "";
+                const std::string where = "ontology individual '" + name() + "' property kp:" + property;
+                if (v.size() > 1)
+                    throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
+                if (v[0].kind != RdfTerm::Literal ||
+                    !(v[0].datatype.empty() || v[0].datatype == vocab::kXsd + "string"))
+                    throw Error(KPMP_E_ONTOLOGY, where + ": expected a string, found " + describe(v[0]));
                 return v[0].value;
             }
             bool isA(const std::string &cls) const
@@ -231,8 +246,61 @@ namespace kpmp
             completeFromOntology(scene, Ontology::load(scene.ontologyPath));
     }
 
+    namespace
+    {
+        /// The reasoning settings of the ontology's kp:ReasoningSettings individual
+        /// (at most one), merged with the scene's "reasoning" like every other value.
+        void completeReasoning(Scene &scene, const Ontology &o)
+        {
+            std::vector<std::string> found;
+            for (const std::string &iri : o.individuals())
+                if (o.isA(iri, ns() + "ReasoningSettings"))
+                    found.push_back(iri);
+            if (found.empty())
+                return;
+            if (found.size() > 1)
+                throw Error(KPMP_E_ONTOLOGY, "the ontology has " + std::to_string(found.size()) +
+                                                 " kp:ReasoningSettings individuals ('" + Ontology::localName(found[0]) +
+                                                 "', '" + Ontology::localName(found[1]) + "'), expected at most one");
+            const Individual ind(o, found[0]);
+            for (const ReasoningField &f : reasoningFields())
+            {
+                const double v = ind.number(f.property);
+                if (isUnset(v))
+                    continue;
+                const std::string where = "ontology individual '" + ind.name() + "' property kp:" + f.property;
+                if (v < f.min || v > f.max || (f.integer() && v != std::floor(v)))
+                    throw Error(KPMP_E_ONTOLOGY, where + ": " + fmt(v) + " must be " +
+                                                     (f.integer() ? "a whole number " : "") + "in [" + fmt(f.min) +
+                                                     ", " + fmt(f.max) + "]");
+                const std::string scenePath = std::string("reasoning.") + f.key;
+                if (scene.reasoningGiven.count(f.key))
+                {
+                    double given = f.get(scene.reasoning);
+                    merge(given, v, scenePath, ind, f.property);  // agreement, or an error naming both
+                }
+                f.set(scene.reasoning, v);
+            }
+            const std::string rule = ind.text(ReasoningRuleField::property);
+            if (rule.empty())
+                return;
+            if (rule != "chain" && rule != "paper")
+                throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + ind.name() + "' property kp:" +
+                                                 ReasoningRuleField::property + ": \"" + rule +
+                                                 "\" is not one of \"chain\", \"paper\"");
+            const bool chain = ReasoningRuleField::chainPushes(rule);
+            if (scene.reasoningGiven.count(ReasoningRuleField::key) && scene.reasoning.chainPushes != chain)
+                throw Error(KPMP_E_ONTOLOGY, std::string("reasoning.rule: the scene says \"") +
+                                                 (scene.reasoning.chainPushes ? "chain" : "paper") +
+                                                 "\" but ontology individual '" + ind.name() + "' has kp:" +
+                                                 ReasoningRuleField::property + " \"" + rule + "\"");
+            scene.reasoning.chainPushes = chain;
+        }
+    }  // namespace
+
     void completeFromOntology(Scene &scene, const Ontology &o)
     {
+        completeReasoning(scene, o);
         const std::map<std::string, std::string> byName = individualsByName(o, scene);
 
         const auto robot = byName.find(scene.robot.name);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -201,5 +202,6 @@ namespace kpmp
         Goal goal;
         PlannerDefaults planner;
         ReasoningSettings reasoning;
+        std::set<std::string> reasoningGiven;  ///< the "reasoning" keys the scene file gives
     };
 }  // namespace kpmp

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "scene/json_reader.hpp"
+#include "scene/reasoning_fields.hpp"
 
 namespace kpmp
 {
@@ -236,17 +237,25 @@ namespace kpmp
         if (root.has("reasoning"))
         {
             const JsonReader r = root.object("reasoning");
-            r.allowOnly({"alpha", "region_depth", "steer_share", "steer_cone", "free_space_hold", "rule",
-                         "drift_tolerance", "rotation_tolerance"});
-            ReasoningSettings &k = scene.reasoning;
-            k.alpha = r.number("alpha", 0.01, 0.99, k.alpha);
-            k.regionDepth = optionalNumber(r, "region_depth", kMinSize, kMaxSize);
-            k.steerShare = r.number("steer_share", 0.0, 0.95, k.steerShare);
-            k.steerCone = r.number("steer_cone", 0.0, M_PI, k.steerCone);
-            k.freeSpaceHold = static_cast<int>(r.integer("free_space_hold", 1, 20, k.freeSpaceHold));
-            k.chainPushes = r.choice("rule", {"chain", "paper"}, "chain") == "chain";
-            k.driftTolerance = r.number("drift_tolerance", 1e-3, kMaxSize, k.driftTolerance);
-            k.rotationTolerance = r.number("rotation_tolerance", 1e-3, M_PI, k.rotationTolerance);
+            std::vector<const char *> keys{ReasoningRuleField::key};
+            for (const ReasoningField &f : reasoningFields())
+                keys.push_back(f.key);
+            r.allowOnly(keys);
+            // What the scene gives is recorded: the ontology may give the rest, never a different value.
+            for (const ReasoningField &f : reasoningFields())
+                if (r.has(f.key))
+                {
+                    f.set(scene.reasoning, f.integer() ? static_cast<double>(r.integer(f.key, static_cast<std::int64_t>(f.min),
+                                                                                        static_cast<std::int64_t>(f.max)))
+                                                       : r.number(f.key, f.min, f.max));
+                    scene.reasoningGiven.insert(f.key);
+                }
+            if (r.has(ReasoningRuleField::key))
+            {
+                scene.reasoning.chainPushes =
+                    ReasoningRuleField::chainPushes(r.choice(ReasoningRuleField::key, {"chain", "paper"}, "chain"));
+                scene.reasoningGiven.insert(ReasoningRuleField::key);
+            }
         }
         return scene;
     }
