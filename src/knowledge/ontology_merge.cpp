@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -44,52 +45,44 @@ namespace kpmp
             /// The number `property` gives, or kUnset when absent.
             double number(const std::string &property) const
             {
-                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
-                if (v.empty())
+                std::string where;
+                const std::optional<RdfTerm> t = single(property, where);
+                if (!t)
                     return kUnset;
-                const std::string where = "ontology individual '" + name() + "' property kp:" + property;
-                if (v.size() > 1)
-                    throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
-                const RdfTerm &t = v[0];
                 static const std::set<std::string> numeric{
                     vocab::kXsd + "double",  vocab::kXsd + "decimal", vocab::kXsd + "float",
                     vocab::kXsd + "integer", vocab::kXsd + "int",     vocab::kXsd + "long",
                     vocab::kXsd + "nonNegativeInteger", vocab::kXsd + "positiveInteger"};
-                if (t.kind != RdfTerm::Literal || (!t.datatype.empty() && !numeric.count(t.datatype)))
-                    throw Error(KPMP_E_ONTOLOGY, where + ": expected a number (xsd:double), found " + describe(t));
+                if (t->kind != RdfTerm::Literal || (!t->datatype.empty() && !numeric.count(t->datatype)))
+                    throw Error(KPMP_E_ONTOLOGY, where + ": expected a number (xsd:double), found " + describe(*t));
                 errno = 0;
                 char *end = nullptr;
-                const double d = std::strtod(t.value.c_str(), &end);
-                if (t.value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d))
-                    throw Error(KPMP_E_ONTOLOGY, where + ": \"" + t.value + "\" is not a finite number");
+                const double d = std::strtod(t->value.c_str(), &end);
+                if (t->value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d))
+                    throw Error(KPMP_E_ONTOLOGY, where + ": \"" + t->value + "\" is not a finite number");
                 return d;
             }
             /// The single IRI `property` links to, or "".
             std::string link(const std::string &property) const
             {
-                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
-                if (v.empty())
+                std::string where;
+                const std::optional<RdfTerm> t = single(property, where);
+                if (!t)
                     return "";
-                const std::string where = "ontology individual '" + name() + "' property kp:" + property;
-                if (v.size() > 1)
-                    throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
-                if (v[0].kind == RdfTerm::Literal)
-                    throw Error(KPMP_E_ONTOLOGY, where + ": expected an individual, found " + describe(v[0]));
-                return v[0].value;
+                if (t->kind == RdfTerm::Literal)
+                    throw Error(KPMP_E_ONTOLOGY, where + ": expected an individual, found " + describe(*t));
+                return t->value;
             }
             /// The plain string `property` gives, or "" when absent.
             std::string text(const std::string &property) const
             {
-                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
-                if (v.empty())
+                std::string where;
+                const std::optional<RdfTerm> t = single(property, where);
+                if (!t)
                     return "";
-                const std::string where = "ontology individual '" + name() + "' property kp:" + property;
-                if (v.size() > 1)
-                    throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
-                if (v[0].kind != RdfTerm::Literal ||
-                    !(v[0].datatype.empty() || v[0].datatype == vocab::kXsd + "string"))
-                    throw Error(KPMP_E_ONTOLOGY, where + ": expected a string, found " + describe(v[0]));
-                return v[0].value;
+                if (t->kind != RdfTerm::Literal || !(t->datatype.empty() || t->datatype == vocab::kXsd + "string"))
+                    throw Error(KPMP_E_ONTOLOGY, where + ": expected a string, found " + describe(*t));
+                return t->value;
             }
             bool isA(const std::string &cls) const
             {
@@ -97,6 +90,16 @@ namespace kpmp
             }
 
         private:
+            /// The one value of `property` (none when absent; more than one is an
+            /// error); `where` names the individual and property for messages.
+            std::optional<RdfTerm> single(const std::string &property, std::string &where) const
+            {
+                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
+                where = "ontology individual '" + name() + "' property kp:" + property;
+                if (v.size() > 1)
+                    throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
+                return v.empty() ? std::nullopt : std::optional<RdfTerm>(v[0]);
+            }
             static std::string describe(const RdfTerm &t)
             {
                 if (t.kind != RdfTerm::Literal)
