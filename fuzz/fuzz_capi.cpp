@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     kpmp_planner_def def;
     kpmp_planner_def_default(&def);
     def.planner = kPlanners[data[0] % 8];
-    def.mode = static_cast<kpmp_mode>(data[1] % 4);  // 3 is invalid on purpose
+    def.mode = static_cast<kpmp_mode>(data[1] % 5);  // 4 is invalid on purpose
     def.seed = data[2];
     def.time_limit_s = 0.005 + (data[3] % 16) * 0.005;
     def.min_control_steps = data[4] % 4;
