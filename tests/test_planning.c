@@ -182,6 +182,61 @@ static void test_racing_searches_report_a_reproducible_winner(void **state)
     kpmp_scene_destroy(scene);
 }
 
+typedef struct
+{
+    size_t search_propagations; /* the search's count: beyond it, shortcutting reports */
+    int calls_while_shortcutting;
+} shortcut_watch;
+
+static int stop_while_shortcutting(void *user, double elapsed, size_t propagations, size_t tree_states)
+{
+    (void)elapsed;
+    (void)tree_states;
+    shortcut_watch *w = user;
+    if (propagations <= w->search_propagations)
+        return 0;
+    ++w->calls_while_shortcutting;
+    return 1;
+}
+
+static void test_shortcutting_reports_progress_and_stops_on_request(void **state)
+{
+    (void)state;
+    /* The same solve twice: once whole, once with a progress callback that stops
+     * it as soon as shortcutting reports (propagations beyond the search's). */
+    kpmp_scene *scene = load_holonomic();
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.seed = 1;
+    def.time_limit_s = 60;
+    kpmp_planner *planner = NULL;
+    kpmp_solution *whole = NULL, *stopped = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner, &whole), KPMP_OK);
+    kpmp_planner_destroy(planner);
+    const kpmp_metrics w = metrics_of(whole);
+    assert_true(w.solved && w.shortcut_edits > 0);
+
+    shortcut_watch watch = {w.propagations, 0};
+    def.progress = stop_while_shortcutting;
+    def.progress_user = &watch;
+    def.progress_interval_s = 1e-6;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner, &stopped), KPMP_OK);
+    kpmp_planner_destroy(planner);
+    const kpmp_metrics s = metrics_of(stopped);
+    assert_int_equal(watch.calls_while_shortcutting, 1); /* reported, and stopped at once */
+    assert_true(s.solved && s.replay_ok);                /* the path found, whole and replayed */
+    assert_int_equal(s.propagations, w.propagations);
+    assert_int_equal(s.shortcut_edits, 0);
+    assert_int_equal(s.path_steps, s.path_steps_before);
+    assert_int_equal(s.path_steps_before, w.path_steps_before);
+    kpmp_solution_destroy(whole);
+    kpmp_solution_destroy(stopped);
+    kpmp_scene_destroy(scene);
+}
+
 static void test_shortcutting_shortens_and_replays(void **state)
 {
     (void)state;
@@ -435,6 +490,7 @@ int main(void)
         cmocka_unit_test(test_a_blocked_gap_is_pushed_open),
         cmocka_unit_test(test_same_seed_same_path_bit_for_bit),
         cmocka_unit_test(test_power_follows_from_the_formula),
+        cmocka_unit_test(test_shortcutting_reports_progress_and_stops_on_request),
         cmocka_unit_test(test_path_figures_follow_from_the_path),
         cmocka_unit_test(test_racing_searches_report_a_reproducible_winner),
         cmocka_unit_test(test_shortcutting_shortens_and_replays),

@@ -169,7 +169,11 @@ KPMP_API kpmp_status kpmp_scene_geometry_json(const kpmp_scene *scene, char **ou
 
 /** Called from the solving thread about every `progress_interval_s` with the
  *  time spent, the propagation steps simulated and the states alive in the
- *  planner's tree. Return non-zero to stop the solve (it returns what it has). */
+ *  planner's tree; while an exact path is shortcut (after the search), with
+ *  the time and steps of search and shortcutting together and the final tree's
+ *  size. Return non-zero to stop the solve (it returns what it has: stopped
+ *  while shortcutting, the path as shortened so far). kpmp_planner_cancel()
+ *  stops shortcutting the same way. */
 typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations, size_t tree_states);
 
 typedef struct kpmp_planner_def {

@@ -157,7 +157,11 @@ namespace kpmp
         const unsigned n = settings_.threads > 1 ? settings_.threads : 1;
         Race race;
         if (n == 1)
-            return *solveOne(settings_.seed, 0, race);
+        {
+            Solution sol = std::move(*solveOne(settings_.seed, 0, race));
+            shortcut(sol);
+            return sol;
+        }
         // N searches with derived seeds race on the query; the first exact
         // solution wins and stops the others within one expansion. Each search
         // is exactly a solve with its seed alone (nothing a planner draws
@@ -186,7 +190,11 @@ namespace kpmp
                 std::rethrow_exception(e);
         const int w = race.winner.load();
         if (w >= 0)
-            return std::move(*results[static_cast<std::size_t>(w)]);
+        {
+            Solution sol = std::move(*results[static_cast<std::size_t>(w)]);
+            shortcut(sol);  // on this thread, after the others are gone
+            return sol;
+        }
         // No exact solution: the approximate one that ends nearest the goal (the lowest index on a tie).
         std::size_t best = 0;
         for (std::size_t k = 1; k < n; ++k)
@@ -333,30 +341,59 @@ namespace kpmp
         sol.replayMaxError = worst;
         sol.figures = pathFigures(r);
         sol.before = sol.figures;
-        // Shortcutting by re-simulation, within a budget of re-simulated steps
-        // (by default as many as the search propagated: it costs about as much again at most).
-        if (sol.exact && st.shortcutBudget >= 0 && worst <= kReplayTolerance)
-        {
-            const auto s0 = clock::now();
-            const std::size_t budget =
-                st.shortcutBudget > 0 ? static_cast<std::size_t>(st.shortcutBudget) : sol.propagations;
-            ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget);
-            sol.shortcutEdits = cut.accepted;
-            sol.shortcutSteps = cut.steps;
-            if (cut.accepted > 0)
-            {
-                sol.segments = std::move(cut.segments);
-                r = replayPath(ls, st.mode, sol.segments);
-                sol.figures = pathFigures(r);
-                sol.pathCheckOk = checkPath(problem, r, sol.segments);
-            }
-            sol.shortcutTime = std::chrono::duration<double>(clock::now() - s0).count();
-        }
+        setPath(sol, std::move(r));
+        return sol;
+    }
+
+    void PlannerSession::setPath(Solution &sol, Replay &&r) const
+    {
+        const Scene &scene = scene_->scene;
         sol.states = std::move(r.states);
         sol.steps = std::move(r.steps);
-        sol.goalDistance = goalDistance(ls.scene.goal, sol.states.back());
-        sol.replayOk = hasPath && sol.pathCheckOk && worst <= kReplayTolerance &&
-                       (!sol.exact || sol.goalDistance <= ls.scene.goal.tolerance);
-        return sol;
+        sol.goalDistance = goalDistance(scene.goal, sol.states.back());
+        sol.replayOk = (sol.exact || sol.approximate) && sol.pathCheckOk && sol.replayMaxError <= kReplayTolerance &&
+                       (!sol.exact || sol.goalDistance <= scene.goal.tolerance);
+    }
+
+    void PlannerSession::shortcut(Solution &sol)
+    {
+        // Shortcutting by re-simulation, within a budget of re-simulated steps
+        // (by default as many as the search propagated: it costs about as much again at most).
+        const PlannerSettings &st = settings_;
+        if (!sol.exact || st.shortcutBudget < 0 || sol.replayMaxError > kReplayTolerance)
+            return;
+        const LoadedScene &ls = *scene_;
+        using clock = std::chrono::steady_clock;
+        const auto s0 = clock::now();
+        const std::size_t budget = st.shortcutBudget > 0 ? static_cast<std::size_t>(st.shortcutBudget) : sol.propagations;
+        // On the solving thread, as the search: cancel() and the progress callback reach it too
+        // (the callback sees the time and propagation steps of search and shortcutting together).
+        double nextReport = st.progressInterval;
+        const auto stop = [&](std::size_t steps) {
+            if (cancel_.load(std::memory_order_relaxed))
+                return true;
+            const double elapsed = sol.planningTime + std::chrono::duration<double>(clock::now() - s0).count();
+            if (st.progress && elapsed >= sol.planningTime + nextReport)
+            {
+                nextReport = elapsed - sol.planningTime + st.progressInterval;
+                if (st.progress(st.progressUser, elapsed, sol.propagations + steps, sol.treeStates) != 0)
+                    cancel_.store(true);
+            }
+            return cancel_.load(std::memory_order_relaxed);
+        };
+        ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget, stop);
+        sol.shortcutEdits = cut.accepted;
+        sol.shortcutSteps = cut.steps;
+        if (cut.accepted > 0)
+        {
+            sol.segments = std::move(cut.segments);
+            Replay r = replayPath(ls, st.mode, sol.segments);
+            sol.figures = pathFigures(r);
+            const Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps,
+                                  st.maxControlSteps, sol.seed);
+            sol.pathCheckOk = checkPath(problem, r, sol.segments);
+            setPath(sol, std::move(r));
+        }
+        sol.shortcutTime = std::chrono::duration<double>(clock::now() - s0).count();
     }
 }  // namespace kpmp

@@ -12,6 +12,8 @@
 
 namespace kpmp
 {
+    struct Replay;
+
     struct PlannerSettings
     {
         std::string planner;
@@ -63,6 +65,10 @@ namespace kpmp
         };
         /// One search with `seed`; nullopt when another search of the race won first.
         std::optional<Solution> solveOne(std::uint32_t seed, unsigned index, Race &race);
+        /// Shortens an exact solution's path (shortcut.hpp) and replays it again.
+        void shortcut(Solution &sol);
+        /// Takes `r` as the solution's path: states, steps, goal distance, replay verdict.
+        void setPath(Solution &sol, Replay &&r) const;
 
         std::shared_ptr<const LoadedScene> scene_;
         PlannerSettings settings_;

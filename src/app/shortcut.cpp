@@ -168,6 +168,18 @@ namespace kpmp
             ompl::base::State *scratch_;
         };
 
+        /// How much shortcutting may still do: a budget of re-simulated steps, and a caller's stop.
+        struct Work
+        {
+            std::size_t budget;
+            const std::function<bool(std::size_t)> &stop;
+
+            bool over(const ShortcutResult &r) const
+            {
+                return r.steps >= budget || (stop && stop(r.steps));
+            }
+        };
+
         /// Keeps `candidate` (re-simulated from segment `from`) when it beats the current path.
         bool tryEdit(Simulator &sim, std::vector<Segment> &candidate, std::size_t from, ShortcutResult &r, Trace &trace)
         {
@@ -186,7 +198,7 @@ namespace kpmp
         /// A straight run from the start of segment i to `target` (the goal
         /// when null, or where segment j starts, the path going on from there),
         /// fastest first, kept when it beats the path.
-        bool tryRun(Simulator &sim, std::size_t i, std::size_t j, ShortcutResult &r, Trace &trace, std::size_t budget)
+        bool tryRun(Simulator &sim, std::size_t i, std::size_t j, ShortcutResult &r, Trace &trace, const Work &work)
         {
             const std::size_t n = r.segments.size();
             const bool toGoal = j >= n;
@@ -196,7 +208,7 @@ namespace kpmp
             const Vec2 to = toGoal ? Vec2{} : Vec2{trace.starts[j].robot().pose.x, trace.starts[j].robot().pose.y};
             for (double effort : kRunEfforts)
             {
-                if (r.steps >= budget)
+                if (work.over(r))
                     return false;
                 std::vector<Segment> run;
                 if (!sim.runTowards(trace.starts[i], toGoal ? nullptr : &to, effort, replaced, run, r.steps))
@@ -213,9 +225,9 @@ namespace kpmp
         }
 
         /// Local edits of segment i: drop it, halve its duration, hold the previous control through it.
-        bool tryLocalEdits(Simulator &sim, std::size_t i, ShortcutResult &r, Trace &trace, std::size_t budget)
+        bool tryLocalEdits(Simulator &sim, std::size_t i, ShortcutResult &r, Trace &trace, const Work &work)
         {
-            for (int edit = 0; edit < 3 && r.steps < budget; ++edit)
+            for (int edit = 0; edit < 3 && !work.over(r); ++edit)
             {
                 std::vector<Segment> candidate = r.segments;
                 std::size_t from = i;
@@ -247,10 +259,11 @@ namespace kpmp
     }  // namespace
 
     ShortcutResult shortcutPath(const LoadedScene &ls, kpmp_mode mode, const std::vector<Segment> &segments,
-                                std::size_t budget)
+                                std::size_t budget, const std::function<bool(std::size_t)> &stop)
     {
         ShortcutResult r;
         r.segments = segments;
+        const Work work{budget, stop};
         Simulator sim(ls, mode);
         Trace trace;
         trace.starts.resize(1);
@@ -264,25 +277,25 @@ namespace kpmp
         // and cheap, each kept one shortens the path's end, and a run from
         // earlier on replaces the runs after it when it beats them. A run that
         // meets a wall, or costs what it would replace, stops within a few steps. ...
-        if (!tryRun(sim, 0, r.segments.size(), r, trace, budget))
-            for (std::size_t i = r.segments.size(); i-- > 1 && r.steps < budget;)
-                tryRun(sim, i, r.segments.size(), r, trace, budget);
+        if (!tryRun(sim, 0, r.segments.size(), r, trace, work))
+            for (std::size_t i = r.segments.size(); i-- > 1 && !work.over(r);)
+                tryRun(sim, i, r.segments.size(), r, trace, work);
         // ... then to where a later segment starts, the rest following (every
         // trial re-simulates that rest): a quarter, half, three quarters of the way on.
-        for (std::size_t i = 0; i + 2 < r.segments.size() && r.steps < budget; ++i)
+        for (std::size_t i = 0; i + 2 < r.segments.size() && !work.over(r); ++i)
             for (double share : {0.25, 0.5, 0.75})
             {
                 const std::size_t n = r.segments.size();
                 const std::size_t j = i + 2 + static_cast<std::size_t>(share * static_cast<double>(n - i - 2));
-                if (j < n && tryRun(sim, i, j, r, trace, budget))
+                if (j < n && tryRun(sim, i, j, r, trace, work))
                     break;
             }
         // Then local edits, latest segment first, in passes until one changes nothing.
-        for (bool improved = true; improved && r.steps < budget;)
+        for (bool improved = true; improved && !work.over(r);)
         {
             improved = false;
-            for (std::size_t i = r.segments.size(); i-- > 0 && r.steps < budget;)
-                if (i < r.segments.size() && tryLocalEdits(sim, i, r, trace, budget))
+            for (std::size_t i = r.segments.size(); i-- > 0 && !work.over(r);)
+                if (i < r.segments.size() && tryLocalEdits(sim, i, r, trace, work))
                 {
                     improved = true;
                     break;

@@ -12,6 +12,7 @@
 // predecessor's control. The work is bounded by a count of re-simulated
 // propagation steps, not by time, so the result is the same on any machine.
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "app/loaded_scene.hpp"
@@ -27,7 +28,9 @@ namespace kpmp
         std::size_t steps = 0;          ///< propagation steps re-simulated
     };
 
-    /// Shortens `segments` (an exact path of `mode` on `scene`) within `budget` re-simulated steps.
+    /// Shortens `segments` (an exact path of `mode` on `scene`) within `budget`
+    /// re-simulated steps. `stop`, asked between edits with the steps re-simulated
+    /// so far, ends it early (a cancel or a progress stop): the best path so far is kept.
     ShortcutResult shortcutPath(const LoadedScene &scene, kpmp_mode mode, const std::vector<Segment> &segments,
-                                std::size_t budget);
+                                std::size_t budget, const std::function<bool(std::size_t steps)> &stop = {});
 }  // namespace kpmp
