@@ -98,6 +98,8 @@ namespace
     struct Layouts<kpmp_planner_def>
     {
         static constexpr std::size_t sizes[] = {offsetof(kpmp_planner_def, max_propagations),  // 0.1
+                                                offsetof(kpmp_planner_def, shortcut_cost),     // 0.2 (its sizeof:
+                                                // threads and tail padding)
                                                 sizeof(kpmp_planner_def)};
     };
 
@@ -242,6 +244,11 @@ const char *kpmp_location_name(int location)
 const char *kpmp_mode_name(int mode)
 {
     return kpmp::modeName(mode);
+}
+
+const char *kpmp_shortcut_cost_name(int cost)
+{
+    return kpmp::shortcutCostName(cost);
 }
 
 kpmp_status kpmp_mode_from_name(const char *name, kpmp_mode *out)

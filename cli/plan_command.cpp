@@ -98,6 +98,11 @@ namespace cli
             }
             else if (a == "--no-shortcut")
                 def.shortcut_budget = -1;
+            else if (a == "--shortcut-cost")
+            {
+                if (!(v = value("--shortcut-cost")) || !parseShortcutCost(v, def.shortcut_cost))
+                    return usageError("--shortcut-cost needs duration or power");
+            }
             else if (a == "--shortcut-budget")
             {
                 if (!(v = value("--shortcut-budget")) || !parseWhole(v, 1, 1000000000000LL, n))

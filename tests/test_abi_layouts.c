@@ -205,6 +205,47 @@ static void test_a_0_2_metrics_struct_gets_its_fields_only(void **state)
     kpmp_scene_destroy(scene);
 }
 
+/* kpmp_planner_def as released in 0.2: 0.1's, then three fields. */
+typedef struct planner_def_0_2 {
+    planner_def_0_1 v0_1;
+    size_t max_propagations;
+    long long shortcut_budget;
+    unsigned threads;
+} planner_def_0_2;
+
+static void test_a_0_2_definition_leaves_the_0_3_fields_unread(void **state)
+{
+    (void)state;
+    /* 0.3's fields start where a 0.2 struct ends, tail padding included: a 0.2
+     * program's padding is never read as a shortcut cost. */
+    assert_int_equal(sizeof(planner_def_0_2), offsetof(kpmp_planner_def, shortcut_cost));
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    struct
+    {
+        planner_def_0_2 def;
+        unsigned char guard[64];
+    } old;
+    assert_int_equal(kpmp_planner_def_init((kpmp_planner_def *)&old.def, sizeof old.def), KPMP_OK);
+    memset(old.guard, 0x07, sizeof old.guard); /* where 0.3 has shortcut_cost: no cost has this value */
+    memset((unsigned char *)&old.def + offsetof(planner_def_0_2, threads) + sizeof(unsigned), 0x07,
+           sizeof old.def - offsetof(planner_def_0_2, threads) - sizeof(unsigned)); /* the 0.2 tail padding */
+    old.def.v0_1.planner = "kpiece";
+    old.def.v0_1.seed = 1;
+    old.def.max_propagations = 20000;
+    kpmp_planner *planner = NULL;
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, (const kpmp_planner_def *)&old.def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    char *json = NULL;
+    assert_int_equal(kpmp_solution_json(solution, 0, &json), KPMP_OK);
+    assert_non_null(strstr(json, "\"cost\": \"duration\""));
+    kpmp_string_free(json);
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 static void test_unknown_sizes_are_rejected_with_the_known_ones(void **state)
 {
     (void)state;
@@ -221,6 +262,7 @@ int main(void)
         cmocka_unit_test(test_a_0_1_definition_plans_and_later_fields_take_defaults),
         cmocka_unit_test(test_a_0_1_metrics_struct_gets_its_fields_only),
         cmocka_unit_test(test_a_0_2_metrics_struct_gets_its_fields_only),
+        cmocka_unit_test(test_a_0_2_definition_leaves_the_0_3_fields_unread),
         cmocka_unit_test(test_unknown_sizes_are_rejected_with_the_known_ones),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -164,6 +164,19 @@ static void test_planner_parameters_by_key(void **state)
     assert_string_equal(kpmp_mode_name(KPMP_MODE_PLAIN), "plain");
     assert_string_equal(kpmp_mode_name(42), "unknown");
     assert_string_equal(kpmp_mode_name(KPMP_MODE_PLAIN_NARROW), "plain-narrow");
+    assert_string_equal(kpmp_shortcut_cost_name(KPMP_SHORTCUT_POWER), "power");
+    assert_string_equal(kpmp_shortcut_cost_name(7), "unknown");
+    {
+        /* An enum field holding a value no cost has is an error naming the field. */
+        kpmp_planner_def bad;
+        kpmp_planner_def_default(&bad);
+        const int seven = 7;
+        memcpy(&bad.shortcut_cost, &seven, sizeof seven);
+        kpmp_planner *p = NULL;
+        assert_int_equal(kpmp_planner_create(&p, scene, &bad), KPMP_E_INVALID_ARGUMENT);
+        assert_non_null(strstr(kpmp_last_error(), "shortcut_cost: unknown cost 7"));
+        assert_null(p);
+    }
     /* Names back to modes, each way round; an unknown name lists the known ones. */
     for (int m = KPMP_MODE_SCENE_DEFAULT; m <= KPMP_MODE_PLAIN_NARROW; ++m)
     {

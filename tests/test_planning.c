@@ -237,6 +237,44 @@ static void test_shortcutting_reports_progress_and_stops_on_request(void **state
     kpmp_scene_destroy(scene);
 }
 
+static void test_shortcutting_for_power_lowers_p_without_lengthening(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_holonomic();
+    size_t lowered = 0;
+    for (uint32_t seed = 1; seed <= 3; ++seed)
+    {
+        kpmp_planner_def def;
+        kpmp_planner_def_default(&def);
+        def.planner = "kpiece";
+        def.mode = KPMP_MODE_PLAIN;
+        def.seed = seed;
+        def.time_limit_s = 60;
+        def.shortcut_cost = KPMP_SHORTCUT_POWER;
+        kpmp_planner *planner = NULL;
+        kpmp_solution *s = NULL;
+        assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+        assert_int_equal(kpmp_planner_solve(planner, &s), KPMP_OK);
+        kpmp_planner_destroy(planner);
+        const kpmp_metrics m = metrics_of(s);
+        assert_true(m.solved && m.replay_ok);
+        assert_true(m.path_duration_s <= m.path_duration_before_s + 1e-9);
+        assert_true(m.power <= m.power_before * (1.0 + 1e-12));
+        if (m.shortcut_edits > 0)
+        {
+            assert_true(m.power < m.power_before);
+            ++lowered;
+        }
+        char *json = NULL;
+        assert_int_equal(kpmp_solution_json(s, 0, &json), KPMP_OK);
+        assert_non_null(strstr(json, "\"cost\": \"power\""));
+        kpmp_string_free(json);
+        kpmp_solution_destroy(s);
+    }
+    assert_true(lowered > 0);
+    kpmp_scene_destroy(scene);
+}
+
 static void test_shortcutting_shortens_and_replays(void **state)
 {
     (void)state;
@@ -491,6 +529,7 @@ int main(void)
         cmocka_unit_test(test_same_seed_same_path_bit_for_bit),
         cmocka_unit_test(test_power_follows_from_the_formula),
         cmocka_unit_test(test_shortcutting_reports_progress_and_stops_on_request),
+        cmocka_unit_test(test_shortcutting_for_power_lowers_p_without_lengthening),
         cmocka_unit_test(test_path_figures_follow_from_the_path),
         cmocka_unit_test(test_racing_searches_report_a_reproducible_winner),
         cmocka_unit_test(test_shortcutting_shortens_and_replays),

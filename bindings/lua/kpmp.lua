@@ -39,6 +39,7 @@ const char *kpmp_object_class_name(int object_class);
 const char *kpmp_location_name(int location);
 const char *kpmp_mode_name(int mode);
 kpmp_status kpmp_mode_from_name(const char *name, kpmp_mode *out);
+const char *kpmp_shortcut_cost_name(int cost);
 void kpmp_string_free(char *text);
 kpmp_status kpmp_scene_load_file(kpmp_scene **out, const char *path);
 kpmp_status kpmp_scene_load_string(kpmp_scene **out, const char *json, size_t length, const char *base_dir);
@@ -58,6 +59,7 @@ typedef struct kpmp_planner_def {
     int min_control_steps; int max_control_steps; double goal_bias; kpmp_progress_fn progress; void *progress_user;
     double progress_interval_s; size_t max_tree_states; int grid_cells; double selection_radius;
     double pruning_radius; size_t max_propagations; long long shortcut_budget; unsigned threads;
+    unsigned reserved_0_2_padding; int shortcut_cost;
 } kpmp_planner_def;
 kpmp_status kpmp_planner_def_init(kpmp_planner_def *def, size_t struct_size);
 void kpmp_planner_def_default(kpmp_planner_def *def);
@@ -199,7 +201,8 @@ end
 --- progress (function(elapsed, propagations, tree_states), true to stop), progress_interval
 --- (the work budget: a solve it ends is the same on any machine), threads (searches racing on
 --- the query; the result's seed is the winner's), params (a table of planner
---- parameters by key: see M.planners_json()). Returns a plain Lua table
+--- parameters by key: see M.planners_json()), shortcut_budget, shortcut_cost ("duration" or
+--- "power": what shortcutting lowers). Returns a plain Lua table
 --- (metrics, robot and object poses per state, steps), or nil and the message.
 function M.plan(scene, options)
   options = options or {}
@@ -221,6 +224,14 @@ function M.plan(scene, options)
   def.max_propagations = options.max_propagations or 0
   def.threads = options.threads or 1
   def.shortcut_budget = options.shortcut_budget or 0
+  if options.shortcut_cost then
+    local cost
+    for v = 0, 1 do
+      if ffi.string(C.kpmp_shortcut_cost_name(v)) == options.shortcut_cost then cost = v end
+    end
+    if not cost then return nil, "shortcut_cost: " .. tostring(options.shortcut_cost) .. " is not duration or power" end
+    def.shortcut_cost = cost
+  end
   -- progress(elapsed_s, propagations, tree_states) -> true to stop; called on this thread.
   local callback
   if options.progress then

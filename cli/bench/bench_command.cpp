@@ -139,6 +139,11 @@ namespace cli
                 s.threads = static_cast<int>(n), ++i;
             else if (a == "--search-threads" && hasValue && parseWhole(args[i + 1].c_str(), 1, 256, n))
                 s.searchThreads = static_cast<unsigned>(n), ++i;
+            else if (a == "--shortcut-cost" && hasValue)
+            {
+                if (!parseShortcutCost(args[++i], s.shortcutCost))
+                    return usageError("--shortcut-cost needs duration or power");
+            }
             else if (a == "--out" && hasValue)
                 s.out = args[++i];
             else if (a == "--shard" && hasValue)

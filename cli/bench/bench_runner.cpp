@@ -26,6 +26,7 @@ namespace cli::bench
             def.time_limit_s = settings.timeLimit;
             def.max_propagations = settings.maxPropagations;
             def.threads = settings.searchThreads;
+            def.shortcut_cost = settings.shortcutCost;
             kpmp_planner *planner = nullptr;
             kpmp_solution *solution = nullptr;
             bool ok = kpmp_planner_create(&planner, scene, &def) == KPMP_OK;

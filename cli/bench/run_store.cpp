@@ -18,7 +18,8 @@ namespace cli::bench
         {
             return {{"scenes", s.sceneNames}, {"scene_paths", s.scenePaths}, {"planners", s.planners},
                     {"modes", s.modes},       {"runs", s.runs},               {"time_limit", s.timeLimit},
-                    {"seed", s.seed},         {"max_propagations", s.maxPropagations}};
+                    {"seed", s.seed},         {"max_propagations", s.maxPropagations},
+                    {"shortcut_cost", kpmp_shortcut_cost_name(s.shortcutCost)}};
         }
     }  // namespace
 
@@ -59,12 +60,16 @@ namespace cli::bench
             read.timeLimit = g.at("time_limit").get<double>();
             read.seed = g.at("seed").get<std::uint32_t>();
             read.maxPropagations = g.at("max_propagations").get<std::size_t>();
+            const std::string cost = g.value("shortcut_cost", "duration");  // 0.2's runs.json has none
+            read.shortcutCost = cost == kpmp_shortcut_cost_name(KPMP_SHORTCUT_POWER) ? KPMP_SHORTCUT_POWER
+                                                                                      : KPMP_SHORTCUT_DURATION;
             if (!s.sceneNames.empty() &&
                 (read.sceneNames != s.sceneNames || read.planners != s.planners || read.modes != s.modes ||
                  read.runs != s.runs || read.seed != s.seed || read.timeLimit != s.timeLimit ||
-                 read.maxPropagations != s.maxPropagations))
+                 read.maxPropagations != s.maxPropagations || read.shortcutCost != s.shortcutCost))
             {
-                error = path + ": a shard of another campaign (scenes, planners, modes, runs, seed or limits differ)";
+                error = path + ": a shard of another campaign (scenes, planners, modes, runs, seed, limits or "
+                               "shortcut cost differ)";
                 return false;
             }
             s = read;

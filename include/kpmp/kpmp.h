@@ -83,6 +83,12 @@ typedef enum kpmp_mode {
     KPMP_MODE_PLAIN_NARROW = 3   /**< since 0.3 */
 } kpmp_mode;
 
+/** What shortcutting lowers (kpmp_planner_def.shortcut_cost). Since 0.3. */
+typedef enum kpmp_shortcut_cost {
+    KPMP_SHORTCUT_DURATION = 0, /**< the path's duration; an edit may not raise its power P (default) */
+    KPMP_SHORTCUT_POWER = 1     /**< its power P; an edit may not lengthen it */
+} kpmp_shortcut_cost;
+
 /** Where the reasoning process placed the robot at the start of a step. */
 typedef enum kpmp_location {
     KPMP_LOCATION_MOVE = 0,        /**< C_move: free space, range F */
@@ -127,6 +133,8 @@ KPMP_API const char *kpmp_mode_name(int mode);
 /** The mode a name gives ("kappa", "plain", "plain-narrow", "scene"):
  *  KPMP_E_INVALID_ARGUMENT, listing the names, for any other. Since 0.3. */
 KPMP_API kpmp_status kpmp_mode_from_name(const char *name, kpmp_mode *out);
+/** "duration" or "power" ("unknown" for another value). Since 0.3. */
+KPMP_API const char *kpmp_shortcut_cost_name(int cost);
 /** Releases a string returned through a `char **out` parameter. NULL is a no-op. */
 KPMP_API void kpmp_string_free(char *text);
 
@@ -204,6 +212,10 @@ typedef struct kpmp_planner_def {
                                     derived seed; the first exact solution wins and the others stop.
                                     kpmp_solution_seed() tells the winning seed: planning it alone
                                     gives the same path. 0 or 1: one search, with `seed`. */
+    /* since 0.3 */
+    unsigned reserved_0_2_padding;    /**< never read: the 0.2 layout's tail padding, which programs
+                                           built against 0.2 may leave unset */
+    kpmp_shortcut_cost shortcut_cost; /**< what shortcutting lowers; KPMP_SHORTCUT_DURATION by default */
 } kpmp_planner_def;
 
 /** Fills `def` with defaults ("use the scene's") for the layout of

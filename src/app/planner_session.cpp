@@ -73,6 +73,13 @@ namespace kpmp
             throw Error(KPMP_E_INVALID_ARGUMENT, "threads: at most 256");
         s.threads = def.threads > 0 ? def.threads : 1;
         s.shortcutBudget = def.shortcut_budget;
+        int cost = 0;  // an enum field may hold any int: read its bytes
+        static_assert(sizeof(kpmp_shortcut_cost) == sizeof(int), "kpmp_shortcut_cost is an int-sized enum");
+        std::memcpy(&cost, &def.shortcut_cost, sizeof cost);
+        if (cost != KPMP_SHORTCUT_DURATION && cost != KPMP_SHORTCUT_POWER)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "shortcut_cost: unknown cost " + std::to_string(cost) +
+                                                     " (KPMP_SHORTCUT_DURATION or KPMP_SHORTCUT_POWER)");
+        s.shortcutCost = static_cast<kpmp_shortcut_cost>(cost);
         // The scene's parameters, then the ones the definition's 0.1 fields set
         // (kpmp_planner_set_param sets any parameter after creation).
         s.parameters = d.parameters;
@@ -381,7 +388,8 @@ namespace kpmp
             }
             return cancel_.load(std::memory_order_relaxed);
         };
-        ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget, stop);
+        sol.shortcutCost = st.shortcutCost;
+        ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget, st.shortcutCost, stop);
         sol.shortcutEdits = cut.accepted;
         sol.shortcutSteps = cut.steps;
         if (cut.accepted > 0)

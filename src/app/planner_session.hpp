@@ -30,6 +30,7 @@ namespace kpmp
         ParameterValues parameters;       ///< the planner's parameters (planner table keys)
         unsigned threads = 1;             ///< searches racing on the query (derived seeds)
         long long shortcutBudget = 0;     ///< re-simulated steps for shortcutting; 0: the search's propagations; < 0: off
+        kpmp_shortcut_cost shortcutCost = KPMP_SHORTCUT_DURATION;  ///< what shortcutting lowers
     };
 
     /// The seed of racing search `k` of a solve with `seed` (k = 0: the seed itself).

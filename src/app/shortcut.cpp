@@ -15,8 +15,10 @@ namespace kpmp
         /// A run towards a later point of the path ends this near it, m (the rest of the
         /// path starts from wherever the run ends and is re-simulated from there).
         constexpr double kRunTolerance = 0.05;
-        /// The efforts a run tries, fastest first: a slower run may be the one that costs no more power.
-        constexpr double kRunEfforts[] = {1.0, 0.5, 0.25};
+        /// The efforts a run tries: fastest first when the duration is the cost (a
+        /// slower run may be the one that costs no more power), gentlest first when P is.
+        constexpr double kFastFirst[] = {1.0, 0.5, 0.25};
+        constexpr double kGentleFirst[] = {0.25, 0.5, 1.0};
 
         /// What a stretch of path costs: its duration and its share of P.
         struct Cost
@@ -24,10 +26,11 @@ namespace kpmp
             double time = 0.0;   ///< s
             double power = 0.0;  ///< W, summed over steps as P is
 
-            /// The edit rule: shorter, and no more power.
-            bool betterThan(const Cost &o) const
+            /// The edit rule: the chosen cost falls, the other does not rise.
+            bool betterThan(const Cost &o, kpmp_shortcut_cost cost) const
             {
-                return time < o.time && power <= o.power;
+                return cost == KPMP_SHORTCUT_POWER ? power < o.power && time <= o.time
+                                                   : time < o.time && power <= o.power;
             }
         };
 
@@ -172,6 +175,7 @@ namespace kpmp
         struct Work
         {
             std::size_t budget;
+            kpmp_shortcut_cost cost;
             const std::function<bool(std::size_t)> &stop;
 
             bool over(const ShortcutResult &r) const
@@ -181,13 +185,14 @@ namespace kpmp
         };
 
         /// Keeps `candidate` (re-simulated from segment `from`) when it beats the current path.
-        bool tryEdit(Simulator &sim, std::vector<Segment> &candidate, std::size_t from, ShortcutResult &r, Trace &trace)
+        bool tryEdit(Simulator &sim, std::vector<Segment> &candidate, std::size_t from, ShortcutResult &r, Trace &trace,
+                     const Work &work)
         {
             ++r.tried;
             if (from >= trace.starts.size())
                 return false;
             Trace trial = trace;
-            if (!sim.run(candidate, from, trial, r.steps) || !trial.total.betterThan(trace.total))
+            if (!sim.run(candidate, from, trial, r.steps) || !trial.total.betterThan(trace.total, work.cost))
                 return false;
             r.segments = std::move(candidate);
             trace = std::move(trial);
@@ -202,11 +207,11 @@ namespace kpmp
         {
             const std::size_t n = r.segments.size();
             const bool toGoal = j >= n;
-            // What the run replaces: it must cost less time and no more power.
+            // What the run replaces: it must cost less time and no more power (the path after it may gain the rest).
             const Cost &end = toGoal ? trace.total : trace.costs[j];
             const Cost replaced{end.time - trace.costs[i].time, end.power - trace.costs[i].power};
             const Vec2 to = toGoal ? Vec2{} : Vec2{trace.starts[j].robot().pose.x, trace.starts[j].robot().pose.y};
-            for (double effort : kRunEfforts)
+            for (double effort : work.cost == KPMP_SHORTCUT_POWER ? kGentleFirst : kFastFirst)
             {
                 if (work.over(r))
                     return false;
@@ -218,7 +223,7 @@ namespace kpmp
                 if (!toGoal)
                     candidate.insert(candidate.end(), r.segments.begin() + static_cast<std::ptrdiff_t>(j),
                                      r.segments.end());
-                if (tryEdit(sim, candidate, i, r, trace))
+                if (tryEdit(sim, candidate, i, r, trace, work))
                     return true;
             }
             return false;
@@ -251,7 +256,7 @@ namespace kpmp
                     candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(i));
                     from = i - 1;
                 }
-                if (tryEdit(sim, candidate, from, r, trace))
+                if (tryEdit(sim, candidate, from, r, trace, work))
                     return true;
             }
             return false;
@@ -259,11 +264,12 @@ namespace kpmp
     }  // namespace
 
     ShortcutResult shortcutPath(const LoadedScene &ls, kpmp_mode mode, const std::vector<Segment> &segments,
-                                std::size_t budget, const std::function<bool(std::size_t)> &stop)
+                                std::size_t budget, kpmp_shortcut_cost cost,
+                                const std::function<bool(std::size_t)> &stop)
     {
         ShortcutResult r;
         r.segments = segments;
-        const Work work{budget, stop};
+        const Work work{budget, cost, stop};
         Simulator sim(ls, mode);
         Trace trace;
         trace.starts.resize(1);

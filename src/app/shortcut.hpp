@@ -3,7 +3,9 @@
 // kpmp's propagation is exact, so any edit of a path can be re-simulated from
 // the start and checked: an edit is kept when every state stays valid, the
 // goal is still reached (the path ends at the first state inside the goal),
-// the path's duration falls and its power P does not rise. First straight
+// and the chosen cost falls without the other rising: by default the
+// duration falls and the power P does not rise (KPMP_SHORTCUT_POWER: the
+// other way round). First straight
 // runs: one-step controls, each aimed from its own state at the goal (or at
 // where a later segment starts, the rest of the path following), at full,
 // half or quarter effort; to the goal from the start, then from the last
@@ -32,5 +34,6 @@ namespace kpmp
     /// re-simulated steps. `stop`, asked between edits with the steps re-simulated
     /// so far, ends it early (a cancel or a progress stop): the best path so far is kept.
     ShortcutResult shortcutPath(const LoadedScene &scene, kpmp_mode mode, const std::vector<Segment> &segments,
-                                std::size_t budget, const std::function<bool(std::size_t steps)> &stop = {});
+                                std::size_t budget, kpmp_shortcut_cost cost = KPMP_SHORTCUT_DURATION,
+                                const std::function<bool(std::size_t steps)> &stop = {});
 }  // namespace kpmp

@@ -47,6 +47,7 @@ namespace kpmp
         /// Propagation steps while planning by where they started: free space, near an mRegion, in contact.
         std::size_t propagationsMove = 0, propagationsInteraction = 0, propagationsContact = 0;
         PathFigures before;  ///< the path's figures as the planner found it, before shortcutting
+        kpmp_shortcut_cost shortcutCost = KPMP_SHORTCUT_DURATION;  ///< what shortcutting lowered
         std::size_t shortcutEdits = 0, shortcutSteps = 0;  ///< edits kept, propagation steps re-simulated
         double shortcutTime = 0.0;                         ///< s spent shortcutting
         std::vector<Segment> segments;

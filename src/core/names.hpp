@@ -53,6 +53,18 @@ namespace kpmp
         return "unknown";
     }
 
+    inline const char *shortcutCostName(int c)
+    {
+        switch (c)
+        {
+            case KPMP_SHORTCUT_DURATION:
+                return "duration";
+            case KPMP_SHORTCUT_POWER:
+                return "power";
+        }
+        return "unknown";
+    }
+
     /// Every mode a scene or a caller may name, KPMP_MODE_SCENE_DEFAULT first.
     constexpr kpmp_mode kModes[] = {KPMP_MODE_SCENE_DEFAULT, KPMP_MODE_KAPPA, KPMP_MODE_PLAIN,
                                     KPMP_MODE_PLAIN_NARROW};

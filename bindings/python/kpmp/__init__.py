@@ -32,6 +32,7 @@ __all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "version", "Kp
 _MODES = {lib.kpmp_mode_name(v).decode(): v for v in (0, 1, 2, 3)}
 _MODE_NAMES = {v: k for k, v in _MODES.items()}
 _LOCATIONS = {v: lib.kpmp_location_name(v).decode() for v in (0, 1, 2, 3)}
+_SHORTCUT_COSTS = {lib.kpmp_shortcut_cost_name(v).decode(): v for v in (0, 1)}
 _CLASSES = {v: lib.kpmp_object_class_name(v).decode() for v in (0, 1, 2, 3)}
 
 
@@ -133,11 +134,15 @@ class Planner:
                  goal_bias: float = -1.0, progress: Optional[Callable[[float, int, int], bool]] = None,
                  progress_interval: float = 0.5, max_tree_states: int = 0, grid_cells: int = 0,
                  selection_radius: float = -1.0, pruning_radius: float = -1.0, max_propagations: int = 0,
-                 params: Optional[Dict[str, float]] = None, threads: int = 1, shortcut_budget: int = 0):
+                 params: Optional[Dict[str, float]] = None, threads: int = 1, shortcut_budget: int = 0,
+                 shortcut_cost: str = "duration"):
         chosen = ctypes.c_int()
         lib.kpmp_mode_from_name(mode.encode(), ctypes.byref(chosen))  # raises, listing the modes
+        if shortcut_cost not in _SHORTCUT_COSTS:
+            raise InvalidArgumentError(f"shortcut_cost: {shortcut_cost!r} is not one of {', '.join(_SHORTCUT_COSTS)}")
         d = PlannerDef()
         lib.kpmp_planner_def_init(ctypes.byref(d), ctypes.sizeof(d))
+        d.shortcut_cost = _SHORTCUT_COSTS[shortcut_cost]
         self._name = planner.encode() if planner else None  # kept alive for the C side
         d.planner = self._name
         d.mode = chosen.value

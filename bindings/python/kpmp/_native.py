@@ -30,7 +30,8 @@ class PlannerDef(ctypes.Structure):
                 ("progress_interval_s", ctypes.c_double), ("max_tree_states", ctypes.c_size_t),
                 ("grid_cells", ctypes.c_int), ("selection_radius", ctypes.c_double),
                 ("pruning_radius", ctypes.c_double), ("max_propagations", ctypes.c_size_t),
-                ("shortcut_budget", ctypes.c_longlong), ("threads", ctypes.c_uint)]
+                ("shortcut_budget", ctypes.c_longlong), ("threads", ctypes.c_uint),
+                ("reserved_0_2_padding", ctypes.c_uint), ("shortcut_cost", ctypes.c_int)]
 
 
 class Metrics(ctypes.Structure):
@@ -72,6 +73,7 @@ FUNCTIONS = {
     "kpmp_location_name": ([ctypes.c_int], _str, False),
     "kpmp_mode_name": ([ctypes.c_int], _str, False),
     "kpmp_mode_from_name": ([_str, ctypes.POINTER(ctypes.c_int)], _status, True),
+    "kpmp_shortcut_cost_name": ([ctypes.c_int], _str, False),
     "kpmp_string_free": ([_p], None, False),
     "kpmp_scene_load_file": ([_pp, _str], _status, True),
     "kpmp_scene_load_string": ([_pp, _str, ctypes.c_size_t, _str], _status, True),

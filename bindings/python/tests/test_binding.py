@@ -82,6 +82,12 @@ class PlanTest(unittest.TestCase):
         with self.assertRaises(kpmp.InvalidArgumentError) as cm:
             kpmp.Planner(self.scene, mode="narrow")
         self.assertIn("plain-narrow", str(cm.exception))
+        p = kpmp.Planner(self.scene, planner="kpiece", mode="plain", seed=1, shortcut_cost="power").solve()
+        self.assertEqual(p.to_dict()["shortcut"]["cost"], "power")
+        self.assertLessEqual(p.power, p.before_shortcut["power"])
+        self.assertLessEqual(p.path_duration, p.before_shortcut["path_duration"] + 1e-9)
+        with self.assertRaises(kpmp.InvalidArgumentError):
+            kpmp.Planner(self.scene, shortcut_cost="speed")
 
     def test_unknown_planner_raises(self):
         with self.assertRaises(kpmp.InvalidArgumentError) as cm:
