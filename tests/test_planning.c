@@ -38,6 +38,29 @@ static kpmp_solution *plan(const kpmp_scene *scene, const char *planner_name, kp
     return solution;
 }
 
+/* Solves `def` on `scene` with a planner of its own, freed at once. */
+static kpmp_solution *solve_def(const kpmp_scene *scene, const kpmp_planner_def *def)
+{
+    kpmp_planner *planner = NULL;
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_planner_destroy(planner);
+    return solution;
+}
+
+/* A KPIECE1 definition for `mode` and `seed` with a generous time limit. */
+static kpmp_planner_def kpiece_def(kpmp_mode mode, uint32_t seed)
+{
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.mode = mode;
+    def.seed = seed;
+    def.time_limit_s = 60;
+    return def;
+}
+
 static kpmp_solution *plan_racing(const kpmp_scene *scene, uint32_t seed, unsigned threads)
 {
     kpmp_planner_def def;
@@ -205,16 +228,8 @@ static void test_shortcutting_reports_progress_and_stops_on_request(void **state
     /* The same solve twice: once whole, once with a progress callback that stops
      * it as soon as shortcutting reports (propagations beyond the search's). */
     kpmp_scene *scene = load_holonomic();
-    kpmp_planner_def def;
-    kpmp_planner_def_default(&def);
-    def.planner = "kpiece";
-    def.seed = 1;
-    def.time_limit_s = 60;
-    kpmp_planner *planner = NULL;
-    kpmp_solution *whole = NULL, *stopped = NULL;
-    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-    assert_int_equal(kpmp_planner_solve(planner, &whole), KPMP_OK);
-    kpmp_planner_destroy(planner);
+    kpmp_planner_def def = kpiece_def(KPMP_MODE_KAPPA, 1);
+    kpmp_solution *whole = solve_def(scene, &def);
     const kpmp_metrics w = metrics_of(whole);
     assert_true(w.solved && w.shortcut_edits > 0);
 
@@ -222,9 +237,7 @@ static void test_shortcutting_reports_progress_and_stops_on_request(void **state
     def.progress = stop_while_shortcutting;
     def.progress_user = &watch;
     def.progress_interval_s = 1e-6;
-    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-    assert_int_equal(kpmp_planner_solve(planner, &stopped), KPMP_OK);
-    kpmp_planner_destroy(planner);
+    kpmp_solution *stopped = solve_def(scene, &def);
     const kpmp_metrics s = metrics_of(stopped);
     assert_int_equal(watch.calls_while_shortcutting, 1); /* reported, and stopped at once */
     assert_true(s.solved && s.replay_ok);                /* the path found, whole and replayed */
@@ -244,18 +257,9 @@ static void test_shortcutting_for_power_lowers_p_without_lengthening(void **stat
     size_t lowered = 0;
     for (uint32_t seed = 1; seed <= 3; ++seed)
     {
-        kpmp_planner_def def;
-        kpmp_planner_def_default(&def);
-        def.planner = "kpiece";
-        def.mode = KPMP_MODE_PLAIN;
-        def.seed = seed;
-        def.time_limit_s = 60;
+        kpmp_planner_def def = kpiece_def(KPMP_MODE_PLAIN, seed);
         def.shortcut_cost = KPMP_SHORTCUT_POWER;
-        kpmp_planner *planner = NULL;
-        kpmp_solution *s = NULL;
-        assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-        assert_int_equal(kpmp_planner_solve(planner, &s), KPMP_OK);
-        kpmp_planner_destroy(planner);
+        kpmp_solution *s = solve_def(scene, &def);
         const kpmp_metrics m = metrics_of(s);
         assert_true(m.solved && m.replay_ok);
         assert_true(m.path_duration_s <= m.path_duration_before_s + 1e-9);
@@ -282,20 +286,10 @@ static void test_shortcutting_shortens_and_replays(void **state)
     size_t shortened = 0;
     for (uint32_t seed = 1; seed <= 3; ++seed)
     {
-        kpmp_planner_def def;
-        kpmp_planner_def_default(&def);
-        def.planner = "kpiece";
-        def.seed = seed;
-        def.time_limit_s = 60;
-        kpmp_planner *planner = NULL;
-        kpmp_solution *cut = NULL, *raw = NULL;
-        assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-        assert_int_equal(kpmp_planner_solve(planner, &cut), KPMP_OK);
-        kpmp_planner_destroy(planner);
+        kpmp_planner_def def = kpiece_def(KPMP_MODE_KAPPA, seed);
+        kpmp_solution *cut = solve_def(scene, &def);
         def.shortcut_budget = -1; /* off */
-        assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-        assert_int_equal(kpmp_planner_solve(planner, &raw), KPMP_OK);
-        kpmp_planner_destroy(planner);
+        kpmp_solution *raw = solve_def(scene, &def);
         const kpmp_metrics c = metrics_of(cut), r = metrics_of(raw);
         assert_true(c.solved && c.replay_ok && r.solved && r.replay_ok); /* replayed exactly, PathControl::check() too */
         /* The same search; the shortcut path is never longer, and says what it started from. */
