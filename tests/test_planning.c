@@ -22,22 +22,6 @@ static kpmp_scene *load_holonomic(void)
     return scene;
 }
 
-static kpmp_solution *plan(const kpmp_scene *scene, const char *planner_name, kpmp_mode mode, uint32_t seed)
-{
-    kpmp_planner_def def;
-    kpmp_planner_def_default(&def);
-    def.planner = planner_name;
-    def.mode = mode;
-    def.seed = seed;
-    def.time_limit_s = 60;
-    kpmp_planner *planner = NULL;
-    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-    kpmp_solution *solution = NULL;
-    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
-    kpmp_planner_destroy(planner); /* the solution outlives its planner */
-    return solution;
-}
-
 /* Solves `def` on `scene` with a planner of its own, freed at once. */
 static kpmp_solution *solve_def(const kpmp_scene *scene, const kpmp_planner_def *def)
 {
@@ -47,6 +31,17 @@ static kpmp_solution *solve_def(const kpmp_scene *scene, const kpmp_planner_def 
     assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
     kpmp_planner_destroy(planner);
     return solution;
+}
+
+static kpmp_solution *plan(const kpmp_scene *scene, const char *planner_name, kpmp_mode mode, uint32_t seed)
+{
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = planner_name;
+    def.mode = mode;
+    def.seed = seed;
+    def.time_limit_s = 60;
+    return solve_def(scene, &def); /* the solution outlives its planner */
 }
 
 /* A KPIECE1 definition for `mode` and `seed` with a generous time limit. */
