@@ -94,11 +94,43 @@ static void test_every_planner_in_plain_mode(void **state)
         run_planner(&kPlanners[i], KPMP_MODE_PLAIN);
 }
 
+static void test_a_search_stopped_short_is_never_solved(void **state)
+{
+    (void)state;
+    /* 40 propagation steps reach nowhere near the goal, 7 m away: every planner must
+     * say so (approximate, or nothing), whatever status OMPL returns (SyCLoP
+     * returns EXACT_SOLUTION for its best-so-far path). */
+    for (size_t i = 0; i < sizeof kPlanners / sizeof kPlanners[0]; ++i)
+    {
+        kpmp_planner_def def;
+        kpmp_planner_def_default(&def);
+        def.planner = kPlanners[i].name;
+        def.seed = 1;
+        def.time_limit_s = 30.0;
+        def.max_propagations = 40;
+        kpmp_planner *planner = NULL;
+        kpmp_solution *s = NULL;
+        assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+        assert_int_equal(kpmp_planner_solve(planner, &s), KPMP_OK);
+        kpmp_metrics m;
+        m.struct_size = sizeof m;
+        assert_int_equal(kpmp_solution_metrics(s, &m), KPMP_OK);
+        if (m.solved || m.exact)
+            fail_msg("%s: solved %d, exact %d with the goal %.2f m away", kPlanners[i].name, m.solved, m.exact,
+                     m.goal_distance);
+        if (m.path_steps > 0)
+            assert_true(m.approximate && m.goal_distance > 0.3);
+        kpmp_solution_destroy(s);
+        kpmp_planner_destroy(planner);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_planner_in_kappa_mode),
         cmocka_unit_test(test_every_planner_in_plain_mode),
+        cmocka_unit_test(test_a_search_stopped_short_is_never_solved),
     };
     return cmocka_run_group_tests(tests, load, unload);
 }

@@ -276,7 +276,12 @@ namespace kpmp
             return cancel_.load(std::memory_order_relaxed);
         });
         const ob::PlannerStatus status = planner->solve(ptc);
-        if (status == ob::PlannerStatus::EXACT_SOLUTION)
+        // Exact means the path reaches the goal, as the problem definition records it:
+        // OMPL 1.5.2's SyCLoP returns EXACT_SOLUTION for any path it adds, its
+        // best-so-far approximate one included.
+        const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
+        const bool approximate = !exact && pdef->hasSolution();
+        if (exact)
         {
             int none = -1;
             if (race.winner.compare_exchange_strong(none, static_cast<int>(index)))
@@ -318,9 +323,9 @@ namespace kpmp
             throw Error(KPMP_E_PLANNER, st.planner + ": " + status.asString());
 
         // "solved" means the goal is reached; an approximate path is reported as such.
-        sol.exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+        sol.exact = exact;
         sol.solved = sol.exact;
-        sol.approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        sol.approximate = approximate;
         const bool hasPath = sol.exact || sol.approximate;
         std::vector<WorldState> planned;  // the tree's states at the end of each control
         if (hasPath)
