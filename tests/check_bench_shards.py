@@ -41,4 +41,14 @@ if whole != merged:
 for f in ("summary.md", "holonomic-push.log", "holonomic-push-power.svg"):
     if not (work / "merged" / f).exists():
         sys.exit(f"--merge did not write {f}")
-print("2 shards merged equal the whole campaign (12 runs)")
+# A shard shortcut differently is another campaign: --merge refuses it, naming why.
+run(campaign + ["--shard", "2/2", "--no-shortcut", "--out", str(work / "s2-raw")])
+raw = rows(work / "s2-raw")
+if any(r["shortcut_edits"] not in ("0", "0.0") for r in raw) or any(
+        r["path_steps"] != r["path_steps_before"] for r in raw):
+    sys.exit("--no-shortcut runs were shortcut:\n" + "\n".join(map(str, raw)))
+refused = subprocess.run([kpmp, "bench", "--merge", str(work / "s1"), str(work / "s2-raw"), "--out",
+                          str(work / "mixed")], capture_output=True, text=True)
+if refused.returncode == 0 or "shortcutting differ" not in refused.stderr:
+    sys.exit(f"merging shards shortcut differently: exit {refused.returncode}\n{refused.stderr}")
+print("2 shards merged equal the whole campaign (12 runs); a shard without shortcutting is refused")

@@ -139,6 +139,10 @@ namespace cli
                 s.threads = static_cast<int>(n), ++i;
             else if (a == "--search-threads" && hasValue && parseWhole(args[i + 1].c_str(), 1, 256, n))
                 s.searchThreads = static_cast<unsigned>(n), ++i;
+            else if (a == "--shortcut-budget" && hasValue && parseWhole(args[i + 1].c_str(), 1, 1000000000000LL, n))
+                s.shortcutBudget = n, ++i;
+            else if (a == "--no-shortcut")
+                s.shortcutBudget = -1;
             else if (a == "--shortcut-cost" && hasValue)
             {
                 if (!parseShortcutCost(args[++i], s.shortcutCost))

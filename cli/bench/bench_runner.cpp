@@ -27,6 +27,7 @@ namespace cli::bench
             def.max_propagations = settings.maxPropagations;
             def.threads = settings.searchThreads;
             def.shortcut_cost = settings.shortcutCost;
+            def.shortcut_budget = settings.shortcutBudget;
             kpmp_planner *planner = nullptr;
             kpmp_solution *solution = nullptr;
             bool ok = kpmp_planner_create(&planner, scene, &def) == KPMP_OK;

@@ -39,6 +39,7 @@ namespace cli::bench
         int threads = 1;
         unsigned searchThreads = 1;  ///< searches racing within each run
         kpmp_shortcut_cost shortcutCost = KPMP_SHORTCUT_DURATION;  ///< what each run's shortcutting lowers
+        long long shortcutBudget = 0;  ///< as kpmp_planner_def.shortcut_budget: 0 default, < 0 off
         std::string out;
         std::size_t shard = 0, shards = 1;  ///< run the shard-th (1-based) of `shards` disjoint slices
         std::vector<std::string> merge;     ///< --merge: shard folders to join

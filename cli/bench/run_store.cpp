@@ -19,7 +19,8 @@ namespace cli::bench
             return {{"scenes", s.sceneNames}, {"scene_paths", s.scenePaths}, {"planners", s.planners},
                     {"modes", s.modes},       {"runs", s.runs},               {"time_limit", s.timeLimit},
                     {"seed", s.seed},         {"max_propagations", s.maxPropagations},
-                    {"shortcut_cost", kpmp_shortcut_cost_name(s.shortcutCost)}};
+                    {"shortcut_cost", kpmp_shortcut_cost_name(s.shortcutCost)},
+                    {"shortcut_budget", s.shortcutBudget}};
         }
     }  // namespace
 
@@ -63,13 +64,15 @@ namespace cli::bench
             const std::string cost = g.value("shortcut_cost", "duration");  // 0.2's runs.json has none
             read.shortcutCost = cost == kpmp_shortcut_cost_name(KPMP_SHORTCUT_POWER) ? KPMP_SHORTCUT_POWER
                                                                                       : KPMP_SHORTCUT_DURATION;
+            read.shortcutBudget = g.value("shortcut_budget", 0LL);
             if (!s.sceneNames.empty() &&
                 (read.sceneNames != s.sceneNames || read.planners != s.planners || read.modes != s.modes ||
                  read.runs != s.runs || read.seed != s.seed || read.timeLimit != s.timeLimit ||
-                 read.maxPropagations != s.maxPropagations || read.shortcutCost != s.shortcutCost))
+                 read.maxPropagations != s.maxPropagations || read.shortcutCost != s.shortcutCost ||
+                 read.shortcutBudget != s.shortcutBudget))
             {
                 error = path + ": a shard of another campaign (scenes, planners, modes, runs, seed, limits or "
-                               "shortcut cost differ)";
+                               "shortcutting differ)";
                 return false;
             }
             s = read;
