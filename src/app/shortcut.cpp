@@ -34,6 +34,18 @@ namespace kpmp
             }
         };
 
+        /// A straight run: its one-step controls, where each starts and what the
+        /// path has cost by then, and where and at what cost the run ends.
+        struct Run
+        {
+            std::vector<Segment> segments;
+            std::vector<WorldState> starts;
+            std::vector<Cost> costs;
+            WorldState end;
+            Cost endCost;
+            bool reachedGoal = false;  ///< the run ends inside the goal (the path ends with it)
+        };
+
         /// Where each segment of a path starts and what the path has cost by then.
         struct Trace
         {
@@ -97,15 +109,16 @@ namespace kpmp
                 return false;
             }
 
-            /// A straight run from `from` towards `target` (the goal when null):
-            /// one-step controls, each aimed from the state it starts in at the
-            /// target at `effort` of the range, until the robot is as near the
-            /// target as it gets (within `tolerance`, or the next step would take
-            /// it farther), the goal is reached, or it has cost as much time or
-            /// power as `limit` (then false: the run is no shortcut). Only the run
-            /// is returned; the caller re-simulates the whole edited path.
-            bool runTowards(const WorldState &from, const Vec2 *target, double effort, const Cost &limit,
-                            std::vector<Segment> &run, std::size_t &steps)
+            /// A straight run from `from`, where the path has cost `base`, towards
+            /// `target` (the goal when null): one-step controls, each aimed from
+            /// the state it starts in at the target at `effort` of the range, until
+            /// the robot is as near the target as it gets (within kRunTolerance, or
+            /// the next step would take it farther), the goal is reached, or the
+            /// run has cost as much time or power as `limit` (then false: it is no
+            /// shortcut). The run's states and costs are the ones a re-simulation
+            /// of the edited path gives, so they go into its trace as they are.
+            bool runTowards(const WorldState &from, const Cost &base, const Vec2 *target, double effort,
+                            const Cost &limit, Run &run, std::size_t &steps)
             {
                 const RobotModel &robot = problem_.robot();
                 const double lead = ls_.scene.physics.propagationStep();
@@ -118,10 +131,10 @@ namespace kpmp
                     return std::hypot(g.x - s.robot().pose.x, g.y - s.robot().pose.y);
                 };
                 WorldState w = from, next;
-                Cost cost;
+                Cost cost = base;
                 double last = distance(w);
-                run.clear();
-                while (cost.time < limit.time && cost.power <= limit.power)
+                run = Run{};
+                while (cost.time - base.time < limit.time && cost.power - base.power <= limit.power)
                 {
                     // Aimed a step ahead of where the robot's speed carries it, so it does not orbit the target.
                     const Vec2 g = aimPoint(w);
@@ -133,16 +146,29 @@ namespace kpmp
                         u.back() = 1.0;  // kappa's selector: the control as given, not re-aimed by the knowledge
                     robot.setEffort(effort, u.data());
                     robot.aim(w, heading, u.data());
+                    const Cost before = cost;
                     if (!advance(w, u.data(), next, cost, steps))
                         return false;
                     const double d = distance(next);
                     if (target && d > last)
-                        return !run.empty();  // the nearest it gets: stop before moving away
-                    run.push_back({u, 1});
+                    {
+                        // The nearest it gets: the run ends before this step moves it away.
+                        run.end = w;
+                        run.endCost = before;
+                        return !run.segments.empty();
+                    }
+                    run.segments.push_back({u, 1});
+                    run.starts.push_back(w);
+                    run.costs.push_back(before);
                     w = next;
                     last = d;
-                    if (goalDistance(ls_.scene.goal, w) <= ls_.scene.goal.tolerance || (target && d <= kRunTolerance))
+                    run.reachedGoal = goalDistance(ls_.scene.goal, w) <= ls_.scene.goal.tolerance;
+                    if (run.reachedGoal || (target && d <= kRunTolerance))
+                    {
+                        run.end = w;
+                        run.endCost = cost;
                         return true;
+                    }
                 }
                 return false;
             }
@@ -184,6 +210,18 @@ namespace kpmp
             }
         };
 
+        /// Keeps `candidate`, whose trace `trial` is complete, when it beats the current path.
+        bool keepIfBetter(std::vector<Segment> &candidate, Trace &trial, ShortcutResult &r, Trace &trace,
+                          const Work &work)
+        {
+            if (!trial.total.betterThan(trace.total, work.cost))
+                return false;
+            r.segments = std::move(candidate);
+            trace = std::move(trial);
+            ++r.accepted;
+            return true;
+        }
+
         /// Keeps `candidate` (re-simulated from segment `from`) when it beats the current path.
         bool tryEdit(Simulator &sim, std::vector<Segment> &candidate, std::size_t from, ShortcutResult &r, Trace &trace,
                      const Work &work)
@@ -192,17 +230,13 @@ namespace kpmp
             if (from >= trace.starts.size())
                 return false;
             Trace trial = trace;
-            if (!sim.run(candidate, from, trial, r.steps) || !trial.total.betterThan(trace.total, work.cost))
-                return false;
-            r.segments = std::move(candidate);
-            trace = std::move(trial);
-            ++r.accepted;
-            return true;
+            return sim.run(candidate, from, trial, r.steps) && keepIfBetter(candidate, trial, r, trace, work);
         }
 
         /// A straight run from the start of segment i to `target` (the goal
         /// when null, or where segment j starts, the path going on from there),
-        /// fastest first, kept when it beats the path.
+        /// in effort order, kept when it beats the path. The run's own steps are
+        /// simulated once: only the rest of the path is re-simulated after it.
         bool tryRun(Simulator &sim, std::size_t i, std::size_t j, ShortcutResult &r, Trace &trace, const Work &work)
         {
             const std::size_t n = r.segments.size();
@@ -211,19 +245,34 @@ namespace kpmp
             const Cost &end = toGoal ? trace.total : trace.costs[j];
             const Cost replaced{end.time - trace.costs[i].time, end.power - trace.costs[i].power};
             const Vec2 to = toGoal ? Vec2{} : Vec2{trace.starts[j].robot().pose.x, trace.starts[j].robot().pose.y};
+            Run run;
             for (double effort : work.cost == KPMP_SHORTCUT_POWER ? kGentleFirst : kFastFirst)
             {
                 if (work.over(r))
                     return false;
-                std::vector<Segment> run;
-                if (!sim.runTowards(trace.starts[i], toGoal ? nullptr : &to, effort, replaced, run, r.steps))
+                ++r.tried;
+                if (!sim.runTowards(trace.starts[i], trace.costs[i], toGoal ? nullptr : &to, effort, replaced, run,
+                                    r.steps))
                     continue;
                 std::vector<Segment> candidate(r.segments.begin(), r.segments.begin() + static_cast<std::ptrdiff_t>(i));
-                candidate.insert(candidate.end(), run.begin(), run.end());
-                if (!toGoal)
+                candidate.insert(candidate.end(), run.segments.begin(), run.segments.end());
+                Trace trial;
+                trial.starts.assign(trace.starts.begin(), trace.starts.begin() + static_cast<std::ptrdiff_t>(i));
+                trial.costs.assign(trace.costs.begin(), trace.costs.begin() + static_cast<std::ptrdiff_t>(i));
+                trial.starts.insert(trial.starts.end(), run.starts.begin(), run.starts.end());
+                trial.costs.insert(trial.costs.end(), run.costs.begin(), run.costs.end());
+                if (run.reachedGoal)  // the path ends with the run
+                    trial.total = run.endCost;
+                else
+                {
                     candidate.insert(candidate.end(), r.segments.begin() + static_cast<std::ptrdiff_t>(j),
                                      r.segments.end());
-                if (tryEdit(sim, candidate, i, r, trace, work))
+                    trial.starts.push_back(run.end);
+                    trial.costs.push_back(run.endCost);
+                    if (!sim.run(candidate, candidate.size() - (n - j), trial, r.steps))
+                        continue;
+                }
+                if (keepIfBetter(candidate, trial, r, trace, work))
                     return true;
             }
             return false;
