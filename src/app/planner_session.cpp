@@ -380,15 +380,15 @@ namespace kpmp
         const std::size_t budget = st.shortcutBudget > 0 ? static_cast<std::size_t>(st.shortcutBudget) : sol.propagations;
         // On the solving thread, as the search: cancel() and the progress callback reach it too
         // (the callback sees the time and propagation steps of search and shortcutting together).
-        double nextReport = st.progressInterval;
+        double nextReport = st.progressInterval;  // s since shortcutting began
         const auto stop = [&](std::size_t steps) {
             if (cancel_.load(std::memory_order_relaxed))
                 return true;
-            const double elapsed = sol.planningTime + std::chrono::duration<double>(clock::now() - s0).count();
-            if (st.progress && elapsed >= sol.planningTime + nextReport)
+            const double since = std::chrono::duration<double>(clock::now() - s0).count();
+            if (st.progress && since >= nextReport)
             {
-                nextReport = elapsed - sol.planningTime + st.progressInterval;
-                if (st.progress(st.progressUser, elapsed, sol.propagations + steps, sol.treeStates) != 0)
+                nextReport = since + st.progressInterval;
+                if (st.progress(st.progressUser, sol.planningTime + since, sol.propagations + steps, sol.treeStates) != 0)
                     cancel_.store(true);
             }
             return cancel_.load(std::memory_order_relaxed);
@@ -400,10 +400,11 @@ namespace kpmp
         if (cut.accepted > 0)
         {
             sol.segments = std::move(cut.segments);
-            Replay r = replayPath(ls, st.mode, sol.segments);
-            sol.figures = pathFigures(r);
+            // One problem of its own for the replay and OMPL's check of the final path.
             const Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps,
                                   st.maxControlSteps, sol.seed);
+            Replay r = replayPath(problem, sol.segments);
+            sol.figures = pathFigures(r);
             sol.pathCheckOk = checkPath(problem, r, sol.segments);
             setPath(sol, std::move(r));
         }

@@ -10,8 +10,13 @@ namespace kpmp
     Replay replayPath(const LoadedScene &ls, kpmp_mode mode, const std::vector<Segment> &segments)
     {
         // The sampler seed does not matter: a replay samples nothing.
-        Problem problem(ls.scene, *ls.geometry, *ls.reasoner, mode, 1, 1, 1);
-        const Physics &physics = ls.scene.physics;
+        const Problem problem(ls.scene, *ls.geometry, *ls.reasoner, mode, 1, 1, 1);
+        return replayPath(problem, segments);
+    }
+
+    Replay replayPath(const Problem &problem, const std::vector<Segment> &segments)
+    {
+        const Physics &physics = problem.scene().physics;
         Replay r;
         WorldState w;
         problem.startState(w);

@@ -9,6 +9,8 @@
 
 namespace kpmp
 {
+    class Problem;
+
     struct Replay
     {
         std::vector<WorldState> states;   ///< one per step, plus the start
@@ -17,6 +19,8 @@ namespace kpmp
     };
 
     Replay replayPath(const LoadedScene &scene, kpmp_mode mode, const std::vector<Segment> &segments);
+    /// The same through `problem` (fresh worlds all the same: a step depends on its start state only).
+    Replay replayPath(const Problem &problem, const std::vector<Segment> &segments);
 
     /// Largest coordinate difference between two world states.
     double stateDeviation(const WorldState &a, const WorldState &b);

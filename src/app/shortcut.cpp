@@ -54,6 +54,15 @@ namespace kpmp
             Cost total;
         };
 
+        /// The first `n` segment starts of a trace and their costs: what an edit from segment n - 1 on keeps.
+        Trace prefix(const Trace &t, std::size_t n)
+        {
+            Trace p;
+            p.starts.assign(t.starts.begin(), t.starts.begin() + static_cast<std::ptrdiff_t>(n));
+            p.costs.assign(t.costs.begin(), t.costs.begin() + static_cast<std::ptrdiff_t>(n));
+            return p;
+        }
+
         /// Re-simulates a path from a segment on and checks it: valid
         /// throughout and inside the goal at the end, where the path is cut at
         /// the first state in the goal.
@@ -124,7 +133,10 @@ namespace kpmp
                 const double lead = ls_.scene.physics.propagationStep();
                 const unsigned dims = problem_.controlDimension();
                 const auto aimPoint = [&](const WorldState &s) {
-                    return target ? *target : Vec2{goalPose(ls_.scene.goal, s).x, goalPose(ls_.scene.goal, s).y};
+                    if (target)
+                        return *target;
+                    const Pose g = goalPose(ls_.scene.goal, s);
+                    return Vec2{g.x, g.y};
                 };
                 const auto distance = [&](const WorldState &s) {
                     const Vec2 g = aimPoint(s);
@@ -229,7 +241,7 @@ namespace kpmp
             ++r.tried;
             if (from >= trace.starts.size())
                 return false;
-            Trace trial = trace;
+            Trace trial = prefix(trace, from + 1);  // sim.run starts where segment `from` does
             return sim.run(candidate, from, trial, r.steps) && keepIfBetter(candidate, trial, r, trace, work);
         }
 
@@ -256,9 +268,7 @@ namespace kpmp
                     continue;
                 std::vector<Segment> candidate(r.segments.begin(), r.segments.begin() + static_cast<std::ptrdiff_t>(i));
                 candidate.insert(candidate.end(), run.segments.begin(), run.segments.end());
-                Trace trial;
-                trial.starts.assign(trace.starts.begin(), trace.starts.begin() + static_cast<std::ptrdiff_t>(i));
-                trial.costs.assign(trace.costs.begin(), trace.costs.begin() + static_cast<std::ptrdiff_t>(i));
+                Trace trial = prefix(trace, i);
                 trial.starts.insert(trial.starts.end(), run.starts.begin(), run.starts.end());
                 trial.costs.insert(trial.costs.end(), run.costs.begin(), run.costs.end());
                 if (run.reachedGoal)  // the path ends with the run
