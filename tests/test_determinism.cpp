@@ -15,6 +15,7 @@
 #include "app/loaded_scene.hpp"
 #include "planning/problem.hpp"
 #include "planning/step.hpp"
+#include "robot/robot_kind.hpp"
 #include "world/reach.hpp"
 
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
@@ -112,9 +113,14 @@ namespace
     }
 
     /// Culling is conservative: along a random walk of pushes through a box-strewn
-    /// corridor, every step with culling ends where the same step without it
-    /// does (Box2D computes in float: to its rounding), although it left bodies out.
-    void test_culling_matches_the_full_world(void **)
+    /// corridor, every body a step leaves out ends that step, in the full world,
+    /// exactly where it was and at rest: it could not have been touched. In plain
+    /// mode every step with culling also ends where the same step without it does
+    /// (Box2D computes in float: to its rounding). Kappa's chain pushes move rows
+    /// of touching boxes, where Box2D's contact order (which bodies exist decides
+    /// it) makes float rounding grow to millimetres: for kappa the first check is
+    /// the one that says the bound holds.
+    void cullingMatchesTheFullWorld(kpmp_mode mode)
     {
         const std::string dir = KPMP_SOURCE_DIR "/scenes/clutter";
         std::string json = readText(dir + "/corridor-20.json");
@@ -122,8 +128,8 @@ namespace
         json.replace(json.find(key), key.size(), "\"physics\": {\"culling\": \"off\"}, " + key);
         const auto culled = loadScene(on, dir), full = loadScene(json, dir);
         assert_true(culled->scene.physics.culling && !full->scene.physics.culling);
-        Problem pc(culled->scene, *culled->geometry, *culled->reasoner, KPMP_MODE_PLAIN, 1, 10, 1);
-        Problem pf(full->scene, *full->geometry, *full->reasoner, KPMP_MODE_PLAIN, 1, 10, 1);
+        Problem pc(culled->scene, *culled->geometry, *culled->reasoner, mode, 1, 10, 1);
+        Problem pf(full->scene, *full->geometry, *full->reasoner, mode, 1, 10, 1);
         WorldState w, a, b;
         pf.startState(w);
         std::uint64_t lcg = 12345;
@@ -131,24 +137,115 @@ namespace
             lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
             return static_cast<double>(lcg >> 11) / 9007199254740992.0;
         };
-        std::size_t leftOut = 0;
+        std::size_t leftOut = 0, touchedLeftOut = 0;
         double worst = 0.0;
+        const double dt = culled->scene.physics.timeStep;
+        const int boxSteps = culled->scene.physics.stepsPerPropagation;
         for (int k = 0; k < 400; ++k)
         {
-            // Mostly east, at any force: the robot ploughs into the boxes.
-            const double u[2] = {-1.2 + 2.4 * next(), next()};
+            // Mostly east, at any force: the robot ploughs into the boxes
+            // (kappa: the selector spread over the whole range, half directed).
+            const double u[3] = {-1.2 + 2.4 * next(), next(), next()};
+            const StepDecision d = pc.decide(w, u);
             SimulatedBodies sim;
-            bodiesInReach(culled->scene, *culled->geometry, w, 0.1, sim);
+            bodiesInReach(culled->scene, *culled->geometry, w, dt * boxSteps * d.hold, d.actuation, sim);
             leftOut += sim.culled;
-            step(pc, w, u, culled->scene.physics.stepsPerPropagation, a);
-            step(pf, w, u, full->scene.physics.stepsPerPropagation, b);
+            step(pc, w, u, boxSteps, a);
+            step(pf, w, u, boxSteps, b);
+            for (std::size_t i = 0; i < sim.objects.size(); ++i)
+            {
+                // Box2D holds poses in float: a start pose given in double comes back rounded.
+                const auto f = [](double v) { return static_cast<double>(static_cast<float>(v)); };
+                const BodyState &was = w.object(i), &now = b.object(i);
+                if (!sim.objects[i] &&
+                    (now.pose.x != f(was.pose.x) || now.pose.y != f(was.pose.y) ||
+                     now.pose.theta != std::remainder(f(was.pose.theta), 2.0 * M_PI) || now.vx != 0.0 ||
+                     now.vy != 0.0 || now.w != 0.0))
+                    ++touchedLeftOut;
+            }
             worst = std::max(worst, deviation(a, b));
             w = b;
             if (!full->scene.workspace.contains({w.robot().pose.x, w.robot().pose.y}) || w.robot().pose.x > 11.0)
                 pf.startState(w);  // back to the start when it leaves or arrives
         }
         assert_true(leftOut > 1000);  // the test means something: bodies were left out
-        assert_true(worst < 1e-5);
+        assert_int_equal(touchedLeftOut, 0);
+        if (mode == KPMP_MODE_PLAIN)
+            assert_true(worst < 1e-5);
+    }
+
+    /// The reach bound at its edge: a robot driving at a box's corner (where the
+    /// box's bounding circle is tight) from a range of gaps, speeds and forces. Whenever the full world's step moves the box,
+    /// the culling kept it; and the bound is not empty talk: far boxes are left out.
+    void reachBoundHoldsAtItsEdge(const char *robot, double halfLength, kpmp_mode mode)
+    {
+        std::ostringstream json;
+        json << R"({"format": "kpmp-scene", "version": 1, "name": "edge", "workspace": {"min": [0, 0], "max": [12, 4]},
+          "robot": )" << robot << R"(, "movable": [{"name": "box", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+          "pose": [6, 2, 0.7853981633974483], "mass": 1, "ground_friction": 0.5, "class": "free"}],
+          "goal": {"position": [11, 2], "tolerance": 0.3}})";
+        const auto ls = loadScene(json.str(), ".");
+        std::string all = json.str();
+        all.insert(all.find("\"workspace\""), "\"physics\": {\"culling\": \"off\"}, ");
+        const auto unculled = loadScene(all, ".");
+        assert_false(unculled->scene.physics.culling);
+        Problem p(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 1);
+        Problem full(unculled->scene, *unculled->geometry, *unculled->reasoner, mode, 1, 10, 1);
+        const auto f = [](double v) { return static_cast<double>(static_cast<float>(v)); };
+        const double dt = ls->scene.physics.timeStep;
+        const int boxSteps = ls->scene.physics.stepsPerPropagation;
+        const double front = 6.0 - 0.2 * std::sqrt(2.0) - halfLength;  // the robot's front at the box's corner
+        int moved = 0, leftOut = 0, missed = 0;
+        for (double speed : {0.0, 0.5, 1.0, 2.0})
+            for (double effort : {0.3, 1.0})
+                for (int g = 0; g <= 300; ++g)
+                {
+                    WorldState w, to;
+                    p.startState(w);
+                    const double dx = front - 0.005 * g - w.robot().pose.x;
+                    for (std::size_t b = 0; b < w.robotBodies; ++b)
+                    {
+                        w.bodies[b].pose.x += dx;
+                        w.bodies[b].vx = speed;
+                    }
+                    double u[kMaxControlDimension] = {0.0, effort, 0.99};  // heading east, undirected
+                    if (ls->scene.robot.kind->name == std::string("car"))
+                        u[0] = effort, u[1] = 0.0;  // drive, steering
+                    const StepDecision d = p.decide(w, u);
+                    SimulatedBodies sim;
+                    bodiesInReach(ls->scene, *ls->geometry, w, dt * boxSteps * d.hold, d.actuation, sim);
+                    step(full, w, u, boxSteps, to);
+                    const bool boxMoved = to.object(0).pose.x != f(w.object(0).pose.x) || to.object(0).vx != 0.0;
+                    moved += boxMoved;
+                    leftOut += !sim.objects[0];
+                    missed += boxMoved && !sim.objects[0];
+                }
+        assert_int_equal(missed, 0);
+        assert_true(moved > 50);    // the robot reached the box from many of the gaps
+        assert_true(leftOut > 50);  // and the bound left it out from the far ones
+    }
+
+    void test_reach_bound_holds_at_its_edge(void **)
+    {
+        const char *disc = R"({"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12],
+                               "max_force": 40, "max_speed": 4, "start": [1, 2]})";
+        const char *car = R"({"type": "car", "mass": 4, "start": [1, 2, 0], "chassis": {"length": 0.8, "width": 0.4},
+                              "force_range": [0, 20], "max_force": 30, "max_speed": 4})";
+        for (kpmp_mode mode : {KPMP_MODE_PLAIN, KPMP_MODE_KAPPA})
+        {
+            reachBoundHoldsAtItsEdge(car, 0.4, mode);
+            reachBoundHoldsAtItsEdge(disc, 0.2, mode);
+        }
+    }
+
+    void test_culling_matches_the_full_world(void **)
+    {
+        cullingMatchesTheFullWorld(KPMP_MODE_PLAIN);
+    }
+
+    void test_culling_matches_the_full_world_in_kappa_mode(void **)
+    {
+        cullingMatchesTheFullWorld(KPMP_MODE_KAPPA);
     }
 
     void test_kappa_propagation_is_bit_identical(void **)
@@ -168,6 +265,8 @@ int main()
         cmocka_unit_test(test_kappa_propagation_is_bit_identical),
         cmocka_unit_test(test_plain_propagation_is_bit_identical),
         cmocka_unit_test(test_culling_matches_the_full_world),
+        cmocka_unit_test(test_culling_matches_the_full_world_in_kappa_mode),
+        cmocka_unit_test(test_reach_bound_holds_at_its_edge),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

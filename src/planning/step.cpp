@@ -11,7 +11,8 @@ namespace kpmp
         out.decision = problem.decide(from, u);
         const int steps = boxSteps * out.decision.hold;
         thread_local SimulatedBodies simulated;
-        bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep, simulated);
+        bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep,
+                      out.decision.actuation, simulated);
         PhysicsWorld world(problem.scene(), problem.geometry(), from, &simulated);
         out.touchedFixed = !world.run(out.decision.actuation, steps, extras.watch ? &out.watch : nullptr);
         world.read(to);

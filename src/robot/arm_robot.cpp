@@ -280,7 +280,7 @@ namespace kpmp
         return b;
     }
 
-    RobotModel::Sweep ArmRobot::sweep(const WorldState &, double, double) const
+    RobotModel::Sweep ArmRobot::sweep(const WorldState &, double, double, const Actuation &) const
     {
         Sweep s;
         s.centre = arm_.base;

@@ -51,7 +51,7 @@ namespace kpmp
         void aim(const WorldState &state, double heading, double *u) const override;
         void setEffort(double effort, double *u) const override;
         /// The arm never leaves the circle of its reach about its base.
-        Sweep sweep(const WorldState &w, double seconds, double extraSpeed) const override;
+        Sweep sweep(const WorldState &w, double seconds, double extraSpeed, const Actuation &a) const override;
         Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const override;
         double stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double dt) const override;
         const char *violatesLimits(const WorldState &w) const override;

@@ -41,7 +41,7 @@ namespace kpmp
         return body;
     }
 
-    RobotModel::Sweep RobotModel::sweep(const WorldState &w, double seconds, double extraSpeed) const
+    RobotModel::Sweep RobotModel::sweep(const WorldState &w, double seconds, double extraSpeed, const Actuation &a) const
     {
         const BodyState &tool = w.bodies[toolBody()];
         Sweep s;
@@ -50,7 +50,9 @@ namespace kpmp
             s.radius = std::max(s.radius, std::hypot(w.bodies[b].pose.x - tool.pose.x, w.bodies[b].pose.y - tool.pose.y) +
                                               bodyRadius(b));
         const double speed = std::hypot(tool.vx, tool.vy) + extraSpeed;
-        const double accel = scene_.robot.maxForce / scene_.robot.mass;
+        // Friction, damping and tyre grip only slow it or turn it: the force the
+        // actuators apply over the step is all that speeds it up.
+        const double accel = std::min(length(a.force), scene_.robot.maxForce) / scene_.robot.mass;
         s.travel = speed * seconds + 0.5 * accel * seconds * seconds + (rotates() ? 2.0 * s.radius : 0.0);
         return s;
     }

@@ -20,7 +20,7 @@ namespace kpmp
     }  // namespace
 
     void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
-                       SimulatedBodies &out)
+                       const Actuation &a, SimulatedBodies &out)
     {
         const std::size_t n = scene.movable.size(), nf = scene.fixed.size();
         out.objects.assign(n, 1);
@@ -39,7 +39,7 @@ namespace kpmp
             speed[i] = std::hypot(o.vx, o.vy) + std::fabs(o.w) * geometry.movableRadius(i);
             fastest = std::max(fastest, speed[i]);
         }
-        const RobotModel::Sweep robot = geometry.robot().sweep(state, seconds, fastest);
+        const RobotModel::Sweep robot = geometry.robot().sweep(state, seconds, fastest, a);
         const Pose robotAt{robot.centre.x, robot.centre.y, 0.0};
 
         // budget[i]: how far object i may move during the step (< 0: it cannot

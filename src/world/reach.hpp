@@ -8,7 +8,8 @@
 //
 // The bound (docs/architecture.md, "Culling"): the robot stays within
 // RobotModel::sweep() (its speed, plus what collisions with moving objects
-// could add, and its largest force over the step); an object it pushes moves
+// could add, and the force its actuation applies over the step: the step's
+// decision comes before the culling); an object it pushes moves
 // at most as far as the robot can reach (the fixtures have no restitution, so
 // a pushed body is never faster than its pusher) plus the fastest object's
 // travel; contact margins are added to every radius.
@@ -27,7 +28,8 @@ namespace kpmp
         std::size_t culled = 0;     ///< bodies left out
     };
 
-    /// The bodies a propagation of `seconds` from `state` must simulate.
+    /// The bodies a propagation of `seconds` from `state` under the robot's
+    /// actuation `a` (constant over the propagation) must simulate.
     void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
-                       SimulatedBodies &out);
+                       const Actuation &a, SimulatedBodies &out);
 }  // namespace kpmp
