@@ -26,6 +26,7 @@ add_library(kpmp_core STATIC
   planning/problem.cpp
   planning/propagator.cpp
   planning/step.cpp
+  planning/target_aimed_sampler.cpp
   planning/validity_checker.cpp
   planning/goal.cpp
   planning/planner_table.cpp

@@ -5,11 +5,15 @@
 
 #include "app/loaded_scene.hpp"
 #include "planning/problem.hpp"
+#include "planning/target_aimed_sampler.hpp"
 #include "planning/validity_checker.hpp"
+
+#include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 
 using namespace kpmp;
+namespace oc = ompl::control;
 
 namespace
 {
@@ -344,6 +348,48 @@ namespace
         assert_false(d.directed);
         assert_true(std::fabs(std::atan2(d.actuation.force.y, d.actuation.force.x) - 2.0) < 1e-12);
     }
+
+    /// RRT-like planners ask for a control towards a target state: in kappa mode
+    /// the target band of the undirected controls heads for it (the disc pushes
+    /// along the heading to the target's position), the rest stay as sampled;
+    /// the baselines keep OMPL's default sampler.
+    void test_target_aimed_controls_head_for_the_target(void **)
+    {
+        Fixture f(scene());
+        const ReasoningSettings &rs = f.ls->knowledge.settings;
+        const auto &si = f.problem->si();
+        const oc::DirectedControlSamplerPtr sampler = si->allocDirectedControlSampler();
+        assert_non_null(dynamic_cast<TargetAimedControlSampler *>(sampler.get()));
+        f.robotAt(0.5, 0.5);  // free space; the goal is at (3, 3), the target due north
+        ompl::base::State *from = si->allocState(), *to = si->allocState();
+        oc::Control *c = si->allocControl();
+        WorldState target = f.w, end;
+        target.bodies[0].pose = {0.5, 2.5, 0.0};
+        f.problem->space().write(f.w, from);
+        int aimed = 0;
+        const int n = 400;
+        for (int k = 0; k < n; ++k)
+        {
+            f.problem->space().write(target, to);
+            const unsigned steps = sampler->sampleTo(c, from, to);
+            const double *u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+            const bool inBand = u[2] >= rs.steerShare && u[2] < rs.steerShare + rs.targetShare * (1.0 - rs.steerShare);
+            if (!inBand)
+                continue;
+            ++aimed;
+            assert_true(u[0] == std::atan2(2.0, 0.0));  // due north, exactly
+            assert_true(steps >= 1);
+            f.problem->space().read(to, end);  // the control ran from `from`: the robot went north
+            assert_true(end.bodies[0].pose.y >= 0.5 && std::fabs(end.bodies[0].pose.x - 0.5) < 1e-6);
+        }
+        // About target_share of the undirected share, (1 - 0.7) / 2 = 15 %, of the draws.
+        assert_true(aimed > n / 10 && aimed < n / 5);
+        si->freeState(from);
+        si->freeState(to);
+        si->freeControl(c);
+        Fixture plain(scene(), KPMP_MODE_PLAIN);
+        assert_null(dynamic_cast<TargetAimedControlSampler *>(plain.problem->si()->allocDirectedControlSampler().get()));
+    }
 }  // namespace
 
 int main()
@@ -358,6 +404,7 @@ int main()
         cmocka_unit_test(test_validity_rules),
         cmocka_unit_test(test_chain_push_keeps_regions_and_sums_the_range),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region),
+        cmocka_unit_test(test_target_aimed_controls_head_for_the_target),
         cmocka_unit_test(test_a_constrained_object_stays_on_its_axis),
         cmocka_unit_test(test_plain_range_counts_only_pushable_objects),
         cmocka_unit_test(test_a_fixed_touch_part_way_makes_the_step_invalid),

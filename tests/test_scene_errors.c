@@ -97,6 +97,8 @@ static const bad_scene kCases[] = {
      "robot.start: the robot overlaps 'box'"},
     {"alpha not below one", "\"planner\":", "\"reasoning\": {\"alpha\": 1.5}, \"planner\":", KPMP_E_SCENE,
      "reasoning.alpha: must be in"},
+    {"target share above one", "\"planner\":", "\"reasoning\": {\"target_share\": 1.2}, \"planner\":",
+     KPMP_E_SCENE, "reasoning.target_share: must be in [0, 1]"},
     {"unknown robot type", "\"type\": \"disc\"", "\"type\": \"hovercraft\"", KPMP_E_SCENE,
      "robot.type: \"hovercraft\" is not one of \"disc\""},
     {"absurd heading", "\"pose\": [2, 2, 0]", "\"pose\": [2, 2, 1e6]", KPMP_E_SCENE,

@@ -9,6 +9,7 @@
 #include "physics/goal_pose.hpp"
 #include "planning/goal.hpp"
 #include "planning/propagator.hpp"
+#include "planning/target_aimed_sampler.hpp"
 #include "planning/validity_checker.hpp"
 
 namespace ob = ompl::base;
@@ -55,6 +56,10 @@ namespace kpmp
         si_->setMinMaxControlDuration(static_cast<unsigned>(minControlSteps), static_cast<unsigned>(maxControlSteps));
         si_->setStatePropagator(std::make_shared<KnowledgePropagator>(si_, *this));
         si_->setStateValidityChecker(std::make_shared<PhysicsValidityChecker>(si_, *this));
+        if (mode_ == KPMP_MODE_KAPPA)  // the baselines keep OMPL's default (one random control)
+            si_->setDirectedControlSamplerAllocator([this](const oc::SpaceInformation *si) {
+                return std::make_shared<TargetAimedControlSampler>(si, *this);
+            });
         si_->setup();
     }
 

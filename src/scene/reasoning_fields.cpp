@@ -14,6 +14,7 @@ namespace kpmp
             {"region_depth", "hasRegionDepth", limits::kMinSize, limits::kMaxSize, &RS::regionDepth},
             {"steer_share", "hasSteerShare", 0.0, 0.95, &RS::steerShare},
             {"steer_cone", "hasSteerCone", 0.0, M_PI, &RS::steerCone},
+            {"target_share", "hasTargetShare", 0.0, 1.0, &RS::targetShare},
             {"free_space_hold", "hasFreeSpaceHold", 1, 20, &RS::freeSpaceHold},
             {"drift_tolerance", "hasDriftTolerance", 1e-3, limits::kMaxSize, &RS::driftTolerance},
             {"rotation_tolerance", "hasRotationTolerance", 1e-3, M_PI, &RS::rotationTolerance},

@@ -178,6 +178,10 @@ namespace kpmp
         /// region's push direction); the rest stay uniform.
         double steerShare = 0.7;  // chosen by measurement: bench/README.md, "Steering defaults"
         double steerCone = 0.6;  ///< rad: half-angle of the cone around a directed control's heading
+        /// Share of the remaining (undirected) controls that head for the target
+        /// state a planner gives (RRT, EST, PDST, SyclopRRT: sampleTo); the rest
+        /// of them stay uniform. Half, chosen before measuring: bench/README.md.
+        double targetShare = 0.5;
         /// A propagation step in free space simulates this many times the scene's
         /// steps_per_propagation: controls are held long in free space, short near objects.
         int freeSpaceHold = 3;  // chosen by measurement, as steerShare
