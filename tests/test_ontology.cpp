@@ -10,6 +10,10 @@
 #include "core/error.hpp"
 #include "knowledge/ontology.hpp"
 #include "app/loaded_scene.hpp"
+#include "report/reports.hpp"
+#include "robot/robot_model.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 
@@ -149,6 +153,13 @@ namespace
         assert_false(k.chainPushes);
         assert_true(k.alpha == 0.5);
         assert_true(k.steerCone == 0.6);  // neither gives it: the default
+        // The knowledge report shows every setting in effect, wherever it came from.
+        const nlohmann::json report = nlohmann::json::parse(knowledgeToJson(
+            ls->knowledge, ls->scene, *ls->reasoner, startWorldState(ls->scene, ls->geometry->robot())));
+        const nlohmann::json &r = report.at("reasoning");
+        assert_true(r.at("steer_share") == 0.4 && r.at("free_space_hold") == 2 && r.at("rule") == "paper");
+        assert_true(r.at("steer_cone") == 0.6 && r.at("target_share") == 0.5 && r.at("alpha") == 0.5);
+        assert_true(r.at("region_depth").get<double>() > 0.0);
         // A disagreement names both sides; a value out of range names the property.
         try
         {

@@ -6,6 +6,7 @@
 #include "knowledge/reasoner.hpp"
 #include "report/reports.hpp"
 #include "robot/robot_kind.hpp"
+#include "scene/reasoning_fields.hpp"
 
 namespace kpmp
 {
@@ -60,6 +61,19 @@ namespace kpmp
         for (const FixedObject &f : scene.fixed)
             fixed.push_back(f.name);
         const RobotKnowledge &r = km.robot;
+        // Every reasoning setting in effect, wherever it came from (scene,
+        // ontology or default); alpha and region depth as resolved.
+        json reasoning = json::object();
+        for (const ReasoningField &f : reasoningFields())
+        {
+            if (f.integer())
+                reasoning[f.key] = static_cast<int>(f.get(km.settings));
+            else
+                reasoning[f.key] = f.get(km.settings);
+        }
+        reasoning["alpha"] = km.alpha;
+        reasoning["region_depth"] = km.regionDepth;
+        reasoning[ReasoningRuleField::key] = km.settings.chainPushes ? "chain" : "paper";
         json kinematic = json::object();
         scene.robot.kind->describe(scene.robot, kinematic);
         json doc = {{"scene", scene.name},
@@ -71,7 +85,7 @@ namespace kpmp
                       {"mass", r.mass},
                       {"tool_radius", r.radius},
                       {"kinematic", kinematic}}},
-                    {"reasoning", {{"alpha", km.alpha}, {"region_depth", km.regionDepth}}},
+                    {"reasoning", reasoning},
                     {"objects", objects},
                     {"fixed", fixed},
                     {"kappa_at_start",
