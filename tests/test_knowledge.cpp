@@ -390,6 +390,33 @@ namespace
         Fixture plain(scene(), KPMP_MODE_PLAIN);
         assert_null(dynamic_cast<TargetAimedControlSampler *>(plain.problem->si()->allocDirectedControlSampler().get()));
     }
+
+    /// KPIECE1, EST and PDST discretise the default projection: the tool's
+    /// position and how far the objects have moved in all, so that a tree tells
+    /// a world where something was pushed from the one where it was not.
+    void test_default_projection_tells_pushed_worlds_apart(void **)
+    {
+        Fixture f(scene());
+        const auto &si = f.problem->si();
+        const ompl::base::ProjectionEvaluatorPtr projection = si->getStateSpace()->getDefaultProjection();
+        assert_int_equal(projection->getDimension(), 3);
+        assert_int_equal(projection->getCellSizes().size(), 3);
+        ompl::base::State *a = si->allocState(), *b = si->allocState();
+        f.robotAt(0.5, 0.5);
+        f.problem->space().write(f.w, a);
+        WorldState pushed = f.w;
+        pushed.object(0).pose.x += 0.3;
+        pushed.object(1).pose.y -= 0.4;
+        f.problem->space().write(pushed, b);
+        Eigen::VectorXd pa(3), pb(3);
+        projection->project(a, pa);
+        projection->project(b, pb);
+        assert_true(pa(0) == 0.5 && pa(1) == 0.5 && pb(0) == 0.5 && pb(1) == 0.5);  // the tool, unmoved
+        assert_true(pa(2) == 0.0);                                                 // nothing pushed yet
+        assert_true(std::fabs(pb(2) - 0.7) < 1e-9);                                // 0.3 + 0.4 m
+        si->freeState(a);
+        si->freeState(b);
+    }
 }  // namespace
 
 int main()
@@ -405,6 +432,7 @@ int main()
         cmocka_unit_test(test_chain_push_keeps_regions_and_sums_the_range),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region),
         cmocka_unit_test(test_target_aimed_controls_head_for_the_target),
+        cmocka_unit_test(test_default_projection_tells_pushed_worlds_apart),
         cmocka_unit_test(test_a_constrained_object_stays_on_its_axis),
         cmocka_unit_test(test_plain_range_counts_only_pushable_objects),
         cmocka_unit_test(test_a_fixed_touch_part_way_makes_the_step_invalid),

@@ -1,6 +1,7 @@
 #include "planning/push_state_space.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ob = ompl::base;
 
@@ -16,6 +17,8 @@ namespace kpmp
     PushStateSpace::PushStateSpace(const Scene &scene, const RobotModel &robot)
       : robot_(robot), objects_(scene.movable.size())
     {
+        for (const MovableObject &m : scene.movable)
+            objectStarts_.push_back({m.pose.x, m.pose.y});
         setName("PushStateSpace");
         const Workspace &ws = scene.workspace;
         cellSize_ = std::max(ws.max.x - ws.min.x, ws.max.y - ws.min.y) / kCellsAcross;
@@ -73,25 +76,36 @@ namespace kpmp
         ob::CompoundStateSpace::freeState(state);
     }
 
-    void PushStateSpace::registerProjections()
+    double PushStateSpace::objectDisplacement(const WorldState &w) const
     {
-        registerDefaultProjection(std::make_shared<ToolPositionProjection>(this, cellSize_));
+        double moved = 0.0;
+        for (std::size_t i = 0; i < objects_; ++i)
+            moved += std::hypot(w.object(i).pose.x - objectStarts_[i].x, w.object(i).pose.y - objectStarts_[i].y);
+        return moved;
     }
 
-    ToolPositionProjection::ToolPositionProjection(const PushStateSpace *space, double cellSize)
+    void PushStateSpace::registerProjections()
+    {
+        registerDefaultProjection(std::make_shared<ToolAndPushProjection>(this, cellSize_));
+    }
+
+    ToolAndPushProjection::ToolAndPushProjection(const PushStateSpace *space, double cellSize)
       : ob::ProjectionEvaluator(space), space_(space), cellSize_(cellSize)
     {
     }
 
-    void ToolPositionProjection::defaultCellSizes()
+    void ToolAndPushProjection::defaultCellSizes()
     {
-        cellSizes_.assign(2, cellSize_);
+        cellSizes_.assign(getDimension(), cellSize_);
     }
 
-    void ToolPositionProjection::project(const ob::State *state, Eigen::Ref<Eigen::VectorXd> projection) const
+    void ToolAndPushProjection::project(const ob::State *state, Eigen::Ref<Eigen::VectorXd> projection) const
     {
-        const Vec2 p = space_->toolPosition(state);
-        projection(0) = p.x;
-        projection(1) = p.y;
+        thread_local WorldState w;
+        space_->read(state, w);
+        projection(0) = w.robot().pose.x;
+        projection(1) = w.robot().pose.y;
+        if (space_->objectCount() > 0)
+            projection(2) = space_->objectDisplacement(w);
     }
 }  // namespace kpmp

@@ -2,10 +2,12 @@
 // The OMPL state space of a pushing problem: the robot's part (its model's
 // subspaces: a disc's or car's body poses and velocities, an arm's joint
 // angles and speeds), then for every movable object an SE(2) pose and a
-// 3-vector of linear and angular velocity. The default projection is the
-// position of the robot's tool, with cell sizes set so that
-// StateSpace::setup() cannot swap in a random projection.
+// 3-vector of linear and angular velocity. The default projection (what
+// KPIECE1, EST and PDST discretise) is the position of the robot's tool and
+// how far the objects have moved from their start, with cell sizes set so
+// that StateSpace::setup() cannot swap in a random projection.
 #include <atomic>
+#include <vector>
 
 #include <ompl/base/StateSpace.h>
 
@@ -25,9 +27,16 @@ namespace kpmp
         /// `w` as this space holds it (write, then read): an arm's state is its
         /// joints, so its bodies are where the joints put them.
         void settle(WorldState &w) const;
-        /// Where the robot's tool is (the projection KPIECE1, EST and PDST
-        /// discretise and SyCLoP decomposes).
+        /// Where the robot's tool is (what SyCLoP decomposes; the first two
+        /// coordinates of the default projection).
         Vec2 toolPosition(const ompl::base::State *state) const;
+        /// How far the movable objects' centres lie from where the scene puts
+        /// them, summed, m (the default projection's third coordinate).
+        double objectDisplacement(const WorldState &w) const;
+        std::size_t objectCount() const
+        {
+            return objects_;
+        }
         const RobotModel &robot() const
         {
             return robot_;
@@ -46,17 +55,24 @@ namespace kpmp
     private:
         const RobotModel &robot_;
         std::size_t objects_;
+        std::vector<Vec2> objectStarts_;
         double cellSize_;
         mutable std::atomic<std::size_t> live_{0};
     };
 
-    class ToolPositionProjection : public ompl::base::ProjectionEvaluator
+    /// The tool's position and, when there are objects, how far they have
+    /// moved in all. A grid over the tool alone calls two states the same
+    /// however the objects lie: a tree that pushed an object somewhere
+    /// unhelpful then keeps expanding beside it, its cells looking explored.
+    /// The third coordinate tells pushed worlds apart, in cells as wide as the
+    /// tool's (a push of about one cell is a new place to grow from).
+    class ToolAndPushProjection : public ompl::base::ProjectionEvaluator
     {
     public:
-        ToolPositionProjection(const PushStateSpace *space, double cellSize);
+        ToolAndPushProjection(const PushStateSpace *space, double cellSize);
         unsigned int getDimension() const override
         {
-            return 2;
+            return space_->objectCount() > 0 ? 3 : 2;
         }
         void defaultCellSizes() override;
         void project(const ompl::base::State *state, Eigen::Ref<Eigen::VectorXd> projection) const override;
