@@ -112,6 +112,19 @@ namespace
         return worst;
     }
 
+    /// The same scene JSON with culling switched off (every body built).
+    std::string withoutCulling(std::string json)
+    {
+        json.insert(json.find("\"workspace\""), "\"physics\": {\"culling\": \"off\"}, ");
+        return json;
+    }
+
+    /// A value as Box2D holds it (float): a pose given in double comes back rounded.
+    double asBox2D(double v)
+    {
+        return static_cast<double>(static_cast<float>(v));
+    }
+
     /// Culling is conservative: along a random walk of pushes through a box-strewn
     /// corridor, every body a step leaves out ends that step, in the full world,
     /// exactly where it was and at rest: it could not have been touched. In plain
@@ -123,10 +136,8 @@ namespace
     void cullingMatchesTheFullWorld(kpmp_mode mode)
     {
         const std::string dir = KPMP_SOURCE_DIR "/scenes/clutter";
-        std::string json = readText(dir + "/corridor-20.json");
-        const std::string on = json, key = "\"workspace\"";
-        json.replace(json.find(key), key.size(), "\"physics\": {\"culling\": \"off\"}, " + key);
-        const auto culled = loadScene(on, dir), full = loadScene(json, dir);
+        const std::string json = readText(dir + "/corridor-20.json");
+        const auto culled = loadScene(json, dir), full = loadScene(withoutCulling(json), dir);
         assert_true(culled->scene.physics.culling && !full->scene.physics.culling);
         Problem pc(culled->scene, *culled->geometry, *culled->reasoner, mode, 1, 10, 1);
         Problem pf(full->scene, *full->geometry, *full->reasoner, mode, 1, 10, 1);
@@ -154,12 +165,10 @@ namespace
             step(pf, w, u, boxSteps, b);
             for (std::size_t i = 0; i < sim.objects.size(); ++i)
             {
-                // Box2D holds poses in float: a start pose given in double comes back rounded.
-                const auto f = [](double v) { return static_cast<double>(static_cast<float>(v)); };
                 const BodyState &was = w.object(i), &now = b.object(i);
                 if (!sim.objects[i] &&
-                    (now.pose.x != f(was.pose.x) || now.pose.y != f(was.pose.y) ||
-                     now.pose.theta != std::remainder(f(was.pose.theta), 2.0 * M_PI) || now.vx != 0.0 ||
+                    (now.pose.x != asBox2D(was.pose.x) || now.pose.y != asBox2D(was.pose.y) ||
+                     now.pose.theta != std::remainder(asBox2D(was.pose.theta), 2.0 * M_PI) || now.vx != 0.0 ||
                      now.vy != 0.0 || now.w != 0.0))
                     ++touchedLeftOut;
             }
@@ -185,13 +194,10 @@ namespace
           "pose": [6, 2, 0.7853981633974483], "mass": 1, "ground_friction": 0.5, "class": "free"}],
           "goal": {"position": [11, 2], "tolerance": 0.3}})";
         const auto ls = loadScene(json.str(), ".");
-        std::string all = json.str();
-        all.insert(all.find("\"workspace\""), "\"physics\": {\"culling\": \"off\"}, ");
-        const auto unculled = loadScene(all, ".");
+        const auto unculled = loadScene(withoutCulling(json.str()), ".");
         assert_false(unculled->scene.physics.culling);
         Problem p(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 1);
         Problem full(unculled->scene, *unculled->geometry, *unculled->reasoner, mode, 1, 10, 1);
-        const auto f = [](double v) { return static_cast<double>(static_cast<float>(v)); };
         const double dt = ls->scene.physics.timeStep;
         const int boxSteps = ls->scene.physics.stepsPerPropagation;
         const double front = 6.0 - 0.2 * std::sqrt(2.0) - halfLength;  // the robot's front at the box's corner
@@ -215,7 +221,7 @@ namespace
                     SimulatedBodies sim;
                     bodiesInReach(ls->scene, *ls->geometry, w, dt * boxSteps * d.hold, d.actuation, sim);
                     step(full, w, u, boxSteps, to);
-                    const bool boxMoved = to.object(0).pose.x != f(w.object(0).pose.x) || to.object(0).vx != 0.0;
+                    const bool boxMoved = to.object(0).pose.x != asBox2D(w.object(0).pose.x) || to.object(0).vx != 0.0;
                     moved += boxMoved;
                     leftOut += !sim.objects[0];
                     missed += boxMoved && !sim.objects[0];
