@@ -39,6 +39,7 @@ kpmp_core_test(test_determinism)
 kpmp_core_test(test_knowledge)
 kpmp_core_test(test_ontology)
 kpmp_core_test(test_robots)
+kpmp_core_test(test_shortcut)
 
 # The shared library exports the C ABI and nothing else.
 add_test(NAME exported_symbols

@@ -44,6 +44,31 @@ namespace kpmp
             WorldState end;
             Cost endCost;
             bool reachedGoal = false;  ///< the run ends inside the goal (the path ends with it)
+            bool blocked = false;      ///< it met an invalid state (a wall, a forbidden touch) on the way
+        };
+
+        /// Where a run heads: the goal, a point, or a point that keeps beside a
+        /// (pushed, still moving) object.
+        struct Target
+        {
+            enum class Kind
+            {
+                Goal,
+                Point,
+                Beside
+            } kind = Kind::Goal;
+            Vec2 point;              ///< Point: the point; Beside: its offset from the object's centre
+            std::size_t object = 0;  ///< Beside: the object
+
+            Vec2 at(const Goal &goal, const WorldState &s) const
+            {
+                if (kind == Kind::Point)
+                    return point;
+                if (kind == Kind::Beside)
+                    return {s.object(object).pose.x + point.x, s.object(object).pose.y + point.y};
+                const Pose g = goalPose(goal, s);
+                return {g.x, g.y};
+            }
         };
 
         /// Where each segment of a path starts and what the path has cost by then.
@@ -119,25 +144,21 @@ namespace kpmp
             }
 
             /// A straight run from `from`, where the path has cost `base`, towards
-            /// `target` (the goal when null): one-step controls, each aimed from
+            /// `target`: one-step controls, each aimed from
             /// the state it starts in at the target at `effort` of the range, until
             /// the robot is as near the target as it gets (within kRunTolerance, or
             /// the next step would take it farther), the goal is reached, or the
             /// run has cost as much time or power as `limit` (then false: it is no
             /// shortcut). The run's states and costs are the ones a re-simulation
             /// of the edited path gives, so they go into its trace as they are.
-            bool runTowards(const WorldState &from, const Cost &base, const Vec2 *target, double effort,
+            bool runTowards(const WorldState &from, const Cost &base, const Target &to, double effort,
                             const Cost &limit, Run &run, std::size_t &steps)
             {
                 const RobotModel &robot = problem_.robot();
                 const double lead = ls_.scene.physics.propagationStep();
                 const unsigned dims = problem_.controlDimension();
-                const auto aimPoint = [&](const WorldState &s) {
-                    if (target)
-                        return *target;
-                    const Pose g = goalPose(ls_.scene.goal, s);
-                    return Vec2{g.x, g.y};
-                };
+                const bool target = to.kind != Target::Kind::Goal;
+                const auto aimPoint = [&](const WorldState &s) { return to.at(ls_.scene.goal, s); };
                 const auto distance = [&](const WorldState &s) {
                     const Vec2 g = aimPoint(s);
                     return std::hypot(g.x - s.robot().pose.x, g.y - s.robot().pose.y);
@@ -160,7 +181,10 @@ namespace kpmp
                     robot.aim(w, heading, u.data());
                     const Cost before = cost;
                     if (!advance(w, u.data(), next, cost, steps))
+                    {
+                        run.blocked = toolBlocked_;
                         return false;
+                    }
                     const double d = distance(next);
                     if (target && d > last)
                     {
@@ -185,8 +209,85 @@ namespace kpmp
                 return false;
             }
 
+            /// A run to the goal from `from` by way of `waypoints`: a run to
+            /// each in turn, then on to the goal, all at `effort` and within `limit` in all.
+            bool runVia(const WorldState &from, const Cost &base, const std::vector<Target> &waypoints, double effort,
+                        const Cost &limit, Run &run, std::size_t &steps)
+            {
+                run = Run{};
+                run.end = from;
+                run.endCost = base;
+                for (std::size_t k = 0; k <= waypoints.size() && !run.reachedGoal; ++k)
+                {
+                    const Cost left{limit.time - (run.endCost.time - base.time),
+                                    limit.power - (run.endCost.power - base.power)};
+                    Run leg;
+                    if (!runTowards(run.end, run.endCost, k < waypoints.size() ? waypoints[k] : Target{}, effort, left,
+                                    leg, steps))
+                    {
+                        run.blocked = leg.blocked;
+                        return false;
+                    }
+                    run.segments.insert(run.segments.end(), leg.segments.begin(), leg.segments.end());
+                    run.starts.insert(run.starts.end(), leg.starts.begin(), leg.starts.end());
+                    run.costs.insert(run.costs.end(), leg.costs.begin(), leg.costs.end());
+                    run.end = leg.end;
+                    run.endCost = leg.endCost;
+                    run.reachedGoal = leg.reachedGoal;
+                }
+                return run.reachedGoal;
+            }
+
+            /// How a run that ends a push early leaves the object the tool
+            /// touches in `w` (within kRunTolerance; not the goal's object):
+            /// straight back off it, out to its side that faces the goal, far
+            /// enough that the run on to the goal clears it; both points keep
+            /// their place relative to the object while it slides on. Touching
+            /// it from elsewhere than the face it was pushed through (a corner)
+            /// could be invalid: hence back off first. False when the tool touches none.
+            bool releaseWaypoints(const WorldState &w, std::vector<Target> &out) const
+            {
+                const Vec2 tool{w.robot().pose.x, w.robot().pose.y};
+                const Pose g = goalPose(ls_.scene.goal, w);
+                int touched = -1;
+                double nearest = kRunTolerance;
+                for (std::size_t k = 0; k < w.objectCount(); ++k)
+                {
+                    if (static_cast<int>(k) == ls_.scene.goal.objectIndex)
+                        continue;
+                    const double gap = problem_.reasoner().robotGap(w, k, kRunTolerance);
+                    if (gap <= nearest)
+                    {
+                        nearest = gap;
+                        touched = static_cast<int>(k);
+                    }
+                }
+                if (touched < 0)
+                    return false;
+                const std::size_t k = static_cast<std::size_t>(touched);
+                const Pose &o = w.object(k).pose;
+                const double along = std::hypot(tool.x - o.x, tool.y - o.y);
+                if (along <= 0.0)
+                    return false;
+                const Vec2 back{(tool.x - o.x) / along, (tool.y - o.y) / along};  // from the object to the tool
+                Vec2 side{-back.y, back.x};
+                if (side.x * (g.x - tool.x) + side.y * (g.y - tool.y) < 0.0)
+                    side = {-side.x, -side.y};
+                const double off = along + 2.0 * kRunTolerance;
+                const double clearance = ls_.geometry->movableRadius(k) + ls_.geometry->robotRadius() + kRunTolerance;
+                Target t;
+                t.kind = Target::Kind::Beside;
+                t.object = k;
+                t.point = {back.x * off, back.y * off};
+                out.assign(1, t);
+                t.point = {back.x * off + side.x * clearance, back.y * off + side.y * clearance};
+                out.push_back(t);
+                return true;
+            }
+
         private:
             /// One propagation step from `w` under `u` into `next`, its cost added; false when it is invalid.
+            /// When it is invalid, toolBlocked_ says whether the tool itself met what it may not touch.
             bool advance(const WorldState &w, const double *u, WorldState &next, Cost &cost, std::size_t &steps)
             {
                 const StepOutcome out = step(problem_, w, u, ls_.scene.physics.stepsPerPropagation, next,
@@ -194,7 +295,31 @@ namespace kpmp
                 ++steps;
                 cost.time += ls_.scene.physics.propagationStep() * out.decision.hold;
                 cost.power += out.power;
-                return !out.touchedFixed && valid(next);
+                if (!out.touchedFixed && valid(next))
+                    return true;
+                toolBlocked_ = (out.touchedFixed && toolIsTheOnlyCollider_) || toolTouchesForbidden(next);
+                return false;
+            }
+
+            /// Does the tool touch a fixed object, or (kappa) an object it may not touch there? Where the
+            /// tool goes does not depend on effort for a run aimed at a point, so neither does this.
+            bool toolTouchesForbidden(const WorldState &w) const
+            {
+                const SceneGeometry &g = *ls_.geometry;
+                const double tolerance = ls_.scene.physics.contactTolerance;
+                for (std::size_t f = 0; f < ls_.scene.fixed.size(); ++f)
+                    if (shapeDistance(g.robotShape(), w.robot().pose, g.robotRadius(), g.fixedShape(f),
+                                      ls_.scene.fixed[f].pose, g.fixedRadius(f), tolerance) <= tolerance)
+                        return true;
+                if (problem_.mode() != KPMP_MODE_KAPPA)
+                    return false;
+                for (std::size_t i = 0; i < w.objectCount(); ++i)
+                {
+                    const Reasoner::Touch t = problem_.reasoner().touch(w, i);
+                    if (t == Reasoner::Touch::NotManipulable || t == Reasoner::Touch::OutsideRegions)
+                        return true;
+                }
+                return false;
             }
 
             bool valid(const WorldState &w)
@@ -207,6 +332,14 @@ namespace kpmp
             Problem problem_;
             const PhysicsValidityChecker &checker_;
             ompl::base::State *scratch_;
+            bool toolBlocked_ = false;
+            const bool toolIsTheOnlyCollider_ = [this] {
+                const RobotModel &robot = problem_.robot();
+                for (std::size_t b = 0; b < robot.bodyCount(); ++b)
+                    if (b != robot.toolBody() && robot.bodyCollides(b))
+                        return false;
+                return true;
+            }();
         };
 
         /// How much shortcutting may still do: a budget of re-simulated steps, and a caller's stop.
@@ -249,6 +382,10 @@ namespace kpmp
         /// when null, or where segment j starts, the path going on from there),
         /// in effort order, kept when it beats the path. The run's own steps are
         /// simulated once: only the rest of the path is re-simulated after it.
+        /// From a state that touches an object, a run to the goal first tries
+        /// to end the push there: back off the object, out to its side, then
+        /// on to the goal. A run that meets a wall or a forbidden touch with
+        /// the tool is not tried at the other efforts: it would meet it too.
         bool tryRun(Simulator &sim, std::size_t i, std::size_t j, ShortcutResult &r, Trace &trace, const Work &work)
         {
             const std::size_t n = r.segments.size();
@@ -256,35 +393,49 @@ namespace kpmp
             // What the run replaces: it must cost less time and no more power (the path after it may gain the rest).
             const Cost &end = toGoal ? trace.total : trace.costs[j];
             const Cost replaced{end.time - trace.costs[i].time, end.power - trace.costs[i].power};
-            const Vec2 to = toGoal ? Vec2{} : Vec2{trace.starts[j].robot().pose.x, trace.starts[j].robot().pose.y};
-            Run run;
-            for (double effort : work.cost == KPMP_SHORTCUT_POWER ? kGentleFirst : kFastFirst)
+            Target to;
+            if (!toGoal)
             {
-                if (work.over(r))
-                    return false;
-                ++r.tried;
-                if (!sim.runTowards(trace.starts[i], trace.costs[i], toGoal ? nullptr : &to, effort, replaced, run,
-                                    r.steps))
-                    continue;
-                std::vector<Segment> candidate(r.segments.begin(), r.segments.begin() + static_cast<std::ptrdiff_t>(i));
-                candidate.insert(candidate.end(), run.segments.begin(), run.segments.end());
-                Trace trial = prefix(trace, i);
-                trial.starts.insert(trial.starts.end(), run.starts.begin(), run.starts.end());
-                trial.costs.insert(trial.costs.end(), run.costs.begin(), run.costs.end());
-                if (run.reachedGoal)  // the path ends with the run
-                    trial.total = run.endCost;
-                else
-                {
-                    candidate.insert(candidate.end(), r.segments.begin() + static_cast<std::ptrdiff_t>(j),
-                                     r.segments.end());
-                    trial.starts.push_back(run.end);
-                    trial.costs.push_back(run.endCost);
-                    if (!sim.run(candidate, candidate.size() - (n - j), trial, r.steps))
-                        continue;
-                }
-                if (keepIfBetter(candidate, trial, r, trace, work))
-                    return true;
+                to.kind = Target::Kind::Point;
+                to.point = {trace.starts[j].robot().pose.x, trace.starts[j].robot().pose.y};
             }
+            std::vector<Target> release;
+            const bool releases = toGoal && sim.releaseWaypoints(trace.starts[i], release);
+            Run run;
+            for (int shape = releases ? 0 : 1; shape < 2; ++shape)
+                for (double effort : work.cost == KPMP_SHORTCUT_POWER ? kGentleFirst : kFastFirst)
+                {
+                    if (work.over(r))
+                        return false;
+                    ++r.tried;
+                    const bool ran =
+                        shape == 0 ? sim.runVia(trace.starts[i], trace.costs[i], release, effort, replaced, run, r.steps)
+                                   : sim.runTowards(trace.starts[i], trace.costs[i], to, effort, replaced, run,
+                                                    r.steps);
+                    if (!ran && run.blocked)
+                        break;  // what blocks the way at one effort blocks it at the others
+                    if (!ran || (toGoal && !run.reachedGoal))
+                        continue;
+                    std::vector<Segment> candidate(r.segments.begin(),
+                                                   r.segments.begin() + static_cast<std::ptrdiff_t>(i));
+                    candidate.insert(candidate.end(), run.segments.begin(), run.segments.end());
+                    Trace trial = prefix(trace, i);
+                    trial.starts.insert(trial.starts.end(), run.starts.begin(), run.starts.end());
+                    trial.costs.insert(trial.costs.end(), run.costs.begin(), run.costs.end());
+                    if (run.reachedGoal)  // the path ends with the run
+                        trial.total = run.endCost;
+                    else
+                    {
+                        candidate.insert(candidate.end(), r.segments.begin() + static_cast<std::ptrdiff_t>(j),
+                                         r.segments.end());
+                        trial.starts.push_back(run.end);
+                        trial.costs.push_back(run.endCost);
+                        if (!sim.run(candidate, candidate.size() - (n - j), trial, r.steps))
+                            continue;
+                    }
+                    if (keepIfBetter(candidate, trial, r, trace, work))
+                        return true;
+                }
             return false;
         }
 

@@ -9,7 +9,10 @@
 // runs: one-step controls, each aimed from its own state at the goal (or at
 // where a later segment starts, the rest of the path following), at full,
 // half or quarter effort; to the goal from the start, then from the last
-// segment back. Then local edits, latest segment first, in passes until one
+// segment back. From a state where the tool touches an object, a run to the
+// goal first tries to end the push there: back off the object, out to its
+// side that faces the goal, then on to the goal (a path that pushed an object
+// all the way to the goal leaves it as soon as it is out of the way). Then local edits, latest segment first, in passes until one
 // changes nothing: drop a segment, halve its duration, merge it into its
 // predecessor's control. The work is bounded by a count of re-simulated
 // propagation steps, not by time, so the result is the same on any machine.

@@ -1,0 +1,112 @@
+// Shortcutting ends a push once the object is out of the way: a kappa path
+// that pushes the blue cube through its gap and on to the goal at half effort,
+// the cube ahead of the robot all the way, is cut to one that leaves the cube
+// soon after the gap and drives round it. The shortened path is exact:
+// replayed in fresh worlds, every state is valid and the last one is in the
+// goal. Without the release edit the cube still ends beside the goal. Plain
+// mode is not asserted: on this fixture its shortened path still pushes the
+// cube all the way (measured).
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "app/loaded_scene.hpp"
+#include "app/replay.hpp"
+#include "app/shortcut.hpp"
+#include "physics/goal_pose.hpp"
+#include "planning/problem.hpp"
+#include "planning/step.hpp"
+#include "planning/validity_checker.hpp"
+
+#include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
+
+using namespace kpmp;
+
+namespace
+{
+    constexpr std::size_t kBlueCube = 0;
+
+    /// Builds a path of one-step controls by driving the robot: each control
+    /// heads the tool along `heading(state)` at `effort`, until `done(state)`.
+    /// Every state on the way must be valid (the fixture is an exact path).
+    template <class Heading, class Done>
+    void drive(const Problem &p, const PhysicsValidityChecker &checker, WorldState &w, double effort,
+               Heading heading, Done done, std::vector<Segment> &path)
+    {
+        for (int k = 0; k < 400 && !done(w); ++k)
+        {
+            std::vector<double> u(p.controlDimension(), 0.0);
+            if (p.controlDimension() > p.robot().controlDimension())
+                u.back() = 1.0;  // kappa's selector: the control as given
+            p.robot().setEffort(effort, u.data());
+            p.robot().aim(w, heading(w), u.data());
+            WorldState next;
+            const StepOutcome out = step(p, w, u.data(), p.scene().physics.stepsPerPropagation, next, {true});
+            assert_false(out.touchedFixed);
+            const std::string why = checker.whyInvalid(next);
+            if (!why.empty())
+                fail_msg("the fixture path is invalid at step %d: %s", k, why.c_str());
+            path.push_back({u, 1});
+            w = next;
+        }
+        assert_true(done(w));
+    }
+
+    double towards(const WorldState &w, Vec2 target)
+    {
+        return std::atan2(target.y - w.robot().pose.y, target.x - w.robot().pose.x);
+    }
+
+    void shortcuttingEndsAPushEarly(kpmp_mode mode)
+    {
+        const auto ls = loadSceneFile(KPMP_SOURCE_DIR "/scenes/holonomic-push.json");
+        const Goal &goal = ls->scene.goal;
+        Problem p(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 1);
+        const auto &checker = static_cast<const PhysicsValidityChecker &>(*p.si()->getStateValidityChecker());
+        WorldState w;
+        p.startState(w);
+        p.space().settle(w);
+        std::vector<Segment> path;
+        // Behind the blue cube, then straight through its gap pushing it, then on to the goal with the cube ahead.
+        const Vec2 behind{4.4, 2.0};
+        drive(p, checker, w, 0.5, [&](const WorldState &s) { return towards(s, behind); },
+              [&](const WorldState &s) {
+                  return std::hypot(s.robot().pose.x - behind.x, s.robot().pose.y - behind.y) < 0.05;
+              },
+              path);
+        drive(p, checker, w, 0.5, [](const WorldState &) { return 0.0; },
+              [](const WorldState &s) { return s.robot().pose.x > 5.6; }, path);
+        drive(p, checker, w, 0.5, [&](const WorldState &) { return towards(w, goal.position); },
+              [&](const WorldState &s) { return goalDistance(goal, s) <= goal.tolerance; }, path);
+        const double pushedTo = w.object(kBlueCube).pose.x;  // the cube ends beside the goal
+        const Replay before = replayPath(*ls, mode, path);
+
+        const ShortcutResult cut = shortcutPath(*ls, mode, path, 100 * path.size());
+        assert_true(cut.accepted > 0);
+        const Replay after = replayPath(*ls, mode, cut.segments);
+        for (const WorldState &s : after.states)
+            assert_string_equal(checker.whyInvalid(s).c_str(), "");
+        assert_true(goalDistance(goal, after.states.back()) <= goal.tolerance);
+        // Shorter, and the push ended early: the cube stays at least a metre short of where the fixture left it.
+        assert_true(after.steps.size() < before.steps.size());
+        const double leftAt = after.states.back().object(kBlueCube).pose.x;
+        if (!(leftAt < pushedTo - 1.0))
+            fail_msg("the cube was pushed to x = %.2f (the fixture: %.2f)", leftAt, pushedTo);
+        assert_true(leftAt > 5.0 + 0.25);  // but through the gap
+    }
+
+    void test_shortcutting_ends_a_push_early_in_kappa_mode(void **)
+    {
+        shortcuttingEndsAPushEarly(KPMP_MODE_KAPPA);
+    }
+
+}  // namespace
+
+int main()
+{
+    const CMUnitTest tests[] = {
+        cmocka_unit_test(test_shortcutting_ends_a_push_early_in_kappa_mode),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
