@@ -167,7 +167,8 @@ namespace kpmp
         const double selector = u[dims];
         const bool pushing = d.kappa.location == KPMP_LOCATION_INTERACTION ||
                              (d.kappa.location == KPMP_LOCATION_CONTACT && d.kappa.contactRegion >= 0);
-        if (selector < rs.steerShare && (pushing || d.kappa.location == KPMP_LOCATION_MOVE))
+        if (rs.selectorBand(selector) == ReasoningSettings::Selector::Knowledge &&
+            (pushing || d.kappa.location == KPMP_LOCATION_MOVE))
         {
             // Where in its band the selector falls spreads the heading over the cone.
             const double band = pushing ? rs.steerShare : 0.5 * rs.steerShare;

@@ -39,8 +39,7 @@ namespace kpmp
         double *u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
         const ReasoningSettings &rs = problem_.reasoner().knowledge().settings;
         const double selector = u[problem_.robot().controlDimension()];
-        // The band just above steer_share (the knowledge's own aims lie below it).
-        if (selector >= rs.steerShare && selector < rs.steerShare + rs.targetShare * (1.0 - rs.steerShare))
+        if (rs.selectorBand(selector) == ReasoningSettings::Selector::Target)
         {
             thread_local WorldState from;
             problem_.space().read(source, from);

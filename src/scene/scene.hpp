@@ -191,6 +191,23 @@ namespace kpmp
         bool chainPushes = true;
         double driftTolerance = 0.05;     ///< m: a constrained object's sideways drift off its axis
         double rotationTolerance = 0.15;  ///< rad: a constrained object's rotation
+
+        /// What a kappa control's selector (its last dimension, uniform in
+        /// [0, 1)) asks for: below steerShare the knowledge aims it (Problem::decide),
+        /// in the next targetShare of the rest it heads for the planner's target
+        /// state (TargetAimedControlSampler), above that it stays as sampled.
+        enum class Selector
+        {
+            Knowledge,
+            Target,
+            Uniform
+        };
+        Selector selectorBand(double selector) const
+        {
+            if (selector < steerShare)
+                return Selector::Knowledge;
+            return selector < steerShare + targetShare * (1.0 - steerShare) ? Selector::Target : Selector::Uniform;
+        }
     };
 
     struct Scene
