@@ -22,7 +22,7 @@
     {"car-push", "rrt", KPMP_MODE_PLAIN, 1, 0xbd0a1e7bcc2f2181ull},
     {"car-push", "rrt", KPMP_MODE_PLAIN, 2, 0xd0d0cd395f0063d4ull},
     {"car-push", "rrt", KPMP_MODE_PLAIN, 3, 0xdd0b265e1529aac9ull},
-    {"arm-push", "kpiece", KPMP_MODE_KAPPA, 1, 0xad2333f434c3d543ull},
+    {"arm-push", "kpiece", KPMP_MODE_KAPPA, 1, 0x77bafb5d4a8d2db8ull},
     {"arm-push", "kpiece", KPMP_MODE_KAPPA, 2, 0x261ac1c347b3018cull},
     {"arm-push", "kpiece", KPMP_MODE_KAPPA, 3, 0x1bfd6a5f01c8c028ull},
     {"arm-push", "kpiece", KPMP_MODE_PLAIN, 1, 0xd0711fe11b282b34ull},

@@ -287,7 +287,10 @@ namespace kpmp
 
         private:
             /// One propagation step from `w` under `u` into `next`, its cost added; false when it is invalid.
-            /// When it is invalid, toolBlocked_ says whether the tool itself met what it may not touch.
+            /// When it is invalid, toolBlocked_ says whether the tool of a mobile base (the robot's only
+            /// body that collides) met what it may not touch: a run aimed at a point drives such a
+            /// robot along the same line at any effort, so a lower effort would meet it too. An
+            /// arm's end effector follows a path its dynamics bend, differently at each effort.
             bool advance(const WorldState &w, const double *u, WorldState &next, Cost &cost, std::size_t &steps)
             {
                 const StepOutcome out = step(problem_, w, u, ls_.scene.physics.stepsPerPropagation, next,
@@ -297,12 +300,11 @@ namespace kpmp
                 cost.power += out.power;
                 if (!out.touchedFixed && valid(next))
                     return true;
-                toolBlocked_ = (out.touchedFixed && toolIsTheOnlyCollider_) || toolTouchesForbidden(next);
+                toolBlocked_ = toolIsTheOnlyCollider_ && (out.touchedFixed || toolTouchesForbidden(next));
                 return false;
             }
 
-            /// Does the tool touch a fixed object, or (kappa) an object it may not touch there? Where the
-            /// tool goes does not depend on effort for a run aimed at a point, so neither does this.
+            /// Does the tool touch a fixed object, or (kappa) an object it may not touch there?
             bool toolTouchesForbidden(const WorldState &w) const
             {
                 const SceneGeometry &g = *ls_.geometry;
@@ -384,8 +386,8 @@ namespace kpmp
         /// simulated once: only the rest of the path is re-simulated after it.
         /// From a state that touches an object, a run to the goal first tries
         /// to end the push there: back off the object, out to its side, then
-        /// on to the goal. A run that meets a wall or a forbidden touch with
-        /// the tool is not tried at the other efforts: it would meet it too.
+        /// on to the goal. A mobile base's run that meets a wall or a forbidden
+        /// touch is not tried at the other efforts: it would meet it too.
         bool tryRun(Simulator &sim, std::size_t i, std::size_t j, ShortcutResult &r, Trace &trace, const Work &work)
         {
             const std::size_t n = r.segments.size();
