@@ -33,6 +33,7 @@ add_library(kpmp_core STATIC
   app/loaded_scene.cpp
   app/path_figures.cpp
   app/replay.cpp
+  app/path_simulator.cpp
   app/shortcut.cpp
   app/planner_session.cpp
   report/knowledge_json.cpp
