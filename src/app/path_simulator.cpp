@@ -209,26 +209,7 @@ namespace kpmp::shortcutting
         cost.power += out.power;
         if (!out.touchedFixed && valid(next))
             return true;
-        toolBlocked_ = toolIsTheOnlyCollider_ && (out.touchedFixed || toolTouchesForbidden(next));
-        return false;
-    }
-
-    bool PathSimulator::toolTouchesForbidden(const WorldState &w) const
-    {
-        const SceneGeometry &g = *ls_.geometry;
-        const double tolerance = ls_.scene.physics.contactTolerance;
-        for (std::size_t f = 0; f < ls_.scene.fixed.size(); ++f)
-            if (shapeDistance(g.robotShape(), w.robot().pose, g.robotRadius(), g.fixedShape(f),
-                              ls_.scene.fixed[f].pose, g.fixedRadius(f), tolerance) <= tolerance)
-                return true;
-        if (problem_.mode() != KPMP_MODE_KAPPA)
-            return false;
-        for (std::size_t i = 0; i < w.objectCount(); ++i)
-        {
-            const Reasoner::Touch t = problem_.reasoner().touch(w, i);
-            if (t == Reasoner::Touch::NotManipulable || t == Reasoner::Touch::OutsideRegions)
-                return true;
-        }
+        toolBlocked_ = toolIsTheOnlyCollider_ && (out.touchedFixed || !checker_.forbiddenTouch(next).empty());
         return false;
     }
 

@@ -128,8 +128,6 @@ namespace kpmp
             /// robot along the same line at any effort, so a lower effort would meet it too. An
             /// arm's end effector follows a path its dynamics bend, differently at each effort.
             bool advance(const WorldState &w, const double *u, WorldState &next, Cost &cost, std::size_t &steps);
-            /// Does the tool touch a fixed object, or (kappa) an object it may not touch there?
-            bool toolTouchesForbidden(const WorldState &w) const;
             bool valid(const WorldState &w);
 
             const LoadedScene &ls_;

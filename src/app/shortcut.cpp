@@ -85,7 +85,7 @@ namespace kpmp
                                                     r.steps);
                     if (!ran && run.blocked)
                         break;  // what blocks the way at one effort blocks it at the others
-                    if (!ran || (toGoal && !run.reachedGoal))
+                    if (!ran)
                         continue;
                     std::vector<Segment> candidate(r.segments.begin(),
                                                    r.segments.begin() + static_cast<std::ptrdiff_t>(i));

@@ -18,30 +18,13 @@ namespace kpmp
     std::string PhysicsValidityChecker::whyInvalid(const WorldState &s) const
     {
         const Scene &scene = problem_.scene();
-        const SceneGeometry &g = problem_.geometry();
-        const double tolerance = scene.physics.contactTolerance;
-        const RobotModel &robot = g.robot();
-        const char *limit = robot.violatesLimits(s);
+        const char *limit = problem_.geometry().robot().violatesLimits(s);
         if (*limit)
             return limit;
+        std::string touch = robotBodyTouch(s);
+        if (!touch.empty())
+            return touch;
         const bool kappa = problem_.mode() == KPMP_MODE_KAPPA;
-        for (std::size_t b = 0; b < robot.bodyCount(); ++b)
-        {
-            if (!robot.bodyCollides(b))
-                continue;
-            const Pose &pose = s.bodies[b].pose;
-            const double radius = robot.bodyRadius(b);
-            for (std::size_t f = 0; f < scene.fixed.size(); ++f)
-                if (shapeDistance(robot.bodyShape(b), pose, radius, g.fixedShape(f), scene.fixed[f].pose,
-                                            g.fixedRadius(f), tolerance) <= tolerance)
-                    return "the robot touches fixed object '" + scene.fixed[f].name + "'";
-            // Only the tool may touch objects: no arm link other than the end effector.
-            if (kappa && b != robot.toolBody())
-                for (std::size_t i = 0; i < scene.movable.size(); ++i)
-                    if (shapeDistance(robot.bodyShape(b), pose, radius, g.movableShape(i), s.object(i).pose,
-                                                g.movableRadius(i), tolerance) <= tolerance)
-                        return "a robot link other than the end effector touches '" + scene.movable[i].name + "'";
-        }
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
             const Pose &p = s.object(i).pose;
@@ -62,16 +45,62 @@ namespace kpmp
                 if (std::fabs(std::remainder(p.theta - p0.theta, 2.0 * M_PI)) > rs.rotationTolerance)
                     return "constrained object '" + scene.movable[i].name + "' turned";
             }
-            switch (problem_.reasoner().touch(s, i))
-            {
-                case Reasoner::Touch::None:
-                case Reasoner::Touch::Allowed:
-                    break;
-                case Reasoner::Touch::NotManipulable:
-                    return "the robot touches '" + scene.movable[i].name + "', which the knowledge classifies as fixed";
-                case Reasoner::Touch::OutsideRegions:
-                    return "the robot touches '" + scene.movable[i].name + "' outside its active mRegions";
-            }
+            touch = objectTouch(s, i);
+            if (!touch.empty())
+                return touch;
+        }
+        return "";
+    }
+
+    std::string PhysicsValidityChecker::forbiddenTouch(const WorldState &s) const
+    {
+        std::string touch = robotBodyTouch(s);
+        for (std::size_t i = 0; touch.empty() && i < problem_.scene().movable.size(); ++i)
+            touch = objectTouch(s, i);
+        return touch;
+    }
+
+    std::string PhysicsValidityChecker::robotBodyTouch(const WorldState &s) const
+    {
+        const Scene &scene = problem_.scene();
+        const SceneGeometry &g = problem_.geometry();
+        const double tolerance = scene.physics.contactTolerance;
+        const RobotModel &robot = g.robot();
+        const bool kappa = problem_.mode() == KPMP_MODE_KAPPA;
+        for (std::size_t b = 0; b < robot.bodyCount(); ++b)
+        {
+            if (!robot.bodyCollides(b))
+                continue;
+            const Pose &pose = s.bodies[b].pose;
+            const double radius = robot.bodyRadius(b);
+            for (std::size_t f = 0; f < scene.fixed.size(); ++f)
+                if (shapeDistance(robot.bodyShape(b), pose, radius, g.fixedShape(f), scene.fixed[f].pose,
+                                            g.fixedRadius(f), tolerance) <= tolerance)
+                    return "the robot touches fixed object '" + scene.fixed[f].name + "'";
+            // Only the tool may touch objects: no arm link other than the end effector.
+            if (kappa && b != robot.toolBody())
+                for (std::size_t i = 0; i < scene.movable.size(); ++i)
+                    if (shapeDistance(robot.bodyShape(b), pose, radius, g.movableShape(i), s.object(i).pose,
+                                                g.movableRadius(i), tolerance) <= tolerance)
+                        return "a robot link other than the end effector touches '" + scene.movable[i].name + "'";
+        }
+        return "";
+    }
+
+    std::string PhysicsValidityChecker::objectTouch(const WorldState &s, std::size_t i) const
+    {
+        if (problem_.mode() != KPMP_MODE_KAPPA)
+            return "";
+        const std::string &name = problem_.scene().movable[i].name;
+        switch (problem_.reasoner().touch(s, i))
+        {
+            case Reasoner::Touch::None:
+            case Reasoner::Touch::Allowed:
+                break;
+            case Reasoner::Touch::NotManipulable:
+                return "the robot touches '" + name + "', which the knowledge classifies as fixed";
+            case Reasoner::Touch::OutsideRegions:
+                return "the robot touches '" + name + "' outside its active mRegions";
         }
         return "";
     }

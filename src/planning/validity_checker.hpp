@@ -21,8 +21,16 @@ namespace kpmp
 
         /// Why a world state is invalid ("" when it is valid), for messages and tests.
         std::string whyInvalid(const WorldState &state) const;
+        /// The touches alone: a robot body on a fixed object, and in kappa mode a link other
+        /// than the end effector on an object or the tool on an object outside its active
+        /// mRegions or too heavy to push ("" when there is none). Where a robot goes decides
+        /// these, not how hard it is driven (the robot's limits and the objects' motion are the rest).
+        std::string forbiddenTouch(const WorldState &state) const;
 
     private:
+        std::string robotBodyTouch(const WorldState &s) const;
+        std::string objectTouch(const WorldState &s, std::size_t object) const;
+
         const Problem &problem_;
     };
 }  // namespace kpmp
