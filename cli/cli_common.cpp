@@ -11,13 +11,13 @@ namespace cli
         "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain|plain-narrow] [--seed N] [--time-limit S]\n"
         "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
         "                  [--max-propagations N] [--param KEY=VALUE]... [--threads N]\n"
-        "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power]\n"
+        "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
         "                  [--json] [--trace] [--progress]\n"
         "  kpmp knowledge SCENE [--json]\n"
         "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain,plain-narrow] [--runs N]\n"
         "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
         "                  [--threads T] [--search-threads N] [--shard K/N]\n"
-        "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power]\n"
+        "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
         "  kpmp bench --merge DIR... --out DIR\n"
         "  kpmp render SCENE [--out FILE.svg] [--plan [--planner P] [--mode M] [--seed N] [--time-limit S] [--tree]\n"
         "                  | --result PLAN.json] [--animate FILE.html]\n"
@@ -67,7 +67,7 @@ namespace cli
 
     bool parseShortcutCost(const std::string &text, kpmp_shortcut_cost &out)
     {
-        for (kpmp_shortcut_cost c : {KPMP_SHORTCUT_DURATION, KPMP_SHORTCUT_POWER})
+        for (kpmp_shortcut_cost c : {KPMP_SHORTCUT_DURATION, KPMP_SHORTCUT_POWER, KPMP_SHORTCUT_BALANCED})
             if (text == kpmp_shortcut_cost_name(c))
             {
                 out = c;

@@ -101,7 +101,7 @@ namespace cli
             else if (a == "--shortcut-cost")
             {
                 if (!(v = value("--shortcut-cost")) || !parseShortcutCost(v, def.shortcut_cost))
-                    return usageError("--shortcut-cost needs duration or power");
+                    return usageError("--shortcut-cost needs duration, power or balanced");
             }
             else if (a == "--shortcut-budget")
             {

@@ -165,6 +165,7 @@ static void test_planner_parameters_by_key(void **state)
     assert_string_equal(kpmp_mode_name(42), "unknown");
     assert_string_equal(kpmp_mode_name(KPMP_MODE_PLAIN_NARROW), "plain-narrow");
     assert_string_equal(kpmp_shortcut_cost_name(KPMP_SHORTCUT_POWER), "power");
+    assert_string_equal(kpmp_shortcut_cost_name(KPMP_SHORTCUT_BALANCED), "balanced");
     assert_string_equal(kpmp_shortcut_cost_name(7), "unknown");
     {
         /* An enum field holding a value no cost has is an error naming the field. */

@@ -274,6 +274,49 @@ static void test_shortcutting_for_power_lowers_p_without_lengthening(void **stat
     kpmp_scene_destroy(scene);
 }
 
+/* The larger of a final path's duration and P, each as a share of the planned path's. */
+static double worst_share(const kpmp_metrics *m)
+{
+    const double t = m->path_duration_s / m->path_duration_before_s, p = m->power / m->power_before;
+    return t > p ? t : p;
+}
+
+static void test_balanced_shortcutting_trades_time_for_power(void **state)
+{
+    (void)state;
+    /* On the car scene the duration cost keeps full-effort runs, which barely
+     * lower P; the balanced cost may give back some of that time for power. */
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/car-push.json")), KPMP_OK);
+    size_t traded = 0;
+    for (uint32_t seed = 1; seed <= 3; ++seed)
+    {
+        kpmp_planner_def def = kpiece_def(KPMP_MODE_KAPPA, seed);
+        def.planner = "rrt";
+        kpmp_solution *fast = solve_def(scene, &def);
+        def.shortcut_cost = KPMP_SHORTCUT_BALANCED;
+        kpmp_solution *balanced = solve_def(scene, &def);
+        const kpmp_metrics f = metrics_of(fast), b = metrics_of(balanced);
+        assert_true(f.solved && f.replay_ok && b.solved && b.replay_ok);
+        assert_int_equal(b.path_steps_before, f.path_steps_before); /* the same search */
+        /* The balanced rule: the worse of the two shares never rises, and falls with each edit. */
+        assert_true(worst_share(&b) <= 1.0);
+        if (b.shortcut_edits > 0)
+            assert_true(worst_share(&b) < 1.0);
+        assert_true(worst_share(&b) <= worst_share(&f) + 1e-12);
+        if (b.power < f.power && b.path_duration_s > f.path_duration_s)
+            ++traded;
+        char *json = NULL;
+        assert_int_equal(kpmp_solution_json(balanced, 0, &json), KPMP_OK);
+        assert_non_null(strstr(json, "\"cost\": \"balanced\""));
+        kpmp_string_free(json);
+        kpmp_solution_destroy(fast);
+        kpmp_solution_destroy(balanced);
+    }
+    assert_true(traded > 0);
+    kpmp_scene_destroy(scene);
+}
+
 static void test_shortcutting_shortens_and_replays(void **state)
 {
     (void)state;
@@ -519,6 +562,7 @@ int main(void)
         cmocka_unit_test(test_power_follows_from_the_formula),
         cmocka_unit_test(test_shortcutting_reports_progress_and_stops_on_request),
         cmocka_unit_test(test_shortcutting_for_power_lowers_p_without_lengthening),
+        cmocka_unit_test(test_balanced_shortcutting_trades_time_for_power),
         cmocka_unit_test(test_path_figures_follow_from_the_path),
         cmocka_unit_test(test_racing_searches_report_a_reproducible_winner),
         cmocka_unit_test(test_shortcutting_shortens_and_replays),

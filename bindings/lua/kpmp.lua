@@ -201,8 +201,8 @@ end
 --- progress (function(elapsed, propagations, tree_states), true to stop), progress_interval
 --- (the work budget: a solve it ends is the same on any machine), threads (searches racing on
 --- the query; the result's seed is the winner's), params (a table of planner
---- parameters by key: see M.planners_json()), shortcut_budget, shortcut_cost ("duration" or
---- "power": what shortcutting lowers). Returns a plain Lua table
+--- parameters by key: see M.planners_json()), shortcut_budget, shortcut_cost ("duration",
+--- "power" or "balanced": what shortcutting lowers). Returns a plain Lua table
 --- (metrics, robot and object poses per state, steps), or nil and the message.
 function M.plan(scene, options)
   options = options or {}
@@ -226,10 +226,10 @@ function M.plan(scene, options)
   def.shortcut_budget = options.shortcut_budget or 0
   if options.shortcut_cost then
     local cost
-    for v = 0, 1 do
+    for v = 0, 2 do
       if ffi.string(C.kpmp_shortcut_cost_name(v)) == options.shortcut_cost then cost = v end
     end
-    if not cost then return nil, "shortcut_cost: " .. tostring(options.shortcut_cost) .. " is not duration or power" end
+    if not cost then return nil, "shortcut_cost: " .. tostring(options.shortcut_cost) .. " is not duration, power or balanced" end
     def.shortcut_cost = cost
   end
   -- progress(elapsed_s, propagations, tree_states) -> true to stop; called on this thread.

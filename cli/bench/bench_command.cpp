@@ -146,7 +146,7 @@ namespace cli
             else if (a == "--shortcut-cost" && hasValue)
             {
                 if (!parseShortcutCost(args[++i], s.shortcutCost))
-                    return usageError("--shortcut-cost needs duration or power");
+                    return usageError("--shortcut-cost needs duration, power or balanced");
             }
             else if (a == "--out" && hasValue)
                 s.out = args[++i];

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_common.hpp"
 #include "run_fields.hpp"
 #include "run_store.hpp"
 
@@ -62,8 +63,11 @@ namespace cli::bench
             read.seed = g.at("seed").get<std::uint32_t>();
             read.maxPropagations = g.at("max_propagations").get<std::size_t>();
             const std::string cost = g.value("shortcut_cost", "duration");  // 0.2's runs.json has none
-            read.shortcutCost = cost == kpmp_shortcut_cost_name(KPMP_SHORTCUT_POWER) ? KPMP_SHORTCUT_POWER
-                                                                                      : KPMP_SHORTCUT_DURATION;
+            if (!parseShortcutCost(cost, read.shortcutCost))
+            {
+                error = path + ": settings.shortcut_cost \"" + cost + "\" is not duration, power or balanced";
+                return false;
+            }
             read.shortcutBudget = g.value("shortcut_budget", 0LL);
             if (!s.sceneNames.empty() &&
                 (read.sceneNames != s.sceneNames || read.planners != s.planners || read.modes != s.modes ||

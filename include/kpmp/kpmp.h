@@ -86,7 +86,9 @@ typedef enum kpmp_mode {
 /** What shortcutting lowers (kpmp_planner_def.shortcut_cost). Since 0.3. */
 typedef enum kpmp_shortcut_cost {
     KPMP_SHORTCUT_DURATION = 0, /**< the path's duration; an edit may not raise its power P (default) */
-    KPMP_SHORTCUT_POWER = 1     /**< its power P; an edit may not lengthen it */
+    KPMP_SHORTCUT_POWER = 1,    /**< its power P; an edit may not lengthen it */
+    KPMP_SHORTCUT_BALANCED = 2  /**< the larger of duration and P, each as a share of the planned path's;
+                                     an edit may trade one for the other (since 0.3) */
 } kpmp_shortcut_cost;
 
 /** Where the reasoning process placed the robot at the start of a step. */

@@ -1,5 +1,6 @@
 #include "app/path_simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/goal_pose.hpp"
@@ -15,6 +16,26 @@ namespace kpmp::shortcutting
             return {s.object(object).pose.x + point.x, s.object(object).pose.y + point.y};
         const Pose g = goalPose(goal, s);
         return {g.x, g.y};
+    }
+
+    bool Objective::better(const Cost &a, const Cost &b) const
+    {
+        switch (cost)
+        {
+            case KPMP_SHORTCUT_POWER:
+                return a.power < b.power && a.time <= b.time;
+            case KPMP_SHORTCUT_BALANCED:
+            {
+                // Shares of the planned path's figures; a planned figure of 0 cannot fall.
+                const auto share = [](double v, double of) { return of > 0.0 ? v / of : 0.0; };
+                const double at = share(a.time, planned.time), ap = share(a.power, planned.power);
+                const double bt = share(b.time, planned.time), bp = share(b.power, planned.power);
+                const double aWorst = std::max(at, ap), bWorst = std::max(bt, bp);
+                return aWorst < bWorst || (aWorst == bWorst && at + ap < bt + bp);
+            }
+            default:
+                return a.time < b.time && a.power <= b.power;
+        }
     }
 
     Trace prefix(const Trace &t, std::size_t n)

@@ -28,12 +28,19 @@ namespace kpmp
             double time = 0.0;   ///< s
             double power = 0.0;  ///< W, summed over steps as P is
 
-            /// The edit rule: the chosen cost falls, the other does not rise.
-            bool betterThan(const Cost &o, kpmp_shortcut_cost cost) const
-            {
-                return cost == KPMP_SHORTCUT_POWER ? power < o.power && time <= o.time
-                                                   : time < o.time && power <= o.power;
-            }
+        };
+
+        /// What an edit must improve. Duration or power: that figure falls and
+        /// the other does not rise. Balanced: the larger of the two as a share of
+        /// the planned path's (duration / planned duration, P / planned P) falls,
+        /// or stays while their sum falls; an edit may then trade one figure for
+        /// the other, as a run at a lower effort trades time for power.
+        struct Objective
+        {
+            kpmp_shortcut_cost cost = KPMP_SHORTCUT_DURATION;
+            Cost planned;  ///< the path as the planner gave it
+
+            bool better(const Cost &a, const Cost &b) const;
         };
 
         /// A straight run: its one-step controls, where each starts and what the

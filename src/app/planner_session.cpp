@@ -76,9 +76,10 @@ namespace kpmp
         int cost = 0;  // an enum field may hold any int: read its bytes
         static_assert(sizeof(kpmp_shortcut_cost) == sizeof(int), "kpmp_shortcut_cost is an int-sized enum");
         std::memcpy(&cost, &def.shortcut_cost, sizeof cost);
-        if (cost != KPMP_SHORTCUT_DURATION && cost != KPMP_SHORTCUT_POWER)
-            throw Error(KPMP_E_INVALID_ARGUMENT, "shortcut_cost: unknown cost " + std::to_string(cost) +
-                                                     " (KPMP_SHORTCUT_DURATION or KPMP_SHORTCUT_POWER)");
+        if (cost != KPMP_SHORTCUT_DURATION && cost != KPMP_SHORTCUT_POWER && cost != KPMP_SHORTCUT_BALANCED)
+            throw Error(KPMP_E_INVALID_ARGUMENT,
+                        "shortcut_cost: unknown cost " + std::to_string(cost) +
+                            " (KPMP_SHORTCUT_DURATION, KPMP_SHORTCUT_POWER or KPMP_SHORTCUT_BALANCED)");
         s.shortcutCost = static_cast<kpmp_shortcut_cost>(cost);
         // The scene's parameters, then the ones the definition's 0.1 fields set
         // (kpmp_planner_set_param sets any parameter after creation).

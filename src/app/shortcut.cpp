@@ -9,7 +9,9 @@ namespace kpmp
         using namespace shortcutting;
 
         /// The efforts a run tries: fastest first when the duration is the cost (a
-        /// slower run may be the one that costs no more power), gentlest first when P is.
+        /// slower run may be the one that costs no more power), gentlest first when
+        /// P is; the first that beats the path is kept. A balanced cost tries them
+        /// all and keeps the best: each trades time for power differently.
         constexpr double kFastFirst[] = {1.0, 0.5, 0.25};
         constexpr double kGentleFirst[] = {0.25, 0.5, 1.0};
 
@@ -17,7 +19,7 @@ namespace kpmp
         struct Work
         {
             std::size_t budget;
-            kpmp_shortcut_cost cost;
+            Objective objective;
             const std::function<bool(std::size_t)> &stop;
 
             bool over(const ShortcutResult &r) const
@@ -30,7 +32,7 @@ namespace kpmp
         bool keepIfBetter(std::vector<Segment> &candidate, Trace &trial, ShortcutResult &r, Trace &trace,
                           const Work &work)
         {
-            if (!trial.total.betterThan(trace.total, work.cost))
+            if (!work.objective.better(trial.total, trace.total))
                 return false;
             r.segments = std::move(candidate);
             trace = std::move(trial);
@@ -72,9 +74,14 @@ namespace kpmp
             }
             std::vector<Target> release;
             const bool releases = toGoal && sim.releaseWaypoints(trace.starts[i], release);
+            const kpmp_shortcut_cost cost = work.objective.cost;
+            const bool tryAll = cost == KPMP_SHORTCUT_BALANCED;
+            std::vector<Segment> bestCandidate;
+            Trace best;
+            bool found = false;
             Run run;
-            for (int shape = releases ? 0 : 1; shape < 2; ++shape)
-                for (double effort : work.cost == KPMP_SHORTCUT_POWER ? kGentleFirst : kFastFirst)
+            for (int shape = releases ? 0 : 1; shape < 2 && !found; ++shape)
+                for (double effort : cost == KPMP_SHORTCUT_POWER ? kGentleFirst : kFastFirst)
                 {
                     if (work.over(r))
                         return false;
@@ -104,10 +111,19 @@ namespace kpmp
                         if (!sim.run(candidate, candidate.size() - (n - j), trial, r.steps))
                             continue;
                     }
-                    if (keepIfBetter(candidate, trial, r, trace, work))
+                    if (tryAll)
+                    {
+                        if (!found || work.objective.better(trial.total, best.total))
+                        {
+                            bestCandidate = std::move(candidate);
+                            best = std::move(trial);
+                            found = true;
+                        }
+                    }
+                    else if (keepIfBetter(candidate, trial, r, trace, work))
                         return true;
                 }
-            return false;
+            return found && keepIfBetter(bestCandidate, best, r, trace, work);
         }
 
         /// Local edits of segment i: drop it, halve its duration, hold the previous control through it.
@@ -150,7 +166,6 @@ namespace kpmp
     {
         ShortcutResult r;
         r.segments = segments;
-        const Work work{budget, cost, stop};
         PathSimulator sim(ls, mode);
         Trace trace;
         trace.starts.resize(1);
@@ -158,6 +173,7 @@ namespace kpmp
         sim.start(trace.starts[0]);
         if (!sim.run(r.segments, 0, trace, r.steps))
             return r;  // not an exact path as given: nothing to shorten
+        const Work work{budget, Objective{cost, trace.total}, stop};
         // A path that wanders is mostly replaced by runs. First to the goal:
         // from the start (when nothing is in the way, one run is the whole
         // path), then from the last segment back: runs near the goal are short

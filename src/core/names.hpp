@@ -61,6 +61,8 @@ namespace kpmp
                 return "duration";
             case KPMP_SHORTCUT_POWER:
                 return "power";
+            case KPMP_SHORTCUT_BALANCED:
+                return "balanced";
         }
         return "unknown";
     }

@@ -86,6 +86,10 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(p.to_dict()["shortcut"]["cost"], "power")
         self.assertLessEqual(p.power, p.before_shortcut["power"])
         self.assertLessEqual(p.path_duration, p.before_shortcut["path_duration"] + 1e-9)
+        even = kpmp.Planner(self.scene, planner="kpiece", mode="plain", seed=1, shortcut_cost="balanced").solve()
+        self.assertEqual(even.to_dict()["shortcut"]["cost"], "balanced")
+        before = even.before_shortcut
+        self.assertLessEqual(max(even.path_duration / before["path_duration"], even.power / before["power"]), 1.0)
         with self.assertRaises(kpmp.InvalidArgumentError):
             kpmp.Planner(self.scene, shortcut_cost="speed")
 
