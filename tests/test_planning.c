@@ -3,6 +3,7 @@
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -245,6 +246,16 @@ static void test_shortcutting_reports_progress_and_stops_on_request(void **state
     kpmp_scene_destroy(scene);
 }
 
+/* The solution's JSON says which cost shortcutting lowered. */
+static void assert_json_names_cost(const kpmp_solution *s, const char *cost)
+{
+    char *json = NULL, expected[64];
+    assert_int_equal(kpmp_solution_json(s, 0, &json), KPMP_OK);
+    snprintf(expected, sizeof expected, "\"cost\": \"%s\"", cost);
+    assert_non_null(strstr(json, expected));
+    kpmp_string_free(json);
+}
+
 static void test_shortcutting_for_power_lowers_p_without_lengthening(void **state)
 {
     (void)state;
@@ -264,10 +275,7 @@ static void test_shortcutting_for_power_lowers_p_without_lengthening(void **stat
             assert_true(m.power < m.power_before);
             ++lowered;
         }
-        char *json = NULL;
-        assert_int_equal(kpmp_solution_json(s, 0, &json), KPMP_OK);
-        assert_non_null(strstr(json, "\"cost\": \"power\""));
-        kpmp_string_free(json);
+        assert_json_names_cost(s, "power");
         kpmp_solution_destroy(s);
     }
     assert_true(lowered > 0);
@@ -306,10 +314,7 @@ static void test_balanced_shortcutting_trades_time_for_power(void **state)
         assert_true(worst_share(&b) <= worst_share(&f) + 1e-12);
         if (b.power < f.power && b.path_duration_s > f.path_duration_s)
             ++traded;
-        char *json = NULL;
-        assert_int_equal(kpmp_solution_json(balanced, 0, &json), KPMP_OK);
-        assert_non_null(strstr(json, "\"cost\": \"balanced\""));
-        kpmp_string_free(json);
+        assert_json_names_cost(balanced, "balanced");
         kpmp_solution_destroy(fast);
         kpmp_solution_destroy(balanced);
     }
