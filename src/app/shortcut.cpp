@@ -84,7 +84,7 @@ namespace kpmp
                 for (double effort : cost == KPMP_SHORTCUT_POWER ? kGentleFirst : kFastFirst)
                 {
                     if (work.over(r))
-                        return false;
+                        return found && keepIfBetter(bestCandidate, best, r, trace, work);
                     ++r.tried;
                     const bool ran =
                         shape == 0 ? sim.runVia(trace.starts[i], trace.costs[i], release, effort, replaced, run, r.steps)
@@ -113,7 +113,8 @@ namespace kpmp
                     }
                     if (tryAll)
                     {
-                        if (!found || work.objective.better(trial.total, best.total))
+                        // The best of the efforts that beat the path; the other shape is not tried after one.
+                        if (work.objective.better(trial.total, found ? best.total : trace.total))
                         {
                             bestCandidate = std::move(candidate);
                             best = std::move(trial);
