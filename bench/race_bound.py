@@ -2,10 +2,11 @@
 """How much racing a second search can win (bench/README.md, "Racing").
 
 For each seed: the search alone, the search with the seed a race derives for
-its second search alone, and the race (--threads 2), interleaved so the
-machine's load falls on all three alike. The best case of a race is the faster
-of the two searches alone; the measured race also pays for running two
-searches side by side.
+its second search alone, the race (--threads 2), and two processes planning
+the seed at once, interleaved so the machine's load falls on all alike. The
+best case of a race is the faster of the two searches alone; the measured race
+also pays for running two searches side by side, which the two processes show
+without sharing one address space.
 
     python3 bench/race_bound.py scenes/holonomic-push.json [--runs 10] [--planner kpiece]
 """
@@ -29,14 +30,26 @@ def race_seed(seed, k):
     return (z & 0xFFFFFFFF) or 1
 
 
+def plan_command(args, scene, seed, threads):
+    return [args.kpmp, "plan", scene, "--planner", args.planner, "--mode", args.mode, "--seed", str(seed),
+            "--time-limit", str(args.time_limit), "--threads", str(threads), "--no-shortcut", "--json"]
+
+
+def planning_times(args, scene, seed, threads=1, processes=1):
+    """The planning time of each of `processes` plans started together."""
+    runs = [subprocess.Popen(plan_command(args, scene, seed, threads), stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True) for _ in range(processes)]
+    times = []
+    for run in runs:
+        out, err = run.communicate()
+        if run.returncode not in (0, 1):
+            raise SystemExit(f"kpmp plan {scene} --seed {seed}: {err.strip()}")
+        times.append(json.loads(out)["planning_time_s"])
+    return times
+
+
 def planning_time(args, scene, seed, threads):
-    out = subprocess.run([args.kpmp, "plan", scene, "--planner", args.planner, "--mode", args.mode,
-                          "--seed", str(seed), "--time-limit", str(args.time_limit),
-                          "--threads", str(threads), "--no-shortcut", "--json"],
-                         capture_output=True, text=True, check=False)
-    if out.returncode not in (0, 1):
-        raise SystemExit(f"kpmp plan {scene} --seed {seed}: {out.stderr.strip()}")
-    return json.loads(out.stdout)["planning_time_s"]
+    return planning_times(args, scene, seed, threads)[0]
 
 
 def main():
@@ -48,20 +61,22 @@ def main():
     p.add_argument("--time-limit", type=float, default=20.0)
     p.add_argument("--kpmp", default=os.path.join("build", "cli", "kpmp"))
     args = p.parse_args()
-    print("| scene | seeds | alone s | best case (faster of the two) s | ratio | race, measured s | ratio |")
-    print("|---|---|---|---|---|---|---|")
+    print("| scene | seeds | alone s | best case (faster of the two) s | ratio | race, measured s | ratio "
+          "| two processes at once s | slowdown |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for scene in args.scenes:
-        alone, best, race = [], [], []
+        alone, best, race, pair = [], [], [], []
         for seed in range(1, args.runs + 1):
             a = planning_time(args, scene, seed, 1)
             b = planning_time(args, scene, race_seed(seed, 1), 1)
             race.append(planning_time(args, scene, seed, 2))
+            pair.append(statistics.mean(planning_times(args, scene, seed, processes=2)))
             alone.append(a)
             best.append(min(a, b))
-        m_alone, m_best, m_race = (statistics.median(v) for v in (alone, best, race))
+        m_alone, m_best, m_race, m_pair = (statistics.median(v) for v in (alone, best, race, pair))
         name = os.path.splitext(os.path.basename(scene))[0]
         print(f"| {name} | 1–{args.runs} | {m_alone:.4f} | {m_best:.4f} | {m_alone / m_best:.2f} "
-              f"| {m_race:.4f} | {m_alone / m_race:.2f} |")
+              f"| {m_race:.4f} | {m_alone / m_race:.2f} | {m_pair:.4f} | {m_pair / m_alone:.2f} |")
 
 
 if __name__ == "__main__":
