@@ -27,6 +27,6 @@ namespace cli
 
     /// "KEY=VALUE" of --param into its key and number.
     bool parseParam(const std::string &text, std::string &key, double &value);
-    /// "duration" or "power", as kpmp_shortcut_cost_name() says them.
+    /// "duration", "power" or "balanced", as kpmp_shortcut_cost_name() says them.
     bool parseShortcutCost(const std::string &text, kpmp_shortcut_cost &out);
 }  // namespace cli

@@ -135,7 +135,7 @@ KPMP_API const char *kpmp_mode_name(int mode);
 /** The mode a name gives ("kappa", "plain", "plain-narrow", "scene"):
  *  KPMP_E_INVALID_ARGUMENT, listing the names, for any other. Since 0.3. */
 KPMP_API kpmp_status kpmp_mode_from_name(const char *name, kpmp_mode *out);
-/** "duration" or "power" ("unknown" for another value). Since 0.3. */
+/** "duration", "power" or "balanced" ("unknown" for another value). Since 0.3. */
 KPMP_API const char *kpmp_shortcut_cost_name(int cost);
 /** Releases a string returned through a `char **out` parameter. NULL is a no-op. */
 KPMP_API void kpmp_string_free(char *text);
