@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/loaded_scene.hpp"
+#include "app/path_simulator.hpp"
 #include "app/replay.hpp"
 #include "app/shortcut.hpp"
 #include "physics/goal_pose.hpp"
@@ -101,12 +102,39 @@ namespace
         shortcuttingEndsAPushEarly(KPMP_MODE_KAPPA);
     }
 
+    /// The edit rules, on hand-made costs (time s, P W) of a path planned at 10 s and 100 W.
+    void test_each_cost_has_its_edit_rule(void **)
+    {
+        using shortcutting::Cost;
+        using shortcutting::Objective;
+        const Cost planned{10.0, 100.0};
+        const Objective duration{KPMP_SHORTCUT_DURATION, planned}, power{KPMP_SHORTCUT_POWER, planned},
+            balanced{KPMP_SHORTCUT_BALANCED, planned};
+        const Cost fast{5.0, 95.0}, gentle{8.0, 60.0}, slowCheap{12.0, 40.0}, same{10.0, 100.0};
+        // Duration: shorter, P not higher. Power: lower P, not longer.
+        assert_true(duration.better(fast, planned) && duration.better(gentle, planned));
+        assert_false(duration.better(slowCheap, planned) || duration.better(same, planned));
+        assert_false(duration.better(fast, gentle));  // shorter, but P may not rise
+        assert_true(power.better(gentle, planned));
+        assert_false(power.better(gentle, fast));  // less P, but the duration may not rise
+        // Neither trades one figure for the other; balanced does.
+        assert_false(power.better(slowCheap, planned) || power.better(same, planned));
+        // Balanced: the larger share falls. fast: max(0.5, 0.95) = 0.95; gentle: max(0.8, 0.6) = 0.8.
+        assert_true(balanced.better(gentle, fast) && !balanced.better(fast, gentle));
+        assert_true(balanced.better(fast, planned) && !balanced.better(same, planned));
+        assert_false(balanced.better(slowCheap, planned));  // 1.2 of the planned duration
+        // A tie on the larger share: the sum of the shares decides.
+        assert_true(balanced.better(Cost{8.0, 50.0}, Cost{8.0, 70.0}));
+        assert_false(balanced.better(Cost{8.0, 70.0}, Cost{8.0, 50.0}));
+    }
+
 }  // namespace
 
 int main()
 {
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_shortcutting_ends_a_push_early_in_kappa_mode),
+        cmocka_unit_test(test_each_cost_has_its_edit_rule),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
