@@ -117,9 +117,8 @@ namespace
         assert_false(duration.better(fast, gentle));  // shorter, but P may not rise
         assert_true(power.better(gentle, planned));
         assert_false(power.better(gentle, fast));  // less P, but the duration may not rise
-        // Neither trades one figure for the other; balanced does.
         assert_false(power.better(slowCheap, planned) || power.better(same, planned));
-        // Balanced: the larger share falls. fast: max(0.5, 0.95) = 0.95; gentle: max(0.8, 0.6) = 0.8.
+        // Neither of those trades one figure for the other; balanced does: the larger share falls. fast: max(0.5, 0.95) = 0.95; gentle: max(0.8, 0.6) = 0.8.
         assert_true(balanced.better(gentle, fast) && !balanced.better(fast, gentle));
         assert_true(balanced.better(fast, planned) && !balanced.better(same, planned));
         assert_false(balanced.better(slowCheap, planned));  // 1.2 of the planned duration
