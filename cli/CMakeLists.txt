@@ -12,6 +12,7 @@ add_executable(kpmp_cli
   bench/run_store.cpp
   bench/ompl_log.cpp
   bench/summary.cpp
+  bench/stats.cpp
   bench/charts.cpp
   render_command.cpp
   render/svg.cpp

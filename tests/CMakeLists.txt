@@ -40,6 +40,11 @@ kpmp_core_test(test_knowledge)
 kpmp_core_test(test_ontology)
 kpmp_core_test(test_robots)
 kpmp_core_test(test_shortcut)
+# The bench summary's statistics, compiled from the command-line tool's sources.
+add_executable(test_bench_stats test_bench_stats.cpp ${PROJECT_SOURCE_DIR}/cli/bench/stats.cpp)
+target_include_directories(test_bench_stats PRIVATE ${PROJECT_SOURCE_DIR}/cli/bench ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_bench_stats PRIVATE PkgConfig::CMOCKA)
+add_test(NAME test_bench_stats COMMAND test_bench_stats)
 
 # The shared library exports the C ABI and nothing else.
 add_test(NAME exported_symbols

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "reports.hpp"
+#include "stats.hpp"
 
 namespace cli::bench
 {
@@ -17,22 +18,40 @@ namespace cli::bench
             return std::find(s.modes.begin(), s.modes.end(), mode) != s.modes.end();
         }
 
-        double median(std::vector<double> v)
-        {
-            if (v.empty())
-                return kNaN;
-            std::sort(v.begin(), v.end());
-            return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-        }
-
-        /// The median of a metric over the solved runs.
-        double medianOfSolved(const std::vector<const RunResult *> &runs, double kpmp_metrics::*field)
+        /// A metric over the solved runs.
+        std::vector<double> ofSolved(const std::vector<const RunResult *> &runs, double kpmp_metrics::*field)
         {
             std::vector<double> v;
             for (const RunResult *r : runs)
                 if (r->m.exact)
                     v.push_back(r->m.*field);
-            return median(v);
+            return v;
+        }
+
+        /// The median of a metric over the solved runs.
+        double medianOfSolved(const std::vector<const RunResult *> &runs, double kpmp_metrics::*field)
+        {
+            return median(ofSolved(runs, field));
+        }
+
+        /// Every run's planning time (an unsolved run's is the time it was given).
+        std::vector<double> planningTimes(const std::vector<const RunResult *> &runs)
+        {
+            std::vector<double> t;
+            for (const RunResult *r : runs)
+                t.push_back(r->m.planning_time_s);
+            return t;
+        }
+
+        /// "lo–hi": the bootstrap interval of a ratio of medians (stats.hpp).
+        std::string intervalCell(const std::vector<double> &k, const std::vector<double> &b)
+        {
+            const Interval i = medianRatioInterval(k, b);
+            if (std::isnan(i.lo) || std::isnan(i.hi))
+                return "-";
+            char text[64];
+            std::snprintf(text, sizeof text, "%.2f–%.2f", i.lo, i.hi);
+            return text;
         }
 
         std::string cell(double v, const char *format)
@@ -91,10 +110,7 @@ namespace cli::bench
 
     double medianTime(const std::vector<const RunResult *> &runs)
     {
-        std::vector<double> t;
-        for (const RunResult *r : runs)
-            t.push_back(r->m.planning_time_s);
-        return median(t);
+        return median(planningTimes(runs));
     }
 
     double successRate(const std::vector<const RunResult *> &runs)
@@ -136,11 +152,13 @@ namespace cli::bench
                     continue;
                 out += std::string("\n## kappa against ") + baseline +
                        "\n\nRatios kappa / baseline. Claims: less power (P and mean power), planning time no longer, "
-                       "success no lower, objects pushed smoothly (peak object speed at most half).\n\n";
-                out += row({"scene", "planner", "P k/b", "mean power k/b", "time k/b", "solved % k - b",
-                            "peak object speed k/b", "object travel k/b", "less power", "time <=", "success >=",
-                            "speed <= 1/2"});
-                out += rule(12);
+                       "success no lower, objects pushed smoothly (peak object speed at most half). \"95 %\": a "
+                       "bootstrap interval of the ratio of medians over the seeds (docs/metrics.md); an interval "
+                       "that contains 1 does not tell the two apart.\n\n";
+                out += row({"scene", "planner", "P k/b", "mean power k/b", "mean power 95 %", "time k/b", "time 95 %",
+                            "solved % k - b", "peak object speed k/b", "object travel k/b", "less power", "time <=",
+                            "success >=", "speed <= 1/2"});
+                out += rule(14);
                 for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
                     for (const std::string &planner : s.planners)
                     {
@@ -157,7 +175,10 @@ namespace cli::bench
                         const double sk = successRate(k), sb = successRate(b);
                         const bool lessPower = pk < pb && mk < mb;
                         out += row({s.sceneNames[sc], planner, cell(pk / pb, "%.2f"), cell(mk / mb, "%.2f"),
-                                    cell(tk / tb, "%.2f"), cell(sk - sb, "%+.0f"), cell(vk / vb, "%.2f"),
+                                    intervalCell(ofSolved(k, &kpmp_metrics::mean_power_w),
+                                                 ofSolved(b, &kpmp_metrics::mean_power_w)),
+                                    cell(tk / tb, "%.2f"), intervalCell(planningTimes(k), planningTimes(b)),
+                                    cell(sk - sb, "%+.0f"), cell(vk / vb, "%.2f"),
                                     cell(dk / db, "%.2f"),
                                     std::isnan(pk + pb + mk + mb) ? "-" : lessPower ? "yes" : "no",
                                     verdict(tk, tb, std::less_equal<double>()),
