@@ -13,14 +13,17 @@ namespace
     const char *const kPlanners[] = {"kpiece", "rrt", "sycloprrt", "syclopest", "est", "pdst", "sst", "bogus"};
     constexpr size_t kHeader = 8;
 
-    void readEverything(const kpmp_solution *s, size_t objects)
+    void readEverything(const kpmp_solution *s, size_t objects, bool pdst)
     {
         kpmp_metrics m;
         m.struct_size = sizeof m;
         if (kpmp_solution_metrics(s, &m) != KPMP_OK)
             std::abort();
-        if (m.solved && !(m.replay_max_error == 0.0))
-            std::abort();  // a returned path must replay exactly
+        // A returned path must replay exactly: to its own planned states but for
+        // PDST, whose path may start a control a step off along a resting robot
+        // (docs/metrics.md, "Replay figures"), and then within 1e-9.
+        if (m.solved && !(m.replay_ok && (m.replay_max_error == 0.0 || (pdst && m.replay_max_error <= 1e-9))))
+            std::abort();
         const size_t steps = kpmp_solution_step_count(s);
         for (size_t i = 0; i <= steps; ++i)
         {
@@ -65,7 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     {
         kpmp_solution *solution = nullptr;
         if (kpmp_planner_solve(planner, &solution) == KPMP_OK)
-            readEverything(solution, kpmp_scene_object_count(scene));
+            readEverything(solution, kpmp_scene_object_count(scene), std::strcmp(def.planner, "pdst") == 0);
         else if (solution != nullptr || kpmp_last_error()[0] == '\0')
             std::abort();
         kpmp_solution_destroy(solution);
