@@ -1,5 +1,6 @@
 #include <ctime>
 #include <iterator>
+#include <string>
 #include <fstream>
 #include <unistd.h>
 
@@ -46,7 +47,12 @@ namespace cli::bench
         out << "Running on " << hostName() << "\n";
         out << "Starting at " << isoNow() << "\n";
         out << "<<<|\nkpmp bench: scene " << s.scenePaths[scene] << ", seeds " << s.seed << " to "
-            << s.seed + s.runs - 1 << ", " << s.threads << " threads\n|>>>\n";
+            << s.seed + s.runs - 1 << ", " << s.threads << " threads, shortcutting "
+            << (s.shortcutBudget < 0 ? std::string("off")
+                                     : std::string("for ") + kpmp_shortcut_cost_name(s.shortcutCost) + " within " +
+                                           (s.shortcutBudget > 0 ? std::to_string(s.shortcutBudget) + " steps"
+                                                                 : std::string("the search's propagations")))
+            << "\n|>>>\n";
         out << s.seed << " is the random seed\n";
         out << s.timeLimit << " seconds per run\n";
         out << 0 << " MB per run\n";
