@@ -22,4 +22,8 @@ target_include_directories(kpmp_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_
 find_package(Threads REQUIRED)
 target_link_libraries(kpmp_cli PRIVATE kpmp Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(kpmp_cli PRIVATE -Wall -Wextra)
+# Where `kpmp generate` finds the base vocabulary when run outside the repository (the top
+# level installs scenes/ there).
+target_compile_definitions(kpmp_cli PRIVATE
+  KPMP_INSTALLED_BASE_ONTOLOGY="${CMAKE_INSTALL_FULL_DATADIR}/kpmp/scenes/ontology/kpmp.ttl")
 install(TARGETS kpmp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

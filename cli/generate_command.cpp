@@ -179,6 +179,19 @@ namespace cli
             }
             return t;
         }
+
+        /// The base vocabulary when --base-ontology is not given: the repository's
+        /// copy from the working directory, else the installed one.
+        constexpr const char *kLocalBase = "scenes/ontology/kpmp.ttl";
+
+        std::string defaultBaseOntology()
+        {
+            if (std::filesystem::is_regular_file(kLocalBase))
+                return kLocalBase;
+            if (std::filesystem::is_regular_file(KPMP_INSTALLED_BASE_ONTOLOGY))
+                return KPMP_INSTALLED_BASE_ONTOLOGY;
+            return {};
+        }
     }  // namespace
 
     int generateCommand(const std::vector<std::string> &args)
@@ -187,7 +200,7 @@ namespace cli
             return usageError("generate needs a family: corridor or goal-ring");
         const std::string family = args[0];
         long long n = 10, seed = 1;
-        std::string out, name, base = "scenes/ontology/kpmp.ttl";
+        std::string out, name, base;
         for (std::size_t i = 1; i < args.size(); ++i)
         {
             const std::string &a = args[i];
@@ -220,6 +233,10 @@ namespace cli
         if (ec)
             return usageError("--out: cannot create " + out + ": " + ec.message());
         // The scene's ontology imports the base vocabulary by a path relative to itself.
+        if (base.empty() && (base = defaultBaseOntology()).empty())
+            return usageError(std::string("--base-ontology: neither ") + kLocalBase + " nor " +
+                              KPMP_INSTALLED_BASE_ONTOLOGY +
+                              " is a file (give the path of the base ontology, scenes/ontology/kpmp.ttl)");
         if (!std::filesystem::is_regular_file(base))
             return usageError("--base-ontology: " + base +
                               " is not a file (give the path of the base ontology, scenes/ontology/kpmp.ttl)");

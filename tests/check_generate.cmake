@@ -34,4 +34,16 @@ execute_process(COMMAND ${KPMP} generate goal-ring --objects 128 --out ${WORK}
 if(NOT rc EQUAL 2 OR NOT err MATCHES "do not fit")
   message(FATAL_ERROR "an impossible count must fail with exit 2 and say why: ${rc} ${err}")
 endif()
+# Without --base-ontology: the repository's copy from the working directory ...
+execute_process(COMMAND ${KPMP} generate corridor --objects 5 --out ${WORK}/from-root WORKING_DIRECTORY ${SOURCE}
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "generate from the repository root without --base-ontology: ${rc} ${err}")
+endif()
+# ... else the installed one; with neither, exit 2 naming both places.
+execute_process(COMMAND ${KPMP} generate corridor --objects 5 --out ${WORK}/elsewhere WORKING_DIRECTORY ${WORK}
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 AND NOT (rc EQUAL 2 AND err MATCHES "neither scenes/ontology/kpmp.ttl nor .*share/kpmp/scenes/ontology/kpmp.ttl"))
+  message(FATAL_ERROR "generate elsewhere without --base-ontology must use the installed base or name both places: ${rc} ${err}")
+endif()
 message(STATUS "kpmp generate is deterministic and its scenes load")
