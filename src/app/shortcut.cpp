@@ -111,18 +111,16 @@ namespace kpmp
                         if (!sim.run(candidate, candidate.size() - (n - j), trial, r.steps))
                             continue;
                     }
-                    if (tryAll)
+                    // The best of the efforts that beat the path (the first, unless all are tried);
+                    // the other shape is not tried after one.
+                    if (work.objective.better(trial.total, found ? best.total : trace.total))
                     {
-                        // The best of the efforts that beat the path; the other shape is not tried after one.
-                        if (work.objective.better(trial.total, found ? best.total : trace.total))
-                        {
-                            bestCandidate = std::move(candidate);
-                            best = std::move(trial);
-                            found = true;
-                        }
+                        bestCandidate = std::move(candidate);
+                        best = std::move(trial);
+                        found = true;
+                        if (!tryAll)
+                            break;
                     }
-                    else if (keepIfBetter(candidate, trial, r, trace, work))
-                        return true;
                 }
             return found && keepIfBetter(bestCandidate, best, r, trace, work);
         }
