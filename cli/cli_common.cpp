@@ -23,7 +23,7 @@ namespace cli
         "                  | --result PLAN.json] [--animate FILE.html]\n"
         "  kpmp planners [--markdown | --json]\n"
         "  kpmp generate corridor|goal-ring --out DIR [--objects N] [--seed S] [--name NAME]\n"
-        "                  [--base-ontology PATH]\n"
+        "                  [--robot disc|car] [--base-ontology PATH]\n"
         "  kpmp version\n"
         "\n"
         "planners: kpiece rrt sycloprrt syclopest est pdst sst (default: the scene's);\n"

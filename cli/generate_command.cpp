@@ -2,9 +2,10 @@
 // written as a scene file and its ontology. Two families:
 //   corridor   a walled corridor strewn with boxes between the robot and the goal;
 //   goal-ring  a goal in the middle of a room, surrounded by rings of boxes.
-// The robot is the bundled holonomic disc (scenes/holonomic-push.ttl gives the
-// sources of its parameters); the boxes are light cubes of the bundled scenes'
-// floor friction (0.5), 0.5 to 1.5 kg, 0.3 to 0.5 m.
+// The robot is one of the bundled mobile bases, with its bundled parameters
+// (their sources are in the bundled scene's ontology): the holonomic disc of
+// scenes/holonomic-push.ttl or the car of scenes/car-push.ttl. The boxes are
+// light cubes of the bundled scenes' floor friction (0.5), 0.5 to 1.5 kg, 0.3 to 0.5 m.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -63,7 +64,60 @@ namespace cli
             std::vector<Box> boxes;
         };
 
-        constexpr double kWall = 0.2, kRobotRadius = 0.2, kGap = 0.05;
+        constexpr double kWall = 0.2, kGap = 0.05;
+
+        /// A mobile base the generator can place: its scene entry and its
+        /// semantic knowledge, both as the bundled scene it comes from has them.
+        /// Every layout keeps its boxes clear of a 0.8 m x 0.4 m footprint at the
+        /// start, facing +x, so either fits.
+        struct RobotTemplate
+        {
+            const char *type;
+            double goalTolerance;  ///< m: the bundled scene's
+            nlohmann::json (*scene)(double x, double y);
+            const char *turtle;  ///< the robot's individuals, in the generated scene's namespace
+        };
+
+        const RobotTemplate kRobots[] = {
+            {"disc", 0.3,
+             [](double x, double y) {
+                 return nlohmann::json{{"type", "disc"}, {"name", "robot"}, {"start", {x, y}}};
+             },
+             "# The holonomic disc of scenes/holonomic-push.ttl (the sources of its values are given there).\n"
+             ":robot a owl:NamedIndividual, kp:Robot ;\n"
+             "    kp:hasRadius \"0.2\"^^xsd:double ;\n"
+             "    kp:hasMass \"2.0\"^^xsd:double ;\n"
+             "    kp:hasFriction \"0.05\"^^xsd:double ;\n"
+             "    kp:hasDynamicProperties :robot_dynamics .\n\n"
+             ":robot_dynamics a owl:NamedIndividual, kp:DynamicProperties ;\n"
+             "    kp:hasForceRangeMin \"0.0\"^^xsd:double ;\n"
+             "    kp:hasForceRangeMax \"12.0\"^^xsd:double ;\n"
+             "    kp:hasMaxForce \"40.0\"^^xsd:double ;\n"
+             "    kp:hasMaxSpeed \"4.0\"^^xsd:double ;\n"
+             "    kp:hasLinearDamping \"6.0\"^^xsd:double .\n\n"},
+            {"car", 0.5,
+             [](double x, double y) {
+                 return nlohmann::json{{"type", "car"},
+                                       {"name", "car"},
+                                       {"start", {x, y, 0.0}},
+                                       {"chassis", {{"length", 0.8}, {"width", 0.4}}},
+                                       {"wheel_radius", 0.05},
+                                       {"max_steer_angle", 0.5},
+                                       {"max_steer_torque", 0.3},
+                                       {"steer_friction", 0.05},
+                                       {"max_lateral_impulse", 0.3},
+                                       {"rolling_resistance", 2.0}};
+             },
+             "# The car of scenes/car-push.ttl and car-push.json (the sources of its values are given there).\n"
+             ":car a owl:NamedIndividual, kp:Robot ;\n"
+             "    kp:hasMass \"4.0\"^^xsd:double ;\n"
+             "    kp:hasDynamicProperties :car_dynamics .\n\n"
+             ":car_dynamics a owl:NamedIndividual, kp:DynamicProperties ;\n"
+             "    kp:hasForceRangeMin \"0.0\"^^xsd:double ;\n"
+             "    kp:hasForceRangeMax \"12.0\"^^xsd:double ;\n"
+             "    kp:hasMaxForce \"40.0\"^^xsd:double ;\n"
+             "    kp:hasMaxSpeed \"3.0\"^^xsd:double .\n\n"},
+        };
 
         Box randomBox(Stream &rng, double x, double y)
         {
@@ -110,7 +164,7 @@ namespace cli
             return true;
         }
 
-        nlohmann::json sceneJson(const std::string &name, const Layout &l)
+        nlohmann::json sceneJson(const std::string &name, const Layout &l, const RobotTemplate &robot)
         {
             using nlohmann::json;
             const auto wall = [](const char *n, double w, double d, double x, double y) {
@@ -131,41 +185,31 @@ namespace cli
                     {"name", name},
                     {"ontology", name + ".ttl"},
                     {"workspace", {{"min", {0, 0}}, {"max", {l.width, l.height}}}},
-                    {"robot", {{"type", "disc"}, {"name", "robot"}, {"start", {l.startX, l.startY}}}},
+                    {"robot", robot.scene(l.startX, l.startY)},
                     {"fixed", fixed},
                     {"movable", movable},
-                    {"goal", {{"position", {l.goalX, l.goalY}}, {"tolerance", 0.3}}},
+                    {"goal", {{"position", {l.goalX, l.goalY}}, {"tolerance", robot.goalTolerance}}},
                     {"planner", {{"name", "kpiece"}, {"mode", "kappa"}, {"seed", 1}, {"time_limit", 60}}}};
         }
 
         std::string ontologyTurtle(const std::string &name, const std::string &family, int n, std::uint64_t seed,
-                                   const std::string &base, const Layout &l)
+                                   const std::string &base, const Layout &l, const RobotTemplate &robot)
         {
             std::string t;
             char line[512];
+            const std::string robotOption = &robot == &kRobots[0] ? "" : std::string(" --robot ") + robot.type;
             std::snprintf(line, sizeof line,
-                          "# Generated by `kpmp generate %s --objects %d --seed %llu`: semantic knowledge of %s.json.\n",
-                          family.c_str(), n, static_cast<unsigned long long>(seed), name.c_str());
+                          "# Generated by `kpmp generate %s --objects %d --seed %llu%s`: semantic knowledge of %s.json.\n",
+                          family.c_str(), n, static_cast<unsigned long long>(seed), robotOption.c_str(), name.c_str());
             t += line;
             t += "@prefix :     <urn:kpmp:scene:" + name + "#> .\n"
                  "@prefix kp:   <urn:kpmp:ontology#> .\n"
                  "@prefix owl:  <http://www.w3.org/2002/07/owl#> .\n"
                  "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
                  "@prefix xsd:  <http://www.w3.org/2001/XMLSchema#> .\n\n"
-                 "<urn:kpmp:scene:" + name + "> a owl:Ontology ;\n    owl:imports <" + base + "> .\n\n"
-                 "# The holonomic disc of scenes/holonomic-push.ttl (the sources of its values are given there).\n"
-                 ":robot a owl:NamedIndividual, kp:Robot ;\n"
-                 "    kp:hasRadius \"0.2\"^^xsd:double ;\n"
-                 "    kp:hasMass \"2.0\"^^xsd:double ;\n"
-                 "    kp:hasFriction \"0.05\"^^xsd:double ;\n"
-                 "    kp:hasDynamicProperties :robot_dynamics .\n\n"
-                 ":robot_dynamics a owl:NamedIndividual, kp:DynamicProperties ;\n"
-                 "    kp:hasForceRangeMin \"0.0\"^^xsd:double ;\n"
-                 "    kp:hasForceRangeMax \"12.0\"^^xsd:double ;\n"
-                 "    kp:hasMaxForce \"40.0\"^^xsd:double ;\n"
-                 "    kp:hasMaxSpeed \"4.0\"^^xsd:double ;\n"
-                 "    kp:hasLinearDamping \"6.0\"^^xsd:double .\n\n"
-                 "# Light boxes, free-mObjects, with the bundled cubes' floor friction.\n";
+                 "<urn:kpmp:scene:" + name + "> a owl:Ontology ;\n    owl:imports <" + base + "> .\n\n";
+            t += robot.turtle;
+            t += "# Light boxes, free-mObjects, with the bundled cubes' floor friction.\n";
             for (std::size_t i = 0; i < l.boxes.size(); ++i)
             {
                 const Box &b = l.boxes[i];
@@ -201,6 +245,7 @@ namespace cli
         const std::string family = args[0];
         long long n = 10, seed = 1;
         std::string out, name, base;
+        const RobotTemplate *robot = &kRobots[0];
         for (std::size_t i = 1; i < args.size(); ++i)
         {
             const std::string &a = args[i];
@@ -215,6 +260,16 @@ namespace cli
                 name = args[++i];
             else if (a == "--base-ontology" && hasValue)
                 base = args[++i];
+            else if (a == "--robot" && hasValue)
+            {
+                const std::string type = args[++i];
+                robot = nullptr;
+                for (const RobotTemplate &t : kRobots)
+                    if (type == t.type)
+                        robot = &t;
+                if (!robot)
+                    return usageError("generate --robot: " + type + " is not disc or car");
+            }
             else
                 return usageError("generate: bad or incomplete option " + a);
         }
@@ -246,9 +301,9 @@ namespace cli
         if (ec || import.empty())
             return usageError("--base-ontology: cannot reach " + base + " from " + out);
         const std::string scenePath = out + "/" + name + ".json", ontologyPath = out + "/" + name + ".ttl";
-        std::ofstream(scenePath) << sceneJson(name, layout).dump(2) << "\n";
+        std::ofstream(scenePath) << sceneJson(name, layout, *robot).dump(2) << "\n";
         std::ofstream(ontologyPath) << ontologyTurtle(name, family, static_cast<int>(n),
-                                                      static_cast<std::uint64_t>(seed), import, layout);
+                                                      static_cast<std::uint64_t>(seed), import, layout, *robot);
         // The generated pair must load: check it the way every user of the scene will.
         kpmp_scene *scene = nullptr;
         const kpmp_status st = kpmp_scene_load_file(&scene, scenePath.c_str());

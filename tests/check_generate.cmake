@@ -46,4 +46,26 @@ execute_process(COMMAND ${KPMP} generate corridor --objects 5 --out ${WORK}/else
 if(NOT rc EQUAL 0 AND NOT (rc EQUAL 2 AND err MATCHES "neither scenes/ontology/kpmp.ttl nor .*share/kpmp/scenes/ontology/kpmp.ttl"))
   message(FATAL_ERROR "generate elsewhere without --base-ontology must use the installed base or name both places: ${rc} ${err}")
 endif()
+# --robot car: the bundled car, with its scene's goal tolerance, in the same layout.
+foreach(family corridor goal-ring)
+  execute_process(COMMAND ${KPMP} generate ${family} --objects 20 --robot car --name car-${family} --out ${WORK}
+                  --base-ontology ${SOURCE}/scenes/ontology/kpmp.ttl RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "kpmp generate ${family} --robot car failed: ${err}")
+  endif()
+  file(READ ${WORK}/car-${family}.json carJson)
+  file(READ ${WORK}/car-${family}.ttl carTtl)
+  string(JSON type GET "${carJson}" robot type)
+  string(JSON tolerance GET "${carJson}" goal tolerance)
+  string(JSON boxes LENGTH "${carJson}" movable)
+  if(NOT type STREQUAL "car" OR NOT tolerance EQUAL 0.5 OR NOT boxes EQUAL 20
+     OR NOT carTtl MATCHES ":car a owl:NamedIndividual, kp:Robot" OR NOT carTtl MATCHES "--robot car")
+    message(FATAL_ERROR "${family} --robot car: robot ${type}, tolerance ${tolerance}, ${boxes} boxes, or the ontology lacks the car")
+  endif()
+endforeach()
+execute_process(COMMAND ${KPMP} generate corridor --robot tank --out ${WORK}
+                --base-ontology ${SOURCE}/scenes/ontology/kpmp.ttl RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--robot: tank is not disc or car")
+  message(FATAL_ERROR "an unknown robot must fail with exit 2 and name it: ${rc} ${err}")
+endif()
 message(STATUS "kpmp generate is deterministic and its scenes load")
