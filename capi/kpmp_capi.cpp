@@ -467,6 +467,12 @@ kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *o
             m.object_travel_m = s.figures.objectTravel;
             m.peak_object_speed_m_s = s.figures.peakObjectSpeed;
             m.contact_time_s = s.figures.contactTime;
+            m.energy_before_j = s.before.energy;
+            m.mean_power_before_w = s.before.meanPower;
+            m.peak_step_power_before_w = s.before.peakStepPower;
+            m.object_travel_before_m = s.before.objectTravel;
+            m.peak_object_speed_before_m_s = s.before.peakObjectSpeed;
+            m.contact_time_before_s = s.before.contactTime;
         });
     });
 }

@@ -338,6 +338,22 @@ static void test_shortcutting_shortens_and_replays(void **state)
         /* The same search; the shortcut path is never longer, and says what it started from. */
         assert_int_equal(c.path_steps_before, r.path_steps);
         assert_memory_equal(&c.power_before, &r.power, sizeof r.power);
+        /* Every figure of the path as planned is the unshortened path's, bit for bit
+         * (and with shortcutting off, the final path is the planned one). */
+        const double planned[][3] = {
+            {c.energy_before_j, r.energy_j, r.energy_before_j},
+            {c.mean_power_before_w, r.mean_power_w, r.mean_power_before_w},
+            {c.peak_step_power_before_w, r.peak_step_power_w, r.peak_step_power_before_w},
+            {c.object_travel_before_m, r.object_travel_m, r.object_travel_before_m},
+            {c.peak_object_speed_before_m_s, r.peak_object_speed_m_s, r.peak_object_speed_before_m_s},
+            {c.contact_time_before_s, r.contact_time_s, r.contact_time_before_s},
+        };
+        for (size_t f = 0; f < sizeof planned / sizeof planned[0]; ++f)
+        {
+            assert_memory_equal(&planned[f][0], &planned[f][1], sizeof(double));
+            assert_memory_equal(&planned[f][2], &planned[f][1], sizeof(double));
+        }
+        assert_true(r.energy_j > 0.0 && r.peak_object_speed_m_s > 0.0); /* the figures are not left at zero */
         assert_true(c.path_duration_s <= r.path_duration_s);
         /* The edit rule: shorter and no more power (P summed over the final path's steps). */
         assert_true(c.power <= r.power * (1.0 + 1e-12));

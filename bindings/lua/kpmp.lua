@@ -78,6 +78,8 @@ typedef struct kpmp_metrics {
     size_t shortcut_edits;
     double mean_power_w; double peak_step_power_w; double object_travel_m; double peak_object_speed_m_s;
     double contact_time_s;
+    double energy_before_j; double mean_power_before_w; double peak_step_power_before_w;
+    double object_travel_before_m; double peak_object_speed_before_m_s; double contact_time_before_s;
 } kpmp_metrics;
 kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
 const char *kpmp_solution_planner(const kpmp_solution *solution);
@@ -264,8 +266,13 @@ function M.plan(scene, options)
                   mean_power = m.mean_power_w, peak_step_power = m.peak_step_power_w,
                   object_travel = m.object_travel_m, peak_object_speed = m.peak_object_speed_m_s,
                   contact_time = m.contact_time_s,
+                  -- the path as the planner found it: the same figures, before shortcutting
                   before_shortcut = {power = m.power_before, path_duration = m.path_duration_before_s,
-                                     path_steps = tonumber(m.path_steps_before)},
+                                     path_steps = tonumber(m.path_steps_before), energy = m.energy_before_j,
+                                     mean_power = m.mean_power_before_w, peak_step_power = m.peak_step_power_before_w,
+                                     object_travel = m.object_travel_before_m,
+                                     peak_object_speed = m.peak_object_speed_before_m_s,
+                                     contact_time = m.contact_time_before_s},
                   path_steps = tonumber(m.path_steps), replay_ok = m.replay_ok ~= 0,
                   replay_max_error = m.replay_max_error, tree_states = tonumber(m.tree_states),
                   planner = ffi.string(C.kpmp_solution_planner(sol)), robot = {}, objects = {}, steps = {}}

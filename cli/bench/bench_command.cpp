@@ -61,7 +61,9 @@ namespace cli
                 const std::string stem = dir + fileStem(s.sceneNames[sc]);
                 bench::writeOmplLog(stem + ".log", sc, s, results, total);
                 bench::writeBarChart(stem + "-power.svg", "Average power of solved runs", "power (W)", s, results, sc,
-                                     bench::meanPowerOfSolved);
+                                     [](const std::vector<const bench::RunResult *> &runs) {
+                                         return bench::meanPowerOfSolved(runs);
+                                     });
                 bench::writeBarChart(stem + "-time.svg", "Median planning time", "time (s)", s, results, sc,
                                      bench::medianTime);
                 bench::writeBarChart(stem + "-success.svg", "Success rate (solved and replayed)", "runs (%)", s,

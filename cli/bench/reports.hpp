@@ -24,7 +24,9 @@ namespace cli::bench
     void writePowerAlongPathChart(const std::string &path, const Settings &s, const std::vector<RunResult> &results,
                                   std::size_t scene);
 
-    double meanPowerOfSolved(const std::vector<const RunResult *> &runs);
+    /// P averaged over the solved runs, as the paper does (`power_before`: the planned paths').
+    double meanPowerOfSolved(const std::vector<const RunResult *> &runs,
+                             double kpmp_metrics::*power = &kpmp_metrics::power);
     double medianTime(const std::vector<const RunResult *> &runs);
     double successRate(const std::vector<const RunResult *> &runs);
 

@@ -32,6 +32,12 @@ namespace cli::bench
             {"path_steps_before", "path steps before INTEGER", &kpmp_metrics::path_steps_before},
             {"shortcut_time_s", "shortcut time REAL", &kpmp_metrics::shortcut_time_s},
             {"shortcut_edits", "shortcut edits INTEGER", &kpmp_metrics::shortcut_edits},
+            {"energy_before_j", "energy before REAL", &kpmp_metrics::energy_before_j},
+            {"mean_power_before_w", "mean power before REAL", &kpmp_metrics::mean_power_before_w},
+            {"peak_step_power_before_w", "peak step power before REAL", &kpmp_metrics::peak_step_power_before_w},
+            {"object_travel_before_m", "object travel before REAL", &kpmp_metrics::object_travel_before_m},
+            {"peak_object_speed_before_m_s", "peak object speed before REAL", &kpmp_metrics::peak_object_speed_before_m_s},
+            {"contact_time_before_s", "contact time before REAL", &kpmp_metrics::contact_time_before_s},
         };
         return fields;
     }

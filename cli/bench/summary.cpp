@@ -98,13 +98,13 @@ namespace cli::bench
         return out;
     }
 
-    double meanPowerOfSolved(const std::vector<const RunResult *> &runs)
+    double meanPowerOfSolved(const std::vector<const RunResult *> &runs, double kpmp_metrics::*power)
     {
         double sum = 0.0;
         int n = 0;
         for (const RunResult *r : runs)
             if (r->m.exact)
-                sum += r->m.power, ++n;
+                sum += r->m.*power, ++n;
         return n ? sum / n : kNaN;
     }
 
@@ -120,6 +120,72 @@ namespace cli::bench
             ok += r->m.exact && r->m.replay_ok;
         return runs.empty() ? kNaN : 100.0 * ok / runs.size();
     }
+
+    namespace
+    {
+        /// The figures a claims table compares: the final path's or the planned one's.
+        struct PathFields
+        {
+            const char *title;  ///< the table's heading after "kappa against <baseline>"
+            double kpmp_metrics::*power, kpmp_metrics::*meanPower, kpmp_metrics::*peakObjectSpeed,
+                kpmp_metrics::*objectTravel;
+            bool search;  ///< also the search's claims (planning time, success), which the path does not change
+        };
+        const PathFields kFinalPath{"", &kpmp_metrics::power, &kpmp_metrics::mean_power_w,
+                                    &kpmp_metrics::peak_object_speed_m_s, &kpmp_metrics::object_travel_m, true};
+        const PathFields kPlannedPath{", as planned (before shortcutting)", &kpmp_metrics::power_before,
+                                      &kpmp_metrics::mean_power_before_w, &kpmp_metrics::peak_object_speed_before_m_s,
+                                      &kpmp_metrics::object_travel_before_m, false};
+
+        std::string claimsTable(const Settings &s, const std::vector<RunResult> &results, const char *baseline,
+                                const PathFields &f)
+        {
+            std::string out = std::string("\n## kappa against ") + baseline + f.title + "\n\n";
+            if (f.search)
+                out += "Ratios kappa / baseline. Claims: less power (P and mean power), planning time no longer, "
+                       "success no lower, objects pushed smoothly (peak object speed at most half). \"95 %\": a "
+                       "bootstrap interval of the ratio of medians over the seeds (docs/metrics.md); an interval "
+                       "that contains 1 does not tell the two apart.\n\n";
+            else
+                out += "The same path claims on the paths as the planners returned them: the paper's planners do "
+                       "not shortcut, and shortcutting edits both sides' paths.\n\n";
+            std::vector<std::string> head = {"scene", "planner", "P k/b", "mean power k/b", "mean power 95 %"};
+            if (f.search)
+                head.insert(head.end(), {"time k/b", "time 95 %", "solved % k - b"});
+            head.insert(head.end(), {"peak object speed k/b", "object travel k/b", "less power"});
+            if (f.search)
+                head.insert(head.end(), {"time <=", "success >="});
+            head.push_back("speed <= 1/2");
+            out += row(head) + rule(head.size());
+            for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
+                for (const std::string &planner : s.planners)
+                {
+                    const auto k = select(results, sc, planner, "kappa");
+                    const auto b = select(results, sc, planner, baseline);
+                    const double pk = meanPowerOfSolved(k, f.power), pb = meanPowerOfSolved(b, f.power);
+                    const double mk = medianOfSolved(k, f.meanPower), mb = medianOfSolved(b, f.meanPower);
+                    const double tk = medianTime(k), tb = medianTime(b);
+                    const double vk = medianOfSolved(k, f.peakObjectSpeed), vb = medianOfSolved(b, f.peakObjectSpeed);
+                    const double dk = medianOfSolved(k, f.objectTravel), db = medianOfSolved(b, f.objectTravel);
+                    const double sk = successRate(k), sb = successRate(b);
+                    const bool lessPower = pk < pb && mk < mb;
+                    std::vector<std::string> cells = {
+                        s.sceneNames[sc], planner, cell(pk / pb, "%.2f"), cell(mk / mb, "%.2f"),
+                        intervalCell(ofSolved(k, f.meanPower), ofSolved(b, f.meanPower))};
+                    if (f.search)
+                        cells.insert(cells.end(), {cell(tk / tb, "%.2f"), intervalCell(planningTimes(k), planningTimes(b)),
+                                                   cell(sk - sb, "%+.0f")});
+                    cells.insert(cells.end(), {cell(vk / vb, "%.2f"), cell(dk / db, "%.2f"),
+                                               std::isnan(pk + pb + mk + mb) ? "-" : lessPower ? "yes" : "no"});
+                    if (f.search)
+                        cells.insert(cells.end(), {verdict(tk, tb, std::less_equal<double>()),
+                                                   verdict(sk, sb, std::greater_equal<double>())});
+                    cells.push_back(verdict(vk, vb, [](double a, double c) { return a <= 0.5 * c; }));
+                    out += row(cells);
+                }
+            return out;
+        }
+    }  // namespace
 
     std::string summaryTable(const Settings &s, const std::vector<RunResult> &results)
     {
@@ -144,48 +210,16 @@ namespace cli::bench
                                 cell(medianOfSolved(runs, &kpmp_metrics::contact_time_s), "%.1f")});
                 }
 
-        // The paper's claims, kappa against each baseline the campaign ran.
+        // The paper's claims, kappa against each baseline the campaign ran:
+        // on the final paths, then on the paths as the planners found them
+        // (the paper has no shortcutting, and shortcutting changes both sides).
         if (has(s, "kappa"))
             for (const char *baseline : {"plain", "plain-narrow"})
-            {
-                if (!has(s, baseline))
-                    continue;
-                out += std::string("\n## kappa against ") + baseline +
-                       "\n\nRatios kappa / baseline. Claims: less power (P and mean power), planning time no longer, "
-                       "success no lower, objects pushed smoothly (peak object speed at most half). \"95 %\": a "
-                       "bootstrap interval of the ratio of medians over the seeds (docs/metrics.md); an interval "
-                       "that contains 1 does not tell the two apart.\n\n";
-                out += row({"scene", "planner", "P k/b", "mean power k/b", "mean power 95 %", "time k/b", "time 95 %",
-                            "solved % k - b", "peak object speed k/b", "object travel k/b", "less power", "time <=",
-                            "success >=", "speed <= 1/2"});
-                out += rule(14);
-                for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
-                    for (const std::string &planner : s.planners)
-                    {
-                        const auto k = select(results, sc, planner, "kappa");
-                        const auto b = select(results, sc, planner, baseline);
-                        const double pk = meanPowerOfSolved(k), pb = meanPowerOfSolved(b);
-                        const double mk = medianOfSolved(k, &kpmp_metrics::mean_power_w),
-                                     mb = medianOfSolved(b, &kpmp_metrics::mean_power_w);
-                        const double tk = medianTime(k), tb = medianTime(b);
-                        const double vk = medianOfSolved(k, &kpmp_metrics::peak_object_speed_m_s),
-                                     vb = medianOfSolved(b, &kpmp_metrics::peak_object_speed_m_s);
-                        const double dk = medianOfSolved(k, &kpmp_metrics::object_travel_m),
-                                     db = medianOfSolved(b, &kpmp_metrics::object_travel_m);
-                        const double sk = successRate(k), sb = successRate(b);
-                        const bool lessPower = pk < pb && mk < mb;
-                        out += row({s.sceneNames[sc], planner, cell(pk / pb, "%.2f"), cell(mk / mb, "%.2f"),
-                                    intervalCell(ofSolved(k, &kpmp_metrics::mean_power_w),
-                                                 ofSolved(b, &kpmp_metrics::mean_power_w)),
-                                    cell(tk / tb, "%.2f"), intervalCell(planningTimes(k), planningTimes(b)),
-                                    cell(sk - sb, "%+.0f"), cell(vk / vb, "%.2f"),
-                                    cell(dk / db, "%.2f"),
-                                    std::isnan(pk + pb + mk + mb) ? "-" : lessPower ? "yes" : "no",
-                                    verdict(tk, tb, std::less_equal<double>()),
-                                    verdict(sk, sb, std::greater_equal<double>()),
-                                    verdict(vk, vb, [](double a, double c) { return a <= 0.5 * c; })});
-                    }
-            }
+                if (has(s, baseline))
+                {
+                    out += claimsTable(s, results, baseline, kFinalPath);
+                    out += claimsTable(s, results, baseline, kPlannedPath);
+                }
 
         // Shortcutting: the path as the planner found it against the final one.
         out += "\n## Shortcutting\n\nMedians over the solved runs.\n\n";

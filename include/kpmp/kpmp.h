@@ -283,6 +283,14 @@ typedef struct kpmp_metrics {
     double object_travel_m;    /**< distance the objects' centres travel along the path, summed over the objects, m */
     double peak_object_speed_m_s; /**< largest linear speed of any object after any Box2D step of the path, m/s */
     double contact_time_s;     /**< time the robot touches an object along the path, s */
+    /* since 0.3: the same figures of the path as the planner found it, before shortcutting
+       (equal to the ones above when shortcutting is off or keeps no edit) */
+    double energy_before_j;
+    double mean_power_before_w;
+    double peak_step_power_before_w;
+    double object_travel_before_m;
+    double peak_object_speed_before_m_s;
+    double contact_time_before_s;
 } kpmp_metrics;
 
 KPMP_API kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);

@@ -44,6 +44,11 @@ check("the narrow baseline and the path figures", function()
   assert(none == nil and err:find("plain-narrow", 1, true), err)
   local cheap = assert(kpmp.plan(scene, {planner = "kpiece", mode = "plain", seed = 1, shortcut_cost = "power"}))
   assert(cheap.power <= cheap.before_shortcut.power and cheap.replay_ok)
+  local uncut = assert(kpmp.plan(scene, {planner = "kpiece", mode = "plain", seed = 1, shortcut_budget = -1}))
+  for _, name in ipairs({"energy", "mean_power", "peak_step_power", "object_travel", "peak_object_speed", "contact_time"}) do
+    assert(uncut.before_shortcut[name] == uncut[name], name)
+  end
+  assert(uncut.peak_object_speed > 0)
   local bad, why = kpmp.plan(scene, {shortcut_cost = "speed"})
   assert(bad == nil and why:find("duration, power or balanced", 1, true), why)
   local even = assert(kpmp.plan(scene, {planner = "kpiece", mode = "plain", seed = 1, shortcut_cost = "balanced"}))

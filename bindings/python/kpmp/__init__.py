@@ -215,8 +215,13 @@ class Solution:
         lib.kpmp_solution_metrics(handle, ctypes.byref(m))
         self.solved = bool(m.solved)  # the goal is reached
         self.approximate = bool(m.approximate)  # a path that ends short of the goal
+        # The path as the planner found it: the same figures as below, before shortcutting.
         self.before_shortcut = {"power": m.power_before, "path_duration": m.path_duration_before_s,
-                                "path_steps": m.path_steps_before}
+                                "path_steps": m.path_steps_before, "energy": m.energy_before_j,
+                                "mean_power": m.mean_power_before_w, "peak_step_power": m.peak_step_power_before_w,
+                                "object_travel": m.object_travel_before_m,
+                                "peak_object_speed": m.peak_object_speed_before_m_s,
+                                "contact_time": m.contact_time_before_s}
         self.shortcut_time = m.shortcut_time_s
         self.shortcut_edits = m.shortcut_edits
         self.exact = bool(m.exact)

@@ -46,7 +46,10 @@ class Metrics(ctypes.Structure):
                 ("path_steps_before", ctypes.c_size_t), ("shortcut_time_s", ctypes.c_double),
                 ("shortcut_edits", ctypes.c_size_t), ("mean_power_w", ctypes.c_double),
                 ("peak_step_power_w", ctypes.c_double), ("object_travel_m", ctypes.c_double),
-                ("peak_object_speed_m_s", ctypes.c_double), ("contact_time_s", ctypes.c_double)]
+                ("peak_object_speed_m_s", ctypes.c_double), ("contact_time_s", ctypes.c_double),
+                ("energy_before_j", ctypes.c_double), ("mean_power_before_w", ctypes.c_double),
+                ("peak_step_power_before_w", ctypes.c_double), ("object_travel_before_m", ctypes.c_double),
+                ("peak_object_speed_before_m_s", ctypes.c_double), ("contact_time_before_s", ctypes.c_double)]
 
 
 class StepInfo(ctypes.Structure):

@@ -86,6 +86,16 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(p.to_dict()["shortcut"]["cost"], "power")
         self.assertLessEqual(p.power, p.before_shortcut["power"])
         self.assertLessEqual(p.path_duration, p.before_shortcut["path_duration"] + 1e-9)
+        # The planned path's figures are the JSON's shortcut.before, and the final ones when nothing is cut.
+        planned = p.to_dict()["shortcut"]["before"]
+        for name, key in (("energy", "energy_j"), ("mean_power", "mean_power_w"),
+                          ("peak_step_power", "peak_step_power_w"), ("object_travel", "object_travel_m"),
+                          ("peak_object_speed", "peak_object_speed_m_s"), ("contact_time", "contact_time_s")):
+            self.assertEqual(p.before_shortcut[name], planned[key], name)
+        uncut = kpmp.Planner(self.scene, planner="kpiece", mode="plain", seed=1, shortcut_budget=-1).solve()
+        self.assertEqual(uncut.before_shortcut["peak_object_speed"], uncut.peak_object_speed)
+        self.assertEqual(uncut.before_shortcut["mean_power"], uncut.mean_power)
+        self.assertGreater(uncut.peak_object_speed, 0.0)
         even = kpmp.Planner(self.scene, planner="kpiece", mode="plain", seed=1, shortcut_cost="balanced").solve()
         self.assertEqual(even.to_dict()["shortcut"]["cost"], "balanced")
         before = even.before_shortcut
