@@ -18,13 +18,16 @@ list(LENGTH rows n)
 if(NOT n EQUAL 7)  # header + 2 planners x 3 modes
   message(FATAL_ERROR "runs.csv has ${n} lines")
 endif()
-foreach(section "## kappa against plain\n" "## kappa against plain-narrow\n" "## Shortcutting\n")
+foreach(section "## kappa against plain\n" "## kappa against plain-narrow\n"
+                "## kappa against plain, as planned \\(before shortcutting\\)\n"
+                "## kappa against plain-narrow, as planned \\(before shortcutting\\)\n" "## Shortcutting\n")
   if(NOT out MATCHES "${section}")
     message(FATAL_ERROR "no \"${section}\" section in the summary:\n${out}")
   endif()
 endforeach()
 list(GET rows 0 header)
-foreach(column mean_power_w peak_step_power_w object_travel_m peak_object_speed_m_s contact_time_s)
+foreach(column mean_power_w peak_step_power_w object_travel_m peak_object_speed_m_s contact_time_s
+               mean_power_before_w peak_object_speed_before_m_s object_travel_before_m)
   if(NOT header MATCHES "${column}")
     message(FATAL_ERROR "runs.csv has no column ${column}: ${header}")
   endif()
