@@ -45,6 +45,12 @@ add_executable(test_bench_stats test_bench_stats.cpp ${PROJECT_SOURCE_DIR}/cli/b
 target_include_directories(test_bench_stats PRIVATE ${PROJECT_SOURCE_DIR}/cli/bench ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_bench_stats PRIVATE PkgConfig::CMOCKA)
 add_test(NAME test_bench_stats COMMAND test_bench_stats)
+# Its claims tables, on hand-made runs.
+add_executable(test_bench_summary test_bench_summary.cpp ${PROJECT_SOURCE_DIR}/cli/bench/summary.cpp
+                                  ${PROJECT_SOURCE_DIR}/cli/bench/stats.cpp)
+target_include_directories(test_bench_summary PRIVATE ${PROJECT_SOURCE_DIR}/cli/bench ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_bench_summary PRIVATE kpmp PkgConfig::CMOCKA)
+add_test(NAME test_bench_summary COMMAND test_bench_summary)
 
 # The shared library exports the C ABI and nothing else.
 add_test(NAME exported_symbols

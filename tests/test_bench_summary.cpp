@@ -1,0 +1,73 @@
+// The bench summary's claims tables (cli/bench/summary.cpp): the final paths'
+// figures in "kappa against <baseline>", the planned paths' `_before`
+// figures in its "as planned" twin, each ratio and verdict from the runs.
+#include <string>
+#include <vector>
+
+#include "reports.hpp"
+
+#include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
+
+using namespace cli::bench;
+
+namespace
+{
+    struct Path
+    {
+        double power, meanPower, peakObjectSpeed, objectTravel;
+    };
+
+    RunResult run(const char *mode, std::uint32_t seed, double time, const Path &final, const Path &planned)
+    {
+        RunResult r;
+        r.ok = true;
+        r.spec = {0, "kpiece", mode, seed};
+        r.m.struct_size = sizeof r.m;
+        r.m.solved = r.m.exact = r.m.replay_ok = 1;
+        r.m.planning_time_s = time;
+        r.m.power = final.power;
+        r.m.mean_power_w = final.meanPower;
+        r.m.peak_object_speed_m_s = final.peakObjectSpeed;
+        r.m.object_travel_m = final.objectTravel;
+        r.m.power_before = planned.power;
+        r.m.mean_power_before_w = planned.meanPower;
+        r.m.peak_object_speed_before_m_s = planned.peakObjectSpeed;
+        r.m.object_travel_before_m = planned.objectTravel;
+        return r;
+    }
+
+    void test_claims_on_final_and_planned_paths(void **)
+    {
+        Settings s;
+        s.sceneNames = {"s"};
+        s.planners = {"kpiece"};
+        s.modes = {"kappa", "plain"};
+        std::vector<RunResult> results;
+        for (std::uint32_t seed = 1; seed <= 3; ++seed)
+        {
+            // Final: kappa has half the P, a quarter of the mean power, and pushes 0.5 against 0.6 m/s.
+            // Planned: kappa has 1.5 times the P, half the mean power, and pushes 0.4 against 1.0 m/s.
+            results.push_back(run("kappa", seed, 0.1, {100.0, 1.0, 0.5, 1.0}, {300.0, 2.0, 0.4, 1.0}));
+            results.push_back(run("plain", seed, 0.2, {200.0, 4.0, 0.6, 1.0}, {200.0, 4.0, 1.0, 2.0}));
+        }
+        const std::string summary = summaryTable(s, results);
+        const std::string finalRow =
+            "| s | kpiece | 0.50 | 0.25 | 0.25–0.25 | 0.50 | 0.50–0.50 | +0 | 0.83 | 1.00 | yes | yes | yes | no |\n";
+        const std::string plannedRow = "| s | kpiece | 1.50 | 0.50 | 0.50–0.50 | 0.40 | 0.50 | no | yes |\n";
+        const std::size_t finalTable = summary.find("## kappa against plain\n");
+        const std::size_t plannedTable = summary.find("## kappa against plain, as planned (before shortcutting)\n");
+        assert_true(finalTable != std::string::npos && plannedTable != std::string::npos);
+        assert_true(summary.find(finalRow, finalTable) < plannedTable);
+        assert_true(summary.find(plannedRow, plannedTable) != std::string::npos);
+        // No plain-narrow runs: no table against it.
+        assert_true(summary.find("plain-narrow") == std::string::npos);
+    }
+}  // namespace
+
+int main()
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_claims_on_final_and_planned_paths),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
