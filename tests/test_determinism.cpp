@@ -125,14 +125,12 @@ namespace
         return static_cast<double>(static_cast<float>(v));
     }
 
-    /// Culling is conservative: along a random walk of pushes through a box-strewn
+    /// Culling is exact: along a random walk of pushes through a box-strewn
     /// corridor, every body a step leaves out ends that step, in the full world,
-    /// exactly where it was and at rest: it could not have been touched. In plain
-    /// mode every step with culling also ends where the same step without it does
-    /// (Box2D computes in float: to its rounding). Kappa's chain pushes move rows
-    /// of touching boxes, where Box2D's contact order (which bodies exist decides
-    /// it) makes float rounding grow to millimetres: for kappa the first check is
-    /// the one that says the bound holds.
+    /// exactly where it was and at rest: it could not have been touched; and
+    /// every step with culling ends where the same step without it does, bit for
+    /// bit, in both modes (the bodies left out stand in the world as sensors, so
+    /// Box2D pairs and solves the simulated ones in the full world's order).
     void cullingMatchesTheFullWorld(kpmp_mode mode)
     {
         const std::string dir = KPMP_SOURCE_DIR "/scenes/clutter";
@@ -179,8 +177,7 @@ namespace
         }
         assert_true(leftOut > 1000);  // the test means something: bodies were left out
         assert_int_equal(touchedLeftOut, 0);
-        if (mode == KPMP_MODE_PLAIN)
-            assert_true(worst < 1e-5);
+        assert_true(worst == 0.0);  // bit for bit: the placeholders keep Box2D's contact order
     }
 
     /// The reach bound at its edge: a robot driving at a box's corner (where the

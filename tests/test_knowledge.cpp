@@ -298,7 +298,7 @@ namespace
         si->getStatePropagator()->propagate(from, c, si->getPropagationStepSize(), to);
         WorldState end;
         f.problem->space().read(to, end);
-        assert_true(f.problem->touchedFixedOnTheWay(to, end));
+        assert_true(f.problem->forbiddenOnTheWay(to, end));
         assert_false(si->isValid(to));
         // The same memory, then holding a step that touches nothing, is judged by its state alone.
         f.robotAt(1.0, 1.0);
@@ -306,7 +306,7 @@ namespace
         f.problem->space().write(f.w, from);
         si->getStatePropagator()->propagate(from, c, si->getPropagationStepSize(), to);
         f.problem->space().read(to, end);
-        assert_false(f.problem->touchedFixedOnTheWay(to, end));
+        assert_false(f.problem->forbiddenOnTheWay(to, end));
         assert_true(si->isValid(to));
         si->freeState(from);
         si->freeState(to);

@@ -44,7 +44,7 @@ namespace
             p.robot().aim(w, heading(w), u.data());
             WorldState next;
             const StepOutcome out = step(p, w, u.data(), p.scene().physics.stepsPerPropagation, next, {true});
-            assert_false(out.touchedFixed);
+            assert_false(out.forbiddenOnTheWay);
             const std::string why = checker.whyInvalid(next);
             if (!why.empty())
                 fail_msg("the fixture path is invalid at step %d: %s", k, why.c_str());

@@ -228,9 +228,9 @@ namespace kpmp::shortcutting
         ++steps;
         cost.time += ls_.scene.physics.propagationStep() * out.decision.hold;
         cost.power += out.power;
-        if (!out.touchedFixed && valid(next))
+        if (!out.forbiddenOnTheWay && valid(next))
             return true;
-        toolBlocked_ = toolIsTheOnlyCollider_ && (out.touchedFixed || !checker_.forbiddenTouch(next).empty());
+        toolBlocked_ = toolIsTheOnlyCollider_ && (out.forbiddenOnTheWay || !checker_.forbiddenTouch(next).empty());
         return false;
     }
 

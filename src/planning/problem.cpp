@@ -55,7 +55,10 @@ namespace kpmp
         si_->setPropagationStepSize(scene.physics.propagationStep());
         si_->setMinMaxControlDuration(static_cast<unsigned>(minControlSteps), static_cast<unsigned>(maxControlSteps));
         si_->setStatePropagator(std::make_shared<KnowledgePropagator>(si_, *this));
-        si_->setStateValidityChecker(std::make_shared<PhysicsValidityChecker>(si_, *this));
+        auto checker = std::make_shared<PhysicsValidityChecker>(si_, *this);
+        si_->setStateValidityChecker(checker);
+        if (mode_ == KPMP_MODE_KAPPA)
+            stepRule_ = std::make_unique<TouchRulesOnTheWay>(checker);
         if (mode_ == KPMP_MODE_KAPPA)  // the baselines keep OMPL's default (one random control)
             si_->setDirectedControlSamplerAllocator([this](const oc::SpaceInformation *si) {
                 return std::make_shared<TargetAimedControlSampler>(si, *this);
@@ -126,9 +129,9 @@ namespace kpmp
         }
     }  // namespace
 
-    void Problem::noteStepEnd(const ob::State *result, const WorldState &end, bool touchedFixed) const
+    void Problem::noteStepEnd(const ob::State *result, const WorldState &end, bool forbidden) const
     {
-        if (touchedFixed)
+        if (forbidden)
         {
             lastTouch.problem = this;
             lastTouch.state = result;
@@ -138,7 +141,7 @@ namespace kpmp
             lastTouch.state = nullptr;  // that state now holds a step that touched nothing
     }
 
-    bool Problem::touchedFixedOnTheWay(const ob::State *state, const WorldState &w) const
+    bool Problem::forbiddenOnTheWay(const ob::State *state, const WorldState &w) const
     {
         // The contents are compared too: OMPL may have copied another state into this memory since.
         return lastTouch.problem == this && lastTouch.state == state && sameBodies(lastTouch.end, w);

@@ -13,6 +13,7 @@
 #include "world/scene_geometry.hpp"
 #include "planning/push_state_space.hpp"
 #include "planning/seeded_samplers.hpp"
+#include "world/physics_world.hpp"
 
 namespace kpmp
 {
@@ -103,11 +104,27 @@ namespace kpmp
             return byLocation_[static_cast<std::size_t>(where)].load(std::memory_order_relaxed);
         }
         /// The propagator notes where a step ended and whether a robot body
-        /// touched a fixed object on the way, so that the validity checker,
-        /// which OMPL hands only the end state, does not miss that touch.
-        void noteStepEnd(const ompl::base::State *result, const WorldState &end, bool touchedFixed) const;
-        /// Did the step that wrote `state` (still holding `w`) touch a fixed object part-way?
-        bool touchedFixedOnTheWay(const ompl::base::State *state, const WorldState &w) const;
+        /// touched a fixed object or broke a touch rule on the way, so that the
+        /// validity checker, which OMPL hands only the end state, does not miss it.
+        void noteStepEnd(const ompl::base::State *result, const WorldState &end, bool forbidden) const;
+        /// Did the step that wrote `state` (still holding `w`) break a rule part-way?
+        bool forbiddenOnTheWay(const ompl::base::State *state, const WorldState &w) const;
+
+        /// The rules a propagation keeps after every Box2D step besides the
+        /// fixed-object one (kappa's touch rules), or null (the baselines).
+        const StepRule *stepRule() const
+        {
+            return stepRule_.get();
+        }
+        /// A step the reach bound culled too much of, simulated again in full.
+        void countCullingMiss() const
+        {
+            cullingMisses_.fetch_add(1, std::memory_order_relaxed);
+        }
+        std::size_t cullingMisses() const
+        {
+            return cullingMisses_.load(std::memory_order_relaxed);
+        }
 
     private:
         const Scene &scene_;
@@ -118,7 +135,9 @@ namespace kpmp
         std::shared_ptr<SeedSequence> seeds_;
         std::shared_ptr<PushStateSpace> space_;
         ompl::control::SpaceInformationPtr si_;
+        std::unique_ptr<StepRule> stepRule_;
         mutable std::atomic<std::size_t> propagations_{0};
+        mutable std::atomic<std::size_t> cullingMisses_{0};
         mutable std::array<std::atomic<std::size_t>, 4> byLocation_{};
     };
 }  // namespace kpmp

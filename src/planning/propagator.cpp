@@ -18,6 +18,6 @@ namespace kpmp
         const int steps = static_cast<int>(std::lround(duration / problem_.scene().physics.timeStep));
         const StepOutcome out = step(problem_, from, u, steps, to);
         space.write(to, result);
-        problem_.noteStepEnd(result, to, out.touchedFixed);
+        problem_.noteStepEnd(result, to, out.forbiddenOnTheWay);
     }
 }  // namespace kpmp

@@ -10,12 +10,29 @@ namespace kpmp
         StepOutcome out;
         out.decision = problem.decide(from, u);
         const int steps = boxSteps * out.decision.hold;
-        thread_local SimulatedBodies simulated;
-        bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep,
-                      out.decision.actuation, simulated);
-        PhysicsWorld world(problem.scene(), problem.geometry(), from, &simulated);
-        out.touchedFixed = !world.run(out.decision.actuation, steps, extras.watch ? &out.watch : nullptr);
-        world.read(to);
+        const StepRule *rule = problem.stepRule();
+        RunWatch *watch = extras.watch ? &out.watch : nullptr;
+        RunEnd end;
+        {
+            thread_local SimulatedBodies simulated;
+            bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep,
+                          out.decision.actuation, simulated);
+            PhysicsWorld world(problem.scene(), problem.geometry(), from, &simulated);
+            end = world.run(out.decision.actuation, steps, watch, rule);
+            if (end != RunEnd::ReachedCulled)
+                world.read(to);
+        }
+        if (end == RunEnd::ReachedCulled)
+        {
+            // The reach bound left out a body that the step then met: simulate
+            // it again with every body, so a step is always the full world's.
+            problem.countCullingMiss();
+            out.watch = {};
+            PhysicsWorld world(problem.scene(), problem.geometry(), from);
+            end = world.run(out.decision.actuation, steps, watch, rule);
+            world.read(to);
+        }
+        out.forbiddenOnTheWay = end == RunEnd::Forbidden;
         if (extras.settle)
             problem.space().settle(to);
         if (extras.power)

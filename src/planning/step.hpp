@@ -12,7 +12,9 @@ namespace kpmp
     struct StepOutcome
     {
         StepDecision decision;      ///< the reasoning's verdict at `from` and the actuation it allowed
-        bool touchedFixed = false;  ///< a robot body touched a fixed object part-way: the run stopped there
+        /// A robot body touched a fixed object, or broke a touch rule, after a Box2D step
+        /// part-way: the run stopped there and its state is invalid.
+        bool forbiddenOnTheWay = false;
         double power = 0.0;         ///< the step's power, W (when asked for)
         RunWatch watch;             ///< object speeds and robot contacts seen during the step (when asked for)
     };

@@ -10,7 +10,7 @@ namespace kpmp
             return false;
         thread_local WorldState scratch;
         problem_.space().read(state, scratch);
-        if (problem_.touchedFixedOnTheWay(state, scratch))
+        if (problem_.forbiddenOnTheWay(state, scratch))
             return false;
         return whyInvalid(scratch).empty();
     }
@@ -21,35 +21,54 @@ namespace kpmp
         const char *limit = problem_.geometry().robot().violatesLimits(s);
         if (*limit)
             return limit;
-        std::string touch = robotBodyTouch(s);
-        if (!touch.empty())
-            return touch;
-        const bool kappa = problem_.mode() == KPMP_MODE_KAPPA;
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
             const Pose &p = s.object(i).pose;
             if (!scene.workspace.contains({p.x, p.y}))
                 return "object '" + scene.movable[i].name + "' left the workspace";
-            if (!kappa)
-                continue;
-            const ObjectKnowledge &o = problem_.reasoner().knowledge().objects[i];
-            if (o.objectClass == KPMP_OBJECT_CONSTRAINED)
-            {
-                // A co-mObject moves along its axis: off it by more than the knowledge's tolerances is invalid.
-                const ReasoningSettings &rs = problem_.reasoner().knowledge().settings;
-                const Pose &p0 = scene.movable[i].pose;
-                const double axis = p0.theta + (o.axis == MotionAxis::Y ? 0.5 * M_PI : 0.0);
-                const double drift = std::fabs(-std::sin(axis) * (p.x - p0.x) + std::cos(axis) * (p.y - p0.y));
-                if (drift > rs.driftTolerance)
-                    return "constrained object '" + scene.movable[i].name + "' drifted off its axis";
-                if (std::fabs(std::remainder(p.theta - p0.theta, 2.0 * M_PI)) > rs.rotationTolerance)
-                    return "constrained object '" + scene.movable[i].name + "' turned";
-            }
-            touch = objectTouch(s, i);
+        }
+        return brokenTouchRule(s);
+    }
+
+    std::string PhysicsValidityChecker::brokenTouchRule(const WorldState &s) const
+    {
+        std::string touch = robotBodyTouch(s);
+        if (!touch.empty() || problem_.mode() != KPMP_MODE_KAPPA)
+            return touch;
+        for (std::size_t i = 0; i < problem_.scene().movable.size(); ++i)
+        {
+            touch = constrainedDrift(s, i);
+            if (touch.empty())
+                touch = objectTouch(s, i);
             if (!touch.empty())
                 return touch;
         }
         return "";
+    }
+
+    std::string PhysicsValidityChecker::constrainedDrift(const WorldState &s, std::size_t i) const
+    {
+        const ObjectKnowledge &o = problem_.reasoner().knowledge().objects[i];
+        if (o.objectClass != KPMP_OBJECT_CONSTRAINED)
+            return "";
+        // A co-mObject moves along its axis: off it by more than the knowledge's tolerances is invalid.
+        const Scene &scene = problem_.scene();
+        const ReasoningSettings &rs = problem_.reasoner().knowledge().settings;
+        const Pose &p = s.object(i).pose, &p0 = scene.movable[i].pose;
+        const double axis = p0.theta + (o.axis == MotionAxis::Y ? 0.5 * M_PI : 0.0);
+        const double drift = std::fabs(-std::sin(axis) * (p.x - p0.x) + std::cos(axis) * (p.y - p0.y));
+        if (drift > rs.driftTolerance)
+            return "constrained object '" + scene.movable[i].name + "' drifted off its axis";
+        if (std::fabs(std::remainder(p.theta - p0.theta, 2.0 * M_PI)) > rs.rotationTolerance)
+            return "constrained object '" + scene.movable[i].name + "' turned";
+        return "";
+    }
+
+    TouchRulesOnTheWay::TouchRulesOnTheWay(std::shared_ptr<const PhysicsValidityChecker> checker)
+      : checker_(std::move(checker))
+    {
+        for (const ObjectKnowledge &o : checker_->knowledge().objects)
+            anyConstrained_ = anyConstrained_ || o.objectClass == KPMP_OBJECT_CONSTRAINED;
     }
 
     std::string PhysicsValidityChecker::forbiddenTouch(const WorldState &s) const

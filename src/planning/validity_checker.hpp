@@ -27,10 +27,42 @@ namespace kpmp
         /// these, not how hard it is driven (the robot's limits and the objects' motion are the rest).
         std::string forbiddenTouch(const WorldState &state) const;
 
+        /// The rules a state must keep at every Box2D step, not only at the end
+        /// of a propagation: a robot body on a fixed object, and in kappa mode
+        /// the touch rules and a constrained object's axis ("" when none breaks).
+        std::string brokenTouchRule(const WorldState &state) const;
+        const ManipulationKnowledge &knowledge() const
+        {
+            return problem_.reasoner().knowledge();
+        }
+
     private:
         std::string robotBodyTouch(const WorldState &s) const;
+        std::string constrainedDrift(const WorldState &s, std::size_t object) const;
         std::string objectTouch(const WorldState &s, std::size_t object) const;
 
         const Problem &problem_;
+    };
+
+    /// Kappa's touch rules checked after every Box2D step of a propagation
+    /// (PhysicsWorld::run): a graze outside the active mRegions part-way ends
+    /// the motion there, as touching a fixed object does.
+    class TouchRulesOnTheWay : public StepRule
+    {
+    public:
+        explicit TouchRulesOnTheWay(std::shared_ptr<const PhysicsValidityChecker> checker);
+        bool wants(bool robotTouchesObject) const override
+        {
+            // A constrained object may be pushed off its axis by an object the robot pushes.
+            return robotTouchesObject || anyConstrained_;
+        }
+        bool broken(const WorldState &now) const override
+        {
+            return !checker_->brokenTouchRule(now).empty();
+        }
+
+    private:
+        std::shared_ptr<const PhysicsValidityChecker> checker_;
+        bool anyConstrained_ = false;
     };
 }  // namespace kpmp

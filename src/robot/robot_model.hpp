@@ -115,6 +115,8 @@ namespace kpmp
     /// Fixed bodies and movable objects carry these tags, so a contact check needs no lookup.
     constexpr uintptr_t kFixedBodyTag = 1;
     constexpr uintptr_t kObjectBodyTag = 2;
+    /// A body a propagation left out (world/physics_world.hpp): a static sensor where it stands.
+    constexpr uintptr_t kCulledBodyTag = 3;
 
     /// Shared by the kinds' limit checks: `message` when `body` moves faster
     /// than `maxSpeed`, "" otherwise.

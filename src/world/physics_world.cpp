@@ -9,7 +9,7 @@ namespace kpmp
 {
     PhysicsWorld::PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state,
                                const SimulatedBodies *simulate)
-      : scene_(scene), robot_(geometry.robot()), world_(b2Vec2(0.0f, 0.0f)), start_(state)
+      : scene_(scene), geometry_(geometry), robot_(geometry.robot()), world_(b2Vec2(0.0f, 0.0f)), start_(state)
     {
         world_.SetAllowSleeping(false);
         b2BodyDef groundDef;
@@ -18,7 +18,10 @@ namespace kpmp
         for (std::size_t i = 0; i < scene.fixed.size(); ++i)
         {
             if (simulate && !simulate->fixed[i])
+            {
+                addPlaceholder(geometry.fixedShape(i), scene.fixed[i].pose);
                 continue;
+            }
             b2BodyDef def;
             def.type = b2_staticBody;
             def.position.Set(static_cast<float>(scene.fixed[i].pose.x), static_cast<float>(scene.fixed[i].pose.y));
@@ -37,7 +40,10 @@ namespace kpmp
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
             if (simulate && !simulate->objects[i])
+            {
+                addPlaceholder(geometry.movableShape(i), state.object(i).pose);
                 bodies_.push_back(nullptr);
+            }
             else
                 addObject(geometry.movableShape(i), state.object(i), scene.movable[i]);
         }
@@ -63,6 +69,39 @@ namespace kpmp
         bodies_.push_back(body);
     }
 
+    void PhysicsWorld::addPlaceholder(const b2Shape &shape, const Pose &pose)
+    {
+        // Static: never integrated, never in an island; a sensor: never in a
+        // contact constraint, and Box2D's time of impact skips it.
+        b2BodyDef def;
+        def.type = b2_staticBody;
+        def.position.Set(static_cast<float>(pose.x), static_cast<float>(pose.y));
+        def.angle = static_cast<float>(pose.theta);
+        def.userData.pointer = kCulledBodyTag;
+        b2Body *body = world_.CreateBody(&def);
+        b2FixtureDef fd;
+        fd.shape = &shape;
+        fd.isSensor = true;
+        body->CreateFixture(&fd);
+        ++placeholders_;
+    }
+
+    bool PhysicsWorld::reachedCulled() const
+    {
+        if (placeholders_ == 0)
+            return false;
+        // A sensor's contact is touching when the shapes (with their skins)
+        // overlap, which is when a real contact would have manifold points.
+        const auto culled = [](const b2Fixture *f) {
+            // Box2D 2.4 has no const accessor for a body's user data.
+            return const_cast<b2Body *>(f->GetBody())->GetUserData().pointer == kCulledBodyTag;
+        };
+        for (const b2Contact *c = world_.GetContactList(); c; c = c->GetNext())
+            if (c->IsTouching() && (culled(c->GetFixtureA()) || culled(c->GetFixtureB())))
+                return true;
+        return false;
+    }
+
     bool PhysicsWorld::robotTouches(uintptr_t tag) const
     {
         for (std::size_t b = 0; b < robotBodies_; ++b)
@@ -81,19 +120,30 @@ namespace kpmp
         watch.contactSteps += robotTouches(kObjectBodyTag) ? 1 : 0;
     }
 
-    bool PhysicsWorld::run(const Actuation &a, int steps, RunWatch *watch)
+    RunEnd PhysicsWorld::run(const Actuation &a, int steps, RunWatch *watch, const StepRule *rule)
     {
         const Physics &p = scene_.physics;
+        thread_local WorldState now;
         for (int i = 0; i < steps; ++i)
         {
             robot_.actuate(bodies_, a);
             world_.Step(static_cast<float>(p.timeStep), p.velocityIterations, p.positionIterations);
+            // The step's collision pass ran before its solver: a body left out
+            // that is touching now took part in this step in a full world.
+            if (reachedCulled())
+                return RunEnd::ReachedCulled;
             if (watch)
                 observe(*watch);
             if (robotTouches(kFixedBodyTag))
-                return false;
+                return RunEnd::Forbidden;
+            if (rule && rule->wants(robotTouches(kObjectBodyTag)))
+            {
+                read(now);
+                if (rule->broken(now))
+                    return RunEnd::Forbidden;
+            }
         }
-        return true;
+        return RunEnd::Completed;
     }
 
     void PhysicsWorld::read(WorldState &out) const
@@ -107,7 +157,20 @@ namespace kpmp
             BodyState &s = out.bodies[i];
             if (!b)
             {
-                s = start_.bodies[i];  // out of reach: at rest where it was
+                // Out of reach: at rest where it was, to the bit as a full world
+                // gives it back: in float, its origin recomputed from its centre
+                // of mass as every Box2D step does.
+                const BodyState &was = start_.bodies[i];
+                const b2Transform xf = toB2Transform(was.pose);
+                const b2Vec2 &local = geometry_.movableCentre(i - robotBodies_);
+                const b2Vec2 centre = b2Mul(xf, local);
+                const b2Vec2 origin = centre - b2Mul(xf.q, local);
+                s.pose.x = origin.x;
+                s.pose.y = origin.y;
+                s.pose.theta = std::remainder(static_cast<double>(static_cast<float>(was.pose.theta)), 2.0 * M_PI);
+                s.vx = static_cast<float>(was.vx);
+                s.vy = static_cast<float>(was.vy);
+                s.w = static_cast<float>(was.w);
                 continue;
             }
             s.pose.x = b->GetPosition().x;

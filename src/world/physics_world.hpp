@@ -24,36 +24,70 @@ namespace kpmp
         int contactSteps = 0;          ///< Box2D steps after which the robot touched an object
     };
 
+    /// A rule the state must keep after every Box2D step of a run (the
+    /// validity checker's touch rules): a propagation ends at the first step
+    /// that breaks it, as it does at a fixed object.
+    class StepRule
+    {
+    public:
+        virtual ~StepRule() = default;
+        /// Must the rule look at this step at all? (Cheap: what the world's contacts say.)
+        /// `robotTouchesObject`: a robot body is in contact with a movable object.
+        virtual bool wants(bool robotTouchesObject) const = 0;
+        /// Does `now` break the rule?
+        virtual bool broken(const WorldState &now) const = 0;
+    };
+
+    /// How a run ended.
+    enum class RunEnd
+    {
+        Completed,      ///< every step was simulated
+        Forbidden,      ///< a robot body touched a fixed object, or the step rule broke: the run stopped there
+        ReachedCulled,  ///< a simulated body met one left out: the step must be simulated with every body
+    };
+
     class PhysicsWorld
     {
     public:
         /// Builds the robot and, of the scene's objects, those `simulate` marks
         /// (all when it is null); the others are copied through by read().
+        /// A body left out still stands in the world, as a static sensor of
+        /// its shape at its pose: Box2D's broad phase then holds the same
+        /// proxies in the same tree as in the full world, so it pairs the
+        /// simulated bodies in the same order and its solver computes the same
+        /// numbers; and the sensor tells when a simulated body reaches it.
         PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state,
                      const SimulatedBodies *simulate = nullptr);
         PhysicsWorld(const PhysicsWorld &) = delete;
         PhysicsWorld &operator=(const PhysicsWorld &) = delete;
 
-        /// Steps `steps` times with the robot actuated by `a`. Stops early,
-        /// returning false, on the first step after which a robot body touches
-        /// a fixed object: such a state is invalid, and the validity checker,
-        /// which sees only the end state, must not miss it. `watch`, when
-        /// given, records the objects' speeds and the robot's contacts.
-        bool run(const Actuation &a, int steps, RunWatch *watch = nullptr);
+        /// Steps `steps` times with the robot actuated by `a`. Stops early on
+        /// the first step after which a robot body touches a fixed object or
+        /// `rule` (when given) is broken: such a state is invalid, and the
+        /// validity checker, which sees only the end state, must not miss it.
+        /// Stops too when a simulated body reached one left out (the caller
+        /// then runs the step again in a full world). `watch`, when given,
+        /// records the objects' speeds and the robot's contacts.
+        RunEnd run(const Actuation &a, int steps, RunWatch *watch = nullptr, const StepRule *rule = nullptr);
 
         void read(WorldState &out) const;
 
     private:
         void addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m);
         bool robotTouches(uintptr_t tag) const;
+        /// Is a body left out in contact with a simulated one (since this step's collision pass)?
+        bool reachedCulled() const;
+        void addPlaceholder(const b2Shape &shape, const Pose &pose);
         void observe(RunWatch &watch) const;
 
         const Scene &scene_;
+        const SceneGeometry &geometry_;
         const RobotModel &robot_;
         b2World world_;
         b2Body *ground_ = nullptr;
         std::vector<b2Body *> bodies_;  // the robot's, then movable object i (null when not simulated)
         const WorldState &start_;       // what the bodies left out keep
         std::size_t robotBodies_ = 0;
+        std::size_t placeholders_ = 0;
     };
 }  // namespace kpmp

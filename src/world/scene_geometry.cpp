@@ -15,6 +15,9 @@ namespace kpmp
         {
             movable_.push_back(makeB2Shape(m.shape));
             movableRadius_.push_back(m.shape.boundingRadius());
+            b2MassData md;
+            movable_.back()->ComputeMass(&md, 1.0f);
+            movableCentre_.push_back(md.center);
         }
     }
 }  // namespace kpmp

@@ -47,11 +47,17 @@ namespace kpmp
         {
             return movableRadius_[i];
         }
+        /// Where Box2D puts movable object i's centre of mass, in its body frame.
+        const b2Vec2 &movableCentre(std::size_t i) const
+        {
+            return movableCentre_[i];
+        }
 
     private:
         std::unique_ptr<RobotModel> robot_;
         double robotRadius_;
         std::vector<std::unique_ptr<b2Shape>> fixed_, movable_;
         std::vector<double> fixedRadius_, movableRadius_;
+        std::vector<b2Vec2> movableCentre_;
     };
 }  // namespace kpmp
