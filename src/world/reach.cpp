@@ -42,19 +42,20 @@ namespace kpmp
         const RobotModel::Sweep robot = geometry.robot().sweep(state, seconds, fastest, a);
         const Pose robotAt{robot.centre.x, robot.centre.y, 0.0};
 
-        // budget[i]: how far object i may move during the step (< 0: it cannot
-        // be touched). The robot moves it at most as far as the robot travels,
-        // less the gap it must close first (no restitution: a pushed body is
-        // never faster than its pusher); it moves the next one at most as far,
-        // less that gap; a moving object may coast as far as its speed takes it.
+        // budget[i]: how far any point of object i may move during the step (< 0:
+        // it cannot be touched). The robot's points move at most robot.travel;
+        // once it has closed the gap, the point it pushes moves no farther, and
+        // the object's other points at most its speed factor times that (spin
+        // from an off-centre push); a moving object may also coast as far as
+        // its speed takes it.
         budget.resize(n);
         for (std::size_t i = 0; i < n; ++i)
         {
             const double coast = speed[i] * seconds;
             const double gap =
                 std::max(0.0, centreGap(state.object(i).pose, geometry.movableRadius(i), robotAt, robot.radius) - m);
-            const double pushed = gap <= robot.travel ? robot.travel - gap : -1.0;
-            budget[i] = coast > 0.0 ? std::max(pushed, coast) : pushed;
+            const double pushed = gap <= robot.travel ? geometry.movableSpeedFactor(i) * (robot.travel - gap) : -1.0;
+            budget[i] = coast > 0.0 ? std::max(pushed, 0.0) + coast : pushed;
         }
         // Pass budgets on along object-object gaps, largest budget first (as in
         // Dijkstra's shortest paths): each object in play is expanded once.
@@ -71,7 +72,7 @@ namespace kpmp
             done[i] = 1;
             for (std::size_t j = 0; j < n; ++j)
             {
-                if (done[j] || budget[j] >= budget[i])
+                if (done[j])
                     continue;
                 // The shape distance counts Box2D's skins already: only the contact gap is added.
                 const double g = std::max(
@@ -80,7 +81,7 @@ namespace kpmp
                                        budget[i] + m) -
                              tol);
                 if (g <= budget[i])
-                    budget[j] = std::max(budget[j], budget[i] - g);
+                    budget[j] = std::max(budget[j], geometry.movableSpeedFactor(j) * (budget[i] - g));
             }
         }
         for (std::size_t i = 0; i < n; ++i)

@@ -9,10 +9,12 @@
 // The bound (docs/architecture.md, "Culling"): the robot stays within
 // RobotModel::sweep() (its speed, plus what collisions with moving objects
 // could add, and the force its actuation applies over the step: the step's
-// decision comes before the culling); an object it pushes moves
-// at most as far as the robot can reach (the fixtures have no restitution, so
-// a pushed body is never faster than its pusher) plus the fastest object's
-// travel; contact margins are added to every radius.
+// decision comes before the culling); a point of an object it pushes moves at
+// most the object's speed factor (1 + extent / radius of gyration: spin from an
+// off-centre push) times as far as its pusher's points after closing the gap,
+// plus what it coasts; contact margins are added to every radius. The bound
+// decides only the cost: a step that meets a body left out is simulated again
+// with every body (world/physics_world.hpp).
 #include <vector>
 
 #include "physics/world_state.hpp"

@@ -1,5 +1,8 @@
 #include "world/scene_geometry.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace kpmp
 {
     SceneGeometry::SceneGeometry(const Scene &scene)
@@ -18,6 +21,15 @@ namespace kpmp
             b2MassData md;
             movable_.back()->ComputeMass(&md, 1.0f);
             movableCentre_.push_back(md.center);
+            // An impulse at r from the centre of mass that brings the contact
+            // point to speed u moves a point p at most |u| (1 + |r| |p - r| /
+            // (g^2 + |r|^2)), g the radius of gyration; over |r| <= rho and
+            // |p - r| <= 2 rho that is at most 1 + rho / g. Without restitution
+            // (kpmp's fixtures have none) the contact point is never faster than
+            // its pusher's.
+            const double rho = movableRadius_.back() + std::hypot(md.center.x, md.center.y);
+            const double g2 = (md.I - md.mass * md.center.LengthSquared()) / md.mass;
+            movableSpeedFactor_.push_back(1.0 + rho / std::sqrt(std::max(g2, 1e-12)));
         }
     }
 }  // namespace kpmp

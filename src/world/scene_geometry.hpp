@@ -47,6 +47,12 @@ namespace kpmp
         {
             return movableRadius_[i];
         }
+        /// How much faster than the point that pushes it any point of movable
+        /// object i can move, spin included (docs/architecture.md, "Culling").
+        double movableSpeedFactor(std::size_t i) const
+        {
+            return movableSpeedFactor_[i];
+        }
         /// Where Box2D puts movable object i's centre of mass, in its body frame.
         const b2Vec2 &movableCentre(std::size_t i) const
         {
@@ -57,7 +63,7 @@ namespace kpmp
         std::unique_ptr<RobotModel> robot_;
         double robotRadius_;
         std::vector<std::unique_ptr<b2Shape>> fixed_, movable_;
-        std::vector<double> fixedRadius_, movableRadius_;
+        std::vector<double> fixedRadius_, movableRadius_, movableSpeedFactor_;
         std::vector<b2Vec2> movableCentre_;
     };
 }  // namespace kpmp

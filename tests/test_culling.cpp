@@ -1,0 +1,212 @@
+// Off-centre impacts, at random: rods, boxes, a hexagon and a circle around
+// a disc, a car and an arm, pushed with the whole range of either mode. Each
+// propagation is simulated twice from the same state, with culling and in a
+// full world (every body), and must end the same, bit for bit; and the reach
+// bound must never leave out a body the step then meets (such a step would be
+// simulated again in full: correct, but the bound would not be conservative).
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/loaded_scene.hpp"
+#include "app/replay.hpp"
+#include "planning/problem.hpp"
+#include "planning/step.hpp"
+#include "planning/validity_checker.hpp"
+#include "world/reach.hpp"
+
+#include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
+
+using namespace kpmp;
+
+namespace
+{
+    /// Objects of every shape kind within a metre of `c`: a long rod (where an
+    /// off-centre hit spins fastest), a small box beside each end where the
+    /// spin takes it, a hexagon, a circle and a turned box.
+    std::string objectsAround(double cx, double cy)
+    {
+        const auto at = [&](double dx, double dy, double th) {
+            return "[" + std::to_string(cx + dx) + ", " + std::to_string(cy + dy) + ", " + std::to_string(th) + "]";
+        };
+        const std::string common = R"(, "ground_friction": 0.5, "class": "free"})";
+        return R"([{"name": "rod", "shape": {"type": "box", "width": 1.2, "depth": 0.1}, "pose": )" + at(0, 0, 0.3) +
+               R"(, "mass": 0.6)" + common + R"(,
+          {"name": "small", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": )" + at(0.50, 0.42, 0) +
+               R"(, "mass": 0.3)" + common + R"(,
+          {"name": "other_end", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": )" + at(-0.50, -0.42, 0) +
+               R"(, "mass": 0.3)" + common + R"(,
+          {"name": "hexagon", "shape": {"type": "polygon", "vertices": [[0.2, 0], [0.1, 0.17], [-0.1, 0.17], [-0.2, 0],
+            [-0.1, -0.17], [0.1, -0.17]]}, "pose": )" + at(-0.9, 0.15, 0.2) + R"(, "mass": 0.8)" + common + R"(,
+          {"name": "circle", "shape": {"type": "circle", "radius": 0.18}, "pose": )" + at(0.75, -0.5, 0) +
+               R"(, "mass": 0.5)" + common + R"(,
+          {"name": "turned", "shape": {"type": "box", "width": 0.4, "depth": 0.3}, "pose": )" + at(-0.2, 0.75, 0.6) +
+               R"(, "mass": 1.0)" + common + "]";
+    }
+
+    std::string scene(const std::string &robot, const std::string &workspace, double cx, double cy)
+    {
+        return R"({"format": "kpmp-scene", "version": 1, "name": "impacts", "workspace": )" + workspace +
+               R"(, "robot": )" + robot + R"(, "movable": )" + objectsAround(cx, cy) +
+               R"(, "goal": {"position": [)" + std::to_string(cx + 0.3) + ", " + std::to_string(cy - 0.9) +
+               R"(], "tolerance": 0.2}})";
+    }
+
+    struct Counts
+    {
+        std::size_t cases = 0, differing = 0, misses = 0, leftOut = 0, objectsMoved = 0;
+    };
+
+    /// Random walks of random controls from random tool placements around the objects.
+    void walk(const std::string &json, kpmp_mode mode, Vec2 centre, double spread, std::size_t cases, Counts &c)
+    {
+        std::string full = json;
+        full.insert(full.find("\"workspace\""), "\"physics\": {\"culling\": \"off\"}, ");
+        const auto ls = loadScene(json, ".");
+        const auto lf = loadScene(full, ".");
+        Problem culled(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 1);
+        Problem whole(lf->scene, *lf->geometry, *lf->reasoner, mode, 1, 10, 1);
+        const auto *checker = static_cast<const PhysicsValidityChecker *>(whole.si()->getStateValidityChecker().get());
+        const RobotModel &robot = ls->geometry->robot();
+        const ompl::base::RealVectorBounds bounds = robot.controlBounds();
+        const unsigned dims = culled.controlDimension();
+        std::uint64_t lcg = 0x9E3779B97F4A7C15ull ^ (mode * 977u) ^ json.size();
+        const auto next = [&lcg] {
+            lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+            return static_cast<double>(lcg >> 11) / 9007199254740992.0;
+        };
+        const double dt = ls->scene.physics.timeStep;
+        const int boxSteps = ls->scene.physics.stepsPerPropagation;
+        WorldState w, a, b;
+        int left = 0;
+        const std::size_t missesBefore = culled.cullingMisses();
+        for (std::size_t k = 0; k < cases;)
+        {
+            if (left == 0)
+            {
+                // A fresh placement: the tool anywhere near the objects, heading anywhere, at a random speed.
+                culled.startState(w);
+                robot.placeTool(w, {centre.x + spread * (2 * next() - 1), centre.y + spread * (2 * next() - 1)},
+                                2 * M_PI * next());
+                if (robot.rotates() || w.robotBodies == 1)
+                {
+                    const double v = 3.0 * next(), h = 2 * M_PI * next();
+                    w.bodies[w.tool].vx = v * std::cos(h);
+                    w.bodies[w.tool].vy = v * std::sin(h);
+                }
+                culled.space().settle(w);
+                if (!checker->forbiddenTouch(w).empty() || !checker->whyInvalid(w).empty())
+                    continue;
+                left = 20;
+            }
+            double u[kMaxControlDimension];
+            for (unsigned d = 0; d < dims; ++d)
+                u[d] = d < bounds.low.size() ? bounds.low[d] + (bounds.high[d] - bounds.low[d]) * next() : next();
+            const StepDecision decision = culled.decide(w, u);
+            SimulatedBodies sim;
+            bodiesInReach(ls->scene, *ls->geometry, w, dt * boxSteps * decision.hold, decision.actuation, sim);
+            c.leftOut += sim.culled;
+            const StepOutcome oc = step(culled, w, u, boxSteps, a);
+            const StepOutcome of = step(whole, w, u, boxSteps, b);
+            ++k;
+            ++c.cases;
+            c.differing += stateDeviation(a, b) != 0.0 || oc.forbiddenOnTheWay != of.forbiddenOnTheWay;
+            for (std::size_t i = 0; i < ls->scene.movable.size(); ++i)
+                c.objectsMoved += b.object(i).vx != 0.0 || b.object(i).vy != 0.0 || b.object(i).w != 0.0;
+            --left;
+            w = b;
+            if (of.forbiddenOnTheWay || !checker->whyInvalid(w).empty())
+                left = 0;
+        }
+        c.misses += culled.cullingMisses() - missesBefore;
+    }
+
+    void test_random_off_centre_impacts_culled_as_in_full(void **)
+    {
+        const std::string room = R"({"min": [0, 0], "max": [12, 8]})";
+        const std::string disc = R"({"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12],
+                                     "max_force": 40, "max_speed": 4, "start": [1, 1]})";
+        const std::string car = R"({"type": "car", "mass": 4, "start": [1, 1, 0], "chassis": {"length": 0.8,
+                                    "width": 0.4}, "force_range": [0, 20], "max_force": 30, "max_speed": 4})";
+        const std::string arm = R"({"type": "arm", "base": [0.0, 0.0], "links": [{"length": 0.6, "width": 0.06,
+            "mass": 1.0, "limits": [-0.2, 3.0], "start": -0.1}, {"length": 0.5, "width": 0.05, "mass": 0.8,
+            "limits": [-2.6, 2.6], "start": 0.0}, {"length": 0.35, "width": 0.04, "mass": 0.5, "limits": [-2.6, 2.6],
+            "start": 0.0}], "effector": {"length": 0.1, "width": 0.08, "mass": 0.2}, "max_joint_torque": 8.0,
+            "max_moment": 0.5, "joint_friction": 0.3, "max_joint_speed": 3.0, "max_force": 20, "force_range": [0, 8],
+            "max_speed": 3})";
+        Counts c;
+        for (kpmp_mode mode : {KPMP_MODE_PLAIN, KPMP_MODE_KAPPA})
+        {
+            walk(scene(disc, room, 6, 4), mode, {6, 4}, 1.3, 1700, c);
+            walk(scene(car, room, 6, 4), mode, {6, 4}, 1.5, 1700, c);
+            walk(scene(arm, R"({"min": [-2, -2], "max": [2, 2.5]})", 0.1, 1.1), mode, {0.2, 0.9}, 0.6, 1700, c);
+        }
+        print_message("%zu propagations, %zu bodies left out, %zu object motions, %zu bound misses\n", c.cases,
+                      c.leftOut, c.objectsMoved, c.misses);
+        assert_true(c.cases >= 10000);
+        assert_int_equal(c.differing, 0);  // culled and full worlds agree bit for bit
+        assert_int_equal(c.misses, 0);     // and the bound never left out what a step met
+        assert_true(c.objectsMoved > 1000);  // the walks pushed things
+        assert_true(c.leftOut > 5000);       // and the bound left things out
+    }
+    /// The case the bound once missed: a disc drives into a 1.2 m rod off its
+    /// centre, the rod spins, and its end sweeps faster than the disc towards a
+    /// small box beside it. From a sweep of gaps, offsets, speeds and efforts
+    /// the bound never leaves out the box when the step reaches it, and does
+    /// leave it out from far enough.
+    void test_a_spinning_rod_stays_within_the_bound(void **)
+    {
+        std::size_t misses = 0, moved = 0, leftOut = 0;
+        for (kpmp_mode mode : {KPMP_MODE_PLAIN, KPMP_MODE_KAPPA})
+            for (double gap = 0.03; gap < 0.8; gap += 0.02)
+            {
+                const std::string json =
+                    R"({"format": "kpmp-scene", "version": 1, "name": "rod", "workspace": {"min": [0, 0], "max": [12, 8]},
+                    "robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12], "max_force": 40,
+                    "max_speed": 4, "start": [1, 1]}, "movable": [
+                    {"name": "rod", "shape": {"type": "box", "width": 1.2, "depth": 0.1}, "pose": [6, 4, 0], "mass": 0.6,
+                     "ground_friction": 0.5, "class": "free"},
+                    {"name": "box", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": [6.5, )" +
+                    std::to_string(4.15 + gap) + R"(, 0], "mass": 0.3, "ground_friction": 0.5, "class": "free"}],
+                    "goal": {"position": [10, 1], "tolerance": 0.2}})";
+                const auto ls = loadScene(json, ".");
+                Problem p(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 1);
+                for (double off : {0.2, 0.3, 0.4, 0.5})
+                for (double approach : {0.005, 0.1, 0.25})
+                    for (double speed : {0.5, 1.5, 3.0})
+                        for (double effort : {0.3, 1.0})
+                        {
+                            WorldState w, to;
+                            p.startState(w);
+                            w.bodies[0].pose = {6.0 + off, 4.0 - 0.05 - 0.2 - approach, 0.0};
+                            w.bodies[0].vy = speed;
+                            p.space().settle(w);
+                            const double u[3] = {0.5 * M_PI, effort, 0.99};  // north, undirected
+                            const std::size_t before = p.cullingMisses();
+                            const StepDecision d = p.decide(w, u);
+                            SimulatedBodies sim;
+                            bodiesInReach(ls->scene, *ls->geometry, w,
+                                          ls->scene.physics.timeStep * ls->scene.physics.stepsPerPropagation * d.hold,
+                                          d.actuation, sim);
+                            step(p, w, u, ls->scene.physics.stepsPerPropagation, to);
+                            misses += p.cullingMisses() - before;
+                            moved += to.object(1).vx != 0.0 || to.object(1).vy != 0.0;
+                            leftOut += !sim.objects[1];
+                        }
+            }
+        print_message("%zu steps moved the box, %zu left it out, %zu misses\n", moved, leftOut, misses);
+        assert_int_equal(misses, 0);
+        assert_true(moved > 50);
+        assert_true(leftOut > 50);
+    }
+}  // namespace
+
+int main()
+{
+    const CMUnitTest tests[] = {
+        cmocka_unit_test(test_random_off_centre_impacts_culled_as_in_full),
+        cmocka_unit_test(test_a_spinning_rod_stays_within_the_bound),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
