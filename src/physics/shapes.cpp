@@ -33,6 +33,25 @@ namespace kpmp
         return r + p.m_radius;
     }
 
+    double pressedDepth(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb)
+    {
+        if (std::hypot(pa.x - pb.x, pa.y - pb.y) >= ra + rb)
+            return 0.0;
+        b2DistanceInput in;
+        in.proxyA.Set(&a, 0);
+        in.proxyB.Set(&b, 0);
+        in.transformA = toB2Transform(pa);
+        in.transformB = toB2Transform(pb);
+        in.useRadii = false;  // between the cores: the skins' overlap is what Box2D corrects
+        b2SimplexCache cache;
+        cache.count = 0;
+        b2DistanceOutput out;
+        b2Distance(&out, &cache, &in);
+        constexpr double kSafety = 0.001;  // m
+        const double depth = static_cast<double>(a.m_radius + b.m_radius) - out.distance - b2_linearSlop + kSafety;
+        return std::max(depth, 0.0);
+    }
+
     Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
                           double cutoff)
     {

@@ -33,6 +33,14 @@ namespace kpmp
     /// ra, rb) answer first, so far-apart pairs cost no GJK call.
     Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
                           double cutoff);
+    /// How far two shapes' skins (Box2D's polygon radius, a circle's radius)
+    /// overlap beyond Box2D's linear slop, less a millimetre: above 0, Box2D's
+    /// position solver may push the two apart even when neither moves (bodies
+    /// pushed together come to rest right at the slop, where its float
+    /// manifold and this distance query may disagree in the last bits: the
+    /// millimetre keeps them on the safe side). 0 when it cannot.
+    double pressedDepth(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb);
+
     inline double shapeDistance(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
                                 double rb, double cutoff)
     {

@@ -57,6 +57,30 @@ namespace kpmp
             const double pushed = gap <= robot.travel ? geometry.movableSpeedFactor(i) * (robot.travel - gap) : -1.0;
             budget[i] = coast > 0.0 ? std::max(pushed, 0.0) + coast : pushed;
         }
+        // Bodies pressed into each other (or into a fixed body) deeper than
+        // Box2D's slop move without any velocity: its position solver pushes
+        // them apart, by at most the depth.
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Pose &pi = state.object(i).pose;
+            for (std::size_t j = i + 1; j < n; ++j)
+            {
+                const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
+                                              geometry.movableShape(j), state.object(j).pose, geometry.movableRadius(j));
+                if (d > 0.0)
+                {
+                    budget[i] = std::max(budget[i], d);
+                    budget[j] = std::max(budget[j], d);
+                }
+            }
+            for (std::size_t f = 0; f < nf; ++f)
+            {
+                const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
+                                              geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f));
+                if (d > 0.0)
+                    budget[i] = std::max(budget[i], d);
+            }
+        }
         // Pass budgets on along object-object gaps, largest budget first (as in
         // Dijkstra's shortest paths): each object in play is expanded once.
         const double tol = scene.physics.contactTolerance;
