@@ -342,8 +342,7 @@ kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out)
         *out = nullptr;
         require(scene, "scene");
         const kpmp::LoadedScene &ls = *scene->rep;
-        *out = copyString(kpmp::knowledgeToJson(ls.knowledge, ls.scene, *ls.reasoner,
-                                                kpmp::startWorldState(ls.scene, ls.geometry->robot())));
+        *out = copyString(kpmp::knowledgeToJson(ls));
     });
 }
 

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_common.hpp"
 
 namespace cli
@@ -50,6 +52,12 @@ namespace cli
                             kpmp_object_class_name(info.object_class), info.mass, info.ground_friction, info.push_force,
                             info.region_count);
             }
+            // The load's warnings, from the knowledge document (the C ABI's one place for them).
+            char *text = nullptr;
+            if (st == KPMP_OK && (st = kpmp_scene_knowledge_json(scene, &text)) == KPMP_OK)
+                for (const auto &w : nlohmann::json::parse(text).at("warnings"))
+                    std::printf("warning: %s\n", w.get<std::string>().c_str());
+            kpmp_string_free(text);
         }
         kpmp_scene_destroy(scene);
         return st == KPMP_OK ? 0 : libraryError(st);

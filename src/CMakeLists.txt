@@ -31,6 +31,7 @@ add_library(kpmp_core STATIC
   planning/goal.cpp
   planning/planner_table.cpp
   app/loaded_scene.cpp
+  app/settle_start.cpp
   app/path_figures.cpp
   app/replay.cpp
   app/path_simulator.cpp

@@ -29,7 +29,7 @@
     {"arm-push", "kpiece", KPMP_MODE_PLAIN, 2, 0xab8701747bc9b23bull},
     {"arm-push", "kpiece", KPMP_MODE_PLAIN, 3, 0xe8995c028f3862b5ull},
     {"arm-push", "rrt", KPMP_MODE_KAPPA, 1, 0x94bb6eaf2be2d4a0ull},
-    {"arm-push", "rrt", KPMP_MODE_KAPPA, 2, 0x73a021ea7a00a1e4ull},
+    {"arm-push", "rrt", KPMP_MODE_KAPPA, 2, 0x0906ae10db554e65ull},
     {"arm-push", "rrt", KPMP_MODE_KAPPA, 3, 0x87217196aa7a4172ull},
     {"arm-push", "rrt", KPMP_MODE_PLAIN, 1, 0x5c82c7de6e27a38bull},
     {"arm-push", "rrt", KPMP_MODE_PLAIN, 2, 0xa84eaa2a0e9c1f1eull},

@@ -154,8 +154,7 @@ namespace
         assert_true(k.alpha == 0.5);
         assert_true(k.steerCone == 0.6);  // neither gives it: the default
         // The knowledge report shows every setting in effect, wherever it came from.
-        const nlohmann::json report = nlohmann::json::parse(knowledgeToJson(
-            ls->knowledge, ls->scene, *ls->reasoner, startWorldState(ls->scene, ls->geometry->robot())));
+        const nlohmann::json report = nlohmann::json::parse(knowledgeToJson(*ls));
         const nlohmann::json &r = report.at("reasoning");
         assert_true(r.at("steer_share") == 0.4 && r.at("free_space_hold") == 2 && r.at("rule") == "paper");
         assert_true(r.at("steer_cone") == 0.6 && r.at("target_share") == 0.5 && r.at("alpha") == 0.5);

@@ -1,5 +1,6 @@
 #include "app/loaded_scene.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -102,6 +103,16 @@ namespace kpmp
         checkScene(loaded->scene);
         loaded->geometry = std::make_unique<SceneGeometry>(loaded->scene);
         checkStartOverlaps(loaded->scene, *loaded->geometry);
+        loaded->settled = settleStart(loaded->scene, *loaded->geometry);
+        if (loaded->settled.object >= 0)
+        {
+            const std::size_t i = static_cast<std::size_t>(loaded->settled.object);
+            char moved[32];
+            std::snprintf(moved, sizeof moved, "%.2f mm", 1000.0 * loaded->settled.largestMove);
+            loaded->warnings.push_back("movable[" + std::to_string(i) + "]: '" + loaded->scene.movable[i].name +
+                                       "' lay inside a contact skin and moved " + moved +
+                                       " to rest at load (the farthest of the objects that did)");
+        }
         loaded->knowledge = inferManipulationKnowledge(loaded->scene, loaded->geometry->robotRadius());
         loaded->reasoner = std::make_unique<Reasoner>(loaded->scene, *loaded->geometry, loaded->knowledge);
         return loaded;

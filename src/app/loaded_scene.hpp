@@ -5,6 +5,9 @@
 #include <string>
 
 #include "knowledge/manipulation_knowledge.hpp"
+#include <vector>
+
+#include "app/settle_start.hpp"
 #include "knowledge/reasoner.hpp"
 #include "world/scene_geometry.hpp"
 
@@ -17,6 +20,10 @@ namespace kpmp
         ManipulationKnowledge knowledge;
         /// The reasoning process over this scene (its region shapes built once, here).
         std::unique_ptr<Reasoner> reasoner;
+        /// How the start came to rest at load (app/settle_start.hpp).
+        SettleReport settled;
+        /// What the load accepted but a user should know ("kpmp knowledge" prints them).
+        std::vector<std::string> warnings;
     };
 
     /// The scene file parsed (robot kinds included), not yet completed from the ontology.
@@ -24,8 +31,8 @@ namespace kpmp
     /// Every range and consistency check of a complete scene, the robot's included.
     void checkScene(const Scene &scene);
 
-    /// Parses, completes from the ontology, validates, checks the start state
-    /// and infers K_M. Throws kpmp::Error naming what is wrong.
+    /// Parses, completes from the ontology, validates, checks the start state,
+    /// settles it at rest and infers K_M. Throws kpmp::Error naming what is wrong.
     std::shared_ptr<const LoadedScene> loadScene(const std::string &json, const std::string &baseDir);
     std::shared_ptr<const LoadedScene> loadSceneFile(const std::string &path);
 }  // namespace kpmp

@@ -35,7 +35,8 @@ namespace kpmp
 
     double pressedDepth(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb)
     {
-        if (std::hypot(pa.x - pb.x, pa.y - pb.y) >= ra + rb)
+        const double dx = pa.x - pb.x, dy = pa.y - pb.y;
+        if (dx * dx + dy * dy >= (ra + rb) * (ra + rb))  // on the hot path: no hypot
             return 0.0;
         b2DistanceInput in;
         in.proxyA.Set(&a, 0);

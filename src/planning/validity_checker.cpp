@@ -21,27 +21,44 @@ namespace kpmp
         const char *limit = problem_.geometry().robot().violatesLimits(s);
         if (*limit)
             return limit;
+        const std::string touch = robotBodyTouch(s);
+        if (!touch.empty())
+            return touch;
+        const bool kappa = problem_.mode() == KPMP_MODE_KAPPA;
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
             const Pose &p = s.object(i).pose;
             if (!scene.workspace.contains({p.x, p.y}))
                 return "object '" + scene.movable[i].name + "' left the workspace";
+            if (!kappa)
+                continue;
+            std::string rule = constrainedDrift(s, i);
+            if (rule.empty())
+                rule = objectTouch(s, i);
+            if (!rule.empty())
+                return rule;
         }
-        return brokenTouchRule(s);
+        return "";
     }
 
-    std::string PhysicsValidityChecker::brokenTouchRule(const WorldState &s) const
+    std::string PhysicsValidityChecker::brokenTouchRule(const WorldState &s, const std::vector<RobotTouch> &touches) const
     {
-        std::string touch = robotBodyTouch(s);
-        if (!touch.empty() || problem_.mode() != KPMP_MODE_KAPPA)
-            return touch;
-        for (std::size_t i = 0; i < problem_.scene().movable.size(); ++i)
+        if (problem_.mode() != KPMP_MODE_KAPPA)
+            return "";
+        const Scene &scene = problem_.scene();
+        for (const RobotTouch &t : touches)
         {
-            touch = constrainedDrift(s, i);
-            if (touch.empty())
-                touch = objectTouch(s, i);
+            if (t.body != problem_.geometry().robot().toolBody())
+                return "a robot link other than the end effector touches '" + scene.movable[t.object].name + "'";
+            std::string touch = objectTouch(s, t.object);
             if (!touch.empty())
                 return touch;
+        }
+        for (std::size_t i = 0; i < scene.movable.size(); ++i)
+        {
+            std::string drift = constrainedDrift(s, i);
+            if (!drift.empty())
+                return drift;
         }
         return "";
     }

@@ -28,9 +28,10 @@ namespace kpmp
         std::string forbiddenTouch(const WorldState &state) const;
 
         /// The rules a state must keep at every Box2D step, not only at the end
-        /// of a propagation: a robot body on a fixed object, and in kappa mode
-        /// the touch rules and a constrained object's axis ("" when none breaks).
-        std::string brokenTouchRule(const WorldState &state) const;
+        /// of a propagation, in kappa mode: the touches Box2D reports (only the
+        /// tool, only from an active mRegion of a pushable object) and a
+        /// constrained object's axis ("" when none breaks).
+        std::string brokenTouchRule(const WorldState &state, const std::vector<RobotTouch> &touches) const;
         const ManipulationKnowledge &knowledge() const
         {
             return problem_.reasoner().knowledge();
@@ -51,14 +52,14 @@ namespace kpmp
     {
     public:
         explicit TouchRulesOnTheWay(std::shared_ptr<const PhysicsValidityChecker> checker);
-        bool wants(bool robotTouchesObject) const override
+        bool everyStep() const override
         {
             // A constrained object may be pushed off its axis by an object the robot pushes.
-            return robotTouchesObject || anyConstrained_;
+            return anyConstrained_;
         }
-        bool broken(const WorldState &now) const override
+        bool broken(const WorldState &now, const std::vector<RobotTouch> &touches) const override
         {
-            return !checker_->brokenTouchRule(now).empty();
+            return !checker_->brokenTouchRule(now, touches).empty();
         }
 
     private:

@@ -10,9 +10,12 @@
 
 namespace kpmp
 {
-    std::string knowledgeToJson(const ManipulationKnowledge &km, const Scene &scene, const Reasoner &reasoner,
-                                const WorldState &at)
+    std::string knowledgeToJson(const LoadedScene &ls)
     {
+        const ManipulationKnowledge &km = ls.knowledge;
+        const Scene &scene = ls.scene;
+        const Reasoner &reasoner = *ls.reasoner;
+        const WorldState at = startWorldState(scene, ls.geometry->robot());
         using nlohmann::json;
         json objects = json::array();
         for (const ObjectKnowledge &o : km.objects)
@@ -88,6 +91,7 @@ namespace kpmp
                     {"reasoning", reasoning},
                     {"objects", objects},
                     {"fixed", fixed},
+                    {"warnings", ls.warnings},
                     {"kappa_at_start",
                      {{"robot_location", where},
                       {"control_range", {k.range.min, k.range.max}},

@@ -10,9 +10,8 @@ namespace kpmp
 {
     class Reasoner;
 
-    /// K_M with the instantiated knowledge kappa that `reasoner` gives in state `at`.
-    std::string knowledgeToJson(const ManipulationKnowledge &km, const Scene &scene, const Reasoner &reasoner,
-                                const WorldState &at);
+    /// K_M with the instantiated knowledge kappa at the scene's start, and the load's warnings.
+    std::string knowledgeToJson(const LoadedScene &scene);
     /// The scene's geometry: the workspace, every body's outline in its own frame and start pose, the goal.
     std::string sceneGeometryJson(const LoadedScene &scene);
     /// A result: metrics; `includePath` adds the path per step, `includeTree` the projected search tree.

@@ -112,11 +112,17 @@ namespace kpmp
 
     std::unique_ptr<RobotModel> makeRobotModel(const Scene &scene);
 
-    /// Fixed bodies and movable objects carry these tags, so a contact check needs no lookup.
+    /// Fixed bodies and movable objects carry these tags in their user data's
+    /// low bits (a movable object's index above them), so a contact check needs no lookup.
     constexpr uintptr_t kFixedBodyTag = 1;
     constexpr uintptr_t kObjectBodyTag = 2;
     /// A body a propagation left out (world/physics_world.hpp): a static sensor where it stands.
     constexpr uintptr_t kCulledBodyTag = 3;
+    constexpr uintptr_t kTagBits = 3;
+    inline uintptr_t objectUserData(std::size_t object)
+    {
+        return kObjectBodyTag | (static_cast<uintptr_t>(object) << 2);
+    }
 
     /// Shared by the kinds' limit checks: `message` when `body` moves faster
     /// than `maxSpeed`, "" otherwise.

@@ -57,7 +57,7 @@ namespace kpmp
         def.angle = static_cast<float>(s.pose.theta);
         def.linearVelocity.Set(static_cast<float>(s.vx), static_cast<float>(s.vy));
         def.angularVelocity = static_cast<float>(s.w);
-        def.userData.pointer = kObjectBodyTag;
+        def.userData.pointer = objectUserData(bodies_.size() - robotBodies_);
         b2Body *body = world_.CreateBody(&def);
         b2FixtureDef fd;
         fd.shape = &shape;
@@ -106,9 +106,21 @@ namespace kpmp
     {
         for (std::size_t b = 0; b < robotBodies_; ++b)
             for (const b2ContactEdge *e = bodies_[b]->GetContactList(); e; e = e->next)
-                if (e->contact->IsTouching() && e->other->GetUserData().pointer == tag)
+                if (e->contact->IsTouching() && (e->other->GetUserData().pointer & kTagBits) == tag)
                     return true;
         return false;
+    }
+
+    void PhysicsWorld::robotTouchesObjects(std::vector<RobotTouch> &out) const
+    {
+        out.clear();
+        for (std::size_t b = 0; b < robotBodies_; ++b)
+            for (const b2ContactEdge *e = bodies_[b]->GetContactList(); e; e = e->next)
+            {
+                const uintptr_t data = e->other->GetUserData().pointer;
+                if (e->contact->IsTouching() && (data & kTagBits) == kObjectBodyTag)
+                    out.push_back({b, static_cast<std::size_t>(data >> 2)});
+            }
     }
 
     void PhysicsWorld::observe(RunWatch &watch) const
@@ -124,6 +136,7 @@ namespace kpmp
     {
         const Physics &p = scene_.physics;
         thread_local WorldState now;
+        thread_local std::vector<RobotTouch> touches;
         for (int i = 0; i < steps; ++i)
         {
             robot_.actuate(bodies_, a);
@@ -136,11 +149,15 @@ namespace kpmp
                 observe(*watch);
             if (robotTouches(kFixedBodyTag))
                 return RunEnd::Forbidden;
-            if (rule && rule->wants(robotTouches(kObjectBodyTag)))
+            if (rule)
             {
-                read(now);
-                if (rule->broken(now))
-                    return RunEnd::Forbidden;
+                robotTouchesObjects(touches);
+                if (!touches.empty() || rule->everyStep())
+                {
+                    read(now);
+                    if (rule->broken(now, touches))
+                        return RunEnd::Forbidden;
+                }
             }
         }
         return RunEnd::Completed;

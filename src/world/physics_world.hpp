@@ -24,6 +24,13 @@ namespace kpmp
         int contactSteps = 0;          ///< Box2D steps after which the robot touched an object
     };
 
+    /// A robot body touching a movable object after a Box2D step.
+    struct RobotTouch
+    {
+        std::size_t body;    ///< the robot's body
+        std::size_t object;  ///< the movable object's index
+    };
+
     /// A rule the state must keep after every Box2D step of a run (the
     /// validity checker's touch rules): a propagation ends at the first step
     /// that breaks it, as it does at a fixed object.
@@ -31,11 +38,10 @@ namespace kpmp
     {
     public:
         virtual ~StepRule() = default;
-        /// Must the rule look at this step at all? (Cheap: what the world's contacts say.)
-        /// `robotTouchesObject`: a robot body is in contact with a movable object.
-        virtual bool wants(bool robotTouchesObject) const = 0;
-        /// Does `now` break the rule?
-        virtual bool broken(const WorldState &now) const = 0;
+        /// Must the rule look at every step, touches or not (a constrained object's axis)?
+        virtual bool everyStep() const = 0;
+        /// Does `now`, with the robot touching what `touches` lists, break the rule?
+        virtual bool broken(const WorldState &now, const std::vector<RobotTouch> &touches) const = 0;
     };
 
     /// How a run ended.
@@ -75,6 +81,8 @@ namespace kpmp
     private:
         void addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m);
         bool robotTouches(uintptr_t tag) const;
+        /// The robot's touching contacts with movable objects.
+        void robotTouchesObjects(std::vector<RobotTouch> &out) const;
         /// Is a body left out in contact with a simulated one (since this step's collision pass)?
         bool reachedCulled() const;
         void addPlaceholder(const b2Shape &shape, const Pose &pose);

@@ -82,7 +82,10 @@ namespace kpmp
             }
         }
         // Pass budgets on along object-object gaps, largest budget first (as in
-        // Dijkstra's shortest paths): each object in play is expanded once.
+        // Dijkstra's shortest paths): each object in play is expanded once. An
+        // object pushed by another gets no spin factor: compounded along a row of
+        // boxes it put every box in play (a factor of 2.7 per link), and what a
+        // chain's spin adds is caught by the miss check (docs/architecture.md).
         const double tol = scene.physics.contactTolerance;
         done.assign(n, 0);
         for (;;)
@@ -96,7 +99,7 @@ namespace kpmp
             done[i] = 1;
             for (std::size_t j = 0; j < n; ++j)
             {
-                if (done[j])
+                if (done[j] || budget[j] >= budget[i])
                     continue;
                 // The shape distance counts Box2D's skins already: only the contact gap is added.
                 const double g = std::max(
@@ -105,7 +108,7 @@ namespace kpmp
                                        budget[i] + m) -
                              tol);
                 if (g <= budget[i])
-                    budget[j] = std::max(budget[j], geometry.movableSpeedFactor(j) * (budget[i] - g));
+                    budget[j] = std::max(budget[j], budget[i] - g);
             }
         }
         for (std::size_t i = 0; i < n; ++i)

@@ -1,0 +1,35 @@
+#pragma once
+// A scene's start at rest in full physics. A scene file may place bodies
+// inside each other's contact skin (a box a few millimetres from a wall):
+// Box2D's position solver then moves them on its own, in every propagation
+// that simulates them and in none that leaves them out, so a plan would hold
+// only for kpmp's culled stepping. At load the start is simulated with every
+// body and the robot held, a second at a time, until no object moves more
+// than kSettledMove in one second; the objects' poses become where they
+// came to rest. A scene whose objects never come to rest is refused.
+#include <string>
+
+#include "scene/scene.hpp"
+#include "world/scene_geometry.hpp"
+
+namespace kpmp
+{
+    /// Under this, in one second of physics with the robot at rest, the start is at rest, m.
+    constexpr double kSettledMove = 1e-5;
+    /// Seconds of physics a start may take to come to rest.
+    constexpr int kSettleSeconds = 10;
+
+    struct SettleReport
+    {
+        double largestMove = 0.0;  ///< how far the farthest-moved object went to rest, m
+        int object = -1;           ///< which (-1: nothing moved beyond Box2D's float rounding)
+    };
+
+    /// Settles `scene`'s movable objects in place (their poses change when
+    /// they move). Throws KPMP_E_SCENE naming the object that does not come to rest.
+    SettleReport settleStart(Scene &scene, const SceneGeometry &geometry);
+
+    /// Largest distance any object moves in `seconds` of full physics from the
+    /// scene's start with the robot at rest (the load's own check, for tests).
+    double restlessness(const Scene &scene, const SceneGeometry &geometry, double seconds);
+}  // namespace kpmp
