@@ -263,8 +263,10 @@ typedef struct kpmp_metrics {
     double energy_j;           /**< sum over steps of |f.d| (|tau.omega| dt per motor), J */
     double path_duration_s;
     size_t path_steps;         /**< propagation steps along the path */
-    int replay_ok;             /**< the controls re-simulated in fresh worlds reach the same states and the goal */
-    double replay_max_error;   /**< largest deviation between planned and replayed states */
+    int replay_ok;             /**< the controls re-simulated in fresh worlds reach the same states and the goal, and
+                                    every propagation agrees with full physics (a world of every body) */
+    double replay_max_error;   /**< largest deviation between planned and replayed states, and between each
+                                    propagation and the same one in a world of every body */
     size_t tree_states;        /**< states in the planner's tree */
     size_t propagations;       /**< propagation steps simulated while planning */
     /* since 0.2 */

@@ -346,9 +346,11 @@ namespace kpmp
             }
         }
 
-        // The path as an executor sees it: the controls replayed from the start.
-        Replay r = replayPath(ls, st.mode, sol.segments);
-        double worst = 0.0;
+        // The path as an executor sees it: the controls replayed from the start,
+        // and each propagation judged by a world of every body.
+        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
+        Replay r = replayPath(judge, sol.segments);
+        double worst = fullWorldDeviation(judge, sol.segments, r);
         for (std::size_t i = 0; i < planned.size(); ++i)
             worst = std::max(worst, stateDeviation(planned[i], r.states[r.segmentEnds[i]]));
         sol.replayMaxError = worst;
@@ -407,6 +409,7 @@ namespace kpmp
             Replay r = replayPath(problem, sol.segments);
             sol.figures = pathFigures(r);
             sol.pathCheckOk = checkPath(problem, r, sol.segments);
+            sol.replayMaxError = fullWorldDeviation(problem, sol.segments, r);
             setPath(sol, std::move(r));
         }
         sol.shortcutTime = std::chrono::duration<double>(clock::now() - s0).count();

@@ -44,6 +44,24 @@ namespace kpmp
         return r;
     }
 
+    double fullWorldDeviation(const Problem &problem, const std::vector<Segment> &segments, const Replay &r)
+    {
+        const int boxSteps = problem.scene().physics.stepsPerPropagation;
+        double worst = 0.0;
+        std::size_t k = 0;
+        WorldState full;
+        for (const Segment &seg : segments)
+            for (unsigned s = 0; s < seg.steps && k + 1 < r.states.size(); ++s, ++k)
+            {
+                StepExtras extras;
+                extras.settle = true;
+                extras.fullWorld = true;
+                step(problem, r.states[k], seg.control.data(), boxSteps, full, extras);
+                worst = std::max(worst, stateDeviation(full, r.states[k + 1]));
+            }
+        return worst;
+    }
+
     double stateDeviation(const WorldState &a, const WorldState &b)
     {
         double worst = a.bodies.size() == b.bodies.size() ? 0.0 : INFINITY;

@@ -22,6 +22,11 @@ namespace kpmp
     /// The same through `problem` (fresh worlds all the same: a step depends on its start state only).
     Replay replayPath(const Problem &problem, const std::vector<Segment> &segments);
 
+    /// Full physics as the judge: every propagation of a replayed path run
+    /// again from its own start state in a world of every body (no culling),
+    /// and the largest deviation from the path's next state.
+    double fullWorldDeviation(const Problem &problem, const std::vector<Segment> &segments, const Replay &replay);
+
     /// Largest coordinate difference between two world states.
     double stateDeviation(const WorldState &a, const WorldState &b);
 }  // namespace kpmp

@@ -12,7 +12,8 @@ namespace kpmp
         const int steps = boxSteps * out.decision.hold;
         const StepRule *rule = problem.stepRule();
         RunWatch *watch = extras.watch ? &out.watch : nullptr;
-        RunEnd end;
+        RunEnd end = RunEnd::ReachedCulled;
+        if (!extras.fullWorld)
         {
             thread_local SimulatedBodies simulated;
             bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep,
@@ -26,7 +27,8 @@ namespace kpmp
         {
             // The reach bound left out a body that the step then met: simulate
             // it again with every body, so a step is always the full world's.
-            problem.countCullingMiss();
+            if (!extras.fullWorld)
+                problem.countCullingMiss();
             out.watch = {};
             PhysicsWorld world(problem.scene(), problem.geometry(), from);
             end = world.run(out.decision.actuation, steps, watch, rule);

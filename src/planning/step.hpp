@@ -27,6 +27,7 @@ namespace kpmp
         bool settle = false;
         bool power = false;  ///< compute the step's power (replay and reports need it; the search does not)
         bool watch = false;  ///< watch object speeds and robot contacts between Box2D steps (replay)
+        bool fullWorld = false;  ///< simulate every body, no culling (the judge of a returned path)
     };
 
     /// Propagates `from` under normalised control `u` for `boxSteps` Box2D steps into `to`.
