@@ -239,6 +239,26 @@ namespace
             assert_int_equal(b.active[r], std::fabs(g.ls->knowledge.objects[0].regions[r].normal.x) < 0.5);
     }
 
+    void test_a_pinned_neighbour_switches_the_region_off(void **)
+    {
+        // The box flush against the blocker, the blocker flush against the fixed post:
+        // pushing the box east would press the pair into the post.
+        Fixture f(scene());
+        f.w.bodies[1].pose = {3.3 - 0.2 - 0.2, 0.65, 0.0};
+        f.w.bodies[2].pose = {3.3 - 0.1, 0.65, 0.0};
+        const RegionActivity a = f.problem->reasoner().regions(f.w, 0);
+        for (std::size_t r = 0; r < a.active.size(); ++r)
+            assert_int_equal(a.active[r], std::fabs(f.ls->knowledge.objects[0].regions[r].normal.x) < 0.5);
+        f.robotAt(2.9 - 0.2 - 0.2 - 0.005, 0.65);  // touching the box's west face
+        assert_string_equal(f.why().c_str(), "the robot touches 'box' outside its active mRegions");
+        // Half a metre from the post (more than a region's depth) the same pair can be pushed east.
+        f.w.bodies[1].pose.x -= 0.5;
+        f.w.bodies[2].pose.x -= 0.5;
+        f.robotAt(2.4 - 0.2 - 0.2 - 0.005, 0.65);
+        assert_string_equal(f.why().c_str(), "");
+        assert_int_equal(f.reason().location, KPMP_LOCATION_CONTACT);
+    }
+
     void test_a_corner_touch_counts_for_no_region(void **)
     {
         Fixture f(scene());
@@ -430,6 +450,7 @@ int main()
         cmocka_unit_test(test_constrained_object_loses_both_ends),
         cmocka_unit_test(test_validity_rules),
         cmocka_unit_test(test_chain_push_keeps_regions_and_sums_the_range),
+        cmocka_unit_test(test_a_pinned_neighbour_switches_the_region_off),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region),
         cmocka_unit_test(test_target_aimed_controls_head_for_the_target),
         cmocka_unit_test(test_default_projection_tells_pushed_worlds_apart),

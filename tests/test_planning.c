@@ -297,7 +297,8 @@ static void test_balanced_shortcutting_trades_time_for_power(void **state)
     kpmp_scene *scene = NULL;
     assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/car-push.json")), KPMP_OK);
     size_t traded = 0;
-    for (uint32_t seed = 1; seed <= 3; ++seed)
+    /* Six seeds: with the touch rules held at every Box2D step and chains followed, seeds 1-3 make no edit. */
+    for (uint32_t seed = 1; seed <= 6; ++seed)
     {
         kpmp_planner_def def = kpiece_def(KPMP_MODE_KAPPA, seed);
         def.planner = "rrt";

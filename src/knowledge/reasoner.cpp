@@ -8,6 +8,10 @@ namespace kpmp
     namespace
     {
         constexpr double kOccupancyInset = 0.03;  // m
+        /// How many neighbours deep a chain push is followed (docs/scene-format.md).
+        constexpr int kMaxChainDepth = 4;
+        /// A neighbour's face takes a push when the push lies within 45 degrees of its inward normal.
+        const double kChainAlignment = std::sqrt(0.5);
 
         constexpr double kFaceSlack = 0.02;  // m: Box2D's skin and contact overlap
         /// The tool must stand this far inside a face's ends for a touch to count
@@ -84,6 +88,11 @@ namespace kpmp
 
     Occupancy Reasoner::occupancy(const WorldState &state, std::size_t object, std::size_t region) const
     {
+        return occupancy(state, object, region, 0);
+    }
+
+    Occupancy Reasoner::occupancy(const WorldState &state, std::size_t object, std::size_t region, int depth) const
+    {
         Occupancy occ;
         const Pose &op = state.object(object).pose;
         const b2PolygonShape &shape = occupancyShapes_[object][region];
@@ -102,27 +111,61 @@ namespace kpmp
                 occ.blocked = true;
                 return occ;
             }
+        // What stands in the region is pushed along the region's outward normal.
+        const Vec2 n = km_.objects[object].regions[region].normal;
+        const Vec2 along{std::cos(op.theta) * n.x - std::sin(op.theta) * n.y,
+                         std::sin(op.theta) * n.x + std::cos(op.theta) * n.y};
         for (std::size_t m = 0; m < scene_.movable.size(); ++m)
         {
             if (m == object || shapeDistance(shape, op, radius, geometry_.movableShape(m), state.object(m).pose,
                                              geometry_.movableRadius(m), 0.0) > 0.0)
                 continue;
-            // A neighbour that can itself be pushed leaves the region usable (a
-            // chain push); a fixed, too heavy or goal-carrying one does not.
+            // A neighbour that can itself be pushed along leaves the region
+            // usable (a chain push); a fixed, too heavy or goal-carrying one
+            // does not, nor one that is pinned: what stands ahead of it blocks
+            // in turn, to kMaxChainDepth neighbours (beyond, it blocks).
             const bool pushable = km_.settings.chainPushes && km_.objects[m].manipulatable() &&
-                                  static_cast<int>(m) != scene_.goal.objectIndex;
-            if (!pushable)
+                                  static_cast<int>(m) != scene_.goal.objectIndex && depth < kMaxChainDepth;
+            const Occupancy ahead = pushable ? aheadOf(state, m, along, depth + 1) : Occupancy{true, 0.0};
+            if (ahead.blocked)
             {
                 occ.blocked = true;
                 return occ;
             }
-            occ.pushable += km_.objects[m].pushForce;
+            occ.pushable += km_.objects[m].pushForce + ahead.pushable;
         }
         // Pushing the object and what stands there together must be within the
         // robot's force; beyond it the neighbour blocks as in the paper's rule.
         if (km_.objects[object].pushForce + occ.pushable > km_.robot.maxForce)
             occ.blocked = true;
         return occ;
+    }
+
+    Occupancy Reasoner::aheadOf(const WorldState &state, std::size_t object, Vec2 along, int depth) const
+    {
+        // The region of `object` a push along `along` comes from: the one whose
+        // push direction (its face's inward normal) lies nearest to it; what
+        // stands in the region opposite is what the object is pushed into.
+        const ObjectKnowledge &o = km_.objects[object];
+        const double th = state.object(object).pose.theta;
+        int from = -1;
+        double best = kChainAlignment;
+        for (std::size_t r = 0; r < o.regions.size(); ++r)
+        {
+            const Vec2 n = o.regions[r].normal;
+            const double push = -(std::cos(th) * n.x - std::sin(th) * n.y) * along.x -
+                                (std::sin(th) * n.x + std::cos(th) * n.y) * along.y;
+            if (push > best)
+            {
+                best = push;
+                from = static_cast<int>(r);
+            }
+        }
+        // No face takes the push (a constrained object pushed across its axis): pinned.
+        if (from < 0 || o.regions[static_cast<std::size_t>(from)].opposite < 0)
+            return {true, 0.0};
+        return occupancy(state, object, static_cast<std::size_t>(o.regions[static_cast<std::size_t>(from)].opposite),
+                         depth);
     }
 
     bool Reasoner::regionActive(const WorldState &state, std::size_t object, std::size_t region) const

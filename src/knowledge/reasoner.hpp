@@ -93,6 +93,10 @@ namespace kpmp
         bool facesRegion(Vec2 nearestLocal, Vec2 toolLocal, std::size_t object, std::size_t region) const;
 
     private:
+        /// occupancy() `depth` neighbours down a chain push.
+        Occupancy occupancy(const WorldState &state, std::size_t object, std::size_t region, int depth) const;
+        /// What `object`, pushed along world direction `along`, is pushed into.
+        Occupancy aheadOf(const WorldState &state, std::size_t object, Vec2 along, int depth) const;
         Closest probe(const WorldState &state, std::size_t object, double cutoff) const;
         /// The region of `object` the tool faces and may push from, or -1.
         int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
