@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/shapes.hpp"
+
 namespace kpmp
 {
     namespace
@@ -59,27 +61,34 @@ namespace kpmp
         }
         // Bodies pressed into each other (or into a fixed body) deeper than
         // Box2D's slop move without any velocity: its position solver pushes
-        // them apart, by at most the depth.
+        // them apart, by at most the depth. Only bodies whose boxes (skins
+        // included) overlap can be pressed: the boxes answer first.
+        thread_local std::vector<b2AABB> boxes;
+        boxes.resize(n + nf);
+        for (std::size_t i = 0; i < n; ++i)
+            geometry.movableShape(i).ComputeAABB(&boxes[i], toB2Transform(state.object(i).pose), 0);
+        for (std::size_t f = 0; f < nf; ++f)
+            geometry.fixedShape(f).ComputeAABB(&boxes[n + f], toB2Transform(scene.fixed[f].pose), 0);
+        const auto press = [&](std::size_t i, double d) {
+            if (d > 0.0)
+                budget[i] = std::max(budget[i], d);
+        };
         for (std::size_t i = 0; i < n; ++i)
         {
             const Pose &pi = state.object(i).pose;
             for (std::size_t j = i + 1; j < n; ++j)
-            {
-                const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
-                                              geometry.movableShape(j), state.object(j).pose, geometry.movableRadius(j));
-                if (d > 0.0)
+                if (b2TestOverlap(boxes[i], boxes[j]))
                 {
-                    budget[i] = std::max(budget[i], d);
-                    budget[j] = std::max(budget[j], d);
+                    const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
+                                                  geometry.movableShape(j), state.object(j).pose,
+                                                  geometry.movableRadius(j));
+                    press(i, d);
+                    press(j, d);
                 }
-            }
             for (std::size_t f = 0; f < nf; ++f)
-            {
-                const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
-                                              geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f));
-                if (d > 0.0)
-                    budget[i] = std::max(budget[i], d);
-            }
+                if (b2TestOverlap(boxes[i], boxes[n + f]))
+                    press(i, pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
+                                          geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f)));
         }
         // Pass budgets on along object-object gaps, largest budget first (as in
         // Dijkstra's shortest paths): each object in play is expanded once. An
