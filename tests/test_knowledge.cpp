@@ -270,6 +270,60 @@ namespace
         assert_true(f.why().find("outside its active mRegions") != std::string::npos);
     }
 
+    /// A tool of any shape resting on a cube's corner touches no region; the
+    /// same tool pressing flat on the cube's face touches that face's region.
+    /// `side`: how far from its middle the tool's side is straight (a disc's is not).
+    void cornerAndFaceTouches(const std::string &robot, double halfLength, double halfWidth, double side)
+    {
+        const std::string json = R"({"format": "kpmp-scene", "version": 1, "name": "touch",
+          "workspace": {"min": [-3, -3], "max": [6, 6]}, "robot": )" + robot + R"(,
+          "movable": [{"name": "cube", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [5, 5, 0],
+                       "mass": 0.75, "ground_friction": 0.5, "class": "free"}],
+          "goal": {"position": [4, -2], "tolerance": 0.2}})";
+        const auto ls = loadScene(json, ".");
+        const Reasoner &reasoner = *ls->reasoner;
+        const RobotModel &model = ls->geometry->robot();
+        const double half = 0.15, diagonal = 0.15 * std::sqrt(2.0), gap = 0.002;
+        int corners = 0, faces = 0;
+        for (double heading : {0.3, 1.2, 2.5})
+            for (double along = -0.9; along <= 0.9; along += 0.3)
+            {
+                WorldState w = startWorldState(ls->scene, model);
+                model.placeTool(w, {0.5, 1.0}, heading);
+                const Pose t = w.robot().pose;
+                const auto at = [&](double x, double y) {
+                    return Vec2{t.x + std::cos(t.theta) * x - std::sin(t.theta) * y,
+                                t.y + std::sin(t.theta) * x + std::cos(t.theta) * y};
+                };
+                // A corner of the cube (turned 45 degrees to the tool) on the tool's side.
+                const Vec2 c = at(along * side, halfWidth + diagonal + gap);
+                w.object(0).pose = {c.x, c.y, t.theta + M_PI / 4.0};
+                assert_true(reasoner.touch(w, 0) == Reasoner::Touch::OutsideRegions);
+                ++corners;
+                // The cube square to the tool, its face flat against the tool's front.
+                const Vec2 f = at(halfLength + half + gap, 0.3 * along * half);
+                w.object(0).pose = {f.x, f.y, t.theta};
+                assert_true(reasoner.touch(w, 0) == Reasoner::Touch::Allowed);
+                ++faces;
+            }
+        assert_int_equal(corners, 21);
+        assert_int_equal(faces, 21);
+    }
+
+    void test_a_corner_touch_counts_for_no_region_with_any_tool(void **)
+    {
+        cornerAndFaceTouches(R"({"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12],
+                                 "max_force": 40, "max_speed": 4, "start": [0, 0]})", 0.2, 0.2, 0.0);
+        cornerAndFaceTouches(R"({"type": "car", "mass": 4, "start": [0, 0, 0], "chassis": {"length": 0.8,
+                                 "width": 0.4}, "force_range": [0, 20], "max_force": 30, "max_speed": 4})", 0.4, 0.2, 0.4);
+        cornerAndFaceTouches(R"({"type": "arm", "base": [0.0, 0.0], "links": [{"length": 0.6, "width": 0.06,
+            "mass": 1.0, "limits": [-3.1, 3.1], "start": 0.5}, {"length": 0.5, "width": 0.05, "mass": 0.8,
+            "limits": [-2.6, 2.6], "start": 0.5}, {"length": 0.35, "width": 0.04, "mass": 0.5, "limits": [-2.6, 2.6],
+            "start": 0.5}], "effector": {"length": 0.1, "width": 0.08, "mass": 0.2}, "max_joint_torque": 8.0,
+            "max_moment": 0.5, "joint_friction": 0.3, "max_joint_speed": 3.0, "max_force": 20, "force_range": [0, 8],
+            "max_speed": 3})", 0.05, 0.04, 0.05);
+    }
+
     void test_a_constrained_object_stays_on_its_axis(void **)
     {
         Fixture f(scene("constrained", R"(, "axis": "x")"));
@@ -452,6 +506,7 @@ int main()
         cmocka_unit_test(test_chain_push_keeps_regions_and_sums_the_range),
         cmocka_unit_test(test_a_pinned_neighbour_switches_the_region_off),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region),
+        cmocka_unit_test(test_a_corner_touch_counts_for_no_region_with_any_tool),
         cmocka_unit_test(test_target_aimed_controls_head_for_the_target),
         cmocka_unit_test(test_default_projection_tells_pushed_worlds_apart),
         cmocka_unit_test(test_a_constrained_object_stays_on_its_axis),

@@ -17,6 +17,8 @@ namespace kpmp
         /// The tool must stand this far inside a face's ends for a touch to count
         /// for that face's region: at a corner it would push the object sideways.
         constexpr double kFaceEndMargin = 0.02;  // m
+        /// A touch presses on a face when its contact normal lies within 30 degrees of the face's.
+        const double kFaceAlignment = std::cos(M_PI / 6.0);
 
         /// Inside a convex counter-clockwise polygon, or within `slack` of it.
         bool insideConvex(const std::vector<Vec2> &poly, Vec2 p, double slack)
@@ -213,11 +215,33 @@ namespace kpmp
         return -1;
     }
 
-    bool Reasoner::contactAllowed(const WorldState &state, std::size_t object) const
+    bool Reasoner::touchesRegion(Vec2 normalLocal, Vec2 pointLocal, std::size_t object, std::size_t region) const
     {
-        if (!km_.objects[object].manipulatable())
-            return false;
-        return activeFacedRegion(state, object, probe(state, object, nearGap_)) >= 0;
+        const MRegion &r = km_.objects[object].regions[region];
+        if (r.sector)
+            return insideConvex(r.polygon, pointLocal, kFaceSlack);
+        if (-dot(normalLocal, r.normal) < kFaceAlignment)
+            return false;  // it presses on another face, or on this one's corner
+        const Vec2 a = r.faceStart(), e = r.faceEnd() - a;
+        const double len = length(e);
+        const double t = dot(pointLocal - a, (1.0 / len) * e);
+        return t > kFaceEndMargin && t < len - kFaceEndMargin;
+    }
+
+    int Reasoner::activeTouchedRegion(const WorldState &state, std::size_t object) const
+    {
+        const Pose &op = state.object(object).pose;
+        const ContactPatch c = contactPatch(geometry_.robotShape(), state.robot().pose, geometry_.movableShape(object), op,
+                                            scene_.physics.contactTolerance);
+        if (!c.touching)
+            return -1;
+        const Vec2 normal{std::cos(op.theta) * c.normal.x + std::sin(op.theta) * c.normal.y,
+                          -std::sin(op.theta) * c.normal.x + std::cos(op.theta) * c.normal.y};
+        const Vec2 point = toLocal(op, c.point);
+        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
+            if (touchesRegion(normal, point, object, r) && regionActive(state, object, r))
+                return static_cast<int>(r);
+        return -1;
     }
 
     Reasoner::Touch Reasoner::touch(const WorldState &state, std::size_t object) const
@@ -227,8 +251,7 @@ namespace kpmp
             return Touch::None;
         if (!km_.objects[object].manipulatable())
             return Touch::NotManipulable;
-        return activeFacedRegion(state, object, probe(state, object, nearGap_)) >= 0 ? Touch::Allowed
-                                                                                   : Touch::OutsideRegions;
+        return activeTouchedRegion(state, object) >= 0 ? Touch::Allowed : Touch::OutsideRegions;
     }
 
     Kappa Reasoner::reason(const WorldState &state) const
@@ -246,7 +269,7 @@ namespace kpmp
             if (gap <= tolerance)
             {
                 pushForce += km_.objects[i].pushForce;  // several touched objects are pushed together
-                const int region = km_.objects[i].manipulatable() ? activeFacedRegion(state, i, c) : -1;
+                const int region = km_.objects[i].manipulatable() ? activeTouchedRegion(state, i) : -1;
                 if (region >= 0)
                 {
                     // What stands ahead of the push is pushed along: its mu*m*g too.

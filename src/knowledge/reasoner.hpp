@@ -52,9 +52,6 @@ namespace kpmp
         /// UpdateManipulationConstraints for one object.
         RegionActivity regions(const WorldState &state, std::size_t object) const;
 
-        /// May the robot touch `object` in this state? (validity checker F)
-        bool contactAllowed(const WorldState &state, std::size_t object) const;
-
         enum class Touch
         {
             None,            ///< the tool does not touch the object
@@ -86,11 +83,18 @@ namespace kpmp
         /// Is the region usable: neither it nor its opposite blocked, and the
         /// object with what it would push along within the robot's force?
         bool regionActive(const WorldState &state, std::size_t object, std::size_t region) const;
-        /// Does the tool face mRegion `region`? For a face region: the tool's
-        /// centre lies in front of the face, between its ends less a margin, so
-        /// a corner or the end of a neighbouring face does not count. For a
-        /// circle's sector: the object's point nearest to the tool lies in it.
+        /// Does the tool face mRegion `region` (it stands in the region: C_int)? For a
+        /// face region: the tool's centre lies in front of the face, between its
+        /// ends less a margin. For a circle's sector: the object's point nearest
+        /// to the tool lies in it.
         bool facesRegion(Vec2 nearestLocal, Vec2 toolLocal, std::size_t object, std::size_t region) const;
+        /// Does a touch with contact normal `normalLocal` (from the tool into the
+        /// object) at `pointLocal` (the contact points' mean), both in the
+        /// object's frame, count for `region`? For a face region the contact lies
+        /// on that face, between its ends less a margin, pressing along its
+        /// normal: a corner or the end of the face does not count, whatever the
+        /// tool's shape. For a circle's sector: the contact lies in it.
+        bool touchesRegion(Vec2 normalLocal, Vec2 pointLocal, std::size_t object, std::size_t region) const;
 
     private:
         /// occupancy() `depth` neighbours down a chain push.
@@ -100,6 +104,9 @@ namespace kpmp
         Closest probe(const WorldState &state, std::size_t object, double cutoff) const;
         /// The region of `object` the tool faces and may push from, or -1.
         int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
+        /// The region of `object` the tool touches (Box2D's contact, within the
+        /// contact tolerance) and may push from, or -1.
+        int activeTouchedRegion(const WorldState &state, std::size_t object) const;
 
         const Scene &scene_;
         const SceneGeometry &geometry_;

@@ -33,6 +33,56 @@ namespace kpmp
         return r + p.m_radius;
     }
 
+    ContactPatch contactPatch(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb, double slack)
+    {
+        const b2Transform xa = toB2Transform(pa), xb = toB2Transform(pb);
+        const float grow = static_cast<float>(slack);
+        b2PolygonShape polyA, polyB;
+        b2CircleShape circleA, circleB;
+        const bool aCircle = a.m_type == b2Shape::e_circle, bCircle = b.m_type == b2Shape::e_circle;
+        if (aCircle)
+            circleA = static_cast<const b2CircleShape &>(a);
+        else
+            polyA = static_cast<const b2PolygonShape &>(a);
+        if (bCircle)
+            circleB = static_cast<const b2CircleShape &>(b);
+        else
+            polyB = static_cast<const b2PolygonShape &>(b);
+        (aCircle ? circleA.m_radius : polyA.m_radius) += grow;
+        b2Manifold m;
+        b2WorldManifold wm;
+        float sign = 1.0f;  // Box2D's normal points from its first shape to its second
+        if (!aCircle && !bCircle)
+        {
+            b2CollidePolygons(&m, &polyA, xa, &polyB, xb);
+            wm.Initialize(&m, xa, polyA.m_radius, xb, polyB.m_radius);
+        }
+        else if (!aCircle)
+        {
+            b2CollidePolygonAndCircle(&m, &polyA, xa, &circleB, xb);
+            wm.Initialize(&m, xa, polyA.m_radius, xb, circleB.m_radius);
+        }
+        else if (!bCircle)
+        {
+            b2CollidePolygonAndCircle(&m, &polyB, xb, &circleA, xa);
+            wm.Initialize(&m, xb, polyB.m_radius, xa, circleA.m_radius);
+            sign = -1.0f;
+        }
+        else
+        {
+            b2CollideCircles(&m, &circleA, xa, &circleB, xb);
+            wm.Initialize(&m, xa, circleA.m_radius, xb, circleB.m_radius);
+        }
+        ContactPatch patch;
+        if (m.pointCount == 0)
+            return patch;
+        patch.touching = true;
+        patch.normal = {sign * wm.normal.x, sign * wm.normal.y};
+        for (int i = 0; i < m.pointCount; ++i)
+            patch.point = patch.point + (1.0 / m.pointCount) * Vec2{wm.points[i].x, wm.points[i].y};
+        return patch;
+    }
+
     double pressedDepth(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb)
     {
         const double dx = pa.x - pb.x, dy = pa.y - pb.y;

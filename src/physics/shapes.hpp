@@ -4,6 +4,7 @@
 // world is involved in a query).
 #include <memory>
 
+#include <box2d/b2_collision.h>
 #include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
@@ -33,6 +34,16 @@ namespace kpmp
     /// ra, rb) answer first, so far-apart pairs cost no GJK call.
     Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
                           double cutoff);
+    /// Where two shapes touch, from Box2D's own contact manifold: the normal
+    /// (from a into b) and the mean of the contact points, world frame.
+    /// `slack` widens a's skin, so shapes that far apart count as touching.
+    struct ContactPatch
+    {
+        bool touching = false;
+        Vec2 normal, point;
+    };
+    ContactPatch contactPatch(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb, double slack);
+
     /// How far two shapes' skins (Box2D's polygon radius, a circle's radius)
     /// overlap beyond Box2D's linear slop, less a millimetre: above 0, Box2D's
     /// position solver may push the two apart even when neither moves (bodies
