@@ -70,6 +70,55 @@ namespace kpmp
                         throw sceneError(path, "'" + s.movable[i].name + "' overlaps '" + s.movable[j].name + "'");
             }
         }
+
+        /// Every robot body inside the workspace, whole.
+        void checkRobotInside(const Scene &s, const SceneGeometry &g)
+        {
+            const RobotModel &robot = g.robot();
+            const WorldState start = startWorldState(s, robot);
+            for (std::size_t b = 0; b < robot.bodyCount(); ++b)
+            {
+                const b2Shape &shape = robot.bodyShape(b);
+                const Pose &pose = start.bodies[b].pose;
+                std::vector<Vec2> outline;
+                if (shape.m_type == b2Shape::e_circle)
+                {
+                    const double r = shape.m_radius;
+                    for (const Vec2 d : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}})
+                        outline.push_back(Vec2{pose.x, pose.y} + r * d);
+                }
+                else
+                {
+                    const auto &poly = static_cast<const b2PolygonShape &>(shape);
+                    for (int v = 0; v < poly.m_count; ++v)
+                        outline.push_back(toWorld(pose, {poly.m_vertices[v].x, poly.m_vertices[v].y}));
+                }
+                for (const Vec2 &p : outline)
+                    if (!s.workspace.contains(p))
+                        throw sceneError(s.robot.kind->bodiesField, "the robot reaches outside the workspace (at " +
+                                                                        std::to_string(p.x) + ", " +
+                                                                        std::to_string(p.y) + ")");
+            }
+        }
+
+        /// A goal the robot can never meet is refused before a search spends its time limit on it.
+        void checkGoal(const Scene &s, const SceneGeometry &g, const ManipulationKnowledge &km)
+        {
+            const Goal &goal = s.goal;
+            if (!isUnset(goal.heading) && !g.robot().rotates())
+                throw sceneError("goal.heading", std::string("the ") + s.robot.kind->name +
+                                                     " robot's tool keeps its heading: a heading goal can never be met");
+            if (goal.objectIndex >= 0)
+                return;  // attached to an object: it moves with it
+            const b2Vec2 at(static_cast<float>(goal.position.x), static_cast<float>(goal.position.y));
+            for (std::size_t f = 0; f < s.fixed.size(); ++f)
+                if (g.fixedShape(f).TestPoint(toB2Transform(s.fixed[f].pose), at))
+                    throw sceneError("goal.position", "lies inside fixed object '" + s.fixed[f].name + "'");
+            for (std::size_t i = 0; i < s.movable.size(); ++i)
+                if (!km.objects[i].manipulatable() && g.movableShape(i).TestPoint(toB2Transform(s.movable[i].pose), at))
+                    throw sceneError("goal.position", "lies inside '" + s.movable[i].name +
+                                                          "', which is too heavy for the robot to push");
+        }
     }  // namespace
 
     Scene readScene(const std::string &json, const std::string &baseDir)
@@ -103,6 +152,7 @@ namespace kpmp
         checkScene(loaded->scene);
         loaded->geometry = std::make_unique<SceneGeometry>(loaded->scene);
         checkStartOverlaps(loaded->scene, *loaded->geometry);
+        checkRobotInside(loaded->scene, *loaded->geometry);
         loaded->settled = settleStart(loaded->scene, *loaded->geometry);
         if (loaded->settled.object >= 0)
         {
@@ -114,6 +164,11 @@ namespace kpmp
                                        " to rest at load (the farthest of the objects that did)");
         }
         loaded->knowledge = inferManipulationKnowledge(loaded->scene, loaded->geometry->robotRadius());
+        checkGoal(loaded->scene, *loaded->geometry, loaded->knowledge);
+        for (std::size_t i = 0; i < loaded->knowledge.objects.size(); ++i)
+            if (loaded->knowledge.objects[i].manipulatable() && loaded->knowledge.objects[i].regions.empty())
+                loaded->warnings.push_back("movable[" + std::to_string(i) + "]: '" + loaded->scene.movable[i].name +
+                                           "' has no mRegion: in kappa mode the robot may push it from nowhere");
         loaded->reasoner = std::make_unique<Reasoner>(loaded->scene, *loaded->geometry, loaded->knowledge);
         return loaded;
     }

@@ -328,11 +328,11 @@ namespace kpmp
             return pushDirection(kappa.nearObject, kappa.nearRegion);
         if (selector < 0.5 * km_.settings.steerShare)
             return heading(goal);
-        // An object in the way: its centre within reach of the segment tool -> goal.
+        // An object in the way: its centre within reach of the segment tool -> goal, and between them.
         const Vec2 from{tool.x, tool.y}, way = goal - from;
         const double wayLength2 = dot(way, way);
         int best = -1;
-        double bestT = 2.0;
+        double bestT = 1.0;  // only objects between the tool and the goal stand in the way
         for (std::size_t i = 0; i < km_.objects.size(); ++i)
         {
             if (!km_.objects[i].manipulatable() || static_cast<int>(i) == scene_.goal.objectIndex || wayLength2 <= 0.0)

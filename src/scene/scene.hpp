@@ -202,6 +202,11 @@ namespace kpmp
             Target,
             Uniform
         };
+        /// The share of controls neither directed nor target-aimed, (1 - steerShare) (1 - targetShare).
+        double uniformShare() const
+        {
+            return (1.0 - steerShare) * (1.0 - targetShare);
+        }
         Selector selectorBand(double selector) const
         {
             if (selector < steerShare)
@@ -209,6 +214,9 @@ namespace kpmp
             return selector < steerShare + targetShare * (1.0 - steerShare) ? Selector::Target : Selector::Uniform;
         }
     };
+
+    /// The least share of uniform controls a scene may leave (docs/scene-format.md).
+    constexpr double kMinUniformShare = 0.05;
 
     struct Scene
     {

@@ -65,6 +65,32 @@ namespace kpmp
             if (!ws.contains(p))
                 throw sceneError(path, "lies outside the workspace");
         }
+
+        /// The workspace bounds everything that moves: the whole body, not only its centre.
+        void checkWhollyInside(const Workspace &ws, const Shape &shape, const Pose &pose, const std::string &path)
+        {
+            std::vector<Vec2> outline;
+            switch (shape.type)
+            {
+                case ShapeType::Box:
+                    for (double sx : {-0.5, 0.5})
+                        for (double sy : {-0.5, 0.5})
+                            outline.push_back(toWorld(pose, {sx * shape.width, sy * shape.depth}));
+                    break;
+                case ShapeType::Circle:
+                    for (const Vec2 d : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}})
+                        outline.push_back(Vec2{pose.x, pose.y} + shape.radius * d);
+                    break;
+                case ShapeType::Polygon:
+                    for (const Vec2 &v : shape.vertices)
+                        outline.push_back(toWorld(pose, v));
+                    break;
+            }
+            for (const Vec2 &p : outline)
+                if (!ws.contains(p))
+                    throw sceneError(path, "the body reaches outside the workspace (at " + std::to_string(p.x) +
+                                               ", " + std::to_string(p.y) + ")");
+        }
     }  // namespace
 
     void requireInRange(double v, double lo, double hi, const std::string &path)
@@ -96,6 +122,7 @@ namespace kpmp
             const std::string p = idx("movable", i);
             checkShape(m.shape, p + ".shape");
             checkInside(ws, {m.pose.x, m.pose.y}, p + ".pose");
+            checkWhollyInside(ws, m.shape, m.pose, p + ".pose");
             requireInRange(m.mass, 1e-3, limits::kMaxMass, p + ".mass");
             requireInRange(m.groundFriction, 0.0, limits::kMaxFriction, p + ".ground_friction");
             if (m.declared == DeclaredClass::Unset)
@@ -112,5 +139,13 @@ namespace kpmp
             throw sceneError("goal.position", "more than 50 m from its object");
         if (!isUnset(s.reasoning.regionDepth))
             requireInRange(s.reasoning.regionDepth, limits::kMinSize, limits::kMaxSize, "reasoning.region_depth");
+        // Directed and target-aimed controls must leave uniform ones, or a planner is no
+        // longer probabilistically complete (planning/target_aimed_sampler.hpp).
+        const double uniform = s.reasoning.uniformShare();
+        if (uniform < kMinUniformShare - 1e-12)
+            throw sceneError("reasoning.target_share",
+                             "with steer_share " + std::to_string(s.reasoning.steerShare) + " it leaves " +
+                                 std::to_string(uniform) + " of the controls uniform; at least " +
+                                 std::to_string(kMinUniformShare) + " must be ((1 - steer_share) (1 - target_share))");
     }
 }  // namespace kpmp
