@@ -363,7 +363,7 @@ namespace
         ompl::base::State *from = si->allocState(), *to = si->allocState();
         ompl::control::Control *c = si->allocControl();
         double *u = c->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
-        u[0] = 0.0;  // east, at full force, towards the post
+        u[0] = M_PI;  // west, at full force, away from the post it is coasting into
         u[1] = 1.0;
         u[2] = 0.99;  // uniform (not directed)
         f.robotAt(3.5 - 0.4 - 0.03, 0.5);
@@ -374,6 +374,11 @@ namespace
         f.problem->space().read(to, end);
         assert_true(f.problem->forbiddenOnTheWay(to, end));
         assert_false(si->isValid(to));
+        // The propagation ended where it met the post, though its control drives it
+        // away: run on to its end, it would finish clear of the post, and valid.
+        const auto *checker = static_cast<const PhysicsValidityChecker *>(si->getStateValidityChecker().get());
+        assert_string_equal(checker->whyInvalid(end).c_str(), "the robot touches fixed object 'post'");
+        assert_true(end.robot().pose.x > 3.5 - 0.4 - 0.03);
         // The same memory, then holding a step that touches nothing, is judged by its state alone.
         f.robotAt(1.0, 1.0);
         f.w.bodies[0].vx = 0.0;

@@ -83,8 +83,12 @@ namespace
         const double pushedTo = w.object(kBlueCube).pose.x;  // the cube ends beside the goal
         const Replay before = replayPath(*ls, mode, path);
 
-        const ShortcutResult cut = shortcutPath(*ls, mode, path, 100 * path.size());
+        const ShortcutResult cut = shortcutPath(*ls, mode, path, 100 * path.size(), 10);
         assert_true(cut.accepted > 0);
+        // Merged segments keep to the planner's longest control: with at most 1 step, none is longer.
+        const ShortcutResult capped = shortcutPath(*ls, mode, path, 100 * path.size(), 1);
+        for (const Segment &s : capped.segments)
+            assert_true(s.steps <= 1);
         const Replay after = replayPath(*ls, mode, cut.segments);
         for (const WorldState &s : after.states)
             assert_string_equal(checker.whyInvalid(s).c_str(), "");

@@ -397,7 +397,8 @@ namespace kpmp
             return cancel_.load(std::memory_order_relaxed);
         };
         sol.shortcutCost = st.shortcutCost;
-        ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget, st.shortcutCost, stop);
+        ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget,
+                                          static_cast<unsigned>(st.maxControlSteps), st.shortcutCost, stop);
         sol.shortcutEdits = cut.accepted;
         sol.shortcutSteps = cut.steps;
         if (cut.accepted > 0)

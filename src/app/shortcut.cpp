@@ -19,6 +19,7 @@ namespace kpmp
         struct Work
         {
             std::size_t budget;
+            unsigned maxControlSteps;  ///< the planner's: a merged segment may not hold a control longer
             Objective objective;
             const std::function<bool(std::size_t)> &stop;
 
@@ -146,7 +147,7 @@ namespace kpmp
                 }
                 else  // hold the previous segment's control through it instead
                 {
-                    if (i == 0)
+                    if (i == 0 || candidate[i - 1].steps + candidate[i].steps > work.maxControlSteps)
                         continue;
                     candidate[i - 1].steps += candidate[i].steps;
                     candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(i));
@@ -160,7 +161,7 @@ namespace kpmp
     }  // namespace
 
     ShortcutResult shortcutPath(const LoadedScene &ls, kpmp_mode mode, const std::vector<Segment> &segments,
-                                std::size_t budget, kpmp_shortcut_cost cost,
+                                std::size_t budget, unsigned maxControlSteps, kpmp_shortcut_cost cost,
                                 const std::function<bool(std::size_t)> &stop)
     {
         ShortcutResult r;
@@ -172,7 +173,7 @@ namespace kpmp
         sim.start(trace.starts[0]);
         if (!sim.run(r.segments, 0, trace, r.steps))
             return r;  // not an exact path as given: nothing to shorten
-        const Work work{budget, Objective{cost, trace.total}, stop};
+        const Work work{budget, maxControlSteps, Objective{cost, trace.total}, stop};
         // A path that wanders is mostly replaced by runs. First to the goal:
         // from the start (when nothing is in the way, one run is the whole
         // path), then from the last segment back: runs near the goal are short

@@ -34,9 +34,10 @@ namespace kpmp
     };
 
     /// Shortens `segments` (an exact path of `mode` on `scene`) within `budget`
-    /// re-simulated steps. `stop`, asked between edits with the steps re-simulated
+    /// re-simulated steps; no segment grows beyond `maxControlSteps` propagation steps. `stop`, asked between edits with the steps re-simulated
     /// so far, ends it early (a cancel or a progress stop): the best path so far is kept.
     ShortcutResult shortcutPath(const LoadedScene &scene, kpmp_mode mode, const std::vector<Segment> &segments,
-                                std::size_t budget, kpmp_shortcut_cost cost = KPMP_SHORTCUT_DURATION,
+                                std::size_t budget, unsigned maxControlSteps,
+                                kpmp_shortcut_cost cost = KPMP_SHORTCUT_DURATION,
                                 const std::function<bool(std::size_t steps)> &stop = {});
 }  // namespace kpmp
