@@ -239,6 +239,21 @@ namespace
             assert_int_equal(b.active[r], std::fabs(g.ls->knowledge.objects[0].regions[r].normal.x) < 0.5);
     }
 
+    void test_an_object_left_with_no_region_is_a_load_warning(void **)
+    {
+        // A constrained diamond whose axis ends at its vertices: no face lies across the axis.
+        std::string json = scene("constrained", R"(, "axis": "x")");
+        json.replace(json.find(R"({"type": "box", "width": 0.4, "depth": 0.4}, "pose": [2, 2, 0])"),
+                     std::string(R"({"type": "box", "width": 0.4, "depth": 0.4}, "pose": [2, 2, 0])").size(),
+                     R"({"type": "polygon", "vertices": [[0.3, 0], [0, 0.2], [-0.3, 0], [0, -0.2]]}, "pose": [2, 2, 0])");
+        const auto ls = loadScene(json, ".");
+        assert_true(ls->knowledge.objects[0].regions.empty());
+        assert_int_equal(ls->warnings.size(), 1);
+        assert_string_equal(ls->warnings[0].c_str(),
+                            "movable[0]: 'box' has no mRegion: in kappa mode the robot may push it from nowhere");
+        assert_true(loadScene(scene(), ".")->warnings.empty());
+    }
+
     void test_a_pinned_neighbour_switches_the_region_off(void **)
     {
         // The box flush against the blocker, the blocker flush against the fixed post:
@@ -510,6 +525,7 @@ int main()
         cmocka_unit_test(test_validity_rules),
         cmocka_unit_test(test_chain_push_keeps_regions_and_sums_the_range),
         cmocka_unit_test(test_a_pinned_neighbour_switches_the_region_off),
+        cmocka_unit_test(test_an_object_left_with_no_region_is_a_load_warning),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region_with_any_tool),
         cmocka_unit_test(test_target_aimed_controls_head_for_the_target),

@@ -92,6 +92,32 @@ namespace
         expect(e, KPMP_E_ONTOLOGY, "ontology individual 'blue_cube' lacks property kp:hasMass (needed for movable[0].mass)");
     }
 
+    /// A value the ontology gives and the scene's checks refuse names the file,
+    /// the line, the individual and the property, and the scene field it fills.
+    void test_a_bad_ontology_value_names_file_line_individual_and_property(void **)
+    {
+        const Error e = loadWithOntology([](std::string &t) {
+            replace(t, "    kp:hasMass \"1.0\"^^xsd:double ;\n", "    kp:hasMass \"-10.0\"^^xsd:double ;\n");
+        });
+        const std::string ttl = readText(kDir + "/holonomic-push.ttl");
+        const std::size_t at = ttl.find("    kp:hasMass \"1.0\"^^xsd:double ;\n");
+        const long line = 1 + std::count(ttl.begin(), ttl.begin() + static_cast<long>(at), '\n');
+        expect(e, KPMP_E_SCENE, "ontology file './test_ontology_case.ttl' line " + std::to_string(line) +
+                                    ": individual 'blue_cube' property kp:hasMass: must be in [0.001000, "
+                                    "100000.000000], found -10.000000 (movable[0].mass)");
+    }
+
+    void test_an_unknown_property_is_an_error_with_the_nearest_name(void **)
+    {
+        const Error e = loadWithOntology([](std::string &t) {
+            replace(t, "    kp:hasFriction \"0.5\"^^xsd:double ;\n    kp:hasGravity",
+                    "    kp:hasFrction \"0.5\"^^xsd:double ;\n    kp:hasGravity");
+        });
+        expect(e, KPMP_E_ONTOLOGY, "individual 'blue_cube' property kp:hasFrction: not a property of kpmp's vocabulary "
+                                   "(did you mean kp:hasFriction?)");
+        expect(e, KPMP_E_ONTOLOGY, "ontology file './test_ontology_case.ttl' line ");
+    }
+
     void test_wrong_type_is_rejected(void **)
     {
         const Error e = loadWithOntology([](std::string &t) {
@@ -176,7 +202,7 @@ namespace
         }
         catch (const Error &e)
         {
-            expect(e, KPMP_E_ONTOLOGY, "ontology individual 'tuning' property kp:hasSteerCone: 7 must be in [0, 3.14159265359]");
+            expect(e, KPMP_E_ONTOLOGY, "individual 'tuning' property kp:hasSteerCone: 7 must be in [0, 3.14159265359]");
         }
         try
         {
@@ -221,6 +247,8 @@ int main()
         cmocka_unit_test(test_bundled_ontology_gives_the_values),
         cmocka_unit_test(test_missing_property_names_individual_and_property),
         cmocka_unit_test(test_wrong_type_is_rejected),
+        cmocka_unit_test(test_a_bad_ontology_value_names_file_line_individual_and_property),
+        cmocka_unit_test(test_an_unknown_property_is_an_error_with_the_nearest_name),
         cmocka_unit_test(test_unknown_individual_is_rejected),
         cmocka_unit_test(test_malformed_turtle_gives_line_and_column),
         cmocka_unit_test(test_scene_and_ontology_must_agree),

@@ -149,7 +149,19 @@ namespace kpmp
         auto loaded = std::make_shared<LoadedScene>();
         loaded->scene = readScene(json, baseDir);
         completeFromOntology(loaded->scene);
-        checkScene(loaded->scene);
+        try
+        {
+            checkScene(loaded->scene);
+        }
+        catch (const Error &e)
+        {
+            // A value the ontology gave: say where it stands, not only the scene field it fills.
+            const std::string message = e.what();
+            for (const auto &[path, source] : loaded->scene.ontologySources)
+                if (message.compare(0, path.size() + 2, path + ": ") == 0)
+                    throw Error(e.status(), source + ": " + message.substr(path.size() + 2) + " (" + path + ")");
+            throw;
+        }
         loaded->geometry = std::make_unique<SceneGeometry>(loaded->scene);
         checkStartOverlaps(loaded->scene, *loaded->geometry);
         checkRobotInside(loaded->scene, *loaded->geometry);

@@ -90,6 +90,30 @@ namespace kpmp
         std::string name;
         std::string error;
         std::vector<std::string> imports;
+        // The text serd reads a byte at a time, so the line it is on is known at each statement.
+        const std::string *text = nullptr;
+        std::size_t at = 0;
+        unsigned line = 1;
+
+        static size_t read(void *buf, size_t, size_t n, void *stream)
+        {
+            auto *self = static_cast<SerdHandler *>(stream);
+            size_t k = 0;
+            for (; k < n && self->at < self->text->size(); ++k)
+            {
+                const char c = (*self->text)[self->at++];
+                static_cast<char *>(buf)[k] = c;
+                // A newline counts once the byte after it is read: serd reads one
+                // byte past a term, and that byte is often the line's end.
+                if (self->at >= 2 && (*self->text)[self->at - 2] == '\n')
+                    ++self->line;
+            }
+            return k;
+        }
+        static int streamError(void *)
+        {
+            return 0;
+        }
 
         std::string expand(const SerdNode *node)
         {
@@ -140,6 +164,8 @@ namespace kpmp
             const RdfTerm subject = self->term(s, nullptr);
             const std::string predicate = self->expand(p);
             RdfTerm object = self->term(o, datatype);
+            object.file = self->name;
+            object.line = self->line;
             if (predicate == vocab::kImports && object.kind == RdfTerm::Iri)
                 self->imports.push_back(object.value);
             self->ontology->add(subject.value, predicate, object);
@@ -182,12 +208,13 @@ namespace kpmp
         const std::filesystem::path absolute = std::filesystem::absolute(name, ec).lexically_normal();
         const std::string baseIri = "file://" + (ec ? name : absolute.generic_string());
         SerdNode base = serd_node_from_string(SERD_URI, reinterpret_cast<const uint8_t *>(baseIri.c_str()));
-        SerdHandler handler{this, serd_env_new(&base), name, "", {}};
+        SerdHandler handler{this, serd_env_new(&base), name, "", {}, &text};
         SerdReader *reader = serd_reader_new(SERD_TURTLE, &handler, nullptr, &SerdHandler::onBase,
                                              &SerdHandler::onPrefix, &SerdHandler::onStatement, nullptr);
         serd_reader_set_strict(reader, true);
         serd_reader_set_error_sink(reader, &SerdHandler::onError, &handler);
-        const SerdStatus st = serd_reader_read_string(reader, reinterpret_cast<const uint8_t *>(text.c_str()));
+        const SerdStatus st = serd_reader_read_source(reader, &SerdHandler::read, &SerdHandler::streamError, &handler,
+                                                      reinterpret_cast<const uint8_t *>(name.c_str()), 1);
         serd_reader_free(reader);
         serd_env_free(handler.env);
         if (!handler.error.empty())

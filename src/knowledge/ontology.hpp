@@ -29,6 +29,8 @@ namespace kpmp
         } kind = Iri;
         std::string value;     ///< IRI, blank label or lexical form
         std::string datatype;  ///< literals: datatype IRI ("" for plain strings)
+        std::string file;      ///< the ontology file the statement is in
+        unsigned line = 0;     ///< the line the statement ends on (where its object is)
     };
 
     class Ontology
@@ -46,6 +48,15 @@ namespace kpmp
         bool isA(const std::string &individual, const std::string &classIri) const;
         /// Values of `predicate` on `subject`.
         std::vector<RdfTerm> values(const std::string &subject, const std::string &predicate) const;
+        /// Every statement, in no particular order.
+        template <class F>
+        void forEachStatement(F f) const
+        {
+            for (const auto &[subject, preds] : triples_)
+                for (const auto &[predicate, objects] : preds)
+                    for (const RdfTerm &o : objects)
+                        f(subject, predicate, o);
+        }
         const std::vector<std::string> &files() const
         {
             return files_;

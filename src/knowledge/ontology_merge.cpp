@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -29,6 +30,13 @@ namespace kpmp
             s.precision(12);
             s << v;
             return s.str();
+        }
+
+        /// "ontology file 'f' line n: individual 'x' property kp:p": where a statement stands.
+        std::string locate(const RdfTerm &t, const std::string &individual, const std::string &property)
+        {
+            return "ontology file '" + t.file + "' line " + std::to_string(t.line) + ": individual '" + individual +
+                   "' property kp:" + property;
         }
 
         /// Reads data properties of one individual, naming it in every error.
@@ -88,6 +96,13 @@ namespace kpmp
             {
                 return o_.isA(iri_, ns() + cls);
             }
+            /// Where `property`'s value stands: file, line, individual and property.
+            std::string where(const std::string &property) const
+            {
+                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
+                return v.empty() ? "ontology individual '" + name() + "' property kp:" + property
+                                 : locate(v[0], name(), property);
+            }
 
         private:
             /// The one value of `property` (none when absent; more than one is an
@@ -95,7 +110,8 @@ namespace kpmp
             std::optional<RdfTerm> single(const std::string &property, std::string &where) const
             {
                 const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
-                where = "ontology individual '" + name() + "' property kp:" + property;
+                where = v.empty() ? "ontology individual '" + name() + "' property kp:" + property
+                                  : locate(v[0], name(), property);
                 if (v.size() > 1)
                     throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
                 return v.empty() ? std::nullopt : std::optional<RdfTerm>(v[0]);
@@ -112,8 +128,10 @@ namespace kpmp
 
         /// One source of truth: take the ontology's value where the scene has
         /// none, insist on agreement where both have one, fail where neither has.
+        using Sources = std::map<std::string, std::string>;
+
         void merge(double &sceneValue, double ontologyValue, const std::string &scenePath, const Individual &ind,
-                   const std::string &property)
+                   const std::string &property, Sources &sources)
         {
             if (isUnset(ontologyValue))
             {
@@ -125,6 +143,7 @@ namespace kpmp
             if (isUnset(sceneValue))
             {
                 sceneValue = ontologyValue;
+                sources[scenePath] = ind.where(property);
                 return;
             }
             const double scale = std::max({1.0, std::fabs(sceneValue), std::fabs(ontologyValue)});
@@ -185,18 +204,18 @@ namespace kpmp
                                              "kp:AlongYAxis, found <" + c + ">");
         }
 
-        void completeMovable(MovableObject &m, std::size_t index, const Individual &ind)
+        void completeMovable(MovableObject &m, std::size_t index, const Individual &ind, Sources &sources)
         {
             const std::string p = "movable[" + std::to_string(index) + "]";
-            merge(m.mass, ind.number("hasMass"), p + ".mass", ind, "hasMass");
-            merge(m.groundFriction, ind.number("hasFriction"), p + ".ground_friction", ind, "hasFriction");
+            merge(m.mass, ind.number("hasMass"), p + ".mass", ind, "hasMass", sources);
+            merge(m.groundFriction, ind.number("hasFriction"), p + ".ground_friction", ind, "hasFriction", sources);
             if (m.shape.type == ShapeType::Box)
             {
-                merge(m.shape.width, ind.number("hasWidth"), p + ".shape.width", ind, "hasWidth");
-                merge(m.shape.depth, ind.number("hasDepth"), p + ".shape.depth", ind, "hasDepth");
+                merge(m.shape.width, ind.number("hasWidth"), p + ".shape.width", ind, "hasWidth", sources);
+                merge(m.shape.depth, ind.number("hasDepth"), p + ".shape.depth", ind, "hasDepth", sources);
             }
             else if (m.shape.type == ShapeType::Circle)
-                merge(m.shape.radius, ind.number("hasRadius"), p + ".shape.radius", ind, "hasRadius");
+                merge(m.shape.radius, ind.number("hasRadius"), p + ".shape.radius", ind, "hasRadius", sources);
 
             const DeclaredClass declared = classify(ind);
             if (declared == DeclaredClass::Unset && m.declared == DeclaredClass::Unset)
@@ -215,31 +234,31 @@ namespace kpmp
 
         /// For a value only some robots need: merged when either side gives it.
         void mergeOptional(double &sceneValue, double ontologyValue, const std::string &scenePath,
-                           const Individual &ind, const std::string &property)
+                           const Individual &ind, const std::string &property, Sources &sources)
         {
             if (!isUnset(ontologyValue) || !isUnset(sceneValue))
-                merge(sceneValue, ontologyValue, scenePath, ind, property);
+                merge(sceneValue, ontologyValue, scenePath, ind, property, sources);
         }
 
-        void completeRobot(Robot &r, const Ontology &o, const Individual &ind)
+        void completeRobot(Robot &r, const Ontology &o, const Individual &ind, Sources &sources)
         {
             // What each kind needs (a disc its size, mass and floor friction; a car its mass) must be given.
             const RobotKind &kind = *r.kind;
-            (kind.needsMass ? merge : mergeOptional)(r.mass, ind.number("hasMass"), "robot.mass", ind, "hasMass");
+            (kind.needsMass ? merge : mergeOptional)(r.mass, ind.number("hasMass"), "robot.mass", ind, "hasMass", sources);
             (kind.needsGroundFriction ? merge : mergeOptional)(r.groundFriction, ind.number("hasFriction"),
-                                                               "robot.ground_friction", ind, "hasFriction");
+                                                               "robot.ground_friction", ind, "hasFriction", sources);
             (kind.needsRadius ? merge : mergeOptional)(r.radius, ind.number("hasRadius"), "robot.radius", ind,
-                                                       "hasRadius");
+                                                       "hasRadius", sources);
             const std::string dyn = ind.link("hasDynamicProperties");
             if (dyn.empty())
                 throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + ind.name() +
                                                  "' lacks property kp:hasDynamicProperties (the robot's force and speed limits)");
             const Individual d(o, dyn);
-            merge(r.forceMin, d.number("hasForceRangeMin"), "robot.force_range[0]", d, "hasForceRangeMin");
-            merge(r.forceMax, d.number("hasForceRangeMax"), "robot.force_range[1]", d, "hasForceRangeMax");
-            merge(r.maxForce, d.number("hasMaxForce"), "robot.max_force", d, "hasMaxForce");
-            merge(r.maxSpeed, d.number("hasMaxSpeed"), "robot.max_speed", d, "hasMaxSpeed");
-            mergeOptional(r.linearDamping, d.number("hasLinearDamping"), "robot.linear_damping", d, "hasLinearDamping");
+            merge(r.forceMin, d.number("hasForceRangeMin"), "robot.force_range[0]", d, "hasForceRangeMin", sources);
+            merge(r.forceMax, d.number("hasForceRangeMax"), "robot.force_range[1]", d, "hasForceRangeMax", sources);
+            merge(r.maxForce, d.number("hasMaxForce"), "robot.max_force", d, "hasMaxForce", sources);
+            merge(r.maxSpeed, d.number("hasMaxSpeed"), "robot.max_speed", d, "hasMaxSpeed", sources);
+            mergeOptional(r.linearDamping, d.number("hasLinearDamping"), "robot.linear_damping", d, "hasLinearDamping", sources);
         }
     }  // namespace
 
@@ -271,7 +290,7 @@ namespace kpmp
                 const double v = ind.number(f.property);
                 if (isUnset(v))
                     continue;
-                const std::string where = "ontology individual '" + ind.name() + "' property kp:" + f.property;
+                const std::string where = ind.where(f.property);
                 if (v < f.min || v > f.max || (f.integer() && v != std::floor(v)))
                     throw Error(KPMP_E_ONTOLOGY, where + ": " + fmt(v) + " must be " +
                                                      (f.integer() ? "a whole number " : "") + "in [" + fmt(f.min) +
@@ -280,9 +299,10 @@ namespace kpmp
                 if (scene.reasoningGiven.count(f.key))
                 {
                     double given = f.get(scene.reasoning);
-                    merge(given, v, scenePath, ind, f.property);  // agreement, or an error naming both
+                    merge(given, v, scenePath, ind, f.property, scene.ontologySources);  // agreement, or an error naming both
                 }
                 f.set(scene.reasoning, v);
+                scene.ontologySources[scenePath] = ind.where(f.property);
             }
             const std::string rule = ind.text(ReasoningRuleField::property);
             if (rule.empty())
@@ -301,15 +321,72 @@ namespace kpmp
         }
     }  // namespace
 
+    namespace
+    {
+        std::size_t editDistance(const std::string &a, const std::string &b)
+        {
+            std::vector<std::size_t> row(b.size() + 1);
+            for (std::size_t j = 0; j <= b.size(); ++j)
+                row[j] = j;
+            for (std::size_t i = 1; i <= a.size(); ++i)
+            {
+                std::size_t diagonal = row[0];
+                row[0] = i;
+                for (std::size_t j = 1; j <= b.size(); ++j)
+                {
+                    const std::size_t up = row[j];
+                    row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+                    diagonal = up;
+                }
+            }
+            return row[b.size()];
+        }
+
+        /// Every kp: property a statement uses must be one the vocabulary declares
+        /// (an owl:DatatypeProperty or owl:ObjectProperty of the loaded ontologies,
+        /// scenes/ontology/kpmp.ttl among them): a misspelt one would silently give
+        /// nothing, as an unknown scene field would, and a scene field is an error.
+        void checkVocabulary(const Ontology &o)
+        {
+            const std::string owl = "http://www.w3.org/2002/07/owl#";
+            std::set<std::string> known;
+            for (const std::string &iri : o.individuals())
+                for (const RdfTerm &t : o.values(iri, vocab::kRdfType))
+                    if (iri.compare(0, ns().size(), ns()) == 0 &&
+                        (t.value == owl + "DatatypeProperty" || t.value == owl + "ObjectProperty"))
+                        known.insert(iri);
+            o.forEachStatement([&](const std::string &subject, const std::string &predicate, const RdfTerm &t) {
+                if (predicate.compare(0, ns().size(), ns()) != 0 || known.count(predicate))
+                    return;
+                const std::string name = Ontology::localName(predicate);
+                std::string nearest;
+                std::size_t best = SIZE_MAX;
+                for (const std::string &k : known)
+                {
+                    const std::size_t d = editDistance(name, Ontology::localName(k));
+                    if (d < best)
+                    {
+                        best = d;
+                        nearest = Ontology::localName(k);
+                    }
+                }
+                throw Error(KPMP_E_ONTOLOGY, locate(t, Ontology::localName(subject), name) +
+                                                 ": not a property of kpmp's vocabulary" +
+                                                 (nearest.empty() ? std::string() : " (did you mean kp:" + nearest + "?)"));
+            });
+        }
+    }  // namespace
+
     void completeFromOntology(Scene &scene, const Ontology &o)
     {
+        checkVocabulary(o);
         completeReasoning(scene, o);
         const std::map<std::string, std::string> byName = individualsByName(o, scene);
 
         const auto robot = byName.find(scene.robot.name);
         if (robot == byName.end())
             throw Error(KPMP_E_ONTOLOGY, "the ontology has no individual '" + scene.robot.name + "' of class kp:Robot");
-        completeRobot(scene.robot, o, Individual(o, robot->second));
+        completeRobot(scene.robot, o, Individual(o, robot->second), scene.ontologySources);
 
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
@@ -318,7 +395,7 @@ namespace kpmp
             if (it == byName.end())
                 throw Error(KPMP_E_ONTOLOGY, "the ontology has no individual '" + m.name + "' (movable[" +
                                                  std::to_string(i) + "])");
-            completeMovable(m, i, Individual(o, it->second));
+            completeMovable(m, i, Individual(o, it->second), scene.ontologySources);
         }
         for (std::size_t i = 0; i < scene.fixed.size(); ++i)
         {

@@ -232,5 +232,9 @@ namespace kpmp
         PlannerDefaults planner;
         ReasoningSettings reasoning;
         std::set<std::string> reasoningGiven;  ///< the "reasoning" keys the scene file gives
+        /// Where the ontology gave a value the scene file does not (scene path, such as
+        /// "movable[1].mass", to "ontology file 'x.ttl' line 12: individual 'box' property
+        /// kp:hasMass"), so a check of that value can name its source.
+        std::map<std::string, std::string> ontologySources;
     };
 }  // namespace kpmp
