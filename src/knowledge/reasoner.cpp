@@ -8,6 +8,9 @@ namespace kpmp
     namespace
     {
         constexpr double kOccupancyInset = 0.03;  // m
+        /// How near the face ahead a body must stand to pin an object a chain pushes:
+        /// Box2D's two skins and the contact tolerance, with room to spare.
+        constexpr double kPinDepth = 0.05;  // m
         /// How many neighbours deep a chain push is followed (docs/scene-format.md).
         constexpr int kMaxChainDepth = 4;
         /// A neighbour's face takes a push when the push lies within 45 degrees of its inward normal.
@@ -66,6 +69,38 @@ namespace kpmp
             }
             occupancyShapes_.push_back(std::move(shapes));
             occupancyRadius_.push_back(std::move(radii));
+            // What pins an object pushed along a chain touches the face ahead: a
+            // slab a few centimetres deep along that face (a sector: its region).
+            std::vector<b2PolygonShape> slabs;
+            std::vector<double> slabRadii;
+            for (std::size_t k = 0; k < o.regions.size(); ++k)
+            {
+                const MRegion &r = o.regions[k];
+                if (r.sector)
+                {
+                    slabs.push_back(occupancyShapes_.back()[k]);
+                    slabRadii.push_back(occupancyRadius_.back()[k]);
+                    continue;
+                }
+                const Vec2 a = r.faceStart(), b = r.faceEnd();
+                const Vec2 along = (1.0 / length(b - a)) * (b - a);
+                const double inset = std::min(kOccupancyInset, 0.25 * length(b - a));
+                const Vec2 p0 = a + inset * along, p1 = b - inset * along, out = kPinDepth * r.normal;
+                const Vec2 corners[4] = {p0, p1, p1 + out, p0 + out};
+                b2Vec2 pts[4];
+                double radius = 0.0;
+                for (int i = 0; i < 4; ++i)
+                {
+                    pts[i].Set(static_cast<float>(corners[i].x), static_cast<float>(corners[i].y));
+                    radius = std::max(radius, length(corners[i]));
+                }
+                b2PolygonShape slab;
+                slab.Set(pts, 4);
+                slabs.push_back(slab);
+                slabRadii.push_back(radius);
+            }
+            pinShapes_.push_back(std::move(slabs));
+            pinRadius_.push_back(std::move(slabRadii));
         }
     }
 
@@ -97,8 +132,9 @@ namespace kpmp
     {
         Occupancy occ;
         const Pose &op = state.object(object).pose;
-        const b2PolygonShape &shape = occupancyShapes_[object][region];
-        const double radius = occupancyRadius_[object][region];
+        // The object itself: what stands in the region. A neighbour down a chain: what touches its face ahead.
+        const b2PolygonShape &shape = depth == 0 ? occupancyShapes_[object][region] : pinShapes_[object][region];
+        const double radius = depth == 0 ? occupancyRadius_[object][region] : pinRadius_[object][region];
         // The region leaves the workspace: nothing can stand there.
         for (int i = 0; i < shape.m_count; ++i)
             if (!scene_.workspace.contains(toWorld(op, {shape.m_vertices[i].x, shape.m_vertices[i].y})))

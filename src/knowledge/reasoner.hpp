@@ -115,6 +115,9 @@ namespace kpmp
         // for overlap tests (a neighbour merely touching its rim does not occupy it).
         std::vector<std::vector<b2PolygonShape>> occupancyShapes_;
         std::vector<std::vector<double>> occupancyRadius_;
+        // Per object, per region: a thin slab along the face, for what pins a chain's neighbour.
+        std::vector<std::vector<b2PolygonShape>> pinShapes_;
+        std::vector<std::vector<double>> pinRadius_;
         double nearGap_;  ///< gap under which the tool is near an object's face
     };
 }  // namespace kpmp
