@@ -15,6 +15,7 @@
 #include "knowledge/reasoner.hpp"
 #include "kpmp/kpmp.h"
 #include "app/loaded_scene.hpp"
+#include "app/replay_check.hpp"
 #include "app/planner_session.hpp"
 #include "planning/planner_table.hpp"
 #include "report/reports.hpp"
@@ -343,6 +344,17 @@ kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out)
         require(scene, "scene");
         const kpmp::LoadedScene &ls = *scene->rep;
         *out = copyString(kpmp::knowledgeToJson(ls));
+    });
+}
+
+kpmp_status kpmp_replay_json(const kpmp_scene *scene, const char *result, size_t length, char **out)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(scene, "scene");
+        require(result, "result");
+        *out = copyString(kpmp::replayReport(*scene->rep, std::string(result, length)));
     });
 }
 

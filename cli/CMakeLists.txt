@@ -6,6 +6,7 @@ add_executable(kpmp_cli
   knowledge_command.cpp
   planners_command.cpp
   generate_command.cpp
+  replay_command.cpp
   bench/bench_command.cpp
   bench/bench_runner.cpp
   bench/run_fields.cpp

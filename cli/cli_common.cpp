@@ -24,6 +24,7 @@ namespace cli
         "  kpmp planners [--markdown | --json]\n"
         "  kpmp generate corridor|goal-ring --out DIR [--objects N] [--seed S] [--name NAME]\n"
         "                  [--robot disc|car] [--base-ontology PATH]\n"
+        "  kpmp replay SCENE RESULT.json [--json]\n"
         "  kpmp version\n"
         "\n"
         "planners: kpiece rrt sycloprrt syclopest est pdst sst (default: the scene's);\n"
@@ -35,7 +36,10 @@ namespace cli
         "plan --threads N (bench --search-threads N) races N searches with derived seeds on the\n"
         "query; the first exact solution wins and its seed is reported (bench --threads T runs T\n"
         "campaign runs at a time).\n"
-        "exit status: 0 solved, 1 not solved in time, 2 bad input or usage\n";
+        "replay re-simulates a result's controls (plan --json --trace) in SCENE, in full worlds,\n"
+        "and reports each step's validity and deviation from the result's path.\n"
+        "exit status: 0 solved (replay: the goal reached, every state valid), 1 not solved in\n"
+        "time (replay: not), 2 bad input or usage\n";
 
     int usageError(const std::string &message)
     {

@@ -24,6 +24,7 @@ namespace cli
     int renderCommand(const std::vector<std::string> &args);
     int plannersCommand(const std::vector<std::string> &args);
     int generateCommand(const std::vector<std::string> &args);
+    int replayCommand(const std::vector<std::string> &args);
 
     /// "KEY=VALUE" of --param into its key and number.
     bool parseParam(const std::string &text, std::string &key, double &value);

@@ -29,6 +29,8 @@ int main(int argc, char **argv)
         return plannersCommand(args);
     if (command == "generate")
         return generateCommand(args);
+    if (command == "replay")
+        return replayCommand(args);
     if (command == "version")
     {
         std::printf("kpmp %s (ABI %d)\n", kpmp_version_string(), kpmp_abi_version());

@@ -34,6 +34,7 @@ add_library(kpmp_core STATIC
   app/settle_start.cpp
   app/path_figures.cpp
   app/replay.cpp
+  app/replay_check.cpp
   app/path_simulator.cpp
   app/shortcut.cpp
   app/planner_session.cpp

@@ -53,3 +53,23 @@ run(0 render ${SOURCE}/scenes/holonomic-push.json --plan --seed 1 --animate ${CM
 if(NOT EXISTS ${CMAKE_CURRENT_BINARY_DIR}/alone.html)
   message(FATAL_ERROR "render --animate alone wrote nothing")
 endif()
+
+# kpmp replay: a plan checked in its own scene (exit 0, never departing), in another
+# scene (the car's: exit 1), and a result that is not one (exit 2, naming the field).
+run(0 plan ${SOURCE}/scenes/holonomic-push.json --planner kpiece --seed 1 --time-limit 30 --json --trace)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/plan-result.json "${out}")
+run(0 replay ${SOURCE}/scenes/holonomic-push.json ${CMAKE_CURRENT_BINARY_DIR}/plan-result.json --json)
+string(JSON departs TYPE "${out}" departs_at_step)
+string(JSON reached GET "${out}" reaches_goal)
+if(NOT departs STREQUAL "NULL" OR NOT reached)
+  message(FATAL_ERROR "the plan does not replay in its own scene: ${out}")
+endif()
+run(1 replay ${SOURCE}/scenes/car-push.json ${CMAKE_CURRENT_BINARY_DIR}/plan-result.json)
+if(NOT out MATCHES "goal NOT reached")
+  message(FATAL_ERROR "replay in another scene: ${out}")
+endif()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/not-a-plan.json "{\"mode\": \"kappa\"}")
+run(2 replay ${SOURCE}/scenes/holonomic-push.json ${CMAKE_CURRENT_BINARY_DIR}/not-a-plan.json)
+if(NOT err MATCHES "result.controls: missing")
+  message(FATAL_ERROR "the error does not name the field: ${err}")
+endif()

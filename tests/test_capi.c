@@ -2,6 +2,7 @@
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -256,6 +257,77 @@ static void test_state_limit_bounds_the_tree(void **state)
     kpmp_scene_destroy(scene);
 }
 
+/* A result replayed through the ABI: its own scene reproduces it exactly; a scene
+ * whose blue cube is twice as heavy (one more kilogram) departs from it; a result
+ * that is not a plan is refused naming the field. */
+static void test_replay_checks_a_result_in_another_world(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.mode = KPMP_MODE_KAPPA;
+    def.seed = 1;
+    def.time_limit_s = 60;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    char *result = NULL, *report = NULL;
+    assert_int_equal(kpmp_solution_json(solution, KPMP_JSON_PATH, &result), KPMP_OK);
+
+    assert_int_equal(kpmp_replay_json(scene, result, strlen(result), &report), KPMP_OK);
+    assert_non_null(strstr(report, "\"reaches_goal\": true"));
+    assert_non_null(strstr(report, "\"invalid_steps\": 0"));
+    assert_non_null(strstr(report, "\"departs_at_step\": null"));
+    assert_non_null(strstr(report, "\"max_deviation_m\": 0.0"));
+    kpmp_string_free(report);
+
+    /* The same scene with the ontology's blue cube at 2 kg instead of 1. */
+    FILE *in = fopen(source_path("scenes/holonomic-push.ttl"), "rb");
+    assert_non_null(in);
+    char ttl[16384];
+    const size_t n = fread(ttl, 1, sizeof ttl - 1, in);
+    fclose(in);
+    ttl[n] = '\0';
+    char *heavier = replace_once(ttl, "kp:hasMass \"1.0\"", "kp:hasMass \"2.0\"");
+    char *base = replace_once(heavier, "<ontology/kpmp.ttl>", "<file://" KPMP_SOURCE_DIR "/scenes/ontology/kpmp.ttl>");
+    FILE *out = fopen("test_capi_heavier.ttl", "wb");
+    fputs(base, out);
+    fclose(out);
+    in = fopen(source_path("scenes/holonomic-push.json"), "rb");
+    char json[16384];
+    const size_t m = fread(json, 1, sizeof json - 1, in);
+    fclose(in);
+    json[m] = '\0';
+    char *other = replace_once(json, "\"holonomic-push.ttl\"", "\"test_capi_heavier.ttl\"");
+    kpmp_scene *heavy = NULL;
+    assert_int_equal(kpmp_scene_load_string(&heavy, other, strlen(other), "."), KPMP_OK);
+    assert_int_equal(kpmp_replay_json(heavy, result, strlen(result), &report), KPMP_OK);
+    assert_null(strstr(report, "\"departs_at_step\": null"));
+    assert_null(strstr(report, "\"max_deviation_m\": 0.0"));
+    kpmp_string_free(report);
+    remove("test_capi_heavier.ttl");
+    free(heavier);
+    free(base);
+    free(other);
+    kpmp_scene_destroy(heavy);
+
+    const char *notAPlan = "{\"mode\": \"kappa\"}";
+    assert_int_equal(kpmp_replay_json(scene, notAPlan, strlen(notAPlan), &report), KPMP_E_INVALID_ARGUMENT);
+    assert_null(report);
+    assert_non_null(strstr(kpmp_last_error(), "result.controls: missing"));
+    assert_int_equal(kpmp_replay_json(scene, "{", 1, &report), KPMP_E_PARSE);
+    assert_int_equal(kpmp_replay_json(NULL, notAPlan, strlen(notAPlan), &report), KPMP_E_INVALID_ARGUMENT);
+
+    kpmp_string_free(result);
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -268,6 +340,7 @@ int main(void)
         cmocka_unit_test(test_planner_parameters_by_key),
         cmocka_unit_test(test_progress_callback_can_stop_a_solve),
         cmocka_unit_test(test_state_limit_bounds_the_tree),
+        cmocka_unit_test(test_replay_checks_a_result_in_another_world),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

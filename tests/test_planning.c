@@ -118,6 +118,17 @@ static void test_plain_kpiece_plan_replays_to_goal(void **state)
     kpmp_scene *scene = load_holonomic();
     kpmp_solution *s = plan(scene, "kpiece", KPMP_MODE_PLAIN, 1);
     assert_replays_to_goal(s);
+    /* The baseline does not reason, but its steps still say what the tool touches: it pushed a cube. */
+    size_t touching = 0;
+    for (size_t i = 0; i < kpmp_solution_step_count(s); ++i)
+    {
+        kpmp_step_info info;
+        info.struct_size = sizeof info;
+        assert_int_equal(kpmp_solution_step(s, i, &info), KPMP_OK);
+        assert_int_equal(info.location, KPMP_LOCATION_PLAIN);
+        touching += info.contact_object >= 0;
+    }
+    assert_true(touching > 0);
     kpmp_solution_destroy(s);
     kpmp_scene_destroy(scene);
 }

@@ -52,6 +52,7 @@ typedef struct kpmp_object_info {
 } kpmp_object_info;
 kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object_info *out);
 kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out);
+kpmp_status kpmp_replay_json(const kpmp_scene *scene, const char *result, size_t length, char **out);
 kpmp_status kpmp_scene_geometry_json(const kpmp_scene *scene, char **out);
 typedef int (*kpmp_progress_fn)(void *user, double elapsed_s, size_t propagations, size_t tree_states);
 typedef struct kpmp_planner_def {
@@ -191,6 +192,12 @@ end
 --- The manipulation knowledge (classes, mRegions, kappa at the start) as a JSON string.
 function M.knowledge_json(scene)
   return text_from(function(out) return C.kpmp_scene_knowledge_json(scene, out) end)
+end
+
+--- Checks a plan in `scene`: a result's JSON text (solution_json with the path) re-simulated
+--- in full worlds; the report as a JSON string (reaches_goal, invalid_steps, max_deviation_m, ...).
+function M.replay_json(scene, result)
+  return text_from(function(out) return C.kpmp_replay_json(scene, result, #result, out) end)
 end
 
 --- Every planner and its parameters, as the library's JSON document.

@@ -174,6 +174,17 @@ KPMP_API kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **o
 /** The scene's geometry as JSON: the workspace, every body's outline in its
  *  own frame and start pose (the robot's bodies too), the goal. */
 KPMP_API kpmp_status kpmp_scene_geometry_json(const kpmp_scene *scene, char **out);
+/** Checks a plan independently: the controls of a planning result (`result`, `length`
+ *  bytes of the JSON kpmp_solution_json(..., with the path) writes, as `kpmp plan --json
+ *  --trace` does) re-simulated from `scene`'s start in full worlds (every body, no culling;
+ *  the scene may differ from the one the plan was made in: other masses, friction, start
+ *  poses), every state judged by the validity rules. Writes a JSON report to `*out`
+ *  (free with kpmp_string_free()): per step whether the state is valid (and why not) and
+ *  how far it departs from the result's path, the largest deviation, where it first
+ *  departs by more than 1e-4 m, and whether the goal is reached (docs/metrics.md).
+ *  KPMP_E_PARSE for text that is not JSON, KPMP_E_INVALID_ARGUMENT naming the result's bad
+ *  field (controls of another robot, a missing mode). */
+KPMP_API kpmp_status kpmp_replay_json(const kpmp_scene *scene, const char *result, size_t length, char **out);
 
 /* ---- planner ------------------------------------------------------------- */
 
@@ -324,7 +335,7 @@ typedef struct kpmp_step_info {
     double duration_s;      /**< kappa mode holds free-space steps longer (reasoning.free_space_hold) */
     double range_min, range_max; /**< control range in force for this step, N */
     kpmp_location location; /**< where the reasoning placed the robot */
-    int contact_object;     /**< index of the object touched, -1 if none */
+    int contact_object;     /**< index of the object the tool touches at the step's start (every mode), -1 if none */
     double power;           /**< this step's |f.d| / dt (|tau.omega| per motor), W */
 } kpmp_step_info;
 

@@ -31,6 +31,14 @@ namespace kpmp
                 StepRecord rec;
                 rec.actuation = out.decision.actuation;
                 rec.kappa = out.decision.kappa;
+                if (problem.mode() != KPMP_MODE_KAPPA)
+                {
+                    // The baselines do not reason, but a trace still says what the tool touches.
+                    const double tol = problem.scene().physics.contactTolerance;
+                    for (std::size_t i = 0; i < problem.scene().movable.size() && rec.kappa.contactObject < 0; ++i)
+                        if (problem.reasoner().robotGap(r.states.back(), i, tol) <= tol)
+                            rec.kappa.contactObject = static_cast<int>(i);
+                }
                 rec.duration = physics.propagationStep() * out.decision.hold;
                 rec.power = out.power;
                 rec.work = rec.power * rec.duration;

@@ -108,6 +108,16 @@ class Scene:
         lib.kpmp_scene_knowledge_json(self._handle, ctypes.byref(out))
         return json.loads(_take_string(out))
 
+    def replay(self, result: Any) -> Dict[str, Any]:
+        """Checks a plan in this scene: a result's controls (a dict or the JSON text of
+        ``Solution.to_dict(include_path=True)`` or ``kpmp plan --json --trace``) re-simulated in full
+        worlds; the report as a dict (``reaches_goal``, ``invalid_steps``, ``max_deviation_m``,
+        ``departs_at_step``, ``per_step``, ...; docs/metrics.md)."""
+        text = (result if isinstance(result, str) else json.dumps(result)).encode()
+        out = ctypes.c_void_p()
+        lib.kpmp_replay_json(self._handle, text, len(text), ctypes.byref(out))
+        return json.loads(_take_string(out))
+
 
 @dataclass(frozen=True)
 class Step:

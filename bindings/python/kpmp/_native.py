@@ -86,6 +86,7 @@ FUNCTIONS = {
     "kpmp_scene_object": ([_p, ctypes.c_size_t, ctypes.POINTER(ObjectInfo)], _status, True),
     "kpmp_scene_knowledge_json": ([_p, _out_str], _status, True),
     "kpmp_scene_geometry_json": ([_p, _out_str], _status, True),
+    "kpmp_replay_json": ([_p, _str, ctypes.c_size_t, _out_str], _status, True),
     "kpmp_planner_def_init": ([ctypes.POINTER(PlannerDef), ctypes.c_size_t], _status, True),
     "kpmp_planner_def_default": ([ctypes.POINTER(PlannerDef)], None, False),
     "kpmp_planner_create": ([_pp, _p, ctypes.POINTER(PlannerDef)], _status, True),

@@ -103,6 +103,18 @@ class PlanTest(unittest.TestCase):
         with self.assertRaises(kpmp.InvalidArgumentError):
             kpmp.Planner(self.scene, shortcut_cost="speed")
 
+    def test_replay_checks_a_plan_in_full_worlds(self):
+        s = kpmp.Planner(self.scene, planner="kpiece", mode="kappa", seed=1).solve(time_limit=30)
+        report = self.scene.replay(s.to_dict(include_path=True))
+        self.assertTrue(report["reaches_goal"])
+        self.assertEqual(report["invalid_steps"], 0)
+        self.assertEqual(report["max_deviation_m"], 0.0)
+        self.assertIsNone(report["departs_at_step"])
+        self.assertEqual(report["steps"], s.path_steps)
+        with self.assertRaises(kpmp.InvalidArgumentError) as caught:
+            self.scene.replay({"mode": "kappa"})
+        self.assertIn("result.controls", str(caught.exception))
+
     def test_unknown_planner_raises(self):
         with self.assertRaises(kpmp.InvalidArgumentError) as cm:
             kpmp.Planner(self.scene, planner="prm")

@@ -1,0 +1,74 @@
+// kpmp replay: checks a plan independently. Re-simulates a result's controls
+// (`kpmp plan --json --trace`) in a scene, which may differ from the one it was
+// planned in, in full worlds, and reports per step whether the state is valid
+// and where it departs from the result's path.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+
+namespace cli
+{
+    int replayCommand(const std::vector<std::string> &args)
+    {
+        std::vector<std::string> files;
+        bool json = false;
+        for (const std::string &a : args)
+        {
+            if (a == "--json")
+                json = true;
+            else if (!a.empty() && a[0] == '-')
+                return usageError("replay: unknown option " + a);
+            else
+                files.push_back(a);
+        }
+        if (files.size() != 2)
+            return usageError("replay needs a SCENE file and a RESULT.json (from kpmp plan --json --trace)");
+        std::ifstream in(files[1], std::ios::binary);
+        if (!in)
+            return usageError("replay: cannot open " + files[1]);
+        std::ostringstream text;
+        text << in.rdbuf();
+        const std::string result = text.str();
+
+        kpmp_scene *scene = nullptr;
+        kpmp_status st = kpmp_scene_load_file(&scene, files[0].c_str());
+        if (st != KPMP_OK)
+            return libraryError(st);
+        char *report = nullptr;
+        st = kpmp_replay_json(scene, result.data(), result.size(), &report);
+        kpmp_scene_destroy(scene);
+        if (st != KPMP_OK)
+            return libraryError(st);
+        const nlohmann::json r = nlohmann::json::parse(report);
+        if (json)
+            std::printf("%s\n", report);
+        else
+        {
+            std::printf("%s, %s: %zu steps replayed in full worlds\n", r["scene"].get<std::string>().c_str(),
+                        r["mode"].get<std::string>().c_str(), r["steps"].get<std::size_t>());
+            std::printf("  goal %s (%.3f m from it at the end)\n", r["reaches_goal"].get<bool>() ? "reached" : "NOT reached",
+                        r["goal_distance"].get<double>());
+            if (r["invalid_steps"].get<std::size_t>() == 0)
+                std::printf("  every state valid\n");
+            else
+                std::printf("  %zu invalid states, the first after step %zu: %s\n", r["invalid_steps"].get<std::size_t>(),
+                            r["first_invalid_step"].get<std::size_t>(), r["first_invalid_why"].get<std::string>().c_str());
+            if (r["compared_with_path"].get<bool>())
+            {
+                std::printf("  largest deviation from the result's path %.3g m", r["max_deviation_m"].get<double>());
+                if (r["departs_at_step"].is_null())
+                    std::printf(" (it never departs by more than 1e-4 m)\n");
+                else
+                    std::printf(", first above 1e-4 m after step %zu\n", r["departs_at_step"].get<std::size_t>());
+            }
+        }
+        kpmp_string_free(report);
+        return r["reaches_goal"].get<bool>() && r["invalid_steps"].get<std::size_t>() == 0 ? 0 : 1;
+    }
+}  // namespace cli
