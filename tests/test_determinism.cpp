@@ -224,7 +224,9 @@ namespace
                     missed += boxMoved && !sim.objects[0];
                 }
         assert_int_equal(missed, 0);
-        assert_true(moved > 50);    // the robot reached the box from many of the gaps
+        // The robot reached the box from many of the gaps (in kappa mode fewer: a touch
+        // at the corner ends the step where it begins, so the box barely moves).
+        assert_true(moved > (mode == KPMP_MODE_KAPPA ? 20 : 50));
         assert_true(leftOut > 50);  // and the bound left it out from the far ones
     }
 

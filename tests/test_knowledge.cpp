@@ -5,6 +5,7 @@
 
 #include "app/loaded_scene.hpp"
 #include "planning/problem.hpp"
+#include "planning/step.hpp"
 #include "planning/target_aimed_sampler.hpp"
 #include "planning/validity_checker.hpp"
 
@@ -339,6 +340,58 @@ namespace
             "max_speed": 3})", 0.05, 0.04, 0.05);
     }
 
+    /// Held free-space steps (free_space_hold x 6 Box2D steps) driven past a box's
+    /// corners from a sweep of offsets, headings and efforts. An observer steps the
+    /// same world one Box2D step at a time and judges every intermediate state: a
+    /// step during which the disc touched the box outside its active mRegions is
+    /// never accepted, whatever its end state.
+    void test_no_graze_outside_the_regions_is_accepted_part_way(void **)
+    {
+        Fixture f(scene());
+        const Problem &p = *f.problem;
+        const auto &checker = static_cast<const PhysicsValidityChecker &>(*p.si()->getStateValidityChecker());
+        const Reasoner &reasoner = p.reasoner();
+        const int boxSteps = f.ls->scene.physics.stepsPerPropagation;
+        int grazes = 0, accepted = 0, held = 0;
+        for (double y = 1.55; y <= 2.45; y += 0.01)
+            for (double heading : {-0.15, 0.0, 0.15})
+                for (double effort : {0.4, 1.0})
+                {
+                    WorldState w = f.w, to;
+                    w.bodies[0].pose = {1.2, y, 0.0};
+                    w.bodies[0].vx = 1.5;
+                    p.space().settle(w);
+                    const double u[3] = {heading, effort, 0.99};  // uniform, not directed
+                    const StepDecision d = p.decide(w, u);
+                    if (d.kappa.location != KPMP_LOCATION_MOVE)
+                        continue;
+                    held += d.hold > 1;
+                    // The observer: every Box2D step of the same world, judged.
+                    bool graze = false;
+                    {
+                        PhysicsWorld world(p.scene(), p.geometry(), w);
+                        WorldState now;
+                        for (int k = 0; k < boxSteps * d.hold && !graze; ++k)
+                        {
+                            world.run(d.actuation, 1);
+                            world.read(now);
+                            graze = p.reasoner().robotGap(now, 0, 0.0) <= 0.0 &&
+                                    reasoner.touch(now, 0) == Reasoner::Touch::OutsideRegions;
+                        }
+                    }
+                    const StepOutcome out = step(p, w, u, boxSteps, to, {true});
+                    const bool valid = !out.forbiddenOnTheWay && checker.whyInvalid(to).empty();
+                    grazes += graze;
+                    accepted += valid;
+                    if (graze && valid)
+                        fail_msg("y %.2f heading %.2f effort %.1f: a graze outside the regions part-way was accepted", y,
+                                 heading, effort);
+                }
+        assert_true(grazes > 20);    // the sweep grazes corners
+        assert_true(accepted > 50);  // and passes clear of them too
+        assert_true(held > 50);      // with held steps (18 Box2D steps)
+    }
+
     void test_a_constrained_object_stays_on_its_axis(void **)
     {
         Fixture f(scene("constrained", R"(, "axis": "x")"));
@@ -528,6 +581,7 @@ int main()
         cmocka_unit_test(test_an_object_left_with_no_region_is_a_load_warning),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region_with_any_tool),
+        cmocka_unit_test(test_no_graze_outside_the_regions_is_accepted_part_way),
         cmocka_unit_test(test_target_aimed_controls_head_for_the_target),
         cmocka_unit_test(test_default_projection_tells_pushed_worlds_apart),
         cmocka_unit_test(test_a_constrained_object_stays_on_its_axis),

@@ -118,7 +118,16 @@ namespace kpmp
             for (const b2ContactEdge *e = bodies_[b]->GetContactList(); e; e = e->next)
             {
                 const uintptr_t data = e->other->GetUserData().pointer;
-                if (e->contact->IsTouching() && (data & kTagBits) == kObjectBodyTag)
+                if ((data & kTagBits) != kObjectBodyTag)
+                    continue;
+                // Box2D's flag is from this step's collision pass, before the solver moved
+                // the bodies: a graze may be over by now, or begin now. The shapes as they
+                // stand after the step decide too.
+                const b2Contact *c = e->contact;
+                if (c->IsTouching() ||
+                    b2TestOverlap(c->GetFixtureA()->GetShape(), c->GetChildIndexA(), c->GetFixtureB()->GetShape(),
+                                  c->GetChildIndexB(), c->GetFixtureA()->GetBody()->GetTransform(),
+                                  c->GetFixtureB()->GetBody()->GetTransform()))
                     out.push_back({b, static_cast<std::size_t>(data >> 2)});
             }
     }
