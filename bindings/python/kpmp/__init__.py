@@ -125,7 +125,7 @@ class Step:
     duration: float
     range: tuple
     location: str
-    contact_object: int
+    contact_object: int  # the object the tool touches at the step's start (every mode), -1 if none
     power: float
 
 
