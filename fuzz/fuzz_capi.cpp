@@ -1,6 +1,7 @@
 // Fuzzes a whole C ABI session: load a scene from the input, create a planner
 // with settings taken from the input's first bytes, solve briefly, read the
-// whole solution, destroy everything.
+// whole solution, check it with kpmp_replay_json, check the input itself as a
+// result, destroy everything.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -13,7 +14,7 @@ namespace
     const char *const kPlanners[] = {"kpiece", "rrt", "sycloprrt", "syclopest", "est", "pdst", "sst", "bogus"};
     constexpr size_t kHeader = 8;
 
-    void readEverything(const kpmp_solution *s, size_t objects, bool pdst)
+    void readEverything(const kpmp_scene *scene, const kpmp_solution *s, size_t objects, bool pdst)
     {
         kpmp_metrics m;
         m.struct_size = sizeof m;
@@ -41,6 +42,14 @@ namespace
         char *json = nullptr;
         if (kpmp_solution_json(s, 1, &json) != KPMP_OK)
             std::abort();
+        // Checked independently in its own scene, in full worlds, the path is the same path.
+        char *report = nullptr;
+        if (kpmp_replay_json(scene, json, std::strlen(json), &report) != KPMP_OK)
+            std::abort();
+        if (m.solved && !pdst && (!std::strstr(report, "\"reaches_goal\": true") ||
+                                  !std::strstr(report, "\"departs_at_step\": null")))
+            std::abort();
+        kpmp_string_free(report);
         kpmp_string_free(json);
     }
 }  // namespace
@@ -68,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     {
         kpmp_solution *solution = nullptr;
         if (kpmp_planner_solve(planner, &solution) == KPMP_OK)
-            readEverything(solution, kpmp_scene_object_count(scene), std::strcmp(def.planner, "pdst") == 0);
+            readEverything(scene, solution, kpmp_scene_object_count(scene), std::strcmp(def.planner, "pdst") == 0);
         else if (solution != nullptr || kpmp_last_error()[0] == '\0')
             std::abort();
         kpmp_solution_destroy(solution);
@@ -76,6 +85,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     else if (planner != nullptr || kpmp_last_error()[0] == '\0')
         std::abort();
     kpmp_planner_destroy(planner);
+    // The input itself as a result to check: hostile JSON is refused with a message, never a crash.
+    char *report = nullptr;
+    if (kpmp_replay_json(scene, reinterpret_cast<const char *>(data), size, &report) != KPMP_OK &&
+        (report != nullptr || kpmp_last_error()[0] == '\0'))
+        std::abort();
+    kpmp_string_free(report);
     kpmp_scene_destroy(scene);
     return 0;
 }

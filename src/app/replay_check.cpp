@@ -21,7 +21,7 @@ namespace kpmp
         using nlohmann::json;
 
         /// A planning result's limits: a path longer than this is not one kpmp wrote.
-        constexpr std::size_t kMaxSteps = 1000000;
+        constexpr std::size_t kMaxSteps = 100000;
 
         Error bad(const std::string &path, const std::string &why)
         {
