@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -71,34 +72,38 @@ namespace kpmp
             }
         }
 
-        /// Every robot body inside the workspace, whole.
-        void checkRobotInside(const Scene &s, const SceneGeometry &g)
+        /// Where body `shape` at `pose` leaves the workspace (a vertex, or a circle's
+        /// extreme point), if it does: the workspace bounds everything that moves, whole.
+        std::optional<Vec2> reachesOutside(const Workspace &ws, const b2Shape &shape, const Pose &pose)
         {
+            std::vector<Vec2> outline;
+            if (shape.m_type == b2Shape::e_circle)
+                for (const Vec2 d : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}})
+                    outline.push_back(toWorld(pose, static_cast<const b2CircleShape &>(shape).m_radius * d));
+            else
+            {
+                const auto &poly = static_cast<const b2PolygonShape &>(shape);
+                for (int v = 0; v < poly.m_count; ++v)
+                    outline.push_back(toWorld(pose, {poly.m_vertices[v].x, poly.m_vertices[v].y}));
+            }
+            for (const Vec2 &p : outline)
+                if (!ws.contains(p))
+                    return p;
+            return std::nullopt;
+        }
+
+        void checkWhollyInside(const Scene &s, const SceneGeometry &g)
+        {
+            const auto at = [](Vec2 p) { return " (at " + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; };
+            for (std::size_t i = 0; i < s.movable.size(); ++i)
+                if (const auto p = reachesOutside(s.workspace, g.movableShape(i), s.movable[i].pose))
+                    throw sceneError("movable[" + std::to_string(i) + "].pose",
+                                     "the body reaches outside the workspace" + at(*p));
             const RobotModel &robot = g.robot();
             const WorldState start = startWorldState(s, robot);
             for (std::size_t b = 0; b < robot.bodyCount(); ++b)
-            {
-                const b2Shape &shape = robot.bodyShape(b);
-                const Pose &pose = start.bodies[b].pose;
-                std::vector<Vec2> outline;
-                if (shape.m_type == b2Shape::e_circle)
-                {
-                    const double r = shape.m_radius;
-                    for (const Vec2 d : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}})
-                        outline.push_back(Vec2{pose.x, pose.y} + r * d);
-                }
-                else
-                {
-                    const auto &poly = static_cast<const b2PolygonShape &>(shape);
-                    for (int v = 0; v < poly.m_count; ++v)
-                        outline.push_back(toWorld(pose, {poly.m_vertices[v].x, poly.m_vertices[v].y}));
-                }
-                for (const Vec2 &p : outline)
-                    if (!s.workspace.contains(p))
-                        throw sceneError(s.robot.kind->bodiesField, "the robot reaches outside the workspace (at " +
-                                                                        std::to_string(p.x) + ", " +
-                                                                        std::to_string(p.y) + ")");
-            }
+                if (const auto p = reachesOutside(s.workspace, robot.bodyShape(b), start.bodies[b].pose))
+                    throw sceneError(s.robot.kind->bodiesField, "the robot reaches outside the workspace" + at(*p));
         }
 
         /// A goal the robot can never meet is refused before a search spends its time limit on it.
@@ -163,8 +168,8 @@ namespace kpmp
             throw;
         }
         loaded->geometry = std::make_unique<SceneGeometry>(loaded->scene);
+        checkWhollyInside(loaded->scene, *loaded->geometry);
         checkStartOverlaps(loaded->scene, *loaded->geometry);
-        checkRobotInside(loaded->scene, *loaded->geometry);
         loaded->settled = settleStart(loaded->scene, *loaded->geometry);
         if (loaded->settled.object >= 0)
         {

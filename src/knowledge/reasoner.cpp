@@ -150,9 +150,7 @@ namespace kpmp
                 return occ;
             }
         // What stands in the region is pushed along the region's outward normal.
-        const Vec2 n = km_.objects[object].regions[region].normal;
-        const Vec2 along{std::cos(op.theta) * n.x - std::sin(op.theta) * n.y,
-                         std::sin(op.theta) * n.x + std::cos(op.theta) * n.y};
+        const Vec2 along = rotate(op.theta, km_.objects[object].regions[region].normal);
         for (std::size_t m = 0; m < scene_.movable.size(); ++m)
         {
             if (m == object || shapeDistance(shape, op, radius, geometry_.movableShape(m), state.object(m).pose,
@@ -190,9 +188,7 @@ namespace kpmp
         double best = kChainAlignment;
         for (std::size_t r = 0; r < o.regions.size(); ++r)
         {
-            const Vec2 n = o.regions[r].normal;
-            const double push = -(std::cos(th) * n.x - std::sin(th) * n.y) * along.x -
-                                (std::sin(th) * n.x + std::cos(th) * n.y) * along.y;
+            const double push = -dot(rotate(th, o.regions[r].normal), along);
             if (push > best)
             {
                 best = push;
@@ -271,8 +267,7 @@ namespace kpmp
                                             scene_.physics.contactTolerance);
         if (!c.touching)
             return -1;
-        const Vec2 normal{std::cos(op.theta) * c.normal.x + std::sin(op.theta) * c.normal.y,
-                          -std::sin(op.theta) * c.normal.x + std::cos(op.theta) * c.normal.y};
+        const Vec2 normal = rotate(-op.theta, c.normal);
         const Vec2 point = toLocal(op, c.point);
         for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
             if (touchesRegion(normal, point, object, r) && regionActive(state, object, r))

@@ -57,12 +57,13 @@ namespace kpmp
         si_->setStatePropagator(std::make_shared<KnowledgePropagator>(si_, *this));
         auto checker = std::make_shared<PhysicsValidityChecker>(si_, *this);
         si_->setStateValidityChecker(checker);
-        if (mode_ == KPMP_MODE_KAPPA)
+        if (mode_ == KPMP_MODE_KAPPA)  // the baselines keep OMPL's default (one random control) and no touch rules
+        {
             stepRule_ = std::make_unique<TouchRulesOnTheWay>(checker);
-        if (mode_ == KPMP_MODE_KAPPA)  // the baselines keep OMPL's default (one random control)
             si_->setDirectedControlSamplerAllocator([this](const oc::SpaceInformation *si) {
                 return std::make_shared<TargetAimedControlSampler>(si, *this);
             });
+        }
         si_->setup();
     }
 

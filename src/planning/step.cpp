@@ -12,27 +12,25 @@ namespace kpmp
         const int steps = boxSteps * out.decision.hold;
         const StepRule *rule = problem.stepRule();
         RunWatch *watch = extras.watch ? &out.watch : nullptr;
-        RunEnd end = RunEnd::ReachedCulled;
-        if (!extras.fullWorld)
-        {
-            thread_local SimulatedBodies simulated;
-            bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep,
-                          out.decision.actuation, simulated);
-            PhysicsWorld world(problem.scene(), problem.geometry(), from, &simulated);
-            end = world.run(out.decision.actuation, steps, watch, rule);
+        const auto simulate = [&](const SimulatedBodies *bodies) {
+            PhysicsWorld world(problem.scene(), problem.geometry(), from, bodies);
+            const RunEnd end = world.run(out.decision.actuation, steps, watch, rule);
             if (end != RunEnd::ReachedCulled)
                 world.read(to);
-        }
+            return end;
+        };
+        thread_local SimulatedBodies simulated;
+        if (!extras.fullWorld)
+            bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep,
+                          out.decision.actuation, simulated);
+        RunEnd end = simulate(extras.fullWorld ? nullptr : &simulated);
         if (end == RunEnd::ReachedCulled)
         {
             // The reach bound left out a body that the step then met: simulate
             // it again with every body, so a step is always the full world's.
-            if (!extras.fullWorld)
-                problem.countCullingMiss();
+            problem.countCullingMiss();
             out.watch = {};
-            PhysicsWorld world(problem.scene(), problem.geometry(), from);
-            end = world.run(out.decision.actuation, steps, watch, rule);
-            world.read(to);
+            end = simulate(nullptr);
         }
         out.forbiddenOnTheWay = end == RunEnd::Forbidden;
         if (extras.settle)

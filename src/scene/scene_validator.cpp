@@ -66,31 +66,6 @@ namespace kpmp
                 throw sceneError(path, "lies outside the workspace");
         }
 
-        /// The workspace bounds everything that moves: the whole body, not only its centre.
-        void checkWhollyInside(const Workspace &ws, const Shape &shape, const Pose &pose, const std::string &path)
-        {
-            std::vector<Vec2> outline;
-            switch (shape.type)
-            {
-                case ShapeType::Box:
-                    for (double sx : {-0.5, 0.5})
-                        for (double sy : {-0.5, 0.5})
-                            outline.push_back(toWorld(pose, {sx * shape.width, sy * shape.depth}));
-                    break;
-                case ShapeType::Circle:
-                    for (const Vec2 d : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}})
-                        outline.push_back(Vec2{pose.x, pose.y} + shape.radius * d);
-                    break;
-                case ShapeType::Polygon:
-                    for (const Vec2 &v : shape.vertices)
-                        outline.push_back(toWorld(pose, v));
-                    break;
-            }
-            for (const Vec2 &p : outline)
-                if (!ws.contains(p))
-                    throw sceneError(path, "the body reaches outside the workspace (at " + std::to_string(p.x) +
-                                               ", " + std::to_string(p.y) + ")");
-        }
     }  // namespace
 
     void requireInRange(double v, double lo, double hi, const std::string &path)
@@ -122,7 +97,6 @@ namespace kpmp
             const std::string p = idx("movable", i);
             checkShape(m.shape, p + ".shape");
             checkInside(ws, {m.pose.x, m.pose.y}, p + ".pose");
-            checkWhollyInside(ws, m.shape, m.pose, p + ".pose");
             requireInRange(m.mass, 1e-3, limits::kMaxMass, p + ".mass");
             requireInRange(m.groundFriction, 0.0, limits::kMaxFriction, p + ".ground_friction");
             if (m.declared == DeclaredClass::Unset)
