@@ -14,7 +14,7 @@ namespace kpmp
         return replayPath(problem, segments);
     }
 
-    Replay replayPath(const Problem &problem, const std::vector<Segment> &segments)
+    Replay replayPath(const Problem &problem, const std::vector<Segment> &segments, bool fullWorld)
     {
         const Physics &physics = problem.scene().physics;
         Replay r;
@@ -27,7 +27,7 @@ namespace kpmp
             for (unsigned k = 0; k < seg.steps; ++k)
             {
                 const StepOutcome out = step(problem, r.states.back(), seg.control.data(), physics.stepsPerPropagation,
-                                             w, {true, true, true});
+                                             w, {true, true, true, fullWorld});
                 StepRecord rec;
                 rec.actuation = out.decision.actuation;
                 rec.kappa = out.decision.kappa;
@@ -44,6 +44,7 @@ namespace kpmp
                 rec.work = rec.power * rec.duration;
                 rec.peakObjectSpeed = out.watch.peakObjectSpeed;
                 rec.contactTime = out.watch.contactSteps * physics.timeStep;
+                rec.forbiddenOnTheWay = out.forbiddenOnTheWay;
                 r.steps.push_back(std::move(rec));
                 r.states.push_back(w);
             }

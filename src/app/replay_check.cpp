@@ -11,7 +11,6 @@
 #include "core/names.hpp"
 #include "physics/goal_pose.hpp"
 #include "planning/problem.hpp"
-#include "planning/step.hpp"
 #include "planning/validity_checker.hpp"
 
 namespace kpmp
@@ -108,45 +107,39 @@ namespace kpmp
         const auto *checker = static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
         const Scene &scene = ls.scene;
 
-        WorldState w, next;
-        problem.startState(w);
-        problem.space().settle(w);
+        const Replay r = replayPath(problem, segments, true);
         json steps = json::array();
-        std::size_t k = 0, invalid = 0;
-        double worst = path && !path->empty() ? departure(scene, w, (*path)[0]) : 0.0;
+        std::size_t invalid = 0;
+        double worst = path && !path->empty() ? departure(scene, r.states[0], (*path)[0]) : 0.0;
         json departsAt = worst > kDepartureTolerance ? json(0) : json(), firstInvalid = json(), firstWhy = json();
-        bool reached = goalDistance(scene.goal, w) <= scene.goal.tolerance;
-        StepExtras extras;
-        extras.settle = true;
-        extras.fullWorld = true;
-        for (const Segment &seg : segments)
-            for (unsigned s = 0; s < seg.steps; ++s, ++k)
+        bool reached = goalDistance(scene.goal, r.states[0]) <= scene.goal.tolerance;
+        for (std::size_t k = 0; k < r.steps.size(); ++k)
+        {
+            const WorldState &next = r.states[k + 1];
+            std::string why = checker->whyInvalid(next);
+            if (why.empty() && r.steps[k].forbiddenOnTheWay)
+                why = "a rule was broken part-way through the step";
+            const double dev = path && k + 1 < path->size() ? departure(scene, next, (*path)[k + 1]) : 0.0;
+            worst = std::max(worst, dev);
+            if (dev > kDepartureTolerance && departsAt.is_null())
+                departsAt = k + 1;
+            if (!why.empty())
             {
-                const StepOutcome out = step(problem, w, seg.control.data(), scene.physics.stepsPerPropagation, next,
-                                             extras);
-                std::string why = checker->whyInvalid(next);
-                if (why.empty() && out.forbiddenOnTheWay)
-                    why = "a rule was broken part-way through the step";
-                const double dev = path && k + 1 < path->size() ? departure(scene, next, (*path)[k + 1]) : 0.0;
-                worst = std::max(worst, dev);
-                if (dev > kDepartureTolerance && departsAt.is_null())
-                    departsAt = k + 1;
-                if (!why.empty())
+                ++invalid;
+                if (firstInvalid.is_null())
                 {
-                    ++invalid;
-                    if (firstInvalid.is_null())
-                    {
-                        firstInvalid = k + 1;
-                        firstWhy = why;
-                    }
+                    firstInvalid = k + 1;
+                    firstWhy = why;
                 }
-                reached = reached || goalDistance(scene.goal, next) <= scene.goal.tolerance;
-                json entry = {{"step", k + 1}, {"valid", why.empty()}, {"deviation_m", dev}};
-                if (!why.empty())
-                    entry["why"] = why;
-                steps.push_back(entry);
-                w = next;
             }
+            reached = reached || goalDistance(scene.goal, next) <= scene.goal.tolerance;
+            json entry = {{"step", k + 1}, {"valid", why.empty()}, {"deviation_m", dev}};
+            if (!why.empty())
+                entry["why"] = why;
+            steps.push_back(entry);
+        }
+        const WorldState &w = r.states.back();
+        const std::size_t k = r.steps.size();
         const json report = {{"scene", scene.name},
                              {"mode", modeName(mode)},
                              {"steps", k},

@@ -22,6 +22,7 @@ namespace kpmp
         double work = 0.0;   ///< |f.d|, J
         double peakObjectSpeed = 0.0;  ///< largest object speed after any of the step's Box2D steps, m/s
         double contactTime = 0.0;      ///< of the step's time, how long the robot touched an object, s
+        bool forbiddenOnTheWay = false;  ///< it broke a rule part-way and stopped there (step.hpp)
     };
 
     struct Segment  ///< one control of the path, held for `steps` propagation steps
