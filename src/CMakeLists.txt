@@ -31,6 +31,7 @@ add_library(kpmp_core STATIC
   planning/goal.cpp
   planning/planner_table.cpp
   app/loaded_scene.cpp
+  app/live_state.cpp
   app/settle_start.cpp
   app/path_figures.cpp
   app/replay.cpp
@@ -38,6 +39,10 @@ add_library(kpmp_core STATIC
   app/path_simulator.cpp
   app/shortcut.cpp
   app/planner_session.cpp
+  app/slice_gate.cpp
+  app/sliced_query.cpp
+  app/tree_path.cpp
+  app/execution_check.cpp
   report/knowledge_json.cpp
   report/solution_json.cpp
   report/scene_json.cpp

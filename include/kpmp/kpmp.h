@@ -25,7 +25,8 @@
  *    number of threads and planners. A kpmp_planner is used by one thread at
  *    a time, except kpmp_planner_cancel(), which any thread may call at any
  *    time. A kpmp_solution is immutable and may be read by any thread.
- *    Planners on different threads run concurrently.
+ *    Planners on different threads run concurrently. A kpmp_state and a
+ *    kpmp_query are used by one thread at a time.
  */
 #ifndef KPMP_KPMP_H
 #define KPMP_KPMP_H
@@ -48,7 +49,7 @@ extern "C" {
 #endif
 
 #define KPMP_VERSION_MAJOR 0
-#define KPMP_VERSION_MINOR 3
+#define KPMP_VERSION_MINOR 4
 #define KPMP_VERSION_PATCH 0
 /** MAJOR*1000000 + MINOR*1000 + PATCH, as kpmp_version_number() returns. */
 #define KPMP_VERSION_NUMBER \
@@ -114,6 +115,15 @@ typedef struct kpmp_solution kpmp_solution;
 typedef struct kpmp_pose {
     double x, y, theta; /**< metres, metres, radians in [-pi, pi] */
 } kpmp_pose;
+
+/** A body's velocity. Since 0.4. */
+typedef struct kpmp_twist {
+    double vx, vy; /**< m/s */
+    double w;      /**< rad/s */
+} kpmp_twist;
+
+typedef struct kpmp_state kpmp_state;
+typedef struct kpmp_query kpmp_query;
 
 /* ---- version and errors ------------------------------------------------ */
 
@@ -185,6 +195,72 @@ KPMP_API kpmp_status kpmp_scene_geometry_json(const kpmp_scene *scene, char **ou
  *  KPMP_E_PARSE for text that is not JSON, KPMP_E_INVALID_ARGUMENT naming the result's bad
  *  field (controls of another robot, a missing mode). */
 KPMP_API kpmp_status kpmp_replay_json(const kpmp_scene *scene, const char *result, size_t length, char **out);
+
+/* ---- world state and goals at run time (since 0.4) ------------------------ */
+
+/* A kpmp_state is a moment of a scene's world as a value: the robot's pose and
+ * velocity (a disc's or a car chassis's; an arm's follows from its joints), its
+ * joints (an arm's link angles, a car's steering angle) and their rates, and
+ * every object's pose and velocity and whether it is in the world. Objects are
+ * indexed as in the scene file the scene was loaded from, whether or not they
+ * are in the world. Setters check numbers only; kpmp_scene_derive (and
+ * kpmp_state_validate) check the whole state as a scene file's start is checked
+ * (overlaps, the workspace, speeds, joint limits), with the same messages. */
+
+/** The start of `scene` as a state to edit. */
+KPMP_API kpmp_status kpmp_state_from_scene(const kpmp_scene *scene, kpmp_state **out);
+/** State `state_index` (0 .. step count) of a solution's path: where a plan had the world. */
+KPMP_API kpmp_status kpmp_state_from_solution(const kpmp_solution *solution, size_t state_index, kpmp_state **out);
+KPMP_API kpmp_status kpmp_state_copy(const kpmp_state *state, kpmp_state **out);
+KPMP_API void kpmp_state_destroy(kpmp_state *state);
+/** The objects of the state's scene file (in the world or not). */
+KPMP_API size_t kpmp_state_object_count(const kpmp_state *state);
+/** Joints the robot has: 0 for a disc, 1 for a car (its steering), the links of an arm. */
+KPMP_API size_t kpmp_state_joint_count(const kpmp_state *state);
+/** The robot's tool pose and velocity (either pointer may be NULL). */
+KPMP_API kpmp_status kpmp_state_robot(const kpmp_state *state, kpmp_pose *pose, kpmp_twist *velocity);
+/** Moves a disc or a car (`velocity` NULL: at rest; a disc keeps heading 0 and w 0).
+ *  KPMP_E_INVALID_ARGUMENT for an arm: its base is fixed, set its joints. */
+KPMP_API kpmp_status kpmp_state_set_robot(kpmp_state *state, const kpmp_pose *pose, const kpmp_twist *velocity);
+/** Writes at most `capacity` joint angles and rates (either array may be NULL) and the
+ *  number of joints to `*count`. */
+KPMP_API kpmp_status kpmp_state_joints(const kpmp_state *state, double *angles, double *rates, size_t capacity,
+                                       size_t *count);
+/** Sets all `count` joints (kpmp_state_joint_count); `rates` NULL: at rest. */
+KPMP_API kpmp_status kpmp_state_set_joints(kpmp_state *state, const double *angles, const double *rates, size_t count);
+/** Object `index`'s pose, velocity and whether it is in the world (any pointer may be NULL). */
+KPMP_API kpmp_status kpmp_state_object(const kpmp_state *state, size_t index, kpmp_pose *pose, kpmp_twist *velocity,
+                                       int *present);
+/** Places object `index` (`velocity` NULL: at rest); it is put in the world if it was not. */
+KPMP_API kpmp_status kpmp_state_set_object(kpmp_state *state, size_t index, const kpmp_pose *pose,
+                                           const kpmp_twist *velocity);
+/** Takes object `index` out of the world (`present` 0) or puts it back where it was. */
+KPMP_API kpmp_status kpmp_state_set_present(kpmp_state *state, size_t index, int present);
+
+/** A goal for the robot's tool, as a scene file's "goal" states it. */
+typedef struct kpmp_goal {
+    size_t struct_size;       /**< set by kpmp_scene_goal, or to sizeof(kpmp_goal) */
+    double x, y;              /**< the tool's goal position, m: in the world, or in `object`'s frame */
+    double tolerance;         /**< m, at least 0.001 */
+    int has_heading;          /**< non-zero: the tool's heading must be within heading_tolerance of heading */
+    double heading;           /**< rad in [-pi, pi] */
+    double heading_tolerance; /**< rad */
+    const char *object;       /**< NULL: a goal in the world; else the object the goal is attached to */
+} kpmp_goal;
+
+/** The goal of `scene` (`out->struct_size` set first); `object` lives as long as the scene. */
+KPMP_API kpmp_status kpmp_scene_goal(const kpmp_scene *scene, kpmp_goal *out);
+/** A new scene: the scene `state` belongs to with `state` as its start and `goal` as its goal
+ *  (NULL: the goal of the scene the state was taken from), checked, settled at rest when nothing
+ *  moves, and its manipulation knowledge inferred for that state, without reading any file
+ *  (docs/live-world.md). Its objects are those in the world, in file order. KPMP_E_SCENE naming
+ *  the scene file's field for a state or goal a scene file could not have. */
+KPMP_API kpmp_status kpmp_scene_derive(kpmp_scene **out, const kpmp_state *state, const kpmp_goal *goal);
+/** Checks `state` (with `goal`, NULL as for kpmp_scene_derive) as kpmp_scene_derive does. */
+KPMP_API kpmp_status kpmp_state_validate(const kpmp_state *state, const kpmp_goal *goal);
+/** The scene file `scene` is (for a derived scene: its file with the derived start and goal, the
+ *  ontology path absolute). Loading it gives the same scene and the same plans. */
+KPMP_API kpmp_status kpmp_scene_json(const kpmp_scene *scene, char **out);
 
 /* ---- planner ------------------------------------------------------------- */
 
@@ -261,6 +337,39 @@ KPMP_API kpmp_status kpmp_planner_solve(kpmp_planner *planner, kpmp_solution **o
  *  cleared when the next solve starts. */
 KPMP_API void kpmp_planner_cancel(kpmp_planner *planner);
 KPMP_API void kpmp_planner_destroy(kpmp_planner *planner);
+
+/* ---- queries in slices (since 0.4) ---------------------------------------- */
+
+/** Where a query stands after kpmp_query_advance. */
+typedef enum kpmp_query_status {
+    KPMP_QUERY_RUNNING = 0, /**< more to do: advance again */
+    KPMP_QUERY_SOLVED = 1,  /**< over, a path reaches the goal: kpmp_query_finish gives it */
+    KPMP_QUERY_FAILED = 2   /**< over without reaching the goal (time limit, work budget, state limit,
+                                 cancellation): kpmp_query_finish gives the approximate result */
+} kpmp_query_status;
+
+/** Begins a query with `planner`'s settings (copied: the planner may be changed or destroyed
+ *  after), from `state` (NULL: the planner's scene's start) to `goal` (NULL: the goal of the
+ *  scene the state was taken from, or the planner's scene's). No work is done until advanced.
+ *  One search: a planner with `threads` > 1 is refused. */
+KPMP_API kpmp_status kpmp_query_begin(kpmp_query **out, const kpmp_planner *planner, const kpmp_state *state,
+                                      const kpmp_goal *goal);
+/** Works on the query until `propagations` more propagation steps are simulated (the search's,
+ *  then shortcutting's) or `milliseconds` have passed, whichever comes first (0: no bound of that
+ *  kind; at least one must be given), then returns within one expansion. The work is a solve's,
+ *  paused: advancing by any slices of a work budget gives the same path as one
+ *  kpmp_planner_solve with the same seed and total budget. The progress callback, if any, is
+ *  called from kpmp's worker thread while this call waits. The time limit counts working time
+ *  only. */
+KPMP_API kpmp_status kpmp_query_advance(kpmp_query *query, size_t propagations, double milliseconds,
+                                        kpmp_query_status *status);
+/** The best path so far as a solution: while searching, the tree's path that ends nearest the
+ *  goal (approximate, not shortcut); once solved, the path as found, or once over, the result. */
+KPMP_API kpmp_status kpmp_query_best(kpmp_query *query, kpmp_solution **out);
+/** Advances the query to its end and returns its result, as kpmp_planner_solve does. */
+KPMP_API kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out);
+/** Stops a query's work (a running query is cancelled) and releases it. */
+KPMP_API void kpmp_query_destroy(kpmp_query *query);
 
 /* ---- solution ------------------------------------------------------------ */
 
@@ -352,6 +461,30 @@ KPMP_API kpmp_status kpmp_solution_step_torques(const kpmp_solution *solution, s
  *  KPMP_JSON_PATH and KPMP_JSON_TREE, or 0) asks for. */
 KPMP_API kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include, char **out);
 KPMP_API void kpmp_solution_destroy(kpmp_solution *solution);
+
+/* ---- executing a plan (since 0.4) ------------------------------------------ */
+
+/** What the rest of a plan does from a measured state. */
+typedef struct kpmp_execution_check {
+    size_t struct_size;       /**< set to sizeof(kpmp_execution_check) before the call */
+    int reaches_goal;         /**< the rest of the plan, re-simulated from the measured state, ends in the goal */
+    int valid;                /**< every state on the way obeys the validity rules of the plan's mode */
+    long long first_invalid;  /**< the first step (solution index) ending in an invalid state; -1: none */
+    long long departs_at;     /**< the first step (solution index) after which the world is farther than
+                                   `tolerance` from the plan's state; -1: it never departs */
+    double start_deviation;   /**< how far the measured state is from the plan's at `step_index` */
+    double max_deviation;     /**< the largest such distance along the rest of the plan */
+    double goal_distance;     /**< the tool's distance to the goal at the end, m */
+    size_t steps;             /**< steps re-simulated */
+} kpmp_execution_check;
+
+/** Re-simulates the plan's controls from step `step_index` (0 .. step count) on, from `measured`
+ *  (a state of the plan's scene: the world as an executor measures it), in full worlds, and says
+ *  whether they still reach the goal and where the world departs from the plan: the largest
+ *  coordinate difference of any body (m, rad, m/s) above `tolerance` (<= 0: 0.01). */
+KPMP_API kpmp_status kpmp_solution_check_from(const kpmp_solution *solution, size_t step_index,
+                                              const kpmp_state *measured, double tolerance,
+                                              kpmp_execution_check *out);
 
 #ifdef __cplusplus
 }

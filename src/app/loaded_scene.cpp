@@ -5,6 +5,8 @@
 #include <optional>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.hpp"
 #include "knowledge/ontology_merge.hpp"
 #include "planning/planner_table.hpp"
@@ -154,40 +156,53 @@ namespace kpmp
         auto loaded = std::make_shared<LoadedScene>();
         loaded->scene = readScene(json, baseDir);
         completeFromOntology(loaded->scene);
+        // The parser accepted the text: it is JSON.
+        loaded->document = std::make_shared<const nlohmann::json>(nlohmann::json::parse(json));
+        for (std::size_t i = 0; i < loaded->scene.movable.size(); ++i)
+            loaded->rootObjects.push_back(i);
+        finishLoad(*loaded);
+        return loaded;
+    }
+
+    void finishLoad(LoadedScene &loaded)
+    {
         try
         {
-            checkScene(loaded->scene);
+            checkScene(loaded.scene);
         }
         catch (const Error &e)
         {
             // A value the ontology gave: say where it stands, not only the scene field it fills.
             const std::string message = e.what();
-            for (const auto &[path, source] : loaded->scene.ontologySources)
+            for (const auto &[path, source] : loaded.scene.ontologySources)
                 if (message.compare(0, path.size() + 2, path + ": ") == 0)
                     throw Error(e.status(), source + ": " + message.substr(path.size() + 2) + " (" + path + ")");
             throw;
         }
-        loaded->geometry = std::make_unique<SceneGeometry>(loaded->scene);
-        checkWhollyInside(loaded->scene, *loaded->geometry);
-        checkStartOverlaps(loaded->scene, *loaded->geometry);
-        loaded->settled = settleStart(loaded->scene, *loaded->geometry);
-        if (loaded->settled.object >= 0)
+        loaded.geometry = std::make_unique<SceneGeometry>(loaded.scene);
+        checkWhollyInside(loaded.scene, *loaded.geometry);
+        checkStartOverlaps(loaded.scene, *loaded.geometry);
+        loaded.givenPoses.clear();
+        for (const MovableObject &m : loaded.scene.movable)
+            loaded.givenPoses.push_back(m.pose);
+        loaded.settled = settleStart(loaded.scene, *loaded.geometry);
+        loaded.warnings.clear();
+        if (loaded.settled.object >= 0)
         {
-            const std::size_t i = static_cast<std::size_t>(loaded->settled.object);
+            const std::size_t i = static_cast<std::size_t>(loaded.settled.object);
             char moved[32];
-            std::snprintf(moved, sizeof moved, "%.2f mm", 1000.0 * loaded->settled.largestMove);
-            loaded->warnings.push_back("movable[" + std::to_string(i) + "]: '" + loaded->scene.movable[i].name +
-                                       "' lay inside a contact skin and moved " + moved +
-                                       " to rest at load (the farthest of the objects that did)");
+            std::snprintf(moved, sizeof moved, "%.2f mm", 1000.0 * loaded.settled.largestMove);
+            loaded.warnings.push_back("movable[" + std::to_string(i) + "]: '" + loaded.scene.movable[i].name +
+                                      "' lay inside a contact skin and moved " + moved +
+                                      " to rest at load (the farthest of the objects that did)");
         }
-        loaded->knowledge = inferManipulationKnowledge(loaded->scene, loaded->geometry->robotRadius());
-        checkGoal(loaded->scene, *loaded->geometry, loaded->knowledge);
-        for (std::size_t i = 0; i < loaded->knowledge.objects.size(); ++i)
-            if (loaded->knowledge.objects[i].manipulatable() && loaded->knowledge.objects[i].regions.empty())
-                loaded->warnings.push_back("movable[" + std::to_string(i) + "]: '" + loaded->scene.movable[i].name +
-                                           "' has no mRegion: in kappa mode the robot may push it from nowhere");
-        loaded->reasoner = std::make_unique<Reasoner>(loaded->scene, *loaded->geometry, loaded->knowledge);
-        return loaded;
+        loaded.knowledge = inferManipulationKnowledge(loaded.scene, loaded.geometry->robotRadius());
+        checkGoal(loaded.scene, *loaded.geometry, loaded.knowledge);
+        for (std::size_t i = 0; i < loaded.knowledge.objects.size(); ++i)
+            if (loaded.knowledge.objects[i].manipulatable() && loaded.knowledge.objects[i].regions.empty())
+                loaded.warnings.push_back("movable[" + std::to_string(i) + "]: '" + loaded.scene.movable[i].name +
+                                          "' has no mRegion: in kappa mode the robot may push it from nowhere");
+        loaded.reasoner = std::make_unique<Reasoner>(loaded.scene, *loaded.geometry, loaded.knowledge);
     }
 
     std::shared_ptr<const LoadedScene> loadSceneFile(const std::string &path)

@@ -19,6 +19,8 @@
 #include "planning/goal.hpp"
 #include "app/replay.hpp"
 #include "app/shortcut.hpp"
+#include "app/slice_gate.hpp"
+#include "app/tree_path.hpp"
 #include "planning/validity_checker.hpp"
 #include "scene/scene_parser.hpp"
 
@@ -146,6 +148,39 @@ namespace kpmp
         }
     }  // namespace
 
+    Solution PlannerSession::solutionHeader(const Problem &problem, const ob::Planner &planner, std::uint32_t seed,
+                                            double planningTime) const
+    {
+        const LoadedScene &ls = *scene_;
+        Solution sol;
+        sol.scene = ls.scene.name;
+        sol.planner = settings_.planner;
+        sol.mode = settings_.mode;
+        sol.seed = seed;
+        sol.planningTime = planningTime;
+        sol.propagations = problem.propagations();
+        sol.propagationsMove = problem.propagations(KPMP_LOCATION_MOVE);
+        sol.propagationsInteraction = problem.propagations(KPMP_LOCATION_INTERACTION);
+        sol.propagationsContact = problem.propagations(KPMP_LOCATION_CONTACT);
+        for (const MovableObject &m : ls.scene.movable)
+            sol.objectNames.push_back(m.name);
+        ob::PlannerData data(problem.si());
+        planner.getPlannerData(data);
+        sol.treeStates = data.numVertices();
+        std::vector<unsigned int> out;
+        for (unsigned int v = 0; v < data.numVertices(); ++v)
+        {
+            const Vec2 a = problem.space().toolPosition(data.getVertex(v).getState());
+            data.getEdges(v, out);
+            for (unsigned int e : out)
+            {
+                const Vec2 b = problem.space().toolPosition(data.getVertex(e).getState());
+                sol.treeEdges.push_back({a.x, a.y, b.x, b.y});
+            }
+        }
+        return sol;
+    }
+
     std::uint32_t raceSeed(std::uint32_t seed, unsigned k)
     {
         if (k == 0)
@@ -247,6 +282,7 @@ namespace kpmp
 
         using clock = std::chrono::steady_clock;
         const auto t0 = clock::now();
+        const double paused0 = gate_ ? gate_->pausedSeconds() : 0.0;
         double nextReport = st.progressInterval;
         // States alive before the search starts are not the tree's.
         const std::size_t baseStates = problem.space().liveStates();
@@ -259,13 +295,15 @@ namespace kpmp
         // expansion. The state limit and the work budget are counted, not timed:
         // a solve they end is the same on any machine.
         const ob::PlannerTerminationCondition ptc([&]() {
+            if (gate_)
+                gate_->checkpoint(problem.propagations());  // a sliced solve pauses here, between expansions
             if (cancel_.load(std::memory_order_relaxed) || race.over.load(std::memory_order_relaxed))
                 return true;
             if (st.maxTreeStates > 0 && treeStates() >= st.maxTreeStates)
                 return true;
             if (st.maxPropagations > 0 && problem.propagations() >= st.maxPropagations)
                 return true;
-            const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
+            const double elapsed = workingSeconds(t0) + paused0;
             if (elapsed >= st.timeLimit)
                 return true;
             if (st.progress && index == 0 && elapsed >= nextReport)
@@ -276,7 +314,17 @@ namespace kpmp
             }
             return cancel_.load(std::memory_order_relaxed);
         });
+        if (gate_)
+            gate_->setBestSource([&] {
+                Solution best = solutionHeader(problem, *planner, seed, workingSeconds(t0) + paused0);
+                best.segments = treePathNearestGoal(problem, *planner, pdef);
+                best.approximate = true;
+                judgePath(best, {});
+                return best;
+            });
         const ob::PlannerStatus status = planner->solve(ptc);
+        if (gate_)
+            gate_->setBestSource(nullptr);
         // Exact means the path reaches the goal, as the problem definition records it:
         // OMPL 1.5.2's SyCLoP returns EXACT_SOLUTION for any path it adds, its
         // best-so-far approximate one included.
@@ -291,34 +339,7 @@ namespace kpmp
         else if (race.winner.load() >= 0)
             return std::nullopt;  // another search won: nothing of this one is wanted
 
-        Solution sol;
-        sol.scene = ls.scene.name;
-        sol.planner = st.planner;
-        sol.mode = st.mode;
-        sol.seed = seed;
-        sol.planningTime = std::chrono::duration<double>(clock::now() - t0).count();
-        sol.propagations = problem.propagations();
-        sol.propagationsMove = problem.propagations(KPMP_LOCATION_MOVE);
-        sol.propagationsInteraction = problem.propagations(KPMP_LOCATION_INTERACTION);
-        sol.propagationsContact = problem.propagations(KPMP_LOCATION_CONTACT);
-        for (const MovableObject &m : ls.scene.movable)
-            sol.objectNames.push_back(m.name);
-        {
-            ob::PlannerData data(problem.si());
-            planner->getPlannerData(data);
-            sol.treeStates = data.numVertices();
-            std::vector<unsigned int> out;
-            for (unsigned int v = 0; v < data.numVertices(); ++v)
-            {
-                const Vec2 a = problem.space().toolPosition(data.getVertex(v).getState());
-                data.getEdges(v, out);
-                for (unsigned int e : out)
-                {
-                    const Vec2 b = problem.space().toolPosition(data.getVertex(e).getState());
-                    sol.treeEdges.push_back({a.x, a.y, b.x, b.y});
-                }
-            }
-        }
+        Solution sol = solutionHeader(problem, *planner, seed, workingSeconds(t0) + paused0);
         if (status == ob::PlannerStatus::CRASH || status == ob::PlannerStatus::INVALID_START ||
             status == ob::PlannerStatus::INVALID_GOAL || status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
             throw Error(KPMP_E_PLANNER, st.planner + ": " + status.asString());
@@ -346,9 +367,16 @@ namespace kpmp
             }
         }
 
+        judgePath(sol, planned);
+        return sol;
+    }
+
+    void PlannerSession::judgePath(Solution &sol, const std::vector<WorldState> &planned) const
+    {
+        const LoadedScene &ls = *scene_;
         // The path as an executor sees it: the controls replayed from the start,
         // and each propagation judged by a world of every body.
-        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
+        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
         Replay r = replayPath(judge, sol.segments);
         double worst = fullWorldDeviation(judge, sol.segments, r);
         for (std::size_t i = 0; i < planned.size(); ++i)
@@ -356,8 +384,15 @@ namespace kpmp
         sol.replayMaxError = worst;
         sol.figures = pathFigures(r);
         sol.before = sol.figures;
+        if (sol.approximate && !sol.exact)
+            sol.pathCheckOk = true;  // a path of the tree's own motions (tree_path.hpp)
         setPath(sol, std::move(r));
-        return sol;
+    }
+
+    double PlannerSession::workingSeconds(std::chrono::steady_clock::time_point t0) const
+    {
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return total - (gate_ ? gate_->pausedSeconds() : 0.0);
     }
 
     void PlannerSession::setPath(Solution &sol, Replay &&r) const
@@ -380,14 +415,17 @@ namespace kpmp
         const LoadedScene &ls = *scene_;
         using clock = std::chrono::steady_clock;
         const auto s0 = clock::now();
+        const double paused0 = gate_ ? gate_->pausedSeconds() : 0.0;
         const std::size_t budget = st.shortcutBudget > 0 ? static_cast<std::size_t>(st.shortcutBudget) : sol.propagations;
         // On the solving thread, as the search: cancel() and the progress callback reach it too
         // (the callback sees the time and propagation steps of search and shortcutting together).
         double nextReport = st.progressInterval;  // s since shortcutting began
         const auto stop = [&](std::size_t steps) {
+            if (gate_)
+                gate_->checkpoint(sol.propagations + steps);  // a sliced solve pauses here too
             if (cancel_.load(std::memory_order_relaxed))
                 return true;
-            const double since = std::chrono::duration<double>(clock::now() - s0).count();
+            const double since = workingSeconds(s0) + paused0;
             if (st.progress && since >= nextReport)
             {
                 nextReport = since + st.progressInterval;
@@ -413,6 +451,6 @@ namespace kpmp
             sol.replayMaxError = fullWorldDeviation(problem, sol.segments, r);
             setPath(sol, std::move(r));
         }
-        sol.shortcutTime = std::chrono::duration<double>(clock::now() - s0).count();
+        sol.shortcutTime = workingSeconds(s0) + paused0;
     }
 }  // namespace kpmp

@@ -2,6 +2,7 @@
 // One planner over a loaded scene: settings resolved against the scene's
 // defaults, and solve() running OMPL to a Solution with its replay check.
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,9 +11,16 @@
 #include "app/solution.hpp"
 #include "planning/planner_table.hpp"
 
+namespace ompl::base
+{
+    class Planner;
+}
+
 namespace kpmp
 {
     struct Replay;
+    class SliceGate;
+    class Problem;
 
     struct PlannerSettings
     {
@@ -53,6 +61,15 @@ namespace kpmp
         {
             return settings_;
         }
+        const std::shared_ptr<const LoadedScene> &scene() const
+        {
+            return scene_;
+        }
+        /// Runs the next solve in slices: it pauses at `gate` (app/slice_gate.hpp), which must outlive it.
+        void setGate(SliceGate *gate)
+        {
+            gate_ = gate;
+        }
         /// Sets one of the planner's parameters (a key of its planner table row).
         /// Throws KPMP_E_INVALID_ARGUMENT naming the key when the planner has no
         /// such parameter or the value is out of its range.
@@ -70,9 +87,18 @@ namespace kpmp
         void shortcut(Solution &sol);
         /// Takes `r` as the solution's path: states, steps, goal distance, replay verdict.
         void setPath(Solution &sol, Replay &&r) const;
+        /// Replays `sol.segments` (the path the planner found, ending at the `planned` states),
+        /// judges every propagation in full worlds and takes the replay as the path.
+        void judgePath(Solution &sol, const std::vector<WorldState> &planned) const;
+        /// A solution's figures of the search so far (no path yet).
+        Solution solutionHeader(const Problem &problem, const ompl::base::Planner &planner, std::uint32_t seed,
+                                double planningTime) const;
+        /// Seconds of working time since `t0` (a sliced solve's pauses left out).
+        double workingSeconds(std::chrono::steady_clock::time_point t0) const;
 
         std::shared_ptr<const LoadedScene> scene_;
         PlannerSettings settings_;
         std::atomic<bool> cancel_{false};
+        SliceGate *gate_ = nullptr;
     };
 }  // namespace kpmp

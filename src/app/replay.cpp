@@ -14,12 +14,16 @@ namespace kpmp
         return replayPath(problem, segments);
     }
 
-    Replay replayPath(const Problem &problem, const std::vector<Segment> &segments, bool fullWorld)
+    Replay replayPath(const Problem &problem, const std::vector<Segment> &segments, bool fullWorld,
+                      const WorldState *from)
     {
         const Physics &physics = problem.scene().physics;
         Replay r;
         WorldState w;
-        problem.startState(w);
+        if (from)
+            w = *from;
+        else
+            problem.startState(w);
         problem.space().settle(w);  // the start as the planner's tree holds it
         r.states.push_back(w);
         for (const Segment &seg : segments)

@@ -20,8 +20,10 @@ namespace kpmp
 
     Replay replayPath(const LoadedScene &scene, kpmp_mode mode, const std::vector<Segment> &segments);
     /// The same through `problem` (fresh worlds all the same: a step depends on its start state only);
-    /// `fullWorld`: every step in a world of every body (no culling).
-    Replay replayPath(const Problem &problem, const std::vector<Segment> &segments, bool fullWorld = false);
+    /// `fullWorld`: every step in a world of every body (no culling); `from`: a start of the
+    /// caller's (an executor's measured state) instead of the scene's.
+    Replay replayPath(const Problem &problem, const std::vector<Segment> &segments, bool fullWorld = false,
+                      const WorldState *from = nullptr);
 
     /// Full physics as the judge: every propagation of a replayed path run
     /// again from its own start state in a world of every body (no culling),

@@ -42,6 +42,16 @@ namespace kpmp
         }
     }  // namespace
 
+    bool startsMoving(const Scene &scene)
+    {
+        if (scene.robot.moving())
+            return true;
+        for (const MovableObject &m : scene.movable)
+            if (!m.velocity.atRest())
+                return true;
+        return false;
+    }
+
     double restlessness(const Scene &scene, const SceneGeometry &geometry, double seconds)
     {
         const WorldState start = startWorldState(scene, geometry.robot());
@@ -51,8 +61,8 @@ namespace kpmp
     SettleReport settleStart(Scene &scene, const SceneGeometry &geometry)
     {
         SettleReport report;
-        if (scene.movable.empty())
-            return report;
+        if (scene.movable.empty() || startsMoving(scene))
+            return report;  // nothing to settle, or a start in motion, taken as it is given
         const WorldState start = startWorldState(scene, geometry.robot());
         WorldState w = start;
         for (int second = 0; second < kSettleSeconds; ++second)

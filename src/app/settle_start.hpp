@@ -6,7 +6,8 @@
 // only for kpmp's culled stepping. At load the start is simulated with every
 // body and the robot held, a second at a time, until no object moves more
 // than kSettledMove in one second; the objects' poses become where they
-// came to rest. A scene whose objects never come to rest is refused.
+// came to rest. A scene whose objects never come to rest is refused. A start
+// in motion (a velocity given) is taken as it is.
 #include <string>
 
 #include "scene/scene.hpp"
@@ -24,6 +25,10 @@ namespace kpmp
         double largestMove = 0.0;  ///< how far the farthest-moved object went to rest, m
         int object = -1;           ///< which (-1: nothing moved beyond Box2D's float rounding)
     };
+
+    /// Does any body of the start move (a velocity or a joint rate)? Such a start
+    /// is a moment of a live world, not a layout: it is taken as it is, unsettled.
+    bool startsMoving(const Scene &scene);
 
     /// Settles `scene`'s movable objects in place (their poses change when
     /// they move). Throws KPMP_E_SCENE naming the object that does not come to rest.

@@ -14,6 +14,16 @@ namespace kpmp
         double x = 0.0, y = 0.0, theta = 0.0;
     };
 
+    /// A body's velocity: linear (m/s) and angular (rad/s).
+    struct Twist
+    {
+        double vx = 0.0, vy = 0.0, w = 0.0;
+        bool atRest() const
+        {
+            return vx == 0.0 && vy == 0.0 && w == 0.0;
+        }
+    };
+
     inline Vec2 operator+(Vec2 a, Vec2 b)
     {
         return {a.x + b.x, a.y + b.y};

@@ -13,8 +13,7 @@ namespace kpmp
     struct ArmLink
     {
         double length = 0.0, width = 0.0, mass = 0.0;
-        double lower = -M_PI, upper = M_PI;  ///< joint limits, rad
-        double start = 0.0;                  ///< joint angle at the start, rad
+        double lower = -M_PI, upper = M_PI;  ///< joint limits, rad (the start angles are Robot::joints)
     };
 
     /// A planar manipulator: revolute joints on a fixed base, the last link

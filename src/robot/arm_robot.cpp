@@ -32,7 +32,7 @@ namespace kpmp
             for (std::size_t i = 0; i < n; ++i)
             {
                 const JsonReader l = links.element(i);
-                l.allowOnly({"length", "width", "mass", "limits", "start"});
+                l.allowOnly({"length", "width", "mass", "limits", "start", "start_rate"});
                 ArmLink link;
                 link.length = l.number("length", kMinSize, kMaxSize);
                 link.width = l.number("width", kMinSize, kMaxSize);
@@ -42,7 +42,8 @@ namespace kpmp
                     throw sceneError(l.childPath("limits"), "must be [lower, upper] with -pi <= lower < upper <= pi");
                 link.lower = lim.x;
                 link.upper = lim.y;
-                link.start = l.number("start", lim.x, lim.y, 0.0 < lim.x || 0.0 > lim.y ? lim.x : 0.0);
+                robot.joints.push_back(l.number("start", lim.x, lim.y, 0.0 < lim.x || 0.0 > lim.y ? lim.x : 0.0));
+                robot.jointRates.push_back(l.number("start_rate", -100.0, 100.0, 0.0));
                 a.links.push_back(link);
             }
             if (r.has("effector"))
@@ -59,6 +60,34 @@ namespace kpmp
             a.maxJointSpeed = r.number("max_joint_speed", 0.01, 100.0, a.maxJointSpeed);
             robot.start = {a.base.x, a.base.y, 0.0};
             robot.spec = std::move(spec);
+        }
+
+        void writeArmStart(const Robot &robot, nlohmann::json &out)
+        {
+            nlohmann::json &links = out["links"];
+            for (std::size_t i = 0; i < links.size() && i < robot.joints.size(); ++i)
+            {
+                links[i]["start"] = robot.joints[i];
+                links[i].erase("start_rate");
+                if (robot.jointRates[i] != 0.0)
+                    links[i]["start_rate"] = robot.jointRates[i];
+            }
+        }
+
+        /// The start's joints, however they were given (a file, or a state set through the API).
+        void validateArm(const Scene &scene)
+        {
+            const ArmSpec &a = armSpec(scene.robot);
+            const Robot &r = scene.robot;
+            if (r.joints.size() != a.links.size() || r.jointRates.size() != a.links.size())
+                throw sceneError("robot.links", "the start needs one angle and one rate per link (" +
+                                                    std::to_string(a.links.size()) + ")");
+            for (std::size_t i = 0; i < a.links.size(); ++i)
+            {
+                const std::string link = "robot.links[" + std::to_string(i) + "]";
+                requireInRange(r.joints[i], a.links[i].lower, a.links[i].upper, link + ".start");
+                requireInRange(r.jointRates[i], -a.maxJointSpeed, a.maxJointSpeed, link + ".start_rate");
+            }
         }
 
         void describeArm(const Robot &robot, nlohmann::json &out)
@@ -92,8 +121,9 @@ namespace kpmp
                                     false,
                                     false,
                                     readArm,
-                                    nullptr,
+                                    validateArm,
                                     describeArm,
+                                    writeArmStart,
                                     [](const Scene &scene) -> std::unique_ptr<RobotModel> {
                                         return std::make_unique<ArmRobot>(scene);
                                     }};
@@ -240,10 +270,17 @@ namespace kpmp
     void ArmRobot::start(WorldState &out) const
     {
         const auto n = static_cast<Eigen::Index>(links_.size());
-        Eigen::VectorXd q(n);
-        for (Eigen::Index i = 0; i < n; ++i)
-            q[i] = arm_.links[static_cast<std::size_t>(i)].start;
-        setJoints(q, Eigen::VectorXd::Zero(n), out);
+        const Robot &r = scene_.robot;
+        setJoints(Eigen::Map<const Eigen::VectorXd>(r.joints.data(), n),
+                  Eigen::Map<const Eigen::VectorXd>(r.jointRates.data(), n), out);
+    }
+
+    void ArmRobot::readJoints(const WorldState &w, std::vector<double> &q, std::vector<double> &dq) const
+    {
+        Eigen::VectorXd a, r;
+        joints(w, a, r);
+        q.assign(a.data(), a.data() + a.size());
+        dq.assign(r.data(), r.data() + r.size());
     }
 
     void ArmRobot::placeTool(WorldState &w, Vec2 p, double heading) const

@@ -42,6 +42,15 @@ namespace kpmp
         void read(const ompl::base::CompoundState *state, WorldState &out) const override;
         void write(const WorldState &in, ompl::base::CompoundState *state) const override;
         void start(WorldState &out) const override;
+        std::size_t jointCount() const override
+        {
+            return links_.size();
+        }
+        void readJoints(const WorldState &w, std::vector<double> &q, std::vector<double> &dq) const override;
+        bool posedByJoints() const override
+        {
+            return true;
+        }
         void placeTool(WorldState &w, Vec2 p, double heading) const override;
         unsigned controlDimension() const override
         {

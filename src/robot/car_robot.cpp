@@ -35,6 +35,33 @@ namespace kpmp
             c.rollingResistance = r.number("rolling_resistance", 0.0, 1000.0, c.rollingResistance);
             robot.spec = std::move(spec);
             robot.start = r.pose("start");
+            robot.velocity = r.velocity("velocity", true);
+            robot.joints = {r.number("steer", -1.4, 1.4, 0.0)};
+            robot.jointRates = {r.number("steer_rate", -100.0, 100.0, 0.0)};
+        }
+
+        void writeCarStart(const Robot &robot, nlohmann::json &out)
+        {
+            out["start"] = {robot.start.x, robot.start.y, robot.start.theta};
+            for (const char *key : {"velocity", "steer", "steer_rate"})
+                out.erase(key);
+            if (!robot.velocity.atRest())
+                out["velocity"] = {robot.velocity.vx, robot.velocity.vy, robot.velocity.w};
+            if (robot.joints[0] != 0.0)
+                out["steer"] = robot.joints[0];
+            if (robot.jointRates[0] != 0.0)
+                out["steer_rate"] = robot.jointRates[0];
+        }
+
+        void validateCar(const Scene &scene)
+        {
+            const Robot &r = scene.robot;
+            const double max = static_cast<const CarSpec &>(*r.spec).maxSteerAngle;
+            if (r.joints.size() != 1 || r.jointRates.size() != 1)
+                throw sceneError("robot.steer", "a car has one steering angle and its rate");
+            requireInRange(r.joints[0], -max, max, "robot.steer");
+            requireInRange(r.jointRates[0], -scene.physics.maxAngularSpeed, scene.physics.maxAngularSpeed,
+                           "robot.steer_rate");
         }
 
         void describeCar(const Robot &robot, nlohmann::json &out)
@@ -47,7 +74,7 @@ namespace kpmp
     const RobotKind &carKind()
     {
         static const RobotKind kind{"car",
-                                    {"mass", "start", "chassis", "wheel_radius", "max_steer_angle", "max_steer_torque",
+                                    {"mass", "start", "velocity", "steer", "steer_rate", "chassis", "wheel_radius", "max_steer_angle", "max_steer_torque",
                                      "steer_friction", "max_lateral_impulse", "rolling_resistance"},
                                     "robot.start",
                                     "robot.start",
@@ -55,8 +82,9 @@ namespace kpmp
                                     false,
                                     false,
                                     readCar,
-                                    nullptr,
+                                    validateCar,
                                     describeCar,
+                                    writeCarStart,
                                     [](const Scene &scene) -> std::unique_ptr<RobotModel> {
                                         return std::make_unique<CarRobot>(scene);
                                     }};
@@ -168,9 +196,26 @@ namespace kpmp
 
     void CarRobot::start(WorldState &out) const
     {
+        const Robot &r = scene_.robot;
         out.bodies[0] = BodyState{};
-        out.bodies[0].pose = scene_.robot.start;
+        out.bodies[0].pose = r.start;
+        out.bodies[0].vx = r.velocity.vx;
+        out.bodies[0].vy = r.velocity.vy;
+        out.bodies[0].w = r.velocity.w;
         placeTyres(out);
+        // The front tyres turned by the steering angle about their mounts, turning at its rate.
+        for (std::size_t k = 1; k <= 2; ++k)
+        {
+            out.bodies[k].pose.theta = std::remainder(r.start.theta + r.joints[0], 2.0 * M_PI);
+            out.bodies[k].w += r.jointRates[0];
+        }
+    }
+
+    void CarRobot::readJoints(const WorldState &w, std::vector<double> &q, std::vector<double> &dq) const
+    {
+        // The two front tyres' mean: their joints hold them together to Box2D's tolerance.
+        q = {0.5 * (steerAngle(w, 1) + steerAngle(w, 2))};
+        dq = {0.5 * (w.bodies[1].w + w.bodies[2].w) - w.bodies[0].w};
     }
 
     void CarRobot::placeTool(WorldState &w, Vec2 p, double heading) const

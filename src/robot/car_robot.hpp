@@ -57,6 +57,11 @@ namespace kpmp
         void read(const ompl::base::CompoundState *state, WorldState &out) const override;
         void write(const WorldState &in, ompl::base::CompoundState *state) const override;
         void start(WorldState &out) const override;
+        std::size_t jointCount() const override
+        {
+            return 1;  // the steering
+        }
+        void readJoints(const WorldState &w, std::vector<double> &q, std::vector<double> &dq) const override;
         void placeTool(WorldState &w, Vec2 p, double heading) const override;
         unsigned controlDimension() const override
         {

@@ -19,17 +19,26 @@ namespace kpmp
         {
             robot.spec = std::make_shared<DiscSpec>();
             robot.start = r.pose("start");
+            robot.velocity = r.velocity("velocity", false);
         }
 
         void describeDisc(const Robot &, nlohmann::json &)
         {
+        }
+
+        void writeDiscStart(const Robot &robot, nlohmann::json &out)
+        {
+            out["start"] = {robot.start.x, robot.start.y};
+            out.erase("velocity");
+            if (!robot.velocity.atRest())
+                out["velocity"] = {robot.velocity.vx, robot.velocity.vy};
         }
     }  // namespace
 
     const RobotKind &discKind()
     {
         static const RobotKind kind{"disc",
-                                    {"radius", "mass", "ground_friction", "linear_damping", "start"},
+                                    {"radius", "mass", "ground_friction", "linear_damping", "start", "velocity"},
                                     "robot.start",
                                     "robot.start",
                                     true,
@@ -38,6 +47,7 @@ namespace kpmp
                                     readDisc,
                                     nullptr,
                                     describeDisc,
+                                    writeDiscStart,
                                     [](const Scene &scene) -> std::unique_ptr<RobotModel> {
                                         return std::make_unique<DiscRobot>(scene);
                                     }};
@@ -82,6 +92,8 @@ namespace kpmp
     {
         out.bodies[0] = BodyState{};
         out.bodies[0].pose = {scene_.robot.start.x, scene_.robot.start.y, 0.0};  // it does not rotate
+        out.bodies[0].vx = scene_.robot.velocity.vx;
+        out.bodies[0].vy = scene_.robot.velocity.vy;
     }
 
     void DiscRobot::placeTool(WorldState &w, Vec2 p, double) const

@@ -34,6 +34,9 @@ namespace kpmp
         void (*validate)(const Scene &scene);
         /// This kind's kinematic limits and layout, as JSON members of `out`.
         void (*describe)(const Robot &robot, nlohmann::json &out);
+        /// Writes the robot's start (pose, velocity, joints) into `out`, a scene file's
+        /// robot object, as `read` reads it back.
+        void (*writeStart)(const Robot &robot, nlohmann::json &out);
         std::unique_ptr<RobotModel> (*makeModel)(const Scene &scene);
     };
 

@@ -80,6 +80,8 @@ namespace kpmp
             requireInRange(r.linearDamping, 0.0, 100.0, "robot.linear_damping");
         if (!s.workspace.contains({r.start.x, r.start.y}))
             throw sceneError(kind.positionField, "lies outside the workspace");
+        requireInRange(std::hypot(r.velocity.vx, r.velocity.vy), 0.0, r.maxSpeed, "robot.velocity");
+        requireInRange(r.velocity.w, -s.physics.maxAngularSpeed, s.physics.maxAngularSpeed, "robot.velocity[2]");
         if (kind.validate)
             kind.validate(s);
     }

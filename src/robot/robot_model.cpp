@@ -70,7 +70,13 @@ namespace kpmp
         w.bodies.assign(w.robotBodies + scene.movable.size(), BodyState{});
         robot.start(w);
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
-            w.object(i).pose = scene.movable[i].pose;
+        {
+            const MovableObject &m = scene.movable[i];
+            w.object(i).pose = m.pose;
+            w.object(i).vx = m.velocity.vx;
+            w.object(i).vy = m.velocity.vy;
+            w.object(i).w = m.velocity.w;
+        }
         return w;
     }
 

@@ -58,8 +58,24 @@ namespace kpmp
         virtual unsigned subspaceCount() const = 0;
         virtual void read(const ompl::base::CompoundState *state, WorldState &out) const = 0;
         virtual void write(const WorldState &in, ompl::base::CompoundState *state) const = 0;
-        /// The robot's bodies at the start of the scene.
+        /// The robot's bodies at the start of the scene (Robot::start, velocity, joints).
         virtual void start(WorldState &out) const = 0;
+        /// Joint coordinates the start gives (Robot::joints): an arm's links, a car's steering.
+        virtual std::size_t jointCount() const
+        {
+            return 0;
+        }
+        /// The joint coordinates and rates of the robot in `w`, as Robot::joints gives them.
+        virtual void readJoints(const WorldState &, std::vector<double> &q, std::vector<double> &dq) const
+        {
+            q.clear();
+            dq.clear();
+        }
+        /// Does the start give the tool's pose (disc, car), or does it follow from the joints (arm)?
+        virtual bool posedByJoints() const
+        {
+            return false;
+        }
         /// Moves the robot so that its tool is at `p` (best effort for an arm): goal and SyCLoP sampling.
         virtual void placeTool(WorldState &w, Vec2 p, double heading) const = 0;
 
@@ -131,7 +147,7 @@ namespace kpmp
         return std::hypot(body.vx, body.vy) > maxSpeed ? message : "";
     }
 
-    /// The scene's start state: the robot's start, every object at rest at its pose.
+    /// The scene's start state: the robot's start, every object at its pose with its velocity.
     WorldState startWorldState(const Scene &scene, const RobotModel &robot);
 
     /// Helpers for robots whose state is body poses and velocities.

@@ -194,4 +194,22 @@ namespace kpmp
         }
         return p;
     }
+
+    Twist JsonReader::velocity(const char *key, bool angular) const
+    {
+        Twist v;
+        if (!has(key))
+            return v;
+        arraySize(key, 2, angular ? 3 : 2);
+        const JsonReader a = array(key);
+        double *out[3] = {&v.vx, &v.vy, &v.w};
+        for (std::size_t i = 0; i < a.node_.size(); ++i)
+        {
+            const std::string at = a.path_ + "[" + std::to_string(i) + "]";
+            *out[i] = checkedNumber(a.node_[i], at);
+            if (std::fabs(*out[i]) > 1000.0)
+                throw sceneError(at, "beyond +-1000");
+        }
+        return v;
+    }
 }  // namespace kpmp

@@ -51,6 +51,8 @@ namespace kpmp
                            const std::string &fallback) const;
         Vec2 vec2(const char *key) const;
         Pose pose(const char *key) const;  ///< [x, y] or [x, y, theta]
+        /// An optional velocity: [vx, vy] (m/s), with `angular` [vx, vy] or [vx, vy, w] (rad/s); at rest if absent.
+        Twist velocity(const char *key, bool angular) const;
 
         std::string childPath(const char *key) const
         {

@@ -74,6 +74,7 @@ namespace kpmp
         std::string name;
         Shape shape;
         Pose pose;
+        Twist velocity;                  ///< at the start (a scene file's "velocity"; at rest by default)
         double mass = kUnset;            ///< kg
         double groundFriction = kUnset;  ///< mu against the floor
         double surfaceFriction = 0.5;    ///< Box2D fixture friction against other bodies
@@ -108,6 +109,18 @@ namespace kpmp
         /// what a wheeled base loses in its motors and wheels, beyond floor friction.
         double linearDamping = kUnset;  ///< optional: 0 when neither scene nor ontology gives it
         Pose start;  ///< where the robot stands (an arm: its base; its links start at their start angles)
+        Twist velocity;  ///< the tool's velocity at the start (disc, car chassis); an arm moves by its joints' rates
+        /// The robot's joint coordinates at the start, one per joint its kind has
+        /// (RobotModel::jointCount): an arm's link angles, a car's steering angle; and their rates.
+        std::vector<double> joints, jointRates;
+        /// Does any body move at the start? (A moving start is not settled: app/settle_start.hpp.)
+        bool moving() const
+        {
+            for (double r : jointRates)
+                if (r != 0.0)
+                    return true;
+            return !velocity.atRest();
+        }
     };
 
     struct Goal

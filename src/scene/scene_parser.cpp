@@ -201,11 +201,13 @@ namespace kpmp
             for (std::size_t i = 0; i < n; ++i)
             {
                 const JsonReader o = arr.element(i);
-                o.allowOnly({"name", "shape", "pose", "mass", "ground_friction", "surface_friction", "class", "axis"});
+                o.allowOnly({"name", "shape", "pose", "velocity", "mass", "ground_friction", "surface_friction", "class",
+                             "axis"});
                 MovableObject m;
                 m.name = claimName(o);
                 m.shape = readShape(o.object("shape"), true);
                 m.pose = o.pose("pose");
+                m.velocity = o.velocity("velocity", true);
                 m.mass = optionalNumber(o, "mass", 1e-3, limits::kMaxMass);
                 m.groundFriction = optionalNumber(o, "ground_friction", 0.0, limits::kMaxFriction);
                 m.surfaceFriction = o.number("surface_friction", 0.0, limits::kMaxFriction, m.surfaceFriction);

@@ -97,6 +97,8 @@ namespace kpmp
             const std::string p = idx("movable", i);
             checkShape(m.shape, p + ".shape");
             checkInside(ws, {m.pose.x, m.pose.y}, p + ".pose");
+            requireInRange(std::hypot(m.velocity.vx, m.velocity.vy), 0.0, s.physics.maxLinearSpeed, p + ".velocity");
+            requireInRange(m.velocity.w, -s.physics.maxAngularSpeed, s.physics.maxAngularSpeed, p + ".velocity[2]");
             requireInRange(m.mass, 1e-3, limits::kMaxMass, p + ".mass");
             requireInRange(m.groundFriction, 0.0, limits::kMaxFriction, p + ".ground_friction");
             if (m.declared == DeclaredClass::Unset)
@@ -107,6 +109,13 @@ namespace kpmp
                 throw sceneError(p + ".shape", "a constrained object must be a box or polygon");
         }
 
+        // The parser's ranges again: a goal set through the API reaches here without it.
+        requireInRange(s.goal.tolerance, 1e-3, limits::kMaxWorkspace, "goal.tolerance");
+        if (!isUnset(s.goal.heading))
+            requireInRange(s.goal.heading, -M_PI, M_PI, "goal.heading");
+        requireInRange(s.goal.headingTolerance, 1e-3, M_PI, "goal.heading_tolerance");
+        if (!std::isfinite(s.goal.position.x) || !std::isfinite(s.goal.position.y))
+            throw sceneError("goal.position", "not a finite number");
         if (s.goal.objectIndex < 0)
             checkInside(ws, s.goal.position, "goal.position");
         else if (length(s.goal.position) > limits::kMaxSize)

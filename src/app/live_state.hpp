@@ -1,0 +1,48 @@
+#pragma once
+// A moment of a scene's world as a value a program reads and edits (the C
+// ABI's kpmp_state): the robot's pose, velocity and joints, each object's pose
+// and velocity, and which objects are in the world. Planning from it derives a
+// scene of its own: the scene with this start and a goal, checked, settled
+// and reasoned about exactly as the scene file with that start and goal would
+// be when loaded (sceneFileJson writes that file), without reading any file.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/loaded_scene.hpp"
+
+namespace kpmp
+{
+    struct LiveObject
+    {
+        Pose pose;
+        Twist velocity;
+        bool present = true;  ///< in the world; taken out, a derived scene leaves it out
+    };
+
+    struct LiveState
+    {
+        /// The scene loaded from a file whose robot and objects these are: objects
+        /// are indexed as in its file, whether or not they are in this world.
+        std::shared_ptr<const LoadedScene> root;
+        Pose robotPose;  ///< the tool's pose (disc, car chassis); an arm's follows from its joints
+        Twist robotVelocity;
+        std::vector<double> joints, jointRates;  ///< Robot::joints: an arm's link angles, a car's steering
+        std::vector<LiveObject> objects;
+    };
+
+    /// The start of `scene` (a loaded or a derived one) as a state of its root.
+    LiveState startState(const std::shared_ptr<const LoadedScene> &scene);
+    /// World state `w` of `scene` (a state of a solution planned on it) as a state of its root.
+    LiveState stateOf(const std::shared_ptr<const LoadedScene> &scene, const WorldState &w);
+
+    /// `state`'s root scene with `state` as its start and `goal` as its goal (the object a goal
+    /// names resolved among the objects present), loaded without file I/O. Throws kpmp::Error
+    /// naming the field of the scene file that would hold the bad value.
+    std::shared_ptr<const LoadedScene> deriveScene(const LiveState &state, const Goal &goal);
+
+    /// The scene file `scene` is: a loaded one's as read, a derived one's its root's file
+    /// with the derived start and goal (the ontology path made absolute). Loading it gives
+    /// the same scene: plans from both are the same, bit for bit.
+    std::string sceneFileJson(const LoadedScene &scene);
+}  // namespace kpmp

@@ -1,0 +1,437 @@
+/* A live world through the C ABI: states read and edited, goals set at run
+ * time, scenes derived from them (the same plans as the scene file written
+ * with that state and goal), queries in slices (the same path as one solve),
+ * and the rest of a plan checked from a measured state. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "kpmp/kpmp.h"
+#include "test_support.h"
+
+static kpmp_scene *load(const char *name)
+{
+    char path[256];
+    snprintf(path, sizeof path, "scenes/%s.json", name);
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path(path)), KPMP_OK);
+    return scene;
+}
+
+static kpmp_planner *planner_for(const kpmp_scene *scene, kpmp_mode mode, size_t budget)
+{
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.mode = mode;
+    def.seed = 3;
+    def.time_limit_s = 600.0; /* the work budget ends every solve: the same on any machine */
+    def.max_propagations = budget;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    return planner;
+}
+
+static kpmp_solution *solve(const kpmp_scene *scene, kpmp_mode mode, size_t budget)
+{
+    kpmp_planner *planner = planner_for(scene, mode, budget);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_planner_destroy(planner);
+    return solution;
+}
+
+/* Two paths are the same when every body of every state is, bit for bit. */
+static void assert_same_path(const kpmp_solution *a, const kpmp_solution *b)
+{
+    const size_t n = kpmp_solution_step_count(a);
+    assert_int_equal(n, kpmp_solution_step_count(b));
+    const size_t bodies = kpmp_solution_robot_body_count(a), objects_a = kpmp_solution_robot_body_count(b);
+    assert_int_equal(bodies, objects_a);
+    for (size_t s = 0; s <= n; ++s)
+    {
+        for (size_t k = 0; k < bodies; ++k)
+        {
+            kpmp_pose p, q;
+            assert_int_equal(kpmp_solution_robot_body_pose(a, s, k, &p), KPMP_OK);
+            assert_int_equal(kpmp_solution_robot_body_pose(b, s, k, &q), KPMP_OK);
+            assert_memory_equal(&p, &q, sizeof p);
+        }
+        for (size_t i = 0;; ++i)
+        {
+            kpmp_pose p, q;
+            const kpmp_status sa = kpmp_solution_object_pose(a, s, i, &p);
+            assert_int_equal(sa, kpmp_solution_object_pose(b, s, i, &q));
+            if (sa != KPMP_OK)
+                break;
+            assert_memory_equal(&p, &q, sizeof p);
+        }
+    }
+    kpmp_metrics ma = {.struct_size = sizeof ma}, mb = {.struct_size = sizeof mb};
+    assert_int_equal(kpmp_solution_metrics(a, &ma), KPMP_OK);
+    assert_int_equal(kpmp_solution_metrics(b, &mb), KPMP_OK);
+    assert_int_equal(ma.solved, mb.solved);
+    assert_memory_equal(&ma.power, &mb.power, sizeof ma.power);
+}
+
+static void move_object(kpmp_state *state, size_t index, double dx, double dy, double dtheta)
+{
+    kpmp_pose p;
+    assert_int_equal(kpmp_state_object(state, index, &p, NULL, NULL), KPMP_OK);
+    p.x += dx;
+    p.y += dy;
+    p.theta += dtheta;
+    assert_int_equal(kpmp_state_set_object(state, index, &p, NULL), KPMP_OK);
+}
+
+/* Each bundled scene: the robot and two objects moved through the API, a new goal; the plan
+ * from the derived scene equals the plan from the scene file written with that state and goal,
+ * and a query from the same state and goal gives it too. */
+static void plan_from_edited_state(const char *name, double robot_dx, double robot_dy, double goal_dx,
+                                   double goal_dy)
+{
+    kpmp_scene *scene = load(name);
+    kpmp_state *state = NULL;
+    assert_int_equal(kpmp_state_from_scene(scene, &state), KPMP_OK);
+    assert_int_equal(kpmp_state_object_count(state), kpmp_scene_object_count(scene));
+    const size_t joints = kpmp_state_joint_count(state);
+    kpmp_pose robot;
+    assert_int_equal(kpmp_state_robot(state, &robot, NULL), KPMP_OK);
+    if (strcmp(name, "arm-push") == 0)
+    {
+        /* An arm moves by its joints; its base is fixed. */
+        double q[8], dq[8];
+        size_t count = 0;
+        assert_int_equal(kpmp_state_joints(state, q, dq, 8, &count), KPMP_OK);
+        assert_int_equal(count, joints);
+        q[0] += 0.1;
+        q[1] -= 0.1;
+        assert_int_equal(kpmp_state_set_joints(state, q, NULL, count), KPMP_OK);
+        assert_int_equal(kpmp_state_set_robot(state, &robot, NULL), KPMP_E_INVALID_ARGUMENT);
+        assert_non_null(strstr(kpmp_last_error(), "set its joints"));
+    }
+    else
+    {
+        robot.x += robot_dx;
+        robot.y += robot_dy;
+        const kpmp_twist v = {0.1, 0.0, 0.0};
+        assert_int_equal(kpmp_state_set_robot(state, &robot, &v), KPMP_OK);
+    }
+    move_object(state, 0, 0.0, -0.05, 0.1);
+    move_object(state, 1, 0.0, 0.05, -0.1);
+    kpmp_goal goal = {.struct_size = sizeof goal};
+    assert_int_equal(kpmp_scene_goal(scene, &goal), KPMP_OK);
+    goal.x += goal_dx;
+    goal.y += goal_dy;
+
+    kpmp_scene *derived = NULL;
+    assert_int_equal(kpmp_scene_derive(&derived, state, &goal), KPMP_OK);
+    /* The derived scene starts where the state was set. */
+    kpmp_state *back = NULL;
+    assert_int_equal(kpmp_state_from_scene(derived, &back), KPMP_OK);
+    for (size_t i = 0; i < 2; ++i)
+    {
+        kpmp_pose set, got;
+        assert_int_equal(kpmp_state_object(state, i, &set, NULL, NULL), KPMP_OK);
+        assert_int_equal(kpmp_state_object(back, i, &got, NULL, NULL), KPMP_OK);
+        assert_memory_equal(&set, &got, sizeof set);
+    }
+    kpmp_goal derived_goal = {.struct_size = sizeof derived_goal};
+    assert_int_equal(kpmp_scene_goal(derived, &derived_goal), KPMP_OK);
+    assert_true(derived_goal.x == goal.x && derived_goal.y == goal.y);
+
+    char *json = NULL;
+    assert_int_equal(kpmp_scene_json(derived, &json), KPMP_OK);
+    kpmp_scene *reloaded = NULL;
+    assert_int_equal(kpmp_scene_load_string(&reloaded, json, strlen(json), NULL), KPMP_OK);
+    kpmp_string_free(json);
+
+    const size_t budget = 60000;
+    kpmp_solution *from_state = solve(derived, KPMP_MODE_KAPPA, budget);
+    kpmp_solution *from_file = solve(reloaded, KPMP_MODE_KAPPA, budget);
+    kpmp_metrics m = {.struct_size = sizeof m};
+    assert_int_equal(kpmp_solution_metrics(from_state, &m), KPMP_OK);
+    assert_true(m.solved);
+    assert_true(m.replay_ok);
+    assert_same_path(from_state, from_file);
+
+    /* A query on the scene's own planner, from the state to the goal. */
+    kpmp_planner *planner = planner_for(scene, KPMP_MODE_KAPPA, budget);
+    kpmp_query *query = NULL;
+    assert_int_equal(kpmp_query_begin(&query, planner, state, &goal), KPMP_OK);
+    kpmp_planner_destroy(planner); /* the query keeps what it needs */
+    kpmp_solution *queried = NULL;
+    assert_int_equal(kpmp_query_finish(query, &queried), KPMP_OK);
+    assert_same_path(from_state, queried);
+
+    kpmp_solution_destroy(queried);
+    kpmp_query_destroy(query);
+    kpmp_solution_destroy(from_state);
+    kpmp_solution_destroy(from_file);
+    kpmp_scene_destroy(reloaded);
+    kpmp_state_destroy(back);
+    kpmp_scene_destroy(derived);
+    kpmp_state_destroy(state);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_holonomic_from_state(void **unused)
+{
+    (void)unused;
+    plan_from_edited_state("holonomic-push", 0.3, 0.4, 0.2, -0.3);
+}
+
+static void test_car_from_state(void **unused)
+{
+    (void)unused;
+    plan_from_edited_state("car-push", 0.3, -0.2, -0.3, 0.2);
+}
+
+static void test_arm_from_state(void **unused)
+{
+    (void)unused;
+    plan_from_edited_state("arm-push", 0.0, 0.0, 0.02, 0.0);
+}
+
+/* Slices of 500 propagations give the path of one solve, every bundled scene, both modes. */
+static void test_slices_equal_one_solve(void **unused)
+{
+    (void)unused;
+    const char *names[] = {"holonomic-push", "car-push", "arm-push"};
+    const kpmp_mode modes[] = {KPMP_MODE_KAPPA, KPMP_MODE_PLAIN};
+    for (size_t n = 0; n < 3; ++n)
+        for (size_t m = 0; m < 2; ++m)
+        {
+            kpmp_scene *scene = load(names[n]);
+            const size_t budget = 40000;
+            kpmp_solution *whole = solve(scene, modes[m], budget);
+            kpmp_planner *planner = planner_for(scene, modes[m], budget);
+            kpmp_query *query = NULL;
+            assert_int_equal(kpmp_query_begin(&query, planner, NULL, NULL), KPMP_OK);
+            kpmp_query_status status = KPMP_QUERY_RUNNING;
+            size_t slices = 0;
+            while (status == KPMP_QUERY_RUNNING)
+            {
+                assert_int_equal(kpmp_query_advance(query, 500, 0.0, &status), KPMP_OK);
+                ++slices;
+                assert_true(slices < 100000);
+            }
+            kpmp_metrics mw = {.struct_size = sizeof mw};
+            assert_int_equal(kpmp_solution_metrics(whole, &mw), KPMP_OK);
+            assert_int_equal(status, mw.solved ? KPMP_QUERY_SOLVED : KPMP_QUERY_FAILED);
+            assert_true(slices > 1);
+            kpmp_solution *sliced = NULL;
+            assert_int_equal(kpmp_query_finish(query, &sliced), KPMP_OK);
+            assert_same_path(whole, sliced);
+            kpmp_metrics ms = {.struct_size = sizeof ms};
+            assert_int_equal(kpmp_solution_metrics(sliced, &ms), KPMP_OK);
+            assert_int_equal(ms.propagations, mw.propagations);
+            /* Advancing a finished query reports its end again. */
+            assert_int_equal(kpmp_query_advance(query, 500, 0.0, &status), KPMP_OK);
+            assert_int_equal(status, mw.solved ? KPMP_QUERY_SOLVED : KPMP_QUERY_FAILED);
+            kpmp_solution_destroy(sliced);
+            kpmp_query_destroy(query);
+            kpmp_planner_destroy(planner);
+            kpmp_solution_destroy(whole);
+            kpmp_scene_destroy(scene);
+        }
+}
+
+/* Mid-search, the best path so far ends nearer the goal than the start and replays. */
+static void test_best_path_so_far(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = load("car-push");
+    kpmp_planner *planner = planner_for(scene, KPMP_MODE_KAPPA, 0);
+    kpmp_query *query = NULL;
+    kpmp_solution *best = NULL;
+    assert_int_equal(kpmp_query_begin(&query, planner, NULL, NULL), KPMP_OK);
+    assert_int_equal(kpmp_query_best(query, &best), KPMP_E_INVALID_ARGUMENT); /* nothing yet */
+    kpmp_query_status status;
+    assert_int_equal(kpmp_query_advance(query, 400, 0.0, &status), KPMP_OK);
+    assert_int_equal(status, KPMP_QUERY_RUNNING);
+    assert_int_equal(kpmp_query_best(query, &best), KPMP_OK);
+    kpmp_metrics m = {.struct_size = sizeof m};
+    assert_int_equal(kpmp_solution_metrics(best, &m), KPMP_OK);
+    assert_false(m.solved);
+    assert_true(m.approximate);
+    assert_true(m.replay_ok);
+    assert_true(kpmp_solution_step_count(best) > 0);
+    kpmp_goal goal = {.struct_size = sizeof goal};
+    assert_int_equal(kpmp_scene_goal(scene, &goal), KPMP_OK);
+    kpmp_pose start;
+    assert_int_equal(kpmp_solution_robot_pose(best, 0, &start), KPMP_OK);
+    assert_true(m.goal_distance < hypot(goal.x - start.x, goal.y - start.y));
+    kpmp_solution_destroy(best);
+    /* Destroying a query mid-search stops it. */
+    kpmp_query_destroy(query);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
+static void expect_derive_error(kpmp_state *state, const kpmp_goal *goal, kpmp_status status, const char *field,
+                                const char *words)
+{
+    kpmp_scene *derived = NULL;
+    assert_int_equal(kpmp_scene_derive(&derived, state, goal), status);
+    assert_null(derived);
+    assert_non_null(strstr(kpmp_last_error(), field));
+    assert_non_null(strstr(kpmp_last_error(), words));
+    assert_int_equal(kpmp_state_validate(state, goal), status);
+}
+
+/* A state or goal a scene file could not have is refused with the scene file's field. */
+static void test_bad_states_are_named(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = load("holonomic-push");
+    kpmp_state *state = NULL;
+    assert_int_equal(kpmp_state_from_scene(scene, &state), KPMP_OK);
+    kpmp_state *s = NULL;
+
+    assert_int_equal(kpmp_state_copy(state, &s), KPMP_OK);
+    const kpmp_pose in_wall = {5.0, 3.0, 0.0}; /* barrier_middle */
+    assert_int_equal(kpmp_state_set_object(s, 0, &in_wall, NULL), KPMP_OK);
+    expect_derive_error(s, NULL, KPMP_E_SCENE, "movable[0].pose", "overlaps fixed object 'barrier_middle'");
+    kpmp_state_destroy(s);
+
+    assert_int_equal(kpmp_state_copy(state, &s), KPMP_OK);
+    const kpmp_pose outside = {-3.0, 3.0, 0.0};
+    assert_int_equal(kpmp_state_set_robot(s, &outside, NULL), KPMP_OK);
+    expect_derive_error(s, NULL, KPMP_E_SCENE, "robot.start", "outside the workspace");
+    const kpmp_pose nan_pose = {NAN, 3.0, 0.0};
+    assert_int_equal(kpmp_state_set_robot(s, &nan_pose, NULL), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "pose->x"));
+    const kpmp_twist spin = {0.0, 0.0, 1.0};
+    const kpmp_pose fine = {1.5, 3.0, 0.0};
+    assert_int_equal(kpmp_state_set_robot(s, &fine, &spin), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "does not rotate"));
+    const kpmp_twist fast = {50.0, 0.0, 0.0};
+    assert_int_equal(kpmp_state_set_robot(s, &fine, &fast), KPMP_OK);
+    expect_derive_error(s, NULL, KPMP_E_SCENE, "robot.velocity", "must be in");
+    kpmp_state_destroy(s);
+
+    /* A goal attached to an object taken out of the world; a goal with no tolerance. */
+    assert_int_equal(kpmp_state_copy(state, &s), KPMP_OK);
+    assert_int_equal(kpmp_state_set_present(s, 0, 0), KPMP_OK);
+    kpmp_goal goal = {.struct_size = sizeof goal};
+    assert_int_equal(kpmp_scene_goal(scene, &goal), KPMP_OK);
+    kpmp_object_info info = {.struct_size = sizeof info};
+    assert_int_equal(kpmp_scene_object(scene, 0, &info), KPMP_OK);
+    goal.object = info.name;
+    goal.x = 0.4;
+    goal.y = 0.0;
+    expect_derive_error(s, &goal, KPMP_E_SCENE, "goal.object", "not a movable object in the world");
+    goal.object = NULL;
+    goal.x = 8.5;
+    goal.y = 3.0;
+    goal.tolerance = 0.0;
+    expect_derive_error(s, &goal, KPMP_E_SCENE, "goal.tolerance", "must be in");
+    kpmp_state_destroy(s);
+
+    size_t count = 9;
+    assert_int_equal(kpmp_state_joints(state, NULL, NULL, 0, &count), KPMP_OK);
+    assert_int_equal(count, 0);
+    const double q = 0.1;
+    assert_int_equal(kpmp_state_set_joints(state, &q, NULL, 1), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "has 0 joints"));
+    assert_int_equal(kpmp_state_set_present(state, 7, 0), KPMP_E_INDEX);
+    kpmp_state_destroy(state);
+    kpmp_scene_destroy(scene);
+}
+
+/* An object taken out of the world is not in the derived scene; a plan's state names it absent. */
+static void test_object_taken_out(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = load("holonomic-push");
+    kpmp_state *state = NULL;
+    assert_int_equal(kpmp_state_from_scene(scene, &state), KPMP_OK);
+    assert_int_equal(kpmp_state_set_present(state, 0, 0), KPMP_OK);
+    kpmp_scene *derived = NULL;
+    assert_int_equal(kpmp_scene_derive(&derived, state, NULL), KPMP_OK);
+    assert_int_equal(kpmp_scene_object_count(derived), 1);
+    kpmp_object_info info = {.struct_size = sizeof info};
+    assert_int_equal(kpmp_scene_object(derived, 0, &info), KPMP_OK);
+    assert_string_equal(info.name, "purple_cube");
+    kpmp_solution *solution = solve(derived, KPMP_MODE_KAPPA, 60000);
+    kpmp_metrics m = {.struct_size = sizeof m};
+    assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
+    assert_true(m.solved);
+    kpmp_state *end = NULL;
+    assert_int_equal(kpmp_state_from_solution(solution, kpmp_solution_step_count(solution), &end), KPMP_OK);
+    assert_int_equal(kpmp_state_object_count(end), 2);
+    int present = -1;
+    assert_int_equal(kpmp_state_object(end, 0, NULL, NULL, &present), KPMP_OK);
+    assert_int_equal(present, 0);
+    assert_int_equal(kpmp_state_object(end, 1, NULL, NULL, &present), KPMP_OK);
+    assert_int_equal(present, 1);
+    /* Put back, it is where the scene had it. */
+    assert_int_equal(kpmp_state_set_present(end, 0, 1), KPMP_OK);
+    kpmp_pose p;
+    assert_int_equal(kpmp_state_object(end, 0, &p, NULL, NULL), KPMP_OK);
+    assert_true(p.x == 5.0 && p.y == 2.0);
+    kpmp_state_destroy(end);
+    kpmp_solution_destroy(solution);
+    kpmp_scene_destroy(derived);
+    kpmp_state_destroy(state);
+    kpmp_scene_destroy(scene);
+}
+
+/* The rest of a plan from its own state reaches the goal without departing; from a kicked
+ * object it departs; from a robot carried away at the end it does not reach the goal. */
+static void test_check_rest_of_plan(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = load("holonomic-push");
+    kpmp_solution *solution = solve(scene, KPMP_MODE_KAPPA, 60000);
+    const size_t n = kpmp_solution_step_count(solution);
+    assert_true(n > 4);
+    const size_t k = n / 2;
+    kpmp_state *measured = NULL;
+    assert_int_equal(kpmp_state_from_solution(solution, k, &measured), KPMP_OK);
+    kpmp_execution_check c = {.struct_size = sizeof c};
+    assert_int_equal(kpmp_solution_check_from(solution, k, measured, 0.0, &c), KPMP_OK);
+    assert_true(c.reaches_goal);
+    assert_true(c.valid);
+    assert_int_equal(c.departs_at, -1);
+    assert_true(c.max_deviation == 0.0);
+    assert_int_equal(c.steps, n - k);
+
+    move_object(measured, 0, 0.0, 0.4, 0.0);
+    assert_int_equal(kpmp_solution_check_from(solution, k, measured, 0.01, &c), KPMP_OK);
+    assert_int_equal(c.departs_at, (long long)k);
+    assert_true(c.start_deviation > 0.39 && c.start_deviation < 0.41);
+    kpmp_state_destroy(measured);
+
+    assert_int_equal(kpmp_state_from_solution(solution, n, &measured), KPMP_OK);
+    kpmp_pose robot;
+    assert_int_equal(kpmp_state_robot(measured, &robot, NULL), KPMP_OK);
+    robot.x -= 2.0;
+    assert_int_equal(kpmp_state_set_robot(measured, &robot, NULL), KPMP_OK);
+    assert_int_equal(kpmp_solution_check_from(solution, n, measured, 0.0, &c), KPMP_OK);
+    assert_false(c.reaches_goal);
+    assert_int_equal(c.steps, 0);
+    assert_true(c.goal_distance > 1.5);
+    assert_int_equal(kpmp_solution_check_from(solution, n + 1, measured, 0.0, &c), KPMP_E_INDEX);
+    kpmp_state_destroy(measured);
+    kpmp_solution_destroy(solution);
+    kpmp_scene_destroy(scene);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_holonomic_from_state), cmocka_unit_test(test_car_from_state),
+        cmocka_unit_test(test_arm_from_state),       cmocka_unit_test(test_slices_equal_one_solve),
+        cmocka_unit_test(test_best_path_so_far),     cmocka_unit_test(test_bad_states_are_named),
+        cmocka_unit_test(test_object_taken_out),     cmocka_unit_test(test_check_rest_of_plan),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
