@@ -7,8 +7,11 @@ if(Python3_FOUND)
     "KPMP_LIBRARY=$<TARGET_FILE:kpmp>;PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/python")
   add_test(NAME python_package
            COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSOURCE=${PROJECT_SOURCE_DIR}
-                   -DLIBRARY=$<TARGET_FILE:kpmp> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/python-package
+                   -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/python-package
                    -P ${PROJECT_SOURCE_DIR}/tests/check_python_package.cmake)
+  # Both install this build (cmake --install writes the build's install_manifest.txt, which the package reads).
+  set_tests_properties(python_package PROPERTIES RESOURCE_LOCK cmake_install)
+  add_test(NAME binding_parity COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/check_binding_parity.py)
   add_test(NAME python_example
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/examples/plan.py
                    ${PROJECT_SOURCE_DIR}/scenes/holonomic-push.json)

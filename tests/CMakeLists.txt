@@ -81,6 +81,7 @@ add_test(NAME install_and_use
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+set_tests_properties(install_and_use PROPERTIES RESOURCE_LOCK cmake_install)
 
 add_test(NAME planners_doc
          COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}

@@ -53,11 +53,59 @@ namespace
     }
 }  // namespace
 
+namespace
+{
+    // A live world in C++: a state edited, a query in slices from it, the rest checked.
+    void test_live_world(void **)
+    {
+        const kpmp::Scene scene = kpmp::Scene::load(KPMP_SOURCE_DIR "/scenes/car-push.json");
+        kpmp::State state = scene.startState();
+        auto [pose, velocity] = state.robot();
+        pose.x += 0.2;
+        state.setRobot(pose, velocity);
+        assert_int_equal(state.jointCount(), 1);  // the steering
+        state.setJoints({0.2});
+        kpmp::State copy = state;
+        copy.setPresent(1, false);
+        assert_false(copy.object(1).present);
+        assert_true(state.object(1).present);
+        kpmp::Goal goal = scene.goal();
+        goal.y -= 0.2;
+        const kpmp::Scene derived = kpmp::Scene::derive(state, goal);
+        assert_true(derived.json().find("\"steer\": 0.2") != std::string::npos);
+        kpmp::Planner planner(scene, "kpiece", KPMP_MODE_KAPPA, 2);
+        planner.definition().max_propagations = 60000;
+        kpmp::Query query = planner.query(&state, &goal);
+        int slices = 0;
+        while (query.advance(500) == KPMP_QUERY_RUNNING)
+            ++slices;
+        const kpmp::Solution s = query.finish();
+        assert_true(s.solved() && slices > 0);
+        assert_int_equal(s.robotBodies(0).size(), 5);
+        assert_int_equal(s.stepTorques(0).size(), 5);  // four tyres and the steering
+        const kpmp_execution_check c = s.checkFrom(0, s.state(0));
+        assert_true(c.reaches_goal && c.departs_at == -1);
+        try
+        {
+            kpmp::State bad = s.state(0);
+            bad.setObject(0, kpmp::Pose{6.0, 1.3, 0.0});  // inside barrier_south
+            bad.validate(goal);
+            fail();
+        }
+        catch (const kpmp::Error &e)
+        {
+            assert_int_equal(e.status(), KPMP_E_SCENE);
+            assert_true(std::string(e.what()).find("movable[0].pose") != std::string::npos);
+        }
+    }
+}  // namespace
+
 int main()
 {
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_plans_a_bundled_scene),
         cmocka_unit_test(test_errors_carry_status_and_message),
+        cmocka_unit_test(test_live_world),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

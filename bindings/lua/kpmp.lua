@@ -102,6 +102,44 @@ kpmp_status kpmp_solution_step_torques(const kpmp_solution *solution, size_t ste
                                        size_t capacity, size_t *count);
 kpmp_status kpmp_solution_json(const kpmp_solution *solution, int include, char **out);
 void kpmp_solution_destroy(kpmp_solution *solution);
+typedef struct kpmp_twist { double vx, vy, w; } kpmp_twist;
+typedef struct kpmp_state kpmp_state;
+typedef struct kpmp_query kpmp_query;
+kpmp_status kpmp_state_from_scene(const kpmp_scene *scene, kpmp_state **out);
+kpmp_status kpmp_state_from_solution(const kpmp_solution *solution, size_t state_index, kpmp_state **out);
+kpmp_status kpmp_state_copy(const kpmp_state *state, kpmp_state **out);
+void kpmp_state_destroy(kpmp_state *state);
+size_t kpmp_state_object_count(const kpmp_state *state);
+size_t kpmp_state_joint_count(const kpmp_state *state);
+kpmp_status kpmp_state_robot(const kpmp_state *state, kpmp_pose *pose, kpmp_twist *velocity);
+kpmp_status kpmp_state_set_robot(kpmp_state *state, const kpmp_pose *pose, const kpmp_twist *velocity);
+kpmp_status kpmp_state_joints(const kpmp_state *state, double *angles, double *rates, size_t capacity, size_t *count);
+kpmp_status kpmp_state_set_joints(kpmp_state *state, const double *angles, const double *rates, size_t count);
+kpmp_status kpmp_state_object(const kpmp_state *state, size_t index, kpmp_pose *pose, kpmp_twist *velocity,
+                              int *present);
+kpmp_status kpmp_state_set_object(kpmp_state *state, size_t index, const kpmp_pose *pose, const kpmp_twist *velocity);
+kpmp_status kpmp_state_set_present(kpmp_state *state, size_t index, int present);
+typedef struct kpmp_goal {
+    size_t struct_size; double x, y; double tolerance; int has_heading; double heading; double heading_tolerance;
+    const char *object;
+} kpmp_goal;
+kpmp_status kpmp_scene_goal(const kpmp_scene *scene, kpmp_goal *out);
+kpmp_status kpmp_scene_derive(kpmp_scene **out, const kpmp_state *state, const kpmp_goal *goal);
+kpmp_status kpmp_state_validate(const kpmp_state *state, const kpmp_goal *goal);
+kpmp_status kpmp_scene_json(const kpmp_scene *scene, char **out);
+typedef enum kpmp_query_status { KPMP_QUERY_RUNNING = 0, KPMP_QUERY_SOLVED = 1, KPMP_QUERY_FAILED = 2 } kpmp_query_status;
+kpmp_status kpmp_query_begin(kpmp_query **out, const kpmp_planner *planner, const kpmp_state *state,
+                             const kpmp_goal *goal);
+kpmp_status kpmp_query_advance(kpmp_query *query, size_t propagations, double milliseconds, kpmp_query_status *status);
+kpmp_status kpmp_query_best(kpmp_query *query, kpmp_solution **out);
+kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out);
+void kpmp_query_destroy(kpmp_query *query);
+typedef struct kpmp_execution_check {
+    size_t struct_size; int reaches_goal; int valid; long long first_invalid; long long departs_at;
+    double start_deviation; double max_deviation; double goal_distance; size_t steps;
+} kpmp_execution_check;
+kpmp_status kpmp_solution_check_from(const kpmp_solution *solution, size_t step_index, const kpmp_state *measured,
+                                     double tolerance, kpmp_execution_check *out);
 ]]
 
 local ABI_VERSION = 1
@@ -213,7 +251,8 @@ end
 --- parameters by key: see M.planners_json()), shortcut_budget, shortcut_cost ("duration",
 --- "power" or "balanced": what shortcutting lowers). Returns a plain Lua table
 --- (metrics, robot and object poses per state, steps), or nil and the message.
-function M.plan(scene, options)
+-- A planner with the options of M.plan; the progress callback (if any) is returned to be freed.
+local function make_planner(scene, options)
   options = options or {}
   local def = ffi.new("kpmp_planner_def")
   assert(C.kpmp_planner_def_init(def, ffi.sizeof(def)) == 0)
@@ -258,12 +297,12 @@ function M.plan(scene, options)
     st = C.kpmp_planner_set_param(planner, key, value)
     if st ~= 0 then return failure(st) end
   end
-  local so = ffi.new("kpmp_solution*[1]")
-  st = C.kpmp_planner_solve(planner, so)
-  if callback then callback:free() end
-  if st ~= 0 then return failure(st) end
-  local sol = ffi.gc(so[0], C.kpmp_solution_destroy)
+  return planner, nil, callback
+end
 
+-- A solution handle as a plain Lua table (metrics, poses per state and per robot body, steps with
+-- torques); `handle` keeps the solution for M.state_from_solution and M.check_from.
+local function solution_table(sol, scene)
   local m = ffi.new("kpmp_metrics")
   m.struct_size = ffi.sizeof(m)
   assert(C.kpmp_solution_metrics(sol, m) == 0)
@@ -282,13 +321,22 @@ function M.plan(scene, options)
                                      contact_time = m.contact_time_before_s},
                   path_steps = tonumber(m.path_steps), replay_ok = m.replay_ok ~= 0,
                   replay_max_error = m.replay_max_error, tree_states = tonumber(m.tree_states),
-                  planner = ffi.string(C.kpmp_solution_planner(sol)), robot = {}, objects = {}, steps = {}}
+                  goal_distance = m.goal_distance, planner = ffi.string(C.kpmp_solution_planner(sol)),
+                  mode = ffi.string(C.kpmp_mode_name(C.kpmp_solution_mode(sol))),
+                  seed = tonumber(C.kpmp_solution_seed(sol)), step_count = tonumber(C.kpmp_solution_step_count(sol)),
+                  robot = {}, robot_bodies = {}, objects = {}, steps = {}}
+  -- every robot body per state (a car's chassis and tyres, an arm's links and effector)
+  for b = 1, tonumber(C.kpmp_solution_robot_body_count(sol)) do result.robot_bodies[b] = {} end
   local pose = ffi.new("kpmp_pose")
   local count = tonumber(C.kpmp_scene_object_count(scene))
   for o = 1, count do result.objects[o] = {} end
   for i = 0, result.path_steps do
     assert(C.kpmp_solution_robot_pose(sol, i, pose) == 0)
     result.robot[#result.robot + 1] = {x = pose.x, y = pose.y, theta = pose.theta}
+    for b, trail in ipairs(result.robot_bodies) do
+      assert(C.kpmp_solution_robot_body_pose(sol, i, b - 1, pose) == 0)
+      trail[#trail + 1] = {x = pose.x, y = pose.y, theta = pose.theta}
+    end
     for o = 1, count do
       assert(C.kpmp_solution_object_pose(sol, i, o - 1, pose) == 0)
       local trail = result.objects[o]
@@ -297,13 +345,233 @@ function M.plan(scene, options)
   end
   local step = ffi.new("kpmp_step_info")
   step.struct_size = ffi.sizeof(step)
+  local torques, count = ffi.new("double[16]"), ffi.new("size_t[1]")
   for i = 0, result.path_steps - 1 do
     assert(C.kpmp_solution_step(sol, i, step) == 0)
+    assert(C.kpmp_solution_step_torques(sol, i, torques, 16, count) == 0)
+    local tau = {}
+    for k = 0, math.min(tonumber(count[0]), 16) - 1 do tau[#tau + 1] = torques[k] end
     result.steps[#result.steps + 1] = {fx = step.force_x, fy = step.force_y, duration = step.duration_s,
                                        range = {step.range_min, step.range_max},
-                                       location = LOCATIONS[tonumber(step.location)], power = step.power}
+                                       location = LOCATIONS[tonumber(step.location)], power = step.power,
+                                       contact_object = step.contact_object, torques = tau}
   end
+  result.handle = sol
   return result
 end
+
+
+function M.plan(scene, options)
+  local planner, err, callback = make_planner(scene, options or {})
+  if not planner then return nil, err end
+  local result, message = M.solve(planner, scene)
+  if callback then callback:free() end
+  return result, message
+end
+
+--- A planner handle with M.plan's options (a progress callback, if given, lives as long as the handle),
+--- for M.solve and M.cancel.
+function M.planner(scene, options)
+  local planner, err, callback = make_planner(scene, options or {})
+  if not planner then return nil, err end
+  if callback then ffi.gc(planner, function(p) C.kpmp_planner_destroy(p); callback:free() end) end
+  return planner
+end
+
+--- Solves with a planner of M.planner; the result table as M.plan gives it.
+function M.solve(planner, scene)
+  local so = ffi.new("kpmp_solution*[1]")
+  local st = C.kpmp_planner_solve(planner, so)
+  if st ~= 0 then return failure(st) end
+  return solution_table(ffi.gc(so[0], C.kpmp_solution_destroy), scene)
+end
+
+
+--- The whole result as JSON (with the path).
+function M.solution_json(result)
+  return text_from(function(out) return C.kpmp_solution_json(result.handle, 1, out) end)
+end
+
+-- ---- a live world (docs/live-world.md) ----------------------------------------------------
+
+local State = {}
+State.__index = State
+
+local function wrap_state(handle, owner)
+  return setmetatable({handle = ffi.gc(handle, C.kpmp_state_destroy), owner = owner}, State)
+end
+
+--- The start of `scene` as a state to edit.
+function M.state_from_scene(scene)
+  local out = ffi.new("kpmp_state*[1]")
+  local st = C.kpmp_state_from_scene(scene, out)
+  if st ~= 0 then return failure(st) end
+  return wrap_state(out[0], scene)
+end
+
+--- State `index` (0 .. step_count) of a result of M.plan or a query.
+function M.state_from_solution(result, index)
+  local out = ffi.new("kpmp_state*[1]")
+  local st = C.kpmp_state_from_solution(result.handle, index, out)
+  if st ~= 0 then return failure(st) end
+  return wrap_state(out[0], result)
+end
+
+function State:copy()
+  local out = ffi.new("kpmp_state*[1]")
+  local st = C.kpmp_state_copy(self.handle, out)
+  if st ~= 0 then return failure(st) end
+  return wrap_state(out[0], self.owner)
+end
+function State:object_count() return tonumber(C.kpmp_state_object_count(self.handle)) end
+function State:joint_count() return tonumber(C.kpmp_state_joint_count(self.handle)) end
+--- The tool's pose {x, y, theta} and velocity {vx, vy, w}.
+function State:robot()
+  local p, v = ffi.new("kpmp_pose"), ffi.new("kpmp_twist")
+  local st = C.kpmp_state_robot(self.handle, p, v)
+  if st ~= 0 then return failure(st) end
+  return {x = p.x, y = p.y, theta = p.theta}, {vx = v.vx, vy = v.vy, w = v.w}
+end
+--- Moves a disc or a car: pose {x, y, theta}, velocity {vx, vy, w} or nil (at rest). True, or nil and the message.
+function State:set_robot(pose, velocity)
+  local v = velocity and ffi.new("kpmp_twist", velocity.vx or 0, velocity.vy or 0, velocity.w or 0) or nil
+  local st = C.kpmp_state_set_robot(self.handle, ffi.new("kpmp_pose", pose.x, pose.y, pose.theta or 0), v)
+  if st ~= 0 then return failure(st) end
+  return true
+end
+--- Joint angles and rates (an arm's links, a car's steering), as two arrays.
+function State:joints()
+  local n = self:joint_count()
+  local q, dq, count = ffi.new("double[?]", n + 1), ffi.new("double[?]", n + 1), ffi.new("size_t[1]")
+  assert(C.kpmp_state_joints(self.handle, q, dq, n, count) == 0)
+  local angles, rates = {}, {}
+  for i = 0, n - 1 do angles[i + 1], rates[i + 1] = q[i], dq[i] end
+  return angles, rates
+end
+function State:set_joints(angles, rates)
+  local n = #angles
+  local q = ffi.new("double[?]", n + 1, angles)
+  local dq = rates and ffi.new("double[?]", n + 1, rates) or nil
+  local st = C.kpmp_state_set_joints(self.handle, q, dq, n)
+  if st ~= 0 then return failure(st) end
+  return true
+end
+--- Object `index` (0-based, as in the scene file): pose, velocity, whether it is in the world.
+function State:object(index)
+  local p, v, present = ffi.new("kpmp_pose"), ffi.new("kpmp_twist"), ffi.new("int[1]")
+  local st = C.kpmp_state_object(self.handle, index, p, v, present)
+  if st ~= 0 then return failure(st) end
+  return {x = p.x, y = p.y, theta = p.theta}, {vx = v.vx, vy = v.vy, w = v.w}, present[0] ~= 0
+end
+function State:set_object(index, pose, velocity)
+  local v = velocity and ffi.new("kpmp_twist", velocity.vx or 0, velocity.vy or 0, velocity.w or 0) or nil
+  local st = C.kpmp_state_set_object(self.handle, index, ffi.new("kpmp_pose", pose.x, pose.y, pose.theta or 0), v)
+  if st ~= 0 then return failure(st) end
+  return true
+end
+function State:set_present(index, present)
+  local st = C.kpmp_state_set_present(self.handle, index, present and 1 or 0)
+  if st ~= 0 then return failure(st) end
+  return true
+end
+
+-- A goal table {x, y, tolerance, heading (optional), heading_tolerance, object (optional)} as the C struct.
+local function goal_struct(goal)
+  if not goal then return nil end
+  local g = ffi.new("kpmp_goal")
+  g.struct_size = ffi.sizeof(g)
+  g.x, g.y, g.tolerance = goal.x, goal.y, goal.tolerance
+  g.has_heading = goal.heading and 1 or 0
+  g.heading = goal.heading or 0
+  g.heading_tolerance = goal.heading_tolerance or 0.3
+  g.object = goal.object  -- the Lua string outlives the call: the goal table holds it
+  return g
+end
+
+--- Checks the state (with `goal`; nil: its scene's) as a scene file's start is checked.
+function State:validate(goal)
+  local st = C.kpmp_state_validate(self.handle, goal_struct(goal))
+  if st ~= 0 then return failure(st) end
+  return true
+end
+
+--- The scene's goal as a table.
+function M.goal(scene)
+  local g = ffi.new("kpmp_goal")
+  g.struct_size = ffi.sizeof(g)
+  assert(C.kpmp_scene_goal(scene, g) == 0)
+  return {x = g.x, y = g.y, tolerance = g.tolerance, heading = g.has_heading ~= 0 and g.heading or nil,
+          heading_tolerance = g.heading_tolerance, object = g.object ~= nil and ffi.string(g.object) or nil}
+end
+
+--- The scene name.
+function M.scene_name(scene) return ffi.string(C.kpmp_scene_name(scene)) end
+
+--- A scene with `state` as its start and `goal` as its goal (nil: the state's scene's), without file I/O.
+function M.derive(state, goal)
+  local out = ffi.new("kpmp_scene*[1]")
+  local st = C.kpmp_scene_derive(out, state.handle, goal_struct(goal))
+  if st ~= 0 then return failure(st) end
+  return ffi.gc(out[0], C.kpmp_scene_destroy)
+end
+
+--- The scene file `scene` is (a derived one's with its start and goal).
+function M.scene_json(scene)
+  return text_from(function(out) return C.kpmp_scene_json(scene, out) end)
+end
+
+local Query = {}
+Query.__index = Query
+local QUERY_STATUS = {[0] = "running", [1] = "solved", [2] = "failed"}
+
+--- A query in slices with M.plan's options, from `state` (nil: the start) to `goal` (nil: the scene's).
+function M.query(scene, options, state, goal)
+  local planner, err = make_planner(scene, options or {})
+  if not planner then return nil, err end
+  local g = goal_struct(goal)
+  local out = ffi.new("kpmp_query*[1]")
+  local st = C.kpmp_query_begin(out, planner, state and state.handle or nil, g)
+  if st ~= 0 then return failure(st) end
+  -- the query keeps what it needs of the planner; the scene of its results is its own
+  return setmetatable({handle = ffi.gc(out[0], C.kpmp_query_destroy), scene = scene}, Query)
+end
+
+--- At most `propagations` more steps or `milliseconds` (0: no bound of that kind): "running", "solved", "failed".
+function Query:advance(propagations, milliseconds)
+  local status = ffi.new("kpmp_query_status[1]")
+  local st = C.kpmp_query_advance(self.handle, propagations or 0, milliseconds or 0, status)
+  if st ~= 0 then return failure(st) end
+  return QUERY_STATUS[tonumber(status[0])]
+end
+function Query:best()
+  local so = ffi.new("kpmp_solution*[1]")
+  local st = C.kpmp_query_best(self.handle, so)
+  if st ~= 0 then return failure(st) end
+  return solution_table(ffi.gc(so[0], C.kpmp_solution_destroy), self.scene)
+end
+function Query:finish()
+  local so = ffi.new("kpmp_solution*[1]")
+  local st = C.kpmp_query_finish(self.handle, so)
+  if st ~= 0 then return failure(st) end
+  return solution_table(ffi.gc(so[0], C.kpmp_solution_destroy), self.scene)
+end
+
+--- The rest of a result's plan from step `index`, re-simulated from `measured` (a State):
+--- {reaches_goal, valid, first_invalid, departs_at, start_deviation, max_deviation, goal_distance, steps}.
+function M.check_from(result, index, measured, tolerance)
+  local c = ffi.new("kpmp_execution_check")
+  c.struct_size = ffi.sizeof(c)
+  local st = C.kpmp_solution_check_from(result.handle, index, measured.handle, tolerance or 0, c)
+  if st ~= 0 then return failure(st) end
+  return {reaches_goal = c.reaches_goal ~= 0, valid = c.valid ~= 0, first_invalid = tonumber(c.first_invalid),
+          departs_at = tonumber(c.departs_at), start_deviation = c.start_deviation, max_deviation = c.max_deviation,
+          goal_distance = c.goal_distance, steps = tonumber(c.steps)}
+end
+
+--- Asks a planner's running solve to stop (a progress callback may call it; any thread may).
+function M.cancel(planner) C.kpmp_planner_cancel(planner) end
+
+--- MAJOR*1000000 + MINOR*1000 + PATCH.
+function M.version_number() return C.kpmp_version_number() end
 
 return M

@@ -57,6 +57,180 @@ namespace kpmp
     }  // namespace detail
 
     using Pose = kpmp_pose;
+    using Twist = kpmp_twist;
+
+    inline std::string version()
+    {
+        return kpmp_version_string();
+    }
+    inline int versionNumber()
+    {
+        return kpmp_version_number();
+    }
+    inline int abiVersion()
+    {
+        return kpmp_abi_version();
+    }
+    /// The names every kpmp document uses ("free", "contact", "kappa", "duration", ...).
+    inline std::string objectClassName(int c)
+    {
+        return kpmp_object_class_name(c);
+    }
+    inline std::string locationName(int l)
+    {
+        return kpmp_location_name(l);
+    }
+    inline std::string modeName(int m)
+    {
+        return kpmp_mode_name(m);
+    }
+    inline std::string shortcutCostName(int c)
+    {
+        return kpmp_shortcut_cost_name(c);
+    }
+    inline kpmp_mode modeFromName(const std::string &name)
+    {
+        kpmp_mode m = KPMP_MODE_SCENE_DEFAULT;
+        detail::check(kpmp_mode_from_name(name.c_str(), &m));
+        return m;
+    }
+    /// Every planner and its parameters (JSON).
+    inline std::string plannersJson()
+    {
+        char *text = nullptr;
+        detail::check(kpmp_planners_json(&text));
+        return detail::take(text);
+    }
+
+    /// A goal for the tool, as a scene file's "goal" states it; `object` empty: in the world.
+    struct Goal
+    {
+        double x = 0.0, y = 0.0, tolerance = 0.1;
+        bool hasHeading = false;
+        double heading = 0.0, headingTolerance = 0.3;
+        std::string object;
+
+        kpmp_goal c() const
+        {
+            kpmp_goal g{};
+            g.struct_size = sizeof g;
+            g.x = x;
+            g.y = y;
+            g.tolerance = tolerance;
+            g.has_heading = hasHeading ? 1 : 0;
+            g.heading = heading;
+            g.heading_tolerance = headingTolerance;
+            g.object = object.empty() ? nullptr : object.c_str();
+            return g;
+        }
+    };
+
+    class Scene;
+    class Solution;
+
+    /// A moment of a scene's world as a value to edit (kpmp.h, kpmp_state); copyable.
+    class State
+    {
+    public:
+        State(const State &other) : handle_(nullptr, kpmp_state_destroy)
+        {
+            kpmp_state *s = nullptr;
+            detail::check(kpmp_state_copy(other.get(), &s));
+            handle_.reset(s);
+        }
+        State &operator=(const State &other)
+        {
+            if (this != &other)
+                *this = State(other);
+            return *this;
+        }
+        State(State &&) noexcept = default;
+        State &operator=(State &&) noexcept = default;
+
+        std::size_t objectCount() const
+        {
+            return kpmp_state_object_count(get());
+        }
+        std::size_t jointCount() const
+        {
+            return kpmp_state_joint_count(get());
+        }
+        std::pair<Pose, Twist> robot() const
+        {
+            Pose p{};
+            Twist v{};
+            detail::check(kpmp_state_robot(get(), &p, &v));
+            return {p, v};
+        }
+        State &setRobot(const Pose &pose, const Twist &velocity = Twist{})
+        {
+            detail::check(kpmp_state_set_robot(get(), &pose, &velocity));
+            return *this;
+        }
+        /// Joint angles and rates.
+        std::pair<std::vector<double>, std::vector<double>> joints() const
+        {
+            std::size_t n = 0;
+            detail::check(kpmp_state_joints(get(), nullptr, nullptr, 0, &n));
+            std::vector<double> q(n), dq(n);
+            detail::check(kpmp_state_joints(get(), q.data(), dq.data(), n, &n));
+            return {q, dq};
+        }
+        State &setJoints(const std::vector<double> &angles, const std::vector<double> &rates = {})
+        {
+            if (!rates.empty() && rates.size() != angles.size())
+                throw Error(KPMP_E_INVALID_ARGUMENT, "rates: one per joint, or none");
+            detail::check(kpmp_state_set_joints(get(), angles.data(), rates.empty() ? nullptr : rates.data(),
+                                                angles.size()));
+            return *this;
+        }
+        struct Object
+        {
+            Pose pose;
+            Twist velocity;
+            bool present;
+        };
+        Object object(std::size_t index) const
+        {
+            Object o{};
+            int present = 0;
+            detail::check(kpmp_state_object(get(), index, &o.pose, &o.velocity, &present));
+            o.present = present != 0;
+            return o;
+        }
+        State &setObject(std::size_t index, const Pose &pose, const Twist &velocity = Twist{})
+        {
+            detail::check(kpmp_state_set_object(get(), index, &pose, &velocity));
+            return *this;
+        }
+        State &setPresent(std::size_t index, bool present)
+        {
+            detail::check(kpmp_state_set_present(get(), index, present ? 1 : 0));
+            return *this;
+        }
+        /// Throws naming the scene file's field a state (with `goal`; none: the scene's) could not have.
+        void validate() const
+        {
+            detail::check(kpmp_state_validate(get(), nullptr));
+        }
+        void validate(const Goal &goal) const
+        {
+            const kpmp_goal g = goal.c();
+            detail::check(kpmp_state_validate(get(), &g));
+        }
+        kpmp_state *get() const noexcept
+        {
+            return handle_.get();
+        }
+
+    private:
+        friend class Scene;
+        friend class Solution;
+        explicit State(kpmp_state *s) : handle_(s, kpmp_state_destroy)
+        {
+        }
+        std::unique_ptr<kpmp_state, void (*)(kpmp_state *)> handle_;
+    };
 
     /// A loaded, validated scene; immutable, shareable by threads and planners.
     class Scene
@@ -82,11 +256,60 @@ namespace kpmp
         {
             return kpmp_scene_object_count(handle_.get());
         }
+        kpmp_object_info object(std::size_t index) const
+        {
+            kpmp_object_info info{};
+            info.struct_size = sizeof info;
+            detail::check(kpmp_scene_object(handle_.get(), index, &info));
+            return info;
+        }
         std::string knowledgeJson() const
         {
             char *text = nullptr;
             detail::check(kpmp_scene_knowledge_json(handle_.get(), &text));
             return detail::take(text);
+        }
+        std::string geometryJson() const
+        {
+            char *text = nullptr;
+            detail::check(kpmp_scene_geometry_json(handle_.get(), &text));
+            return detail::take(text);
+        }
+        /// A result's controls re-simulated here in full worlds: the report (JSON).
+        std::string replay(const std::string &resultJson) const
+        {
+            char *text = nullptr;
+            detail::check(kpmp_replay_json(handle_.get(), resultJson.data(), resultJson.size(), &text));
+            return detail::take(text);
+        }
+        /// The scene file this scene is (a derived one's with its start and goal).
+        std::string json() const
+        {
+            char *text = nullptr;
+            detail::check(kpmp_scene_json(handle_.get(), &text));
+            return detail::take(text);
+        }
+        Goal goal() const
+        {
+            kpmp_goal g{};
+            g.struct_size = sizeof g;
+            detail::check(kpmp_scene_goal(handle_.get(), &g));
+            return Goal{g.x, g.y, g.tolerance, g.has_heading != 0, g.heading, g.heading_tolerance,
+                        g.object ? g.object : ""};
+        }
+        State startState() const
+        {
+            kpmp_state *s = nullptr;
+            detail::check(kpmp_state_from_scene(handle_.get(), &s));
+            return State(s);
+        }
+        /// This scene's file with `state` as its start and `goal` as its goal, loaded without file I/O.
+        static Scene derive(const State &state, const Goal &goal)
+        {
+            const kpmp_goal g = goal.c();
+            kpmp_scene *s = nullptr;
+            detail::check(kpmp_scene_derive(&s, state.get(), &g));
+            return Scene(s);
         }
         const kpmp_scene *get() const noexcept
         {
@@ -137,9 +360,62 @@ namespace kpmp
             detail::check(kpmp_solution_json(handle_.get(), include, &text));
             return detail::take(text);
         }
+        std::string planner() const
+        {
+            return kpmp_solution_planner(handle_.get());
+        }
+        kpmp_mode mode() const
+        {
+            return kpmp_solution_mode(handle_.get());
+        }
+        std::size_t stepCount() const
+        {
+            return kpmp_solution_step_count(handle_.get());
+        }
+        /// Every robot body's pose at state `index` (kpmp_solution_robot_body_count bodies).
+        std::vector<Pose> robotBodies(std::size_t index) const
+        {
+            std::vector<Pose> out(kpmp_solution_robot_body_count(handle_.get()));
+            for (std::size_t b = 0; b < out.size(); ++b)
+                detail::check(kpmp_solution_robot_body_pose(handle_.get(), index, b, &out[b]));
+            return out;
+        }
+        /// Step `index`: the tool's force, duration, range, location, contact, power.
+        kpmp_step_info step(std::size_t index) const
+        {
+            kpmp_step_info info{};
+            info.struct_size = sizeof info;
+            detail::check(kpmp_solution_step(handle_.get(), index, &info));
+            return info;
+        }
+        /// The torques of step `index` (a car's per tyre and its steering, an arm's per joint).
+        std::vector<double> stepTorques(std::size_t index) const
+        {
+            std::size_t n = 0;
+            detail::check(kpmp_solution_step_torques(handle_.get(), index, nullptr, 0, &n));
+            std::vector<double> out(n);
+            detail::check(kpmp_solution_step_torques(handle_.get(), index, out.data(), n, &n));
+            return out;
+        }
+        /// State `index` of the path as a world state to edit or plan from.
+        State state(std::size_t index) const
+        {
+            kpmp_state *s = nullptr;
+            detail::check(kpmp_state_from_solution(handle_.get(), index, &s));
+            return State(s);
+        }
+        /// The rest of the plan from step `index`, re-simulated from `measured`.
+        kpmp_execution_check checkFrom(std::size_t index, const State &measured, double tolerance = 0.0) const
+        {
+            kpmp_execution_check c{};
+            c.struct_size = sizeof c;
+            detail::check(kpmp_solution_check_from(handle_.get(), index, measured.get(), tolerance, &c));
+            return c;
+        }
 
     private:
         friend class Planner;
+        friend class Query;
         explicit Solution(kpmp_solution *s) : handle_(s)
         {
             metrics_.struct_size = sizeof metrics_;
@@ -159,7 +435,7 @@ namespace kpmp
                          std::uint32_t seed = 0)
           : scene_(std::move(scene)), name_(name)
         {
-            kpmp_planner_def_default(&def_);
+            detail::check(kpmp_planner_def_init(&def_, sizeof def_));
             def_.mode = mode;
             def_.seed = seed;
         }
@@ -194,6 +470,8 @@ namespace kpmp
             detail::check(kpmp_planner_solve(p, &s));
             return Solution(s);
         }
+        /// A query in slices from `state` to `goal` with this planner's settings (Query below).
+        class Query query(const State *state = nullptr, const Goal *goal = nullptr);
         /// Stops a running solve() soon; safe from any thread (a no-op between solves).
         void cancel() noexcept
         {
@@ -209,6 +487,52 @@ namespace kpmp
         std::unique_ptr<kpmp_planner, detail::Deleter<kpmp_planner, kpmp_planner_destroy>> planner_;
         std::atomic<kpmp_planner *> running_{nullptr};
     };
+
+    /// A query a frame loop advances in slices (kpmp.h, kpmp_query_*).
+    class Query
+    {
+    public:
+        /// At most `propagations` steps (0: no bound) or `milliseconds` (0: no bound) more.
+        kpmp_query_status advance(std::size_t propagations, double milliseconds = 0.0)
+        {
+            kpmp_query_status status = KPMP_QUERY_RUNNING;
+            detail::check(kpmp_query_advance(handle_.get(), propagations, milliseconds, &status));
+            return status;
+        }
+        Solution best()
+        {
+            kpmp_solution *s = nullptr;
+            detail::check(kpmp_query_best(handle_.get(), &s));
+            return Solution(s);
+        }
+        Solution finish()
+        {
+            kpmp_solution *s = nullptr;
+            detail::check(kpmp_query_finish(handle_.get(), &s));
+            return Solution(s);
+        }
+
+    private:
+        friend class Planner;
+        explicit Query(kpmp_query *q) : handle_(q)
+        {
+        }
+        std::unique_ptr<kpmp_query, detail::Deleter<kpmp_query, kpmp_query_destroy>> handle_;
+    };
+
+    inline Query Planner::query(const State *state, const Goal *goal)
+    {
+        def_.planner = name_.empty() ? nullptr : name_.c_str();
+        kpmp_planner *p = nullptr;
+        detail::check(kpmp_planner_create(&p, scene_.get(), &def_));
+        std::unique_ptr<kpmp_planner, detail::Deleter<kpmp_planner, kpmp_planner_destroy>> planner(p);
+        for (const auto &[key, value] : params_)
+            detail::check(kpmp_planner_set_param(p, key.c_str(), value));
+        const kpmp_goal g = goal ? goal->c() : kpmp_goal{};
+        kpmp_query *q = nullptr;
+        detail::check(kpmp_query_begin(&q, p, state ? state->get() : nullptr, goal ? &g : nullptr));
+        return Query(q);  // the query keeps what it needs of the planner
+    }
 }  // namespace kpmp
 
 #endif  // KPMP_KPMP_HPP

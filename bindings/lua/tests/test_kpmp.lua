@@ -86,5 +86,32 @@ check("cdef declares exactly the exported functions", function()
   assert(count > 20)
 end)
 
-print(("%d passed, %d failed"):format(6 - failures, failures))
+check("a live world: state, query in slices, the rest checked", function()
+  local scene = assert(kpmp.load_scene(root .. "/scenes/car-push.json"))
+  local state = assert(kpmp.state_from_scene(scene))
+  local pose = state:robot()
+  assert(state:set_robot({x = pose.x + 0.2, y = pose.y, theta = 0.1}))
+  assert(state:joint_count() == 1)
+  assert(state:set_joints({0.1}))
+  local goal = kpmp.goal(scene)
+  goal.y = goal.y - 0.2
+  local query = assert(kpmp.query(scene, {planner = "kpiece", mode = "kappa", seed = 2, max_propagations = 60000},
+                                  state, goal))
+  local slices, status = 0, "running"
+  while status == "running" do status = assert(query:advance(500, 0)); slices = slices + 1 end
+  local result = assert(query:finish())
+  assert(result.solved and result.replay_ok and slices > 1)
+  assert(#result.robot_bodies == 5 and #result.steps[1].torques == 5)
+  local check = assert(kpmp.check_from(result, 0, assert(kpmp.state_from_solution(result, 0))))
+  assert(check.reaches_goal and check.departs_at == -1, check.departs_at)
+  local derived = assert(kpmp.derive(state, goal))
+  assert(kpmp.scene_json(derived):find('"steer": 0.1', 1, true))
+  local bad = state:copy()
+  assert(bad:set_object(0, {x = 6.0, y = 1.3}))
+  local ok, err = bad:validate(goal)
+  assert(not ok and err:find("movable[0].pose", 1, true), err)
+  assert(kpmp.scene_name(derived) == "car-push")
+end)
+
+print(("%d passed, %d failed"):format(7 - failures, failures))
 os.exit(failures == 0 and 0 or 1)

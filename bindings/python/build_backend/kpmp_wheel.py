@@ -30,6 +30,19 @@ def _record_line(name, data):
     return f"{name},sha256={digest},{len(data)}"
 
 
+def _installed_libraries():
+    """libkpmp as CMake installs of this checkout placed it (each build directory's install_manifest.txt,
+    the newest install first), so that the package finds a non-system prefix with no variable set."""
+    manifests = sorted(HERE.parents[1].glob("*/install_manifest.txt"), key=lambda p: p.stat().st_mtime, reverse=True)
+    found = []
+    for manifest in manifests:
+        for line in manifest.read_text().splitlines():
+            path = pathlib.Path(line.strip())
+            if path.name == "libkpmp.so" and path.exists() and str(path) not in found:
+                found.append(str(path))
+    return found
+
+
 def get_requires_for_build_wheel(config_settings=None):
     return []
 
@@ -42,6 +55,8 @@ def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
     files = {}
     for path in sorted((HERE / "kpmp").glob("*.py")):
         files[f"kpmp/{path.name}"] = path.read_bytes()
+    files["kpmp/_install.py"] = ('"""Written when the package was built: libkpmp as CMake installed it."""\n'
+                                 f"LIBRARIES = {_installed_libraries()!r}\n").encode()
     files[f"{dist_info}/METADATA"] = _metadata(project).encode()
     files[f"{dist_info}/WHEEL"] = b"Wheel-Version: 1.0\nGenerator: kpmp_wheel\nRoot-Is-Purelib: true\nTag: py3-none-any\n"
     record = [_record_line(n, d) for n, d in files.items()] + [f"{dist_info}/RECORD,,"]

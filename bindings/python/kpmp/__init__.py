@@ -20,11 +20,13 @@ except ImportError:
     _np = None
 from dataclasses import dataclass
 
-from ._native import ObjectInfo, PlannerDef, Metrics, Pose, StepInfo, PROGRESS_FN, lib
+from ._native import GoalDef, ObjectInfo, PlannerDef, Metrics, Pose, StepInfo, PROGRESS_FN, lib
+from .live import Execution, Goal, ObjectState, Query, State, check_from as _check_from
 from .errors import (KpmpError, InvalidArgumentError, StructSizeError, KpmpIOError, ParseError, SceneError,
                      OntologyError, KpmpIndexError, PlannerError, KpmpMemoryError, InternalError)
 
-__all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "version", "KpmpError", "InvalidArgumentError",
+__all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "State", "Goal", "Query", "Execution",
+           "ObjectState", "version", "version_number", "abi_version", "status_name", "KpmpError", "InvalidArgumentError",
            "StructSizeError", "KpmpIOError", "ParseError", "SceneError", "OntologyError", "KpmpIndexError",
            "PlannerError", "KpmpMemoryError", "InternalError"]
 
@@ -39,6 +41,20 @@ _CLASSES = {v: lib.kpmp_object_class_name(v).decode() for v in (0, 1, 2, 3)}
 def version() -> str:
     """The library's version string, e.g. "0.1.0"."""
     return lib.kpmp_version_string().decode()
+
+
+def status_name(status: int) -> str:
+    """The constant's name of a kpmp_status ("KPMP_E_SCENE")."""
+    return lib.kpmp_status_name(status).decode()
+
+
+def version_number() -> int:
+    """MAJOR*1000000 + MINOR*1000 + PATCH."""
+    return lib.kpmp_version_number()
+
+
+def abi_version() -> int:
+    return lib.kpmp_abi_version()
 
 
 def _take_string(ptr):
@@ -117,6 +133,31 @@ class Scene:
         out = ctypes.c_void_p()
         lib.kpmp_replay_json(self._handle, text, len(text), ctypes.byref(out))
         return json.loads(_take_string(out))
+
+    def goal(self) -> Goal:
+        g = GoalDef(struct_size=ctypes.sizeof(GoalDef))
+        lib.kpmp_scene_goal(self._handle, ctypes.byref(g))
+        return Goal._from_c(g)
+
+    def start_state(self) -> State:
+        """The start as a State to edit (docs/live-world.md)."""
+        out = ctypes.c_void_p()
+        lib.kpmp_state_from_scene(self._handle, ctypes.byref(out))
+        return State(out, self)
+
+    @staticmethod
+    def derive(state: State, goal: Optional[Goal] = None) -> "Scene":
+        """The scene ``state`` belongs to with ``state`` as its start and ``goal`` (None: its scene's), checked and
+        reasoned about as a scene file with them would be, without file I/O."""
+        out = ctypes.c_void_p()
+        lib.kpmp_scene_derive(ctypes.byref(out), state._handle, ctypes.byref(goal._c()) if goal else None)
+        return Scene(out)
+
+    def to_json(self) -> str:
+        """The scene file this scene is (a derived one's with its start and goal)."""
+        out = ctypes.c_void_p()
+        lib.kpmp_scene_json(self._handle, ctypes.byref(out))
+        return _take_string(out)
 
 
 @dataclass(frozen=True)
@@ -200,6 +241,13 @@ class Planner:
         lib.kpmp_planner_solve(self._handle, ctypes.byref(out))
         return Solution(out, self.scene)
 
+    def query(self, state: Optional[State] = None, goal: Optional[Goal] = None) -> Query:
+        """A query in slices with this planner's settings, from ``state`` (None: the scene's start) to ``goal``."""
+        out = ctypes.c_void_p()
+        lib.kpmp_query_begin(ctypes.byref(out), self._handle, state._handle if state else None,
+                             ctypes.byref(goal._c()) if goal else None)
+        return Query(out, self.scene)
+
     def cancel(self) -> None:
         """Asks a running solve() to stop soon; safe from any thread."""
         lib.kpmp_planner_cancel(self._handle)
@@ -274,6 +322,38 @@ class Solution:
     def object_poses(self, index: int):
         """(x, y, theta) of movable object `index` at each state (NumPy array or list, as robot_poses)."""
         return self._poses(lambda i, out: lib.kpmp_solution_object_pose(self._handle, i, index, out))
+
+    def robot_body_poses(self, body: int):
+        """(x, y, theta) of robot body ``body`` at each state (the car's tyres, the arm's links; NumPy or list)."""
+        return self._poses(lambda i, out: lib.kpmp_solution_robot_body_pose(self._handle, i, body, out))
+
+    @property
+    def step_count(self) -> int:
+        """Propagation steps of the path (one state more)."""
+        return lib.kpmp_solution_step_count(self._handle)
+
+    @property
+    def robot_body_count(self) -> int:
+        return lib.kpmp_solution_robot_body_count(self._handle)
+
+    def step_torques(self, index: int):
+        """The torques of step ``index``: a car's per tyre then its steering, an arm's per joint."""
+        count = ctypes.c_size_t()
+        lib.kpmp_solution_step_torques(self._handle, index, None, 0, ctypes.byref(count))
+        values = (ctypes.c_double * max(count.value, 1))()
+        lib.kpmp_solution_step_torques(self._handle, index, values, count.value, ctypes.byref(count))
+        return values[:count.value] if _np is None else _np.array(values[:count.value])
+
+    def state(self, index: int) -> State:
+        """State ``index`` of the path as a State (to edit, plan from, or check the rest of the plan from)."""
+        out = ctypes.c_void_p()
+        lib.kpmp_state_from_solution(self._handle, index, ctypes.byref(out))
+        return State(out, self)
+
+    def check_from(self, step_index: int, measured: State, tolerance: float = 0.0) -> Execution:
+        """The rest of the plan from ``step_index`` re-simulated from ``measured``: does it reach the goal, where
+        does it depart (docs/live-world.md)."""
+        return _check_from(self._handle, step_index, measured, tolerance)
 
     def steps(self) -> List[Step]:
         """Per propagation step: force, duration, control range, location class, contact, power."""

@@ -2,6 +2,7 @@
 import ctypes
 import ctypes.util
 import os
+import subprocess
 from pathlib import Path
 
 from .errors import raise_for_status
@@ -17,6 +18,23 @@ class ObjectInfo(ctypes.Structure):
     _fields_ = [("struct_size", ctypes.c_size_t), ("name", ctypes.c_char_p), ("object_class", ctypes.c_int),
                 ("mass", ctypes.c_double), ("ground_friction", ctypes.c_double), ("push_force", ctypes.c_double),
                 ("region_count", ctypes.c_size_t), ("start", Pose)]
+
+
+class Twist(ctypes.Structure):
+    _fields_ = [("vx", ctypes.c_double), ("vy", ctypes.c_double), ("w", ctypes.c_double)]
+
+
+class GoalDef(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("x", ctypes.c_double), ("y", ctypes.c_double),
+                ("tolerance", ctypes.c_double), ("has_heading", ctypes.c_int), ("heading", ctypes.c_double),
+                ("heading_tolerance", ctypes.c_double), ("object", ctypes.c_char_p)]
+
+
+class ExecutionCheck(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("reaches_goal", ctypes.c_int), ("valid", ctypes.c_int),
+                ("first_invalid", ctypes.c_longlong), ("departs_at", ctypes.c_longlong),
+                ("start_deviation", ctypes.c_double), ("max_deviation", ctypes.c_double),
+                ("goal_distance", ctypes.c_double), ("steps", ctypes.c_size_t)]
 
 
 PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t, ctypes.c_size_t)
@@ -109,32 +127,73 @@ FUNCTIONS = {
                                     ctypes.POINTER(ctypes.c_size_t)], _status, True),
     "kpmp_solution_json": ([_p, ctypes.c_int, _out_str], _status, True),
     "kpmp_solution_destroy": ([_p], None, False),
+    "kpmp_state_from_scene": ([_p, _pp], _status, True),
+    "kpmp_state_from_solution": ([_p, ctypes.c_size_t, _pp], _status, True),
+    "kpmp_state_copy": ([_p, _pp], _status, True),
+    "kpmp_state_destroy": ([_p], None, False),
+    "kpmp_state_object_count": ([_p], ctypes.c_size_t, False),
+    "kpmp_state_joint_count": ([_p], ctypes.c_size_t, False),
+    "kpmp_state_robot": ([_p, ctypes.POINTER(Pose), ctypes.POINTER(Twist)], _status, True),
+    "kpmp_state_set_robot": ([_p, ctypes.POINTER(Pose), ctypes.POINTER(Twist)], _status, True),
+    "kpmp_state_joints": ([_p, ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double), ctypes.c_size_t,
+                           ctypes.POINTER(ctypes.c_size_t)], _status, True),
+    "kpmp_state_set_joints": ([_p, ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double),
+                               ctypes.c_size_t], _status, True),
+    "kpmp_state_object": ([_p, ctypes.c_size_t, ctypes.POINTER(Pose), ctypes.POINTER(Twist),
+                           ctypes.POINTER(ctypes.c_int)], _status, True),
+    "kpmp_state_set_object": ([_p, ctypes.c_size_t, ctypes.POINTER(Pose), ctypes.POINTER(Twist)], _status, True),
+    "kpmp_state_set_present": ([_p, ctypes.c_size_t, ctypes.c_int], _status, True),
+    "kpmp_state_validate": ([_p, ctypes.POINTER(GoalDef)], _status, True),
+    "kpmp_scene_goal": ([_p, ctypes.POINTER(GoalDef)], _status, True),
+    "kpmp_scene_derive": ([_pp, _p, ctypes.POINTER(GoalDef)], _status, True),
+    "kpmp_scene_json": ([_p, _out_str], _status, True),
+    "kpmp_query_begin": ([_pp, _p, _p, ctypes.POINTER(GoalDef)], _status, True),
+    "kpmp_query_advance": ([_p, ctypes.c_size_t, ctypes.c_double, ctypes.POINTER(ctypes.c_int)], _status, True),
+    "kpmp_query_best": ([_p, _pp], _status, True),
+    "kpmp_query_finish": ([_p, _pp], _status, True),
+    "kpmp_query_destroy": ([_p], None, False),
+    "kpmp_solution_check_from": ([_p, ctypes.c_size_t, _p, ctypes.c_double, ctypes.POINTER(ExecutionCheck)],
+                                 _status, True),
 }
 
 
 def _candidates():
+    """Where libkpmp may be, in order, each with what it is (for the error that lists them)."""
     env = os.environ.get("KPMP_LIBRARY")
     if env:
-        yield env
+        yield env, "KPMP_LIBRARY"
         return
     here = Path(__file__).resolve().parent
-    yield str(here / "libkpmp.so")                             # installed beside the package
-    yield str(here.parents[2] / "build" / "capi" / "libkpmp.so")  # a source checkout's build/
-    found = ctypes.util.find_library("kpmp")                    # the system
-    if found:
-        yield found
+    yield str(here / "libkpmp.so"), "beside the package"
+    try:  # written by the build backend: the libraries a CMake install of this checkout put in its prefix
+        from ._install import LIBRARIES
+    except ImportError:
+        LIBRARIES = []
+    for path in LIBRARIES:
+        yield path, "the CMake install prefix recorded when the package was installed"
+    if (here.parents[2] / "CMakeLists.txt").exists():  # a source checkout: its build/
+        yield str(here.parents[2] / "build" / "capi" / "libkpmp.so"), "this source checkout's build/"
+    try:
+        libdir = subprocess.run(["pkg-config", "--variable=libdir", "kpmp"], capture_output=True, text=True,
+                                timeout=10).stdout.strip()
+        if libdir:
+            yield str(Path(libdir) / "libkpmp.so"), "pkg-config"
+    except (OSError, subprocess.SubprocessError):
+        pass
+    found = ctypes.util.find_library("kpmp")
+    yield (found or "libkpmp.so"), "the system's search (ld.so.cache, LD_LIBRARY_PATH)"
 
 
 def _load():
     errors = []
-    for path in _candidates():
+    for path, where in _candidates():
         try:
             lib = ctypes.CDLL(path)
             break
         except OSError as e:
-            errors.append(f"{path}: {e}")
+            errors.append(f"{where}: {path}: {e}")
     else:
-        raise OSError("libkpmp not found (set KPMP_LIBRARY to its path); tried: " + "; ".join(errors or ["nothing"]))
+        raise OSError("libkpmp not found (set KPMP_LIBRARY to its path); tried:\n  " + "\n  ".join(errors))
 
     lib.kpmp_abi_version.restype = ctypes.c_int
     if lib.kpmp_abi_version() != ABI_VERSION:

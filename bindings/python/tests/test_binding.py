@@ -163,6 +163,63 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(len(solution.robot_poses()), solution.path_steps + 1)
 
 
+class LiveWorldTest(unittest.TestCase):
+    def test_state_edited_planned_in_slices_and_checked(self):
+        scene = kpmp.Scene.load(str(ROOT / "scenes" / "holonomic-push.json"))
+        state = scene.start_state()
+        (x, y, _), _ = state.robot()
+        state.set_robot((x + 0.2, y - 0.1), (0.1, 0.0))
+        state.set_object(1, (5.0, 4.05, 0.05))
+        goal = scene.goal()
+        goal.y += 0.2
+        planner = kpmp.Planner(scene, planner="kpiece", mode="kappa", seed=4, max_propagations=60000)
+        query = planner.query(state, goal)
+        slices = 1
+        while query.advance(propagations=500) == "running":
+            slices += 1
+        solution = query.finish()
+        self.assertTrue(solution.solved and solution.replay_ok)
+        self.assertGreater(slices, 1)
+        # The same plan from the derived scene, and from the scene file it writes.
+        derived = kpmp.Scene.derive(state, goal)
+        again = kpmp.Planner(kpmp.Scene.from_string(derived.to_json()), planner="kpiece", mode="kappa", seed=4,
+                             max_propagations=60000).solve()
+        self.assertEqual(again.path_steps, solution.path_steps)
+        self.assertEqual(list(map(tuple, again.robot_poses())), list(map(tuple, solution.robot_poses())))
+        self.assertEqual(solution.step_count, solution.path_steps)
+        self.assertEqual(solution.robot_body_count, 1)
+        self.assertEqual(len(solution.step_torques(0)), 0)  # a disc has no motors but its push
+        # The rest of the plan from its own middle state reaches the goal without departing.
+        k = solution.path_steps // 2
+        check = solution.check_from(k, solution.state(k))
+        self.assertTrue(check.reaches_goal and check.valid)
+        self.assertEqual(check.departs_at, -1)
+        kicked = solution.state(k).set_object(0, (5.0, 1.2, 0.0))
+        self.assertEqual(solution.check_from(k, kicked, tolerance=0.01).departs_at, k)
+
+    def test_bad_state_names_the_field(self):
+        scene = kpmp.Scene.load(str(ROOT / "scenes" / "holonomic-push.json"))
+        state = scene.start_state().set_object(0, (5.0, 3.0, 0.0))  # inside barrier_middle
+        with self.assertRaises(kpmp.SceneError) as caught:
+            state.validate()
+        self.assertIn("movable[0].pose", str(caught.exception))
+        with self.assertRaises(kpmp.InvalidArgumentError):
+            state.set_robot((float("nan"), 3.0))
+        self.assertEqual(kpmp.status_name(-5), "KPMP_E_SCENE")
+
+    def test_arm_by_its_joints(self):
+        scene = kpmp.Scene.load(str(ROOT / "scenes" / "arm-push.json"))
+        state = scene.start_state()
+        angles, rates = state.joints()
+        self.assertEqual(len(angles), 3)
+        state.set_joints([a + 0.05 for a in angles], [0.0, 0.1, 0.0])
+        self.assertAlmostEqual(float(state.joints()[1][1]), 0.1)
+        with self.assertRaises(kpmp.InvalidArgumentError):
+            state.set_robot((0.0, 0.5))
+        derived = kpmp.Scene.derive(state)
+        self.assertIn('"start_rate": 0.1', derived.to_json())
+
+
 class AbiTest(unittest.TestCase):
     def test_table_declares_exactly_the_exported_functions(self):
         exported = {line.strip() for line in (ROOT / "tests" / "exported-symbols.txt").read_text().splitlines()

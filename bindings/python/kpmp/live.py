@@ -1,0 +1,177 @@
+"""A live world: states to read and edit, goals at run time, queries in slices, and the rest of a plan
+checked from a measured state (include/kpmp/kpmp.h, "since 0.4"; docs/live-world.md)."""
+import ctypes
+import weakref
+from dataclasses import dataclass
+from typing import Optional, Sequence, Tuple
+
+from ._native import ExecutionCheck, GoalDef, Pose, Twist, lib
+
+
+@dataclass
+class Goal:
+    """A goal for the robot's tool, as a scene file's "goal" states it (``object``: attached to that object)."""
+    x: float
+    y: float
+    tolerance: float
+    heading: Optional[float] = None
+    heading_tolerance: float = 0.3
+    object: Optional[str] = None
+
+    def _c(self):
+        g = GoalDef(struct_size=ctypes.sizeof(GoalDef), x=self.x, y=self.y, tolerance=self.tolerance,
+                    has_heading=0 if self.heading is None else 1, heading=self.heading or 0.0,
+                    heading_tolerance=self.heading_tolerance)
+        self._name = self.object.encode() if self.object else None  # kept alive for the call
+        g.object = self._name
+        return g
+
+    @classmethod
+    def _from_c(cls, g):
+        return cls(g.x, g.y, g.tolerance, g.heading if g.has_heading else None, g.heading_tolerance,
+                   g.object.decode() if g.object else None)
+
+
+def _goal_ref(goal: Optional[Goal]):
+    return ctypes.byref(goal._c()) if goal is not None else None
+
+
+@dataclass(frozen=True)
+class ObjectState:
+    pose: Tuple[float, float, float]
+    velocity: Tuple[float, float, float]
+    present: bool
+
+
+class State:
+    """A moment of a scene's world: the robot's pose, velocity and joints, every object's pose, velocity and
+    presence (objects indexed as in the scene file). Setters check numbers; ``validate`` and ``Scene.derive`` check
+    the whole state as a scene file's start is checked, raising SceneError naming the field."""
+
+    def __init__(self, handle, owner):
+        self._handle = handle
+        self._owner = owner  # the scene or solution it came from, kept alive
+        self._finalizer = weakref.finalize(self, lib.kpmp_state_destroy, handle)
+
+    def copy(self) -> "State":
+        out = ctypes.c_void_p()
+        lib.kpmp_state_copy(self._handle, ctypes.byref(out))
+        return State(out, self._owner)
+
+    @property
+    def object_count(self) -> int:
+        return lib.kpmp_state_object_count(self._handle)
+
+    @property
+    def joint_count(self) -> int:
+        return lib.kpmp_state_joint_count(self._handle)
+
+    def robot(self) -> Tuple[Tuple[float, float, float], Tuple[float, float, float]]:
+        """(pose, velocity) of the tool: ((x, y, theta), (vx, vy, w))."""
+        p, v = Pose(), Twist()
+        lib.kpmp_state_robot(self._handle, ctypes.byref(p), ctypes.byref(v))
+        return (p.x, p.y, p.theta), (v.vx, v.vy, v.w)
+
+    def set_robot(self, pose: Sequence[float], velocity: Sequence[float] = (0.0, 0.0, 0.0)) -> "State":
+        """Moves a disc or a car (an arm: set_joints). ``pose`` (x, y[, theta]), ``velocity`` (vx, vy[, w])."""
+        lib.kpmp_state_set_robot(self._handle, ctypes.byref(_pose(pose)), ctypes.byref(_twist(velocity)))
+        return self
+
+    def joints(self):
+        """(angles, rates): an arm's link angles, a car's steering angle; NumPy arrays when NumPy is installed."""
+        n = self.joint_count
+        q, dq, count = (ctypes.c_double * max(n, 1))(), (ctypes.c_double * max(n, 1))(), ctypes.c_size_t()
+        lib.kpmp_state_joints(self._handle, q, dq, n, ctypes.byref(count))
+        return _array(q[:n]), _array(dq[:n])
+
+    def set_joints(self, angles: Sequence[float], rates: Optional[Sequence[float]] = None) -> "State":
+        n = len(angles)
+        q = (ctypes.c_double * max(n, 1))(*[float(a) for a in angles])
+        dq = None
+        if rates is not None:
+            if len(rates) != n:
+                raise ValueError("rates: one per joint")
+            dq = (ctypes.c_double * max(n, 1))(*[float(r) for r in rates])
+        lib.kpmp_state_set_joints(self._handle, q, dq, n)
+        return self
+
+    def object(self, index: int) -> ObjectState:
+        p, v, present = Pose(), Twist(), ctypes.c_int()
+        lib.kpmp_state_object(self._handle, index, ctypes.byref(p), ctypes.byref(v), ctypes.byref(present))
+        return ObjectState((p.x, p.y, p.theta), (v.vx, v.vy, v.w), bool(present.value))
+
+    def set_object(self, index: int, pose: Sequence[float], velocity: Sequence[float] = (0.0, 0.0, 0.0)) -> "State":
+        """Places object ``index`` (and puts it in the world if it was out)."""
+        lib.kpmp_state_set_object(self._handle, index, ctypes.byref(_pose(pose)), ctypes.byref(_twist(velocity)))
+        return self
+
+    def set_present(self, index: int, present: bool) -> "State":
+        lib.kpmp_state_set_present(self._handle, index, 1 if present else 0)
+        return self
+
+    def validate(self, goal: Optional[Goal] = None) -> None:
+        lib.kpmp_state_validate(self._handle, _goal_ref(goal))
+
+
+class Query:
+    """A query advanced in slices: ``advance`` returns "running", "solved" or "failed"."""
+    _STATUS = {0: "running", 1: "solved", 2: "failed"}
+
+    def __init__(self, handle, scene):
+        self._handle = handle
+        self.scene = scene
+        self._finalizer = weakref.finalize(self, lib.kpmp_query_destroy, handle)
+
+    def advance(self, propagations: int = 0, milliseconds: float = 0.0) -> str:
+        status = ctypes.c_int()
+        lib.kpmp_query_advance(self._handle, propagations, milliseconds, ctypes.byref(status))
+        return self._STATUS[status.value]
+
+    def best(self):
+        """The best path so far as a Solution (approximate while searching)."""
+        from . import Solution
+        out = ctypes.c_void_p()
+        lib.kpmp_query_best(self._handle, ctypes.byref(out))
+        return Solution(out, self.scene)
+
+    def finish(self):
+        from . import Solution
+        out = ctypes.c_void_p()
+        lib.kpmp_query_finish(self._handle, ctypes.byref(out))
+        return Solution(out, self.scene)
+
+
+@dataclass(frozen=True)
+class Execution:
+    """What the rest of a plan does from a measured state (kpmp_execution_check)."""
+    reaches_goal: bool
+    valid: bool
+    first_invalid: int
+    departs_at: int
+    start_deviation: float
+    max_deviation: float
+    goal_distance: float
+    steps: int
+
+
+def check_from(solution_handle, step_index: int, measured: State, tolerance: float) -> Execution:
+    c = ExecutionCheck(struct_size=ctypes.sizeof(ExecutionCheck))
+    lib.kpmp_solution_check_from(solution_handle, step_index, measured._handle, tolerance, ctypes.byref(c))
+    return Execution(bool(c.reaches_goal), bool(c.valid), c.first_invalid, c.departs_at, c.start_deviation,
+                     c.max_deviation, c.goal_distance, c.steps)
+
+
+def _pose(p: Sequence[float]) -> Pose:
+    return Pose(float(p[0]), float(p[1]), float(p[2]) if len(p) > 2 else 0.0)
+
+
+def _twist(v: Sequence[float]) -> Twist:
+    return Twist(float(v[0]), float(v[1]), float(v[2]) if len(v) > 2 else 0.0)
+
+
+def _array(values):
+    try:
+        import numpy
+        return numpy.array(values, dtype=numpy.float64)
+    except ImportError:
+        return list(values)
