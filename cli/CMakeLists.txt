@@ -3,6 +3,7 @@ add_executable(kpmp_cli
   main.cpp
   cli_common.cpp
   plan_command.cpp
+  plan_options.cpp
   knowledge_command.cpp
   planners_command.cpp
   generate_command.cpp

@@ -4,46 +4,94 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "plan_options.hpp"
+
 namespace cli
 {
-    const char *kUsage =
-        "usage:\n"
-        "  kpmp plan SCENE [--planner NAME] [--mode kappa|plain|plain-narrow] [--seed N] [--time-limit S]\n"
-        "                  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
-        "                  [--max-propagations N] [--param KEY=VALUE]... [--threads N]\n"
-        "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
-        "                  [--json] [--trace] [--progress]\n"
-        "  kpmp knowledge SCENE [--json]\n"
-        "  kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain,plain-narrow] [--runs N]\n"
-        "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
-        "                  [--threads T] [--search-threads N] [--shard K/N]\n"
-        "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
-        "  kpmp bench --merge DIR... --out DIR\n"
-        "  kpmp render SCENE [--out FILE.svg] [--plan [--planner P] [--mode M] [--seed N] [--time-limit S] [--tree]\n"
-        "                  | --result PLAN.json] [--animate FILE.html]\n"
-        "  kpmp planners [--markdown | --json]\n"
-        "  kpmp generate corridor|goal-ring --out DIR [--objects N] [--seed S] [--name NAME]\n"
-        "                  [--robot disc|car] [--base-ontology PATH]\n"
-        "  kpmp replay SCENE RESULT.json [--json]\n"
-        "  kpmp version\n"
-        "\n"
-        "planners: kpiece rrt sycloprrt syclopest est pdst sst (default: the scene's);\n"
-        "`kpmp planners` lists each one's parameters for --param (--grid N and --goal-bias B\n"
-        "are short for --param grid_cells=N and --param goal_bias=B)\n"
-        "--json prints one JSON object; --trace adds the path with, per step, the force,\n"
-        "the robot's location class and the control range in force.\n"
-        "--max-propagations is a work budget: a run it ends gives the same result on any machine.\n"
-        "plan --threads N (bench --search-threads N) races N searches with derived seeds on the\n"
-        "query; the first exact solution wins and its seed is reported (bench --threads T runs T\n"
-        "campaign runs at a time).\n"
-        "replay re-simulates a result's controls (plan --json --trace) in SCENE, in full worlds,\n"
-        "and reports each step's validity and deviation from the result's path.\n"
-        "exit status: 0 solved (replay: the goal reached, every state valid), 1 not solved in\n"
-        "time (replay: not), 2 bad input or usage\n";
+    namespace
+    {
+        /// Each command's usage and what it does, in the order `kpmp --help` lists them.
+        struct Usage
+        {
+            const char *command, *synopsis, *notes;
+        };
+        const Usage kUsages[] = {
+            {"plan",
+             "kpmp plan SCENE [planner options] [--json] [--trace] [--progress]\n",
+             "plans SCENE and prints the result; --json prints one JSON object; --trace adds the path with,\n"
+             "per step, the force, the robot's location class and the control range in force.\n"
+             "exit status: 0 solved, 1 not solved in time, 2 bad input or usage\n"},
+            {"knowledge", "kpmp knowledge SCENE [--json]\n",
+             "prints the manipulation knowledge (classes, mRegions, the robot's limits) and the load's warnings\n"},
+            {"bench",
+             "kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain,plain-narrow] [--runs N]\n"
+             "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
+             "                  [--threads T] [--search-threads N] [--shard K/N]\n"
+             "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
+             "kpmp bench --merge DIR... --out DIR\n",
+             "runs a campaign (scenes x planners x modes x seeds) and writes OMPL benchmark logs, a summary and\n"
+             "charts to DIR; --threads T runs T campaign runs at a time, --search-threads N races N searches\n"
+             "in each run\n"},
+            {"render",
+             "kpmp render SCENE [--out FILE.svg] [--plan [planner options] [--tree] | --result PLAN.json]\n"
+             "                  [--animate FILE.html]\n",
+             "draws SCENE, and a plan made now (--plan) or read from `kpmp plan --trace` (--result), as SVG\n"
+             "and as an animated HTML page; the files' directories are created.\n"
+             "exit status: 0 written (a plan that reaches the goal), 1 the plan does not reach it, 2 bad input\n"},
+            {"planners", "kpmp planners [--markdown | --json]\n",
+             "lists every planner and its parameters for --param\n"},
+            {"generate",
+             "kpmp generate corridor|goal-ring --out DIR [--objects N] [--seed S] [--name NAME]\n"
+             "                  [--robot disc|car] [--base-ontology PATH]\n",
+             "writes a generated scene (deterministic by seed) and its ontology to DIR\n"},
+            {"replay", "kpmp replay SCENE RESULT.json [--json]\n",
+             "re-simulates a result's controls (plan --json --trace) in SCENE, in full worlds, and reports\n"
+             "each step's validity and deviation from the result's path.\n"
+             "exit status: 0 the goal reached and every state valid, 1 not, 2 bad input\n"},
+            {"version", "kpmp version\n", "prints the library's version and ABI\n"},
+        };
+
+        const char *kPlannerNotes =
+            "planners: kpiece rrt sycloprrt syclopest est pdst sst (default: the scene's);\n"
+            "`kpmp planners` lists each one's parameters for --param (--grid N and --goal-bias B\n"
+            "are short for --param grid_cells=N and --param goal_bias=B).\n"
+            "--max-propagations is a work budget: a run it ends gives the same result on any machine.\n"
+            "--threads N races N searches with derived seeds on the query; the first exact solution\n"
+            "wins and its seed is reported.\n";
+
+        std::string current;  // the command being run, for the hint after an error
+    }  // namespace
+
+    void setCommand(const std::string &command)
+    {
+        current = command;
+    }
+
+    bool printUsage(const std::string &command)
+    {
+        for (const Usage &u : kUsages)
+            if (command.empty() || command == u.command)
+            {
+                std::printf("%s", u.synopsis);
+                if (command.empty())
+                    continue;
+                std::printf("\n%s", u.notes);
+                if (command == "plan" || command == "render")
+                    std::printf("\nplanner options:\n%s\n%s", kPlanOptionsUsage, kPlannerNotes);
+                return true;
+            }
+        if (!command.empty())
+            return false;
+        std::printf("\nplanner options (plan, render --plan):\n%s\n%s"
+                    "`kpmp COMMAND --help` tells more of each command.\n",
+                    kPlanOptionsUsage, kPlannerNotes);
+        return true;
+    }
 
     int usageError(const std::string &message)
     {
-        std::fprintf(stderr, "kpmp: %s\n\n%s", message.c_str(), kUsage);
+        std::fprintf(stderr, "kpmp: %s\nrun 'kpmp %s--help' for the usage\n", message.c_str(),
+                     current.empty() ? "" : (current + " ").c_str());
         return kExitBadInput;
     }
 

@@ -9,9 +9,11 @@ namespace cli
 {
     constexpr int kExitSolved = 0, kExitUnsolved = 1, kExitBadInput = 2;
 
-    extern const char *kUsage;
-
-    /// Prints `message` and the usage to stderr; returns kExitBadInput.
+    /// The command being run (`kpmp COMMAND`), for the hint an error prints.
+    void setCommand(const std::string &command);
+    /// Prints `command`'s usage ("": every command's) to stdout; false for no such command.
+    bool printUsage(const std::string &command);
+    /// Prints `message` and a hint to `kpmp COMMAND --help` to stderr; returns kExitBadInput.
     int usageError(const std::string &message);
     /// Prints the library's status and message to stderr; returns kExitBadInput.
     int libraryError(kpmp_status status);

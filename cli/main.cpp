@@ -17,6 +17,21 @@ int main(int argc, char **argv)
         return usageError("no command given");
     const std::string command = argv[1];
     const std::vector<std::string> args(argv + 2, argv + argc);
+    if (command == "--help" || command == "-h" || command == "help")
+    {
+        if (!args.empty() && printUsage(args[0]))
+            return 0;
+        printUsage("");
+        return 0;
+    }
+    setCommand(command);
+    for (const std::string &a : args)
+        if (a == "--help" || a == "-h")
+        {
+            if (printUsage(command))
+                return 0;
+            return usageError("unknown command " + command);
+        }
     if (command == "plan")
         return planCommand(args);
     if (command == "knowledge")
@@ -36,10 +51,6 @@ int main(int argc, char **argv)
         std::printf("kpmp %s (ABI %d)\n", kpmp_version_string(), kpmp_abi_version());
         return 0;
     }
-    if (command == "--help" || command == "-h" || command == "help")
-    {
-        std::printf("%s", kUsage);
-        return 0;
-    }
+    setCommand("");
     return usageError("unknown command " + command);
 }

@@ -1,7 +1,9 @@
 // kpmp render: a picture of a scene, and of a plan (made now with --plan, or
 // read from a `kpmp plan --trace` result with --result), as SVG, and as an
 // animated HTML page with --animate.
+#include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "plan_options.hpp"
 #include "render/render.hpp"
 
 namespace cli
@@ -27,27 +30,44 @@ namespace cli
             return st;
         }
 
-        bool writeFile(const std::string &path, const std::string &text)
+        /// Writes `text` to `path`, creating its directory; "" or what went wrong.
+        std::string writeFile(const std::string &path, const std::string &text)
         {
+            const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+            std::error_code ec;
+            if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+            {
+                std::filesystem::create_directories(dir, ec);
+                if (ec)
+                    return "cannot create the directory " + dir.string() + ": " + ec.message();
+            }
             std::ofstream out(path);
+            if (!out)
+                return "cannot open " + path + " for writing: " + std::strerror(errno);
             out << text;
-            return static_cast<bool>(out);
+            out.close();
+            return out ? "" : "cannot write " + path + ": " + std::strerror(errno);
         }
     }  // namespace
 
     int renderCommand(const std::vector<std::string> &args)
     {
-        std::string scenePath, resultPath, out, animate;
+        std::string scenePath, resultPath, out, animate, error;
         bool plan = false, tree = false;
-        kpmp_planner_def def;
-        kpmp_planner_def_default(&def);
-        std::string planner;
+        PlanOptions options;  // every option of `kpmp plan`, for --plan
+        bool planOptionGiven = false;
         for (std::size_t i = 0; i < args.size(); ++i)
         {
             const std::string &a = args[i];
             const bool hasValue = i + 1 < args.size();
-            long long n = 0;
-            double d = 0.0;
+            const OptionRead read = readPlanOption(args, i, options, error);
+            if (read == OptionRead::Bad)
+                return usageError(error);
+            if (read == OptionRead::Taken)
+            {
+                planOptionGiven = true;
+                continue;
+            }
             if (a == "--plan")
                 plan = true;
             else if (a == "--tree")
@@ -58,17 +78,6 @@ namespace cli
                 out = args[++i];
             else if (a == "--animate" && hasValue)
                 animate = args[++i];
-            else if (a == "--planner" && hasValue)
-                planner = args[++i];
-            else if (a == "--mode" && hasValue)
-            {
-                if (kpmp_mode_from_name(args[++i].c_str(), &def.mode) != KPMP_OK)
-                    return usageError(std::string("--mode: ") + kpmp_last_error());
-            }
-            else if (a == "--seed" && hasValue && parseWhole(args[i + 1].c_str(), 1, 4294967295LL, n))
-                def.seed = static_cast<uint32_t>(n), ++i;
-            else if (a == "--time-limit" && hasValue && parseNumber(args[i + 1].c_str(), d) && d > 0.0)
-                def.time_limit_s = d, ++i;
             else if (!a.empty() && a[0] == '-')
                 return usageError("render: bad or incomplete option " + a);
             else if (scenePath.empty())
@@ -76,6 +85,8 @@ namespace cli
             else
                 return usageError("render: more than one scene given");
         }
+        if (planOptionGiven && !plan)
+            return usageError("render: planner options need --plan");
         if (scenePath.empty() || (out.empty() && animate.empty()))
             return usageError("render needs a SCENE and --out FILE.svg, --animate FILE.html or both");
         if (plan && !resultPath.empty())
@@ -98,15 +109,21 @@ namespace cli
             kpmp_scene_destroy(scene);
             return libraryError(st);
         }
+        bool solved = true;  // a scene alone, or a result file's verdict below
         if (plan)
         {
-            if (!planner.empty())
-                def.planner = planner.c_str();
             kpmp_planner *p = nullptr;
             kpmp_solution *s = nullptr;
-            st = kpmp_planner_create(&p, scene, &def);
+            st = createPlanner(scene, options, &p);
             if (st == KPMP_OK)
                 st = kpmp_planner_solve(p, &s);
+            if (st == KPMP_OK)
+            {
+                kpmp_metrics m;
+                m.struct_size = sizeof m;
+                st = kpmp_solution_metrics(s, &m);
+                solved = m.solved != 0;
+            }
             if (st == KPMP_OK)
                 st = takeJson([&](char **t) { return kpmp_solution_json(s, KPMP_JSON_PATH | (tree ? KPMP_JSON_TREE : 0), t); },
                               in.solution);
@@ -129,12 +146,15 @@ namespace cli
                 return usageError("--result: " + resultPath + " is not the JSON of `kpmp plan --trace`");
             if (in.solution.value("scene", "") != in.geometry.value("name", ""))
                 return usageError("--result: it is a plan of scene \"" + in.solution.value("scene", "") + "\"");
+            solved = in.solution.value("solved", false);
         }
-        if (!out.empty() && !writeFile(out, render::sceneSvg(in)))
-            return usageError("--out: cannot write " + out);
-        if (!animate.empty() && !writeFile(animate, render::animationHtml(in)))
-            return usageError("--animate: cannot write " + animate);
-        std::printf("wrote %s%s%s\n", out.c_str(), out.empty() || animate.empty() ? "" : " and ", animate.c_str());
-        return 0;
+        if (!out.empty() && !(error = writeFile(out, render::sceneSvg(in))).empty())
+            return usageError("--out: " + error);
+        if (!animate.empty() && !(error = writeFile(animate, render::animationHtml(in))).empty())
+            return usageError("--animate: " + error);
+        std::printf("wrote %s%s%s%s\n", out.c_str(), out.empty() || animate.empty() ? "" : " and ", animate.c_str(),
+                    solved ? "" : " (the plan does not reach the goal)");
+        // As `kpmp plan`: a picture of a plan that does not reach the goal exits 1.
+        return solved ? kExitSolved : kExitUnsolved;
     }
 }  // namespace cli
