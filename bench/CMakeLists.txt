@@ -15,3 +15,7 @@ if(benchmark_FOUND)
 else()
   message(STATUS "Google Benchmark not found: bench/micro_benchmarks is not built")
 endif()
+
+# A live world's costs over the C ABI: frame slices and replanning (docs/live-world.md).
+add_executable(live_world_bench live_world_bench.cpp)
+target_link_libraries(live_world_bench PRIVATE kpmp)

@@ -170,6 +170,8 @@ namespace kpmp
         std::vector<unsigned int> out;
         for (unsigned int v = 0; v < data.numVertices(); ++v)
         {
+            if (gate_ && v % 256 == 255)
+                gate_->tick();  // a large tree takes long to read: a sliced solve may pause here
             const Vec2 a = problem.space().toolPosition(data.getVertex(v).getState());
             data.getEdges(v, out);
             for (unsigned int e : out)
@@ -197,6 +199,15 @@ namespace kpmp
     Solution PlannerSession::solve()
     {
         cancel_.store(false);
+        struct StepPausesOff  // whatever ends the solve, this thread's step hook goes with it
+        {
+            SliceGate *gate;
+            ~StepPausesOff()
+            {
+                if (gate)
+                    gate->pauseAtSteps(false);
+            }
+        } off{gate_};
         const unsigned n = settings_.threads > 1 ? settings_.threads : 1;
         Race race;
         if (n == 1)
@@ -324,7 +335,10 @@ namespace kpmp
             });
         const ob::PlannerStatus status = planner->solve(ptc);
         if (gate_)
+        {
             gate_->setBestSource(nullptr);
+            gate_->pauseAtSteps(true);  // what follows pauses before each step it simulates
+        }
         // Exact means the path reaches the goal, as the problem definition records it:
         // OMPL 1.5.2's SyCLoP returns EXACT_SOLUTION for any path it adds, its
         // best-so-far approximate one included.
@@ -421,8 +435,6 @@ namespace kpmp
         // (the callback sees the time and propagation steps of search and shortcutting together).
         double nextReport = st.progressInterval;  // s since shortcutting began
         const auto stop = [&](std::size_t steps) {
-            if (gate_)
-                gate_->checkpoint(sol.propagations + steps);  // a sliced solve pauses here too
             if (cancel_.load(std::memory_order_relaxed))
                 return true;
             const double since = workingSeconds(s0) + paused0;

@@ -21,6 +21,31 @@ namespace kpmp
         pauseLocked(lock);
     }
 
+    void SliceGate::pauseAtSteps(bool on)
+    {
+        stepHook() = on ? this : nullptr;
+    }
+
+    void SliceGate::beforeStep()
+    {
+        std::size_t work;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            work = work_ + 1;
+        }
+        checkpoint(work);
+    }
+
+    void SliceGate::tick()
+    {
+        std::size_t work;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            work = work_;
+        }
+        checkpoint(work);
+    }
+
     void SliceGate::pauseLocked(std::unique_lock<std::mutex> &lock)
     {
         const auto since = clock::now();

@@ -14,10 +14,11 @@
 #include <optional>
 
 #include "app/solution.hpp"
+#include "planning/step_hook.hpp"
 
 namespace kpmp
 {
-    class SliceGate
+    class SliceGate : public StepHook
     {
     public:
         using clock = std::chrono::steady_clock;
@@ -27,6 +28,12 @@ namespace kpmp
         void awaitFirstSlice();
         /// `work`: propagation steps done so far. Blocks once the slice is spent.
         void checkpoint(std::size_t work);
+        /// Between the search's expansions the gate is met at OMPL's termination condition;
+        /// after the search, before every propagation step this thread simulates (one more step of work).
+        void pauseAtSteps(bool on);
+        void beforeStep() override;
+        /// A point in long work that simulates nothing (reading the tree): the time budget may end the slice here.
+        void tick();
         /// While set, how the worker builds the best path so far when the caller asks (at a pause).
         void setBestSource(std::function<Solution()> source);
         /// The solve is over: the caller's advance() returns for good.

@@ -1,12 +1,21 @@
 #include "planning/step.hpp"
 
+#include "planning/step_hook.hpp"
 #include "world/physics_world.hpp"
 
 namespace kpmp
 {
+    StepHook *&stepHook()
+    {
+        thread_local StepHook *hook = nullptr;
+        return hook;
+    }
+
     StepOutcome step(const Problem &problem, const WorldState &from, const double *u, int boxSteps, WorldState &to,
                      StepExtras extras)
     {
+        if (StepHook *hook = stepHook())
+            hook->beforeStep();
         StepOutcome out;
         out.decision = problem.decide(from, u);
         const int steps = boxSteps * out.decision.hold;

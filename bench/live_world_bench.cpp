@@ -1,0 +1,202 @@
+// A live world's costs, over the C ABI as a game links it (docs/live-world.md):
+//  1. frame slices: queries on each bundled scene, kappa and plain, advanced with a time budget per
+//     call until they end; the calls' durations (median, 99th percentile, largest);
+//  2. replanning: from a changed state and goal, derived without file I/O (kpmp_scene_derive), against
+//     loading the same scene from its JSON text, and the search itself, side by side per seed.
+//
+//   build/bench/live_world_bench [--seeds N] [--budget-ms B] [--max-propagations P] [SCENE...]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "kpmp/kpmp.h"
+
+namespace
+{
+    using clock_type = std::chrono::steady_clock;
+
+    double msSince(clock_type::time_point t0)
+    {
+        return std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
+    }
+
+    double quantile(std::vector<double> v, double q)
+    {
+        if (v.empty())
+            return 0.0;
+        std::sort(v.begin(), v.end());
+        const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
+        return v[i];
+    }
+
+    void check(kpmp_status st, const char *what)
+    {
+        if (st != KPMP_OK)
+        {
+            std::fprintf(stderr, "live_world_bench: %s: %s: %s\n", what, kpmp_status_name(st), kpmp_last_error());
+            std::exit(2);
+        }
+    }
+
+    kpmp_planner *makePlanner(const kpmp_scene *scene, kpmp_mode mode, uint32_t seed, std::size_t budget)
+    {
+        kpmp_planner_def def;
+        kpmp_planner_def_default(&def);
+        def.mode = mode;
+        def.seed = seed;
+        def.time_limit_s = 60.0;
+        def.max_propagations = budget;
+        kpmp_planner *p = nullptr;
+        check(kpmp_planner_create(&p, scene, &def), "planner");
+        return p;
+    }
+
+    /// The scene's start with the robot (or an arm's first joint) and the first object moved, the goal moved.
+    kpmp_state *changedState(const kpmp_scene *scene, kpmp_goal &goal, uint32_t seed)
+    {
+        kpmp_state *state = nullptr;
+        check(kpmp_state_from_scene(scene, &state), "state");
+        const double shift = 0.02 * static_cast<double>(seed % 5);
+        if (kpmp_state_joint_count(state) > 1)
+        {
+            double q[8], dq[8];
+            std::size_t n = 0;
+            check(kpmp_state_joints(state, q, dq, 8, &n), "joints");
+            q[0] += shift;
+            check(kpmp_state_set_joints(state, q, nullptr, n), "set joints");
+        }
+        else
+        {
+            kpmp_pose p;
+            check(kpmp_state_robot(state, &p, nullptr), "robot");
+            p.y += shift;
+            check(kpmp_state_set_robot(state, &p, nullptr), "set robot");
+        }
+        kpmp_pose o;
+        check(kpmp_state_object(state, 0, &o, nullptr, nullptr), "object");
+        o.x -= shift;
+        check(kpmp_state_set_object(state, 0, &o, nullptr), "set object");
+        goal.struct_size = sizeof goal;
+        check(kpmp_scene_goal(scene, &goal), "goal");
+        goal.y += goal.object ? 0.0 : shift;
+        return state;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    int seeds = 10;
+    double budgetMs = 4.0;
+    std::size_t maxPropagations = 200000;
+    std::vector<std::string> scenes;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        if (a == "--seeds" && i + 1 < argc)
+            seeds = std::atoi(argv[++i]);
+        else if (a == "--budget-ms" && i + 1 < argc)
+            budgetMs = std::atof(argv[++i]);
+        else if (a == "--max-propagations" && i + 1 < argc)
+            maxPropagations = static_cast<std::size_t>(std::atoll(argv[++i]));
+        else
+            scenes.push_back(a);
+    }
+    if (scenes.empty())
+        scenes = {"scenes/holonomic-push.json", "scenes/car-push.json", "scenes/arm-push.json"};
+
+    std::printf("# 1. frame slices: kpmp_query_advance(query, 0, %.1f ms) until the query ends, %d seeds\n\n",
+                budgetMs, seeds);
+    std::printf("| scene | mode | solved | calls | median ms | p99 ms | largest ms |\n|---|---|---|---|---|---|---|\n");
+    std::vector<double> all;
+    for (const std::string &path : scenes)
+    {
+        kpmp_scene *scene = nullptr;
+        check(kpmp_scene_load_file(&scene, path.c_str()), path.c_str());
+        for (kpmp_mode mode : {KPMP_MODE_KAPPA, KPMP_MODE_PLAIN})
+        {
+            std::vector<double> calls;
+            int solved = 0;
+            for (int s = 1; s <= seeds; ++s)
+            {
+                kpmp_planner *planner = makePlanner(scene, mode, static_cast<uint32_t>(s), maxPropagations);
+                kpmp_query *query = nullptr;
+                check(kpmp_query_begin(&query, planner, nullptr, nullptr), "query");
+                kpmp_query_status status = KPMP_QUERY_RUNNING;
+                while (status == KPMP_QUERY_RUNNING)
+                {
+                    const auto t0 = clock_type::now();
+                    check(kpmp_query_advance(query, 0, budgetMs, &status), "advance");
+                    calls.push_back(msSince(t0));
+                }
+                solved += status == KPMP_QUERY_SOLVED;
+                kpmp_query_destroy(query);
+                kpmp_planner_destroy(planner);
+            }
+            all.insert(all.end(), calls.begin(), calls.end());
+            std::printf("| %s | %s | %d/%d | %zu | %.3f | %.3f | %.3f |\n", kpmp_scene_name(scene),
+                        kpmp_mode_name(mode), solved, seeds, calls.size(), quantile(calls, 0.5), quantile(calls, 0.99),
+                        quantile(calls, 1.0));
+        }
+        kpmp_scene_destroy(scene);
+    }
+    std::printf("| all | | | %zu | %.3f | %.3f | %.3f |\n\n", all.size(), quantile(all, 0.5), quantile(all, 0.99),
+                quantile(all, 1.0));
+
+    std::printf("# 2. replanning from a changed state and goal (kappa, work budget %zu), per seed side by side\n\n",
+                maxPropagations);
+    std::printf("| scene | derive ms (no file I/O) | load from JSON text ms | search ms | begin+finish ms | "
+                "begin+finish - search ms |\n|---|---|---|---|---|---|\n");
+    for (const std::string &path : scenes)
+    {
+        kpmp_scene *scene = nullptr;
+        check(kpmp_scene_load_file(&scene, path.c_str()), path.c_str());
+        std::vector<double> derive, load, search, query, extra;
+        for (int s = 1; s <= seeds; ++s)
+        {
+            kpmp_goal goal;
+            kpmp_state *state = changedState(scene, goal, static_cast<uint32_t>(s));
+            // The derived scene, timed alone; the same scene from its file text (what replanning cost before).
+            auto t0 = clock_type::now();
+            kpmp_scene *derived = nullptr;
+            check(kpmp_scene_derive(&derived, state, &goal), "derive");
+            derive.push_back(msSince(t0));
+            char *json = nullptr;
+            check(kpmp_scene_json(derived, &json), "scene json");
+            t0 = clock_type::now();
+            kpmp_scene *loaded = nullptr;
+            check(kpmp_scene_load_string(&loaded, json, std::strlen(json), nullptr), "load");
+            load.push_back(msSince(t0));
+            kpmp_string_free(json);
+            kpmp_scene_destroy(loaded);
+            // The search on the derived scene, then the whole replan (derive inside begin) with the same seed.
+            kpmp_planner *onDerived = makePlanner(derived, KPMP_MODE_KAPPA, static_cast<uint32_t>(s), maxPropagations);
+            kpmp_solution *solution = nullptr;
+            t0 = clock_type::now();
+            check(kpmp_planner_solve(onDerived, &solution), "solve");
+            search.push_back(msSince(t0));
+            kpmp_solution_destroy(solution);
+            kpmp_planner *planner = makePlanner(scene, KPMP_MODE_KAPPA, static_cast<uint32_t>(s), maxPropagations);
+            t0 = clock_type::now();
+            kpmp_query *q = nullptr;
+            check(kpmp_query_begin(&q, planner, state, &goal), "query");
+            check(kpmp_query_finish(q, &solution), "finish");
+            query.push_back(msSince(t0));
+            extra.push_back(query.back() - search.back());
+            kpmp_solution_destroy(solution);
+            kpmp_query_destroy(q);
+            kpmp_planner_destroy(planner);
+            kpmp_planner_destroy(onDerived);
+            kpmp_scene_destroy(derived);
+            kpmp_state_destroy(state);
+        }
+        std::printf("| %s | %.3f | %.3f | %.1f | %.1f | %.3f |\n", kpmp_scene_name(scene), quantile(derive, 0.5),
+                    quantile(load, 0.5), quantile(search, 0.5), quantile(query, 0.5), quantile(extra, 0.5));
+        kpmp_scene_destroy(scene);
+    }
+    std::printf("\n(medians over the seeds; the machine is shared: compare within a row)\n");
+    return 0;
+}
