@@ -46,6 +46,7 @@ add_library(kpmp_core STATIC
   report/knowledge_json.cpp
   report/solution_json.cpp
   report/scene_json.cpp
+  report/physics_json.cpp
 )
 target_include_directories(kpmp_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include

@@ -1,247 +1,232 @@
--- kpmp in a game loop (LÖVE 11): loads a bundled scene through bindings/lua,
--- plans on a LÖVE thread with a progress bar (C cancels), draws the scene with
--- its mRegions (filled: active at the start, outlined: switched off) and plays
--- the plan back; a click sets a new goal and plans again from where things are.
---   love examples/love [SCENE.json] [--screenshot FILE.png] [--click X,Y]
-local cjson
-local state = {}
-local replanTo  -- defined below, with the mouse handling
+-- kpmp in a game loop (LÖVE 11): a bundled scene rebuilt in LÖVE's own physics
+-- (love_world.lua), a plan made in frame-sized slices (a kpmp query advanced by
+-- 8 ms a frame) and executed there, closed loop: every plan step the rest of
+-- the plan is checked from the world as it is, and planned again when it no
+-- longer reaches the goal (executor.lua). Drag a box with the mouse to disturb
+-- it; click elsewhere to set a new goal.
+--   love examples/love [SCENE.json] [--screenshot FILE.png [--kick]]
+--   love examples/love --closed-loop-bench [--seeds N] [SCENE.json...]
+local cjson, kpmp
+local LoveWorld, Executor
+local app = {}
 
 local function sourceDir()
   return love.filesystem.getSource()
 end
 
-local function readFile(path)
-  local f = assert(io.open(path, "rb"))
-  local text = f:read("*a")
-  f:close()
-  return text
-end
-
-local function dirname(path)
-  return path:match("^(.*)/[^/]*$") or "."
-end
-
 -- Workspace to screen: fit the workspace into the window, y up.
 local function toScreen(x, y)
-  local v = state.view
+  local v = app.view
   return v.ox + (x - v.minx) * v.scale, v.oy - (y - v.miny) * v.scale
 end
 local function toWorld(sx, sy)
-  local v = state.view
+  local v = app.view
   return v.minx + (sx - v.ox) / v.scale, v.miny + (v.oy - sy) / v.scale
 end
 
 local function transform(pose, px, py)
-  local c, s = math.cos(pose[3] or 0), math.sin(pose[3] or 0)
-  return pose[1] + c * px - s * py, pose[2] + s * px + c * py
+  local c, s = math.cos(pose.theta), math.sin(pose.theta)
+  return pose.x + c * px - s * py, pose.y + s * px + c * py
 end
 
-local function polygon(pose, points, mode)
+local function drawShape(shape, pose, mode)
+  if shape.circle then
+    local sx, sy = toScreen(pose.x, pose.y)
+    love.graphics.circle(mode, sx, sy, shape.circle * app.view.scale)
+    return
+  end
   local flat = {}
-  for _, p in ipairs(points) do
-    local x, y = transform(pose, p[1], p[2])
-    local sx, sy = toScreen(x, y)
+  for _, p in ipairs(shape.polygon) do
+    local sx, sy = toScreen(transform(pose, p[1], p[2]))
     flat[#flat + 1], flat[#flat + 2] = sx, sy
   end
   if #flat >= 6 then love.graphics.polygon(mode, flat) end
 end
 
-local function outline(body, pose, mode)
-  local shape = body.shape
-  if shape.circle then
-    local sx, sy = toScreen(pose[1], pose[2])
-    love.graphics.circle(mode, sx, sy, shape.circle * state.view.scale)
-  else
-    polygon(pose, shape.polygon, mode)
-  end
+local function pose3(p)
+  return {x = p[1], y = p[2], theta = p[3] or 0}
 end
 
-local function loadScene(path, json)
-  local kpmp = state.kpmp
-  local scene, err = kpmp.scene_from_string(json, dirname(path))
-  if not scene then error(err) end
-  state.sceneJson, state.scenePath = json, path
-  state.sceneDoc = cjson.decode(json)
-  state.geometry = cjson.decode(kpmp.geometry_json(scene))
-  state.knowledge = cjson.decode(kpmp.knowledge_json(scene))
-  local ws = state.geometry.workspace
+local function start(path)
+  app.scene = assert(kpmp.load_scene(path))
+  app.geometry = cjson.decode(kpmp.geometry_json(app.scene))
+  app.knowledge = cjson.decode(kpmp.knowledge_json(app.scene))
+  local ws = app.geometry.workspace
   local w, h = love.graphics.getDimensions()
   local scale = math.min((w - 40) / (ws.max[1] - ws.min[1]), (h - 90) / (ws.max[2] - ws.min[2]))
-  state.view = {minx = ws.min[1], miny = ws.min[2], scale = scale, ox = 20, oy = h - 70}
-end
-
-local function startPlanning()
-  state.plan, state.progress, state.error, state.frame = nil, {elapsed = 0, propagations = 0}, nil, 1
-  if not love.filesystem.getInfo("planner_thread.lua") then error("planner_thread.lua not found") end
-  state.thread = love.thread.newThread("planner_thread.lua")
-  state.thread:start(state.libdir, state.sceneJson, dirname(state.scenePath))
-  state.planning = true
+  app.view = {minx = ws.min[1], miny = ws.min[2], scale = scale, ox = 20, oy = h - 70}
+  app.world = LoveWorld.new(app.geometry)
+  -- A frame's planning budget: 8 ms; headless (the test), a work budget, the same on any machine.
+  app.executor = Executor.new(kpmp, app.scene, app.world, {
+    closed = true, budget_ms = not app.screenshot and 8 or nil, budget_propagations = app.screenshot and 300 or nil,
+    check_every = 1, max_replans = 30, tolerance = 0.05, aim = 1,
+    plan = {planner = "kpiece", mode = "kappa", seed = 1, time_limit = 30}})
 end
 
 function love.load(args)
   local root = sourceDir() .. "/../.."
-  state.libdir = root .. "/bindings/lua"
-  package.path = state.libdir .. "/?.lua;" .. package.path
+  package.path = root .. "/bindings/lua/?.lua;" .. sourceDir() .. "/?.lua;" .. package.path
   package.cpath = "/usr/lib/x86_64-linux-gnu/lua/5.1/?.so;" .. package.cpath
   cjson = require("cjson")
-  state.kpmp = require("kpmp")
-  local path = root .. "/scenes/holonomic-push.json"
+  kpmp = require("kpmp")
+  LoveWorld, Executor = require("love_world"), require("executor")
+  local scenes, seeds, bench = {}, 10, false
   for i = 1, #args do
-    if args[i] == "--screenshot" then state.screenshot = args[i + 1]
-    elseif args[i] == "--click" then  -- "X,Y": a click at that workspace point once the first plan is in
-      local x, y = args[i + 1]:match("^([%-%d%.]+),([%-%d%.]+)$")
-      state.click = {tonumber(x), tonumber(y)}
-    elseif args[i]:match("%.json$") and args[i - 1] ~= "--screenshot" then path = args[i] end
+    if args[i] == "--screenshot" then app.screenshot = args[i + 1]
+    elseif args[i] == "--kick" then app.kick = true
+    elseif args[i] == "--closed-loop-bench" then bench = true
+    elseif args[i] == "--seeds" then seeds = tonumber(args[i + 1])
+    elseif args[i]:match("%.json$") then scenes[#scenes + 1] = args[i] end
   end
-  if state.screenshot then
-    -- Headless (the test): an error must end the program, not wait in LÖVE's error screen.
+  if app.screenshot or bench then
+    -- Headless: an error must end the program, not wait in LÖVE's error screen.
     love.errorhandler = function(msg)
       print("error: " .. tostring(msg) .. "\n" .. debug.traceback())
       os.exit(1)
     end
   end
-  loadScene(path, readFile(path))
+  if bench then
+    if #scenes == 0 then scenes = {root .. "/scenes/holonomic-push.json", root .. "/scenes/car-push.json"} end
+    require("closed_loop_bench").run(kpmp, cjson, scenes, seeds)
+    love.event.quit(0)
+    return
+  end
+  start(scenes[1] or root .. "/scenes/holonomic-push.json")
   love.graphics.setBackgroundColor(0.97, 0.97, 0.95)
-  startPlanning()
 end
 
-function love.update(dt)
-  local progress = love.thread.getChannel("kpmp_progress")
-  for _ = 1, progress:getCount() do state.progress = progress:pop() or state.progress end
-  local result = love.thread.getChannel("kpmp_result"):pop()
-  if result then
-    state.planning = false
-    if result.error then state.error = result.error else state.plan = result end
-    state.clock = 0
-    if state.click and state.plan then
-      state.frame = math.floor(#state.plan.robot / 3)  -- from where the plan ends
-      local click = state.click
-      state.click = nil
-      replanTo(click[1], click[2])
-      state.replanned = true
-    end
+-- The headless test's script: kick the pushed box 40 % into the first plan, as the bench does,
+-- then take the screenshot once a replanned plan has run for a while.
+local function script()
+  local ex = app.executor
+  if ex.plan and not app.firstPlan then app.firstPlan = ex.plan end
+  if app.kick and not app.kicked and ex.plan == app.firstPlan and ex.phase == "executing"
+     and ex.step > math.floor(0.4 * #app.firstPlan.steps) then
+    app.world:kick(require("closed_loop_bench").kickOf(app.firstPlan))
+    app.kicked = true
   end
-  local err = state.thread and state.thread:getError()
-  if err then state.error, state.planning = err, false end
-  if state.plan then
-    state.clock = state.clock + dt
-    state.frame = math.min(math.floor(#state.plan.robot / 3), 1 + math.floor(state.clock * 10))
-  end
-  if state.screenshot and (state.plan or state.error) and not state.planning then
-    state.shotFrames = (state.shotFrames or 0) + 1
-    if state.shotFrames == 30 then
-      love.graphics.captureScreenshot(function(image)
-        local w, h = image:getDimensions()
-        local colours, seen = 0, {}
-        for y = 0, h - 1, 7 do
-          for x = 0, w - 1, 7 do
-            local r, g, b = image:getPixel(x, y)
-            local key = math.floor(r * 31) * 1024 + math.floor(g * 31) * 32 + math.floor(b * 31)
-            if not seen[key] then seen[key], colours = true, colours + 1 end
-          end
+  if ex.plan and ex.plan ~= app.firstPlan and ex.phase == "executing" and ex.step > 3 and not app.shotTaken then
+    app.shotTaken = true
+    love.graphics.captureScreenshot(function(image)
+      local w, h = image:getDimensions()
+      local colours, seen = 0, {}
+      for y = 0, h - 1, 7 do
+        for x = 0, w - 1, 7 do
+          local r, g, b = image:getPixel(x, y)
+          local key = math.floor(r * 31) * 1024 + math.floor(g * 31) * 32 + math.floor(b * 31)
+          if not seen[key] then seen[key], colours = true, colours + 1 end
         end
-        local f = assert(io.open(state.screenshot, "wb"))
-        f:write(image:encode("png"):getString())
-        f:close()
-        print(("screenshot %s: %d x %d, %d distinct colours, %splan %s"):format(
-          state.screenshot, w, h, colours, state.replanned and "replanned " or "",
-          state.plan and (state.plan.solved and "solved" or "not solved") or "failed"))
-        love.event.quit(state.plan and 0 or 1)
-      end)
-    end
+      end
+      local f = assert(io.open(app.screenshot, "wb"))
+      f:write(image:encode("png"):getString())
+      f:close()
+      app.colours = colours
+    end)
   end
+  if ex.phase == "reached" or ex.phase == "failed" or ex.frames > 4000 then
+    print(("screenshot %s: %s distinct colours, replanned %d times, goal %s"):format(
+      app.screenshot, tostring(app.colours or 0), ex.replans, ex.phase == "reached" and "reached" or "not reached"))
+    love.event.quit((ex.phase == "reached" and app.shotTaken) and 0 or 1)
+  end
+end
+
+function love.update()
+  if not app.executor then return end
+  if app.drag then
+    app.drag:setTarget(toWorld(love.mouse.getPosition()))
+  end
+  app.executor:frame()
+  if app.screenshot then script() end
 end
 
 local CLASS_COLOURS = {free = {0.25, 0.45, 0.85}, constrained = {0.9, 0.75, 0.2},
                        too_heavy = {0.55, 0.3, 0.65}, fixed = {0.8, 0.25, 0.2}}
 
-local function objectPose(i)
-  local start = state.geometry.movable[i].pose
-  if not state.plan then return start end
-  local trail, k = state.plan.objects[i], state.frame
-  return {trail[3 * k - 2], trail[3 * k - 1], trail[3 * k]}
-end
-
 function love.draw()
-  local g, ws = state.geometry, state.geometry.workspace
+  if not app.geometry then return end
+  local g, ws, ex = app.geometry, app.geometry.workspace, app.executor
   love.graphics.setColor(1, 1, 1)
   local x0, y0 = toScreen(ws.min[1], ws.max[2])
   local x1, y1 = toScreen(ws.max[1], ws.min[2])
   love.graphics.rectangle("fill", x0, y0, x1 - x0, y1 - y0)
   love.graphics.setColor(CLASS_COLOURS.fixed)
-  for _, f in ipairs(g.fixed) do outline(f, f.pose, "fill") end
-  -- mRegions, in each object's frame, where the object now is.
-  local kappa = state.knowledge.kappa_at_start.objects
-  for i, o in ipairs(state.knowledge.objects) do
-    local pose = objectPose(i)
-    for r, region in ipairs(o.regions) do
-      local active = kappa[i].regions_active[r]
-      love.graphics.setColor(0.3, 0.7, 0.35, active and 0.35 or 0.9)
-      polygon(pose, region.polygon, active and "fill" or "line")
-    end
+  for _, f in ipairs(g.fixed) do drawShape(f.shape, pose3(f.pose), "fill") end
+  -- mRegions in each object's frame, where the object is now.
+  for i, o in ipairs(app.knowledge.objects) do
+    local pose = app.world:objectPose(i)
+    love.graphics.setColor(0.3, 0.7, 0.35, 0.3)
+    for _, region in ipairs(o.regions) do drawShape({polygon = region.polygon}, pose, "fill") end
   end
   for i, o in ipairs(g.movable) do
-    love.graphics.setColor(CLASS_COLOURS[state.knowledge.objects[i].classification] or {0.5, 0.5, 0.5})
-    outline(o, objectPose(i), "fill")
+    love.graphics.setColor(CLASS_COLOURS[app.knowledge.objects[i].classification] or {0.5, 0.5, 0.5})
+    drawShape(o.shape, app.world:objectPose(i), "fill")
   end
-  local goal = g.goal
+  local goal = ex.goal
   love.graphics.setColor(0.1, 0.6, 0.2)
-  local gx, gy = toScreen(goal.position[1], goal.position[2])
-  love.graphics.circle("line", gx, gy, (goal.tolerance or 0.3) * state.view.scale)
-  if state.plan then
-    love.graphics.setColor(0.2, 0.2, 0.2, 0.6)
-    local pts, robot = {}, state.plan.robot
-    for k = 1, math.floor(#robot / 3) do
-      local sx, sy = toScreen(robot[3 * k - 2], robot[3 * k - 1])
-      pts[#pts + 1], pts[#pts + 2] = sx, sy
+  local gx, gy = toScreen(goal.x, goal.y)
+  love.graphics.circle("line", gx, gy, goal.tolerance * app.view.scale)
+  -- The plan being executed (the tool's path, from where it began), and the one it replaced, faint.
+  -- Segment by segment: a polyline's joins spike where a path turns back on itself.
+  local function path(plan)
+    local robot = plan.robot
+    for k = 2, #robot do
+      local x0, y0 = toScreen(robot[k - 1].x, robot[k - 1].y)
+      local x1, y1 = toScreen(robot[k].x, robot[k].y)
+      love.graphics.line(x0, y0, x1, y1)
     end
-    if #pts >= 4 then love.graphics.line(pts) end
   end
-  local robotBody = g.robot.bodies[1]
-  for _, b in ipairs(g.robot.bodies) do if b.tool then robotBody = b end end
-  local k = state.frame or 1
-  local pose = state.plan and {state.plan.robot[3 * k - 2], state.plan.robot[3 * k - 1], state.plan.robot[3 * k]}
-               or robotBody.pose
+  if ex.previousPlan then
+    love.graphics.setColor(0.8, 0.3, 0.2, 0.5)
+    path(ex.previousPlan)
+  end
+  if ex.plan then
+    love.graphics.setColor(0.2, 0.2, 0.2, 0.8)
+    path(ex.plan)
+  end
   love.graphics.setColor(0.15, 0.15, 0.15)
-  outline(robotBody, pose, "fill")
-  -- Status line and progress bar.
+  for k, b in ipairs(g.robot.bodies) do
+    local body = app.world.robot[k]
+    local x, y = body:getPosition()
+    drawShape(b.shape, {x = x, y = y, theta = body:getAngle()}, b.tool and "fill" or "line")
+  end
   local w, h = love.graphics.getDimensions()
   love.graphics.setColor(0.1, 0.1, 0.1)
-  if state.planning then
-    local p = state.progress
-    love.graphics.print(("planning %s: %.1f s, %d propagations (C cancels)"):format(g.name, p.elapsed, p.propagations), 20, h - 50)
-    love.graphics.rectangle("line", 20, h - 28, w - 40, 12)
-    love.graphics.rectangle("fill", 20, h - 28, (w - 40) * math.min(1, p.elapsed / 60), 12)
-  elseif state.error then
-    love.graphics.print("error: " .. tostring(state.error), 20, h - 50)
-  elseif state.plan then
-    local p = state.plan
-    love.graphics.print(("%s in %.2f s: %d steps, %.1f s, power %.0f W. Click to set a new goal."):format(
-      p.solved and "solved" or "not solved", p.time, p.steps, p.duration, p.power), 20, h - 50)
+  local what = {stopping = "stopping to plan again", planning = "planning in 8 ms slices", executing = "executing, checked every step",
+                reached = "goal reached", failed = "gave up"}
+  love.graphics.print(("%s (LÖVE's physics): %s; %d replans. Drag a box; click to set a goal."):format(
+    g.name, what[ex.phase] or ex.phase, ex.replans), 20, h - 50)
+  if ex.lastCheck then
+    love.graphics.print(("rest of the plan from the world now: %s, departs at step %d, %.3f m off"):format(
+      ex.lastCheck.reaches_goal and "reaches the goal" or "misses the goal", ex.lastCheck.departs_at,
+      ex.lastCheck.max_deviation), 20, h - 30)
+  end
+end
+
+function love.mousepressed(sx, sy, button)
+  if button ~= 1 or not app.world then return end
+  local wx, wy = toWorld(sx, sy)
+  for _, body in ipairs(app.world.objects) do
+    for _, fixture in ipairs(body:getFixtures()) do
+      if fixture:testPoint(wx, wy) then
+        app.drag = love.physics.newMouseJoint(body, wx, wy)
+        app.drag:setMaxForce(20 * body:getMass())
+        return
+      end
+    end
+  end
+  -- A new goal where the user clicks: plan again from the world as it is.
+  local ex = app.executor
+  ex.goal = {x = wx, y = wy, tolerance = ex.goal.tolerance, heading_tolerance = ex.goal.heading_tolerance}
+  ex:planFromWorld()
+end
+
+function love.mousereleased()
+  if app.drag then
+    app.drag:destroy()
+    app.drag = nil
   end
 end
 
 function love.keypressed(key)
-  if key == "c" and state.planning then love.thread.getChannel("kpmp_cancel"):push("cancel") end
   if key == "escape" then love.event.quit() end
-end
-
--- A new goal where the user clicks; the robot and the objects start where they are now.
-function replanTo(wx, wy)
-  if state.planning or not state.plan or state.geometry.robot.type == "arm" then return end
-  local doc, k, plan = state.sceneDoc, state.frame, state.plan
-  doc.robot.start = {plan.robot[3 * k - 2], plan.robot[3 * k - 1], plan.robot[3 * k]}
-  for i, m in ipairs(doc.movable) do
-    local t = plan.objects[i]
-    m.pose = {t[3 * k - 2], t[3 * k - 1], t[3 * k]}
-  end
-  doc.goal.position, doc.goal.object = {wx, wy}, nil
-  local ok, err = pcall(loadScene, state.scenePath, cjson.encode(doc))
-  if not ok then state.error = err return end
-  startPlanning()
-end
-
-function love.mousepressed(x, y, button)
-  if button == 1 then replanTo(toWorld(x, y)) end
 end

@@ -3,6 +3,8 @@
 // the scene's geometry and a planning result.
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "app/loaded_scene.hpp"
 #include "app/solution.hpp"
 
@@ -14,6 +16,9 @@ namespace kpmp
     std::string knowledgeToJson(const LoadedScene &scene);
     /// The scene's geometry: the workspace, every body's outline in its own frame and start pose, the goal.
     std::string sceneGeometryJson(const LoadedScene &scene);
+    /// The start's Box2D world for another engine: bodies' masses, inertia, damping, friction, joints,
+    /// and how the robot's motors act (the "physics" member of the geometry).
+    nlohmann::json physicsJson(const LoadedScene &scene);
     /// A result: metrics; `includePath` adds the path per step, `includeTree` the projected search tree.
     std::string solutionToJson(const Solution &s, bool includePath, bool includeTree = false);
 }  // namespace kpmp

@@ -60,6 +60,7 @@ namespace kpmp
                     {"robot", {{"type", type}, {"name", s.robot.name}, {"bodies", bodies}}},
                     {"goal", goal}};
         s.robot.kind->describe(s.robot, doc["robot"]);  // an arm's base, for instance
+        doc["physics"] = physicsJson(ls);
         return doc.dump(1);
     }
 }  // namespace kpmp

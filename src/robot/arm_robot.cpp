@@ -62,6 +62,13 @@ namespace kpmp
             robot.spec = std::move(spec);
         }
 
+        void describeArmMotors(const Robot &, nlohmann::json &out)
+        {
+            out["kind"] = "joints";
+            out["doc"] = "every Box2D step, torque[j] on link j (robot body j) and -torque[j] on link j - 1 "
+                         "(the base, for link 0, takes nothing)";
+        }
+
         void writeArmStart(const Robot &robot, nlohmann::json &out)
         {
             nlohmann::json &links = out["links"];
@@ -124,6 +131,7 @@ namespace kpmp
                                     validateArm,
                                     describeArm,
                                     writeArmStart,
+                                    describeArmMotors,
                                     [](const Scene &scene) -> std::unique_ptr<RobotModel> {
                                         return std::make_unique<ArmRobot>(scene);
                                     }};

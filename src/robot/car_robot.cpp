@@ -40,6 +40,20 @@ namespace kpmp
             robot.jointRates = {r.number("steer_rate", -100.0, 100.0, 0.0)};
         }
 
+        void describeCarMotors(const Robot &robot, nlohmann::json &out)
+        {
+            const CarSpec &c = static_cast<const CarSpec &>(*robot.spec);
+            out["kind"] = "car";
+            out["doc"] = "every Box2D step, for tyre k = 1..4 (robot bodies): a sideways impulse cancelling "
+                         "grip_mass times its sideways velocity, at most max_lateral_impulse; along its heading "
+                         "the force torque[k-1] / wheel_radius minus rolling_resistance times its forward speed; "
+                         "torque[4] on tyres 1 and 2 (the front) and -2 torque[4] on the chassis";
+            out["wheel_radius"] = c.wheelRadius;
+            out["max_lateral_impulse"] = c.maxLateralImpulse;
+            out["rolling_resistance"] = c.rollingResistance;
+            out["grip_mass"] = robot.mass / static_cast<double>(CarRobot::kTyres);
+        }
+
         void writeCarStart(const Robot &robot, nlohmann::json &out)
         {
             out["start"] = {robot.start.x, robot.start.y, robot.start.theta};
@@ -85,6 +99,7 @@ namespace kpmp
                                     validateCar,
                                     describeCar,
                                     writeCarStart,
+                                    describeCarMotors,
                                     [](const Scene &scene) -> std::unique_ptr<RobotModel> {
                                         return std::make_unique<CarRobot>(scene);
                                     }};

@@ -26,6 +26,12 @@ namespace kpmp
         {
         }
 
+        void describeDiscMotors(const Robot &, nlohmann::json &out)
+        {
+            out["kind"] = "force";
+            out["doc"] = "the step's force (force_x, force_y) on robot body 0's centre, every Box2D step";
+        }
+
         void writeDiscStart(const Robot &robot, nlohmann::json &out)
         {
             out["start"] = {robot.start.x, robot.start.y};
@@ -48,6 +54,7 @@ namespace kpmp
                                     nullptr,
                                     describeDisc,
                                     writeDiscStart,
+                                    describeDiscMotors,
                                     [](const Scene &scene) -> std::unique_ptr<RobotModel> {
                                         return std::make_unique<DiscRobot>(scene);
                                     }};

@@ -37,6 +37,9 @@ namespace kpmp
         /// Writes the robot's start (pose, velocity, joints) into `out`, a scene file's
         /// robot object, as `read` reads it back.
         void (*writeStart)(const Robot &robot, nlohmann::json &out);
+        /// How this kind's actuation acts on its bodies (a step's force and torques), as JSON
+        /// members of `out`, for another engine to apply a plan's controls (docs/live-world.md).
+        void (*describeMotors)(const Robot &robot, nlohmann::json &out);
         std::unique_ptr<RobotModel> (*makeModel)(const Scene &scene);
     };
 

@@ -78,6 +78,22 @@ namespace kpmp
 
         void read(WorldState &out) const;
 
+        /// The Box2D world as built, to describe it to another engine (report/physics_json;
+        /// Box2D's own getters are not const).
+        b2World &box2d()
+        {
+            return world_;
+        }
+        const b2Body *ground() const
+        {
+            return ground_;
+        }
+        /// The robot's bodies, then movable object i (null when left out).
+        const std::vector<b2Body *> &bodies() const
+        {
+            return bodies_;
+        }
+
     private:
         void addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m);
         bool robotTouches(uintptr_t tag) const;
