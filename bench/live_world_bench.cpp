@@ -149,12 +149,13 @@ int main(int argc, char **argv)
     std::printf("# 2. replanning from a changed state and goal (kappa, work budget %zu), per seed side by side\n\n",
                 maxPropagations);
     std::printf("| scene | derive ms (no file I/O) | load from JSON text ms | search ms | begin+finish ms | "
-                "begin+finish - search ms |\n|---|---|---|---|---|---|\n");
+                "begin+finish - search ms | the same, 1-propagation search: replan - solve ms |\n"
+                "|---|---|---|---|---|---|---|\n");
     for (const std::string &path : scenes)
     {
         kpmp_scene *scene = nullptr;
         check(kpmp_scene_load_file(&scene, path.c_str()), path.c_str());
-        std::vector<double> derive, load, search, query, extra;
+        std::vector<double> derive, load, search, query, extra, tinySolve, tinyQuery, overhead;
         for (int s = 1; s <= seeds; ++s)
         {
             kpmp_goal goal;
@@ -172,29 +173,63 @@ int main(int argc, char **argv)
             load.push_back(msSince(t0));
             kpmp_string_free(json);
             kpmp_scene_destroy(loaded);
-            // The search on the derived scene, then the whole replan (derive inside begin) with the same seed.
+            // The search on the derived scene, and the whole replan (derive inside begin) with the same seed,
+            // in turn first and second (the one run first pays for a cold allocator).
             kpmp_planner *onDerived = makePlanner(derived, KPMP_MODE_KAPPA, static_cast<uint32_t>(s), maxPropagations);
-            kpmp_solution *solution = nullptr;
-            t0 = clock_type::now();
-            check(kpmp_planner_solve(onDerived, &solution), "solve");
-            search.push_back(msSince(t0));
-            kpmp_solution_destroy(solution);
             kpmp_planner *planner = makePlanner(scene, KPMP_MODE_KAPPA, static_cast<uint32_t>(s), maxPropagations);
-            t0 = clock_type::now();
-            kpmp_query *q = nullptr;
-            check(kpmp_query_begin(&q, planner, state, &goal), "query");
-            check(kpmp_query_finish(q, &solution), "finish");
-            query.push_back(msSince(t0));
+            kpmp_solution *solution = nullptr;
+            for (int turn = 0; turn < 2; ++turn)
+            {
+                if ((turn + s) % 2 == 0)
+                {
+                    t0 = clock_type::now();
+                    check(kpmp_planner_solve(onDerived, &solution), "solve");
+                    search.push_back(msSince(t0));
+                }
+                else
+                {
+                    t0 = clock_type::now();
+                    kpmp_query *q = nullptr;
+                    check(kpmp_query_begin(&q, planner, state, &goal), "query");
+                    check(kpmp_query_finish(q, &solution), "finish");
+                    query.push_back(msSince(t0));
+                    kpmp_query_destroy(q);
+                }
+                kpmp_solution_destroy(solution);
+            }
             extra.push_back(query.back() - search.back());
-            kpmp_solution_destroy(solution);
-            kpmp_query_destroy(q);
+            kpmp_planner_destroy(planner);
+            kpmp_planner_destroy(onDerived);
+            // The same with a search of one propagation: what a replan adds to a search, without its noise.
+            onDerived = makePlanner(derived, KPMP_MODE_KAPPA, static_cast<uint32_t>(s), 1);
+            planner = makePlanner(scene, KPMP_MODE_KAPPA, static_cast<uint32_t>(s), 1);
+            for (int turn = 0; turn < 2; ++turn)
+            {
+                t0 = clock_type::now();
+                if ((turn + s) % 2 == 0)
+                {
+                    check(kpmp_planner_solve(onDerived, &solution), "solve");
+                    tinySolve.push_back(msSince(t0));
+                }
+                else
+                {
+                    kpmp_query *q = nullptr;
+                    check(kpmp_query_begin(&q, planner, state, &goal), "query");
+                    check(kpmp_query_finish(q, &solution), "finish");
+                    kpmp_query_destroy(q);
+                    tinyQuery.push_back(msSince(t0));
+                }
+                kpmp_solution_destroy(solution);
+            }
+            overhead.push_back(tinyQuery.back() - tinySolve.back());
             kpmp_planner_destroy(planner);
             kpmp_planner_destroy(onDerived);
             kpmp_scene_destroy(derived);
             kpmp_state_destroy(state);
         }
-        std::printf("| %s | %.3f | %.3f | %.1f | %.1f | %.3f |\n", kpmp_scene_name(scene), quantile(derive, 0.5),
-                    quantile(load, 0.5), quantile(search, 0.5), quantile(query, 0.5), quantile(extra, 0.5));
+        std::printf("| %s | %.3f | %.3f | %.1f | %.1f | %.3f | %.3f |\n", kpmp_scene_name(scene),
+                    quantile(derive, 0.5), quantile(load, 0.5), quantile(search, 0.5), quantile(query, 0.5),
+                    quantile(extra, 0.5), quantile(overhead, 0.5));
         kpmp_scene_destroy(scene);
     }
     std::printf("\n(medians over the seeds; the machine is shared: compare within a row)\n");
