@@ -1,7 +1,9 @@
 // Fuzzes a whole C ABI session: load a scene from the input, create a planner
 // with settings taken from the input's first bytes, solve briefly, read the
-// whole solution, check it with kpmp_replay_json, check the input itself as a
-// result, destroy everything.
+// whole solution, check it with kpmp_replay_json and from its own states with
+// kpmp_solution_check_from, edit a state with values from the input (hostile
+// numbers among them) and derive a scene from it, run a query a slice and
+// drop it mid-search, check the input itself as a result, destroy everything.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -51,6 +53,90 @@ namespace
             std::abort();
         kpmp_string_free(report);
         kpmp_string_free(json);
+        // The rest of the plan from its own middle state is the plan itself (for a disc, whose
+        // state is its body's: a car's tyres and an arm's links are rebuilt from its joints).
+        kpmp_state *state = nullptr;
+        if (kpmp_state_from_solution(s, steps / 2, &state) != KPMP_OK)
+            std::abort();
+        kpmp_execution_check c;
+        c.struct_size = sizeof c;
+        if (kpmp_solution_check_from(s, steps / 2, state, 0.0, &c) != KPMP_OK || c.start_deviation != 0.0)
+            std::abort();
+        if (m.solved && !pdst && kpmp_state_joint_count(state) == 0 && (!c.reaches_goal || c.departs_at != -1))
+            std::abort();
+        kpmp_state_destroy(state);
+    }
+
+    /// A number from one input byte: ordinary ones, and every kind of hostile one.
+    double hostile(uint8_t b)
+    {
+        switch (b % 8)
+        {
+            case 0: return NAN;
+            case 1: return INFINITY;
+            case 2: return -1e300;
+            case 3: return 0.0;
+            default: return (static_cast<int>(b) - 128) / 16.0;
+        }
+    }
+
+    /// Edits the scene's start with values from the input and derives a scene from it:
+    /// refused with a message, or a scene that writes itself as a file that loads.
+    void deriveFrom(const kpmp_scene *scene, const uint8_t *h)
+    {
+        kpmp_state *state = nullptr;
+        if (kpmp_state_from_scene(scene, &state) != KPMP_OK)
+            std::abort();
+        const kpmp_pose p = {hostile(h[0]), hostile(h[1]), hostile(h[2])};
+        const kpmp_twist v = {hostile(h[3]), hostile(h[4]), hostile(h[5])};
+        const auto refusedWithMessage = [](kpmp_status st) { return st == KPMP_OK || kpmp_last_error()[0] != '\0'; };
+        if (!refusedWithMessage(kpmp_state_set_robot(state, &p, &v)) ||
+            !refusedWithMessage(kpmp_state_set_object(state, h[6] % 4, &p, &v)) ||
+            !refusedWithMessage(kpmp_state_set_present(state, h[7] % 4, h[0] & 1)))
+            std::abort();
+        const double q[8] = {hostile(h[1]), hostile(h[2]), hostile(h[3]), hostile(h[4]),
+                             hostile(h[5]), hostile(h[6]), hostile(h[7]), hostile(h[0])};
+        if (!refusedWithMessage(kpmp_state_set_joints(state, q, q, kpmp_state_joint_count(state))))
+            std::abort();
+        kpmp_goal goal;
+        goal.struct_size = sizeof goal;
+        if (kpmp_scene_goal(scene, &goal) != KPMP_OK)
+            std::abort();
+        goal.x += hostile(h[4]) / 8.0;
+        goal.tolerance = h[5] & 1 ? goal.tolerance : hostile(h[5]);
+        kpmp_scene *derived = nullptr;
+        const kpmp_status st = kpmp_scene_derive(&derived, state, &goal);
+        if (st != KPMP_OK && (derived != nullptr || kpmp_last_error()[0] == '\0'))
+            std::abort();
+        if (derived)
+        {
+            char *json = nullptr;
+            kpmp_scene *again = nullptr;
+            if (kpmp_scene_json(derived, &json) != KPMP_OK ||
+                kpmp_scene_load_string(&again, json, std::strlen(json), nullptr) != KPMP_OK)
+                std::abort();
+            kpmp_string_free(json);
+            kpmp_scene_destroy(again);
+        }
+        kpmp_scene_destroy(derived);
+        kpmp_state_destroy(state);
+    }
+
+    /// A query advanced one slice and dropped mid-search.
+    void sliceOnce(const kpmp_planner *planner)
+    {
+        kpmp_query *query = nullptr;
+        if (kpmp_query_begin(&query, planner, nullptr, nullptr) != KPMP_OK)
+            return;  // a planner racing searches is refused
+        kpmp_query_status status;
+        if (kpmp_query_advance(query, 50, 0.0, &status) == KPMP_OK && status == KPMP_QUERY_RUNNING)
+        {
+            kpmp_solution *best = nullptr;
+            if (kpmp_query_best(query, &best) != KPMP_OK && kpmp_last_error()[0] == '\0')
+                std::abort();
+            kpmp_solution_destroy(best);
+        }
+        kpmp_query_destroy(query);
     }
 }  // namespace
 
@@ -72,9 +158,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     def.max_control_steps = data[5] % 12;
     def.goal_bias = (static_cast<int>(data[6]) - 32) / 128.0;
     def.max_tree_states = 200 + data[7] * 8;
+    deriveFrom(scene, data);
     kpmp_planner *planner = nullptr;
     if (kpmp_planner_create(&planner, scene, &def) == KPMP_OK)
     {
+        sliceOnce(planner);
         kpmp_solution *solution = nullptr;
         if (kpmp_planner_solve(planner, &solution) == KPMP_OK)
             readEverything(scene, solution, kpmp_scene_object_count(scene), std::strcmp(def.planner, "pdst") == 0);
