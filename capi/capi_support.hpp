@@ -167,6 +167,15 @@ namespace kpmp_capi
         return s->rep.states[index];
     }
 
+    /// A solution handle for the caller, holding the scene it was planned on.
+    inline kpmp_solution *newSolution(kpmp::Solution rep, std::shared_ptr<const kpmp::LoadedScene> scene)
+    {
+        auto solution = std::make_unique<kpmp_solution>();
+        solution->rep = std::move(rep);
+        solution->scene = std::move(scene);
+        return solution.release();
+    }
+
     inline kpmp_pose toPose(const kpmp::Pose &p)
     {
         return {p.x, p.y, p.theta};

@@ -279,10 +279,7 @@ kpmp_status kpmp_planner_solve(kpmp_planner *planner, kpmp_solution **out)
         require(out, "out");
         *out = nullptr;
         require(planner, "planner");
-        auto solution = std::make_unique<kpmp_solution>();
-        solution->rep = planner->session->solve();
-        solution->scene = planner->session->scene();
-        *out = solution.release();
+        *out = newSolution(planner->session->solve(), planner->session->scene());
     });
 }
 

@@ -357,10 +357,7 @@ kpmp_status kpmp_query_best(kpmp_query *query, kpmp_solution **out)
         std::optional<kpmp::Solution> best = query->rep->best();
         if (!best)
             throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, "query: no path yet (advance it first)");
-        auto solution = std::make_unique<kpmp_solution>();
-        solution->rep = std::move(*best);
-        solution->scene = query->scene;
-        *out = solution.release();
+        *out = newSolution(std::move(*best), query->scene);
     });
 }
 
@@ -370,10 +367,7 @@ kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out)
         require(out, "out");
         *out = nullptr;
         require(query, "query");
-        auto solution = std::make_unique<kpmp_solution>();
-        solution->rep = query->rep->finish();
-        solution->scene = query->scene;
-        *out = solution.release();
+        *out = newSolution(query->rep->finish(), query->scene);
     });
 }
 
