@@ -269,6 +269,9 @@ kpmp_status kpmp_scene_goal(const kpmp_scene *scene, kpmp_goal *out)
     return guard([&] {
         require(scene, "scene");
         const kpmp::Goal &g = scene->rep->scene.goal;
+        if (!g.forTool)
+            throw kpmp::Error(KPMP_E_INVALID_ARGUMENT,
+                              "scene: its goal is for objects alone (goal.place); a kpmp_goal holds a goal for the tool");
         writeResult(out, "kpmp_goal", [&](kpmp_goal &o) {
             o.x = g.position.x;
             o.y = g.position.y;

@@ -43,6 +43,7 @@ add_test(NAME example_cpp COMMAND example_cpp ${PROJECT_SOURCE_DIR}/scenes/holon
 kpmp_core_test(test_determinism)
 kpmp_core_test(test_culling)
 kpmp_core_test(test_start_at_rest)
+kpmp_core_test(test_place_goal)
 kpmp_core_test(test_knowledge)
 kpmp_core_test(test_ontology)
 kpmp_core_test(test_robots)

@@ -162,8 +162,16 @@ namespace cli::render
 
         // Goal (at the start pose of the object it may be attached to), start and path.
         const json &goal = g["goal"];
-        double gx = goal["position"][0], gy = goal["position"][1];
-        if (goal.contains("object"))
+        // Places objects must get to: dashed circles, each named after its object.
+        if (goal.contains("place"))
+            for (const json &p : goal["place"])
+                o << "<g class=\"place\"><title>place of " << p["object"].get<std::string>() << "</title><circle cx=\""
+                  << fmt(f.px(p["position"][0])) << "\" cy=\"" << fmt(f.py(p["position"][1])) << "\" r=\""
+                  << fmt(std::max(3.0, p["tolerance"].get<double>() * scale)) << "\" fill=\"" << kGoal
+                  << "\" fill-opacity=\"0.15\" stroke=\"" << kGoal << "\" stroke-width=\"2\" stroke-dasharray=\"6 3\"/></g>\n";
+        const bool toolGoal = goal.contains("position");
+        double gx = toolGoal ? goal["position"][0].get<double>() : 0.0, gy = toolGoal ? goal["position"][1].get<double>() : 0.0;
+        if (toolGoal && goal.contains("object"))
             for (const json &m : g["movable"])
                 if (m["name"] == goal["object"])
                 {
@@ -171,9 +179,10 @@ namespace cli::render
                     gx = m["pose"][0].get<double>() + std::cos(t) * lx - std::sin(t) * ly;
                     gy = m["pose"][1].get<double>() + std::sin(t) * lx + std::cos(t) * ly;
                 }
-        o << "<g id=\"goal\"><title>goal</title><circle cx=\"" << fmt(f.px(gx)) << "\" cy=\"" << fmt(f.py(gy)) << "\" r=\""
-          << fmt(std::max(3.0, goal["tolerance"].get<double>() * scale)) << "\" fill=\"" << kGoal
-          << "\" fill-opacity=\"0.25\" stroke=\"" << kGoal << "\" stroke-width=\"2\"/></g>\n";
+        if (toolGoal)
+            o << "<g id=\"goal\"><title>goal</title><circle cx=\"" << fmt(f.px(gx)) << "\" cy=\"" << fmt(f.py(gy))
+              << "\" r=\"" << fmt(std::max(3.0, goal["tolerance"].get<double>() * scale)) << "\" fill=\"" << kGoal
+              << "\" fill-opacity=\"0.25\" stroke=\"" << kGoal << "\" stroke-width=\"2\"/></g>\n";
         o << "<g id=\"robot-start\"><title>start</title>";
         for (const json &b : g["robot"]["bodies"])
             o << shapeAt(f, b["shape"], b["pose"], std::string("fill=\"#cccccc\" stroke=\"") + kRobot + "\"");

@@ -248,7 +248,8 @@ typedef struct kpmp_goal {
     const char *object;       /**< NULL: a goal in the world; else the object the goal is attached to */
 } kpmp_goal;
 
-/** The goal of `scene` (`out->struct_size` set first); `object` lives as long as the scene. */
+/** The tool's goal of `scene` (`out->struct_size` set first); `object` lives as long as the scene.
+ *  KPMP_E_INVALID_ARGUMENT for a scene whose goal is for objects alone (goal.place). */
 KPMP_API kpmp_status kpmp_scene_goal(const kpmp_scene *scene, kpmp_goal *out);
 /** A new scene: the scene `state` belongs to with `state` as its start and `goal` as its goal
  *  (NULL: the goal of the scene the state was taken from), checked, settled at rest when nothing

@@ -79,7 +79,7 @@ namespace kpmp
         if (c.startDeviation > tolerance)
             c.departsAt = static_cast<long long>(stepIndex);
         const Goal &goal = ls.scene.goal;
-        c.reachesGoal = goalDistance(goal, r.states[0]) <= goal.tolerance;
+        c.reachesGoal = goalReached(goal, r.states[0]);
         for (std::size_t k = 0; k < r.steps.size(); ++k)
         {
             const WorldState &next = r.states[k + 1];
@@ -93,7 +93,7 @@ namespace kpmp
             c.maxDeviation = std::max(c.maxDeviation, dev);
             if (dev > tolerance && c.departsAt < 0)
                 c.departsAt = static_cast<long long>(at);
-            c.reachesGoal = c.reachesGoal || goalDistance(goal, next) <= goal.tolerance;
+            c.reachesGoal = c.reachesGoal || goalReached(goal, next);
         }
         c.goalDistance = goalDistance(goal, r.states.back());
         return c;

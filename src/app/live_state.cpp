@@ -113,6 +113,18 @@ namespace kpmp
             if (s.goal.objectIndex < 0)
                 throw sceneError("goal.object", "\"" + goal.object + "\" is not a movable object in the world");
         }
+        // The objects to place, among the objects now in the world.
+        for (std::size_t k = 0; k < s.goal.place.size(); ++k)
+        {
+            PlaceGoal &p = s.goal.place[k];
+            p.objectIndex = -1;
+            for (std::size_t i = 0; i < s.movable.size(); ++i)
+                if (s.movable[i].name == p.object)
+                    p.objectIndex = static_cast<int>(i);
+            if (p.objectIndex < 0)
+                throw sceneError("goal.place[" + std::to_string(k) + "].object",
+                                 "\"" + p.object + "\" is not a movable object in the world");
+        }
         finishLoad(*derived);
         return derived;
     }
@@ -140,12 +152,26 @@ namespace kpmp
         }
         if (doc.contains("movable") || !movable.empty())
             doc["movable"] = std::move(movable);
-        nlohmann::json goal = {{"position", {s.goal.position.x, s.goal.position.y}}, {"tolerance", s.goal.tolerance}};
-        if (s.goal.objectIndex >= 0)
-            goal["object"] = s.goal.object;
-        if (!isUnset(s.goal.heading))
-            goal["heading"] = s.goal.heading;
-        goal["heading_tolerance"] = s.goal.headingTolerance;
+        nlohmann::json goal = nlohmann::json::object();
+        if (s.goal.forTool)
+        {
+            goal = {{"position", {s.goal.position.x, s.goal.position.y}}, {"tolerance", s.goal.tolerance}};
+            if (s.goal.objectIndex >= 0)
+                goal["object"] = s.goal.object;
+            if (!isUnset(s.goal.heading))
+                goal["heading"] = s.goal.heading;
+            goal["heading_tolerance"] = s.goal.headingTolerance;
+        }
+        for (const PlaceGoal &p : s.goal.place)
+        {
+            nlohmann::json g = {{"object", p.object},
+                                {"position", {p.position.x, p.position.y}},
+                                {"tolerance", p.tolerance},
+                                {"heading_tolerance", p.headingTolerance}};
+            if (!isUnset(p.heading))
+                g["heading"] = p.heading;
+            goal["place"].push_back(std::move(g));
+        }
         doc["goal"] = std::move(goal);
         return doc.dump(2);
     }

@@ -115,16 +115,32 @@ namespace kpmp
             if (!isUnset(goal.heading) && !g.robot().rotates())
                 throw sceneError("goal.heading", std::string("the ") + s.robot.kind->name +
                                                      " robot's tool keeps its heading: a heading goal can never be met");
-            if (goal.objectIndex >= 0)
-                return;  // attached to an object: it moves with it
-            const b2Vec2 at(static_cast<float>(goal.position.x), static_cast<float>(goal.position.y));
-            for (std::size_t f = 0; f < s.fixed.size(); ++f)
-                if (g.fixedShape(f).TestPoint(toB2Transform(s.fixed[f].pose), at))
-                    throw sceneError("goal.position", "lies inside fixed object '" + s.fixed[f].name + "'");
-            for (std::size_t i = 0; i < s.movable.size(); ++i)
-                if (!km.objects[i].manipulatable() && g.movableShape(i).TestPoint(toB2Transform(s.movable[i].pose), at))
-                    throw sceneError("goal.position", "lies inside '" + s.movable[i].name +
-                                                          "', which is too heavy for the robot to push");
+            // A point no object, and no tool, can ever get to.
+            const auto unreachable = [&](Vec2 p, const std::string &field) {
+                const b2Vec2 at(static_cast<float>(p.x), static_cast<float>(p.y));
+                for (std::size_t f = 0; f < s.fixed.size(); ++f)
+                    if (g.fixedShape(f).TestPoint(toB2Transform(s.fixed[f].pose), at))
+                        throw sceneError(field, "lies inside fixed object '" + s.fixed[f].name + "'");
+                for (std::size_t i = 0; i < s.movable.size(); ++i)
+                    if (!km.objects[i].manipulatable() && g.movableShape(i).TestPoint(toB2Transform(s.movable[i].pose), at))
+                        throw sceneError(field, "lies inside '" + s.movable[i].name +
+                                                    "', which is too heavy for the robot to push");
+            };
+            for (std::size_t k = 0; k < goal.place.size(); ++k)
+            {
+                const PlaceGoal &p = goal.place[k];
+                const std::string path = "goal.place[" + std::to_string(k) + "]";
+                const ObjectKnowledge &o = km.objects[static_cast<std::size_t>(p.objectIndex)];
+                if (!o.manipulatable())
+                    throw sceneError(path + ".object", "'" + p.object + "' is " +
+                                                           (o.objectClass == KPMP_OBJECT_TOO_HEAVY
+                                                                ? "too heavy for the robot to push"
+                                                                : "fixed") +
+                                                           ": it can never be placed");
+                unreachable(p.position, path + ".position");
+            }
+            if (goal.forTool && goal.objectIndex < 0)  // a goal attached to an object moves with it
+                unreachable(goal.position, "goal.position");
         }
     }  // namespace
 

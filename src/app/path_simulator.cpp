@@ -83,7 +83,7 @@ namespace kpmp::shortcutting
                 if (!advance(w, path[i].control.data(), next, cost, steps))
                     return false;
                 w = next;
-                if (goalDistance(ls_.scene.goal, w) <= ls_.scene.goal.tolerance)
+                if (goalReached(ls_.scene.goal, w))
                 {
                     path[i].steps = k + 1;
                     path.resize(i + 1);
@@ -142,7 +142,7 @@ namespace kpmp::shortcutting
             run.costs.push_back(before);
             w = next;
             last = d;
-            run.reachedGoal = goalDistance(ls_.scene.goal, w) <= ls_.scene.goal.tolerance;
+            run.reachedGoal = goalReached(ls_.scene.goal, w);
             if (run.reachedGoal || (target && d <= kRunTolerance))
             {
                 run.end = w;

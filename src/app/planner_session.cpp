@@ -416,7 +416,7 @@ namespace kpmp
         sol.steps = std::move(r.steps);
         sol.goalDistance = goalDistance(scene.goal, sol.states.back());
         sol.replayOk = (sol.exact || sol.approximate) && sol.pathCheckOk && sol.replayMaxError <= kReplayTolerance &&
-                       (!sol.exact || sol.goalDistance <= scene.goal.tolerance);
+                       (!sol.exact || goalReached(scene.goal, sol.states.back()));
     }
 
     void PlannerSession::shortcut(Solution &sol)

@@ -112,7 +112,7 @@ namespace kpmp
         std::size_t invalid = 0;
         double worst = path && !path->empty() ? departure(scene, r.states[0], (*path)[0]) : 0.0;
         json departsAt = worst > kDepartureTolerance ? json(0) : json(), firstInvalid = json(), firstWhy = json();
-        bool reached = goalDistance(scene.goal, r.states[0]) <= scene.goal.tolerance;
+        bool reached = goalReached(scene.goal, r.states[0]);
         for (std::size_t k = 0; k < r.steps.size(); ++k)
         {
             const WorldState &next = r.states[k + 1];
@@ -132,7 +132,7 @@ namespace kpmp
                     firstWhy = why;
                 }
             }
-            reached = reached || goalDistance(scene.goal, next) <= scene.goal.tolerance;
+            reached = reached || goalReached(scene.goal, next);
             json entry = {{"step", k + 1}, {"valid", why.empty()}, {"deviation_m", dev}};
             if (!why.empty())
                 entry["why"] = why;

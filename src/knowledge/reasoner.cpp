@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/goal_pose.hpp"
+
 namespace kpmp
 {
     namespace
@@ -353,10 +355,22 @@ namespace kpmp
             const double th = state.object(static_cast<std::size_t>(object)).pose.theta;
             return std::atan2(-(std::sin(th) * n.x + std::cos(th) * n.y), -(std::cos(th) * n.x - std::sin(th) * n.y));
         };
+        // Pushing the object to place: towards its place, within the cone of the region's push.
+        const int placing = nextToPlace(state);
+        const auto towardsPlace = [&](int object, int region) {
+            const double push = pushDirection(object, region);
+            if (object != placing)
+                return push;
+            const PlaceGoal &p = placeOf(object);
+            const Pose &o = state.object(static_cast<std::size_t>(object)).pose;
+            const double wanted = std::atan2(p.position.y - o.y, p.position.x - o.x);
+            const double off = std::remainder(wanted - push, 2.0 * M_PI);
+            return push + std::clamp(off, -km_.settings.steerCone, km_.settings.steerCone);
+        };
         if (kappa.location == KPMP_LOCATION_CONTACT && kappa.contactRegion >= 0)
-            return pushDirection(kappa.contactObject, kappa.contactRegion);
+            return towardsPlace(kappa.contactObject, kappa.contactRegion);
         if (kappa.location == KPMP_LOCATION_INTERACTION)
-            return pushDirection(kappa.nearObject, kappa.nearRegion);
+            return towardsPlace(kappa.nearObject, kappa.nearRegion);
         if (selector < 0.5 * km_.settings.steerShare)
             return heading(goal);
         // An object in the way: its centre within reach of the segment tool -> goal, and between them.
@@ -366,7 +380,8 @@ namespace kpmp
         double bestT = 1.0;  // only objects between the tool and the goal stand in the way
         for (std::size_t i = 0; i < km_.objects.size(); ++i)
         {
-            if (!km_.objects[i].manipulatable() || static_cast<int>(i) == scene_.goal.objectIndex || wayLength2 <= 0.0)
+            if (!km_.objects[i].manipulatable() || static_cast<int>(i) == scene_.goal.objectIndex ||
+                static_cast<int>(i) == placing || wayLength2 <= 0.0)
                 continue;
             const Vec2 c{state.object(i).pose.x, state.object(i).pose.y};
             const double t = dot(c - from, way) / wayLength2;
@@ -400,6 +415,67 @@ namespace kpmp
             }
         }
         return heading(approach);
+    }
+
+    int Reasoner::nextToPlace(const WorldState &state) const
+    {
+        for (const PlaceGoal &p : scene_.goal.place)
+        {
+            const Pose &o = state.object(static_cast<std::size_t>(p.objectIndex)).pose;
+            double d = std::hypot(o.x - p.position.x, o.y - p.position.y);
+            if (!isUnset(p.heading))
+                d = std::max(d, p.tolerance * std::fabs(std::remainder(o.theta - p.heading, 2.0 * M_PI)) /
+                                    p.headingTolerance);
+            if (d > p.tolerance)
+                return p.objectIndex;
+        }
+        return -1;
+    }
+
+    const PlaceGoal &Reasoner::placeOf(int object) const
+    {
+        for (const PlaceGoal &p : scene_.goal.place)
+            if (p.objectIndex == object)
+                return p;
+        return scene_.goal.place.front();  // not reached: callers pass a placed object
+    }
+
+    Vec2 Reasoner::errand(const WorldState &state) const
+    {
+        const int placing = nextToPlace(state);
+        if (placing < 0)
+        {
+            if (scene_.goal.forTool)
+            {
+                const Pose g = goalPose(scene_.goal, state);
+                return {g.x, g.y};
+            }
+            return {state.robot().pose.x, state.robot().pose.y};  // all placed: nowhere to go
+        }
+        // The active region whose push points most at the place; its centre is where to go.
+        const std::size_t i = static_cast<std::size_t>(placing);
+        const Pose &op = state.object(i).pose;
+        const PlaceGoal &p = placeOf(placing);
+        const Vec2 toPlace{p.position.x - op.x, p.position.y - op.y};
+        double bestAlign = -2.0;
+        Vec2 approach{op.x, op.y};
+        for (std::size_t r = 0; r < km_.objects[i].regions.size(); ++r)
+        {
+            if (!regionActive(state, i, r))
+                continue;
+            const Vec2 n = km_.objects[i].regions[r].normal;  // the face's outward normal: the push is against it
+            const Vec2 push = rotate(op.theta, Vec2{-n.x, -n.y});
+            const double align = dot(push, toPlace) / (length(toPlace) + 1e-12);
+            if (align > bestAlign)
+            {
+                bestAlign = align;
+                Vec2 centre{0.0, 0.0};
+                for (const Vec2 &v : km_.objects[i].regions[r].polygon)
+                    centre = centre + v;
+                approach = toWorld(op, (1.0 / km_.objects[i].regions[r].polygon.size()) * centre);
+            }
+        }
+        return approach;
     }
 
     Closest Reasoner::probe(const WorldState &state, std::size_t object, double cutoff) const

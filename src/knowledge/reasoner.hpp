@@ -78,6 +78,12 @@ namespace kpmp
         /// (the goal when there is none). `goal` is the tool's goal position.
         double aim(const WorldState &state, const Kappa &kappa, double selector, Vec2 goal) const;
 
+        /// With objects to place (goal.place): the first not yet in its place, or -1 when all are.
+        int nextToPlace(const WorldState &state) const;
+        /// Where the tool heads in free space: its own goal; with an object to place, the centre of
+        /// that object's active mRegion whose push carries it most towards its place.
+        Vec2 errand(const WorldState &state) const;
+
         /// What occupies region `region` of `object` in `state`.
         Occupancy occupancy(const WorldState &state, std::size_t object, std::size_t region) const;
         /// Is the region usable: neither it nor its opposite blocked, and the
@@ -102,6 +108,8 @@ namespace kpmp
         /// What `object`, pushed along world direction `along`, is pushed into.
         Occupancy aheadOf(const WorldState &state, std::size_t object, Vec2 along, int depth) const;
         Closest probe(const WorldState &state, std::size_t object, double cutoff) const;
+        /// The place goal of `object` (an object goal.place lists).
+        const PlaceGoal &placeOf(int object) const;
         /// The region of `object` the tool faces and may push from, or -1.
         int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
         /// The region of `object` the tool touches (Box2D's contact, within the

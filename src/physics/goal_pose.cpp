@@ -13,7 +13,7 @@ namespace kpmp
         return {p.x, p.y, std::isnan(goal.heading) ? goal.heading : std::remainder(o.theta + goal.heading, 2.0 * M_PI)};
     }
 
-    double goalDistance(const Goal &goal, const WorldState &w)
+    double toolGoalDistance(const Goal &goal, const WorldState &w)
     {
         const Pose target = goalPose(goal, w);
         const Pose &tool = w.robot().pose;
@@ -24,6 +24,41 @@ namespace kpmp
         // position and the heading both are.
         const double headingError = std::fabs(std::remainder(tool.theta - target.theta, 2.0 * M_PI));
         return std::max(d, goal.tolerance * headingError / goal.headingTolerance);
+    }
+
+    double goalDistance(const Goal &goal, const WorldState &w)
+    {
+        if (goal.place.empty())
+            return toolGoalDistance(goal, w);
+        double beyond = goal.forTool ? std::max(0.0, toolGoalDistance(goal, w) - goal.tolerance) : 0.0;
+        for (const PlaceGoal &p : goal.place)
+        {
+            const Pose &o = w.object(static_cast<std::size_t>(p.objectIndex)).pose;
+            double d = std::hypot(o.x - p.position.x, o.y - p.position.y);
+            if (!isUnset(p.heading))
+                d = std::max(d, p.tolerance * std::fabs(std::remainder(o.theta - p.heading, 2.0 * M_PI)) /
+                                    p.headingTolerance);
+            beyond += std::max(0.0, d - p.tolerance);
+        }
+        return beyond;
+    }
+
+    double placedRestlessness(const Goal &goal, const WorldState &w)
+    {
+        double excess = 0.0;
+        for (const PlaceGoal &p : goal.place)
+        {
+            const BodyState &o = w.object(static_cast<std::size_t>(p.objectIndex));
+            excess += std::max(0.0, std::hypot(o.vx, o.vy) - kPlacedRestSpeed);
+        }
+        return excess;
+    }
+
+    bool goalReached(const Goal &goal, const WorldState &w)
+    {
+        if (goal.place.empty())
+            return toolGoalDistance(goal, w) <= goal.tolerance;
+        return goalDistance(goal, w) <= 0.0 && placedRestlessness(goal, w) <= 0.0;
     }
 
 }  // namespace kpmp

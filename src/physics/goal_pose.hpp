@@ -8,7 +8,15 @@ namespace kpmp
 {
     /// Where the tool must be in `w` (heading NaN: any).
     Pose goalPose(const Goal &goal, const WorldState &w);
-    /// The tool's distance to the goal in `w`, heading included: at most
-    /// goal.tolerance exactly when the goal is reached.
+    /// The tool's distance to its goal in `w`, heading included: at most goal.tolerance exactly
+    /// when the tool is at its goal.
+    double toolGoalDistance(const Goal &goal, const WorldState &w);
+    /// How far `w` is from the goal. A goal of the tool alone: the tool's distance (as above).
+    /// With objects to place: how far each placed object's centre lies beyond its tolerance
+    /// (headings scaled likewise), and the tool beyond its own, summed, m: 0 when all are in.
     double goalDistance(const Goal &goal, const WorldState &w);
+    /// By how much the placed objects move faster than kPlacedRestSpeed, summed, m/s.
+    double placedRestlessness(const Goal &goal, const WorldState &w);
+    /// Is the goal met in `w`: the tool at its goal, every placed object in its place and at rest.
+    bool goalReached(const Goal &goal, const WorldState &w);
 }  // namespace kpmp

@@ -177,8 +177,7 @@ namespace kpmp
             // Where in its band the selector falls spreads the heading over the cone.
             const double band = pushing ? rs.steerShare : 0.5 * rs.steerShare;
             const double spread = 2.0 * std::fmod(selector, band) / band - 1.0;
-            const Pose target = goalPose(scene_.goal, from);
-            const Vec2 goal{target.x, target.y};
+            const Vec2 goal = reasoner_.errand(from);  // the tool's goal, or the place of an object to push
             const double heading = reasoner_.aim(from, d.kappa, selector, goal) + rs.steerCone * spread;
             double aimed[kMaxControlDimension];
             std::copy(u, u + dims, aimed);

@@ -19,6 +19,8 @@ namespace kpmp
     {
         for (const MovableObject &m : scene.movable)
             objectStarts_.push_back({m.pose.x, m.pose.y});
+        for (const PlaceGoal &p : scene.goal.place)
+            places_.push_back({static_cast<std::size_t>(p.objectIndex), p.position});
         setName("PushStateSpace");
         const Workspace &ws = scene.workspace;
         cellSize_ = std::max(ws.max.x - ws.min.x, ws.max.y - ws.min.y) / kCellsAcross;
@@ -78,6 +80,14 @@ namespace kpmp
 
     double PushStateSpace::objectDisplacement(const WorldState &w) const
     {
+        if (!places_.empty())
+        {
+            // Objects to place: how far they still are from their places.
+            double left = 0.0;
+            for (const auto &[object, place] : places_)
+                left += std::hypot(w.object(object).pose.x - place.x, w.object(object).pose.y - place.y);
+            return left;
+        }
         double moved = 0.0;
         for (std::size_t i = 0; i < objects_; ++i)
             moved += std::hypot(w.object(i).pose.x - objectStarts_[i].x, w.object(i).pose.y - objectStarts_[i].y);

@@ -56,6 +56,7 @@ namespace kpmp
         const RobotModel &robot_;
         std::size_t objects_;
         std::vector<Vec2> objectStarts_;
+        std::vector<std::pair<std::size_t, Vec2>> places_;  ///< objects to place, and their places
         double cellSize_;
         mutable std::atomic<std::size_t> live_{0};
     };
@@ -65,7 +66,9 @@ namespace kpmp
     /// however the objects lie: a tree that pushed an object somewhere
     /// unhelpful then keeps expanding beside it, its cells looking explored.
     /// The third coordinate tells pushed worlds apart, in cells as wide as the
-    /// tool's (a push of about one cell is a new place to grow from).
+    /// tool's (a push of about one cell is a new place to grow from). With
+    /// objects to place it is how far they still are from their places, so the
+    /// grid orders pushed worlds by their progress.
     class ToolAndPushProjection : public ompl::base::ProjectionEvaluator
     {
     public:

@@ -48,11 +48,22 @@ namespace kpmp
                               {"tool", b == robot.toolBody()},
                               {"collides", robot.bodyCollides(b)}});
         const char *type = s.robot.kind->name;
-        json goal = {{"position", {s.goal.position.x, s.goal.position.y}}, {"tolerance", s.goal.tolerance}};
-        if (!std::isnan(s.goal.heading))
-            goal["heading"] = s.goal.heading;
-        if (s.goal.objectIndex >= 0)
-            goal["object"] = s.goal.object;
+        json goal = json::object();
+        if (s.goal.forTool)
+        {
+            goal = {{"position", {s.goal.position.x, s.goal.position.y}}, {"tolerance", s.goal.tolerance}};
+            if (!std::isnan(s.goal.heading))
+                goal["heading"] = s.goal.heading;
+            if (s.goal.objectIndex >= 0)
+                goal["object"] = s.goal.object;
+        }
+        for (const PlaceGoal &p : s.goal.place)
+        {
+            json g = {{"object", p.object}, {"position", {p.position.x, p.position.y}}, {"tolerance", p.tolerance}};
+            if (!std::isnan(p.heading))
+                g["heading"] = p.heading;
+            goal["place"].push_back(g);
+        }
         json doc = {{"name", s.name},
                     {"workspace", {{"min", {s.workspace.min.x, s.workspace.min.y}}, {"max", {s.workspace.max.x, s.workspace.max.y}}}},
                     {"fixed", fixed},

@@ -123,6 +123,21 @@ namespace kpmp
         }
     };
 
+    /// An object to be placed: its centre within `tolerance` of `position` (and its heading
+    /// within `headingTolerance` of `heading`, when one is given), at rest.
+    struct PlaceGoal
+    {
+        std::string object;
+        int objectIndex = -1;
+        Vec2 position;
+        double tolerance = 0.0;
+        double heading = kUnset;
+        double headingTolerance = 0.3;
+    };
+
+    /// Below this speed a placed object is at rest, so its goal still holds after the plan ends, m/s.
+    constexpr double kPlacedRestSpeed = 0.05;
+
     struct Goal
     {
         /// Optional: a movable object the goal is attached to (a grasp pose);
@@ -133,6 +148,11 @@ namespace kpmp
         double tolerance = 0.0;
         double heading = kUnset;  ///< optional: the tool's heading must be within headingTolerance
         double headingTolerance = 0.3;
+        /// Is there a goal for the tool? A scene may give only object goals (`place`).
+        bool forTool = true;
+        /// Objects to put where they belong ("goal.place"); the goal holds when every one is placed
+        /// (and the tool is at its goal, when there is one).
+        std::vector<PlaceGoal> place;
     };
 
     struct Workspace

@@ -218,7 +218,39 @@ namespace kpmp
         }
 
         const JsonReader goal = root.object("goal");
-        goal.allowOnly({"position", "tolerance", "heading", "heading_tolerance", "object"});
+        goal.allowOnly({"position", "tolerance", "heading", "heading_tolerance", "object", "place"});
+        if (goal.has("place"))
+        {
+            const std::size_t n = goal.arraySize("place", 1, limits::kMaxMovable);
+            const JsonReader list = goal.array("place");
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                const JsonReader g = list.element(k);
+                g.allowOnly({"object", "position", "tolerance", "heading", "heading_tolerance"});
+                PlaceGoal p;
+                p.object = g.string("object");
+                for (std::size_t i = 0; i < scene.movable.size(); ++i)
+                    if (scene.movable[i].name == p.object)
+                        p.objectIndex = static_cast<int>(i);
+                if (p.objectIndex < 0)
+                    throw sceneError(g.childPath("object"), "\"" + p.object + "\" is not a movable object of the scene");
+                for (const PlaceGoal &q : scene.goal.place)
+                    if (q.objectIndex == p.objectIndex)
+                        throw sceneError(g.childPath("object"), "\"" + p.object + "\" has a place goal already");
+                p.position = g.vec2("position");
+                p.tolerance = g.number("tolerance", 1e-3, limits::kMaxWorkspace);
+                if (g.has("heading"))
+                    p.heading = g.number("heading", -M_PI, M_PI);
+                p.headingTolerance = g.number("heading_tolerance", 1e-3, M_PI, p.headingTolerance);
+                scene.goal.place.push_back(p);
+            }
+        }
+        // With objects to place, the tool's goal is optional.
+        scene.goal.forTool = scene.goal.place.empty() || goal.has("position");
+        if (!scene.goal.forTool)
+            for (const char *key : {"tolerance", "heading", "heading_tolerance", "object"})
+                if (goal.has(key))
+                    throw sceneError(goal.childPath(key), "a goal for the tool needs goal.position");
         if (goal.has("object"))
         {
             scene.goal.object = goal.string("object");
@@ -228,8 +260,13 @@ namespace kpmp
             if (scene.goal.objectIndex < 0)
                 throw sceneError("goal.object", "\"" + scene.goal.object + "\" is not a movable object of the scene");
         }
-        scene.goal.position = goal.vec2("position");
-        scene.goal.tolerance = goal.number("tolerance", 1e-3, limits::kMaxWorkspace);
+        if (scene.goal.forTool)
+        {
+            scene.goal.position = goal.vec2("position");
+            scene.goal.tolerance = goal.number("tolerance", 1e-3, limits::kMaxWorkspace);
+        }
+        else
+            scene.goal.tolerance = 1.0;  // unused: no tool goal (kept in range for the checks that read it)
         if (goal.has("heading"))
             scene.goal.heading = goal.number("heading", -M_PI, M_PI);
         scene.goal.headingTolerance = goal.number("heading_tolerance", 1e-3, M_PI, scene.goal.headingTolerance);

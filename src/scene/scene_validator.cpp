@@ -116,10 +116,31 @@ namespace kpmp
         requireInRange(s.goal.headingTolerance, 1e-3, M_PI, "goal.heading_tolerance");
         if (!std::isfinite(s.goal.position.x) || !std::isfinite(s.goal.position.y))
             throw sceneError("goal.position", "not a finite number");
-        if (s.goal.objectIndex < 0)
+        if (!s.goal.forTool && s.goal.place.empty())
+            throw sceneError("goal", "needs a position for the tool, objects to place, or both");
+        if (!s.goal.forTool)
+            ;  // only objects to place
+        else if (s.goal.objectIndex < 0)
             checkInside(ws, s.goal.position, "goal.position");
         else if (length(s.goal.position) > limits::kMaxSize)
             throw sceneError("goal.position", "more than 50 m from its object");
+        for (std::size_t k = 0; k < s.goal.place.size(); ++k)
+        {
+            const PlaceGoal &p = s.goal.place[k];
+            const std::string path = "goal.place[" + std::to_string(k) + "]";
+            if (p.objectIndex < 0 || p.objectIndex >= static_cast<int>(s.movable.size()))
+                throw sceneError(path + ".object", "\"" + p.object + "\" is not a movable object in the world");
+            if (p.objectIndex == s.goal.objectIndex && s.goal.forTool)
+                throw sceneError(path + ".object", "\"" + p.object +
+                                                       "\" carries the tool's grasp goal (goal.object): it cannot be pushed into a place too");
+            requireInRange(p.tolerance, 1e-3, limits::kMaxWorkspace, path + ".tolerance");
+            if (!isUnset(p.heading))
+                requireInRange(p.heading, -M_PI, M_PI, path + ".heading");
+            requireInRange(p.headingTolerance, 1e-3, M_PI, path + ".heading_tolerance");
+            if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y))
+                throw sceneError(path + ".position", "not a finite number");
+            checkInside(ws, p.position, path + ".position");
+        }
         if (!isUnset(s.reasoning.regionDepth))
             requireInRange(s.reasoning.regionDepth, limits::kMinSize, limits::kMaxSize, "reasoning.region_depth");
         // Directed and target-aimed controls must leave uniform ones, or a planner is no
