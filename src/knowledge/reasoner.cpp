@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "physics/goal_pose.hpp"
 
@@ -396,25 +397,33 @@ namespace kpmp
             return heading(goal);
         // Of its active regions, the one whose push points most along the way to the goal.
         const std::size_t i = static_cast<std::size_t>(best);
-        const Pose &op = state.object(i).pose;
+        const double toGoal = heading(goal);
+        return heading(bestRegionCentre(state, i, [&](std::size_t r) {
+            return std::cos(pushDirection(best, static_cast<int>(r)) - toGoal);
+        }, goal));
+    }
+
+    Vec2 Reasoner::bestRegionCentre(const WorldState &state, std::size_t object,
+                                    const std::function<double(std::size_t)> &alignment, Vec2 none) const
+    {
+        const Pose &op = state.object(object).pose;
         double bestAlign = -2.0;
-        Vec2 approach = goal;
-        for (std::size_t r = 0; r < km_.objects[i].regions.size(); ++r)
+        Vec2 centreOfBest = none;
+        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
         {
-            if (!regionActive(state, i, r))
+            if (!regionActive(state, object, r))
                 continue;
-            const double push = pushDirection(best, static_cast<int>(r));
-            const double align = std::cos(push - heading(goal));
+            const double align = alignment(r);
             if (align > bestAlign)
             {
                 bestAlign = align;
                 Vec2 centre{0.0, 0.0};
-                for (const Vec2 &v : km_.objects[i].regions[r].polygon)
+                for (const Vec2 &v : km_.objects[object].regions[r].polygon)
                     centre = centre + v;
-                approach = toWorld(op, (1.0 / km_.objects[i].regions[r].polygon.size()) * centre);
+                centreOfBest = toWorld(op, (1.0 / km_.objects[object].regions[r].polygon.size()) * centre);
             }
         }
-        return heading(approach);
+        return centreOfBest;
     }
 
     int Reasoner::nextToPlace(const WorldState &state) const
@@ -457,25 +466,10 @@ namespace kpmp
         const Pose &op = state.object(i).pose;
         const PlaceGoal &p = placeOf(placing);
         const Vec2 toPlace{p.position.x - op.x, p.position.y - op.y};
-        double bestAlign = -2.0;
-        Vec2 approach{op.x, op.y};
-        for (std::size_t r = 0; r < km_.objects[i].regions.size(); ++r)
-        {
-            if (!regionActive(state, i, r))
-                continue;
+        return bestRegionCentre(state, i, [&](std::size_t r) {
             const Vec2 n = km_.objects[i].regions[r].normal;  // the face's outward normal: the push is against it
-            const Vec2 push = rotate(op.theta, Vec2{-n.x, -n.y});
-            const double align = dot(push, toPlace) / (length(toPlace) + 1e-12);
-            if (align > bestAlign)
-            {
-                bestAlign = align;
-                Vec2 centre{0.0, 0.0};
-                for (const Vec2 &v : km_.objects[i].regions[r].polygon)
-                    centre = centre + v;
-                approach = toWorld(op, (1.0 / km_.objects[i].regions[r].polygon.size()) * centre);
-            }
-        }
-        return approach;
+            return dot(rotate(op.theta, Vec2{-n.x, -n.y}), toPlace) / (length(toPlace) + 1e-12);
+        }, {op.x, op.y});
     }
 
     Closest Reasoner::probe(const WorldState &state, std::size_t object, double cutoff) const
