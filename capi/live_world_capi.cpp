@@ -145,12 +145,7 @@ kpmp_status kpmp_state_robot(const kpmp_state *state, kpmp_pose *pose, kpmp_twis
         if (robotOf(state).posedByJoints())
         {
             // The tool's pose follows from the joints: build the arm's bodies to read it.
-            const kpmp::WorldState w = kpmp::worldStateIn(*s.root, [&] {
-                kpmp::LiveState all = s;
-                for (kpmp::LiveObject &o : all.objects)
-                    o.present = true;
-                return all;
-            }());
+            const kpmp::WorldState w = kpmp::robotStateIn(*s.root, s);
             if (pose)
                 *pose = toPose(w.robot().pose);
             if (velocity)

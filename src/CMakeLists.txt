@@ -6,6 +6,7 @@ add_library(kpmp_core STATIC
   scene/scene_parser.cpp
   scene/scene_validator.cpp
   scene/shape.cpp
+  scene/goal_json.cpp
   physics/shapes.cpp
   physics/goal_pose.cpp
   robot/robot_model.cpp

@@ -17,14 +17,7 @@ namespace kpmp
         if (state.root.get() != &root)
             throw Error(KPMP_E_INVALID_ARGUMENT, "state: it belongs to scene '" + state.root->scene.name +
                                                      "' (another load), not to this plan's scene file");
-        // The robot's bodies as the kind builds them from a start (Robot::start, velocity, joints).
-        Scene s = ls.scene;
-        s.robot.start = state.robotPose;
-        s.robot.velocity = state.robotVelocity;
-        s.robot.joints = state.joints;
-        s.robot.jointRates = state.jointRates;
-        const std::unique_ptr<RobotModel> robot = makeRobotModel(s);
-        WorldState w = startWorldState(s, *robot);
+        WorldState w = robotStateIn(ls, state);
         for (std::size_t i = 0; i < ls.rootObjects.size(); ++i)
         {
             const LiveObject &o = state.objects[ls.rootObjects[i]];
@@ -37,6 +30,18 @@ namespace kpmp
             w.object(i).w = o.velocity.w;
         }
         return w;
+    }
+
+    WorldState robotStateIn(const LoadedScene &ls, const LiveState &state)
+    {
+        // The robot's bodies as the kind builds them from a start (Robot::start, velocity, joints).
+        Scene s = ls.scene;
+        s.robot.start = state.robotPose;
+        s.robot.velocity = state.robotVelocity;
+        s.robot.joints = state.joints;
+        s.robot.jointRates = state.jointRates;
+        const std::unique_ptr<RobotModel> robot = makeRobotModel(s);
+        return startWorldState(s, *robot);
     }
 
     double placeDeviation(const WorldState &a, const WorldState &b)

@@ -25,6 +25,9 @@ namespace kpmp
     /// has must be in its world). Throws KPMP_E_INVALID_ARGUMENT naming what does not fit.
     WorldState worldStateIn(const LoadedScene &scene, const LiveState &state);
 
+    /// The robot's bodies that `state` gives in `scene` (the objects at the scene's start).
+    WorldState robotStateIn(const LoadedScene &scene, const LiveState &state);
+
     /// How far the tool and the objects of two states of one scene lie apart: the largest centre distance, m.
     double placeDeviation(const WorldState &a, const WorldState &b);
 

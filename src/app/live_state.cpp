@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "robot/robot_kind.hpp"
+#include "scene/goal_json.hpp"
 #include "scene/scene_parser.hpp"
 
 namespace kpmp
@@ -152,27 +153,7 @@ namespace kpmp
         }
         if (doc.contains("movable") || !movable.empty())
             doc["movable"] = std::move(movable);
-        nlohmann::json goal = nlohmann::json::object();
-        if (s.goal.forTool)
-        {
-            goal = {{"position", {s.goal.position.x, s.goal.position.y}}, {"tolerance", s.goal.tolerance}};
-            if (s.goal.objectIndex >= 0)
-                goal["object"] = s.goal.object;
-            if (!isUnset(s.goal.heading))
-                goal["heading"] = s.goal.heading;
-            goal["heading_tolerance"] = s.goal.headingTolerance;
-        }
-        for (const PlaceGoal &p : s.goal.place)
-        {
-            nlohmann::json g = {{"object", p.object},
-                                {"position", {p.position.x, p.position.y}},
-                                {"tolerance", p.tolerance},
-                                {"heading_tolerance", p.headingTolerance}};
-            if (!isUnset(p.heading))
-                g["heading"] = p.heading;
-            goal["place"].push_back(std::move(g));
-        }
-        doc["goal"] = std::move(goal);
+        doc["goal"] = goalJson(s.goal);
         return doc.dump(2);
     }
 }  // namespace kpmp

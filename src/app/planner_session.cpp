@@ -291,9 +291,7 @@ namespace kpmp
             planner->setup();
         }
 
-        using clock = std::chrono::steady_clock;
-        const auto t0 = clock::now();
-        const double paused0 = gate_ ? gate_->pausedSeconds() : 0.0;
+        const WorkingClock searching = startClock();
         double nextReport = st.progressInterval;
         // States alive before the search starts are not the tree's.
         const std::size_t baseStates = problem.space().liveStates();
@@ -314,7 +312,7 @@ namespace kpmp
                 return true;
             if (st.maxPropagations > 0 && problem.propagations() >= st.maxPropagations)
                 return true;
-            const double elapsed = workingSeconds(t0) + paused0;
+            const double elapsed = seconds(searching);
             if (elapsed >= st.timeLimit)
                 return true;
             if (st.progress && index == 0 && elapsed >= nextReport)
@@ -327,9 +325,10 @@ namespace kpmp
         });
         if (gate_)
             gate_->setBestSource([&] {
-                Solution best = solutionHeader(problem, *planner, seed, workingSeconds(t0) + paused0);
+                Solution best = solutionHeader(problem, *planner, seed, seconds(searching));
                 best.segments = treePathNearestGoal(problem, *planner, pdef);
                 best.approximate = true;
+                best.pathCheckOk = true;  // a path of the tree's own motions (tree_path.hpp), replayed below
                 judgePath(best, {});
                 return best;
             });
@@ -353,7 +352,7 @@ namespace kpmp
         else if (race.winner.load() >= 0)
             return std::nullopt;  // another search won: nothing of this one is wanted
 
-        Solution sol = solutionHeader(problem, *planner, seed, workingSeconds(t0) + paused0);
+        Solution sol = solutionHeader(problem, *planner, seed, seconds(searching));
         if (status == ob::PlannerStatus::CRASH || status == ob::PlannerStatus::INVALID_START ||
             status == ob::PlannerStatus::INVALID_GOAL || status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
             throw Error(KPMP_E_PLANNER, st.planner + ": " + status.asString());
@@ -398,15 +397,18 @@ namespace kpmp
         sol.replayMaxError = worst;
         sol.figures = pathFigures(r);
         sol.before = sol.figures;
-        if (sol.approximate && !sol.exact)
-            sol.pathCheckOk = true;  // a path of the tree's own motions (tree_path.hpp)
         setPath(sol, std::move(r));
     }
 
-    double PlannerSession::workingSeconds(std::chrono::steady_clock::time_point t0) const
+    PlannerSession::WorkingClock PlannerSession::startClock() const
     {
-        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        return total - (gate_ ? gate_->pausedSeconds() : 0.0);
+        return {std::chrono::steady_clock::now(), gate_ ? gate_->pausedSeconds() : 0.0};
+    }
+
+    double PlannerSession::seconds(const WorkingClock &c) const
+    {
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count();
+        return total - (gate_ ? gate_->pausedSeconds() - c.pausedAtStart : 0.0);
     }
 
     void PlannerSession::setPath(Solution &sol, Replay &&r) const
@@ -427,9 +429,7 @@ namespace kpmp
         if (!sol.exact || st.shortcutBudget < 0 || sol.replayMaxError > kReplayTolerance)
             return;
         const LoadedScene &ls = *scene_;
-        using clock = std::chrono::steady_clock;
-        const auto s0 = clock::now();
-        const double paused0 = gate_ ? gate_->pausedSeconds() : 0.0;
+        const WorkingClock shortcutting = startClock();
         const std::size_t budget = st.shortcutBudget > 0 ? static_cast<std::size_t>(st.shortcutBudget) : sol.propagations;
         // On the solving thread, as the search: cancel() and the progress callback reach it too
         // (the callback sees the time and propagation steps of search and shortcutting together).
@@ -437,7 +437,7 @@ namespace kpmp
         const auto stop = [&](std::size_t steps) {
             if (cancel_.load(std::memory_order_relaxed))
                 return true;
-            const double since = workingSeconds(s0) + paused0;
+            const double since = seconds(shortcutting);
             if (st.progress && since >= nextReport)
             {
                 nextReport = since + st.progressInterval;
@@ -463,6 +463,6 @@ namespace kpmp
             sol.replayMaxError = fullWorldDeviation(problem, sol.segments, r);
             setPath(sol, std::move(r));
         }
-        sol.shortcutTime = workingSeconds(s0) + paused0;
+        sol.shortcutTime = seconds(shortcutting);
     }
 }  // namespace kpmp

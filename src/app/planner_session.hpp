@@ -93,8 +93,15 @@ namespace kpmp
         /// A solution's figures of the search so far (no path yet).
         Solution solutionHeader(const Problem &problem, const ompl::base::Planner &planner, std::uint32_t seed,
                                 double planningTime) const;
-        /// Seconds of working time since `t0` (a sliced solve's pauses left out).
-        double workingSeconds(std::chrono::steady_clock::time_point t0) const;
+        /// When a timed part of a solve began, and how long a sliced solve had paused by then.
+        struct WorkingClock
+        {
+            std::chrono::steady_clock::time_point start;
+            double pausedAtStart = 0.0;
+        };
+        WorkingClock startClock() const;
+        /// Seconds of work since `c` started: a sliced solve's pauses left out.
+        double seconds(const WorkingClock &c) const;
 
         std::shared_ptr<const LoadedScene> scene_;
         PlannerSettings settings_;

@@ -14,7 +14,12 @@ namespace kpmp
     {
         std::unique_lock<std::mutex> lock(mutex_);
         work_ = work;
-        if (phase_ != Phase::Working || (work < workEnd_ && clock::now() < deadline_))
+        passLocked(lock);
+    }
+
+    void SliceGate::passLocked(std::unique_lock<std::mutex> &lock)
+    {
+        if (phase_ != Phase::Working || (work_ < workEnd_ && clock::now() < deadline_))
             return;
         phase_ = Phase::Paused;
         changed_.notify_all();
@@ -28,22 +33,15 @@ namespace kpmp
 
     void SliceGate::beforeStep()
     {
-        std::size_t work;
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            work = work_ + 1;
-        }
-        checkpoint(work);
+        std::unique_lock<std::mutex> lock(mutex_);
+        ++work_;
+        passLocked(lock);
     }
 
     void SliceGate::tick()
     {
-        std::size_t work;
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            work = work_;
-        }
-        checkpoint(work);
+        std::unique_lock<std::mutex> lock(mutex_);
+        passLocked(lock);
     }
 
     void SliceGate::pauseLocked(std::unique_lock<std::mutex> &lock)

@@ -59,6 +59,8 @@ namespace kpmp
             Released,
             Done
         };
+        /// Pauses when the slice's budget is spent (`work_` is current).
+        void passLocked(std::unique_lock<std::mutex> &lock);
         /// Waits, paused, for the next slice, answering best-path requests meanwhile.
         void pauseLocked(std::unique_lock<std::mutex> &lock);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 #include "physics/goal_pose.hpp"
 
@@ -347,6 +346,30 @@ namespace kpmp
         return k;
     }
 
+    template <typename Alignment>
+    Vec2 Reasoner::bestRegionCentre(const WorldState &state, std::size_t object, const Alignment &alignment,
+                                    Vec2 none) const
+    {
+        const Pose &op = state.object(object).pose;
+        double bestAlign = -2.0;
+        Vec2 centreOfBest = none;
+        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
+        {
+            if (!regionActive(state, object, r))
+                continue;
+            const double align = alignment(r);
+            if (align > bestAlign)
+            {
+                bestAlign = align;
+                Vec2 centre{0.0, 0.0};
+                for (const Vec2 &v : km_.objects[object].regions[r].polygon)
+                    centre = centre + v;
+                centreOfBest = toWorld(op, (1.0 / km_.objects[object].regions[r].polygon.size()) * centre);
+            }
+        }
+        return centreOfBest;
+    }
+
     double Reasoner::aim(const WorldState &state, const Kappa &kappa, double selector, Vec2 goal) const
     {
         const Pose &tool = state.robot().pose;
@@ -403,41 +426,12 @@ namespace kpmp
         }, goal));
     }
 
-    Vec2 Reasoner::bestRegionCentre(const WorldState &state, std::size_t object,
-                                    const std::function<double(std::size_t)> &alignment, Vec2 none) const
-    {
-        const Pose &op = state.object(object).pose;
-        double bestAlign = -2.0;
-        Vec2 centreOfBest = none;
-        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
-        {
-            if (!regionActive(state, object, r))
-                continue;
-            const double align = alignment(r);
-            if (align > bestAlign)
-            {
-                bestAlign = align;
-                Vec2 centre{0.0, 0.0};
-                for (const Vec2 &v : km_.objects[object].regions[r].polygon)
-                    centre = centre + v;
-                centreOfBest = toWorld(op, (1.0 / km_.objects[object].regions[r].polygon.size()) * centre);
-            }
-        }
-        return centreOfBest;
-    }
 
     int Reasoner::nextToPlace(const WorldState &state) const
     {
         for (const PlaceGoal &p : scene_.goal.place)
-        {
-            const Pose &o = state.object(static_cast<std::size_t>(p.objectIndex)).pose;
-            double d = std::hypot(o.x - p.position.x, o.y - p.position.y);
-            if (!isUnset(p.heading))
-                d = std::max(d, p.tolerance * std::fabs(std::remainder(o.theta - p.heading, 2.0 * M_PI)) /
-                                    p.headingTolerance);
-            if (d > p.tolerance)
+            if (placeDistance(p, state) > p.tolerance)
                 return p.objectIndex;
-        }
         return -1;
     }
 

@@ -4,7 +4,6 @@
 // (C_move, C_int, contact) and ComputeControlRange. It is always evaluated on
 // the state being expanded or propagated, never on a live world, so the tree,
 // PathControl::check() and a replay all see the same knowledge.
-#include <functional>
 #include <memory>
 #include <vector>
 
@@ -109,10 +108,12 @@ namespace kpmp
         /// What `object`, pushed along world direction `along`, is pushed into.
         Occupancy aheadOf(const WorldState &state, std::size_t object, Vec2 along, int depth) const;
         Closest probe(const WorldState &state, std::size_t object, double cutoff) const;
-        /// The centre (world frame) of `object`'s active mRegion that `alignment` (of a region
-        /// index) scores highest; `none` when no region is active.
-        Vec2 bestRegionCentre(const WorldState &state, std::size_t object,
-                              const std::function<double(std::size_t)> &alignment, Vec2 none) const;
+        /// The centre (world frame) of `object`'s active mRegion that `alignment` (a callable of a
+        /// region index) scores highest; `none` when no region is active. A template: aim() calls
+        /// it on the propagation path.
+        template <typename Alignment>
+        Vec2 bestRegionCentre(const WorldState &state, std::size_t object, const Alignment &alignment,
+                              Vec2 none) const;
         /// The place goal of `object` (an object goal.place lists).
         const PlaceGoal &placeOf(int object) const;
         /// The region of `object` the tool faces and may push from, or -1.

@@ -32,15 +32,18 @@ namespace kpmp
             return toolGoalDistance(goal, w);
         double beyond = goal.forTool ? std::max(0.0, toolGoalDistance(goal, w) - goal.tolerance) : 0.0;
         for (const PlaceGoal &p : goal.place)
-        {
-            const Pose &o = w.object(static_cast<std::size_t>(p.objectIndex)).pose;
-            double d = std::hypot(o.x - p.position.x, o.y - p.position.y);
-            if (!isUnset(p.heading))
-                d = std::max(d, p.tolerance * std::fabs(std::remainder(o.theta - p.heading, 2.0 * M_PI)) /
-                                    p.headingTolerance);
-            beyond += std::max(0.0, d - p.tolerance);
-        }
+            beyond += std::max(0.0, placeDistance(p, w) - p.tolerance);
         return beyond;
+    }
+
+    double placeDistance(const PlaceGoal &p, const WorldState &w)
+    {
+        const Pose &o = w.object(static_cast<std::size_t>(p.objectIndex)).pose;
+        const double d = std::hypot(o.x - p.position.x, o.y - p.position.y);
+        if (isUnset(p.heading))
+            return d;
+        return std::max(d, p.tolerance * std::fabs(std::remainder(o.theta - p.heading, 2.0 * M_PI)) /
+                               p.headingTolerance);
     }
 
     double placedRestlessness(const Goal &goal, const WorldState &w)

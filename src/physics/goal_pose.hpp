@@ -11,6 +11,9 @@ namespace kpmp
     /// The tool's distance to its goal in `w`, heading included: at most goal.tolerance exactly
     /// when the tool is at its goal.
     double toolGoalDistance(const Goal &goal, const WorldState &w);
+    /// How far placed object `p.objectIndex` is from its place in `w`, its heading error scaled
+    /// as the tool's is: at most p.tolerance exactly when it is in its place.
+    double placeDistance(const PlaceGoal &p, const WorldState &w);
     /// How far `w` is from the goal. A goal of the tool alone: the tool's distance (as above).
     /// With objects to place: how far each placed object's centre lies beyond its tolerance
     /// (headings scaled likewise), and the tool beyond its own, summed, m: 0 when all are in.

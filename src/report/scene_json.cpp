@@ -6,6 +6,7 @@
 
 #include "report/reports.hpp"
 #include "robot/robot_kind.hpp"
+#include "scene/goal_json.hpp"
 
 namespace kpmp
 {
@@ -48,22 +49,7 @@ namespace kpmp
                               {"tool", b == robot.toolBody()},
                               {"collides", robot.bodyCollides(b)}});
         const char *type = s.robot.kind->name;
-        json goal = json::object();
-        if (s.goal.forTool)
-        {
-            goal = {{"position", {s.goal.position.x, s.goal.position.y}}, {"tolerance", s.goal.tolerance}};
-            if (!std::isnan(s.goal.heading))
-                goal["heading"] = s.goal.heading;
-            if (s.goal.objectIndex >= 0)
-                goal["object"] = s.goal.object;
-        }
-        for (const PlaceGoal &p : s.goal.place)
-        {
-            json g = {{"object", p.object}, {"position", {p.position.x, p.position.y}}, {"tolerance", p.tolerance}};
-            if (!std::isnan(p.heading))
-                g["heading"] = p.heading;
-            goal["place"].push_back(g);
-        }
+        const json goal = goalJson(s.goal);
         json doc = {{"name", s.name},
                     {"workspace", {{"min", {s.workspace.min.x, s.workspace.min.y}}, {"max", {s.workspace.max.x, s.workspace.max.y}}}},
                     {"fixed", fixed},
