@@ -1,11 +1,15 @@
 // kpmp generate: clutter scenes with N movable boxes, deterministic by seed,
-// written as a scene file and its ontology. Two families:
+// written as a scene file and its ontology. Four families:
 //   corridor   a walled corridor strewn with boxes between the robot and the goal;
-//   goal-ring  a goal in the middle of a room, surrounded by rings of boxes.
+//   goal-ring  a goal in the middle of a room, surrounded by rings of boxes;
+//   relocate   a room, growing with N, where one crate must be pushed onto a place
+//              among N boxes (goal.place);
+//   sort       K crates to K places in a row along the east wall, among clutter.
 // The robot is one of the bundled mobile bases, with its bundled parameters
 // (their sources are in the bundled scene's ontology): the holonomic disc of
 // scenes/holonomic-push.ttl or the car of scenes/car-push.ttl. The boxes are
 // light cubes of the bundled scenes' floor friction (0.5), 0.5 to 1.5 kg, 0.3 to 0.5 m.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -62,6 +66,9 @@ namespace cli
             double width, height;
             double startX, startY, goalX, goalY;
             std::vector<Box> boxes;
+            /// Objects to place (relocate, sort): crate k goes to places[k]; the goal is theirs.
+            std::vector<Box> crates;
+            std::vector<std::array<double, 2>> places;
         };
 
         constexpr double kWall = 0.2, kGap = 0.05;
@@ -164,6 +171,83 @@ namespace cli
             return true;
         }
 
+        /// The crates of the placing families: all alike, 0.4 m and 1 kg.
+        constexpr double kCrateSize = 0.4, kCrateMass = 1.0, kPlaceTolerance = 0.3;
+
+        /// Far enough from every place that a box there leaves the place free.
+        bool clearOfPlaces(const Layout &l, const Box &b)
+        {
+            for (const auto &p : l.places)
+                if (std::hypot(p[0] - b.x, p[1] - b.y) < kPlaceTolerance + b.size * M_SQRT1_2 + 0.1)
+                    return false;
+            return true;
+        }
+
+        /// A box clear of the robot's start footprint, the crates and the other boxes, in the room.
+        bool scatterBoxes(Stream &rng, int n, Layout &l)
+        {
+            for (int i = 0, tries = 0; i < n; ++tries)
+            {
+                if (tries > 50000)
+                    return false;
+                const Box b = randomBox(rng, rng.uniform(kWall + 0.4, l.width - kWall - 0.4),
+                                        rng.uniform(kWall + 0.4, l.height - kWall - 0.4));
+                if (std::hypot(b.x - l.startX, b.y - l.startY) < 0.6 + b.size || !clear(l.crates, b, kGap) ||
+                    !clear(l.boxes, b, kGap) || !clearOfPlaces(l, b))
+                    continue;
+                l.boxes.push_back(b), ++i;
+            }
+            return true;
+        }
+
+        /// A square room whose side grows with the number of bodies in it (about 1.5 m^2 each).
+        double roomSide(int bodies)
+        {
+            return std::ceil(2.0 * std::max(6.0, std::sqrt(1.5 * (bodies + 6)))) / 2.0;
+        }
+
+        /// One crate to push onto a place across the room, among n boxes.
+        bool relocate(Stream &rng, int n, Layout &l)
+        {
+            const double side = roomSide(n + 1);
+            l = {side, side, 1.0, 1.0, 0.0, 0.0, {}, {}, {}};
+            for (int tries = 0;; ++tries)
+            {
+                if (tries > 10000)
+                    return false;
+                const Box crate{rng.uniform(1.5, side - 1.0), rng.uniform(1.5, side - 1.0), rng.uniform(-M_PI, M_PI),
+                                kCrateSize, kCrateMass};
+                const std::array<double, 2> place{rng.uniform(1.0, side - 1.0), rng.uniform(1.0, side - 1.0)};
+                if (std::hypot(place[0] - crate.x, place[1] - crate.y) < 0.4 * side ||
+                    std::hypot(place[0] - l.startX, place[1] - l.startY) < 1.0)
+                    continue;
+                l.crates = {crate};
+                l.places = {place};
+                break;
+            }
+            return scatterBoxes(rng, n, l);
+        }
+
+        /// K crates in the west of the room to K places in a row along its east wall, among clutter.
+        bool sort(Stream &rng, int k, int clutter, Layout &l)
+        {
+            const double side = roomSide(2 * k + clutter);
+            l = {side, side, 1.0, 1.0, 0.0, 0.0, {}, {}, {}};
+            for (int i = 0; i < k; ++i)
+                l.places.push_back({side - 1.0, side * (i + 1.0) / (k + 1.0)});
+            for (int i = 0, tries = 0; i < k; ++tries)
+            {
+                if (tries > 20000)
+                    return false;
+                const Box c{rng.uniform(1.5, 0.6 * side), rng.uniform(1.0, side - 1.0), rng.uniform(-M_PI, M_PI),
+                            kCrateSize, kCrateMass};
+                if (std::hypot(c.x - l.startX, c.y - l.startY) < 1.0 || !clear(l.crates, c, 0.3))
+                    continue;
+                l.crates.push_back(c), ++i;
+            }
+            return scatterBoxes(rng, clutter, l);
+        }
+
         nlohmann::json sceneJson(const std::string &name, const Layout &l, const RobotTemplate &robot)
         {
             using nlohmann::json;
@@ -175,7 +259,20 @@ namespace cli
                                       wall("wall_west", kWall, l.height - 2 * kWall, 0.5 * kWall, 0.5 * l.height),
                                       wall("wall_east", kWall, l.height - 2 * kWall, l.width - 0.5 * kWall,
                                            0.5 * l.height)});
-            json movable = json::array();
+            json movable = json::array(), place = json::array();
+            for (std::size_t i = 0; i < l.crates.size(); ++i)
+            {
+                const std::string crate = "crate_" + std::to_string(i);
+                movable.push_back({{"name", crate},
+                                   {"shape", {{"type", "box"}}},
+                                   {"pose", {l.crates[i].x, l.crates[i].y, l.crates[i].theta}}});
+                place.push_back({{"object", crate},
+                                 {"position", {l.places[i][0], l.places[i][1]}},
+                                 {"tolerance", kPlaceTolerance}});
+            }
+            const json goal = l.crates.empty()
+                                  ? json{{"position", {l.goalX, l.goalY}}, {"tolerance", robot.goalTolerance}}
+                                  : json{{"place", place}};
             for (std::size_t i = 0; i < l.boxes.size(); ++i)
                 movable.push_back({{"name", "box_" + std::to_string(i)},
                                    {"shape", {{"type", "box"}}},
@@ -188,16 +285,18 @@ namespace cli
                     {"robot", robot.scene(l.startX, l.startY)},
                     {"fixed", fixed},
                     {"movable", movable},
-                    {"goal", {{"position", {l.goalX, l.goalY}}, {"tolerance", robot.goalTolerance}}},
+                    {"goal", goal},
                     {"planner", {{"name", "kpiece"}, {"mode", "kappa"}, {"seed", 1}, {"time_limit", 60}}}};
         }
 
         std::string ontologyTurtle(const std::string &name, const std::string &family, int n, std::uint64_t seed,
-                                   const std::string &base, const Layout &l, const RobotTemplate &robot)
+                                   const std::string &base, const Layout &l, const RobotTemplate &robot,
+                                   const std::string &familyOptions)
         {
             std::string t;
             char line[512];
-            const std::string robotOption = &robot == &kRobots[0] ? "" : std::string(" --robot ") + robot.type;
+            const std::string robotOption =
+                familyOptions + (&robot == &kRobots[0] ? "" : std::string(" --robot ") + robot.type);
             std::snprintf(line, sizeof line,
                           "# Generated by `kpmp generate %s --objects %d --seed %llu%s`: semantic knowledge of %s.json.\n",
                           family.c_str(), n, static_cast<unsigned long long>(seed), robotOption.c_str(), name.c_str());
@@ -209,6 +308,18 @@ namespace cli
                  "@prefix xsd:  <http://www.w3.org/2001/XMLSchema#> .\n\n"
                  "<urn:kpmp:scene:" + name + "> a owl:Ontology ;\n    owl:imports <" + base + "> .\n\n";
             t += robot.turtle;
+            if (!l.crates.empty())
+                t += "# The crates to place: free-mObjects, alike.\n";
+            for (std::size_t i = 0; i < l.crates.size(); ++i)
+            {
+                std::snprintf(line, sizeof line,
+                              ":crate_%zu a owl:NamedIndividual, kp:FreeManipulatableObject ;\n"
+                              "    kp:hasWidth \"%.4f\"^^xsd:double ;\n    kp:hasDepth \"%.4f\"^^xsd:double ;\n"
+                              "    kp:hasHeight \"%.4f\"^^xsd:double ;\n    kp:hasMass \"%.4f\"^^xsd:double ;\n"
+                              "    kp:hasFriction \"0.5\"^^xsd:double ;\n    kp:hasGravity true .\n",
+                              i, kCrateSize, kCrateSize, kCrateSize, kCrateMass);
+                t += line;
+            }
             t += "# Light boxes, free-mObjects, with the bundled cubes' floor friction.\n";
             for (std::size_t i = 0; i < l.boxes.size(); ++i)
             {
@@ -240,10 +351,11 @@ namespace cli
 
     int generateCommand(const std::vector<std::string> &args)
     {
-        if (args.empty() || (args[0] != "corridor" && args[0] != "goal-ring"))
-            return usageError("generate needs a family: corridor or goal-ring");
+        if (args.empty() ||
+            (args[0] != "corridor" && args[0] != "goal-ring" && args[0] != "relocate" && args[0] != "sort"))
+            return usageError("generate needs a family: corridor, goal-ring, relocate or sort");
         const std::string family = args[0];
-        long long n = 10, seed = 1;
+        long long n = family == "sort" ? 3 : 10, seed = 1, clutter = 10;
         std::string out, name, base;
         const RobotTemplate *robot = &kRobots[0];
         for (std::size_t i = 1; i < args.size(); ++i)
@@ -251,6 +363,8 @@ namespace cli
             const std::string &a = args[i];
             const bool hasValue = i + 1 < args.size();
             if (a == "--objects" && hasValue && parseWhole(args[i + 1].c_str(), 0, 128, n))
+                ++i;
+            else if (a == "--clutter" && hasValue && family == "sort" && parseWhole(args[i + 1].c_str(), 0, 128, clutter))
                 ++i;
             else if (a == "--seed" && hasValue && parseWhole(args[i + 1].c_str(), 0, 4294967295LL, seed))
                 ++i;
@@ -279,10 +393,13 @@ namespace cli
             name = family + "-" + std::to_string(n);
         Stream rng(static_cast<std::uint64_t>(seed));
         Layout layout;
-        const bool ok = family == "corridor" ? corridor(rng, static_cast<int>(n), layout)
-                                             : goalRing(rng, static_cast<int>(n), layout);
+        const int count = static_cast<int>(n);
+        const bool ok = family == "corridor"    ? corridor(rng, count, layout)
+                        : family == "goal-ring" ? goalRing(rng, count, layout)
+                        : family == "relocate"  ? relocate(rng, count, layout)
+                                                : sort(rng, count, static_cast<int>(clutter), layout);
         if (!ok)
-            return usageError("generate: " + std::to_string(n) + " boxes do not fit a " + family + " scene");
+            return usageError("generate: " + std::to_string(n) + " objects do not fit a " + family + " scene");
         std::error_code ec;
         std::filesystem::create_directories(out, ec);
         if (ec)
@@ -303,7 +420,8 @@ namespace cli
         const std::string scenePath = out + "/" + name + ".json", ontologyPath = out + "/" + name + ".ttl";
         std::ofstream(scenePath) << sceneJson(name, layout, *robot).dump(2) << "\n";
         std::ofstream(ontologyPath) << ontologyTurtle(name, family, static_cast<int>(n),
-                                                      static_cast<std::uint64_t>(seed), import, layout, *robot);
+                                                      static_cast<std::uint64_t>(seed), import, layout, *robot,
+                                                      family == "sort" ? " --clutter " + std::to_string(clutter) : "");
         // The generated pair must load: check it the way every user of the scene will.
         kpmp_scene *scene = nullptr;
         const kpmp_status st = kpmp_scene_load_file(&scene, scenePath.c_str());

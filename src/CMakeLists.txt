@@ -22,6 +22,7 @@ add_library(kpmp_core STATIC
   knowledge/ontology_merge.cpp
   knowledge/manipulation_knowledge.cpp
   knowledge/reasoner.cpp
+  knowledge/place_routes.cpp
   planning/push_state_space.cpp
   planning/seeded_samplers.cpp
   planning/problem.cpp

@@ -7,6 +7,8 @@
 
 #include "app/live_state.hpp"
 #include "app/loaded_scene.hpp"
+#include "app/planner_session.hpp"
+#include "planning/goal.hpp"
 #include "core/error.hpp"
 #include "physics/goal_pose.hpp"
 #include "report/reports.hpp"
@@ -86,6 +88,81 @@ namespace
         const nlohmann::json geometry = nlohmann::json::parse(sceneGeometryJson(*again));
         assert_true(geometry["goal"]["place"][0]["tolerance"].get<double>() == 0.2);
     }
+    /// A wall across the floor at x = 3 with a 1 m doorway at y 2.5..3.5; the crate (0.4 m) below it.
+    std::string doorway()
+    {
+        return R"({"format": "kpmp-scene", "version": 1, "name": "door",
+          "workspace": {"min": [0, 0], "max": [6, 4]},
+          "robot": {"type": "disc", "radius": 0.2, "mass": 1.0, "ground_friction": 0.1,
+                    "force_range": [0, 5], "max_force": 20, "max_speed": 3, "start": [1, 1]},
+          "fixed": [{"name": "wall_low", "shape": {"type": "box", "width": 0.2, "depth": 2.5}, "pose": [3, 1.25]},
+                    {"name": "wall_high", "shape": {"type": "box", "width": 0.2, "depth": 0.5}, "pose": [3, 3.75]}],
+          "movable": [{"name": "crate", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                       "pose": [2, 1, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
+          "goal": {"place": [{"object": "crate", "position": [4, 1], "tolerance": 0.2}]}})";
+    }
+
+    void test_the_route_goes_through_the_doorway(void **)
+    {
+        const auto ls = loadScene(doorway(), ".");
+        const PlaceRoutes &routes = ls->reasoner->routes();
+        assert_int_equal(routes.size(), 1);
+        // Up to the doorway (about y = 3) and down again: 2 x hypot(1, 2) = 4.47 m, not the straight 2 m.
+        const double d = routes.distance(0, {2.0, 1.0});
+        assert_true(d > 4.2 && d < 5.2);
+        const Vec2 way = routes.way(0, {2.0, 1.0});
+        assert_true(way.y > 0.6);  // towards the doorway, not into the wall
+        assert_true(std::abs(length(way) - 1.0) < 1e-9);
+        // Past the wall the way is straight to the place, and the distance is the straight one.
+        assert_true(std::abs(routes.distance(0, {4.0, 2.0}) - 1.0) < 0.1);
+        const Vec2 down = routes.way(0, {4.0, 2.0});
+        assert_true(down.y < -0.99);
+        // Off the grid's reach (inside the wall) the straight distance answers.
+        assert_true(routes.distance(0, {3.0, 1.0}) >= 1.0);
+    }
+
+    void test_an_open_floor_route_is_straight(void **)
+    {
+        const auto ls = loadScene(scene("free", kPlace), ".");
+        const double d = ls->reasoner->routes().distance(0, {2.0, 2.0});
+        assert_true(d >= 2.0 && d < 2.0 * 1.09);  // 8-connected cells overestimate by at most 8 %
+    }
+
+    void test_the_goal_accepts_distance_zero(void **)
+    {
+        // OMPL's region holds strictly below its threshold; a place goal is met at distance 0.
+        const auto ls = loadScene(scene("free", kPlace), ".");
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        const auto pdef = problem.makeProblemDefinition();
+        WorldState w;
+        problem.startState(w);
+        w.object(0).pose = {3.9, 2.0, 0.0};
+        ompl::base::ScopedState<> s(problem.si());
+        problem.space().write(w, s.get());
+        double distance = -1.0;
+        assert_true(pdef->getGoal()->isSatisfied(s.get(), &distance));
+        assert_true(distance == 0.0);
+        w.object(0).vx = 0.2;  // still sliding
+        problem.space().write(w, s.get());
+        assert_false(pdef->getGoal()->isSatisfied(s.get(), &distance));
+        assert_true(distance > 0.0);
+    }
+
+    void test_a_crate_is_pushed_into_its_place(void **)
+    {
+        const auto ls = loadScene(scene("free", kPlace), ".");
+        PlannerSettings st;
+        st.planner = "kpiece";
+        st.timeLimit = 600.0;
+        st.maxPropagations = 400000;  // a work budget: the same result on any machine
+        const Solution sol = PlannerSession(ls, st).solve();
+        assert_true(sol.solved);
+        assert_true(sol.replayOk);
+        assert_true(goalReached(ls->scene.goal, sol.states.back()));
+        const BodyState &crate = sol.states.back().object(0);
+        assert_true(std::hypot(crate.pose.x - 4.0, crate.pose.y - 2.0) <= 0.2);
+        assert_true(std::hypot(crate.vx, crate.vy) <= kPlacedRestSpeed);
+    }
 }  // namespace
 
 int main()
@@ -94,6 +171,10 @@ int main()
         cmocka_unit_test(test_met_in_place_and_at_rest),
         cmocka_unit_test(test_a_fixed_object_cannot_be_placed),
         cmocka_unit_test(test_written_and_drawn),
+        cmocka_unit_test(test_the_route_goes_through_the_doorway),
+        cmocka_unit_test(test_an_open_floor_route_is_straight),
+        cmocka_unit_test(test_the_goal_accepts_distance_zero),
+        cmocka_unit_test(test_a_crate_is_pushed_into_its_place),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

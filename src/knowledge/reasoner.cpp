@@ -39,7 +39,7 @@ namespace kpmp
     }  // namespace
 
     Reasoner::Reasoner(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km)
-      : scene_(scene), geometry_(geometry), km_(km)
+      : scene_(scene), geometry_(geometry), km_(km), routes_(scene, geometry, km)
     {
         // The tool is near a face when it could reach it: what is left of the
         // region's depth once the tool itself is in it.
@@ -379,15 +379,15 @@ namespace kpmp
             const double th = state.object(static_cast<std::size_t>(object)).pose.theta;
             return std::atan2(-(std::sin(th) * n.x + std::cos(th) * n.y), -(std::cos(th) * n.x - std::sin(th) * n.y));
         };
-        // Pushing the object to place: towards its place, within the cone of the region's push.
+        // Pushing the object to place: along its route, within the cone of the region's push.
         const int placing = nextToPlace(state);
         const auto towardsPlace = [&](int object, int region) {
             const double push = pushDirection(object, region);
             if (object != placing)
                 return push;
-            const PlaceGoal &p = placeOf(object);
             const Pose &o = state.object(static_cast<std::size_t>(object)).pose;
-            const double wanted = std::atan2(p.position.y - o.y, p.position.x - o.x);
+            const Vec2 way = routes_.way(placeOf(object), {o.x, o.y});
+            const double wanted = std::atan2(way.y, way.x);
             const double off = std::remainder(wanted - push, 2.0 * M_PI);
             return push + std::clamp(off, -km_.settings.steerCone, km_.settings.steerCone);
         };
@@ -435,12 +435,12 @@ namespace kpmp
         return -1;
     }
 
-    const PlaceGoal &Reasoner::placeOf(int object) const
+    std::size_t Reasoner::placeOf(int object) const
     {
-        for (const PlaceGoal &p : scene_.goal.place)
-            if (p.objectIndex == object)
-                return p;
-        return scene_.goal.place.front();  // not reached: callers pass a placed object
+        for (std::size_t k = 0; k < scene_.goal.place.size(); ++k)
+            if (scene_.goal.place[k].objectIndex == object)
+                return k;
+        return 0;  // not reached: callers pass an object goal.place lists
     }
 
     Vec2 Reasoner::errand(const WorldState &state) const
@@ -455,14 +455,13 @@ namespace kpmp
             }
             return {state.robot().pose.x, state.robot().pose.y};  // all placed: nowhere to go
         }
-        // The active region whose push points most at the place; its centre is where to go.
+        // The active region whose push points most along the object's route; its centre is where to go.
         const std::size_t i = static_cast<std::size_t>(placing);
         const Pose &op = state.object(i).pose;
-        const PlaceGoal &p = placeOf(placing);
-        const Vec2 toPlace{p.position.x - op.x, p.position.y - op.y};
+        const Vec2 way = routes_.way(placeOf(placing), {op.x, op.y});
         return bestRegionCentre(state, i, [&](std::size_t r) {
             const Vec2 n = km_.objects[i].regions[r].normal;  // the face's outward normal: the push is against it
-            return dot(rotate(op.theta, Vec2{-n.x, -n.y}), toPlace) / (length(toPlace) + 1e-12);
+            return dot(rotate(op.theta, Vec2{-n.x, -n.y}), way);
         }, {op.x, op.y});
     }
 

@@ -11,6 +11,7 @@
 
 #include "core/control_range.hpp"
 #include "knowledge/manipulation_knowledge.hpp"
+#include "knowledge/place_routes.hpp"
 #include "world/scene_geometry.hpp"
 #include "physics/world_state.hpp"
 
@@ -69,6 +70,11 @@ namespace kpmp
         {
             return km_;
         }
+        /// The ways the objects to place must travel (empty without goal.place).
+        const PlaceRoutes &routes() const
+        {
+            return routes_;
+        }
 
         /// Where a directed control heads in `state` (world frame, rad), given
         /// kappa there: along the push direction of the mRegion the tool is in
@@ -81,7 +87,7 @@ namespace kpmp
         /// With objects to place (goal.place): the first not yet in its place, or -1 when all are.
         int nextToPlace(const WorldState &state) const;
         /// Where the tool heads in free space: its own goal; with an object to place, the centre of
-        /// that object's active mRegion whose push carries it most towards its place.
+        /// that object's active mRegion whose push carries it most along its route (PlaceRoutes).
         Vec2 errand(const WorldState &state) const;
 
         /// What occupies region `region` of `object` in `state`.
@@ -114,8 +120,8 @@ namespace kpmp
         template <typename Alignment>
         Vec2 bestRegionCentre(const WorldState &state, std::size_t object, const Alignment &alignment,
                               Vec2 none) const;
-        /// The place goal of `object` (an object goal.place lists).
-        const PlaceGoal &placeOf(int object) const;
+        /// The index in goal.place of `object` (an object goal.place lists).
+        std::size_t placeOf(int object) const;
         /// The region of `object` the tool faces and may push from, or -1.
         int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
         /// The region of `object` the tool touches (Box2D's contact, within the
@@ -125,6 +131,7 @@ namespace kpmp
         const Scene &scene_;
         const SceneGeometry &geometry_;
         const ManipulationKnowledge &km_;
+        PlaceRoutes routes_;
         // Per object, per region: the region shrunk a little, as a Box2D shape
         // for overlap tests (a neighbour merely touching its rim does not occupy it).
         std::vector<std::vector<b2PolygonShape>> occupancyShapes_;

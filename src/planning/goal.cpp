@@ -5,6 +5,11 @@
 
 namespace kpmp
 {
+    namespace
+    {
+        constexpr double kToolWayWeight = 0.25;
+    }  // namespace
+
     RobotGoal::RobotGoal(const ompl::base::SpaceInformationPtr &si, const Problem &problem, std::uint32_t seed)
       : ompl::base::GoalSampleableRegion(si), problem_(problem), rng_(seed)
     {
@@ -14,6 +19,16 @@ namespace kpmp
         setThreshold(goal.place.empty() ? goal.tolerance : 0.0);
     }
 
+    bool RobotGoal::isSatisfied(const ompl::base::State *state, double *distance) const
+    {
+        const double d = distanceGoal(state);
+        if (distance)
+            *distance = d;
+        // OMPL's region holds below its threshold, strictly: a goal of objects to place is met at
+        // distance 0 exactly (goalReached), which that test could never accept.
+        return problem_.scene().goal.place.empty() ? d < threshold_ : d <= 0.0;
+    }
+
     double RobotGoal::distanceGoal(const ompl::base::State *state) const
     {
         thread_local WorldState w;
@@ -21,7 +36,26 @@ namespace kpmp
         const kpmp::Goal &goal = problem_.scene().goal;
         if (goal.place.empty())
             return goalDistance(goal, w);
-        return goalDistance(goal, w) + placedRestlessness(goal, w);
+        // Short of the goal, each object's detour (its route less the straight line) is added, so a
+        // state with the crate at the doorway counts nearer than one with it against the wall; and
+        // the tool's way to the region it would push the next object from, at a quarter weight,
+        // so a tool on its way round to the right side counts as progress too (a metre of the
+        // tool's travel against a quarter metre of the object's).
+        double d = goalDistance(goal, w);
+        if (d > 0.0)
+        {
+            const Reasoner &reasoner = problem_.reasoner();
+            const PlaceRoutes &routes = reasoner.routes();
+            for (std::size_t k = 0; k < goal.place.size(); ++k)
+            {
+                const Pose &o = w.object(static_cast<std::size_t>(goal.place[k].objectIndex)).pose;
+                const Vec2 place = goal.place[k].position;
+                d += routes.distance(k, {o.x, o.y}) - std::hypot(o.x - place.x, o.y - place.y);
+            }
+            const Vec2 errand = reasoner.errand(w);
+            d += kToolWayWeight * std::hypot(w.robot().pose.x - errand.x, w.robot().pose.y - errand.y);
+        }
+        return d + placedRestlessness(goal, w);
     }
 
     void RobotGoal::sampleGoal(ompl::base::State *state) const

@@ -16,6 +16,11 @@ namespace kpmp
     public:
         RobotGoal(const ompl::base::SpaceInformationPtr &si, const Problem &problem, std::uint32_t seed);
         double distanceGoal(const ompl::base::State *state) const override;
+        bool isSatisfied(const ompl::base::State *state) const override
+        {
+            return isSatisfied(state, nullptr);
+        }
+        bool isSatisfied(const ompl::base::State *state, double *distance) const override;
         void sampleGoal(ompl::base::State *state) const override;
         unsigned int maxSampleCount() const override
         {

@@ -14,13 +14,13 @@ namespace kpmp
         constexpr double kCellsAcross = 24.0;
     }  // namespace
 
-    PushStateSpace::PushStateSpace(const Scene &scene, const RobotModel &robot)
-      : robot_(robot), objects_(scene.movable.size())
+    PushStateSpace::PushStateSpace(const Scene &scene, const RobotModel &robot, const PlaceRoutes &routes)
+      : robot_(robot), objects_(scene.movable.size()), routes_(routes)
     {
         for (const MovableObject &m : scene.movable)
             objectStarts_.push_back({m.pose.x, m.pose.y});
         for (const PlaceGoal &p : scene.goal.place)
-            places_.push_back({static_cast<std::size_t>(p.objectIndex), p.position});
+            placed_.push_back(static_cast<std::size_t>(p.objectIndex));
         setName("PushStateSpace");
         const Workspace &ws = scene.workspace;
         cellSize_ = std::max(ws.max.x - ws.min.x, ws.max.y - ws.min.y) / kCellsAcross;
@@ -80,12 +80,12 @@ namespace kpmp
 
     double PushStateSpace::objectDisplacement(const WorldState &w) const
     {
-        if (!places_.empty())
+        if (!placed_.empty())
         {
-            // Objects to place: how far they still are from their places.
+            // Objects to place: how far they still must travel to their places.
             double left = 0.0;
-            for (const auto &[object, place] : places_)
-                left += std::hypot(w.object(object).pose.x - place.x, w.object(object).pose.y - place.y);
+            for (std::size_t k = 0; k < placed_.size(); ++k)
+                left += routes_.distance(k, {w.object(placed_[k]).pose.x, w.object(placed_[k]).pose.y});
             return left;
         }
         double moved = 0.0;

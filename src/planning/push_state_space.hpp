@@ -11,6 +11,7 @@
 
 #include <ompl/base/StateSpace.h>
 
+#include "knowledge/place_routes.hpp"
 #include "physics/world_state.hpp"
 #include "robot/robot_model.hpp"
 #include "scene/scene.hpp"
@@ -20,7 +21,8 @@ namespace kpmp
     class PushStateSpace : public ompl::base::CompoundStateSpace
     {
     public:
-        PushStateSpace(const Scene &scene, const RobotModel &robot);
+        /// `routes` (the reasoner's) must outlive the space.
+        PushStateSpace(const Scene &scene, const RobotModel &robot, const PlaceRoutes &routes);
 
         void read(const ompl::base::State *state, WorldState &out) const;
         void write(const WorldState &in, ompl::base::State *state) const;
@@ -31,7 +33,8 @@ namespace kpmp
         /// coordinates of the default projection).
         Vec2 toolPosition(const ompl::base::State *state) const;
         /// How far the movable objects' centres lie from where the scene puts
-        /// them, summed, m (the default projection's third coordinate).
+        /// them, summed, m (the default projection's third coordinate); with
+        /// objects to place, how far their routes to their places are, summed.
         double objectDisplacement(const WorldState &w) const;
         std::size_t objectCount() const
         {
@@ -56,7 +59,8 @@ namespace kpmp
         const RobotModel &robot_;
         std::size_t objects_;
         std::vector<Vec2> objectStarts_;
-        std::vector<std::pair<std::size_t, Vec2>> places_;  ///< objects to place, and their places
+        std::vector<std::size_t> placed_;  ///< the objects goal.place lists, in its order
+        const PlaceRoutes &routes_;
         double cellSize_;
         mutable std::atomic<std::size_t> live_{0};
     };
@@ -67,7 +71,7 @@ namespace kpmp
     /// unhelpful then keeps expanding beside it, its cells looking explored.
     /// The third coordinate tells pushed worlds apart, in cells as wide as the
     /// tool's (a push of about one cell is a new place to grow from). With
-    /// objects to place it is how far they still are from their places, so the
+    /// objects to place it is how far they still must travel, so the
     /// grid orders pushed worlds by their progress.
     class ToolAndPushProjection : public ompl::base::ProjectionEvaluator
     {
