@@ -312,6 +312,30 @@ void kpmp_planner_destroy(kpmp_planner *planner)
     delete planner;
 }
 
+size_t kpmp_solution_place_count(const kpmp_solution *solution)
+{
+    return solution ? solution->rep.placed.size() : 0;
+}
+
+kpmp_status kpmp_solution_place_outcome(const kpmp_solution *solution, size_t index, kpmp_place_outcome *out)
+{
+    return guard([&] {
+        require(solution, "solution");
+        const auto &placed = solution->rep.placed;
+        if (index >= placed.size())
+            throw kpmp::Error(KPMP_E_INDEX, "index: " + std::to_string(index) + " is past the last object to place (" +
+                                                std::to_string(placed.size()) + ")");
+        const kpmp::PlaceOutcome &p = placed[index];
+        writeResult(out, "kpmp_place_outcome", [&](kpmp_place_outcome &o) {
+            o.object = static_cast<size_t>(p.object);
+            o.error_m = p.error;
+            o.heading_error = p.headingError;
+            o.speed_m_s = p.speed;
+            o.in_place = p.inPlace ? 1 : 0;
+        });
+    });
+}
+
 kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out)
 {
     return guard([&] {

@@ -2,6 +2,7 @@
 // scenes derived from them, queries in slices and the check of a plan's rest
 // from a measured state (kpmp.h, "since 0.4").
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "app/execution_check.hpp"
@@ -75,6 +76,47 @@ namespace
             g.object = goal->object;
             if (g.object.empty() || g.object.size() > 4096)
                 throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, "goal->object: empty or longer than 4096 characters");
+        }
+        return g;
+    }
+
+    /// A caller's objects to place, beside `goal` (NULL: none for the tool).
+    kpmp::Goal readPlaces(const kpmp_goal *goal, const kpmp_place *places, std::size_t count,
+                          const kpmp::LoadedScene &fallback)
+    {
+        if (!goal && count == 0)
+            return fallback.scene.goal;
+        if (count > 0)
+            require(places, "places");
+        if (count > 4096)
+            throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, "count: " + std::to_string(count) + " places, at most 4096");
+        kpmp::Goal g;
+        if (goal)
+            g = readGoal(goal, fallback);
+        else
+            g.forTool = false;
+        for (std::size_t k = 0; k < count; ++k)
+        {
+            const kpmp_place &in = places[k];
+            const std::string name = "places[" + std::to_string(k) + "]";
+            requireLayout<kpmp_place>(in.struct_size, "kpmp_place");
+            if (!in.object || !*in.object || std::strlen(in.object) > 4096)
+                throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, name + ".object: NULL, empty or longer than 4096 characters");
+            requireFinite(in.x, name + ".x");
+            requireFinite(in.y, name + ".y");
+            requireFinite(in.tolerance, name + ".tolerance");
+            kpmp::PlaceGoal p;
+            p.object = in.object;
+            p.position = {in.x, in.y};
+            p.tolerance = in.tolerance;
+            if (in.has_heading)
+            {
+                requireFinite(in.heading, name + ".heading");
+                requireFinite(in.heading_tolerance, name + ".heading_tolerance");
+                p.heading = in.heading;
+                p.headingTolerance = in.heading_tolerance;
+            }
+            g.place.push_back(std::move(p));
         }
         return g;
     }
@@ -287,6 +329,45 @@ kpmp_status kpmp_scene_derive(kpmp_scene **out, const kpmp_state *state, const k
         require(state, "state");
         auto scene = std::make_unique<kpmp_scene>();
         scene->rep = kpmp::deriveScene(state->rep, readGoal(goal, *state->from));
+        *out = scene.release();
+    });
+}
+
+size_t kpmp_scene_place_count(const kpmp_scene *scene)
+{
+    return scene ? scene->rep->scene.goal.place.size() : 0;
+}
+
+kpmp_status kpmp_scene_place(const kpmp_scene *scene, size_t index, kpmp_place *out)
+{
+    return guard([&] {
+        require(scene, "scene");
+        const auto &place = scene->rep->scene.goal.place;
+        if (index >= place.size())
+            throw kpmp::Error(KPMP_E_INDEX, "index: " + std::to_string(index) + " is past the last object to place (" +
+                                                std::to_string(place.size()) + ")");
+        const kpmp::PlaceGoal &p = place[index];
+        writeResult(out, "kpmp_place", [&](kpmp_place &o) {
+            o.object = p.object.c_str();
+            o.x = p.position.x;
+            o.y = p.position.y;
+            o.tolerance = p.tolerance;
+            o.has_heading = kpmp::isUnset(p.heading) ? 0 : 1;
+            o.heading = o.has_heading ? p.heading : 0.0;
+            o.heading_tolerance = p.headingTolerance;
+        });
+    });
+}
+
+kpmp_status kpmp_scene_derive_places(kpmp_scene **out, const kpmp_state *state, const kpmp_goal *goal,
+                                     const kpmp_place *places, size_t count)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(state, "state");
+        auto scene = std::make_unique<kpmp_scene>();
+        scene->rep = kpmp::deriveScene(state->rep, readPlaces(goal, places, count, *state->from));
         *out = scene.release();
     });
 }

@@ -34,6 +34,18 @@ namespace cli
             explicit Stream(std::uint64_t seed) : state_(seed * 0x9E3779B97F4A7C15ull + 1)
             {
             }
+            /// A stream no other seed's overlaps. The constructor's streams are one sequence
+            /// entered at different points (seed s + k's is seed s's, k draws on): kept for the
+            /// corridor and goal-ring families, whose bundled scenes come from them; the placing
+            /// families scramble the seed first.
+            static Stream independent(std::uint64_t seed)
+            {
+                Stream s(0);
+                s.state_ = seed;
+                const double scrambled = s.uniform(0.0, 1.0);
+                s.state_ = static_cast<std::uint64_t>(scrambled * 9007199254740992.0) * 0x9E3779B97F4A7C15ull + 1;
+                return s;
+            }
             double uniform(double lo, double hi)
             {
                 std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
@@ -134,7 +146,7 @@ namespace cli
         /// Boxes anywhere in the corridor between x = 2.5 and 10.5, clear of the start and goal.
         bool corridor(Stream &rng, int n, Layout &l)
         {
-            l = {13.0, 4.0, 1.0, 2.0, 12.0, 2.0, {}};
+            l = {13.0, 4.0, 1.0, 2.0, 12.0, 2.0, {}, {}, {}};
             for (int i = 0, tries = 0; i < n; ++tries)
             {
                 if (tries > 20000)
@@ -150,7 +162,7 @@ namespace cli
         bool goalRing(Stream &rng, int n, Layout &l)
         {
             const double side = 10.0;
-            l = {side, side, 1.0, 1.0, 0.5 * side, 0.5 * side, {}};
+            l = {side, side, 1.0, 1.0, 0.5 * side, 0.5 * side, {}, {}, {}};
             const double first = 0.9, spacing = 0.75;
             for (int ring = 0, placed = 0; placed < n; ++ring)
             {
@@ -391,7 +403,8 @@ namespace cli
             return usageError("generate needs --out DIR");
         if (name.empty())
             name = family + "-" + std::to_string(n);
-        Stream rng(static_cast<std::uint64_t>(seed));
+        Stream rng = family == "corridor" || family == "goal-ring" ? Stream(static_cast<std::uint64_t>(seed))
+                                                                   : Stream::independent(static_cast<std::uint64_t>(seed));
         Layout layout;
         const int count = static_cast<int>(n);
         const bool ok = family == "corridor"    ? corridor(rng, count, layout)

@@ -18,6 +18,7 @@ endfunction()
 
 kpmp_c_test(test_capi)
 kpmp_c_test(test_abi_layouts)
+kpmp_c_test(test_place_capi)
 kpmp_c_test(test_path_hashes)
 target_include_directories(test_path_hashes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 kpmp_c_test(test_scene_errors)

@@ -127,6 +127,19 @@ kpmp_status kpmp_scene_goal(const kpmp_scene *scene, kpmp_goal *out);
 kpmp_status kpmp_scene_derive(kpmp_scene **out, const kpmp_state *state, const kpmp_goal *goal);
 kpmp_status kpmp_state_validate(const kpmp_state *state, const kpmp_goal *goal);
 kpmp_status kpmp_scene_json(const kpmp_scene *scene, char **out);
+typedef struct kpmp_place {
+    size_t struct_size; const char *object; double x, y; double tolerance; int has_heading; double heading;
+    double heading_tolerance;
+} kpmp_place;
+size_t kpmp_scene_place_count(const kpmp_scene *scene);
+kpmp_status kpmp_scene_place(const kpmp_scene *scene, size_t index, kpmp_place *out);
+kpmp_status kpmp_scene_derive_places(kpmp_scene **out, const kpmp_state *state, const kpmp_goal *goal,
+                                     const kpmp_place *places, size_t count);
+typedef struct kpmp_place_outcome {
+    size_t struct_size; size_t object; double error_m; double heading_error; double speed_m_s; int in_place;
+} kpmp_place_outcome;
+size_t kpmp_solution_place_count(const kpmp_solution *solution);
+kpmp_status kpmp_solution_place_outcome(const kpmp_solution *solution, size_t index, kpmp_place_outcome *out);
 typedef enum kpmp_query_status { KPMP_QUERY_RUNNING = 0, KPMP_QUERY_SOLVED = 1, KPMP_QUERY_FAILED = 2 } kpmp_query_status;
 kpmp_status kpmp_query_begin(kpmp_query **out, const kpmp_planner *planner, const kpmp_state *state,
                              const kpmp_goal *goal);
@@ -324,7 +337,16 @@ local function solution_table(sol, scene)
                   goal_distance = m.goal_distance, planner = ffi.string(C.kpmp_solution_planner(sol)),
                   mode = ffi.string(C.kpmp_mode_name(C.kpmp_solution_mode(sol))),
                   seed = tonumber(C.kpmp_solution_seed(sol)), step_count = tonumber(C.kpmp_solution_step_count(sol)),
-                  robot = {}, robot_bodies = {}, objects = {}, steps = {}}
+                  robot = {}, robot_bodies = {}, objects = {}, steps = {}, placed = {}}
+  -- objects to place: how each ends up at the path's end (object is a 0-based index, as in the C ABI)
+  local outcome = ffi.new("kpmp_place_outcome")
+  for k = 0, tonumber(C.kpmp_solution_place_count(sol)) - 1 do
+    outcome.struct_size = ffi.sizeof(outcome)
+    assert(C.kpmp_solution_place_outcome(sol, k, outcome) == 0)
+    result.placed[k + 1] = {object = tonumber(outcome.object), error = outcome.error_m,
+                            heading_error = outcome.heading_error == outcome.heading_error and outcome.heading_error or nil,
+                            speed = outcome.speed_m_s, in_place = outcome.in_place ~= 0}
+  end
   -- every robot body per state (a car's chassis and tyres, an arm's links and effector)
   for b = 1, tonumber(C.kpmp_solution_robot_body_count(sol)) do result.robot_bodies[b] = {} end
   local pose = ffi.new("kpmp_pose")
@@ -511,6 +533,37 @@ function M.scene_name(scene) return ffi.string(C.kpmp_scene_name(scene)) end
 function M.derive(state, goal)
   local out = ffi.new("kpmp_scene*[1]")
   local st = C.kpmp_scene_derive(out, state.handle, goal_struct(goal))
+  if st ~= 0 then return failure(st) end
+  return ffi.gc(out[0], C.kpmp_scene_destroy)
+end
+
+--- The objects the scene's goal places, as tables {object, x, y, tolerance, heading (optional), heading_tolerance}.
+function M.places(scene)
+  local out, p = {}, ffi.new("kpmp_place")
+  for k = 0, tonumber(C.kpmp_scene_place_count(scene)) - 1 do
+    p.struct_size = ffi.sizeof(p)
+    assert(C.kpmp_scene_place(scene, k, p) == 0)
+    out[k + 1] = {object = ffi.string(p.object), x = p.x, y = p.y, tolerance = p.tolerance,
+                  heading = p.has_heading ~= 0 and p.heading or nil, heading_tolerance = p.heading_tolerance}
+  end
+  return out
+end
+
+--- As M.derive, with objects to place (a list of M.places' tables) beside `goal` (nil: the objects alone).
+function M.derive_places(state, places, goal)
+  local n = #places
+  local c = ffi.new("kpmp_place[?]", math.max(n, 1))
+  for k, p in ipairs(places) do
+    local e = c[k - 1]
+    e.struct_size = ffi.sizeof("kpmp_place")
+    e.object = p.object  -- the Lua strings outlive the call: the places table holds them
+    e.x, e.y, e.tolerance = p.x, p.y, p.tolerance
+    e.has_heading = p.heading and 1 or 0
+    e.heading = p.heading or 0
+    e.heading_tolerance = p.heading_tolerance or 0.3
+  end
+  local out = ffi.new("kpmp_scene*[1]")
+  local st = C.kpmp_scene_derive_places(out, state.handle, goal_struct(goal), c, n)
   if st ~= 0 then return failure(st) end
   return ffi.gc(out[0], C.kpmp_scene_destroy)
 end

@@ -49,7 +49,7 @@ extern "C" {
 #endif
 
 #define KPMP_VERSION_MAJOR 0
-#define KPMP_VERSION_MINOR 4
+#define KPMP_VERSION_MINOR 5
 #define KPMP_VERSION_PATCH 0
 /** MAJOR*1000000 + MINOR*1000 + PATCH, as kpmp_version_number() returns. */
 #define KPMP_VERSION_NUMBER \
@@ -249,7 +249,8 @@ typedef struct kpmp_goal {
 } kpmp_goal;
 
 /** The tool's goal of `scene` (`out->struct_size` set first); `object` lives as long as the scene.
- *  KPMP_E_INVALID_ARGUMENT for a scene whose goal is for objects alone (goal.place). */
+ *  KPMP_E_INVALID_ARGUMENT for a scene whose goal is for objects alone (goal.place: see
+ *  kpmp_scene_place). */
 KPMP_API kpmp_status kpmp_scene_goal(const kpmp_scene *scene, kpmp_goal *out);
 /** A new scene: the scene `state` belongs to with `state` as its start and `goal` as its goal
  *  (NULL: the goal of the scene the state was taken from), checked, settled at rest when nothing
@@ -257,6 +258,31 @@ KPMP_API kpmp_status kpmp_scene_goal(const kpmp_scene *scene, kpmp_goal *out);
  *  (docs/live-world.md). Its objects are those in the world, in file order. KPMP_E_SCENE naming
  *  the scene file's field for a state or goal a scene file could not have. */
 KPMP_API kpmp_status kpmp_scene_derive(kpmp_scene **out, const kpmp_state *state, const kpmp_goal *goal);
+/** An object to put in its place, as a scene file's "goal.place" entry states it: met when the
+ *  object's centre rests (below 0.05 m/s) within `tolerance` of (x, y), and within
+ *  heading_tolerance of `heading` when has_heading (docs/scene-format.md, "Objects to place"). */
+typedef struct kpmp_place {
+    size_t struct_size;       /**< set by kpmp_scene_place, or to sizeof(kpmp_place) */
+    const char *object;       /**< the object's name */
+    double x, y;              /**< where its centre must come to rest, m */
+    double tolerance;         /**< m, above 0 */
+    int has_heading;          /**< non-zero: its heading must be within heading_tolerance of heading */
+    double heading;           /**< rad in [-pi, pi] */
+    double heading_tolerance; /**< rad */
+} kpmp_place;
+
+/** How many objects `scene`'s goal places (0: a goal for the tool alone). */
+KPMP_API size_t kpmp_scene_place_count(const kpmp_scene *scene);
+/** Object goal `index` of `scene` (`out->struct_size` set first); `object` lives as long as the scene. */
+KPMP_API kpmp_status kpmp_scene_place(const kpmp_scene *scene, size_t index, kpmp_place *out);
+/** kpmp_scene_derive with objects to place: the goal holds when each of the `count` places does
+ *  and, when `goal` is not NULL, the tool is at `goal` too. `goal` NULL and `count` 0: the goal of
+ *  the scene the state was taken from. Checked as a scene file's goal.place is (the object is in the
+ *  world, movable and not too heavy, listed once; the place in the workspace and clear of fixed
+ *  bodies), KPMP_E_SCENE naming the field ("goal.place[1].tolerance"). */
+KPMP_API kpmp_status kpmp_scene_derive_places(kpmp_scene **out, const kpmp_state *state, const kpmp_goal *goal,
+                                              const kpmp_place *places, size_t count);
+
 /** Checks `state` (with `goal`, NULL as for kpmp_scene_derive) as kpmp_scene_derive does. */
 KPMP_API kpmp_status kpmp_state_validate(const kpmp_state *state, const kpmp_goal *goal);
 /** The scene file `scene` is (for a derived scene: its file with the derived start and goal, the
@@ -423,6 +449,22 @@ KPMP_API kpmp_mode kpmp_solution_mode(const kpmp_solution *solution);
 /** The seed whose search gave this solution: the planner's, or with `threads` > 1 the winning
  *  search's derived seed (a planner with that seed and one thread gives the same path). */
 KPMP_API uint32_t kpmp_solution_seed(const kpmp_solution *solution);
+
+/** How one object to place ends up at the end of a solution's path (since 0.5). */
+typedef struct kpmp_place_outcome {
+    size_t struct_size;   /**< set to sizeof(kpmp_place_outcome) before the call */
+    size_t object;        /**< the object's index in the solution's scene (kpmp_scene_object) */
+    double error_m;       /**< its centre's distance from its place */
+    double heading_error; /**< |heading - wanted| in rad; NAN when any heading will do */
+    double speed_m_s;
+    int in_place;         /**< within its tolerances and at rest */
+} kpmp_place_outcome;
+
+/** How many objects the solution's goal places (kpmp_scene_place_count of its scene). */
+KPMP_API size_t kpmp_solution_place_count(const kpmp_solution *solution);
+/** Object goal `index`'s outcome at the path's end (the approximate path's, when not solved). */
+KPMP_API kpmp_status kpmp_solution_place_outcome(const kpmp_solution *solution, size_t index,
+                                                 kpmp_place_outcome *out);
 
 /** Number of propagation steps; there is one more state than steps. */
 KPMP_API size_t kpmp_solution_step_count(const kpmp_solution *solution);

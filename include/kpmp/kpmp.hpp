@@ -125,6 +125,29 @@ namespace kpmp
         }
     };
 
+    /// An object to put in its place (kpmp.h, kpmp_place).
+    struct Place
+    {
+        std::string object;
+        double x = 0.0, y = 0.0, tolerance = 0.1;
+        bool hasHeading = false;
+        double heading = 0.0, headingTolerance = 0.3;
+
+        kpmp_place c() const
+        {
+            kpmp_place p{};
+            p.struct_size = sizeof p;
+            p.object = object.c_str();
+            p.x = x;
+            p.y = y;
+            p.tolerance = tolerance;
+            p.has_heading = hasHeading ? 1 : 0;
+            p.heading = heading;
+            p.heading_tolerance = headingTolerance;
+            return p;
+        }
+    };
+
     class Scene;
     class Solution;
 
@@ -297,6 +320,19 @@ namespace kpmp
             return Goal{g.x, g.y, g.tolerance, g.has_heading != 0, g.heading, g.heading_tolerance,
                         g.object ? g.object : ""};
         }
+        /// The objects this scene's goal places (goal.place), in its order.
+        std::vector<Place> places() const
+        {
+            std::vector<Place> out;
+            for (std::size_t k = 0; k < kpmp_scene_place_count(handle_.get()); ++k)
+            {
+                kpmp_place p{};
+                p.struct_size = sizeof p;
+                detail::check(kpmp_scene_place(handle_.get(), k, &p));
+                out.push_back(Place{p.object, p.x, p.y, p.tolerance, p.has_heading != 0, p.heading, p.heading_tolerance});
+            }
+            return out;
+        }
         State startState() const
         {
             kpmp_state *s = nullptr;
@@ -309,6 +345,17 @@ namespace kpmp
             const kpmp_goal g = goal.c();
             kpmp_scene *s = nullptr;
             detail::check(kpmp_scene_derive(&s, state.get(), &g));
+            return Scene(s);
+        }
+        /// The same with objects to place, beside `goal` (null: the objects alone).
+        static Scene derive(const State &state, const std::vector<Place> &places, const Goal *goal = nullptr)
+        {
+            std::vector<kpmp_place> c;
+            for (const Place &p : places)
+                c.push_back(p.c());
+            const kpmp_goal g = goal ? goal->c() : kpmp_goal{};
+            kpmp_scene *s = nullptr;
+            detail::check(kpmp_scene_derive_places(&s, state.get(), goal ? &g : nullptr, c.data(), c.size()));
             return Scene(s);
         }
         const kpmp_scene *get() const noexcept
@@ -381,6 +428,17 @@ namespace kpmp
             return out;
         }
         /// Step `index`: the tool's force, duration, range, location, contact, power.
+        /// How each object to place ends up at the path's end (goal.place's order).
+        std::vector<kpmp_place_outcome> placed() const
+        {
+            std::vector<kpmp_place_outcome> out(kpmp_solution_place_count(handle_.get()));
+            for (std::size_t k = 0; k < out.size(); ++k)
+            {
+                out[k].struct_size = sizeof out[k];
+                detail::check(kpmp_solution_place_outcome(handle_.get(), k, &out[k]));
+            }
+            return out;
+        }
         kpmp_step_info step(std::size_t index) const
         {
             kpmp_step_info info{};

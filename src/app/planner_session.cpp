@@ -417,6 +417,7 @@ namespace kpmp
         sol.states = std::move(r.states);
         sol.steps = std::move(r.steps);
         sol.goalDistance = goalDistance(scene.goal, sol.states.back());
+        sol.placed = placeOutcomes(scene.goal, sol.states.back());
         sol.replayOk = (sol.exact || sol.approximate) && sol.pathCheckOk && sol.replayMaxError <= kReplayTolerance &&
                        (!sol.exact || goalReached(scene.goal, sol.states.back()));
     }

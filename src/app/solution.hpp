@@ -8,6 +8,7 @@
 
 #include "app/path_figures.hpp"
 #include "knowledge/reasoner.hpp"
+#include "physics/goal_pose.hpp"
 #include "physics/world_state.hpp"
 #include "robot/robot_model.hpp"
 
@@ -40,6 +41,8 @@ namespace kpmp
         bool exact = false;
         bool approximate = false;  ///< a path was returned that ends short of the goal (goalDistance says how far)
         double goalDistance = 0.0;
+        /// With objects to place: how each ends up at the path's end (goal.place's order).
+        std::vector<PlaceOutcome> placed;
         double planningTime = 0.0;
         PathFigures figures;  ///< the final path's
         bool replayOk = false, pathCheckOk = false;

@@ -1,6 +1,7 @@
 #include "physics/goal_pose.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace kpmp
 {
@@ -55,6 +56,24 @@ namespace kpmp
             excess += std::max(0.0, std::hypot(o.vx, o.vy) - kPlacedRestSpeed);
         }
         return excess;
+    }
+
+    std::vector<PlaceOutcome> placeOutcomes(const Goal &goal, const WorldState &w)
+    {
+        std::vector<PlaceOutcome> out;
+        for (const PlaceGoal &p : goal.place)
+        {
+            const BodyState &o = w.object(static_cast<std::size_t>(p.objectIndex));
+            PlaceOutcome r;
+            r.object = p.objectIndex;
+            r.error = std::hypot(o.pose.x - p.position.x, o.pose.y - p.position.y);
+            r.headingError = isUnset(p.heading) ? std::numeric_limits<double>::quiet_NaN()
+                                                : std::fabs(std::remainder(o.pose.theta - p.heading, 2.0 * M_PI));
+            r.speed = std::hypot(o.vx, o.vy);
+            r.inPlace = placeDistance(p, w) <= p.tolerance && r.speed <= kPlacedRestSpeed;
+            out.push_back(r);
+        }
+        return out;
     }
 
     bool goalReached(const Goal &goal, const WorldState &w)

@@ -1,6 +1,8 @@
 #pragma once
 // Where the goal is in a world state: a fixed point, or a grasp pose attached
 // to an object wherever that object now is.
+#include <vector>
+
 #include "physics/world_state.hpp"
 #include "scene/scene.hpp"
 
@@ -20,6 +22,17 @@ namespace kpmp
     double goalDistance(const Goal &goal, const WorldState &w);
     /// By how much the placed objects move faster than kPlacedRestSpeed, summed, m/s.
     double placedRestlessness(const Goal &goal, const WorldState &w);
+    /// How one object to place ends up in `w`.
+    struct PlaceOutcome
+    {
+        int object = -1;             ///< the object's index
+        double error = 0.0;          ///< its centre's distance from its place, m
+        double headingError = 0.0;   ///< |heading - wanted|, rad; NaN when any heading will do
+        double speed = 0.0;          ///< m/s
+        bool inPlace = false;        ///< within its tolerances and at rest (kPlacedRestSpeed)
+    };
+    /// One outcome per goal.place entry, in its order.
+    std::vector<PlaceOutcome> placeOutcomes(const Goal &goal, const WorldState &w);
     /// Is the goal met in `w`: the tool at its goal, every placed object in its place and at rest.
     bool goalReached(const Goal &goal, const WorldState &w);
 }  // namespace kpmp

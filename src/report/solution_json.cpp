@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "core/names.hpp"
@@ -58,6 +60,22 @@ namespace kpmp
                       {"interaction", s.propagationsInteraction},
                       {"contact", s.propagationsContact}}}};
         addFigures(doc, s.figures);
+        if (!s.placed.empty())
+        {
+            // Objects to place: how many rest in their places, and how far each ended from its own.
+            json objects = json::array();
+            std::size_t inPlace = 0;
+            for (const PlaceOutcome &p : s.placed)
+            {
+                inPlace += p.inPlace ? 1 : 0;
+                objects.push_back({{"object", s.objectNames[static_cast<std::size_t>(p.object)]},
+                                   {"error_m", p.error},
+                                   {"heading_error_rad", std::isnan(p.headingError) ? json(nullptr) : json(p.headingError)},
+                                   {"speed_m_s", p.speed},
+                                   {"in_place", p.inPlace}});
+            }
+            doc["placed"] = {{"in_place", inPlace}, {"of", s.placed.size()}, {"objects", objects}};
+        }
         json before = json::object();
         addFigures(before, s.before);
         doc["shortcut"]["before"] = before;

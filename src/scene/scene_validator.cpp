@@ -110,14 +110,17 @@ namespace kpmp
         }
 
         // The parser's ranges again: a goal set through the API reaches here without it.
-        requireInRange(s.goal.tolerance, 1e-3, limits::kMaxWorkspace, "goal.tolerance");
-        if (!isUnset(s.goal.heading))
-            requireInRange(s.goal.heading, -M_PI, M_PI, "goal.heading");
-        requireInRange(s.goal.headingTolerance, 1e-3, M_PI, "goal.heading_tolerance");
-        if (!std::isfinite(s.goal.position.x) || !std::isfinite(s.goal.position.y))
-            throw sceneError("goal.position", "not a finite number");
         if (!s.goal.forTool && s.goal.place.empty())
             throw sceneError("goal", "needs a position for the tool, objects to place, or both");
+        if (s.goal.forTool)
+        {
+            requireInRange(s.goal.tolerance, 1e-3, limits::kMaxWorkspace, "goal.tolerance");
+            if (!isUnset(s.goal.heading))
+                requireInRange(s.goal.heading, -M_PI, M_PI, "goal.heading");
+            requireInRange(s.goal.headingTolerance, 1e-3, M_PI, "goal.heading_tolerance");
+            if (!std::isfinite(s.goal.position.x) || !std::isfinite(s.goal.position.y))
+                throw sceneError("goal.position", "not a finite number");
+        }
         if (!s.goal.forTool)
             ;  // only objects to place
         else if (s.goal.objectIndex < 0)

@@ -11,7 +11,7 @@ local function check(name, fn)
   if not ok then failures = failures + 1 end
 end
 
-check("version", function() assert(kpmp.version() == "0.4.0") end)
+check("version", function() assert(kpmp.version() == "0.5.0") end)
 
 check("bad scene returns the library's message", function()
   local scene, err = kpmp.scene_from_string('{"format": "kpmp-scene", "version": 1, "name": "x", ' ..

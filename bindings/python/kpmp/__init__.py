@@ -20,12 +20,14 @@ except ImportError:
     _np = None
 from dataclasses import dataclass
 
-from ._native import GoalDef, ObjectInfo, PlannerDef, Metrics, Pose, StepInfo, PROGRESS_FN, lib
-from .live import Execution, Goal, ObjectState, Query, State, check_from as _check_from
+from ._native import GoalDef, ObjectInfo, PlaceDef, PlaceOutcome as _PlaceOutcome, PlannerDef, Metrics, Pose, StepInfo, \
+    PROGRESS_FN, lib
+from .live import Execution, Goal, ObjectState, Place, PlaceOutcome, Query, State, check_from as _check_from
 from .errors import (KpmpError, InvalidArgumentError, StructSizeError, KpmpIOError, ParseError, SceneError,
                      OntologyError, KpmpIndexError, PlannerError, KpmpMemoryError, InternalError)
 
-__all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "State", "Goal", "Query", "Execution",
+__all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "State", "Goal", "Place", "PlaceOutcome", "Query",
+           "Execution",
            "ObjectState", "version", "version_number", "abi_version", "status_name", "KpmpError", "InvalidArgumentError",
            "StructSizeError", "KpmpIOError", "ParseError", "SceneError", "OntologyError", "KpmpIndexError",
            "PlannerError", "KpmpMemoryError", "InternalError"]
@@ -139,6 +141,15 @@ class Scene:
         lib.kpmp_scene_goal(self._handle, ctypes.byref(g))
         return Goal._from_c(g)
 
+    def places(self) -> List[Place]:
+        """The objects this scene's goal places (goal.place), in its order."""
+        out = []
+        for k in range(lib.kpmp_scene_place_count(self._handle)):
+            p = PlaceDef(struct_size=ctypes.sizeof(PlaceDef))
+            lib.kpmp_scene_place(self._handle, k, ctypes.byref(p))
+            out.append(Place._from_c(p))
+        return out
+
     def start_state(self) -> State:
         """The start as a State to edit (docs/live-world.md)."""
         out = ctypes.c_void_p()
@@ -151,6 +162,15 @@ class Scene:
         reasoned about as a scene file with them would be, without file I/O."""
         out = ctypes.c_void_p()
         lib.kpmp_scene_derive(ctypes.byref(out), state._handle, ctypes.byref(goal._c()) if goal else None)
+        return Scene(out)
+
+    @staticmethod
+    def derive_places(state: State, places: List[Place], goal: Optional[Goal] = None) -> "Scene":
+        """As derive, with objects to place (beside ``goal`` for the tool, or alone when it is None)."""
+        array = (PlaceDef * max(1, len(places)))(*[p._c() for p in places])
+        out = ctypes.c_void_p()
+        lib.kpmp_scene_derive_places(ctypes.byref(out), state._handle, ctypes.byref(goal._c()) if goal else None,
+                                     array, len(places))
         return Scene(out)
 
     def to_json(self) -> str:
@@ -343,6 +363,16 @@ class Solution:
         values = (ctypes.c_double * max(count.value, 1))()
         lib.kpmp_solution_step_torques(self._handle, index, values, count.value, ctypes.byref(count))
         return values[:count.value] if _np is None else _np.array(values[:count.value])
+
+    def placed(self) -> List[PlaceOutcome]:
+        """How each object to place ends up at the path's end (goal.place's order)."""
+        out = []
+        for k in range(lib.kpmp_solution_place_count(self._handle)):
+            o = _PlaceOutcome(struct_size=ctypes.sizeof(_PlaceOutcome))
+            lib.kpmp_solution_place_outcome(self._handle, k, ctypes.byref(o))
+            out.append(PlaceOutcome(o.object, o.error_m, None if o.heading_error != o.heading_error else o.heading_error,
+                                    o.speed_m_s, bool(o.in_place)))
+        return out
 
     def state(self, index: int) -> State:
         """State ``index`` of the path as a State (to edit, plan from, or check the rest of the plan from)."""

@@ -30,6 +30,17 @@ class GoalDef(ctypes.Structure):
                 ("heading_tolerance", ctypes.c_double), ("object", ctypes.c_char_p)]
 
 
+class PlaceDef(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("object", ctypes.c_char_p), ("x", ctypes.c_double),
+                ("y", ctypes.c_double), ("tolerance", ctypes.c_double), ("has_heading", ctypes.c_int),
+                ("heading", ctypes.c_double), ("heading_tolerance", ctypes.c_double)]
+
+
+class PlaceOutcome(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("object", ctypes.c_size_t), ("error_m", ctypes.c_double),
+                ("heading_error", ctypes.c_double), ("speed_m_s", ctypes.c_double), ("in_place", ctypes.c_int)]
+
+
 class ExecutionCheck(ctypes.Structure):
     _fields_ = [("struct_size", ctypes.c_size_t), ("reaches_goal", ctypes.c_int), ("valid", ctypes.c_int),
                 ("first_invalid", ctypes.c_longlong), ("departs_at", ctypes.c_longlong),
@@ -147,6 +158,12 @@ FUNCTIONS = {
     "kpmp_scene_goal": ([_p, ctypes.POINTER(GoalDef)], _status, True),
     "kpmp_scene_derive": ([_pp, _p, ctypes.POINTER(GoalDef)], _status, True),
     "kpmp_scene_json": ([_p, _out_str], _status, True),
+    "kpmp_scene_place_count": ([_p], ctypes.c_size_t, False),
+    "kpmp_scene_place": ([_p, ctypes.c_size_t, ctypes.POINTER(PlaceDef)], _status, True),
+    "kpmp_scene_derive_places": ([_pp, _p, ctypes.POINTER(GoalDef), ctypes.POINTER(PlaceDef), ctypes.c_size_t],
+                                 _status, True),
+    "kpmp_solution_place_count": ([_p], ctypes.c_size_t, False),
+    "kpmp_solution_place_outcome": ([_p, ctypes.c_size_t, ctypes.POINTER(PlaceOutcome)], _status, True),
     "kpmp_query_begin": ([_pp, _p, _p, ctypes.POINTER(GoalDef)], _status, True),
     "kpmp_query_advance": ([_p, ctypes.c_size_t, ctypes.c_double, ctypes.POINTER(ctypes.c_int)], _status, True),
     "kpmp_query_best": ([_p, _pp], _status, True),

@@ -5,7 +5,7 @@ import weakref
 from dataclasses import dataclass
 from typing import Optional, Sequence, Tuple
 
-from ._native import ExecutionCheck, GoalDef, Pose, Twist, lib
+from ._native import ExecutionCheck, GoalDef, PlaceDef, Pose, Twist, lib
 
 
 @dataclass
@@ -30,6 +30,39 @@ class Goal:
     def _from_c(cls, g):
         return cls(g.x, g.y, g.tolerance, g.heading if g.has_heading else None, g.heading_tolerance,
                    g.object.decode() if g.object else None)
+
+
+@dataclass
+class Place:
+    """An object to put in its place, as a scene file's "goal.place" entry states it."""
+    object: str
+    x: float
+    y: float
+    tolerance: float
+    heading: Optional[float] = None
+    heading_tolerance: float = 0.3
+
+    def _c(self):
+        self._name = self.object.encode()  # kept alive for the call
+        return PlaceDef(struct_size=ctypes.sizeof(PlaceDef), object=self._name, x=self.x, y=self.y,
+                        tolerance=self.tolerance, has_heading=0 if self.heading is None else 1,
+                        heading=self.heading or 0.0, heading_tolerance=self.heading_tolerance)
+
+    @classmethod
+    def _from_c(cls, p):
+        return cls(p.object.decode(), p.x, p.y, p.tolerance, p.heading if p.has_heading else None,
+                   p.heading_tolerance)
+
+
+@dataclass(frozen=True)
+class PlaceOutcome:
+    """How an object to place ends up at a path's end: its index, distance from its place (m), heading error
+    (rad, None when any heading will do), speed (m/s), and whether it rests in its place."""
+    object: int
+    error_m: float
+    heading_error: Optional[float]
+    speed_m_s: float
+    in_place: bool
 
 
 def _goal_ref(goal: Optional[Goal]):

@@ -227,7 +227,7 @@ class AbiTest(unittest.TestCase):
         self.assertEqual(set(_native.FUNCTIONS), exported)
 
     def test_version(self):
-        self.assertEqual(kpmp.version(), "0.4.0")
+        self.assertEqual(kpmp.version(), "0.5.0")
 
 
 if __name__ == "__main__":
