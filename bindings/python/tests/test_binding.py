@@ -220,6 +220,26 @@ class LiveWorldTest(unittest.TestCase):
         self.assertIn('"start_rate": 0.1', derived.to_json())
 
 
+class PlaceTest(unittest.TestCase):
+    def test_places_read_derived_planned_and_reported(self):
+        plate = kpmp.Scene.load(str(ROOT / "scenes" / "place" / "crate-plate.json"))
+        self.assertEqual(plate.places(), [kpmp.Place("crate", 7.5, 3.8, 0.25)])
+        scene = kpmp.Scene.load(str(ROOT / "scenes" / "holonomic-push.json"))
+        state = scene.start_state()
+        derived = kpmp.Scene.derive_places(state, [kpmp.Place("blue_cube", 5.6, 2.0, 0.2)])
+        solution = kpmp.Planner(derived, "kpiece", max_propagations=400000).solve(600.0)
+        self.assertTrue(solution.solved)
+        (outcome,) = solution.placed()
+        self.assertTrue(outcome.in_place)
+        self.assertLessEqual(outcome.error_m, 0.2)
+        self.assertIsNone(outcome.heading_error)
+        end = solution.object_poses(0)[-1]
+        self.assertAlmostEqual(outcome.error_m, ((end[0] - 5.6) ** 2 + (end[1] - 2.0) ** 2) ** 0.5)
+        with self.assertRaises(kpmp.SceneError) as caught:
+            kpmp.Scene.derive_places(state, [kpmp.Place("blue_cube", 5.0, 2.6, 0.2)])
+        self.assertIn("goal.place[0].position", str(caught.exception))
+
+
 class AbiTest(unittest.TestCase):
     def test_table_declares_exactly_the_exported_functions(self):
         exported = {line.strip() for line in (ROOT / "tests" / "exported-symbols.txt").read_text().splitlines()
