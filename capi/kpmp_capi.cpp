@@ -1,6 +1,7 @@
 // The C ABI over the C++ kernel. Every entry point runs inside guard(), which
 // turns each exception into a status code and the thread's last-error
 // message: nothing thrown inside crosses this boundary.
+#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -357,6 +358,12 @@ kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *o
             m.propagations_move = s.propagationsMove;
             m.propagations_interaction = s.propagationsInteraction;
             m.propagations_contact = s.propagationsContact;
+            m.objects_to_place = s.placed.size();
+            for (const kpmp::PlaceOutcome &p : s.placed)
+            {
+                m.objects_placed += p.inPlace ? 1 : 0;
+                m.place_error_max_m = std::max(m.place_error_max_m, p.error);
+            }
             m.approximate = s.approximate;
             m.power_before = s.before.power;
             m.path_duration_before_s = s.before.duration;

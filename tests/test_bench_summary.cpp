@@ -62,12 +62,38 @@ namespace
         // No plain-narrow runs: no table against it.
         assert_true(summary.find("plain-narrow") == std::string::npos);
     }
+    void test_objects_placed_over_all_runs(void **)
+    {
+        Settings s;
+        s.sceneNames = {"s"};
+        s.planners = {"kpiece"};
+        s.modes = {"kappa"};
+        std::vector<RunResult> results;
+        // Two objects to place: a run with both in (0.1 m off at most), one unsolved with one in (0.9 m).
+        results.push_back(run("kappa", 1, 0.1, {100.0, 1.0, 0.5, 1.0}, {100.0, 1.0, 0.5, 1.0}));
+        results.back().m.objects_to_place = 2;
+        results.back().m.objects_placed = 2;
+        results.back().m.place_error_max_m = 0.1;
+        results.push_back(run("kappa", 2, 60.0, {100.0, 1.0, 0.5, 1.0}, {100.0, 1.0, 0.5, 1.0}));
+        results.back().m.solved = results.back().m.exact = 0;
+        results.back().m.objects_to_place = 2;
+        results.back().m.objects_placed = 1;
+        results.back().m.place_error_max_m = 0.9;
+        const std::string summary = summaryTable(s, results);
+        const std::size_t table = summary.find("## Objects to place\n");
+        assert_true(table != std::string::npos);
+        assert_true(summary.find("| s | kpiece | kappa | 2 | 50 | 1.5 | 2 | 0.500 |\n", table) != std::string::npos);
+        // Without objects to place there is no such table.
+        results[0].m.objects_to_place = results[1].m.objects_to_place = 0;
+        assert_true(summaryTable(s, results).find("## Objects to place") == std::string::npos);
+    }
 }  // namespace
 
 int main()
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_claims_on_final_and_planned_paths),
+        cmocka_unit_test(test_objects_placed_over_all_runs),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -84,6 +84,8 @@ static void test_a_derived_goal_places_the_box(void **state)
     assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
     assert_true(m.solved);
     assert_true(m.replay_ok);
+    assert_int_equal(m.objects_to_place, 1);
+    assert_int_equal(m.objects_placed, 1);
     assert_int_equal(kpmp_solution_place_count(solution), 1);
     kpmp_place_outcome out;
     out.struct_size = sizeof out;
@@ -92,6 +94,7 @@ static void test_a_derived_goal_places_the_box(void **state)
     assert_int_equal(out.in_place, 1);
     assert_true(out.error_m <= 0.2 && out.speed_m_s <= 0.05);
     assert_true(isnan(out.heading_error));
+    assert_true(m.place_error_max_m == out.error_m);
     /* The outcome follows from the last state: the object's pose there. */
     const size_t last = kpmp_solution_step_count(solution);
     kpmp_pose end;

@@ -81,6 +81,7 @@ typedef struct kpmp_metrics {
     double contact_time_s;
     double energy_before_j; double mean_power_before_w; double peak_step_power_before_w;
     double object_travel_before_m; double peak_object_speed_before_m_s; double contact_time_before_s;
+    size_t objects_to_place; size_t objects_placed; double place_error_max_m;
 } kpmp_metrics;
 kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
 const char *kpmp_solution_planner(const kpmp_solution *solution);
@@ -337,6 +338,8 @@ local function solution_table(sol, scene)
                   goal_distance = m.goal_distance, planner = ffi.string(C.kpmp_solution_planner(sol)),
                   mode = ffi.string(C.kpmp_mode_name(C.kpmp_solution_mode(sol))),
                   seed = tonumber(C.kpmp_solution_seed(sol)), step_count = tonumber(C.kpmp_solution_step_count(sol)),
+                  objects_to_place = tonumber(m.objects_to_place), objects_placed = tonumber(m.objects_placed),
+                  place_error_max = m.place_error_max_m,
                   robot = {}, robot_bodies = {}, objects = {}, steps = {}, placed = {}}
   -- objects to place: how each ends up at the path's end (object is a 0-based index, as in the C ABI)
   local outcome = ffi.new("kpmp_place_outcome")

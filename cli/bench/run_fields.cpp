@@ -38,6 +38,9 @@ namespace cli::bench
             {"object_travel_before_m", "object travel before REAL", &kpmp_metrics::object_travel_before_m},
             {"peak_object_speed_before_m_s", "peak object speed before REAL", &kpmp_metrics::peak_object_speed_before_m_s},
             {"contact_time_before_s", "contact time before REAL", &kpmp_metrics::contact_time_before_s},
+            {"objects_to_place", "objects to place INTEGER", &kpmp_metrics::objects_to_place},
+            {"objects_placed", "objects placed INTEGER", &kpmp_metrics::objects_placed},
+            {"place_error_max_m", "place error max REAL", &kpmp_metrics::place_error_max_m},
         };
         return fields;
     }

@@ -221,6 +221,38 @@ namespace cli::bench
                     out += claimsTable(s, results, baseline, kPlannedPath);
                 }
 
+        // Objects to place: how many ended in their places, over every run (solved or not).
+        bool placing = false;
+        for (const RunResult &r : results)
+            placing = placing || r.m.objects_to_place > 0;
+        if (placing)
+        {
+            out += "\n## Objects to place\n\nOver all runs, solved or not: the objects resting in their places at the "
+                   "path's end, and the largest distance of an object from its place there (docs/metrics.md).\n\n";
+            out += row({"scene", "planner", "mode", "runs", "solved %", "objects placed (mean)", "of",
+                        "median place error max m"});
+            out += rule(8);
+            for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
+                for (const std::string &planner : s.planners)
+                    for (const std::string &mode : s.modes)
+                    {
+                        const auto runs = select(results, sc, planner, mode);
+                        double placed = 0.0;
+                        std::size_t of = 0;
+                        std::vector<double> errors;
+                        for (const RunResult *r : runs)
+                        {
+                            placed += static_cast<double>(r->m.objects_placed);
+                            of = std::max(of, r->m.objects_to_place);
+                            errors.push_back(r->m.place_error_max_m);
+                        }
+                        out += row({s.sceneNames[sc], planner, mode, std::to_string(runs.size()),
+                                    cell(successRate(runs), "%.0f"),
+                                    cell(runs.empty() ? kNaN : placed / static_cast<double>(runs.size()), "%.1f"),
+                                    std::to_string(of), cell(median(errors), "%.3f")});
+                    }
+        }
+
         // Shortcutting: the path as the planner found it against the final one.
         out += "\n## Shortcutting\n\nMedians over the solved runs.\n\n";
         out += row({"scene", "planner", "mode", "duration before s", "after s", "change %", "P before W", "after W",

@@ -404,7 +404,9 @@ typedef struct kpmp_metrics {
     size_t struct_size;        /**< set to sizeof(kpmp_metrics) before the call */
     int solved;                /**< the path reaches the goal region (since 0.2; 0.1: any path was returned) */
     int exact;                 /**< the path ends inside the goal region (the same as solved) */
-    double goal_distance;      /**< robot's distance to the goal centre at the end, m */
+    double goal_distance;      /**< how far the path's end is from the goal, m: the tool's distance to its goal
+                                    (heading errors scaled by the tolerances); with objects to place, how far
+                                    each lies beyond its tolerance and the tool beyond its own, summed (0 in) */
     double planning_time_s;
     double power;              /**< sum over steps of |f.d| / dt (|tau.omega| per motor), W (paper, eq. power) */
     double energy_j;           /**< sum over steps of |f.d| (|tau.omega| dt per motor), J */
@@ -440,6 +442,10 @@ typedef struct kpmp_metrics {
     double object_travel_before_m;
     double peak_object_speed_before_m_s;
     double contact_time_before_s;
+    /* since 0.5: objects to place (goal.place; all 0 without) */
+    size_t objects_to_place;   /**< how many the goal places */
+    size_t objects_placed;     /**< of them, at rest in their places at the path's end */
+    double place_error_max_m;  /**< the largest distance of an object to place from its place at the end, m */
 } kpmp_metrics;
 
 KPMP_API kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);

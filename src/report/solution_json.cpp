@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -60,6 +61,17 @@ namespace kpmp
                       {"interaction", s.propagationsInteraction},
                       {"contact", s.propagationsContact}}}};
         addFigures(doc, s.figures);
+        // kpmp_metrics' names: all 0 without objects to place.
+        std::size_t placedCount = 0;
+        double placeErrorMax = 0.0;
+        for (const PlaceOutcome &p : s.placed)
+        {
+            placedCount += p.inPlace ? 1 : 0;
+            placeErrorMax = std::max(placeErrorMax, p.error);
+        }
+        doc["objects_to_place"] = s.placed.size();
+        doc["objects_placed"] = placedCount;
+        doc["place_error_max_m"] = placeErrorMax;
         if (!s.placed.empty())
         {
             // Objects to place: how many rest in their places, and how far each ended from its own.

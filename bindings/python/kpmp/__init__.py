@@ -315,6 +315,9 @@ class Solution:
         self.object_travel = m.object_travel_m
         self.peak_object_speed = m.peak_object_speed_m_s
         self.contact_time = m.contact_time_s
+        self.objects_to_place = m.objects_to_place  # goal.place's objects, and how many rest in their places
+        self.objects_placed = m.objects_placed
+        self.place_error_max = m.place_error_max_m
         self.replay_ok = bool(m.replay_ok)
         self.replay_max_error = m.replay_max_error
         self.tree_states = m.tree_states

@@ -78,7 +78,9 @@ class Metrics(ctypes.Structure):
                 ("peak_object_speed_m_s", ctypes.c_double), ("contact_time_s", ctypes.c_double),
                 ("energy_before_j", ctypes.c_double), ("mean_power_before_w", ctypes.c_double),
                 ("peak_step_power_before_w", ctypes.c_double), ("object_travel_before_m", ctypes.c_double),
-                ("peak_object_speed_before_m_s", ctypes.c_double), ("contact_time_before_s", ctypes.c_double)]
+                ("peak_object_speed_before_m_s", ctypes.c_double), ("contact_time_before_s", ctypes.c_double),
+                ("objects_to_place", ctypes.c_size_t), ("objects_placed", ctypes.c_size_t),
+                ("place_error_max_m", ctypes.c_double)]
 
 
 class StepInfo(ctypes.Structure):
