@@ -215,7 +215,27 @@ namespace kpmp
             return true;
         // Pushing from here drives the object into what stands ahead: allowed
         // unless that blocks (occupancy() counts the force it takes).
-        return !occupancy(state, object, static_cast<std::size_t>(opposite)).blocked;
+        if (!occupancy(state, object, static_cast<std::size_t>(opposite)).blocked)
+            return true;
+        // An object on its way to its place may be pushed on along its route though something
+        // blocks ahead: that lies beyond, where the route leads (the back of a bay, the wall a
+        // place stands by), and the route keeps clear of it.
+        return pushFollowsRoute(state, object, region);
+    }
+
+    bool Reasoner::pushFollowsRoute(const WorldState &state, std::size_t object, std::size_t region) const
+    {
+        for (std::size_t k = 0; k < scene_.goal.place.size(); ++k)
+        {
+            const PlaceGoal &p = scene_.goal.place[k];
+            if (p.objectIndex != static_cast<int>(object) || placeDistance(p, state) <= p.tolerance)
+                continue;
+            const Pose &o = state.object(object).pose;
+            const Vec2 n = km_.objects[object].regions[region].normal;  // outward: the push is against it
+            const Vec2 push = rotate(o.theta, Vec2{-n.x, -n.y});
+            return dot(push, routes_.way(k, {o.x, o.y})) >= std::cos(km_.settings.steerCone);
+        }
+        return false;
     }
 
     RegionActivity Reasoner::regions(const WorldState &state, std::size_t object) const
@@ -233,7 +253,8 @@ namespace kpmp
         for (std::size_t r = 0; r < n; ++r)
         {
             const int opp = km_.objects[object].regions[r].opposite;
-            a.active[r] = !occ[r].blocked && (opp < 0 || !occ[static_cast<std::size_t>(opp)].blocked);
+            a.active[r] = !occ[r].blocked && (opp < 0 || !occ[static_cast<std::size_t>(opp)].blocked ||
+                                              pushFollowsRoute(state, object, r));
             a.constrained = a.constrained || !a.active[r];
         }
         a.constrained = a.constrained || km_.objects[object].objectClass == KPMP_OBJECT_CONSTRAINED;

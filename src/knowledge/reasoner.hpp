@@ -93,8 +93,13 @@ namespace kpmp
         /// What occupies region `region` of `object` in `state`.
         Occupancy occupancy(const WorldState &state, std::size_t object, std::size_t region) const;
         /// Is the region usable: neither it nor its opposite blocked, and the
-        /// object with what it would push along within the robot's force?
+        /// object with what it would push along within the robot's force? For an
+        /// object not yet in its place (goal.place) the opposite may be blocked when
+        /// the push follows the object's route (pushFollowsRoute).
         bool regionActive(const WorldState &state, std::size_t object, std::size_t region) const;
+        /// Is `object` one to place, not yet in its place, and does a push from `region`
+        /// point along its route, within steer_cone?
+        bool pushFollowsRoute(const WorldState &state, std::size_t object, std::size_t region) const;
         /// Does the tool face mRegion `region` (it stands in the region: C_int)? For a
         /// face region: the tool's centre lies in front of the face, between its
         /// ends less a margin. For a circle's sector: the object's point nearest
