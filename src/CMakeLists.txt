@@ -41,6 +41,7 @@ add_library(kpmp_core STATIC
   app/path_simulator.cpp
   app/shortcut.cpp
   app/planner_session.cpp
+  app/place_stages.cpp
   app/slice_gate.cpp
   app/sliced_query.cpp
   app/tree_path.cpp

@@ -1,6 +1,7 @@
 // Goals for objects ("goal.place"): read and checked at load, met only when
 // every listed object is in its place and at rest, with the distance left to
 // go; written back by the scene file writer and drawn by the geometry.
+#include <cstring>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -163,6 +164,38 @@ namespace
         assert_true(std::hypot(crate.pose.x - 4.0, crate.pose.y - 2.0) <= 0.2);
         assert_true(std::hypot(crate.vx, crate.vy) <= kPlacedRestSpeed);
     }
+    void test_two_crates_in_stages(void **)
+    {
+        // Two crates, two places: one search per crate, the second from where the first left.
+        const auto ls = loadScene(R"({"format": "kpmp-scene", "version": 1, "name": "two",
+          "workspace": {"min": [0, 0], "max": [6, 4]},
+          "robot": {"type": "disc", "radius": 0.2, "mass": 1.0, "ground_friction": 0.1,
+                    "force_range": [0, 5], "max_force": 20, "max_speed": 3, "start": [1, 2]},
+          "movable": [{"name": "a", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                       "pose": [2, 1.2, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"},
+                      {"name": "b", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                       "pose": [2, 2.8, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
+          "goal": {"place": [{"object": "a", "position": [4, 1.2], "tolerance": 0.25},
+                             {"object": "b", "position": [4, 2.8], "tolerance": 0.25}]}})",
+                                   ".");
+        PlannerSettings st;
+        st.planner = "kpiece";
+        st.timeLimit = 600.0;
+        st.maxPropagations = 800000;
+        st.parameters["place_stages"] = 1.0;
+        const Solution sol = PlannerSession(ls, st).solve();
+        assert_true(sol.solved);
+        assert_true(sol.replayOk);  // the joined controls, replayed from the scene's start
+        assert_true(goalReached(ls->scene.goal, sol.states.back()));
+        assert_int_equal(sol.placed.size(), 2);
+        assert_true(sol.placed[0].inPlace && sol.placed[1].inPlace);
+        assert_true(sol.propagations <= 800000 + 10 * 3);  // the stages share the one work budget
+        // The same settings again: the same path, bit for bit.
+        const Solution again = PlannerSession(ls, st).solve();
+        assert_int_equal(again.states.size(), sol.states.size());
+        assert_true(std::memcmp(&again.states.back().bodies[0], &sol.states.back().bodies[0],
+                                sizeof(BodyState) * sol.states.back().bodies.size()) == 0);
+    }
 }  // namespace
 
 int main()
@@ -175,6 +208,7 @@ int main()
         cmocka_unit_test(test_an_open_floor_route_is_straight),
         cmocka_unit_test(test_the_goal_accepts_distance_zero),
         cmocka_unit_test(test_a_crate_is_pushed_into_its_place),
+        cmocka_unit_test(test_two_crates_in_stages),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

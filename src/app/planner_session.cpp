@@ -208,6 +208,10 @@ namespace kpmp
                     gate->pauseAtSteps(false);
             }
         } off{gate_};
+        const auto stages = settings_.parameters.find("place_stages");
+        if (stages != settings_.parameters.end() && stages->second >= 1.0 && scene_->scene.goal.place.size() > 1 &&
+            !gate_)
+            return solveInStages();
         const unsigned n = settings_.threads > 1 ? settings_.threads : 1;
         Race race;
         if (n == 1)
@@ -306,7 +310,8 @@ namespace kpmp
         const ob::PlannerTerminationCondition ptc([&]() {
             if (gate_)
                 gate_->checkpoint(problem.propagations());  // a sliced solve pauses here, between expansions
-            if (cancel_.load(std::memory_order_relaxed) || race.over.load(std::memory_order_relaxed))
+            if (cancel_.load(std::memory_order_relaxed) || race.over.load(std::memory_order_relaxed) ||
+                (parentCancel_ && parentCancel_->load(std::memory_order_relaxed)))
                 return true;
             if (st.maxTreeStates > 0 && treeStates() >= st.maxTreeStates)
                 return true;
@@ -418,8 +423,13 @@ namespace kpmp
         sol.steps = std::move(r.steps);
         sol.goalDistance = goalDistance(scene.goal, sol.states.back());
         sol.placed = placeOutcomes(scene.goal, sol.states.back());
-        sol.replayOk = (sol.exact || sol.approximate) && sol.pathCheckOk && sol.replayMaxError <= kReplayTolerance &&
-                       (!sol.exact || goalReached(scene.goal, sol.states.back()));
+        sol.replayOk = replayVerdict(sol);
+    }
+
+    bool PlannerSession::replayVerdict(const Solution &sol) const
+    {
+        return (sol.exact || sol.approximate) && sol.pathCheckOk && sol.replayMaxError <= kReplayTolerance &&
+               (!sol.exact || goalReached(scene_->scene.goal, sol.states.back()));
     }
 
     void PlannerSession::shortcut(Solution &sol)

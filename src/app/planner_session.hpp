@@ -76,6 +76,10 @@ namespace kpmp
         void setParameter(const std::string &key, double value);
 
     private:
+        /// Several objects to place with `place_stages` 1: one search per object, each from the
+        /// state the previous left and keeping the objects before it in place; the searches' paths
+        /// joined into one, replayed from the start and judged as any (app/place_stages.cpp).
+        Solution solveInStages();
         struct Race
         {
             std::atomic<bool> over{false};
@@ -87,9 +91,14 @@ namespace kpmp
         void shortcut(Solution &sol);
         /// Takes `r` as the solution's path: states, steps, goal distance, replay verdict.
         void setPath(Solution &sol, Replay &&r) const;
+        /// replay_ok: a path was returned, OMPL's check passed, the replay and every full-world
+        /// propagation agree with the plan, and an exact path's replay ends in the goal.
+        bool replayVerdict(const Solution &sol) const;
         /// Replays `sol.segments` (the path the planner found, ending at the `planned` states),
         /// judges every propagation in full worlds and takes the replay as the path.
         void judgePath(Solution &sol, const std::vector<WorldState> &planned) const;
+        /// A stage's session stops when its parent is cancelled (solveInStages).
+        const std::atomic<bool> *parentCancel_ = nullptr;
         /// A solution's figures of the search so far (no path yet).
         Solution solutionHeader(const Problem &problem, const ompl::base::Planner &planner, std::uint32_t seed,
                                 double planningTime) const;

@@ -133,6 +133,11 @@ namespace kpmp
         const PlannerParameter kPruningRadius{"pruning_radius", false, 1e-4, 1e3, kOwnDefault,
                                               "SST's pruning radius (OMPL's default 0.1)"};
 
+        const PlannerParameter kPlaceStages{
+            "place_stages", true, 0.0, 1.0, 0.0,
+            "with several objects to place (goal.place): 1 plans them one after another, each search from the "
+            "state the last left, 0 in one search"};
+
         /// A seeded planner of type P with its goal bias, when one is given.
         template <typename P>
         std::shared_ptr<Seeded<P>> withGoalBias(const Problem &problem, const ParameterValues &values)
@@ -177,19 +182,19 @@ namespace kpmp
     {
         static const std::vector<PlannerRow> table{
             {"kpiece", "KPIECE1: grows the tree from the least explored cells of a grid over the tool's position",
-             {&kGoalBias}, makeWithGoalBias<oc::KPIECE1>},
-            {"rrt", "RRT: grows the tree from the node nearest to a random state", {&kGoalBias},
+             {&kGoalBias, &kPlaceStages}, makeWithGoalBias<oc::KPIECE1>},
+            {"rrt", "RRT: grows the tree from the node nearest to a random state", {&kGoalBias, &kPlaceStages},
              makeWithGoalBias<oc::RRT>},
-            {"sycloprrt", "SyCLoP with RRT: leads through a workspace grid, RRT inside the cells", {&kGridCells},
-             makeSyclop<oc::SyclopRRT>},
-            {"syclopest", "SyCLoP with EST: leads through a workspace grid, EST inside the cells", {&kGridCells},
-             makeSyclop<oc::SyclopEST>},
-            {"est", "EST: expands from sparsely explored regions of a projection", {&kGoalBias},
+            {"sycloprrt", "SyCLoP with RRT: leads through a workspace grid, RRT inside the cells",
+             {&kGridCells, &kPlaceStages}, makeSyclop<oc::SyclopRRT>},
+            {"syclopest", "SyCLoP with EST: leads through a workspace grid, EST inside the cells",
+             {&kGridCells, &kPlaceStages}, makeSyclop<oc::SyclopEST>},
+            {"est", "EST: expands from sparsely explored regions of a projection", {&kGoalBias, &kPlaceStages},
              makeWithGoalBias<oc::EST>},
-            {"pdst", "PDST: path-directed subdivision trees over a projection", {&kGoalBias},
+            {"pdst", "PDST: path-directed subdivision trees over a projection", {&kGoalBias, &kPlaceStages},
              makeWithGoalBias<oc::PDST>},
-            {"sst", "SST: stable sparse trees, optimising path length until the limit", {&kGoalBias, &kSelectionRadius,
-             &kPruningRadius}, makeSst},
+            {"sst", "SST: stable sparse trees, optimising path length until the limit",
+             {&kGoalBias, &kSelectionRadius, &kPruningRadius, &kPlaceStages}, makeSst},
         };
         return table;
     }
