@@ -100,12 +100,30 @@ namespace
             std::abort();
         kpmp_goal goal;
         goal.struct_size = sizeof goal;
-        if (kpmp_scene_goal(scene, &goal) != KPMP_OK)
-            std::abort();
+        const bool toolGoal = kpmp_scene_goal(scene, &goal) == KPMP_OK;
+        if (!toolGoal && kpmp_scene_place_count(scene) == 0)
+            std::abort();  // a goal is for the tool, for objects to place, or both
         goal.x += hostile(h[4]) / 8.0;
         goal.tolerance = h[5] & 1 ? goal.tolerance : hostile(h[5]);
+        // Objects to place: the scene's first, or the first object's, moved by hostile numbers.
+        kpmp_place place;
+        place.struct_size = sizeof place;
+        kpmp_object_info info;
+        info.struct_size = sizeof info;
+        const bool hasPlace = kpmp_scene_place(scene, 0, &place) == KPMP_OK;
+        if (!hasPlace && kpmp_scene_object(scene, 0, &info) == KPMP_OK)
+        {
+            place = kpmp_place{sizeof place, info.name, 1.0, 1.0, 0.3, 0, 0.0, 0.3};
+        }
+        place.x += hostile(h[6]) / 4.0;
+        place.tolerance = h[7] & 2 ? place.tolerance : hostile(h[7]);
+        place.has_heading = h[3] & 1;
+        place.heading = hostile(h[2]);
+        const bool withPlace = (hasPlace || kpmp_scene_object_count(scene) > 0) && (h[1] & 1 || !toolGoal);
         kpmp_scene *derived = nullptr;
-        const kpmp_status st = kpmp_scene_derive(&derived, state, &goal);
+        const kpmp_status st = withPlace ? kpmp_scene_derive_places(&derived, state, toolGoal && h[2] & 1 ? &goal : nullptr,
+                                                                    &place, 1)
+                                         : kpmp_scene_derive(&derived, state, &goal);
         if (st != KPMP_OK && (derived != nullptr || kpmp_last_error()[0] == '\0'))
             std::abort();
         if (derived)

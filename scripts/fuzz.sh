@@ -18,7 +18,7 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 for t in "${targets[@]}"; do
   seeds=(fuzz/corpus/${t#fuzz_})
-  case $t in fuzz_scene|fuzz_ontology) seeds+=(scenes scenes/ontology) ;; esac
+  case $t in fuzz_scene|fuzz_ontology) seeds+=(scenes scenes/ontology scenes/place) ;; esac
   mkdir -p "$build/corpus/$t"
   echo "== $t for ${seconds}s"
   "$build/fuzz/$t" -max_total_time="$seconds" -print_final_stats=1 -timeout=20 -rss_limit_mb=4096 \
