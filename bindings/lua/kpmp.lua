@@ -520,11 +520,12 @@ function State:validate(goal)
   return true
 end
 
---- The scene's goal as a table.
+--- The scene's goal for the tool as a table; nil and the message when its goal is for objects alone.
 function M.goal(scene)
   local g = ffi.new("kpmp_goal")
   g.struct_size = ffi.sizeof(g)
-  assert(C.kpmp_scene_goal(scene, g) == 0)
+  local st = C.kpmp_scene_goal(scene, g)
+  if st ~= 0 then return failure(st) end
   return {x = g.x, y = g.y, tolerance = g.tolerance, heading = g.has_heading ~= 0 and g.heading or nil,
           heading_tolerance = g.heading_tolerance, object = g.object ~= nil and ffi.string(g.object) or nil}
 end

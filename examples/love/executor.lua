@@ -14,17 +14,32 @@ Executor.__index = Executor
 --- check_every (plan steps between checks), max_replans, tolerance (m), aim (the share of the
 --- goal's tolerance plans aim within: a plan that ends just inside the goal region leaves no room
 --- for a world that differs a little; arrival is judged with the whole tolerance).
+--- A scene whose goal places objects (goal.place) keeps that goal: `goal` is nil and `places` lists them.
 function Executor.new(kpmp, scene, world, options)
   local self = setmetatable({kpmp = kpmp, scene = scene, world = world, options = options,
-                             goal = kpmp.goal(scene), state = assert(kpmp.state_from_scene(scene)),
+                             goal = kpmp.goal(scene), places = kpmp.places(scene),
+                             state = assert(kpmp.state_from_scene(scene)),
                              replans = 0, frames = 0, planningFrames = 0, executed = 0, phase = "planning"}, Executor)
   self:beginQuery()  -- the first plan, from the scene's start (at rest)
   return self
 end
 
-function Executor:toolAtGoal()
-  local p = self.world:toolPose()
-  return math.sqrt((p.x - self.goal.x) ^ 2 + (p.y - self.goal.y) ^ 2) <= self.goal.tolerance
+local PLACED_REST_SPEED = 0.05  -- m/s: a placed object at rest, as kpmp's goal has it (docs/scene-format.md)
+
+--- Is the goal met in the world as it is: the tool at its goal, every object to place resting in its place?
+function Executor:goalReached()
+  if self.goal then
+    local p = self.world:toolPose()
+    if math.sqrt((p.x - self.goal.x) ^ 2 + (p.y - self.goal.y) ^ 2) > self.goal.tolerance then return false end
+  end
+  for _, place in ipairs(self.places) do
+    local i = self.world:objectIndex(place.object)
+    local o, speed = self.world:objectPose(i), self.world:objectSpeed(i)
+    if math.sqrt((o.x - place.x) ^ 2 + (o.y - place.y) ^ 2) > place.tolerance or speed >= PLACED_REST_SPEED then
+      return false
+    end
+  end
+  return true
 end
 
 local REST_SPEED, MAX_REST_FRAMES = 1e-3, 180  -- at rest: nothing faster than 1 mm/s (at most 3 s)
@@ -36,6 +51,7 @@ function Executor:planFromWorld()
 end
 
 function Executor:aimedGoal()
+  if not self.goal then return nil end  -- objects to place: the scene's own goal
   local g = {}
   for k, v in pairs(self.goal) do g[k] = v end
   g.tolerance = self.goal.tolerance * (self.options.aim or 1)
@@ -119,7 +135,7 @@ function Executor:frame()
       end
     end
   end
-  if self:toolAtGoal() then self.phase = "reached" end
+  if self:goalReached() then self.phase = "reached" end
   return self.phase
 end
 

@@ -57,8 +57,10 @@ function LoveWorld.new(geometry)
     self.robot[k] = makeBody(b.shape, b.pose, describe({robot = k - 1}))
     if b.tool then self.tool = k end
   end
+  self.objectNames = {}
   for i, m in ipairs(geometry.movable) do
     self.objects[i] = makeBody(m.shape, m.pose, describe({object = i - 1}))
+    self.objectNames[i] = m.name
   end
   local function bodyOf(ref)
     if ref == "ground" then return self.ground end
@@ -150,6 +152,20 @@ end
 
 function LoveWorld:objectPose(i)
   return poseOf(self.objects[i])
+end
+
+--- The linear speed of object i, m/s.
+function LoveWorld:objectSpeed(i)
+  local vx, vy = self.objects[i]:getLinearVelocity()
+  return math.sqrt(vx * vx + vy * vy)
+end
+
+--- The index of the object named `name` (as the scene file orders them).
+function LoveWorld:objectIndex(name)
+  for i, name_i in ipairs(self.objectNames) do
+    if name_i == name then return i end
+  end
+  error("no object named " .. tostring(name))
 end
 
 --- The world as it is, written into `state` (a kpmp State of the scene): robot, steering, objects.

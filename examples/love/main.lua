@@ -161,10 +161,18 @@ function love.draw()
     love.graphics.setColor(CLASS_COLOURS[app.knowledge.objects[i].classification] or {0.5, 0.5, 0.5})
     drawShape(o.shape, app.world:objectPose(i), "fill")
   end
-  local goal = ex.goal
   love.graphics.setColor(0.1, 0.6, 0.2)
-  local gx, gy = toScreen(goal.x, goal.y)
-  love.graphics.circle("line", gx, gy, goal.tolerance * app.view.scale)
+  if ex.goal then
+    local gx, gy = toScreen(ex.goal.x, ex.goal.y)
+    love.graphics.circle("line", gx, gy, ex.goal.tolerance * app.view.scale)
+  end
+  for _, place in ipairs(ex.places) do  -- objects to place: each one's place, a filled disc
+    local px, py = toScreen(place.x, place.y)
+    love.graphics.setColor(0.1, 0.6, 0.2, 0.25)
+    love.graphics.circle("fill", px, py, place.tolerance * app.view.scale)
+    love.graphics.setColor(0.1, 0.6, 0.2)
+    love.graphics.circle("line", px, py, place.tolerance * app.view.scale)
+  end
   -- The plan being executed (the tool's path, from where it began), and the one it replaced, faint.
   -- Segment by segment: a polyline's joins spike where a path turns back on itself.
   local function path(plan)
@@ -193,8 +201,8 @@ function love.draw()
   love.graphics.setColor(0.1, 0.1, 0.1)
   local what = {stopping = "stopping to plan again", planning = "planning in 8 ms slices", executing = "executing, checked every step",
                 reached = "goal reached", failed = "gave up"}
-  love.graphics.print(("%s (LÖVE's physics): %s; %d replans. Drag a box; click to set a goal."):format(
-    g.name, what[ex.phase] or ex.phase, ex.replans), 20, h - 50)
+  love.graphics.print(("%s (LÖVE's physics): %s; %d replans. Drag a box%s."):format(
+    g.name, what[ex.phase] or ex.phase, ex.replans, ex.goal and "; click to set a goal" or ""), 20, h - 50)
   if ex.lastCheck then
     love.graphics.print(("rest of the plan from the world now: %s, departs at step %d, %.3f m off"):format(
       ex.lastCheck.reaches_goal and "reaches the goal" or "misses the goal", ex.lastCheck.departs_at,
@@ -214,8 +222,10 @@ function love.mousepressed(sx, sy, button)
       end
     end
   end
-  -- A new goal where the user clicks: plan again from the world as it is.
+  -- A new goal where the user clicks: plan again from the world as it is (a goal for the tool only;
+  -- objects to place keep their places).
   local ex = app.executor
+  if not ex.goal then return end
   ex.goal = {x = wx, y = wy, tolerance = ex.goal.tolerance, heading_tolerance = ex.goal.heading_tolerance}
   ex:planFromWorld()
 end
