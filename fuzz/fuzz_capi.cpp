@@ -106,15 +106,13 @@ namespace
         goal.x += hostile(h[4]) / 8.0;
         goal.tolerance = h[5] & 1 ? goal.tolerance : hostile(h[5]);
         // Objects to place: the scene's first, or the first object's, moved by hostile numbers.
-        kpmp_place place;
+        kpmp_place place{};
         place.struct_size = sizeof place;
-        kpmp_object_info info;
+        kpmp_object_info info{};
         info.struct_size = sizeof info;
         const bool hasPlace = kpmp_scene_place(scene, 0, &place) == KPMP_OK;
         if (!hasPlace && kpmp_scene_object(scene, 0, &info) == KPMP_OK)
-        {
             place = kpmp_place{sizeof place, info.name, 1.0, 1.0, 0.3, 0, 0.0, 0.3};
-        }
         place.x += hostile(h[6]) / 4.0;
         place.tolerance = h[7] & 2 ? place.tolerance : hostile(h[7]);
         place.has_heading = h[3] & 1;
