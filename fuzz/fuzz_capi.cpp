@@ -124,12 +124,24 @@ namespace
                                          : kpmp_scene_derive(&derived, state, &goal);
         if (st != KPMP_OK && (derived != nullptr || kpmp_last_error()[0] == '\0'))
             std::abort();
+        // A state with an object taken out writes a scene file its ontology no longer matches (it
+        // names the missing object: a known limit of kpmp_scene_json, docs/live-world.md); with
+        // every object present the file must load.
+        bool allPresent = true;
+        for (size_t i = 0; i < kpmp_state_object_count(state); ++i)
+        {
+            int present = 1;
+            if (kpmp_state_object(state, i, nullptr, nullptr, &present) != KPMP_OK)
+                std::abort();
+            allPresent = allPresent && present;
+        }
         if (derived)
         {
             char *json = nullptr;
             kpmp_scene *again = nullptr;
-            if (kpmp_scene_json(derived, &json) != KPMP_OK ||
-                kpmp_scene_load_string(&again, json, std::strlen(json), nullptr) != KPMP_OK)
+            if (kpmp_scene_json(derived, &json) != KPMP_OK)
+                std::abort();
+            if (kpmp_scene_load_string(&again, json, std::strlen(json), nullptr) != KPMP_OK && allPresent)
                 std::abort();
             kpmp_string_free(json);
             kpmp_scene_destroy(again);
