@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(kpmp VERSION 0.5.0 LANGUAGES C CXX
+project(kpmp VERSION 0.6.0 LANGUAGES C CXX
         DESCRIPTION "Knowledge-oriented physics-based motion planning kernel")
 
 # The ABI version: bump KPMP_ABI_VERSION (and the soname) when a released

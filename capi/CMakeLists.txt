@@ -1,4 +1,4 @@
-add_library(kpmp SHARED kpmp_capi.cpp live_world_capi.cpp)
+add_library(kpmp SHARED kpmp_capi.cpp live_world_capi.cpp robustness_capi.cpp)
 add_library(kpmp::kpmp ALIAS kpmp)
 target_compile_definitions(kpmp PRIVATE KPMP_BUILDING_LIBRARY)
 target_compile_options(kpmp PRIVATE -Wall -Wextra)

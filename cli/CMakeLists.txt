@@ -8,6 +8,7 @@ add_executable(kpmp_cli
   planners_command.cpp
   generate_command.cpp
   replay_command.cpp
+  robustness_command.cpp
   bench/bench_command.cpp
   bench/bench_runner.cpp
   bench/run_fields.cpp

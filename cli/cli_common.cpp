@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "plan_options.hpp"
 
@@ -51,6 +53,13 @@ namespace cli
              "re-simulates a result's controls (plan --json --trace) in SCENE, in full worlds, and reports\n"
              "each step's validity and deviation from the result's path.\n"
              "exit status: 0 the goal reached and every state valid, 1 not, 2 bad input\n"},
+            {"robustness",
+             "kpmp robustness SCENE RESULT.json [--samples N] [--seed S] [--uncertainty JSON|@FILE] [--json]\n",
+             "plays a result's forces and torques (plan --json --trace), step by step, in N worlds (default\n"
+             "100) drawn with seed S (default 1) from SCENE's uncertainty (masses, floor frictions, start\n"
+             "poses; docs/scene-format.md), or from the spreads --uncertainty lays on it, in full physics,\n"
+             "and reports the share that reach the goal breaking no rule, with its 95 % interval.\n"
+             "exit status: 0 the report was made, 2 bad input\n"},
             {"version", "kpmp version\n", "prints the library's version and ABI\n"},
         };
 
@@ -118,6 +127,17 @@ namespace cli
         errno = 0;
         out = std::strtoll(text, &end, 10);
         return *text && *end == '\0' && errno == 0 && out >= lo && out <= hi;
+    }
+
+    bool readFile(const std::string &path, std::string &out)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            return false;
+        std::ostringstream text;
+        text << in.rdbuf();
+        out = text.str();
+        return true;
     }
 
     bool parseShortcutCost(const std::string &text, kpmp_shortcut_cost &out)

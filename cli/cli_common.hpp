@@ -27,6 +27,9 @@ namespace cli
     int plannersCommand(const std::vector<std::string> &args);
     int generateCommand(const std::vector<std::string> &args);
     int replayCommand(const std::vector<std::string> &args);
+    int robustnessCommand(const std::vector<std::string> &args);
+    /// A file's whole text into `out`; false when it cannot be read.
+    bool readFile(const std::string &path, std::string &out);
 
     /// "KEY=VALUE" of --param into its key and number.
     bool parseParam(const std::string &text, std::string &key, double &value);

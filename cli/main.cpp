@@ -46,6 +46,8 @@ int main(int argc, char **argv)
         return generateCommand(args);
     if (command == "replay")
         return replayCommand(args);
+    if (command == "robustness")
+        return robustnessCommand(args);
     if (command == "version")
     {
         std::printf("kpmp %s (ABI %d)\n", kpmp_version_string(), kpmp_abi_version());

@@ -3,8 +3,6 @@
 // planned in, in full worlds, and reports per step whether the state is valid
 // and where it departs from the result's path.
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -29,12 +27,9 @@ namespace cli
         }
         if (files.size() != 2)
             return usageError("replay needs a SCENE file and a RESULT.json (from kpmp plan --json --trace)");
-        std::ifstream in(files[1], std::ios::binary);
-        if (!in)
+        std::string result;
+        if (!readFile(files[1], result))
             return usageError("replay: cannot open " + files[1]);
-        std::ostringstream text;
-        text << in.rdbuf();
-        const std::string result = text.str();
 
         kpmp_scene *scene = nullptr;
         kpmp_status st = kpmp_scene_load_file(&scene, files[0].c_str());

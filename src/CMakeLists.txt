@@ -7,6 +7,7 @@ add_library(kpmp_core STATIC
   scene/scene_validator.cpp
   scene/shape.cpp
   scene/goal_json.cpp
+  scene/uncertainty_json.cpp
   physics/shapes.cpp
   physics/goal_pose.cpp
   robot/robot_model.cpp
@@ -46,10 +47,14 @@ add_library(kpmp_core STATIC
   app/sliced_query.cpp
   app/tree_path.cpp
   app/execution_check.cpp
+  app/drawn_world.cpp
+  app/robustness.cpp
+  app/result_json.cpp
   report/knowledge_json.cpp
   report/solution_json.cpp
   report/scene_json.cpp
   report/physics_json.cpp
+  report/robustness_json.cpp
 )
 target_include_directories(kpmp_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include

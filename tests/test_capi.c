@@ -16,7 +16,7 @@ static void test_version_matches_header(void **state)
     (void)state;
     assert_int_equal(kpmp_version_number(), KPMP_VERSION_NUMBER);
     assert_int_equal(kpmp_abi_version(), KPMP_ABI_VERSION);
-    assert_string_equal(kpmp_version_string(), "0.5.0");
+    assert_string_equal(kpmp_version_string(), "0.6.0");
     assert_string_equal(kpmp_status_name(KPMP_E_SCENE), "KPMP_E_SCENE");
     assert_string_equal(kpmp_status_name(12345), "KPMP_E_UNKNOWN");
 }

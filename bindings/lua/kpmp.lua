@@ -154,6 +154,15 @@ typedef struct kpmp_execution_check {
 } kpmp_execution_check;
 kpmp_status kpmp_solution_check_from(const kpmp_solution *solution, size_t step_index, const kpmp_state *measured,
                                      double tolerance, kpmp_execution_check *out);
+typedef struct kpmp_robustness {
+    size_t struct_size; size_t samples; size_t succeeded; size_t reached_goal; size_t broke_rule; size_t unsettled;
+    double success_share; double success_low; double success_high; int nominal_succeeds; int uncertain;
+    double goal_distance_median; double goal_distance_max; double place_error_max; double seconds;
+} kpmp_robustness;
+kpmp_status kpmp_solution_robustness(const kpmp_solution *solution, const char *uncertainty, size_t samples,
+                                     uint32_t seed, kpmp_robustness *out);
+kpmp_status kpmp_robustness_json(const kpmp_scene *scene, const char *result, size_t length, const char *uncertainty,
+                                 size_t samples, uint32_t seed, char **out);
 ]]
 
 local ABI_VERSION = 1
@@ -250,6 +259,15 @@ end
 --- in full worlds; the report as a JSON string (reaches_goal, invalid_steps, max_deviation_m, ...).
 function M.replay_json(scene, result)
   return text_from(function(out) return C.kpmp_replay_json(scene, result, #result, out) end)
+end
+
+--- How robust a plan is in `scene`: a result's JSON text (solution_json with the path), its forces played in
+--- `samples` worlds drawn with `seed` from the scene's uncertainty, or from `uncertainty` (JSON text laid on
+--- it; nil: the scene's); the report as a JSON string (success_share, success_interval_95, worlds, ...).
+function M.robustness_json(scene, result, samples, seed, uncertainty)
+  return text_from(function(out)
+    return C.kpmp_robustness_json(scene, result, #result, uncertainty, samples or 100, seed or 1, out)
+  end)
 end
 
 --- Every planner and its parameters, as the library's JSON document.
@@ -623,6 +641,21 @@ function M.check_from(result, index, measured, tolerance)
   return {reaches_goal = c.reaches_goal ~= 0, valid = c.valid ~= 0, first_invalid = tonumber(c.first_invalid),
           departs_at = tonumber(c.departs_at), start_deviation = c.start_deviation, max_deviation = c.max_deviation,
           goal_distance = c.goal_distance, steps = tonumber(c.steps)}
+end
+
+--- A result's plan played in `samples` worlds drawn from its scene's uncertainty (or `uncertainty`, JSON
+--- text laid on it): {samples, succeeded, reached_goal, broke_rule, unsettled, success_share, success_low,
+--- success_high, nominal_succeeds, uncertain, goal_distance_median, goal_distance_max, place_error_max, seconds}.
+function M.robustness(result, samples, seed, uncertainty)
+  local r = ffi.new("kpmp_robustness")
+  r.struct_size = ffi.sizeof(r)
+  local st = C.kpmp_solution_robustness(result.handle, uncertainty, samples or 100, seed or 1, r)
+  if st ~= 0 then return failure(st) end
+  return {samples = tonumber(r.samples), succeeded = tonumber(r.succeeded), reached_goal = tonumber(r.reached_goal),
+          broke_rule = tonumber(r.broke_rule), unsettled = tonumber(r.unsettled), success_share = r.success_share,
+          success_low = r.success_low, success_high = r.success_high, nominal_succeeds = r.nominal_succeeds ~= 0,
+          uncertain = r.uncertain ~= 0, goal_distance_median = r.goal_distance_median,
+          goal_distance_max = r.goal_distance_max, place_error_max = r.place_error_max, seconds = r.seconds}
 end
 
 --- Asks a planner's running solve to stop (a progress callback may call it; any thread may).

@@ -49,7 +49,7 @@ extern "C" {
 #endif
 
 #define KPMP_VERSION_MAJOR 0
-#define KPMP_VERSION_MINOR 5
+#define KPMP_VERSION_MINOR 6
 #define KPMP_VERSION_PATCH 0
 /** MAJOR*1000000 + MINOR*1000 + PATCH, as kpmp_version_number() returns. */
 #define KPMP_VERSION_NUMBER \
@@ -534,6 +534,44 @@ typedef struct kpmp_execution_check {
 KPMP_API kpmp_status kpmp_solution_check_from(const kpmp_solution *solution, size_t step_index,
                                               const kpmp_state *measured, double tolerance,
                                               kpmp_execution_check *out);
+
+/* ---- robustness: a plan in worlds that differ from the model (since 0.6) ---- */
+
+/** How a plan fared in worlds drawn from a scene's uncertainty (docs/metrics.md, "Robustness"). */
+typedef struct kpmp_robustness {
+    size_t struct_size;       /**< set to sizeof(kpmp_robustness) before the call */
+    size_t samples;           /**< worlds drawn */
+    size_t succeeded;         /**< worlds where the plan reached the goal and broke no rule before it */
+    size_t reached_goal;      /**< worlds where it reached the goal, rules broken or not */
+    size_t broke_rule;        /**< worlds where a state broke a validity rule before the goal */
+    size_t unsettled;         /**< worlds whose drawn start never came to rest (counted as failed) */
+    double success_share;     /**< succeeded / samples */
+    double success_low, success_high; /**< the share's 95 % interval (Wilson score) */
+    int nominal_succeeds;     /**< the plan, played the same way in the scene's own world, succeeds */
+    int uncertain;            /**< the scene (with `uncertainty` laid on it) states any spread */
+    double goal_distance_median; /**< final distance from the goal over the worlds played, m */
+    double goal_distance_max;
+    double place_error_max;   /**< the largest final error of any object to place in any world, m (0: none) */
+    double seconds;           /**< wall-clock time of the check */
+} kpmp_robustness;
+
+/** Plays a plan's forces and torques, step by step as it applied them (open loop), in `samples`
+ *  worlds drawn with `seed` from the scene's uncertainty (masses, floor frictions, start poses;
+ *  docs/scene-format.md, "Uncertainty"), each start settled at rest, in full physics, every
+ *  state judged by the rules of the plan's mode. `uncertainty`: NULL for the scene's own, or
+ *  JSON text {"objects": {...}, "robot": {...}} whose spreads replace the scene's where given.
+ *  The same scene, plan, uncertainty and seed give the same report, on any number of threads
+ *  (it uses up to the machine's cores). KPMP_E_SCENE naming a bad spread, KPMP_E_PARSE for
+ *  text that is not JSON, KPMP_E_INVALID_ARGUMENT for 0 samples or more than 100000. */
+KPMP_API kpmp_status kpmp_solution_robustness(const kpmp_solution *solution, const char *uncertainty,
+                                              size_t samples, uint32_t seed, kpmp_robustness *out);
+/** The same for a planning result's JSON (`kpmp plan --json --trace`: its path carries each
+ *  step's force and torques) on `scene`, as a JSON report to `*out` (free with
+ *  kpmp_string_free()): the counts above, the final goal distances' and each placed object's
+ *  error's spread (min, median, p90, max), and every world's outcome. KPMP_E_INVALID_ARGUMENT
+ *  naming the result's bad field. */
+KPMP_API kpmp_status kpmp_robustness_json(const kpmp_scene *scene, const char *result, size_t length,
+                                          const char *uncertainty, size_t samples, uint32_t seed, char **out);
 
 #ifdef __cplusplus
 }

@@ -305,6 +305,17 @@ namespace kpmp
             detail::check(kpmp_replay_json(handle_.get(), resultJson.data(), resultJson.size(), &text));
             return detail::take(text);
         }
+        /// A result's forces and torques played in `samples` worlds drawn from this scene's
+        /// uncertainty (or `uncertainty`, JSON laid on it; empty: the scene's): the report (JSON).
+        std::string robustness(const std::string &resultJson, std::size_t samples, std::uint32_t seed = 1,
+                               const std::string &uncertainty = "") const
+        {
+            char *text = nullptr;
+            detail::check(kpmp_robustness_json(handle_.get(), resultJson.data(), resultJson.size(),
+                                               uncertainty.empty() ? nullptr : uncertainty.c_str(), samples, seed,
+                                               &text));
+            return detail::take(text);
+        }
         /// The scene file this scene is (a derived one's with its start and goal).
         std::string json() const
         {
@@ -469,6 +480,17 @@ namespace kpmp
             c.struct_size = sizeof c;
             detail::check(kpmp_solution_check_from(handle_.get(), index, measured.get(), tolerance, &c));
             return c;
+        }
+        /// The plan's forces and torques played in `samples` worlds drawn from its scene's
+        /// uncertainty (or `uncertainty`, JSON laid on it; empty: the scene's).
+        kpmp_robustness robustness(std::size_t samples, std::uint32_t seed = 1,
+                                   const std::string &uncertainty = "") const
+        {
+            kpmp_robustness r{};
+            r.struct_size = sizeof r;
+            detail::check(kpmp_solution_robustness(handle_.get(), uncertainty.empty() ? nullptr : uncertainty.c_str(),
+                                                   samples, seed, &r));
+            return r;
         }
 
     private:

@@ -16,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "core/names.hpp"
+#include "core/random.hpp"
 #include "planning/goal.hpp"
 #include "app/replay.hpp"
 #include "app/shortcut.hpp"
@@ -188,11 +189,7 @@ namespace kpmp
         if (k == 0)
             return seed;
         // splitmix64 of (seed, k): nearby seeds and indices give unrelated streams.
-        std::uint64_t z = (static_cast<std::uint64_t>(seed) << 32 | k) + 0x9E3779B97F4A7C15ull;
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        z ^= z >> 31;
-        const auto s = static_cast<std::uint32_t>(z);
+        const auto s = static_cast<std::uint32_t>(splitmix64(static_cast<std::uint64_t>(seed) << 32 | k));
         return s == 0 ? 1u : s;
     }
 

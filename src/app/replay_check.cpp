@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/replay.hpp"
-#include "core/error.hpp"
+#include "app/result_json.hpp"
 #include "core/names.hpp"
 #include "physics/goal_pose.hpp"
 #include "planning/problem.hpp"
@@ -18,56 +18,6 @@ namespace kpmp
     namespace
     {
         using nlohmann::json;
-
-        /// A planning result's limits: a path longer than this is not one kpmp wrote.
-        constexpr std::size_t kMaxSteps = 100000;
-
-        Error bad(const std::string &path, const std::string &why)
-        {
-            return Error(KPMP_E_INVALID_ARGUMENT, "result." + path + ": " + why);
-        }
-
-        kpmp_mode modeOf(const json &doc)
-        {
-            if (!doc.contains("mode") || !doc["mode"].is_string())
-                throw bad("mode", "missing (\"kappa\", \"plain\" or \"plain-narrow\")");
-            const std::string name = doc["mode"].get<std::string>();
-            for (kpmp_mode m : kModes)
-                if (m != KPMP_MODE_SCENE_DEFAULT && name == modeName(m))
-                    return m;
-            throw bad("mode", "\"" + name + "\" is not a mode");
-        }
-
-        std::vector<Segment> controlsOf(const json &doc, unsigned dims)
-        {
-            if (!doc.contains("controls") || !doc["controls"].is_array())
-                throw bad("controls", "missing: the result must be written with its path (kpmp plan --json --trace)");
-            std::vector<Segment> segments;
-            std::size_t total = 0;
-            for (std::size_t i = 0; i < doc["controls"].size(); ++i)
-            {
-                const json &c = doc["controls"][i];
-                const std::string path = "controls[" + std::to_string(i) + "]";
-                if (!c.is_object() || !c.contains("control") || !c["control"].is_array() ||
-                    c["control"].size() != dims)
-                    throw bad(path + ".control", "expected " + std::to_string(dims) + " numbers (this scene's robot)");
-                Segment s;
-                for (const json &v : c["control"])
-                {
-                    if (!v.is_number() || !std::isfinite(v.get<double>()) || std::fabs(v.get<double>()) > 1e3)
-                        throw bad(path + ".control", "expected finite numbers");
-                    s.control.push_back(v.get<double>());
-                }
-                if (!c.contains("steps") || !c["steps"].is_number_unsigned() || c["steps"].get<std::size_t>() == 0)
-                    throw bad(path + ".steps", "expected a whole number of propagation steps, at least 1");
-                s.steps = c["steps"].get<unsigned>();
-                total += s.steps;
-                if (total > kMaxSteps)
-                    throw bad("controls", "more than " + std::to_string(kMaxSteps) + " propagation steps");
-                segments.push_back(std::move(s));
-            }
-            return segments;
-        }
 
         /// How far replayed state `w` lies from the result's path entry `e`: the
         /// tool and every object the entry names (a missing one does not count).
@@ -89,20 +39,10 @@ namespace kpmp
 
     std::string replayReport(const LoadedScene &ls, const std::string &resultJson)
     {
-        json doc;
-        try
-        {
-            doc = json::parse(resultJson);
-        }
-        catch (const json::exception &e)
-        {
-            throw Error(KPMP_E_PARSE, std::string("result is not valid JSON: ") + e.what());
-        }
-        if (!doc.is_object())
-            throw bad("", "expected a JSON object (a planning result)");
-        const kpmp_mode mode = modeOf(doc);
+        const json doc = parseResult(resultJson);
+        const kpmp_mode mode = resultMode(doc);
         const Problem problem(ls.scene, *ls.geometry, *ls.reasoner, mode, 1, 1, 1);
-        const std::vector<Segment> segments = controlsOf(doc, problem.controlDimension());
+        const std::vector<Segment> segments = resultControls(doc, problem.controlDimension());
         const json *path = doc.contains("path") && doc["path"].is_array() ? &doc["path"] : nullptr;
         const auto *checker = static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
         const Scene &scene = ls.scene;

@@ -1,5 +1,7 @@
 #include "planning/seeded_samplers.hpp"
 
+#include "core/random.hpp"
+
 namespace kpmp
 {
     std::recursive_mutex &rngConstructionMutex()
@@ -11,11 +13,7 @@ namespace kpmp
     std::uint32_t SeedSequence::next()
     {
         // splitmix-style mixing: nearby seeds and counters give unrelated streams.
-        std::uint64_t z = (static_cast<std::uint64_t>(seed_) << 32) + counter_.fetch_add(1) + 0x9E3779B97F4A7C15ull;
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        z ^= z >> 31;
-        const auto s = static_cast<std::uint32_t>(z);
+        const auto s = static_cast<std::uint32_t>(splitmix64((static_cast<std::uint64_t>(seed_) << 32) + counter_.fetch_add(1)));
         return s == 0 ? 1u : s;
     }
 }  // namespace kpmp

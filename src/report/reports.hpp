@@ -1,11 +1,12 @@
 #pragma once
 // The JSON documents kpmp writes, in one place: the manipulation knowledge,
-// the scene's geometry and a planning result.
+// the scene's geometry, a planning result and its robustness.
 #include <string>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "app/loaded_scene.hpp"
+#include "app/robustness.hpp"
 #include "app/solution.hpp"
 
 namespace kpmp
@@ -21,4 +22,6 @@ namespace kpmp
     nlohmann::json physicsJson(const LoadedScene &scene);
     /// A result: metrics; `includePath` adds the path per step, `includeTree` the projected search tree.
     std::string solutionToJson(const Solution &s, bool includePath, bool includeTree = false);
+    /// How a plan fared in drawn worlds (docs/metrics.md, "Robustness").
+    std::string robustnessToJson(const LoadedScene &scene, kpmp_mode mode, const RobustnessReport &r);
 }  // namespace kpmp

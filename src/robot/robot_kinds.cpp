@@ -64,6 +64,19 @@ namespace kpmp
     {
         const Robot &r = s.robot;
         const RobotKind &kind = *r.kind;
+        // A robot's spreads are only of what its kind simulates: the arm's links carry
+        // their own masses and its base stands where it is fixed; the car rolls on its tyres.
+        const bool mobile = std::string(kind.positionField) == "robot.start";
+        const auto refuse = [&](const Spread &spread, const char *key, bool allowed, const char *why) {
+            if (spread.given() && !allowed)
+                throw sceneError(std::string("uncertainty.robot.") + key,
+                                 std::string("a robot of kind \"") + kind.name + "\" " + why);
+        };
+        refuse(r.uncertainty.mass, "mass", kind.needsMass, "has no one mass to draw (its bodies' masses are its own)");
+        refuse(r.uncertainty.groundFriction, "ground_friction", kind.needsGroundFriction,
+               "has no floor friction of its own to draw");
+        refuse(r.uncertainty.position, "position", mobile, "stands on a fixed base");
+        refuse(r.uncertainty.heading, "heading", mobile, "stands on a fixed base");
         if (kind.needsRadius)
             requireInRange(r.radius, 0.5 * limits::kMinSize, 0.5 * limits::kMaxSize, "robot.radius");
         if (kind.needsGroundFriction)

@@ -13,6 +13,7 @@
 
 #include "core/geometry.hpp"
 #include "kpmp/kpmp.h"
+#include "scene/uncertainty.hpp"
 
 namespace kpmp
 {
@@ -80,6 +81,8 @@ namespace kpmp
         double surfaceFriction = 0.5;    ///< Box2D fixture friction against other bodies
         DeclaredClass declared = DeclaredClass::Unset;
         MotionAxis axis = MotionAxis::None;
+        /// How its mass, floor friction and start pose may differ in the world a plan meets.
+        BodyUncertainty uncertainty;
     };
 
     struct RobotKind;  // src/robot/robot_kind.hpp: what a robot kind reads, checks and builds
@@ -113,6 +116,8 @@ namespace kpmp
         /// The robot's joint coordinates at the start, one per joint its kind has
         /// (RobotModel::jointCount): an arm's link angles, a car's steering angle; and their rates.
         std::vector<double> joints, jointRates;
+        /// How its mass, floor friction and start pose may differ ("uncertainty.robot").
+        BodyUncertainty uncertainty;
         /// Does any body move at the start? (A moving start is not settled: app/settle_start.hpp.)
         bool moving() const
         {
@@ -269,5 +274,16 @@ namespace kpmp
         /// "movable[1].mass", to "ontology file 'x.ttl' line 12: individual 'box' property
         /// kp:hasMass"), so a check of that value can name its source.
         std::map<std::string, std::string> ontologySources;
+
+        /// Does the scene state any uncertainty (docs/scene-format.md, "Uncertainty")?
+        bool uncertain() const
+        {
+            if (robot.uncertainty.any())
+                return true;
+            for (const MovableObject &m : movable)
+                if (m.uncertainty.any())
+                    return true;
+            return false;
+        }
     };
 }  // namespace kpmp

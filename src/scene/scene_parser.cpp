@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "scene/json_reader.hpp"
 #include "scene/reasoning_fields.hpp"
+#include "scene/uncertainty_json.hpp"
 
 namespace kpmp
 {
@@ -148,7 +149,7 @@ namespace kpmp
 
         const JsonReader root(doc, "");
         root.allowOnly({"format", "version", "name", "ontology", "workspace", "physics", "robot", "fixed", "movable",
-                        "goal", "planner", "reasoning"});
+                        "goal", "planner", "reasoning", "uncertainty"});
         if (root.string("format") != "kpmp-scene")
             throw sceneError("format", "expected \"kpmp-scene\"");
         Scene scene;
@@ -202,7 +203,7 @@ namespace kpmp
             {
                 const JsonReader o = arr.element(i);
                 o.allowOnly({"name", "shape", "pose", "velocity", "mass", "ground_friction", "surface_friction", "class",
-                             "axis"});
+                             "axis", "uncertainty"});
                 MovableObject m;
                 m.name = claimName(o);
                 m.shape = readShape(o.object("shape"), true);
@@ -213,9 +214,14 @@ namespace kpmp
                 m.surfaceFriction = o.number("surface_friction", 0.0, limits::kMaxFriction, m.surfaceFriction);
                 m.declared = readClass(o);
                 m.axis = readAxis(o);
+                if (o.has("uncertainty"))
+                    m.uncertainty = readBodyUncertainty(o.object("uncertainty"));
                 scene.movable.push_back(std::move(m));
             }
         }
+
+        if (root.has("uncertainty"))
+            applyUncertaintyBlock(root.object("uncertainty"), scene, false);
 
         const JsonReader goal = root.object("goal");
         goal.allowOnly({"position", "tolerance", "heading", "heading_tolerance", "object", "place"});

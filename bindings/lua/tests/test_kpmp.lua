@@ -11,7 +11,7 @@ local function check(name, fn)
   if not ok then failures = failures + 1 end
 end
 
-check("version", function() assert(kpmp.version() == "0.5.0") end)
+check("version", function() assert(kpmp.version() == "0.6.0") end)
 
 check("bad scene returns the library's message", function()
   local scene, err = kpmp.scene_from_string('{"format": "kpmp-scene", "version": 1, "name": "x", ' ..
@@ -104,6 +104,15 @@ check("a live world: state, query in slices, the rest checked", function()
   assert(#result.robot_bodies == 5 and #result.steps[1].torques == 5)
   local check = assert(kpmp.check_from(result, 0, assert(kpmp.state_from_solution(result, 0))))
   assert(check.reaches_goal and check.departs_at == -1, check.departs_at)
+  local own = assert(kpmp.robustness(result, 3))
+  assert(own.succeeded == 3 and not own.uncertain and own.goal_distance_max == result.goal_distance)
+  local spreads = '{"objects": {"ground_friction": {"uniform": [0.8, 1.2], "relative": true}}}'
+  local drawn = assert(kpmp.robustness(result, 4, 2, spreads))
+  assert(drawn.uncertain and drawn.success_low <= drawn.success_share and drawn.success_share <= drawn.success_high)
+  local report = assert(kpmp.robustness_json(scene, kpmp.solution_json(result), 4, 2, spreads))
+  assert(report:find('"samples": 4', 1, true), report)
+  local none, why = kpmp.robustness(result, 2, 1, '{"robot": {"mass": {"gaussian": -1}}}')
+  assert(none == nil and why:find("uncertainty.robot.mass.gaussian", 1, true), why)
   local derived = assert(kpmp.derive(state, goal))
   assert(kpmp.scene_json(derived):find('"steer": 0.1', 1, true))
   local bad = state:copy()

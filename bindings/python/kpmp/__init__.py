@@ -23,11 +23,13 @@ from dataclasses import dataclass
 from ._native import GoalDef, ObjectInfo, PlaceDef, PlaceOutcome as _PlaceOutcome, PlannerDef, Metrics, Pose, StepInfo, \
     PROGRESS_FN, lib
 from .live import Execution, Goal, ObjectState, Place, PlaceOutcome, Query, State, check_from as _check_from
+from .robustness import Robustness, Uncertainty, result_robustness as _result_robustness, \
+    solution_robustness as _solution_robustness
 from .errors import (KpmpError, InvalidArgumentError, StructSizeError, KpmpIOError, ParseError, SceneError,
                      OntologyError, KpmpIndexError, PlannerError, KpmpMemoryError, InternalError)
 
 __all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "State", "Goal", "Place", "PlaceOutcome", "Query",
-           "Execution",
+           "Execution", "Robustness",
            "ObjectState", "version", "version_number", "abi_version", "status_name", "KpmpError", "InvalidArgumentError",
            "StructSizeError", "KpmpIOError", "ParseError", "SceneError", "OntologyError", "KpmpIndexError",
            "PlannerError", "KpmpMemoryError", "InternalError"]
@@ -135,6 +137,14 @@ class Scene:
         out = ctypes.c_void_p()
         lib.kpmp_replay_json(self._handle, text, len(text), ctypes.byref(out))
         return json.loads(_take_string(out))
+
+    def robustness(self, result: Any, samples: int = 100, seed: int = 1,
+                   uncertainty: Uncertainty = None) -> Dict[str, Any]:
+        """How robust a plan is here: a result's forces and torques (as ``replay`` takes it) played in
+        ``samples`` worlds drawn with ``seed`` from this scene's uncertainty, or from ``uncertainty`` (a dict
+        or JSON text ``{"objects": {...}, "robot": {...}}`` laid on it); the report as a dict
+        (``success_share``, ``success_interval_95``, ``goal_distance``, ``worlds``, ...; docs/metrics.md)."""
+        return _result_robustness(self._handle, result, samples, seed, uncertainty, _take_string)
 
     def goal(self) -> Goal:
         g = GoalDef(struct_size=ctypes.sizeof(GoalDef))
@@ -387,6 +397,11 @@ class Solution:
         """The rest of the plan from ``step_index`` re-simulated from ``measured``: does it reach the goal, where
         does it depart (docs/live-world.md)."""
         return _check_from(self._handle, step_index, measured, tolerance)
+
+    def robustness(self, samples: int = 100, seed: int = 1, uncertainty: Uncertainty = None) -> Robustness:
+        """The plan's forces and torques played in ``samples`` worlds drawn with ``seed`` from its scene's
+        uncertainty (or ``uncertainty`` laid on it): the share that reach the goal breaking no rule."""
+        return _solution_robustness(self._handle, samples, seed, uncertainty)
 
     def steps(self) -> List[Step]:
         """Per propagation step: force, duration, control range, location class, contact, power."""

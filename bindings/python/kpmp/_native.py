@@ -48,6 +48,15 @@ class ExecutionCheck(ctypes.Structure):
                 ("goal_distance", ctypes.c_double), ("steps", ctypes.c_size_t)]
 
 
+class RobustnessDef(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("samples", ctypes.c_size_t), ("succeeded", ctypes.c_size_t),
+                ("reached_goal", ctypes.c_size_t), ("broke_rule", ctypes.c_size_t), ("unsettled", ctypes.c_size_t),
+                ("success_share", ctypes.c_double), ("success_low", ctypes.c_double),
+                ("success_high", ctypes.c_double), ("nominal_succeeds", ctypes.c_int), ("uncertain", ctypes.c_int),
+                ("goal_distance_median", ctypes.c_double), ("goal_distance_max", ctypes.c_double),
+                ("place_error_max", ctypes.c_double), ("seconds", ctypes.c_double)]
+
+
 PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t, ctypes.c_size_t)
 
 
@@ -173,6 +182,10 @@ FUNCTIONS = {
     "kpmp_query_destroy": ([_p], None, False),
     "kpmp_solution_check_from": ([_p, ctypes.c_size_t, _p, ctypes.c_double, ctypes.POINTER(ExecutionCheck)],
                                  _status, True),
+    "kpmp_solution_robustness": ([_p, _str, ctypes.c_size_t, ctypes.c_uint32, ctypes.POINTER(RobustnessDef)],
+                                 _status, True),
+    "kpmp_robustness_json": ([_p, _str, ctypes.c_size_t, _str, ctypes.c_size_t, ctypes.c_uint32, _out_str],
+                             _status, True),
 }
 
 

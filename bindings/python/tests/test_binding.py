@@ -115,6 +115,25 @@ class PlanTest(unittest.TestCase):
             self.scene.replay({"mode": "kappa"})
         self.assertIn("result.controls", str(caught.exception))
 
+    def test_robustness_plays_the_plan_in_drawn_worlds(self):
+        s = kpmp.Planner(self.scene, planner="kpiece", mode="kappa", seed=1).solve(time_limit=30)
+        own = s.robustness(samples=4)
+        self.assertFalse(own.uncertain)
+        self.assertEqual((own.samples, own.succeeded), (4, 4))
+        self.assertTrue(own.nominal_succeeds and own.success_share == 1.0)
+        self.assertEqual(own.goal_distance_max, s.goal_distance)
+        spreads = {"objects": {"mass": {"uniform": [0.8, 1.2], "relative": True}, "position": {"gaussian": 0.01}}}
+        drawn = s.robustness(samples=6, seed=2, uncertainty=spreads)
+        self.assertTrue(drawn.uncertain)
+        low, high = drawn.success_interval
+        self.assertTrue(low <= drawn.success_share <= high)
+        report = self.scene.robustness(s.to_dict(include_path=True), samples=6, seed=2, uncertainty=spreads)
+        self.assertEqual(report["succeeded"], drawn.succeeded)
+        self.assertEqual(len(report["worlds"]), 6)
+        with self.assertRaises(kpmp.SceneError) as caught:
+            s.robustness(samples=2, uncertainty={"objects": {"mass": {"uniform": [2, 1]}}})
+        self.assertIn("uncertainty.objects.mass.uniform", str(caught.exception))
+
     def test_unknown_planner_raises(self):
         with self.assertRaises(kpmp.InvalidArgumentError) as cm:
             kpmp.Planner(self.scene, planner="prm")
@@ -247,7 +266,7 @@ class AbiTest(unittest.TestCase):
         self.assertEqual(set(_native.FUNCTIONS), exported)
 
     def test_version(self):
-        self.assertEqual(kpmp.version(), "0.5.0")
+        self.assertEqual(kpmp.version(), "0.6.0")
 
 
 if __name__ == "__main__":

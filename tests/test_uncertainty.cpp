@@ -1,0 +1,137 @@
+// Drawing worlds from a scene's uncertainty: spreads read from a scene file
+// (an object's own over the scene-wide default), draws that follow their
+// distribution, a body's draws independent of every other body's spreads, and
+// a drawn start that overlaps a wall settled out of it.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "app/drawn_world.hpp"
+#include "app/loaded_scene.hpp"
+#include "core/error.hpp"
+
+#include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
+
+using namespace kpmp;
+
+namespace
+{
+    std::string scene(const std::string &firstUncertainty, const std::string &block, double firstX = 2.0)
+    {
+        return R"({"format": "kpmp-scene", "version": 1, "name": "spreads",
+          "workspace": {"min": [0, 0], "max": [6, 4]},
+          "robot": {"type": "disc", "radius": 0.2, "mass": 1.0, "ground_friction": 0.1,
+                    "force_range": [0, 5], "max_force": 20, "max_speed": 3, "start": [1, 2]},
+          "fixed": [{"name": "wall", "shape": {"type": "box", "width": 0.2, "depth": 4}, "pose": [5.9, 2]}],
+          "movable": [{"name": "a", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                       "pose": [)" + std::to_string(firstX) + R"(, 1, 0], "mass": 2.0, "ground_friction": 0.5, "class": "free")" +
+               (firstUncertainty.empty() ? "" : ", \"uncertainty\": " + firstUncertainty) + R"(},
+                      {"name": "b", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                       "pose": [3, 3, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
+          "goal": {"position": [4, 2], "tolerance": 0.2})" +
+               (block.empty() ? "" : ", \"uncertainty\": " + block) + "}";
+    }
+
+    double mean(const std::vector<double> &v)
+    {
+        double s = 0.0;
+        for (double x : v)
+            s += x;
+        return s / static_cast<double>(v.size());
+    }
+    double deviation(const std::vector<double> &v)
+    {
+        const double m = mean(v);
+        double s = 0.0;
+        for (double x : v)
+            s += (x - m) * (x - m);
+        return std::sqrt(s / static_cast<double>(v.size() - 1));
+    }
+
+    void test_an_objects_own_spread_wins_over_the_default(void **)
+    {
+        const auto ls = loadScene(scene(R"({"mass": {"gaussian": 0.1}})",
+                                        R"({"objects": {"mass": {"uniform": [0.5, 2], "relative": true},
+                                             "position": {"gaussian": 0.01}}})"),
+                                  ".");
+        const MovableObject &a = ls->scene.movable[0], &b = ls->scene.movable[1];
+        assert_true(a.uncertainty.mass.kind == Spread::Kind::Gaussian && a.uncertainty.mass.low == 0.1);
+        assert_true(b.uncertainty.mass.kind == Spread::Kind::Uniform && b.uncertainty.mass.relative);
+        assert_true(a.uncertainty.position.kind == Spread::Kind::Gaussian);  // the default fills what a leaves out
+        assert_false(ls->scene.robot.uncertainty.any());
+        assert_true(ls->scene.uncertain());
+        assert_false(loadScene(scene("", ""), ".")->scene.uncertain());
+    }
+
+    void test_draws_follow_their_distribution(void **)
+    {
+        const auto ls = loadScene(scene(R"({"mass": {"gaussian": 0.1, "relative": true}, "heading": {"uniform": [-0.2, 0.1]}})",
+                                        R"({"objects": {"ground_friction": {"uniform": [0.8, 1.2], "relative": true}}})"),
+                                  ".");
+        std::vector<double> mass, friction, heading;
+        for (std::uint64_t k = 0; k < 4000; ++k)
+        {
+            Scene s = ls->scene;
+            drawScene(s, 5, k);
+            mass.push_back(s.movable[0].mass);
+            friction.push_back(s.movable[1].groundFriction);
+            heading.push_back(s.movable[0].pose.theta);
+            assert_true(s.movable[1].groundFriction >= 0.4 && s.movable[1].groundFriction <= 0.6);
+            assert_true(s.movable[0].pose.theta >= -0.2 && s.movable[0].pose.theta <= 0.1);
+            assert_true(s.movable[1].mass == 1.0);  // b's mass has no spread
+        }
+        // Gaussian about 2 kg with sd 0.2 kg; uniform 0.4..0.6 (mean 0.5, sd 0.2 / sqrt 12 * 0.5... 0.0577);
+        // uniform -0.2..0.1 rad (mean -0.05).
+        assert_true(std::fabs(mean(mass) - 2.0) < 0.01);
+        assert_true(std::fabs(deviation(mass) - 0.2) < 0.01);
+        assert_true(std::fabs(mean(friction) - 0.5) < 0.004);
+        assert_true(std::fabs(deviation(friction) - 0.2 / std::sqrt(12.0)) < 0.003);
+        assert_true(std::fabs(mean(heading) + 0.05) < 0.005);
+    }
+
+    void test_a_bodys_draws_ignore_other_bodies_spreads(void **)
+    {
+        const auto one = loadScene(scene("", R"({"objects": {"mass": {"gaussian": 0.3}}})"), ".");
+        const auto two = loadScene(scene(R"({"position": {"gaussian": 0.05}, "mass": {"gaussian": 0.3}})",
+                                         R"({"objects": {"mass": {"gaussian": 0.3}}})"),
+                                   ".");
+        for (std::uint64_t k = 0; k < 50; ++k)
+        {
+            Scene s1 = one->scene, s2 = two->scene;
+            drawScene(s1, 9, k);
+            drawScene(s2, 9, k);
+            assert_true(s1.movable[1].mass == s2.movable[1].mass);  // b drawn the same
+            assert_true(s1.movable[0].mass == s2.movable[0].mass);  // a's mass comes first in its stream
+            assert_true(s1.movable[0].mass != s1.movable[1].mass);
+        }
+        Scene s = one->scene, t = one->scene;
+        drawScene(s, 9, 0);
+        drawScene(t, 10, 0);
+        assert_true(s.movable[0].mass != t.movable[0].mass);
+    }
+
+    void test_a_start_drawn_into_a_wall_is_settled_out(void **)
+    {
+        // Box a stands 2 cm from the wall's face; shifted 5 cm east it is drawn 3 cm into the wall.
+        const double x = 5.8 - 0.2 - 0.02;
+        const auto ls = loadScene(scene(R"({"position": {"uniform": [0.05, 0.05]}})", "", x), ".");
+        const std::unique_ptr<DrawnWorld> w = drawWorld(ls->scene, 1, 0);
+        assert_true(w->settled.object == 0 && w->settled.largestMove > 0.02);
+        const double faceGap = 5.8 - (w->start.object(0).pose.x + 0.2);
+        // Out of the wall (Box2D's push carries it a little beyond its skin), not back where it was.
+        assert_true(faceGap > -0.011 && faceGap < 0.02);
+        // And at rest: a second more of physics moves nothing.
+        assert_true(restlessness(w->scene, *w->geometry, 1.0) < kSettledMove);
+    }
+}  // namespace
+
+int main()
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_an_objects_own_spread_wins_over_the_default),
+        cmocka_unit_test(test_draws_follow_their_distribution),
+        cmocka_unit_test(test_a_bodys_draws_ignore_other_bodies_spreads),
+        cmocka_unit_test(test_a_start_drawn_into_a_wall_is_settled_out),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
