@@ -4,6 +4,7 @@
 #include <optional>
 #include <thread>
 
+#include "app/planner_session.hpp"
 #include "app/result_json.hpp"
 #include "app/robustness.hpp"
 #include "capi_support.hpp"
@@ -52,7 +53,7 @@ kpmp_status kpmp_solution_robustness(const kpmp_solution *solution, const char *
         if (!solution->scene)
             throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, "solution: it holds no path of a scene");
         const kpmp::LoadedScene &scene = *solution->scene;
-        const kpmp::RobustnessReport r = check(scene, solution->rep.mode, kpmp::playedSteps(scene.scene, solution->rep),
+        const kpmp::RobustnessReport r = check(scene, solution->rep.mode, kpmp::playedSteps(scene.scene, solution->rep.steps),
                                                uncertainty, samples, seed);
         writeResult(out, "kpmp_robustness", [&](kpmp_robustness &o) {
             o.samples = r.worlds.size();
@@ -78,6 +79,14 @@ kpmp_status kpmp_solution_robustness(const kpmp_solution *solution, const char *
             o.goal_distance_max = d.empty() ? 0.0 : d.back();
             o.seconds = r.seconds;
         });
+    });
+}
+
+kpmp_status kpmp_planner_set_uncertainty(kpmp_planner *planner, const char *uncertainty)
+{
+    return guard([&] {
+        require(planner, "planner");
+        planner->session->setUncertainty(uncertainty ? uncertainty : "");
     });
 }
 

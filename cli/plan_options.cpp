@@ -8,7 +8,8 @@ namespace cli
         "  [--planner NAME] [--mode kappa|plain|plain-narrow] [--seed N] [--time-limit S]\n"
         "  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
         "  [--max-propagations N] [--param KEY=VALUE]... [--threads N]\n"
-        "  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n";
+        "  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
+        "  [--uncertainty JSON|@FILE]\n";
 
     PlanOptions::PlanOptions()
     {
@@ -104,6 +105,16 @@ namespace cli
                 return bad("--param needs KEY=VALUE with a number (kpmp planners lists the keys)");
             o.params.emplace_back(key, d);
         }
+        else if (a == "--uncertainty")
+        {
+            if (!(v = value()))
+                return bad("--uncertainty needs JSON text or @FILE (docs/scene-format.md, \"Uncertainty\")");
+            o.uncertainty = v;
+            if (o.uncertainty.empty())
+                return bad("--uncertainty needs JSON text or @FILE (docs/scene-format.md, \"Uncertainty\")");
+            if (o.uncertainty[0] == '@' && !readFile(o.uncertainty.substr(1), o.uncertainty))
+                return bad("--uncertainty: cannot open " + std::string(v + 1));
+        }
         else if (a == "--goal-bias")
         {
             if (!(v = value()) || !parseNumber(v, d) || d < 0.0 || d > 1.0)
@@ -125,6 +136,12 @@ namespace cli
                 kpmp_planner_destroy(*out);
                 *out = nullptr;
             }
+        if (st == KPMP_OK && !o.uncertainty.empty() &&
+            (st = kpmp_planner_set_uncertainty(*out, o.uncertainty.c_str())) != KPMP_OK)
+        {
+            kpmp_planner_destroy(*out);
+            *out = nullptr;
+        }
         return st;
     }
 }  // namespace cli

@@ -15,6 +15,9 @@ namespace cli
         kpmp_planner_def def;
         std::string planner;
         std::vector<std::pair<std::string, double>> params;
+        /// --uncertainty: spreads laid on the scene's (JSON text, read from @FILE), for robust
+        /// planning's drawn worlds and a bench's robustness column; empty: the scene's own.
+        std::string uncertainty;
     };
 
     enum class OptionRead

@@ -29,6 +29,7 @@ add_library(kpmp_core STATIC
   planning/problem.cpp
   planning/propagator.cpp
   planning/step.cpp
+  planning/robust_worlds.cpp
   planning/target_aimed_sampler.cpp
   planning/validity_checker.cpp
   planning/goal.cpp
@@ -43,6 +44,7 @@ add_library(kpmp_core STATIC
   app/shortcut.cpp
   app/planner_session.cpp
   app/place_stages.cpp
+  app/robust_planning.cpp
   app/slice_gate.cpp
   app/sliced_query.cpp
   app/tree_path.cpp

@@ -196,6 +196,14 @@ namespace kpmp
     Solution PlannerSession::solve()
     {
         cancel_.store(false);
+        drawRobustWorlds();
+        Solution sol = solveSearches();
+        judgeRobust(sol);
+        return sol;
+    }
+
+    Solution PlannerSession::solveSearches()
+    {
         struct StepPausesOff  // whatever ends the solve, this thread's step hook goes with it
         {
             SliceGate *gate;
@@ -208,7 +216,12 @@ namespace kpmp
         const auto stages = settings_.parameters.find("place_stages");
         if (stages != settings_.parameters.end() && stages->second >= 1.0 && scene_->scene.goal.place.size() > 1 &&
             !gate_)
+        {
+            if (!drawn_.empty())
+                throw Error(KPMP_E_INVALID_ARGUMENT, "robust.particles: not with place_stages 1 (each stage would "
+                                                     "start its drawn worlds afresh)");
             return solveInStages();
+        }
         const unsigned n = settings_.threads > 1 ? settings_.threads : 1;
         Race race;
         if (n == 1)
@@ -264,6 +277,7 @@ namespace kpmp
         const PlannerSettings &st = settings_;
         // A fresh problem per solve: repeated solves start from nothing and agree.
         Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps, st.maxControlSteps, seed);
+        armRobust(problem);
 
         WorldState start;
         problem.startState(start);
@@ -383,6 +397,8 @@ namespace kpmp
         }
 
         judgePath(sol, planned);
+        if (problem.robust())
+            sol.robustUnknownStates = problem.robust()->misses();
         return sol;
     }
 
@@ -461,11 +477,19 @@ namespace kpmp
         sol.shortcutSteps = cut.steps;
         if (cut.accepted > 0)
         {
-            sol.segments = std::move(cut.segments);
             // One problem of its own for the replay and OMPL's check of the final path.
             const Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps,
                                   st.maxControlSteps, sol.seed);
-            Replay r = replayPath(problem, sol.segments);
+            Replay r = replayPath(problem, cut.segments);
+            // Robust planning: the shortened path is kept only when it succeeds in as many of the
+            // planning worlds as the path found (its edits were checked in the nominal world only).
+            if (!drawn_.empty() && robustShareOf(r.steps) < robustShareOf(sol.steps))
+            {
+                sol.shortcutEdits = 0;
+                sol.shortcutTime = seconds(shortcutting);
+                return;
+            }
+            sol.segments = std::move(cut.segments);
             sol.figures = pathFigures(r);
             sol.pathCheckOk = checkPath(problem, r, sol.segments);
             sol.replayMaxError = fullWorldDeviation(problem, sol.segments, r);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "app/drawn_world.hpp"
 #include "app/loaded_scene.hpp"
 #include "app/solution.hpp"
 #include "planning/planner_table.hpp"
@@ -74,6 +75,10 @@ namespace kpmp
         /// Throws KPMP_E_INVALID_ARGUMENT naming the key when the planner has no
         /// such parameter or the value is out of its range.
         void setParameter(const std::string &key, double value);
+        /// Spreads laid on the scene's for the worlds robust planning draws (JSON text as kpmp
+        /// robustness --uncertainty takes it; empty: the scene's own). Throws kpmp::Error naming a
+        /// bad field.
+        void setUncertainty(const std::string &json);
 
     private:
         /// Several objects to place with `place_stages` 1: one search per object, each from the
@@ -97,6 +102,20 @@ namespace kpmp
         /// Replays `sol.segments` (the path the planner found, ending at the `planned` states),
         /// judges every propagation in full worlds and takes the replay as the path.
         void judgePath(Solution &sol, const std::vector<WorldState> &planned) const;
+        /// Robust planning (robust.particles > 0; app/robust_planning.cpp): the worlds drawn once per
+        /// solve, from the scene (with setUncertainty's spreads) and a seed derived from the solve's.
+        std::size_t robustParticles() const;
+        void drawRobustWorlds();
+        /// Gives a search's problem the drawn worlds.
+        void armRobust(Problem &problem) const;
+        /// Of the nominal world and the drawn ones, the share in which `steps` (played as kpmp
+        /// robustness plays a plan) reach the goal keeping the rules.
+        double robustShareOf(const std::vector<StepRecord> &steps) const;
+        /// The returned path's share of the planning worlds, into the solution.
+        void judgeRobust(Solution &sol) const;
+        /// solve() but for robust planning's worlds: one search, a race, or stages.
+        Solution solveSearches();
+
         /// A stage's session stops when its parent is cancelled (solveInStages).
         const std::atomic<bool> *parentCancel_ = nullptr;
         /// A solution's figures of the search so far (no path yet).
@@ -116,5 +135,7 @@ namespace kpmp
         PlannerSettings settings_;
         std::atomic<bool> cancel_{false};
         SliceGate *gate_ = nullptr;
+        std::optional<Scene> uncertainScene_;  ///< the scene with setUncertainty's spreads
+        std::vector<std::unique_ptr<DrawnWorld>> drawn_;
     };
 }  // namespace kpmp

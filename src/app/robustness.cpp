@@ -17,63 +17,48 @@
 
 namespace kpmp
 {
-    namespace
-    {
-        /// The rules of the plan's mode, one set per thread (a checker is not shared across threads).
-        struct Judge
-        {
-            explicit Judge(const LoadedScene &ls, kpmp_mode mode)
-              : problem(ls.scene, *ls.geometry, *ls.reasoner, mode, 1, 1, 1)
-              , checker(*static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get()))
-            {
-            }
-            Problem problem;
-            const PhysicsValidityChecker &checker;
-        };
-
-        /// Plays `plan` from `start` in the world of `scene` and `geometry` (full physics, every
-        /// body), judging every state by `judge`'s rules and stopping where the goal is met.
-        WorldOutcome play(const Judge &judge, const Scene &scene, const SceneGeometry &geometry, WorldState w,
+    WorldOutcome playPlan(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, WorldState w,
                           const std::vector<PlayedStep> &plan)
+    {
+        const auto &checker =
+            *static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
+        const Goal &goal = problem.scene().goal;
+        const PushStateSpace &space = problem.space();
+        WorldOutcome out;
+        space.settle(w);  // the start as a plan's path holds it
+        const std::string atStart = checker.whyInvalid(w);
+        if (!atStart.empty())
         {
-            const Goal &goal = judge.problem.scene().goal;
-            const PushStateSpace &space = judge.problem.space();
-            WorldOutcome out;
-            space.settle(w);  // the start as a plan's path holds it
-            const std::string atStart = judge.checker.whyInvalid(w);
-            if (!atStart.empty())
+            out.firstInvalid = 0;
+            out.why = atStart;
+        }
+        out.reachesGoal = goalReached(goal, w);
+        WorldState next;
+        for (std::size_t k = 0; k < plan.size() && !out.reachesGoal; ++k)
+        {
+            PhysicsWorld world(scene, geometry, w);
+            const RunEnd end = world.run(plan[k].actuation, plan[k].boxSteps, nullptr, problem.stepRule());
+            world.read(next);
+            space.settle(next);
+            w.bodies.swap(next.bodies);
+            w.robotBodies = next.robotBodies;
+            w.tool = next.tool;
+            ++out.steps;
+            std::string why = checker.whyInvalid(w);
+            if (why.empty() && end == RunEnd::Forbidden)
+                why = "a rule was broken part-way through the step";
+            if (!why.empty() && out.firstInvalid < 0)
             {
-                out.firstInvalid = 0;
-                out.why = atStart;
+                out.firstInvalid = static_cast<long long>(k + 1);
+                out.why = why;
             }
             out.reachesGoal = goalReached(goal, w);
-            WorldState next;
-            for (std::size_t k = 0; k < plan.size() && !out.reachesGoal; ++k)
-            {
-                PhysicsWorld world(scene, geometry, w);
-                const RunEnd end = world.run(plan[k].actuation, plan[k].boxSteps, nullptr, judge.problem.stepRule());
-                world.read(next);
-                space.settle(next);
-                w.bodies.swap(next.bodies);
-                w.robotBodies = next.robotBodies;
-                w.tool = next.tool;
-                ++out.steps;
-                std::string why = judge.checker.whyInvalid(w);
-                if (why.empty() && end == RunEnd::Forbidden)
-                    why = "a rule was broken part-way through the step";
-                if (!why.empty() && out.firstInvalid < 0)
-                {
-                    out.firstInvalid = static_cast<long long>(k + 1);
-                    out.why = why;
-                }
-                out.reachesGoal = goalReached(goal, w);
-            }
-            out.goalDistance = goalDistance(goal, w);
-            for (const PlaceOutcome &p : placeOutcomes(goal, w))
-                out.placeErrors.push_back(p.error);
-            return out;
         }
-    }  // namespace
+        out.goalDistance = goalDistance(goal, w);
+        for (const PlaceOutcome &p : placeOutcomes(goal, w))
+            out.placeErrors.push_back(p.error);
+        return out;
+    }
 
     std::pair<double, double> wilsonInterval(std::size_t successes, std::size_t trials)
     {
@@ -86,11 +71,11 @@ namespace kpmp
         return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
     }
 
-    std::vector<PlayedStep> playedSteps(const Scene &scene, const Solution &solution)
+    std::vector<PlayedStep> playedSteps(const Scene &scene, const std::vector<StepRecord> &steps)
     {
         std::vector<PlayedStep> plan;
-        plan.reserve(solution.steps.size());
-        for (const StepRecord &r : solution.steps)
+        plan.reserve(steps.size());
+        for (const StepRecord &r : steps)
             plan.push_back({r.actuation, static_cast<int>(std::lround(r.duration / scene.physics.timeStep))});
         return plan;
     }
@@ -110,10 +95,10 @@ namespace kpmp
         report.seed = seed;
         report.uncertain = spreads.uncertain();
         {
-            const Judge judge(ls, mode);
+            const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, mode, 1, 1, 1);
             WorldState start;
-            judge.problem.startState(start);
-            report.nominal = play(judge, ls.scene, *ls.geometry, start, plan);
+            judge.startState(start);
+            report.nominal = playPlan(judge, ls.scene, *ls.geometry, start, plan);
         }
         report.worlds.resize(samples);
         std::atomic<std::size_t> next{0};
@@ -122,14 +107,15 @@ namespace kpmp
         const auto work = [&] {
             try
             {
-                const Judge judge(ls, mode);
+                // The rules of the plan's mode, a problem per thread (a checker is not shared).
+                const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, mode, 1, 1, 1);
                 for (std::size_t i = next.fetch_add(1); i < samples; i = next.fetch_add(1))
                 {
                     WorldOutcome &o = report.worlds[i];
                     try
                     {
                         const std::unique_ptr<DrawnWorld> w = drawWorld(spreads, seed, i);
-                        o = play(judge, w->scene, *w->geometry, w->start, plan);
+                        o = playPlan(judge, w->scene, *w->geometry, w->start, plan);
                     }
                     catch (const Error &e)
                     {

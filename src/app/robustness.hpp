@@ -53,11 +53,18 @@ namespace kpmp
         double seconds = 0.0;               ///< wall-clock time of the whole check
     };
 
+    class Problem;
+    /// Plays `plan` from `start` in the world of `scene` and `geometry` (the problem's own or a
+    /// drawn one of the same bodies; full physics, every body), judging every state by
+    /// `problem`'s rules, stopping where the goal is met.
+    WorldOutcome playPlan(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, WorldState start,
+                          const std::vector<PlayedStep> &plan);
+
     /// The Wilson score interval of `successes` in `trials` at 95 % ({0, 1} for no trials).
     std::pair<double, double> wilsonInterval(std::size_t successes, std::size_t trials);
 
-    /// The plan's steps as `solution` records them.
-    std::vector<PlayedStep> playedSteps(const Scene &scene, const Solution &solution);
+    /// The plan's steps as a solution records them.
+    std::vector<PlayedStep> playedSteps(const Scene &scene, const std::vector<StepRecord> &steps);
 
     /// Replays `plan` (planned in `mode` on `scene`) from the start of each of `samples` worlds
     /// drawn with `seed` from `drawFrom` (`scene.scene` with other spreads, such as a what-if

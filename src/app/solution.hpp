@@ -52,6 +52,13 @@ namespace kpmp
         std::size_t propagationsMove = 0, propagationsInteraction = 0, propagationsContact = 0;
         PathFigures before;  ///< the path's figures as the planner found it, before shortcutting
         kpmp_shortcut_cost shortcutCost = KPMP_SHORTCUT_DURATION;  ///< what shortcutting lowered
+        /// Robust planning (robust.particles K > 0): K, the share p asked for, and of the K + 1
+        /// planning worlds (the nominal one and the drawn ones) the share in which the returned path
+        /// reaches the goal keeping the rules, played as kpmp robustness plays a plan; and how many
+        /// states the search met whose drawn worlds were unknown (0 when all is well).
+        std::size_t robustParticles = 0;
+        double robustShare = 0.0, robustPlannedShare = 0.0;
+        std::size_t robustUnknownStates = 0;
         std::size_t shortcutEdits = 0, shortcutSteps = 0;  ///< edits kept, propagation steps re-simulated
         double shortcutTime = 0.0;                         ///< s spent shortcutting
         std::vector<Segment> segments;

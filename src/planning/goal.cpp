@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace kpmp
 {
@@ -33,6 +34,28 @@ namespace kpmp
     {
         thread_local WorldState w;
         problem_.space().read(state, w);
+        const double d = nominalDistance(w);
+        const RobustWorlds *robust = problem_.robust();
+        if (!robust)
+            return d;
+        // Robust planning: the goal is as far as the nearest world of the share p that must reach
+        // it (an arrived world at 0, a broken one never there), and never nearer than the nominal.
+        const std::shared_ptr<const Particles> p = robust->find(w);
+        if (!p)
+            return std::numeric_limits<double>::infinity();
+        thread_local std::vector<double> far;
+        far.assign(1, d);
+        for (std::size_t k = 0; k < p->states.size(); ++k)
+            far.push_back(p->fates[k] == ParticleFate::Arrived  ? 0.0
+                          : p->fates[k] == ParticleFate::Broken ? std::numeric_limits<double>::infinity()
+                                                                : goalDistance(problem_.scene().goal, p->states[k]));
+        const std::size_t n = robust->needed() - 1;
+        std::nth_element(far.begin(), far.begin() + static_cast<std::ptrdiff_t>(n), far.end());
+        return std::max(d, far[n]);
+    }
+
+    double RobotGoal::nominalDistance(const WorldState &w) const
+    {
         const kpmp::Goal &goal = problem_.scene().goal;
         if (goal.place.empty())
             return goalDistance(goal, w);

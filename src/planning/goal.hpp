@@ -28,6 +28,9 @@ namespace kpmp
         }
 
     private:
+        /// How far the nominal world's state `w` is (with a placing goal's guidance).
+        double nominalDistance(const WorldState &w) const;
+
         const Problem &problem_;
         mutable ompl::RNG rng_;
     };

@@ -138,6 +138,15 @@ namespace kpmp
             "with several objects to place (goal.place): 1 plans them one after another, each search from the "
             "state the last left, 0 in one search"};
 
+        const PlannerParameter kRobustParticles{
+            "robust.particles", true, 0.0, 64.0, 0.0,
+            "robust planning: each propagation also simulates this many worlds drawn from the scene's uncertainty "
+            "(0: off); a state is valid, and the goal met, when robust.success_share of the worlds are"};
+        const PlannerParameter kRobustShare{
+            "robust.success_share", false, 0.01, 1.0, 0.9,
+            "robust planning: the share of the robust.particles + 1 worlds (the nominal one counted) that must keep "
+            "the rules, and reach the goal"};
+
         /// A seeded planner of type P with its goal bias, when one is given.
         template <typename P>
         std::shared_ptr<Seeded<P>> withGoalBias(const Problem &problem, const ParameterValues &values)
@@ -182,19 +191,19 @@ namespace kpmp
     {
         static const std::vector<PlannerRow> table{
             {"kpiece", "KPIECE1: grows the tree from the least explored cells of a grid over the tool's position",
-             {&kGoalBias, &kPlaceStages}, makeWithGoalBias<oc::KPIECE1>},
-            {"rrt", "RRT: grows the tree from the node nearest to a random state", {&kGoalBias, &kPlaceStages},
+             {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare}, makeWithGoalBias<oc::KPIECE1>},
+            {"rrt", "RRT: grows the tree from the node nearest to a random state", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare},
              makeWithGoalBias<oc::RRT>},
             {"sycloprrt", "SyCLoP with RRT: leads through a workspace grid, RRT inside the cells",
-             {&kGridCells, &kPlaceStages}, makeSyclop<oc::SyclopRRT>},
+             {&kGridCells, &kPlaceStages, &kRobustParticles, &kRobustShare}, makeSyclop<oc::SyclopRRT>},
             {"syclopest", "SyCLoP with EST: leads through a workspace grid, EST inside the cells",
-             {&kGridCells, &kPlaceStages}, makeSyclop<oc::SyclopEST>},
-            {"est", "EST: expands from sparsely explored regions of a projection", {&kGoalBias, &kPlaceStages},
+             {&kGridCells, &kPlaceStages, &kRobustParticles, &kRobustShare}, makeSyclop<oc::SyclopEST>},
+            {"est", "EST: expands from sparsely explored regions of a projection", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare},
              makeWithGoalBias<oc::EST>},
-            {"pdst", "PDST: path-directed subdivision trees over a projection", {&kGoalBias, &kPlaceStages},
+            {"pdst", "PDST: path-directed subdivision trees over a projection", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare},
              makeWithGoalBias<oc::PDST>},
             {"sst", "SST: stable sparse trees, optimising path length until the limit",
-             {&kGoalBias, &kSelectionRadius, &kPruningRadius, &kPlaceStages}, makeSst},
+             {&kGoalBias, &kSelectionRadius, &kPruningRadius, &kPlaceStages, &kRobustParticles, &kRobustShare}, makeSst},
         };
         return table;
     }

@@ -90,6 +90,17 @@ namespace kpmp
         out = startWorldState(scene_, geometry_.robot());
     }
 
+    void Problem::setRobust(std::unique_ptr<RobustWorlds> worlds)
+    {
+        robust_ = std::move(worlds);
+        if (!robust_)
+            return;
+        WorldState start;
+        startState(start);
+        space_->settle(start);  // as the tree holds it
+        robust_->setStart(*this, start);
+    }
+
     ob::ProblemDefinitionPtr Problem::makeProblemDefinition() const
     {
         auto pdef = std::make_shared<ob::ProblemDefinition>(si_);

@@ -12,6 +12,7 @@
 #include "knowledge/reasoner.hpp"
 #include "world/scene_geometry.hpp"
 #include "planning/push_state_space.hpp"
+#include "planning/robust_worlds.hpp"
 #include "planning/seeded_samplers.hpp"
 #include "world/physics_world.hpp"
 
@@ -126,6 +127,16 @@ namespace kpmp
             return cullingMisses_.load(std::memory_order_relaxed);
         }
 
+        /// Robust planning: the drawn worlds every propagation simulates beside the nominal one, and
+        /// the share of them a valid state and the goal ask for (planning/robust_worlds.hpp). Set
+        /// before the search; their start is the problem's.
+        void setRobust(std::unique_ptr<RobustWorlds> worlds);
+        /// Null without robust planning.
+        const RobustWorlds *robust() const
+        {
+            return robust_.get();
+        }
+
     private:
         const Scene &scene_;
         const SceneGeometry &geometry_;
@@ -136,6 +147,7 @@ namespace kpmp
         std::shared_ptr<PushStateSpace> space_;
         ompl::control::SpaceInformationPtr si_;
         std::unique_ptr<StepRule> stepRule_;
+        std::unique_ptr<RobustWorlds> robust_;
         mutable std::atomic<std::size_t> propagations_{0};
         mutable std::atomic<std::size_t> cullingMisses_{0};
         mutable std::array<std::atomic<std::size_t>, 4> byLocation_{};

@@ -19,5 +19,13 @@ namespace kpmp
         const StepOutcome out = step(problem_, from, u, steps, to);
         space.write(to, result);
         problem_.noteStepEnd(result, to, out.forbiddenOnTheWay);
+        if (const RobustWorlds *robust = problem_.robust())
+        {
+            // The drawn worlds follow under the actuation chosen on the nominal state. `from` is as
+            // the tree holds it (read from it); the result's particles go with its stored form.
+            thread_local WorldState held;
+            space.read(result, held);
+            robust->propagate(problem_, from, held, out.decision.actuation, steps * out.decision.hold);
+        }
     }
 }  // namespace kpmp

@@ -11,6 +11,33 @@ namespace kpmp
         return hook;
     }
 
+    RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
+                    const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to)
+    {
+        const StepRule *rule = problem.stepRule();
+        const auto run = [&](const SimulatedBodies *bodies) {
+            PhysicsWorld world(scene, geometry, from, bodies);
+            const RunEnd end = world.run(a, steps, watch, rule);
+            if (end != RunEnd::ReachedCulled)
+                world.read(to);
+            return end;
+        };
+        thread_local SimulatedBodies simulated;
+        if (!fullWorld)
+            bodiesInReach(scene, geometry, from, steps * scene.physics.timeStep, a, simulated);
+        RunEnd end = run(fullWorld ? nullptr : &simulated);
+        if (end == RunEnd::ReachedCulled)
+        {
+            // The reach bound left out a body that the step then met: simulate
+            // it again with every body, so a step is always the full world's.
+            problem.countCullingMiss();
+            if (watch)
+                *watch = {};
+            end = run(nullptr);
+        }
+        return end;
+    }
+
     StepOutcome step(const Problem &problem, const WorldState &from, const double *u, int boxSteps, WorldState &to,
                      StepExtras extras)
     {
@@ -19,28 +46,8 @@ namespace kpmp
         StepOutcome out;
         out.decision = problem.decide(from, u);
         const int steps = boxSteps * out.decision.hold;
-        const StepRule *rule = problem.stepRule();
-        RunWatch *watch = extras.watch ? &out.watch : nullptr;
-        const auto simulate = [&](const SimulatedBodies *bodies) {
-            PhysicsWorld world(problem.scene(), problem.geometry(), from, bodies);
-            const RunEnd end = world.run(out.decision.actuation, steps, watch, rule);
-            if (end != RunEnd::ReachedCulled)
-                world.read(to);
-            return end;
-        };
-        thread_local SimulatedBodies simulated;
-        if (!extras.fullWorld)
-            bodiesInReach(problem.scene(), problem.geometry(), from, steps * problem.scene().physics.timeStep,
-                          out.decision.actuation, simulated);
-        RunEnd end = simulate(extras.fullWorld ? nullptr : &simulated);
-        if (end == RunEnd::ReachedCulled)
-        {
-            // The reach bound left out a body that the step then met: simulate
-            // it again with every body, so a step is always the full world's.
-            problem.countCullingMiss();
-            out.watch = {};
-            end = simulate(nullptr);
-        }
+        const RunEnd end = simulate(problem, problem.scene(), problem.geometry(), from, out.decision.actuation, steps,
+                                    extras.fullWorld, extras.watch ? &out.watch : nullptr, to);
         out.forbiddenOnTheWay = end == RunEnd::Forbidden;
         if (extras.settle)
             problem.space().settle(to);

@@ -30,6 +30,13 @@ namespace kpmp
         bool fullWorld = false;  ///< simulate every body, no culling (the judge of a returned path)
     };
 
+    /// Simulates `steps` Box2D steps of actuation `a` from `from` in the world of `scene` and
+    /// `geometry` (the problem's own, or a drawn one's of the same bodies) into `to`, under
+    /// `problem`'s step rule: only the bodies in reach unless `fullWorld`, and again with every
+    /// body when a body left out was met. How the run ended.
+    RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
+                    const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to);
+
     /// Propagates `from` under normalised control `u` for `boxSteps` Box2D steps into `to`.
     StepOutcome step(const Problem &problem, const WorldState &from, const double *u, int boxSteps, WorldState &to,
                      StepExtras extras = {});

@@ -12,7 +12,16 @@ namespace kpmp
         problem_.space().read(state, scratch);
         if (problem_.forbiddenOnTheWay(state, scratch))
             return false;
-        return whyInvalid(scratch).empty();
+        if (!whyInvalid(scratch).empty())
+            return false;
+        if (const RobustWorlds *robust = problem_.robust())
+        {
+            // Robust planning: enough of the drawn worlds must keep the rules too. A state whose
+            // worlds are unknown (none were propagated to it) is not taken.
+            const std::shared_ptr<const Particles> p = robust->find(scratch);
+            return p && robust->alive(*p) >= robust->needed();
+        }
+        return true;
     }
 
     std::string PhysicsValidityChecker::whyInvalid(const WorldState &s) const

@@ -88,6 +88,11 @@ namespace kpmp
             }
             doc["placed"] = {{"in_place", inPlace}, {"of", s.placed.size()}, {"objects", objects}};
         }
+        if (s.robustParticles > 0)
+            doc["robust"] = {{"particles", s.robustParticles},
+                             {"success_share", s.robustShare},
+                             {"planned_share", s.robustPlannedShare},
+                             {"unknown_states", s.robustUnknownStates}};
         json before = json::object();
         addFigures(before, s.before);
         doc["shortcut"]["before"] = before;

@@ -1,0 +1,99 @@
+// Robust planning in a solve (the planner parameters robust.particles and
+// robust.success_share; planning/robust_worlds.hpp): the worlds drawn once per
+// solve, handed to each search's problem, and the returned path played in them.
+#include <cmath>
+
+#include "app/planner_session.hpp"
+#include "app/robustness.hpp"
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "planning/problem.hpp"
+#include "robot/robot_kind.hpp"
+#include "scene/uncertainty_json.hpp"
+
+namespace kpmp
+{
+    namespace
+    {
+        /// The seed the planning worlds are drawn with: derived from the solve's, so the worlds
+        /// `kpmp robustness` draws with the same number are other worlds.
+        std::uint32_t planningWorldsSeed(std::uint32_t seed)
+        {
+            const auto s = static_cast<std::uint32_t>(splitmix64(0x726f627573742d77ull ^ seed));
+            return s == 0 ? 1u : s;
+        }
+
+        double parameter(const ParameterValues &values, const char *key, double fallback)
+        {
+            const auto it = values.find(key);
+            return it == values.end() ? fallback : it->second;
+        }
+    }  // namespace
+
+    void PlannerSession::setUncertainty(const std::string &json)
+    {
+        if (json.empty())
+        {
+            uncertainScene_.reset();
+            return;
+        }
+        Scene s = scene_->scene;
+        applyUncertaintyText(s, json);
+        validateRobot(s);  // the robot's spreads are its kind's to allow
+        uncertainScene_ = std::move(s);
+    }
+
+    std::size_t PlannerSession::robustParticles() const
+    {
+        return static_cast<std::size_t>(parameter(settings_.parameters, "robust.particles", 0.0));
+    }
+
+    void PlannerSession::drawRobustWorlds()
+    {
+        drawn_.clear();
+        const std::size_t k = robustParticles();
+        if (k == 0)
+            return;
+        const Scene &from = uncertainScene_ ? *uncertainScene_ : scene_->scene;
+        if (!from.uncertain())
+            throw Error(KPMP_E_INVALID_ARGUMENT,
+                        "robust.particles: the scene states no uncertainty to draw worlds from (a scene's "
+                        "\"uncertainty\", or spreads given at run time: docs/scene-format.md)");
+        const std::uint32_t seed = planningWorldsSeed(settings_.seed);
+        for (std::size_t i = 0; i < k; ++i)
+            drawn_.push_back(drawWorld(from, seed, i));
+    }
+
+    void PlannerSession::armRobust(Problem &problem) const
+    {
+        if (drawn_.empty())
+            return;
+        std::vector<ParticleWorld> worlds;
+        for (const std::unique_ptr<DrawnWorld> &w : drawn_)
+            worlds.push_back({&w->scene, w->geometry.get(), w->start});
+        problem.setRobust(std::make_unique<RobustWorlds>(
+            std::move(worlds), parameter(settings_.parameters, "robust.success_share", 0.9)));
+    }
+
+    double PlannerSession::robustShareOf(const std::vector<StepRecord> &steps) const
+    {
+        const LoadedScene &ls = *scene_;
+        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
+        const std::vector<PlayedStep> plan = playedSteps(ls.scene, steps);
+        WorldState start;
+        judge.startState(start);
+        std::size_t succeeded = playPlan(judge, ls.scene, *ls.geometry, start, plan).succeeded() ? 1 : 0;
+        for (const std::unique_ptr<DrawnWorld> &w : drawn_)
+            succeeded += playPlan(judge, w->scene, *w->geometry, w->start, plan).succeeded() ? 1 : 0;
+        return static_cast<double>(succeeded) / static_cast<double>(drawn_.size() + 1);
+    }
+
+    void PlannerSession::judgeRobust(Solution &sol) const
+    {
+        if (drawn_.empty())
+            return;
+        sol.robustParticles = drawn_.size();
+        sol.robustShare = parameter(settings_.parameters, "robust.success_share", 0.9);
+        sol.robustPlannedShare = sol.steps.empty() ? 0.0 : robustShareOf(sol.steps);
+    }
+}  // namespace kpmp

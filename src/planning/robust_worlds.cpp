@@ -1,0 +1,114 @@
+#include "planning/robust_worlds.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "core/random.hpp"
+#include "physics/goal_pose.hpp"
+#include "planning/problem.hpp"
+#include "planning/step.hpp"
+#include "planning/validity_checker.hpp"
+
+namespace kpmp
+{
+    RobustWorlds::RobustWorlds(std::vector<ParticleWorld> worlds, double share)
+      : worlds_(std::move(worlds))
+      , share_(share)
+      , needed_(static_cast<std::size_t>(std::ceil(share * static_cast<double>(worlds_.size() + 1) - 1e-9)))
+    {
+    }
+
+    std::uint64_t RobustWorlds::key(const WorldState &w)
+    {
+        // The nominal state's bits: a propagation is a function of its start, so two branches
+        // that reach the same bits are the same branch as far as any world can tell.
+        std::uint64_t h = w.bodies.size();
+        for (const BodyState &b : w.bodies)
+            for (double v : {b.pose.x, b.pose.y, b.pose.theta, b.vx, b.vy, b.w})
+            {
+                std::uint64_t bits;
+                std::memcpy(&bits, &v, sizeof bits);
+                h = splitmix64(h ^ bits);
+            }
+        return h;
+    }
+
+    void RobustWorlds::store(const WorldState &w, std::shared_ptr<const Particles> p) const
+    {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        map_[key(w)] = std::move(p);
+    }
+
+    void RobustWorlds::setStart(const Problem &problem, const WorldState &start)
+    {
+        auto p = std::make_shared<Particles>();
+        const auto &checker =
+            *static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
+        for (const ParticleWorld &world : worlds_)
+        {
+            WorldState s = world.start;
+            problem.space().settle(s);
+            p->fates.push_back(!checker.whyInvalid(s).empty()       ? ParticleFate::Broken
+                               : goalReached(problem.scene().goal, s) ? ParticleFate::Arrived
+                                                                      : ParticleFate::Going);
+            p->states.push_back(std::move(s));
+        }
+        store(start, std::move(p));
+    }
+
+    void RobustWorlds::propagate(const Problem &problem, const WorldState &from, const WorldState &to,
+                                 const Actuation &a, int boxSteps) const
+    {
+        const std::shared_ptr<const Particles> before = find(from);
+        if (!before)
+            return;  // counted by find(): the state's particles are unknown, so are its successors'
+        auto after = std::make_shared<Particles>(*before);
+        const auto &checker =
+            *static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
+        const Goal &goal = problem.scene().goal;
+        for (std::size_t k = 0; k < worlds_.size(); ++k)
+        {
+            if (after->fates[k] != ParticleFate::Going)
+                continue;  // a broken world stays broken; an arrived one has stopped
+            WorldState &s = after->states[k];
+            thread_local WorldState next;
+            const RunEnd end = simulate(problem, *worlds_[k].scene, *worlds_[k].geometry, s, a, boxSteps, false,
+                                        nullptr, next);
+            problem.space().settle(next);
+            s.bodies.swap(next.bodies);
+            if (end == RunEnd::Forbidden || !checker.whyInvalid(s).empty())
+                after->fates[k] = ParticleFate::Broken;
+            else if (goalReached(goal, s))
+                after->fates[k] = ParticleFate::Arrived;
+        }
+        store(to, std::move(after));
+    }
+
+    std::shared_ptr<const Particles> RobustWorlds::find(const WorldState &w) const
+    {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        const auto it = map_.find(key(w));
+        if (it == map_.end())
+        {
+            ++misses_;
+            return nullptr;
+        }
+        return it->second;
+    }
+
+    std::size_t RobustWorlds::alive(const Particles &p) const
+    {
+        std::size_t n = 1;
+        for (ParticleFate f : p.fates)
+            n += f != ParticleFate::Broken ? 1 : 0;
+        return n;
+    }
+
+    std::size_t RobustWorlds::arrived(const Particles &p) const
+    {
+        std::size_t n = 0;
+        for (ParticleFate f : p.fates)
+            n += f == ParticleFate::Arrived ? 1 : 0;
+        return n;
+    }
+}  // namespace kpmp

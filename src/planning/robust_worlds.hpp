@@ -1,0 +1,106 @@
+#pragma once
+// Robust planning (the planner parameter robust.particles K): beside the
+// nominal world every propagation simulates K worlds drawn from the scene's
+// uncertainty (their masses and frictions, each from its own start), under
+// the actuation the reasoning chose on the nominal state, as an executor that
+// plays the plan back would. Each world's state along a branch of the tree is
+// kept here, found by the nominal state it goes with (the tree holds the
+// nominal states only). A world that breaks a rule is lost for that branch; a
+// world that reaches the goal has arrived (an executor stops there). A state is
+// valid when its nominal world is and at least the share p of the K + 1 worlds
+// are still going or arrived; the goal is met when the nominal world is in it
+// and at least p of the K + 1 have arrived (docs/planners.md, "Robust planning").
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
+
+#include "physics/world_state.hpp"
+#include "robot/robot_model.hpp"
+#include "scene/scene.hpp"
+#include "world/scene_geometry.hpp"
+
+namespace kpmp
+{
+    class Problem;
+
+    /// One drawn world a robust search simulates (app/drawn_world.hpp draws it): its scene, with
+    /// the drawn masses and frictions, its geometry and its settled start.
+    struct ParticleWorld
+    {
+        const Scene *scene = nullptr;
+        const SceneGeometry *geometry = nullptr;
+        WorldState start;
+    };
+
+    /// How a drawn world fares along the branch to a state.
+    enum class ParticleFate : std::uint8_t
+    {
+        Going,    ///< every state so far keeps the rules, the goal not yet reached
+        Broken,   ///< a state broke a rule: the plan fails in this world
+        Arrived,  ///< it reached the goal, keeping the rules on the way
+    };
+
+    /// The drawn worlds' states that go with one nominal state.
+    struct Particles
+    {
+        std::vector<WorldState> states;
+        std::vector<ParticleFate> fates;
+    };
+
+    class RobustWorlds
+    {
+    public:
+        /// `share`: p, of the K + 1 worlds (the nominal one counted).
+        RobustWorlds(std::vector<ParticleWorld> worlds, double share);
+
+        std::size_t count() const
+        {
+            return worlds_.size();
+        }
+        double share() const
+        {
+            return share_;
+        }
+        /// How many of the K + 1 worlds must go on (or arrive): ceil(p (K + 1)).
+        std::size_t needed() const
+        {
+            return needed_;
+        }
+        /// The particles of the start: each world's own start. `start` as the tree holds it.
+        void setStart(const Problem &problem, const WorldState &start);
+        /// The particles of `from` (as the tree holds it) carried under `a` for `boxSteps` Box2D
+        /// steps, kept for `to` (the nominal result, as the tree holds it).
+        void propagate(const Problem &problem, const WorldState &from, const WorldState &to, const Actuation &a,
+                       int boxSteps) const;
+        /// The particles that go with nominal state `w` (as the tree holds it); null when none were
+        /// propagated to it (counted: misses()).
+        std::shared_ptr<const Particles> find(const WorldState &w) const;
+        /// Of the K + 1 worlds at `w`, how many are going or arrived (the nominal one counted as going).
+        std::size_t alive(const Particles &p) const;
+        /// Of the K drawn worlds at `w`, how many have arrived.
+        std::size_t arrived(const Particles &p) const;
+        std::size_t misses() const
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            return misses_;
+        }
+        std::size_t stored() const
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            return map_.size();
+        }
+
+    private:
+        static std::uint64_t key(const WorldState &w);
+        void store(const WorldState &w, std::shared_ptr<const Particles> p) const;
+
+        std::vector<ParticleWorld> worlds_;
+        double share_;
+        std::size_t needed_;
+        mutable std::mutex mutex_;
+        mutable std::unordered_map<std::uint64_t, std::shared_ptr<const Particles>> map_;
+        mutable std::size_t misses_ = 0;
+    };
+}  // namespace kpmp
