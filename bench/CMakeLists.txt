@@ -19,3 +19,7 @@ endif()
 # A live world's costs over the C ABI: frame slices and replanning (docs/live-world.md).
 add_executable(live_world_bench live_world_bench.cpp)
 target_link_libraries(live_world_bench PRIVATE kpmp)
+
+# Plans in worlds that differ from the model: nominal against robust planning (docs/planners.md).
+add_executable(robustness_bench robustness_bench.cpp)
+target_link_libraries(robustness_bench PRIVATE kpmp)

@@ -30,10 +30,13 @@ namespace cli
              "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
              "                  [--threads T] [--search-threads N] [--shard K/N]\n"
              "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
+             "                  [--robustness W] [--uncertainty JSON|@FILE]\n"
              "kpmp bench --merge DIR... --out DIR\n",
              "runs a campaign (scenes x planners x modes x seeds) and writes OMPL benchmark logs, a summary and\n"
              "charts to DIR; --threads T runs T campaign runs at a time, --search-threads N races N searches\n"
-             "in each run\n"},
+             "in each run; --robustness W plays each solved plan in W fresh worlds drawn from the scenes'\n"
+             "uncertainty, or from the spreads --uncertainty lays on them (which robust planning's\n"
+             "--param robust.particles=K draws from too), and adds a Robustness table\n"},
             {"render",
              "kpmp render SCENE [--out FILE.svg] [--plan [planner options] [--tree] | --result PLAN.json]\n"
              "                  [--animate FILE.html]\n",

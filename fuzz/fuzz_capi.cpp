@@ -3,11 +3,13 @@
 // whole solution, check it with kpmp_replay_json and from its own states with
 // kpmp_solution_check_from, edit a state with values from the input (hostile
 // numbers among them) and derive a scene from it, run a query a slice and
-// drop it mid-search, check the input itself as a result, destroy everything.
+// drop it mid-search, check the input itself as a result, play the plan in drawn
+// worlds (the input as spreads and as a result among them), destroy everything.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
 #include "kpmp/kpmp.h"
 
@@ -65,6 +67,13 @@ namespace
         if (m.solved && !pdst && kpmp_state_joint_count(state) == 0 && (!c.reaches_goal || c.departs_at != -1))
             std::abort();
         kpmp_state_destroy(state);
+        // Played back open loop in its own world, a solved plan succeeds (docs/robustness.md).
+        kpmp_robustness rb;
+        rb.struct_size = sizeof rb;
+        if (kpmp_solution_robustness(s, nullptr, 2, 1, &rb) != KPMP_OK || rb.samples != 2)
+            std::abort();
+        if (m.solved && !pdst && !rb.nominal_succeeds)
+            std::abort();
     }
 
     /// A number from one input byte: ordinary ones, and every kind of hostile one.
@@ -204,6 +213,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     // The input itself as a result to check: hostile JSON is refused with a message, never a crash.
     char *report = nullptr;
     if (kpmp_replay_json(scene, reinterpret_cast<const char *>(data), size, &report) != KPMP_OK &&
+        (report != nullptr || kpmp_last_error()[0] == '\0'))
+        std::abort();
+    kpmp_string_free(report);
+    // The input as spreads to draw worlds from, and as a result to play in them: refused with a
+    // message, or played, never a crash.
+    const std::string text(reinterpret_cast<const char *>(data), size);
+    report = nullptr;
+    const char *plan = "{\"mode\": \"plain\", \"path\": [{\"t\": 0, \"force\": [1, 0], \"torques\": []}, {\"t\": 0.1}]}";
+    if (kpmp_robustness_json(scene, plan, std::strlen(plan), text.c_str(), 2, 1, &report) != KPMP_OK &&
+        (report != nullptr || kpmp_last_error()[0] == '\0'))
+        std::abort();
+    kpmp_string_free(report);
+    report = nullptr;
+    if (kpmp_robustness_json(scene, text.data(), text.size(), nullptr, 1, 1, &report) != KPMP_OK &&
         (report != nullptr || kpmp_last_error()[0] == '\0'))
         std::abort();
     kpmp_string_free(report);

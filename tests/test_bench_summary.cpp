@@ -87,6 +87,38 @@ namespace
         results[0].m.objects_to_place = results[1].m.objects_to_place = 0;
         assert_true(summaryTable(s, results).find("## Objects to place") == std::string::npos);
     }
+    void test_robustness_over_the_solved_plans(void **)
+    {
+        Settings s;
+        s.sceneNames = {"s"};
+        s.planners = {"kpiece"};
+        s.modes = {"kappa"};
+        s.robustnessWorlds = 200;
+        std::vector<RunResult> results;
+        // Two solved plans played in 200 worlds each (95 % and 80 % succeed; 98 % and 90 % reach
+        // the goal), and one unsolved run with none.
+        const auto played = [](RunResult &r, std::size_t succeeded, std::size_t reached) {
+            r.robustness.samples = 200;
+            r.robustness.succeeded = succeeded;
+            r.robustness.reached_goal = reached;
+            r.robustness.success_share = static_cast<double>(succeeded) / 200.0;
+        };
+        results.push_back(run("kappa", 1, 0.5, {100.0, 1.0, 0.5, 1.0}, {100.0, 1.0, 0.5, 1.0}));
+        played(results.back(), 190, 196);
+        results.push_back(run("kappa", 2, 1.5, {100.0, 1.0, 0.5, 1.0}, {100.0, 1.0, 0.5, 1.0}));
+        played(results.back(), 160, 180);
+        results.push_back(run("kappa", 3, 60.0, {100.0, 1.0, 0.5, 1.0}, {100.0, 1.0, 0.5, 1.0}));
+        results.back().m.solved = results.back().m.exact = 0;
+        const std::string summary = summaryTable(s, results);
+        const std::size_t table = summary.find("## Robustness\n");
+        assert_true(table != std::string::npos);
+        assert_true(summary.find("| s | kpiece | kappa | 3 | 67 | 1.500 | 87.5 | 80.0 | 1/2 | 94.0 |\n", table) !=
+                    std::string::npos);
+        // Without --robustness there is no such table.
+        for (RunResult &r : results)
+            r.robustness.samples = 0;
+        assert_true(summaryTable(s, results).find("## Robustness") == std::string::npos);
+    }
 }  // namespace
 
 int main()
@@ -94,6 +126,7 @@ int main()
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_claims_on_final_and_planned_paths),
         cmocka_unit_test(test_objects_placed_over_all_runs),
+        cmocka_unit_test(test_robustness_over_the_solved_plans),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

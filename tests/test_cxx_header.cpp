@@ -85,6 +85,22 @@ namespace
         assert_int_equal(s.stepTorques(0).size(), 5);  // four tyres and the steering
         const kpmp_execution_check c = s.checkFrom(0, s.state(0));
         assert_true(c.reaches_goal && c.departs_at == -1);
+        // In its own world the plan succeeds; in worlds whose robot starts a metre off it does not.
+        assert_true(s.robustness(3).nominal_succeeds && s.robustness(3).succeeded == 3);
+        const kpmp_robustness shifted = s.robustness(3, 1, R"({"robot": {"position": {"uniform": [1, 1]}}})");
+        assert_true(shifted.uncertain && shifted.succeeded == 0);
+        kpmp::Planner robust(scene, "kpiece", KPMP_MODE_KAPPA, 2);
+        robust.definition().max_propagations = 1;
+        robust.param("robust.particles", 2).uncertainty(R"({"objects": {"mass": {"uniform": [2, 1]}}})");
+        try
+        {
+            robust.solve();
+            fail();
+        }
+        catch (const kpmp::Error &e)
+        {
+            assert_true(std::string(e.what()).find("uncertainty.objects.mass.uniform") != std::string::npos);
+        }
         try
         {
             kpmp::State bad = s.state(0);

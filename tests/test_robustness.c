@@ -237,6 +237,81 @@ static void test_bad_spreads_and_results_are_named(void **state)
     kpmp_scene_destroy(scene);
 }
 
+static const char *kSpreads = "{\"objects\": {\"mass\": {\"uniform\": [0.8, 1.2], \"relative\": true},"
+                              " \"ground_friction\": {\"uniform\": [0.8, 1.2], \"relative\": true},"
+                              " \"position\": {\"gaussian\": 0.01}}}";
+
+static kpmp_solution *robust_plan(kpmp_scene *scene, uint32_t seed, char **json)
+{
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.seed = seed;
+    def.max_propagations = 60000; /* a work budget: the same plan on any machine */
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_uncertainty(planner, kSpreads), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_param(planner, "robust.particles", 4), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_param(planner, "robust.success_share", 1.0), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_planner_destroy(planner);
+    assert_int_equal(kpmp_solution_json(solution, KPMP_JSON_PATH, json), KPMP_OK);
+    return solution;
+}
+
+static void test_a_robust_plan_holds_in_its_planning_worlds(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    char *json = NULL, *again = NULL;
+    kpmp_solution *solution = robust_plan(scene, 2, &json);
+    kpmp_metrics m;
+    m.struct_size = sizeof m;
+    assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
+    assert_true(m.solved && m.replay_ok);
+    /* Played back in the nominal world and the 4 drawn ones it planned with, it succeeds in all 5. */
+    assert_non_null(strstr(json, "\"particles\": 4"));
+    assert_non_null(strstr(json, "\"planned_share\": 1.0"));
+    assert_non_null(strstr(json, "\"unknown_states\": 0"));
+    /* In its own world, as any plan. */
+    const kpmp_robustness own = robustness(solution, NULL, 1, 1);
+    assert_int_equal(own.nominal_succeeds, 1);
+    /* The same seed plans the same path, worlds and all. */
+    kpmp_solution *same = robust_plan(scene, 2, &again);
+    const char *a = strstr(json, "\"controls\""), *b = strstr(again, "\"controls\"");
+    const char *end = strstr(a, "\n \""); /* the next member of the document (dumped with one space per level) */
+    assert_non_null(end);
+    assert_memory_equal(a, b, (size_t)(end - a));
+    assert_true(b[end - a] == '\n');
+    kpmp_string_free(json);
+    kpmp_string_free(again);
+    kpmp_solution_destroy(same);
+    kpmp_solution_destroy(solution);
+    kpmp_scene_destroy(scene);
+}
+
+static void test_robust_planning_needs_spreads(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = load_text(kEmptyRoom);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_param(planner, "robust.particles", 4), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "robust.particles: the scene states no uncertainty"));
+    assert_int_equal(kpmp_planner_set_param(planner, "robust.particles", 65), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "robust.particles"));
+    assert_int_equal(kpmp_planner_set_uncertainty(planner, "{\"robot\": {\"mass\": {\"uniform\": [-1, 2]}}}"),
+                     KPMP_E_SCENE);
+    assert_non_null(strstr(kpmp_last_error(), "uncertainty.robot.mass.uniform"));
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -244,6 +319,8 @@ int main(void)
         cmocka_unit_test(test_a_shifted_start_shifts_the_end),
         cmocka_unit_test(test_the_same_seed_draws_the_same_worlds),
         cmocka_unit_test(test_bad_spreads_and_results_are_named),
+        cmocka_unit_test(test_a_robust_plan_holds_in_its_planning_worlds),
+        cmocka_unit_test(test_robust_planning_needs_spreads),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

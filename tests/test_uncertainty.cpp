@@ -9,6 +9,8 @@
 #include "app/drawn_world.hpp"
 #include "app/loaded_scene.hpp"
 #include "core/error.hpp"
+#include "planning/problem.hpp"
+#include "planning/robust_worlds.hpp"
 
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 
@@ -123,6 +125,35 @@ namespace
         // And at rest: a second more of physics moves nothing.
         assert_true(restlessness(w->scene, *w->geometry, 1.0) < kSettledMove);
     }
+    void test_a_broken_world_counts_against_the_share(void **)
+    {
+        const auto ls = loadScene(scene("", ""), ".");
+        // Two drawn worlds: the scene's own, and one whose robot starts inside the wall.
+        Scene inWall = ls->scene;
+        inWall.robot.start = {5.9, 2.0, 0.0};
+        const SceneGeometry wallGeometry(inWall);
+        const std::vector<ParticleWorld> worlds{
+            {&ls->scene, ls->geometry.get(), startWorldState(ls->scene, ls->geometry->robot())},
+            {&inWall, &wallGeometry, startWorldState(inWall, wallGeometry.robot())}};
+        for (const double share : {1.0, 0.6})
+        {
+            Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+            problem.setRobust(std::make_unique<RobustWorlds>(worlds, share, false));
+            const RobustWorlds &robust = *problem.robust();
+            ompl::base::ScopedState<> start(problem.si());
+            WorldState w;
+            problem.startState(w);
+            problem.space().write(w, start.get());
+            problem.space().read(start.get(), w);
+            const std::shared_ptr<const Particles> p = robust.find(w);
+            assert_non_null(p.get());
+            assert_true(p->fates[0] == ParticleFate::Going && p->fates[1] == ParticleFate::Broken);
+            assert_int_equal(robust.alive(*p), 2);  // the nominal world and the first drawn one
+            // All 3 of 3 needed: the start is not valid; 2 of 3 (0.6 x 3 rounded up): it is.
+            assert_int_equal(robust.needed(), share == 1.0 ? 3 : 2);
+            assert_int_equal(problem.si()->isValid(start.get()), share < 1.0);
+        }
+    }
 }  // namespace
 
 int main()
@@ -132,6 +163,7 @@ int main()
         cmocka_unit_test(test_draws_follow_their_distribution),
         cmocka_unit_test(test_a_bodys_draws_ignore_other_bodies_spreads),
         cmocka_unit_test(test_a_start_drawn_into_a_wall_is_settled_out),
+        cmocka_unit_test(test_a_broken_world_counts_against_the_share),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

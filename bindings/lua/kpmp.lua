@@ -161,6 +161,7 @@ typedef struct kpmp_robustness {
 } kpmp_robustness;
 kpmp_status kpmp_solution_robustness(const kpmp_solution *solution, const char *uncertainty, size_t samples,
                                      uint32_t seed, kpmp_robustness *out);
+kpmp_status kpmp_planner_set_uncertainty(kpmp_planner *planner, const char *uncertainty);
 kpmp_status kpmp_robustness_json(const kpmp_scene *scene, const char *result, size_t length, const char *uncertainty,
                                  size_t samples, uint32_t seed, char **out);
 ]]
@@ -327,6 +328,11 @@ local function make_planner(scene, options)
   local planner = ffi.gc(po[0], C.kpmp_planner_destroy)
   for key, value in pairs(options.params or {}) do
     st = C.kpmp_planner_set_param(planner, key, value)
+    if st ~= 0 then return failure(st) end
+  end
+  -- Spreads (JSON text) for robust planning's drawn worlds (docs/robustness.md).
+  if options.uncertainty then
+    st = C.kpmp_planner_set_uncertainty(planner, options.uncertainty)
     if st ~= 0 then return failure(st) end
   end
   return planner, nil, callback

@@ -150,6 +150,14 @@ namespace cli
                 if (!parseShortcutCost(args[++i], s.shortcutCost))
                     return usageError("--shortcut-cost needs duration, power or balanced");
             }
+            else if (a == "--robustness" && hasValue && parseWhole(args[i + 1].c_str(), 1, 100000, n))
+                s.robustnessWorlds = static_cast<std::size_t>(n), ++i;
+            else if (a == "--uncertainty" && hasValue)
+            {
+                s.uncertainty = args[++i];
+                if (!s.uncertainty.empty() && s.uncertainty[0] == '@' && !readFile(s.uncertainty.substr(1), s.uncertainty))
+                    return usageError("--uncertainty: cannot open " + args[i].substr(1));
+            }
             else if (a == "--out" && hasValue)
                 s.out = args[++i];
             else if (a == "--shard" && hasValue)

@@ -36,6 +36,9 @@ namespace cli::bench
                 if (ok && kpmp_planner_set_param(planner, key.c_str(), value) != KPMP_OK &&
                     std::string(kpmp_last_error()).find("has no parameter") == std::string::npos)
                     ok = false;
+            if (ok && !settings.uncertainty.empty() &&
+                kpmp_planner_set_uncertainty(planner, settings.uncertainty.c_str()) != KPMP_OK)
+                ok = false;
             if (!ok || kpmp_planner_solve(planner, &solution) != KPMP_OK)
             {
                 r.error = kpmp_last_error();
@@ -45,6 +48,18 @@ namespace cli::bench
             r.m.struct_size = sizeof r.m;
             kpmp_solution_metrics(solution, &r.m);
             r.ok = true;
+            // A solved plan in fresh drawn worlds (their seed the run's: robust planning draws its own
+            // worlds from a seed derived otherwise).
+            if (settings.robustnessWorlds > 0 && r.m.solved)
+            {
+                r.robustness.struct_size = sizeof r.robustness;
+                if (kpmp_solution_robustness(solution, settings.uncertainty.empty() ? nullptr : settings.uncertainty.c_str(),
+                                             settings.robustnessWorlds, spec.seed, &r.robustness) != KPMP_OK)
+                {
+                    r.ok = false;
+                    r.error = kpmp_last_error();
+                }
+            }
             for (std::size_t i = 0; i < r.m.path_steps; ++i)
             {
                 kpmp_step_info st;

@@ -24,6 +24,7 @@ namespace cli::bench
         bool ok = false;  ///< the library answered (an error is recorded in `error`)
         std::string error;
         kpmp_metrics m{};  ///< what kpmp_solution_metrics gave (run_fields.hpp lists what is recorded)
+        kpmp_robustness robustness{};  ///< the solved plan in fresh drawn worlds (--robustness; samples 0: not asked)
         std::vector<double> stepPower;     ///< power of each step along the path, W
         std::vector<double> stepDuration;  ///< duration of each step, s (kappa holds free-space steps longer)
     };
@@ -42,6 +43,8 @@ namespace cli::bench
         long long shortcutBudget = 0;  ///< as kpmp_planner_def.shortcut_budget: 0 default, < 0 off
         std::string out;
         std::size_t shard = 0, shards = 1;  ///< run the shard-th (1-based) of `shards` disjoint slices
+        std::size_t robustnessWorlds = 0;   ///< --robustness: each solved plan played in this many drawn worlds
+        std::string uncertainty;            ///< --uncertainty: spreads laid on the scenes' (JSON text)
         std::vector<std::string> merge;     ///< --merge: shard folders to join
     };
 

@@ -77,7 +77,7 @@ namespace cli::bench
                     const int status =
                         !r->ok ? kCrash : r->m.exact ? kExact : r->m.approximate ? kApproximate : kTimeout;
                     for (const RunField &f : runFields())
-                        out << f.value(r->m) << "; ";
+                        out << f.value(*r) << "; ";
                     out << mode << "; " << r->spec.seed << "; " << status << "; \n";
                 }
                 out << ".\n";
@@ -100,7 +100,7 @@ namespace cli::bench
                     c = ' ';
             out << s.sceneNames[r.spec.scene] << "," << r.spec.planner << "," << r.spec.mode << "," << r.spec.seed;
             for (const RunField &f : runFields())
-                out << "," << f.value(r.m);
+                out << "," << f.value(r);
             out << "," << error << "\n";
         }
     }

@@ -41,6 +41,14 @@ namespace cli::bench
             {"objects_to_place", "objects to place INTEGER", &kpmp_metrics::objects_to_place},
             {"objects_placed", "objects placed INTEGER", &kpmp_metrics::objects_placed},
             {"place_error_max_m", "place error max REAL", &kpmp_metrics::place_error_max_m},
+            // --robustness: the solved plan in fresh drawn worlds (kpmp_robustness; 0 samples: not asked).
+            {"robust_samples", "robustness worlds INTEGER", &kpmp_robustness::samples},
+            {"robust_succeeded", "robustness succeeded INTEGER", &kpmp_robustness::succeeded},
+            {"robust_reached_goal", "robustness reached goal INTEGER", &kpmp_robustness::reached_goal},
+            {"robust_broke_rule", "robustness broke rule INTEGER", &kpmp_robustness::broke_rule},
+            {"robust_success_share", "robustness success share REAL", &kpmp_robustness::success_share},
+            {"robust_success_low", "robustness success low REAL", &kpmp_robustness::success_low},
+            {"robust_success_high", "robustness success high REAL", &kpmp_robustness::success_high},
         };
         return fields;
     }

@@ -21,7 +21,9 @@ namespace cli::bench
                     {"modes", s.modes},       {"runs", s.runs},               {"time_limit", s.timeLimit},
                     {"seed", s.seed},         {"max_propagations", s.maxPropagations},
                     {"shortcut_cost", kpmp_shortcut_cost_name(s.shortcutCost)},
-                    {"shortcut_budget", s.shortcutBudget}};
+                    {"shortcut_budget", s.shortcutBudget},
+                    {"robustness_worlds", s.robustnessWorlds},
+                    {"uncertainty", s.uncertainty}};
         }
     }  // namespace
 
@@ -34,7 +36,7 @@ namespace cli::bench
                       {"mode", r.spec.mode}, {"seed", r.spec.seed},  {"ok", r.ok},
                       {"error", r.error},    {"step_power", r.stepPower}, {"step_duration_s", r.stepDuration}};
             for (const RunField &f : runFields())
-                j[f.key] = f.value(r.m);
+                j[f.key] = f.value(r);
             runs.push_back(std::move(j));
         }
         std::ofstream(path) << json{{"settings", settingsJson(s)}, {"seconds", seconds}, {"runs", runs}}.dump(1);
@@ -69,14 +71,17 @@ namespace cli::bench
                 return false;
             }
             read.shortcutBudget = g.value("shortcut_budget", 0LL);
+            read.robustnessWorlds = g.value("robustness_worlds", std::size_t{0});
+            read.uncertainty = g.value("uncertainty", std::string());
             if (!s.sceneNames.empty() &&
                 (read.sceneNames != s.sceneNames || read.planners != s.planners || read.modes != s.modes ||
                  read.runs != s.runs || read.seed != s.seed || read.timeLimit != s.timeLimit ||
                  read.maxPropagations != s.maxPropagations || read.shortcutCost != s.shortcutCost ||
-                 read.shortcutBudget != s.shortcutBudget))
+                 read.shortcutBudget != s.shortcutBudget || read.robustnessWorlds != s.robustnessWorlds ||
+                 read.uncertainty != s.uncertainty))
             {
                 error = path + ": a shard of another campaign (scenes, planners, modes, runs, seed, limits or "
-                               "shortcutting differ)";
+                               "shortcutting or robustness differ)";
                 return false;
             }
             s = read;
@@ -91,7 +96,8 @@ namespace cli::bench
                 r.error = j.at("error");
                 r.m.struct_size = sizeof r.m;
                 for (const RunField &f : runFields())
-                    f.set(r.m, j.at(f.key).get<double>());
+                    if (j.contains(f.key) || std::string(f.key).rfind("robust_", 0) != 0)  // 0.5's runs have none
+                        f.set(r, j.at(f.key).get<double>());
                 r.stepPower = j.at("step_power").get<std::vector<double>>();
                 r.stepDuration = j.at("step_duration_s").get<std::vector<double>>();
                 results.push_back(std::move(r));

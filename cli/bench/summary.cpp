@@ -253,6 +253,47 @@ namespace cli::bench
                     }
         }
 
+        // Robustness: the solved plans in fresh drawn worlds.
+        bool robustness = false;
+        for (const RunResult &r : results)
+            robustness = robustness || r.robustness.samples > 0;
+        if (robustness)
+        {
+            out += "\n## Robustness\n\nEach solved plan played in " + std::to_string(s.robustnessWorlds) +
+                   " fresh worlds drawn from the uncertainty (docs/robustness.md): the share that reach the goal "
+                   "breaking no rule. Over the solved runs: the mean and the least share, how many plans succeed "
+                   "in at least 90 % of their worlds, and the mean share that reach the goal, rules broken or "
+                   "not.\n\n";
+            out += row({"scene", "planner", "mode", "runs", "solved %", "median time s", "mean success %",
+                        "least success %", "plans >= 90 %", "mean reached %"});
+            out += rule(10);
+            for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
+                for (const std::string &planner : s.planners)
+                    for (const std::string &mode : s.modes)
+                    {
+                        const auto runs = select(results, sc, planner, mode);
+                        double share = 0.0, reached = 0.0, least = kNaN;
+                        std::size_t played = 0, holding = 0;
+                        for (const RunResult *r : runs)
+                        {
+                            const kpmp_robustness &b = r->robustness;
+                            if (b.samples == 0)
+                                continue;
+                            ++played;
+                            share += b.success_share;
+                            reached += static_cast<double>(b.reached_goal) / static_cast<double>(b.samples);
+                            least = std::isnan(least) ? b.success_share : std::min(least, b.success_share);
+                            holding += b.success_share >= 0.9 ? 1 : 0;
+                        }
+                        const double n = played ? static_cast<double>(played) : kNaN;
+                        out += row({s.sceneNames[sc], planner, mode, std::to_string(runs.size()),
+                                    cell(successRate(runs), "%.0f"), cell(medianTime(runs), "%.3f"),
+                                    cell(100.0 * share / n, "%.1f"), cell(100.0 * least, "%.1f"),
+                                    std::to_string(holding) + "/" + std::to_string(played),
+                                    cell(100.0 * reached / n, "%.1f")});
+                    }
+        }
+
         // Shortcutting: the path as the planner found it against the final one.
         out += "\n## Shortcutting\n\nMedians over the solved runs.\n\n";
         out += row({"scene", "planner", "mode", "duration before s", "after s", "change %", "P before W", "after W",

@@ -539,8 +539,8 @@ KPMP_API kpmp_status kpmp_solution_check_from(const kpmp_solution *solution, siz
 
 /** Spreads laid on the scene's (JSON text {"objects": {...}, "robot": {...}} as
  *  kpmp_solution_robustness takes it; NULL: the scene's own) for the worlds robust planning
- *  draws (the planner parameters robust.particles and robust.success_share; docs/planners.md,
- *  "Robust planning"). KPMP_E_SCENE naming a bad spread, KPMP_E_PARSE for text that is not JSON. */
+ *  draws (the planner parameters robust.particles and robust.success_share; docs/robustness.md).
+ *  KPMP_E_SCENE naming a bad spread, KPMP_E_PARSE for text that is not JSON. */
 KPMP_API kpmp_status kpmp_planner_set_uncertainty(kpmp_planner *planner, const char *uncertainty);
 
 /** How a plan fared in worlds drawn from a scene's uncertainty (docs/metrics.md, "Robustness"). */

@@ -529,6 +529,13 @@ namespace kpmp
             params_.emplace_back(key, value);
             return *this;
         }
+        /// Spreads laid on the scene's for robust planning's drawn worlds (JSON text, as
+        /// kpmp_planner_set_uncertainty takes it; empty: the scene's own).
+        Planner &uncertainty(const std::string &json)
+        {
+            uncertainty_ = json;
+            return *this;
+        }
         Solution solve()
         {
             def_.planner = name_.empty() ? nullptr : name_.c_str();
@@ -546,6 +553,8 @@ namespace kpmp
             } done{running_};
             for (const auto &[key, value] : params_)
                 detail::check(kpmp_planner_set_param(p, key.c_str(), value));
+            if (!uncertainty_.empty())
+                detail::check(kpmp_planner_set_uncertainty(p, uncertainty_.c_str()));
             kpmp_solution *s = nullptr;
             detail::check(kpmp_planner_solve(p, &s));
             return Solution(s);
@@ -564,6 +573,7 @@ namespace kpmp
         std::string name_;
         kpmp_planner_def def_{};
         std::vector<std::pair<std::string, double>> params_;
+        std::string uncertainty_;
         std::unique_ptr<kpmp_planner, detail::Deleter<kpmp_planner, kpmp_planner_destroy>> planner_;
         std::atomic<kpmp_planner *> running_{nullptr};
     };
@@ -608,6 +618,8 @@ namespace kpmp
         std::unique_ptr<kpmp_planner, detail::Deleter<kpmp_planner, kpmp_planner_destroy>> planner(p);
         for (const auto &[key, value] : params_)
             detail::check(kpmp_planner_set_param(p, key.c_str(), value));
+        if (!uncertainty_.empty())
+            detail::check(kpmp_planner_set_uncertainty(p, uncertainty_.c_str()));
         const kpmp_goal g = goal ? goal->c() : kpmp_goal{};
         kpmp_query *q = nullptr;
         detail::check(kpmp_query_begin(&q, p, state ? state->get() : nullptr, goal ? &g : nullptr));

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <vector>
 
 #include "core/random.hpp"
 #include "scene/scene_parser.hpp"
@@ -10,85 +12,127 @@ namespace kpmp
 {
     namespace
     {
-        /// A Gaussian draw of a mass or friction outside its range is drawn again, this often at most.
-        constexpr int kRedraws = 64;
-
-        /// A value of a quantity in [lo, hi] drawn from `s` about `nominal`.
-        double drawValue(const Spread &s, double nominal, double lo, double hi, RandomStream &r)
+        /// The quantities one body's draws are of, in the order its stream gives them.
+        enum Slot : std::uint64_t
         {
-            double v = nominal;
+            kMass,
+            kFriction,
+            kOffsetX,
+            kOffsetY,
+            kOffsetHeading,
+        };
+
+        std::uint64_t bodyKey(std::uint32_t seed, std::uint64_t body)
+        {
+            return splitmix64(static_cast<std::uint64_t>(seed) << 32 | body);
+        }
+
+        /// Where each draw of a body falls in its distribution, a number in [0, 1): uniform and
+        /// independent, or (stratified over `strata` worlds) in world `sample`'s own stratum,
+        /// each of the strata taken by exactly one world (a Latin hypercube per quantity).
+        class Units
+        {
+        public:
+            Units(std::uint32_t seed, std::uint64_t sample, std::uint64_t body, std::size_t strata)
+              : stream_(splitmix64(bodyKey(seed, body) ^ sample)), seed_(seed), sample_(sample), body_(body),
+                strata_(strata)
+            {
+            }
+            double next(Slot slot)
+            {
+                const double u = stream_.uniform01();
+                if (strata_ == 0)
+                    return u;
+                // The strata's order for this body and quantity: the same permutation for every world.
+                RandomStream order(splitmix64(bodyKey(seed_, body_) ^ (0xA5A5A5A500000000ull | slot)));
+                std::vector<std::size_t> perm(strata_);
+                std::iota(perm.begin(), perm.end(), std::size_t{0});
+                for (std::size_t i = strata_ - 1; i > 0; --i)
+                    std::swap(perm[i], perm[static_cast<std::size_t>(order.uniform01() * static_cast<double>(i + 1))]);
+                return (static_cast<double>(perm[sample_ % strata_]) + u) / static_cast<double>(strata_);
+            }
+
+        private:
+            RandomStream stream_;
+            std::uint32_t seed_;
+            std::uint64_t sample_, body_;
+            std::size_t strata_;
+        };
+
+        /// A value of a quantity in [lo, hi] drawn from `s` about `nominal`, at `u` of its distribution
+        /// (a Gaussian is truncated to [lo, hi]: the draws outside it are not the quantity's).
+        double drawValue(const Spread &s, double nominal, double lo, double hi, double u)
+        {
             switch (s.kind)
             {
             case Spread::Kind::None:
-                return nominal;
-            case Spread::Kind::Uniform:
-                v = s.relative ? nominal * r.uniform(s.low, s.high) : r.uniform(s.low, s.high);
                 break;
+            case Spread::Kind::Uniform:
+            {
+                const double v = s.low + (s.high - s.low) * u;
+                return std::clamp(s.relative ? nominal * v : v, lo, hi);
+            }
             case Spread::Kind::Gaussian:
             {
                 const double sd = s.relative ? s.low * nominal : s.low;
-                for (int k = 0; k < kRedraws; ++k)
-                {
-                    v = nominal + sd * r.gaussian();
-                    if (v >= lo && v <= hi)
-                        break;
-                }
-                break;
+                if (!(sd > 0.0))
+                    return nominal;
+                const double a = normalCdf((lo - nominal) / sd), b = normalCdf((hi - nominal) / sd);
+                return std::clamp(nominal + sd * normalQuantile(a + (b - a) * u), lo, hi);
             }
             }
-            return std::clamp(v, lo, hi);
+            return nominal;
         }
 
-        /// An offset drawn from a pose spread (0 without one).
-        double drawOffset(const Spread &s, RandomStream &r)
+        /// An offset drawn from a pose spread at `u` of its distribution (0 without one).
+        double drawOffset(const Spread &s, double u)
         {
             switch (s.kind)
             {
             case Spread::Kind::Uniform:
-                return r.uniform(s.low, s.high);
+                return s.low + (s.high - s.low) * u;
             case Spread::Kind::Gaussian:
-                return s.low * r.gaussian();
+                return s.low * normalQuantile(u);
             case Spread::Kind::None:
                 break;
             }
             return 0.0;
         }
 
-        /// One body's stream: its draws come in one order, mass, friction, x, y, heading.
-        RandomStream streamOf(std::uint32_t seed, std::uint64_t sample, std::uint64_t body)
+        void drawBody(const BodyUncertainty &b, double &mass, double &friction, Pose &pose, Units units)
         {
-            return RandomStream(splitmix64(splitmix64(static_cast<std::uint64_t>(seed) << 32 | body) ^ sample));
-        }
-
-        void drawBody(const BodyUncertainty &u, double &mass, double &friction, Pose &pose, RandomStream r)
-        {
-            mass = drawValue(u.mass, mass, 1e-3, limits::kMaxMass, r);
-            friction = drawValue(u.groundFriction, friction, 0.0, limits::kMaxFriction, r);
-            pose.x += drawOffset(u.position, r);
-            pose.y += drawOffset(u.position, r);
-            pose.theta = std::remainder(pose.theta + drawOffset(u.heading, r), 2.0 * M_PI);
+            // One unit per quantity, whether it is spread or not: a spread added to one quantity
+            // leaves the others' draws as they were.
+            const double um = units.next(kMass), uf = units.next(kFriction), ux = units.next(kOffsetX),
+                         uy = units.next(kOffsetY), uh = units.next(kOffsetHeading);
+            mass = drawValue(b.mass, mass, 1e-3, limits::kMaxMass, um);
+            friction = drawValue(b.groundFriction, friction, 0.0, limits::kMaxFriction, uf);
+            pose.x += drawOffset(b.position, ux);
+            pose.y += drawOffset(b.position, uy);
+            pose.theta = std::remainder(pose.theta + drawOffset(b.heading, uh), 2.0 * M_PI);
         }
     }  // namespace
 
-    void drawScene(Scene &scene, std::uint32_t seed, std::uint64_t sample)
+    void drawScene(Scene &scene, std::uint32_t seed, std::uint64_t sample, std::size_t strata)
     {
         // Body 0 is the robot, body i + 1 movable object i.
         if (scene.robot.uncertainty.any())
             drawBody(scene.robot.uncertainty, scene.robot.mass, scene.robot.groundFriction, scene.robot.start,
-                     streamOf(seed, sample, 0));
+                     Units(seed, sample, 0, strata));
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
             MovableObject &m = scene.movable[i];
             if (m.uncertainty.any())
-                drawBody(m.uncertainty, m.mass, m.groundFriction, m.pose, streamOf(seed, sample, i + 1));
+                drawBody(m.uncertainty, m.mass, m.groundFriction, m.pose, Units(seed, sample, i + 1, strata));
         }
     }
 
-    std::unique_ptr<DrawnWorld> drawWorld(const Scene &nominal, std::uint32_t seed, std::uint64_t sample)
+    std::unique_ptr<DrawnWorld> drawWorld(const Scene &nominal, std::uint32_t seed, std::uint64_t sample,
+                                          std::size_t strata)
     {
         auto w = std::make_unique<DrawnWorld>();
         w->scene = nominal;
-        drawScene(w->scene, seed, sample);
+        drawScene(w->scene, seed, sample, strata);
         w->geometry = std::make_unique<SceneGeometry>(w->scene);
         w->settled = settleStart(w->scene, *w->geometry);
         w->start = startWorldState(w->scene, w->geometry->robot());

@@ -29,9 +29,14 @@ namespace kpmp
     };
 
     /// Draws the scene's spreads into `scene` (its poses are the start's before settling).
-    void drawScene(Scene &scene, std::uint32_t seed, std::uint64_t sample);
+    /// `strata` 0: each world's draws independent (a check's fresh worlds); n > 0: world `sample`
+    /// of n worlds stratified, each quantity of each body a Latin hypercube over them (every
+    /// n-quantile of its distribution taken by one world: a few worlds still span it, as robust
+    /// planning's do). A Gaussian mass or friction is truncated to the quantity's range.
+    void drawScene(Scene &scene, std::uint32_t seed, std::uint64_t sample, std::size_t strata = 0);
 
     /// World `sample` of `seed` drawn from `nominal`, its start settled. Throws KPMP_E_SCENE
     /// naming the object when the drawn start never comes to rest.
-    std::unique_ptr<DrawnWorld> drawWorld(const Scene &nominal, std::uint32_t seed, std::uint64_t sample);
+    std::unique_ptr<DrawnWorld> drawWorld(const Scene &nominal, std::uint32_t seed, std::uint64_t sample,
+                                          std::size_t strata = 0);
 }  // namespace kpmp

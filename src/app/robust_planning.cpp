@@ -2,6 +2,7 @@
 // robust.success_share; planning/robust_worlds.hpp): the worlds drawn once per
 // solve, handed to each search's problem, and the returned path played in them.
 #include <cmath>
+#include <thread>
 
 #include "app/planner_session.hpp"
 #include "app/robustness.hpp"
@@ -61,7 +62,7 @@ namespace kpmp
                         "\"uncertainty\", or spreads given at run time: docs/scene-format.md)");
         const std::uint32_t seed = planningWorldsSeed(settings_.seed);
         for (std::size_t i = 0; i < k; ++i)
-            drawn_.push_back(drawWorld(from, seed, i));
+            drawn_.push_back(drawWorld(from, seed, i, k));  // stratified: the few worlds span each spread
     }
 
     void PlannerSession::armRobust(Problem &problem) const
@@ -71,8 +72,10 @@ namespace kpmp
         std::vector<ParticleWorld> worlds;
         for (const std::unique_ptr<DrawnWorld> &w : drawn_)
             worlds.push_back({&w->scene, w->geometry.get(), w->start});
+        // Half of each propagation's worlds on a second thread, where the machine has a second core.
         problem.setRobust(std::make_unique<RobustWorlds>(
-            std::move(worlds), parameter(settings_.parameters, "robust.success_share", 0.9)));
+            std::move(worlds), parameter(settings_.parameters, "robust.success_share", 0.9),
+            std::thread::hardware_concurrency() > 1));
     }
 
     double PlannerSession::robustShareOf(const std::vector<StepRecord> &steps) const

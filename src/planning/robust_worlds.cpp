@@ -11,8 +11,61 @@
 
 namespace kpmp
 {
-    RobustWorlds::RobustWorlds(std::vector<ParticleWorld> worlds, double share)
+    HelperThread::HelperThread() : thread_([this] { loop(); })
+    {
+    }
+
+    HelperThread::~HelperThread()
+    {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            quit_ = true;
+        }
+        wake_.notify_one();
+        thread_.join();
+    }
+
+    bool HelperThread::start(std::function<void()> job)
+    {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            if (busy_)
+                return false;
+            busy_ = pending_ = true;
+            job_ = std::move(job);
+        }
+        wake_.notify_one();
+        return true;
+    }
+
+    void HelperThread::wait()
+    {
+        std::unique_lock<std::mutex> lock(mutex_);
+        finished_.wait(lock, [this] { return !pending_; });
+        busy_ = false;
+    }
+
+    void HelperThread::loop()
+    {
+        std::unique_lock<std::mutex> lock(mutex_);
+        for (;;)
+        {
+            wake_.wait(lock, [this] { return quit_ || (pending_ && job_); });
+            if (quit_)
+                return;
+            std::function<void()> job = std::move(job_);
+            job_ = nullptr;
+            lock.unlock();
+            job();
+            lock.lock();
+            pending_ = false;
+            finished_.notify_one();
+        }
+    }
+
+    RobustWorlds::RobustWorlds(std::vector<ParticleWorld> worlds, double share, bool helper)
       : worlds_(std::move(worlds))
+      , helper_(helper && worlds_.size() > 1 ? std::make_unique<HelperThread>() : nullptr)
       , share_(share)
       , needed_(static_cast<std::size_t>(std::ceil(share * static_cast<double>(worlds_.size() + 1) - 1e-9)))
     {
@@ -56,6 +109,25 @@ namespace kpmp
         store(start, std::move(p));
     }
 
+    void RobustWorlds::advance(const Problem &problem, Particles &p, std::size_t k, const Actuation &a,
+                               int boxSteps) const
+    {
+        if (p.fates[k] != ParticleFate::Going)
+            return;  // a broken world stays broken; an arrived one has stopped
+        const auto &checker =
+            *static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
+        WorldState &s = p.states[k];
+        thread_local WorldState next;
+        const RunEnd end =
+            simulate(problem, *worlds_[k].scene, *worlds_[k].geometry, s, a, boxSteps, false, nullptr, next);
+        problem.space().settle(next);
+        s.bodies.swap(next.bodies);
+        if (end == RunEnd::Forbidden || !checker.whyInvalid(s).empty())
+            p.fates[k] = ParticleFate::Broken;
+        else if (goalReached(problem.scene().goal, s))
+            p.fates[k] = ParticleFate::Arrived;
+    }
+
     void RobustWorlds::propagate(const Problem &problem, const WorldState &from, const WorldState &to,
                                  const Actuation &a, int boxSteps) const
     {
@@ -63,24 +135,16 @@ namespace kpmp
         if (!before)
             return;  // counted by find(): the state's particles are unknown, so are its successors'
         auto after = std::make_shared<Particles>(*before);
-        const auto &checker =
-            *static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
-        const Goal &goal = problem.scene().goal;
-        for (std::size_t k = 0; k < worlds_.size(); ++k)
-        {
-            if (after->fates[k] != ParticleFate::Going)
-                continue;  // a broken world stays broken; an arrived one has stopped
-            WorldState &s = after->states[k];
-            thread_local WorldState next;
-            const RunEnd end = simulate(problem, *worlds_[k].scene, *worlds_[k].geometry, s, a, boxSteps, false,
-                                        nullptr, next);
-            problem.space().settle(next);
-            s.bodies.swap(next.bodies);
-            if (end == RunEnd::Forbidden || !checker.whyInvalid(s).empty())
-                after->fates[k] = ParticleFate::Broken;
-            else if (goalReached(goal, s))
-                after->fates[k] = ParticleFate::Arrived;
-        }
+        const std::size_t n = worlds_.size();
+        // The helper takes the odd worlds, this thread the even ones.
+        const bool shared = helper_ && helper_->start([&] {
+            for (std::size_t k = 1; k < n; k += 2)
+                advance(problem, *after, k, a, boxSteps);
+        });
+        for (std::size_t k = 0; k < n; k += shared ? 2 : 1)
+            advance(problem, *after, k, a, boxSteps);
+        if (shared)
+            helper_->wait();
         store(to, std::move(after));
     }
 

@@ -9,10 +9,13 @@
 // world that reaches the goal has arrived (an executor stops there). A state is
 // valid when its nominal world is and at least the share p of the K + 1 worlds
 // are still going or arrived; the goal is met when the nominal world is in it
-// and at least p of the K + 1 have arrived (docs/planners.md, "Robust planning").
+// and at least p of the K + 1 have arrived (docs/robustness.md).
+#include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -49,11 +52,36 @@ namespace kpmp
         std::vector<ParticleFate> fates;
     };
 
+    /// A second thread that takes half of one propagation's drawn worlds while the caller takes
+    /// the other half: the worlds of one propagation share two cores. Each world's result is the
+    /// same whichever thread simulates it.
+    class HelperThread
+    {
+    public:
+        HelperThread();
+        ~HelperThread();
+        HelperThread(const HelperThread &) = delete;
+        HelperThread &operator=(const HelperThread &) = delete;
+        /// Runs `job` on the helper; false when it is busy with another caller's (run it yourself).
+        bool start(std::function<void()> job);
+        /// Waits for the job start() gave it.
+        void wait();
+
+    private:
+        void loop();
+        std::mutex mutex_;
+        std::condition_variable wake_, finished_;
+        std::function<void()> job_;
+        bool pending_ = false, busy_ = false, quit_ = false;
+        std::thread thread_;
+    };
+
     class RobustWorlds
     {
     public:
-        /// `share`: p, of the K + 1 worlds (the nominal one counted).
-        RobustWorlds(std::vector<ParticleWorld> worlds, double share);
+        /// `share`: p, of the K + 1 worlds (the nominal one counted). `helper`: simulate half of
+        /// each propagation's worlds on a second thread.
+        RobustWorlds(std::vector<ParticleWorld> worlds, double share, bool helper);
 
         std::size_t count() const
         {
@@ -96,7 +124,11 @@ namespace kpmp
         static std::uint64_t key(const WorldState &w);
         void store(const WorldState &w, std::shared_ptr<const Particles> p) const;
 
+        /// Carries drawn world k of `p` one step on (its fate updated).
+        void advance(const Problem &problem, Particles &p, std::size_t k, const Actuation &a, int boxSteps) const;
+
         std::vector<ParticleWorld> worlds_;
+        std::unique_ptr<HelperThread> helper_;
         double share_;
         std::size_t needed_;
         mutable std::mutex mutex_;

@@ -24,7 +24,7 @@ from ._native import GoalDef, ObjectInfo, PlaceDef, PlaceOutcome as _PlaceOutcom
     PROGRESS_FN, lib
 from .live import Execution, Goal, ObjectState, Place, PlaceOutcome, Query, State, check_from as _check_from
 from .robustness import Robustness, Uncertainty, result_robustness as _result_robustness, \
-    solution_robustness as _solution_robustness
+    solution_robustness as _solution_robustness, text as _uncertainty_text
 from .errors import (KpmpError, InvalidArgumentError, StructSizeError, KpmpIOError, ParseError, SceneError,
                      OntologyError, KpmpIndexError, PlannerError, KpmpMemoryError, InternalError)
 
@@ -216,7 +216,7 @@ class Planner:
                  progress_interval: float = 0.5, max_tree_states: int = 0, grid_cells: int = 0,
                  selection_radius: float = -1.0, pruning_radius: float = -1.0, max_propagations: int = 0,
                  params: Optional[Dict[str, float]] = None, threads: int = 1, shortcut_budget: int = 0,
-                 shortcut_cost: str = "duration"):
+                 shortcut_cost: str = "duration", uncertainty: Uncertainty = None):
         chosen = ctypes.c_int()
         lib.kpmp_mode_from_name(mode.encode(), ctypes.byref(chosen))  # raises, listing the modes
         if shortcut_cost not in _SHORTCUT_COSTS:
@@ -248,6 +248,7 @@ class Planner:
         self._def = d
         self.scene = scene  # keeps the scene alive as long as the planner
         self._params = dict(params or {})  # any planner parameter by key: see kpmp.planners()
+        self._uncertainty = uncertainty  # spreads for robust planning's drawn worlds (docs/robustness.md)
         out = ctypes.c_void_p()
         lib.kpmp_planner_create(ctypes.byref(out), scene._handle, ctypes.byref(d))
         self._handle = out
@@ -257,6 +258,14 @@ class Planner:
     def _apply_params(self):
         for key, value in self._params.items():
             lib.kpmp_planner_set_param(self._handle, key.encode(), float(value))
+        if self._uncertainty is not None:
+            lib.kpmp_planner_set_uncertainty(self._handle, _uncertainty_text(self._uncertainty))
+
+    def set_uncertainty(self, uncertainty: Uncertainty) -> None:
+        """Spreads laid on the scene's for robust planning's drawn worlds (a dict or JSON text
+        ``{"objects": {...}, "robot": {...}}``; None: the scene's own); raises SceneError naming a bad one."""
+        lib.kpmp_planner_set_uncertainty(self._handle, _uncertainty_text(uncertainty))
+        self._uncertainty = uncertainty
 
     def set_param(self, key: str, value: float) -> None:
         """Sets one planner parameter (a key of kpmp.planners()); raises InvalidArgumentError naming it."""

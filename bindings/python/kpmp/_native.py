@@ -182,6 +182,7 @@ FUNCTIONS = {
     "kpmp_query_destroy": ([_p], None, False),
     "kpmp_solution_check_from": ([_p, ctypes.c_size_t, _p, ctypes.c_double, ctypes.POINTER(ExecutionCheck)],
                                  _status, True),
+    "kpmp_planner_set_uncertainty": ([_p, _str], _status, True),
     "kpmp_solution_robustness": ([_p, _str, ctypes.c_size_t, ctypes.c_uint32, ctypes.POINTER(RobustnessDef)],
                                  _status, True),
     "kpmp_robustness_json": ([_p, _str, ctypes.c_size_t, _str, ctypes.c_size_t, ctypes.c_uint32, _out_str],

@@ -28,7 +28,8 @@ class Robustness:
     seconds: float
 
 
-def _text(uncertainty: Uncertainty) -> Optional[bytes]:
+def text(uncertainty: Uncertainty) -> Optional[bytes]:
+    """Spreads as the C ABI takes them: JSON text, or NULL for the scene's own."""
     if uncertainty is None:
         return None
     return (uncertainty if isinstance(uncertainty, str) else json.dumps(uncertainty)).encode()
@@ -36,7 +37,7 @@ def _text(uncertainty: Uncertainty) -> Optional[bytes]:
 
 def solution_robustness(solution_handle, samples: int, seed: int, uncertainty: Uncertainty) -> Robustness:
     r = RobustnessDef(struct_size=ctypes.sizeof(RobustnessDef))
-    lib.kpmp_solution_robustness(solution_handle, _text(uncertainty), samples, seed, ctypes.byref(r))
+    lib.kpmp_solution_robustness(solution_handle, text(uncertainty), samples, seed, ctypes.byref(r))
     return Robustness(r.samples, r.succeeded, r.reached_goal, r.broke_rule, r.unsettled, r.success_share,
                       (r.success_low, r.success_high), bool(r.nominal_succeeds), bool(r.uncertain),
                       r.goal_distance_median, r.goal_distance_max, r.place_error_max, r.seconds)
@@ -44,7 +45,8 @@ def solution_robustness(solution_handle, samples: int, seed: int, uncertainty: U
 
 def result_robustness(scene_handle, result: Any, samples: int, seed: int, uncertainty: Uncertainty,
                       take_string) -> Dict[str, Any]:
-    text = (result if isinstance(result, str) else json.dumps(result)).encode()
+    document = (result if isinstance(result, str) else json.dumps(result)).encode()
     out = ctypes.c_void_p()
-    lib.kpmp_robustness_json(scene_handle, text, len(text), _text(uncertainty), samples, seed, ctypes.byref(out))
+    lib.kpmp_robustness_json(scene_handle, document, len(document), text(uncertainty), samples, seed,
+                             ctypes.byref(out))
     return json.loads(take_string(out))

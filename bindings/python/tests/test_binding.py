@@ -134,6 +134,17 @@ class PlanTest(unittest.TestCase):
             s.robustness(samples=2, uncertainty={"objects": {"mass": {"uniform": [2, 1]}}})
         self.assertIn("uncertainty.objects.mass.uniform", str(caught.exception))
 
+    def test_robust_planning_holds_in_its_worlds(self):
+        spreads = {"objects": {"ground_friction": {"uniform": [0.8, 1.2], "relative": True}}}
+        planner = kpmp.Planner(self.scene, planner="kpiece", mode="kappa", seed=2, max_propagations=60000,
+                               params={"robust.particles": 2, "robust.success_share": 1.0}, uncertainty=spreads)
+        s = planner.solve()
+        self.assertTrue(s.solved)
+        robust = s.to_dict()["robust"]
+        self.assertEqual((robust["particles"], robust["planned_share"], robust["unknown_states"]), (2, 1.0, 0))
+        with self.assertRaises(kpmp.SceneError):
+            planner.set_uncertainty({"robot": {"heading": {"uniform": [1, 0]}}})
+
     def test_unknown_planner_raises(self):
         with self.assertRaises(kpmp.InvalidArgumentError) as cm:
             kpmp.Planner(self.scene, planner="prm")
