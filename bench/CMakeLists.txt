@@ -23,3 +23,7 @@ target_link_libraries(live_world_bench PRIVATE kpmp)
 # Plans in worlds that differ from the model: nominal against robust planning (docs/planners.md).
 add_executable(robustness_bench robustness_bench.cpp)
 target_link_libraries(robustness_bench PRIVATE kpmp)
+
+# Open against closed loop in drawn worlds: replanning from the measured world (docs/robustness.md).
+add_executable(replanning_bench replanning_bench.cpp)
+target_link_libraries(replanning_bench PRIVATE kpmp_core)

@@ -74,8 +74,27 @@ if(NOT err MATCHES "result.controls: missing")
   message(FATAL_ERROR "the error does not name the field: ${err}")
 endif()
 
+# kpmp robustness: the plan in its own scene's worlds (no spreads: every world succeeds), in
+# worlds whose boxes weigh twice as much (the report is made: exit 0), and a bad spread (exit 2,
+# naming it).
+run(0 robustness ${SOURCE}/scenes/holonomic-push.json ${CMAKE_CURRENT_BINARY_DIR}/plan-result.json --samples 3 --json)
+string(JSON succeeded GET "${out}" succeeded)
+if(NOT succeeded EQUAL 3)
+  message(FATAL_ERROR "the plan does not succeed in its own worlds: ${out}")
+endif()
+run(0 robustness ${SOURCE}/scenes/holonomic-push.json ${CMAKE_CURRENT_BINARY_DIR}/plan-result.json --samples 3
+    --uncertainty "{\"objects\": {\"mass\": {\"uniform\": [2, 2], \"relative\": true}}}")
+if(NOT out MATCHES "succeeded [0-3] of 3" OR NOT out MATCHES "in the scene's own world: succeeds")
+  message(FATAL_ERROR "robustness in heavier worlds: ${out}")
+endif()
+run(2 robustness ${SOURCE}/scenes/holonomic-push.json ${CMAKE_CURRENT_BINARY_DIR}/plan-result.json
+    --uncertainty "{\"objects\": {\"mass\": {\"gaussian\": -1}}}")
+if(NOT err MATCHES "uncertainty.objects.mass.gaussian")
+  message(FATAL_ERROR "the error does not name the spread: ${err}")
+endif()
+
 # Each command's --help prints its usage and exits 0; an error prints one line and the hint, not the usage.
-foreach(command plan knowledge bench render planners generate replay version)
+foreach(command plan knowledge bench render planners generate replay robustness version)
   run(0 ${command} --help)
   if(NOT out MATCHES "^kpmp ${command}")
     message(FATAL_ERROR "kpmp ${command} --help does not start with its usage:\n${out}")
