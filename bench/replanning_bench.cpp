@@ -67,9 +67,22 @@ namespace
         return resolveSettings(scene, def);
     }
 
+    /// Why a world failed.
+    enum Failure
+    {
+        kNone,
+        kRuleBroken,   ///< a state broke a rule (nothing undoes it)
+        kPlanOver,     ///< the plan ended short of the goal (open loop, or no replans left)
+        kNoReplan,     ///< a replan found no path in its budget
+        kBadStart,     ///< the measured world is no valid start (a scene derived from it is refused)
+        kFailures
+    };
+    const char *const kFailureNames[] = {"", "rule broken", "plan over", "replan unsolved", "start refused"};
+
     struct Execution
     {
         bool succeeded = false;
+        Failure failure = kNone;
         int replans = 0;
         double replanSeconds = 0.0;
     };
@@ -85,6 +98,7 @@ namespace
         Execution e;
         WorldState s = w.start;
         judge.space().settle(s);
+        e.failure = kRuleBroken;
         if (!checker.whyInvalid(s).empty())
             return e;
         std::vector<PlayedStep> steps = playedSteps(nominal->scene, plan.steps);
@@ -94,6 +108,7 @@ namespace
         {
             if (k >= steps.size() || executed >= most)
             {
+                e.failure = kPlanOver;
                 if (!closed || e.replans >= o.replans || executed >= most)
                     return e;  // the plan is over short of the goal
             }
@@ -107,6 +122,7 @@ namespace
                 s.bodies.swap(next.bodies);
                 ++k;
                 ++executed;
+                e.failure = kRuleBroken;
                 if (end == RunEnd::Forbidden || !checker.whyInvalid(s).empty())
                     return e;  // a rule broken: nothing undoes it
                 if (goalReached(goal, s))
@@ -126,19 +142,24 @@ namespace
                                                          o.timeLimit, o.replanBudget));
                 Solution again = session.solve();
                 e.replanSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                e.failure = kNoReplan;
                 if (!again.solved)
                     return e;
                 plan = std::move(again);
                 steps = playedSteps(here->scene, plan.steps);
                 k = 0;
             }
-            catch (const Error &)
+            catch (const Error &error)
             {
+                if (std::getenv("KPMP_BENCH_VERBOSE"))
+                    std::fprintf(stderr, "replan refused: %s\n", error.what());
                 e.replanSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                e.failure = kBadStart;
                 return e;  // the measured world is no valid start of a plan
             }
         }
         e.succeeded = true;
+        e.failure = kNone;
         return e;
     }
 }  // namespace
@@ -188,7 +209,7 @@ int main(int argc, char **argv)
                 "when the world is %.2f m from the plan, at most %d times, %zu propagations each\n\n",
                 o.seeds, o.worlds, o.tolerance, o.replans, o.replanBudget);
     std::printf("| scene | plans | open loop success %% | closed loop success %% | replans per world | replan time "
-                "per world s |\n|---|---|---|---|---|---|\n");
+                "per world s | closed loop failures |\n|---|---|---|---|---|---|---|\n");
     try
     {
         for (const std::string &path : o.scenes)
@@ -199,6 +220,7 @@ int main(int argc, char **argv)
             validateRobot(spreads);
             double open = 0.0, closed = 0.0, replans = 0.0, seconds = 0.0;
             int plans = 0;
+            std::size_t failures[kFailures] = {};
             for (int seed = 1; seed <= o.seeds; ++seed)
             {
                 PlannerSession session(nominal, settingsFor(nominal->scene, static_cast<std::uint32_t>(seed),
@@ -222,6 +244,7 @@ int main(int argc, char **argv)
                     openOk += execute(nominal, *w, plan, false, o).succeeded ? 1 : 0;
                     const Execution c = execute(nominal, *w, plan, true, o);
                     closedOk += c.succeeded ? 1 : 0;
+                    ++failures[c.failure];
                     replans += c.replans;
                     seconds += c.replanSeconds;
                 }
@@ -232,9 +255,14 @@ int main(int argc, char **argv)
                              100.0 * openOk / n, 100.0 * closedOk / n);
             }
             const double worlds = static_cast<double>(plans) * static_cast<double>(o.worlds);
-            std::printf("| %s | %d/%d | %.1f | %.1f | %.2f | %.2f |\n", nominal->scene.name.c_str(), plans, o.seeds,
+            std::string why;
+            for (int f = kRuleBroken; f < kFailures; ++f)
+                if (failures[f] > 0)
+                    why += (why.empty() ? "" : ", ") + std::string(kFailureNames[f]) + " " + std::to_string(failures[f]);
+            std::printf("| %s | %d/%d | %.1f | %.1f | %.2f | %.2f | %s |\n", nominal->scene.name.c_str(), plans, o.seeds,
                         plans ? 100.0 * open / plans : 0.0, plans ? 100.0 * closed / plans : 0.0,
-                        worlds > 0 ? replans / worlds : 0.0, worlds > 0 ? seconds / worlds : 0.0);
+                        worlds > 0 ? replans / worlds : 0.0, worlds > 0 ? seconds / worlds : 0.0,
+                        why.empty() ? "-" : why.c_str());
             std::fflush(stdout);
         }
     }

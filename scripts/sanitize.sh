@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Builds and tests under sanitizers. usage: scripts/sanitize.sh address|thread
 #   address: ASan + UBSan (and LeakSanitizer), the whole test suite
-#   thread:  ThreadSanitizer, the concurrency test and the sliced queries (a worker thread each)
+#   thread:  ThreadSanitizer, the concurrency test, the sliced queries (a worker thread each) and
+#            robustness (worlds on two threads, robust planning's helper thread)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:-address}
 bash scripts/install-deps.sh
 case $kind in
   address) build=build-asan; flags="address,undefined"; tests=() ;;
-  thread)  build=build-tsan; flags="thread"; tests=(-R "test_concurrency|test_live_world") ;;
+  thread)  build=build-tsan; flags="thread"; tests=(-R "test_concurrency|test_live_world|test_robustness") ;;
   *) echo "usage: $0 address|thread" >&2; exit 2 ;;
 esac
 cmake -S . -B "$build" -DKPMP_SANITIZE="$flags" -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build.configure.log"

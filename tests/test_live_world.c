@@ -346,6 +346,26 @@ static void test_bad_states_are_named(void **unused)
     kpmp_scene_destroy(scene);
 }
 
+/* A car measured at full lock: Box2D holds its steering joint at the limit only to within its
+ * angular slop (2 degrees), so a state a little past it derives a scene; far past it, it does not. */
+static void test_car_at_full_lock(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = load("car-push");
+    kpmp_state *state = NULL;
+    assert_int_equal(kpmp_state_from_scene(scene, &state), KPMP_OK);
+    const double past = 0.5 + 0.01; /* max_steer_angle 0.5 rad */
+    assert_int_equal(kpmp_state_set_joints(state, &past, NULL, 1), KPMP_OK);
+    kpmp_scene *derived = NULL;
+    assert_int_equal(kpmp_scene_derive(&derived, state, NULL), KPMP_OK);
+    kpmp_scene_destroy(derived);
+    const double far = 0.5 + 0.1;
+    assert_int_equal(kpmp_state_set_joints(state, &far, NULL, 1), KPMP_OK);
+    expect_derive_error(state, NULL, KPMP_E_SCENE, "robot.steer", "must be in");
+    kpmp_state_destroy(state);
+    kpmp_scene_destroy(scene);
+}
+
 /* An object taken out of the world is not in the derived scene; a plan's state names it absent. */
 static void test_object_taken_out(void **unused)
 {
@@ -431,6 +451,7 @@ int main(void)
         cmocka_unit_test(test_holonomic_from_state), cmocka_unit_test(test_car_from_state),
         cmocka_unit_test(test_arm_from_state),       cmocka_unit_test(test_slices_equal_one_solve),
         cmocka_unit_test(test_best_path_so_far),     cmocka_unit_test(test_bad_states_are_named),
+        cmocka_unit_test(test_car_at_full_lock),
         cmocka_unit_test(test_object_taken_out),     cmocka_unit_test(test_check_rest_of_plan),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

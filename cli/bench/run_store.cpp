@@ -81,7 +81,7 @@ namespace cli::bench
                  read.uncertainty != s.uncertainty))
             {
                 error = path + ": a shard of another campaign (scenes, planners, modes, runs, seed, limits or "
-                               "shortcutting or robustness differ)";
+                               "shortcutting differ, or robustness)";
                 return false;
             }
             s = read;
