@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -471,8 +472,21 @@ namespace kpmp
             return cancel_.load(std::memory_order_relaxed);
         };
         sol.shortcutCost = st.shortcutCost;
+        // Robust planning: an edit is kept only when the edited path succeeds in as many of the
+        // planning worlds as the path it edits (its other checks are the nominal world's).
+        std::function<bool(const std::vector<Segment> &)> keepsShare;
+        double share = drawn_.empty() ? 0.0 : robustShareOf(sol.steps);
+        if (!drawn_.empty())
+            keepsShare = [&](const std::vector<Segment> &candidate) {
+                const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
+                const double s = robustShareOf(replayPath(judge, candidate).steps);
+                if (s < share)
+                    return false;
+                share = s;
+                return true;
+            };
         ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget,
-                                          static_cast<unsigned>(st.maxControlSteps), st.shortcutCost, stop);
+                                          static_cast<unsigned>(st.maxControlSteps), st.shortcutCost, stop, keepsShare);
         sol.shortcutEdits = cut.accepted;
         sol.shortcutSteps = cut.steps;
         if (cut.accepted > 0)
@@ -481,14 +495,6 @@ namespace kpmp
             const Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps,
                                   st.maxControlSteps, sol.seed);
             Replay r = replayPath(problem, cut.segments);
-            // Robust planning: the shortened path is kept only when it succeeds in as many of the
-            // planning worlds as the path found (its edits were checked in the nominal world only).
-            if (!drawn_.empty() && robustShareOf(r.steps) < robustShareOf(sol.steps))
-            {
-                sol.shortcutEdits = 0;
-                sol.shortcutTime = seconds(shortcutting);
-                return;
-            }
             sol.segments = std::move(cut.segments);
             sol.figures = pathFigures(r);
             sol.pathCheckOk = checkPath(problem, r, sol.segments);

@@ -22,6 +22,7 @@ namespace kpmp
             unsigned maxControlSteps;  ///< the planner's: a merged segment may not hold a control longer
             Objective objective;
             const std::function<bool(std::size_t)> &stop;
+            const std::function<bool(const std::vector<Segment> &)> &alsoKeeps;
 
             bool over(const ShortcutResult &r) const
             {
@@ -33,7 +34,7 @@ namespace kpmp
         bool keepIfBetter(std::vector<Segment> &candidate, Trace &trial, ShortcutResult &r, Trace &trace,
                           const Work &work)
         {
-            if (!work.objective.better(trial.total, trace.total))
+            if (!work.objective.better(trial.total, trace.total) || (work.alsoKeeps && !work.alsoKeeps(candidate)))
                 return false;
             r.segments = std::move(candidate);
             trace = std::move(trial);
@@ -162,7 +163,8 @@ namespace kpmp
 
     ShortcutResult shortcutPath(const LoadedScene &ls, kpmp_mode mode, const std::vector<Segment> &segments,
                                 std::size_t budget, unsigned maxControlSteps, kpmp_shortcut_cost cost,
-                                const std::function<bool(std::size_t)> &stop)
+                                const std::function<bool(std::size_t)> &stop,
+                                const std::function<bool(const std::vector<Segment> &)> &alsoKeeps)
     {
         ShortcutResult r;
         r.segments = segments;
@@ -173,7 +175,7 @@ namespace kpmp
         sim.start(trace.starts[0]);
         if (!sim.run(r.segments, 0, trace, r.steps))
             return r;  // not an exact path as given: nothing to shorten
-        const Work work{budget, maxControlSteps, Objective{cost, trace.total}, stop};
+        const Work work{budget, maxControlSteps, Objective{cost, trace.total}, stop, alsoKeeps};
         // A path that wanders is mostly replaced by runs. First to the goal:
         // from the start (when nothing is in the way, one run is the whole
         // path), then from the last segment back: runs near the goal are short

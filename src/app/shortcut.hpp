@@ -36,8 +36,11 @@ namespace kpmp
     /// Shortens `segments` (an exact path of `mode` on `scene`) within `budget`
     /// re-simulated steps; no segment grows beyond `maxControlSteps` propagation steps. `stop`, asked between edits with the steps re-simulated
     /// so far, ends it early (a cancel or a progress stop): the best path so far is kept.
+    /// `alsoKeeps`, when given, is asked last of an edit that would be kept (robust planning:
+    /// does the edited path succeed in as many of the planning worlds?); false drops it.
     ShortcutResult shortcutPath(const LoadedScene &scene, kpmp_mode mode, const std::vector<Segment> &segments,
                                 std::size_t budget, unsigned maxControlSteps,
                                 kpmp_shortcut_cost cost = KPMP_SHORTCUT_DURATION,
-                                const std::function<bool(std::size_t steps)> &stop = {});
+                                const std::function<bool(std::size_t steps)> &stop = {},
+                                const std::function<bool(const std::vector<Segment> &)> &alsoKeeps = {});
 }  // namespace kpmp
