@@ -32,10 +32,10 @@
 #include "core/error.hpp"
 #include "physics/goal_pose.hpp"
 #include "planning/problem.hpp"
+#include "planning/step.hpp"
 #include "planning/validity_checker.hpp"
 #include "robot/robot_kind.hpp"
 #include "scene/uncertainty_json.hpp"
-#include "world/physics_world.hpp"
 
 using namespace kpmp;
 
@@ -114,16 +114,12 @@ namespace
             }
             else
             {
-                PhysicsWorld world(w.scene, *w.geometry, s);
-                const RunEnd end = world.run(steps[k].actuation, steps[k].boxSteps, nullptr, judge.stepRule());
-                WorldState next;
-                world.read(next);
-                judge.space().settle(next);
-                s.bodies.swap(next.bodies);
+                const std::string why =
+                    playStep(judge, w.scene, *w.geometry, s, steps[k].actuation, steps[k].boxSteps, true);
                 ++k;
                 ++executed;
                 e.failure = kRuleBroken;
-                if (end == RunEnd::Forbidden || !checker.whyInvalid(s).empty())
+                if (!why.empty())
                     return e;  // a rule broken: nothing undoes it
                 if (goalReached(goal, s))
                     break;

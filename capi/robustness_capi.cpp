@@ -66,17 +66,9 @@ kpmp_status kpmp_solution_robustness(const kpmp_solution *solution, const char *
             o.success_high = r.shareHigh;
             o.nominal_succeeds = r.nominal.succeeded();
             o.uncertain = r.uncertain;
-            std::vector<double> d;
-            for (const kpmp::WorldOutcome &w : r.worlds)
-                if (w.settled)
-                {
-                    d.push_back(w.goalDistance);
-                    for (double e : w.placeErrors)
-                        o.place_error_max = std::max(o.place_error_max, e);
-                }
-            std::sort(d.begin(), d.end());
-            o.goal_distance_median = d.empty() ? 0.0 : d[(d.size() - 1) / 2];
-            o.goal_distance_max = d.empty() ? 0.0 : d.back();
+            o.goal_distance_median = r.goalDistance.median;
+            o.goal_distance_max = r.goalDistance.max;
+            o.place_error_max = r.placeErrorMax;
             o.seconds = r.seconds;
         });
     });

@@ -13,6 +13,18 @@ namespace cli::bench
 {
     struct RunField
     {
+        /// The record a member pointer points into (const when the run is).
+        template <typename Run, typename T>
+        static auto &of(Run &r, T kpmp_metrics::*)
+        {
+            return r.m;
+        }
+        template <typename Run, typename T>
+        static auto &of(Run &r, T kpmp_robustness::*)
+        {
+            return r.robustness;
+        }
+
         const char *key;       ///< the field's name (kpmp_metrics', or robust_ and kpmp_robustness'): CSV column, runs.json key
         const char *omplName;  ///< the OMPL log property, with its SQL type
         std::variant<double kpmp_metrics::*, std::size_t kpmp_metrics::*, int kpmp_metrics::*,
@@ -35,29 +47,6 @@ namespace cli::bench
         bool isFlag() const
         {
             return std::holds_alternative<int kpmp_metrics::*>(member);
-        }
-
-    private:
-        /// The record a member pointer points into.
-        template <typename T>
-        static const kpmp_metrics &of(const RunResult &r, T kpmp_metrics::*)
-        {
-            return r.m;
-        }
-        template <typename T>
-        static kpmp_metrics &of(RunResult &r, T kpmp_metrics::*)
-        {
-            return r.m;
-        }
-        template <typename T>
-        static const kpmp_robustness &of(const RunResult &r, T kpmp_robustness::*)
-        {
-            return r.robustness;
-        }
-        template <typename T>
-        static kpmp_robustness &of(RunResult &r, T kpmp_robustness::*)
-        {
-            return r.robustness;
         }
     };
 

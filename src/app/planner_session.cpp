@@ -475,11 +475,11 @@ namespace kpmp
         // Robust planning: an edit is kept only when the edited path succeeds in as many of the
         // planning worlds as the path it edits (its other checks are the nominal world's).
         std::function<bool(const std::vector<Segment> &)> keepsShare;
-        double share = drawn_.empty() ? 0.0 : robustShareOf(sol.steps);
+        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
+        double share = drawn_.empty() ? 0.0 : robustShareOf(judge, sol.steps);
         if (!drawn_.empty())
             keepsShare = [&](const std::vector<Segment> &candidate) {
-                const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
-                const double s = robustShareOf(replayPath(judge, candidate).steps);
+                const double s = robustShareOf(judge, replayPath(judge, candidate).steps);
                 if (s < share)
                     return false;
                 share = s;

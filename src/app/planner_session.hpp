@@ -109,8 +109,8 @@ namespace kpmp
         /// Gives a search's problem the drawn worlds.
         void armRobust(Problem &problem) const;
         /// Of the nominal world and the drawn ones, the share in which `steps` (played as kpmp
-        /// robustness plays a plan) reach the goal keeping the rules.
-        double robustShareOf(const std::vector<StepRecord> &steps) const;
+        /// robustness plays a plan) reach the goal keeping the rules of `judge` (the plan's mode).
+        double robustShareOf(const Problem &judge, const std::vector<StepRecord> &steps) const;
         /// The returned path's share of the planning worlds, into the solution.
         void judgeRobust(Solution &sol) const;
         /// solve() but for robust planning's worlds: one search, a race, or stages.

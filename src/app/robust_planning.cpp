@@ -23,12 +23,6 @@ namespace kpmp
             const auto s = static_cast<std::uint32_t>(splitmix64(0x726f627573742d77ull ^ seed));
             return s == 0 ? 1u : s;
         }
-
-        double parameter(const ParameterValues &values, const char *key, double fallback)
-        {
-            const auto it = values.find(key);
-            return it == values.end() ? fallback : it->second;
-        }
     }  // namespace
 
     void PlannerSession::setUncertainty(const std::string &json)
@@ -46,7 +40,7 @@ namespace kpmp
 
     std::size_t PlannerSession::robustParticles() const
     {
-        return static_cast<std::size_t>(parameter(settings_.parameters, "robust.particles", 0.0));
+        return static_cast<std::size_t>(parameterValue(settings_.parameters, "robust.particles"));
     }
 
     void PlannerSession::drawRobustWorlds()
@@ -74,14 +68,13 @@ namespace kpmp
             worlds.push_back({&w->scene, w->geometry.get(), w->start});
         // Half of each propagation's worlds on a second thread, where the machine has a second core.
         problem.setRobust(std::make_unique<RobustWorlds>(
-            std::move(worlds), parameter(settings_.parameters, "robust.success_share", 0.9),
+            std::move(worlds), parameterValue(settings_.parameters, "robust.success_share"),
             std::thread::hardware_concurrency() > 1));
     }
 
-    double PlannerSession::robustShareOf(const std::vector<StepRecord> &steps) const
+    double PlannerSession::robustShareOf(const Problem &judge, const std::vector<StepRecord> &steps) const
     {
         const LoadedScene &ls = *scene_;
-        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
         const std::vector<PlayedStep> plan = playedSteps(ls.scene, steps);
         WorldState start;
         judge.startState(start);
@@ -96,7 +89,9 @@ namespace kpmp
         if (drawn_.empty())
             return;
         sol.robustParticles = drawn_.size();
-        sol.robustShare = parameter(settings_.parameters, "robust.success_share", 0.9);
-        sol.robustPlannedShare = sol.steps.empty() ? 0.0 : robustShareOf(sol.steps);
+        sol.robustShare = parameterValue(settings_.parameters, "robust.success_share");
+        const LoadedScene &ls = *scene_;
+        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
+        sol.robustPlannedShare = sol.steps.empty() ? 0.0 : robustShareOf(judge, sol.steps);
     }
 }  // namespace kpmp

@@ -1,5 +1,6 @@
 #include "app/robustness.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -12,8 +13,8 @@
 #include "core/error.hpp"
 #include "physics/goal_pose.hpp"
 #include "planning/problem.hpp"
+#include "planning/step.hpp"
 #include "planning/validity_checker.hpp"
-#include "world/physics_world.hpp"
 
 namespace kpmp
 {
@@ -33,20 +34,10 @@ namespace kpmp
             out.why = atStart;
         }
         out.reachesGoal = goalReached(goal, w);
-        WorldState next;
         for (std::size_t k = 0; k < plan.size() && !out.reachesGoal; ++k)
         {
-            PhysicsWorld world(scene, geometry, w);
-            const RunEnd end = world.run(plan[k].actuation, plan[k].boxSteps, nullptr, problem.stepRule());
-            world.read(next);
-            space.settle(next);
-            w.bodies.swap(next.bodies);
-            w.robotBodies = next.robotBodies;
-            w.tool = next.tool;
+            const std::string why = playStep(problem, scene, geometry, w, plan[k].actuation, plan[k].boxSteps, true);
             ++out.steps;
-            std::string why = checker.whyInvalid(w);
-            if (why.empty() && end == RunEnd::Forbidden)
-                why = "a rule was broken part-way through the step";
             if (!why.empty() && out.firstInvalid < 0)
             {
                 out.firstInvalid = static_cast<long long>(k + 1);
@@ -58,6 +49,24 @@ namespace kpmp
         for (const PlaceOutcome &p : placeOutcomes(goal, w))
             out.placeErrors.push_back(p.error);
         return out;
+    }
+
+    Quantiles quantiles(std::vector<double> v)
+    {
+        Quantiles q;
+        if (v.empty())
+            return q;
+        std::sort(v.begin(), v.end());
+        const auto at = [&v](double share) {
+            const auto k = static_cast<std::size_t>(std::ceil(share * static_cast<double>(v.size())));
+            return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+        };
+        q.any = true;
+        q.min = v.front();
+        q.median = at(0.5);
+        q.p90 = at(0.9);
+        q.max = v.back();
+        return q;
     }
 
     std::pair<double, double> wilsonInterval(std::size_t successes, std::size_t trials)
@@ -143,13 +152,29 @@ namespace kpmp
         if (failure)
             std::rethrow_exception(failure);
 
+        const std::vector<PlaceGoal> &places = ls.scene.goal.place;
+        std::vector<double> distances;
+        std::vector<std::vector<double>> errors(places.size());
+        report.placed.resize(places.size());
         for (const WorldOutcome &o : report.worlds)
         {
             report.succeeded += o.succeeded() ? 1 : 0;
             report.reached += o.settled && o.reachesGoal ? 1 : 0;
             report.brokeRule += o.settled && o.firstInvalid >= 0 ? 1 : 0;
             report.unsettled += o.settled ? 0 : 1;
+            if (!o.settled)
+                continue;
+            distances.push_back(o.goalDistance);
+            for (std::size_t k = 0; k < o.placeErrors.size() && k < places.size(); ++k)
+            {
+                errors[k].push_back(o.placeErrors[k]);
+                report.placed[k].withinTolerance += o.placeErrors[k] <= places[k].tolerance ? 1 : 0;
+                report.placeErrorMax = std::max(report.placeErrorMax, o.placeErrors[k]);
+            }
         }
+        report.goalDistance = quantiles(std::move(distances));
+        for (std::size_t k = 0; k < places.size(); ++k)
+            report.placed[k].error = quantiles(std::move(errors[k]));
         report.share = samples ? static_cast<double>(report.succeeded) / static_cast<double>(samples) : 0.0;
         std::tie(report.shareLow, report.shareHigh) = wilsonInterval(report.succeeded, samples);
         report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

@@ -41,6 +41,14 @@ namespace kpmp
         }
     };
 
+    /// A figure's spread over the worlds played (nearest-rank percentiles: values some world had).
+    struct Quantiles
+    {
+        bool any = false;  ///< some world was played
+        double min = 0.0, median = 0.0, p90 = 0.0, max = 0.0;
+    };
+    Quantiles quantiles(std::vector<double> values);
+
     struct RobustnessReport
     {
         std::uint32_t seed = 1;
@@ -50,6 +58,16 @@ namespace kpmp
         std::size_t succeeded = 0, reached = 0, brokeRule = 0, unsettled = 0;
         double share = 0.0;                 ///< succeeded / worlds
         double shareLow = 0.0, shareHigh = 0.0;  ///< Wilson score interval, 95 %
+        Quantiles goalDistance;             ///< final distance from the goal, m
+        /// Each object to place (goal.place's order): worlds where it ended within its tolerance,
+        /// and its final error's spread, m.
+        struct Placed
+        {
+            std::size_t withinTolerance = 0;
+            Quantiles error;
+        };
+        std::vector<Placed> placed;
+        double placeErrorMax = 0.0;         ///< of any object to place in any world played, m
         double seconds = 0.0;               ///< wall-clock time of the whole check
     };
 

@@ -224,6 +224,15 @@ namespace kpmp
         return out;
     }
 
+    double parameterValue(const ParameterValues &values, const std::string &key)
+    {
+        const auto it = values.find(key);
+        if (it != values.end())
+            return it->second;
+        const PlannerParameter *p = findParameter(key);
+        return p ? p->fallback : std::numeric_limits<double>::quiet_NaN();
+    }
+
     const PlannerParameter *findParameter(const std::string &key)
     {
         for (const PlannerRow &row : plannerTable())

@@ -42,6 +42,8 @@ namespace kpmp
     std::string plannerNameList();
     /// A parameter by key, whichever planner has it; null when none does.
     const PlannerParameter *findParameter(const std::string &key);
+    /// The value of parameter `key` in `values`, or the table's default when none is given.
+    double parameterValue(const ParameterValues &values, const std::string &key);
     /// Does `row` take parameter `key`?
     bool hasParameter(const PlannerRow &row, const std::string &key);
 

@@ -114,15 +114,8 @@ namespace kpmp
     {
         if (p.fates[k] != ParticleFate::Going)
             return;  // a broken world stays broken; an arrived one has stopped
-        const auto &checker =
-            *static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
         WorldState &s = p.states[k];
-        thread_local WorldState next;
-        const RunEnd end =
-            simulate(problem, *worlds_[k].scene, *worlds_[k].geometry, s, a, boxSteps, false, nullptr, next);
-        problem.space().settle(next);
-        s.bodies.swap(next.bodies);
-        if (end == RunEnd::Forbidden || !checker.whyInvalid(s).empty())
+        if (!playStep(problem, *worlds_[k].scene, *worlds_[k].geometry, s, a, boxSteps, false).empty())
             p.fates[k] = ParticleFate::Broken;
         else if (goalReached(problem.scene().goal, s))
             p.fates[k] = ParticleFate::Arrived;

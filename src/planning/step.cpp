@@ -1,6 +1,7 @@
 #include "planning/step.hpp"
 
 #include "planning/step_hook.hpp"
+#include "planning/validity_checker.hpp"
 #include "world/physics_world.hpp"
 
 namespace kpmp
@@ -36,6 +37,23 @@ namespace kpmp
             end = run(nullptr);
         }
         return end;
+    }
+
+    std::string playStep(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, WorldState &w,
+                         const Actuation &a, int boxSteps, bool fullWorld)
+    {
+        thread_local WorldState next;
+        const RunEnd end = simulate(problem, scene, geometry, w, a, boxSteps, fullWorld, nullptr, next);
+        problem.space().settle(next);
+        w.bodies.swap(next.bodies);
+        w.robotBodies = next.robotBodies;
+        w.tool = next.tool;
+        const auto &checker =
+            *static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
+        std::string why = checker.whyInvalid(w);
+        if (why.empty() && end == RunEnd::Forbidden)
+            why = "a rule was broken part-way through the step";
+        return why;
     }
 
     StepOutcome step(const Problem &problem, const WorldState &from, const double *u, int boxSteps, WorldState &to,

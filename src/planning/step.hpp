@@ -4,6 +4,8 @@
 // the state being propagated and f a fresh Box2D world built from it (so a
 // step never depends on what was simulated before it). The OMPL propagator,
 // the validity checker (through the step's verdict) and replay all use it.
+#include <string>
+
 #include "planning/problem.hpp"
 #include "world/physics_world.hpp"
 
@@ -36,6 +38,13 @@ namespace kpmp
     /// body when a body left out was met. How the run ended.
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
                     const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to);
+
+    /// Plays one step of a plan as it acted (actuation `a` for `boxSteps` Box2D steps) in the world
+    /// of `scene` and `geometry` from `w`, which becomes the step's end as the state space holds it:
+    /// robustness checks, robust planning's drawn worlds and executors step this way. The rule of
+    /// `problem`'s mode the end or the way to it broke ("" when none).
+    std::string playStep(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, WorldState &w,
+                         const Actuation &a, int boxSteps, bool fullWorld);
 
     /// Propagates `from` under normalised control `u` for `boxSteps` Box2D steps into `to`.
     StepOutcome step(const Problem &problem, const WorldState &from, const double *u, int boxSteps, WorldState &to,

@@ -1,6 +1,3 @@
-#include <algorithm>
-#include <cmath>
-
 #include <nlohmann/json.hpp>
 
 #include "core/names.hpp"
@@ -12,18 +9,11 @@ namespace kpmp
     {
         using nlohmann::json;
 
-        /// The spread of `v` (worlds that were played): least, median, 90th percentile, largest.
-        json spread(std::vector<double> v)
+        json spread(const Quantiles &q)
         {
-            if (v.empty())
+            if (!q.any)
                 return json();
-            std::sort(v.begin(), v.end());
-            const auto at = [&v](double q) {
-                // The nearest-rank percentile: a value some world had.
-                const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-                return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
-            };
-            return {{"min", v.front()}, {"median", at(0.5)}, {"p90", at(0.9)}, {"max", v.back()}};
+            return {{"min", q.min}, {"median", q.median}, {"p90", q.p90}, {"max", q.max}};
         }
 
         json outcomeJson(const WorldOutcome &o)
@@ -44,28 +34,15 @@ namespace kpmp
     std::string robustnessToJson(const LoadedScene &ls, kpmp_mode mode, const RobustnessReport &r)
     {
         const Scene &scene = ls.scene;
-        std::vector<double> distances;
-        std::vector<std::vector<double>> errors(scene.goal.place.size());
-        std::vector<std::size_t> inPlace(scene.goal.place.size(), 0);
         json worlds = json::array();
         for (const WorldOutcome &o : r.worlds)
-        {
             worlds.push_back(outcomeJson(o));
-            if (!o.settled)
-                continue;
-            distances.push_back(o.goalDistance);
-            for (std::size_t k = 0; k < o.placeErrors.size() && k < errors.size(); ++k)
-            {
-                errors[k].push_back(o.placeErrors[k]);
-                inPlace[k] += o.placeErrors[k] <= scene.goal.place[k].tolerance ? 1 : 0;
-            }
-        }
         json objects = json::array();
-        for (std::size_t k = 0; k < scene.goal.place.size(); ++k)
+        for (std::size_t k = 0; k < scene.goal.place.size() && k < r.placed.size(); ++k)
             objects.push_back({{"object", scene.goal.place[k].object},
                                {"tolerance_m", scene.goal.place[k].tolerance},
-                               {"within_tolerance", inPlace[k]},
-                               {"error_m", spread(errors[k])}});
+                               {"within_tolerance", r.placed[k].withinTolerance},
+                               {"error_m", spread(r.placed[k].error)}});
         const json doc = {{"scene", scene.name},
                           {"mode", modeName(mode)},
                           {"uncertain", r.uncertain},
@@ -78,7 +55,7 @@ namespace kpmp
                           {"unsettled", r.unsettled},
                           {"success_share", r.share},
                           {"success_interval_95", {r.shareLow, r.shareHigh}},
-                          {"goal_distance", spread(distances)},
+                          {"goal_distance", spread(r.goalDistance)},
                           {"objects", objects},
                           {"seconds", r.seconds},
                           {"worlds", worlds}};
