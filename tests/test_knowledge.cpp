@@ -221,23 +221,92 @@ namespace
     void test_chain_push_keeps_regions_and_sums_the_range(void **)
     {
         Fixture f(scene());  // chain pushes: the default rule
-        f.w.bodies[2].pose = {2.45, 2.0, 0.0};  // the 1 kg blocker in the box's east region
+        f.w.bodies[2].pose = {2.45, 2.0, 0.0};  // the 1 kg blocker in the box's east region, 15 cm off its face
         const RegionActivity a = f.problem->reasoner().regions(f.w, 0);
         for (std::size_t r = 0; r < a.active.size(); ++r)
             assert_true(a.active[r]);  // the blocker can be pushed along: nothing switches off
         f.robotAt(1.595, 2.0);         // touching the box from the west, the blocker ahead of it
         assert_string_equal(f.why().c_str(), "");
-        const Kappa k = f.reason();
+        Kappa k = f.reason();
         assert_int_equal(k.location, KPMP_LOCATION_CONTACT);
+        // 15 cm ahead the blocker is not pushed yet: F + the box's mu m g.
+        assert_true(std::fabs(k.range.min - kPush) < 1e-9);
+        // Against the box's east face it is pushed along: F + the summed mu m g.
+        f.w.bodies[2].pose = {2.2 + 0.1 + 0.005, 2.0, 0.0};
+        k = f.reason();
         const double blocker = 0.5 * 1.0 * 9.81;
-        assert_true(std::fabs(k.range.min - (kPush + blocker)) < 1e-9);      // F + the summed mu m g
+        assert_true(std::fabs(k.range.min - (kPush + blocker)) < 1e-9);
         assert_true(std::fabs(k.range.max - (5.0 + kPush + blocker)) < 1e-9);
-        // A neighbour too heavy to push still blocks: 4 kg of it (19.6 N) with the box exceeds 20 N.
+        // A neighbour too heavy to push along still blocks: 4 kg of it (19.6 N) with the box exceeds 20 N.
+        // Standing 15 cm ahead it takes the east region from the robot, not the push from the west ...
         Fixture g(scene("free", "", "4.0"));
         g.w.bodies[2].pose = {2.45, 2.0, 0.0};
-        const RegionActivity b = g.problem->reasoner().regions(g.w, 0);
+        const ObjectKnowledge &box = g.ls->knowledge.objects[0];
+        RegionActivity b = g.problem->reasoner().regions(g.w, 0);
         for (std::size_t r = 0; r < b.active.size(); ++r)
-            assert_int_equal(b.active[r], std::fabs(g.ls->knowledge.objects[0].regions[r].normal.x) < 0.5);
+            assert_int_equal(b.active[r], box.regions[r].normal.x < 0.5);
+        // ... against the box's face it takes both.
+        g.w.bodies[2].pose = {2.2 + 0.1 + 0.005, 2.0, 0.0};
+        b = g.problem->reasoner().regions(g.w, 0);
+        for (std::size_t r = 0; r < b.active.size(); ++r)
+            assert_int_equal(b.active[r], std::fabs(box.regions[r].normal.x) < 0.5);
+    }
+
+    void test_a_wall_ahead_leaves_room_to_push_until_it_is_met(void **)
+    {
+        // The box 20 cm west of the fixed post: the post stands in the box's east region (the robot
+        // cannot stand there), but pushing from the west still moves the box, until it meets the post.
+        Fixture f(scene());
+        f.w.bodies[1].pose = {3.3 - 0.2 - 0.2, 0.65, 0.0};
+        const ObjectKnowledge &box = f.ls->knowledge.objects[0];
+        RegionActivity a = f.problem->reasoner().regions(f.w, 0);
+        for (std::size_t r = 0; r < a.active.size(); ++r)
+            assert_int_equal(a.active[r], box.regions[r].normal.x < 0.5);
+        f.robotAt(2.9 - 0.2 - 0.2 - 0.005, 0.65);  // touching the box's west face
+        assert_string_equal(f.why().c_str(), "");
+        // Against the post: the push from the west would press the box into it.
+        f.w.bodies[1].pose.x = 3.3 - 0.2 - 0.005;
+        a = f.problem->reasoner().regions(f.w, 0);
+        for (std::size_t r = 0; r < a.active.size(); ++r)
+            assert_int_equal(a.active[r], std::fabs(box.regions[r].normal.x) < 0.5);
+        f.robotAt(3.095 - 0.2 - 0.2 - 0.005, 0.65);
+        assert_string_equal(f.why().c_str(), "the robot touches 'box' outside its active mRegions");
+        // The paper's rule: the post in the east region switches the west off, however far.
+        Fixture p(scene("free", "", "1.0", "paper"));
+        p.w.bodies[1].pose = {3.3 - 0.2 - 0.2, 0.65, 0.0};
+        a = p.problem->reasoner().regions(p.w, 0);
+        for (std::size_t r = 0; r < a.active.size(); ++r)
+            assert_int_equal(a.active[r], std::fabs(box.regions[r].normal.x) < 0.5);
+    }
+
+    void test_an_object_in_its_place_is_let_go(void **)
+    {
+        // The box to be placed; the robot touching its west face.
+        const auto placeAt = [](double x) {
+            std::string json = scene();
+            const std::string tool = R"("goal": {"position": [3, 3], "tolerance": 0.3})";
+            json.replace(json.find(tool), tool.size(),
+                         R"("goal": {"place": [{"object": "box", "position": [)" + std::to_string(x) +
+                             R"(, 2.0], "tolerance": 0.1}]})");
+            return json;
+        };
+        Fixture away(placeAt(3.0));
+        away.robotAt(1.595, 2.0);
+        Kappa k = away.reason();
+        assert_int_equal(k.location, KPMP_LOCATION_CONTACT);
+        // Not in its place yet: pushed on, east, along its route (a route on a grid: within a few degrees).
+        assert_true(std::fabs(away.problem->reasoner().aim(away.w, k, 0.0, {3.0, 3.0})) < 0.1);
+        // In its place (still moving or not): the tool backs away west, letting it come to rest.
+        Fixture there(placeAt(2.05));
+        there.robotAt(1.595, 2.0);
+        k = there.reason();
+        assert_int_equal(k.location, KPMP_LOCATION_CONTACT);
+        assert_true(std::fabs(std::fabs(there.problem->reasoner().aim(there.w, k, 0.0, {3.0, 3.0})) - M_PI) < 1e-6);
+        // Near it (in its west region, not touching): the same.
+        there.robotAt(1.45, 2.0);
+        k = there.reason();
+        assert_int_equal(k.location, KPMP_LOCATION_INTERACTION);
+        assert_true(std::fabs(std::fabs(there.problem->reasoner().aim(there.w, k, 0.0, {3.0, 3.0})) - M_PI) < 1e-6);
     }
 
     void test_an_object_left_with_no_region_is_a_load_warning(void **)
@@ -578,6 +647,8 @@ int main()
         cmocka_unit_test(test_validity_rules),
         cmocka_unit_test(test_chain_push_keeps_regions_and_sums_the_range),
         cmocka_unit_test(test_a_pinned_neighbour_switches_the_region_off),
+        cmocka_unit_test(test_a_wall_ahead_leaves_room_to_push_until_it_is_met),
+        cmocka_unit_test(test_an_object_in_its_place_is_let_go),
         cmocka_unit_test(test_an_object_left_with_no_region_is_a_load_warning),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region_with_any_tool),

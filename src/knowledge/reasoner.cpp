@@ -46,67 +46,66 @@ namespace kpmp
         nearGap_ = std::max(km.regionDepth - geometry.robotRadius(), 2.0 * scene.physics.contactTolerance);
         for (const ObjectKnowledge &o : km.objects)
         {
-            std::vector<b2PolygonShape> shapes;
-            std::vector<double> radii;
+            std::vector<RegionShapes> shapes;
             for (const MRegion &r : o.regions)
             {
-                Vec2 c{0.0, 0.0};
-                for (const Vec2 &v : r.polygon)
-                    c = c + v;
-                c = (1.0 / r.polygon.size()) * c;
-                std::vector<b2Vec2> pts;
-                double radius = 0.0;
-                for (const Vec2 &v : r.polygon)
-                {
-                    const Vec2 d = v - c;
-                    const double len = length(d);
-                    const Vec2 in = v - (std::min(kOccupancyInset, 0.4 * len) / len) * d;
-                    pts.emplace_back(static_cast<float>(in.x), static_cast<float>(in.y));
-                    radius = std::max(radius, length(in));
-                }
-                b2PolygonShape s;
-                s.Set(pts.data(), static_cast<int32>(pts.size()));
-                shapes.push_back(s);
-                radii.push_back(radius);
-            }
-            occupancyShapes_.push_back(std::move(shapes));
-            occupancyRadius_.push_back(std::move(radii));
-            // What pins an object pushed along a chain touches the face ahead: a
-            // slab a few centimetres deep along that face (a sector: its region).
-            std::vector<b2PolygonShape> slabs;
-            std::vector<double> slabRadii;
-            for (std::size_t k = 0; k < o.regions.size(); ++k)
-            {
-                const MRegion &r = o.regions[k];
+                RegionShapes rs;
+                rs.room = shrunk(r.polygon);
                 if (r.sector)
                 {
-                    slabs.push_back(occupancyShapes_.back()[k]);
-                    slabRadii.push_back(occupancyRadius_.back()[k]);
+                    // What pins an object pushed along a chain touches the face ahead: for a
+                    // sector, its region.
+                    rs.face = rs.room;
+                    shapes.push_back(rs);
                     continue;
                 }
+                // What pins it along a face: a slab a few centimetres deep along that face.
                 const Vec2 a = r.faceStart(), b = r.faceEnd();
-                const Vec2 along = (1.0 / length(b - a)) * (b - a);
-                const double inset = std::min(kOccupancyInset, 0.25 * length(b - a));
+                const double length = kpmp::length(b - a);
+                const Vec2 along = (1.0 / length) * (b - a);
+                const double inset = std::min(kOccupancyInset, 0.25 * length);
                 const Vec2 p0 = a + inset * along, p1 = b - inset * along, out = kPinDepth * r.normal;
-                const Vec2 corners[4] = {p0, p1, p1 + out, p0 + out};
-                b2Vec2 pts[4];
-                double radius = 0.0;
-                for (int i = 0; i < 4; ++i)
-                {
-                    pts[i].Set(static_cast<float>(corners[i].x), static_cast<float>(corners[i].y));
-                    radius = std::max(radius, length(corners[i]));
-                }
-                b2PolygonShape slab;
-                slab.Set(pts, 4);
-                slabs.push_back(slab);
-                slabRadii.push_back(radius);
+                rs.face = exactly({p0, p1, p1 + out, p0 + out});
+                shapes.push_back(std::move(rs));
             }
-            pinShapes_.push_back(std::move(slabs));
-            pinRadius_.push_back(std::move(slabRadii));
+            regionShapes_.push_back(std::move(shapes));
         }
     }
 
+    Reasoner::Part Reasoner::exactly(const std::vector<Vec2> &polygon)
+    {
+        Part part;
+        std::vector<b2Vec2> pts;
+        Vec2 c{0.0, 0.0};
+        for (const Vec2 &v : polygon)
+        {
+            pts.emplace_back(static_cast<float>(v.x), static_cast<float>(v.y));
+            part.radius = std::max(part.radius, length(v));
+            c = c + v;
+        }
+        part.shape.Set(pts.data(), static_cast<int32>(pts.size()));
+        part.centre = (1.0 / polygon.size()) * c;
+        return part;
+    }
 
+    Reasoner::Part Reasoner::shrunk(const std::vector<Vec2> &polygon)
+    {
+        // Shrunk a little towards its centre: a neighbour merely touching its rim does not occupy it.
+        Vec2 c{0.0, 0.0};
+        for (const Vec2 &v : polygon)
+            c = c + v;
+        c = (1.0 / polygon.size()) * c;
+        std::vector<Vec2> in;
+        for (const Vec2 &v : polygon)
+        {
+            const Vec2 d = v - c;
+            const double len = length(d);
+            in.push_back(v - (std::min(kOccupancyInset, 0.4 * len) / len) * d);
+        }
+        Part part = exactly(in);
+        part.centre = c;
+        return part;
+    }
 
     bool Reasoner::facesRegion(Vec2 nearestLocal, Vec2 toolLocal, std::size_t object, std::size_t region) const
     {
@@ -132,11 +131,32 @@ namespace kpmp
 
     Occupancy Reasoner::occupancy(const WorldState &state, std::size_t object, std::size_t region, int depth) const
     {
+        return occupancy(state, object, region, depth, depth == 0 ? Extent::Region : Extent::Face);
+    }
+
+    Occupancy Reasoner::pushedInto(const WorldState &state, std::size_t object, std::size_t region) const
+    {
+        const int opposite = km_.objects[object].regions[region].opposite;
+        if (opposite < 0)
+            return {};
+        // The paper's rule: whatever occupies the opposite region. The chain rule: what the object
+        // would be pressed into, within a few centimetres of its face ahead; a body farther off
+        // (the back of a bay half a metre away) leaves room to push, and is met, and judged, when
+        // the object reaches it.
+        return occupancy(state, object, static_cast<std::size_t>(opposite), 0,
+                         km_.settings.chainPushes ? Extent::Face : Extent::Region);
+    }
+
+    Occupancy Reasoner::occupancy(const WorldState &state, std::size_t object, std::size_t region, int depth,
+                                  Extent extent) const
+    {
         Occupancy occ;
         const Pose &op = state.object(object).pose;
-        // The object itself: what stands in the region. A neighbour down a chain: what touches its face ahead.
-        const b2PolygonShape &shape = depth == 0 ? occupancyShapes_[object][region] : pinShapes_[object][region];
-        const double radius = depth == 0 ? occupancyRadius_[object][region] : pinRadius_[object][region];
+        const RegionShapes &rs = regionShapes_[object][region];
+        // The region: where the robot would stand. The face: what the object touches there.
+        const Part &part = extent == Extent::Region ? rs.room : rs.face;
+        const b2PolygonShape &shape = part.shape;
+        const double radius = part.radius;
         // The region leaves the workspace: nothing can stand there.
         for (int i = 0; i < shape.m_count; ++i)
             if (!scene_.workspace.contains(toWorld(op, {shape.m_vertices[i].x, shape.m_vertices[i].y})))
@@ -210,12 +230,9 @@ namespace kpmp
         // from there would drive the object into whatever blocks the other side.
         if (occupancy(state, object, region).blocked)
             return false;
-        const int opposite = km_.objects[object].regions[region].opposite;
-        if (opposite < 0)
-            return true;
         // Pushing from here drives the object into what stands ahead: allowed
         // unless that blocks (occupancy() counts the force it takes).
-        if (!occupancy(state, object, static_cast<std::size_t>(opposite)).blocked)
+        if (!pushedInto(state, object, region).blocked)
             return true;
         // An object on its way to its place may be pushed on along its route though something
         // blocks ahead: that lies beyond, where the route leads (the back of a bay, the wall a
@@ -244,17 +261,11 @@ namespace kpmp
         RegionActivity a;
         a.occupied.resize(n);
         a.active.resize(n);
-        std::vector<Occupancy> occ(n);
         for (std::size_t r = 0; r < n; ++r)
         {
-            occ[r] = occupancy(state, object, r);
-            a.occupied[r] = occ[r].blocked || occ[r].pushable > 0.0;
-        }
-        for (std::size_t r = 0; r < n; ++r)
-        {
-            const int opp = km_.objects[object].regions[r].opposite;
-            a.active[r] = !occ[r].blocked && (opp < 0 || !occ[static_cast<std::size_t>(opp)].blocked ||
-                                              pushFollowsRoute(state, object, r));
+            const Occupancy occ = occupancy(state, object, r);
+            a.occupied[r] = occ.blocked || occ.pushable > 0.0;
+            a.active[r] = !occ.blocked && (!pushedInto(state, object, r).blocked || pushFollowsRoute(state, object, r));
             a.constrained = a.constrained || !a.active[r];
         }
         a.constrained = a.constrained || km_.objects[object].objectClass == KPMP_OBJECT_CONSTRAINED;
@@ -324,13 +335,8 @@ namespace kpmp
             {
                 pushForce += km_.objects[i].pushForce;  // several touched objects are pushed together
                 const int region = km_.objects[i].manipulatable() ? activeTouchedRegion(state, i) : -1;
-                if (region >= 0)
-                {
-                    // What stands ahead of the push is pushed along: its mu*m*g too.
-                    const int ahead = km_.objects[i].regions[static_cast<std::size_t>(region)].opposite;
-                    if (ahead >= 0)
-                        pushForce += occupancy(state, i, static_cast<std::size_t>(ahead)).pushable;
-                }
+                if (region >= 0)  // what stands ahead of the push is pushed along: its mu*m*g too
+                    pushForce += pushedInto(state, i, static_cast<std::size_t>(region)).pushable;
                 if (k.contactObject < 0)
                 {
                     k.contactObject = static_cast<int>(i);
@@ -382,10 +388,7 @@ namespace kpmp
             if (align > bestAlign)
             {
                 bestAlign = align;
-                Vec2 centre{0.0, 0.0};
-                for (const Vec2 &v : km_.objects[object].regions[r].polygon)
-                    centre = centre + v;
-                centreOfBest = toWorld(op, (1.0 / km_.objects[object].regions[r].polygon.size()) * centre);
+                centreOfBest = toWorld(op, regionShapes_[object][r].room.centre);
             }
         }
         return centreOfBest;
@@ -412,10 +415,18 @@ namespace kpmp
             const double off = std::remainder(wanted - push, 2.0 * M_PI);
             return push + std::clamp(off, -km_.settings.steerCone, km_.settings.steerCone);
         };
+        // An object already in its place is let go: the tool backs away from it, so the object
+        // comes to rest there (a push from its region would carry it on, out of the place).
+        const auto awayFrom = [&](int object) {
+            const Pose &o = state.object(static_cast<std::size_t>(object)).pose;
+            return std::atan2(tool.y - o.y, tool.x - o.x);
+        };
         if (kappa.location == KPMP_LOCATION_CONTACT && kappa.contactRegion >= 0)
-            return towardsPlace(kappa.contactObject, kappa.contactRegion);
+            return inPlace(state, kappa.contactObject) ? awayFrom(kappa.contactObject)
+                                                       : towardsPlace(kappa.contactObject, kappa.contactRegion);
         if (kappa.location == KPMP_LOCATION_INTERACTION)
-            return towardsPlace(kappa.nearObject, kappa.nearRegion);
+            return inPlace(state, kappa.nearObject) ? awayFrom(kappa.nearObject)
+                                                    : towardsPlace(kappa.nearObject, kappa.nearRegion);
         if (selector < 0.5 * km_.settings.steerShare)
             return heading(goal);
         // An object in the way: its centre within reach of the segment tool -> goal, and between them.
@@ -454,6 +465,14 @@ namespace kpmp
             if (placeDistance(p, state) > p.tolerance)
                 return p.objectIndex;
         return -1;
+    }
+
+    bool Reasoner::inPlace(const WorldState &state, int object) const
+    {
+        for (const PlaceGoal &p : scene_.goal.place)
+            if (p.objectIndex == object)
+                return placeDistance(p, state) <= p.tolerance;
+        return false;
     }
 
     std::size_t Reasoner::placeOf(int object) const

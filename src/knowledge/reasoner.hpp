@@ -82,6 +82,7 @@ namespace kpmp
         /// below half the steering share, else towards the approach side of an
         /// active mRegion of an object standing between the tool and the goal
         /// (the goal when there is none). `goal` is the tool's goal position.
+        /// Touching or near an object already in its place (goal.place): away from it.
         double aim(const WorldState &state, const Kappa &kappa, double selector, Vec2 goal) const;
 
         /// With objects to place (goal.place): the first not yet in its place, or -1 when all are.
@@ -114,8 +115,36 @@ namespace kpmp
         bool touchesRegion(Vec2 normalLocal, Vec2 pointLocal, std::size_t object, std::size_t region) const;
 
     private:
-        /// occupancy() `depth` neighbours down a chain push.
+        /// What occupancy() looks at: the region the robot would stand in, or a slab a few
+        /// centimetres deep along the region's face (what the object would be pressed into there).
+        enum class Extent
+        {
+            Region,
+            Face
+        };
+        /// occupancy() `depth` neighbours down a chain push (the face's slab beyond the object itself).
         Occupancy occupancy(const WorldState &state, std::size_t object, std::size_t region, int depth) const;
+        Occupancy occupancy(const WorldState &state, std::size_t object, std::size_t region, int depth,
+                            Extent extent) const;
+        /// What a push from `region` drives `object` into (nothing when the region has no opposite).
+        Occupancy pushedInto(const WorldState &state, std::size_t object, std::size_t region) const;
+        /// A region's polygon, or a part of it, as a Box2D shape, in the object's frame.
+        struct Part
+        {
+            b2PolygonShape shape;
+            double radius = 0.0;  ///< of the shape's farthest vertex from the object's origin
+            Vec2 centre;          ///< the polygon's centre: where the tool heads for the region
+        };
+        /// The shapes occupancy() tests, per object and region.
+        struct RegionShapes
+        {
+            Part room;  ///< the region shrunk a little: where the tool would stand
+            Part face;  ///< a slab a few centimetres deep along the face: what the object touches there
+        };
+        static Part exactly(const std::vector<Vec2> &polygon);
+        /// Shrunk a little towards its centre: a neighbour merely touching its rim does not occupy it.
+        static Part shrunk(const std::vector<Vec2> &polygon);
+
         /// What `object`, pushed along world direction `along`, is pushed into.
         Occupancy aheadOf(const WorldState &state, std::size_t object, Vec2 along, int depth) const;
         Closest probe(const WorldState &state, std::size_t object, double cutoff) const;
@@ -125,6 +154,8 @@ namespace kpmp
         template <typename Alignment>
         Vec2 bestRegionCentre(const WorldState &state, std::size_t object, const Alignment &alignment,
                               Vec2 none) const;
+        /// Has `object` a place (goal.place) and is it within its tolerance there (moving or not)?
+        bool inPlace(const WorldState &state, int object) const;
         /// The index in goal.place of `object` (an object goal.place lists).
         std::size_t placeOf(int object) const;
         /// The region of `object` the tool faces and may push from, or -1.
@@ -137,13 +168,7 @@ namespace kpmp
         const SceneGeometry &geometry_;
         const ManipulationKnowledge &km_;
         PlaceRoutes routes_;
-        // Per object, per region: the region shrunk a little, as a Box2D shape
-        // for overlap tests (a neighbour merely touching its rim does not occupy it).
-        std::vector<std::vector<b2PolygonShape>> occupancyShapes_;
-        std::vector<std::vector<double>> occupancyRadius_;
-        // Per object, per region: a thin slab along the face, for what pins a chain's neighbour.
-        std::vector<std::vector<b2PolygonShape>> pinShapes_;
-        std::vector<std::vector<double>> pinRadius_;
+        std::vector<std::vector<RegionShapes>> regionShapes_;  ///< per object, per region
         double nearGap_;  ///< gap under which the tool is near an object's face
     };
 }  // namespace kpmp
