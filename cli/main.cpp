@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <string>
 #include <vector>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "cli_common.hpp"
 
@@ -10,6 +13,13 @@ using namespace cli;
 
 int main(int argc, char **argv)
 {
+#ifdef __GLIBC__
+    // Every propagation builds a fresh Box2D world and frees it whole; by default glibc hands the
+    // freed top of the heap back to the kernel each time and the next world faults it in again
+    // (among 100 bodies a fifth of the planning time). A host's choice, so the host makes it
+    // (docs/architecture.md, "One propagation step").
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
     if (kpmp_version_number() != KPMP_VERSION_NUMBER)
         std::fprintf(stderr, "kpmp: warning: built against libkpmp %d but running %s\n", KPMP_VERSION_NUMBER,
                      kpmp_version_string());

@@ -106,9 +106,11 @@ namespace kpmp
     Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
                           double cutoff)
     {
-        const double centres = std::hypot(pa.x - pb.x, pa.y - pb.y);
-        if (centres - ra - rb > cutoff)
-            return {centres - ra - rb, {pb.x, pb.y}};
+        // Most pairs on the hot path are far apart: answered from the centres, squared (no hypot).
+        const double dx = pa.x - pb.x, dy = pa.y - pb.y, reach = cutoff + ra + rb;
+        const double d2 = dx * dx + dy * dy;
+        if (reach < 0.0 || d2 > reach * reach)
+            return {std::sqrt(d2) - ra - rb, {pb.x, pb.y}};
         b2DistanceInput in;
         in.proxyA.Set(&a, 0);
         in.proxyB.Set(&b, 0);

@@ -17,7 +17,8 @@ namespace kpmp
 
         double centreGap(const Pose &a, double ra, const Pose &b, double rb)
         {
-            return std::hypot(a.x - b.x, a.y - b.y) - ra - rb;
+            const double dx = a.x - b.x, dy = a.y - b.y;
+            return std::sqrt(dx * dx + dy * dy) - ra - rb;  // on the hot path: no hypot
         }
     }  // namespace
 
@@ -38,7 +39,7 @@ namespace kpmp
         for (std::size_t i = 0; i < n; ++i)
         {
             const BodyState &o = state.object(i);
-            speed[i] = std::hypot(o.vx, o.vy) + std::fabs(o.w) * geometry.movableRadius(i);
+            speed[i] = std::sqrt(o.vx * o.vx + o.vy * o.vy) + std::fabs(o.w) * geometry.movableRadius(i);
             fastest = std::max(fastest, speed[i]);
         }
         const RobotModel::Sweep robot = geometry.robot().sweep(state, seconds, fastest, a);
