@@ -61,9 +61,9 @@ namespace kpmp
                 }
                 // What pins it along a face: a slab a few centimetres deep along that face.
                 const Vec2 a = r.faceStart(), b = r.faceEnd();
-                const double length = kpmp::length(b - a);
-                const Vec2 along = (1.0 / length) * (b - a);
-                const double inset = std::min(kOccupancyInset, 0.25 * length);
+                const double faceLength = length(b - a);
+                const Vec2 along = (1.0 / faceLength) * (b - a);
+                const double inset = std::min(kOccupancyInset, 0.25 * faceLength);
                 const Vec2 p0 = a + inset * along, p1 = b - inset * along, out = kPinDepth * r.normal;
                 rs.face = exactly({p0, p1, p1 + out, p0 + out});
                 shapes.push_back(std::move(rs));
@@ -126,12 +126,7 @@ namespace kpmp
 
     Occupancy Reasoner::occupancy(const WorldState &state, std::size_t object, std::size_t region) const
     {
-        return occupancy(state, object, region, 0);
-    }
-
-    Occupancy Reasoner::occupancy(const WorldState &state, std::size_t object, std::size_t region, int depth) const
-    {
-        return occupancy(state, object, region, depth, depth == 0 ? Extent::Region : Extent::Face);
+        return occupancy(state, object, region, 0, Extent::Region);
     }
 
     Occupancy Reasoner::pushedInto(const WorldState &state, std::size_t object, std::size_t region) const
@@ -221,10 +216,11 @@ namespace kpmp
         if (from < 0 || o.regions[static_cast<std::size_t>(from)].opposite < 0)
             return {true, 0.0};
         return occupancy(state, object, static_cast<std::size_t>(o.regions[static_cast<std::size_t>(from)].opposite),
-                         depth);
+                         depth, Extent::Face);
     }
 
-    bool Reasoner::regionActive(const WorldState &state, std::size_t object, std::size_t region) const
+    bool Reasoner::regionActive(const WorldState &state, std::size_t object, std::size_t region,
+                                Occupancy *ahead) const
     {
         // Blocked regions are switched off, and so are their opposites: pushing
         // from there would drive the object into whatever blocks the other side.
@@ -232,7 +228,10 @@ namespace kpmp
             return false;
         // Pushing from here drives the object into what stands ahead: allowed
         // unless that blocks (occupancy() counts the force it takes).
-        if (!pushedInto(state, object, region).blocked)
+        const Occupancy into = pushedInto(state, object, region);
+        if (ahead)
+            *ahead = into;
+        if (!into.blocked)
             return true;
         // An object on its way to its place may be pushed on along its route though something
         // blocks ahead: that lies beyond, where the route leads (the back of a bay, the wall a
@@ -294,7 +293,7 @@ namespace kpmp
         return t > kFaceEndMargin && t < len - kFaceEndMargin;
     }
 
-    int Reasoner::activeTouchedRegion(const WorldState &state, std::size_t object) const
+    int Reasoner::activeTouchedRegion(const WorldState &state, std::size_t object, Occupancy *ahead) const
     {
         const Pose &op = state.object(object).pose;
         const ContactPatch c = contactPatch(geometry_.robotShape(), state.robot().pose, geometry_.movableShape(object), op,
@@ -304,7 +303,7 @@ namespace kpmp
         const Vec2 normal = rotate(-op.theta, c.normal);
         const Vec2 point = toLocal(op, c.point);
         for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
-            if (touchesRegion(normal, point, object, r) && regionActive(state, object, r))
+            if (touchesRegion(normal, point, object, r) && regionActive(state, object, r, ahead))
                 return static_cast<int>(r);
         return -1;
     }
@@ -334,9 +333,10 @@ namespace kpmp
             if (gap <= tolerance)
             {
                 pushForce += km_.objects[i].pushForce;  // several touched objects are pushed together
-                const int region = km_.objects[i].manipulatable() ? activeTouchedRegion(state, i) : -1;
+                Occupancy ahead;
+                const int region = km_.objects[i].manipulatable() ? activeTouchedRegion(state, i, &ahead) : -1;
                 if (region >= 0)  // what stands ahead of the push is pushed along: its mu*m*g too
-                    pushForce += pushedInto(state, i, static_cast<std::size_t>(region)).pushable;
+                    pushForce += ahead.pushable;
                 if (k.contactObject < 0)
                 {
                     k.contactObject = static_cast<int>(i);

@@ -97,7 +97,10 @@ namespace kpmp
         /// object with what it would push along within the robot's force? For an
         /// object not yet in its place (goal.place) the opposite may be blocked when
         /// the push follows the object's route (pushFollowsRoute).
-        bool regionActive(const WorldState &state, std::size_t object, std::size_t region) const;
+        /// `ahead`, when given, receives what a push from it drives the object into, where that was
+        /// looked at (the region itself not blocked).
+        bool regionActive(const WorldState &state, std::size_t object, std::size_t region,
+                          Occupancy *ahead = nullptr) const;
         /// Is `object` one to place, not yet in its place, and does a push from `region`
         /// point along its route, within steer_cone?
         bool pushFollowsRoute(const WorldState &state, std::size_t object, std::size_t region) const;
@@ -122,8 +125,7 @@ namespace kpmp
             Region,
             Face
         };
-        /// occupancy() `depth` neighbours down a chain push (the face's slab beyond the object itself).
-        Occupancy occupancy(const WorldState &state, std::size_t object, std::size_t region, int depth) const;
+        /// occupancy() `depth` neighbours down a chain push.
         Occupancy occupancy(const WorldState &state, std::size_t object, std::size_t region, int depth,
                             Extent extent) const;
         /// What a push from `region` drives `object` into (nothing when the region has no opposite).
@@ -161,8 +163,8 @@ namespace kpmp
         /// The region of `object` the tool faces and may push from, or -1.
         int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
         /// The region of `object` the tool touches (Box2D's contact, within the
-        /// contact tolerance) and may push from, or -1.
-        int activeTouchedRegion(const WorldState &state, std::size_t object) const;
+        /// contact tolerance) and may push from, or -1; `ahead` as regionActive's, for that region.
+        int activeTouchedRegion(const WorldState &state, std::size_t object, Occupancy *ahead = nullptr) const;
 
         const Scene &scene_;
         const SceneGeometry &geometry_;
