@@ -90,11 +90,12 @@ static uint64_t plan_hash(const kpmp_scene *scene, const char *planner_name, kpm
 static void test_bundled_scene_paths_are_pinned(void **state)
 {
     (void)state;
-    static const char *scenes[] = {"holonomic-push", "car-push", "arm-push"};
+    static const char *scenes[] = {"holonomic-push", "car-push", "arm-push",
+                                   "place/crate-plate", "place/cart-bay", "place/box-mark"};
     static const char *planners[] = {"kpiece", "rrt"};
     const int print = getenv("KPMP_PRINT_HASHES") != NULL;
     size_t next = 0, mismatches = 0;
-    for (size_t sc = 0; sc < 3; ++sc)
+    for (size_t sc = 0; sc < sizeof scenes / sizeof scenes[0]; ++sc)
     {
         char path[256];
         snprintf(path, sizeof path, "scenes/%s.json", scenes[sc]);

@@ -1,6 +1,7 @@
 // Goals for objects ("goal.place"): read and checked at load, met only when
 // every listed object is in its place and at rest, with the distance left to
 // go; written back by the scene file writer and drawn by the geometry.
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "app/loaded_scene.hpp"
 #include "app/planner_session.hpp"
 #include "planning/goal.hpp"
+#include "planning/problem.hpp"
 #include "core/error.hpp"
 #include "physics/goal_pose.hpp"
 #include "report/reports.hpp"
@@ -33,6 +35,21 @@ namespace
     }
 
     const char *kPlace = R"({"place": [{"object": "crate", "position": [4, 2], "tolerance": 0.2}]})";
+
+    /// Crates a and b to places 2 m east of them; `toolGoal` may add a goal for the tool.
+    std::string twoCrates(const std::string &toolGoal)
+    {
+        return R"({"format": "kpmp-scene", "version": 1, "name": "two",
+          "workspace": {"min": [0, 0], "max": [6, 4]},
+          "robot": {"type": "disc", "radius": 0.2, "mass": 1.0, "ground_friction": 0.1,
+                    "force_range": [0, 5], "max_force": 20, "max_speed": 3, "start": [1, 2]},
+          "movable": [{"name": "a", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                       "pose": [2, 1.2, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"},
+                      {"name": "b", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                       "pose": [2, 2.8, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
+          "goal": {)" + toolGoal + R"("place": [{"object": "a", "position": [4, 1.2], "tolerance": 0.25},
+                             {"object": "b", "position": [4, 2.8], "tolerance": 0.25}]}})";
+    }
 
     void test_met_in_place_and_at_rest(void **)
     {
@@ -167,17 +184,7 @@ namespace
     void test_two_crates_in_stages(void **)
     {
         // Two crates, two places: one search per crate, the second from where the first left.
-        const auto ls = loadScene(R"({"format": "kpmp-scene", "version": 1, "name": "two",
-          "workspace": {"min": [0, 0], "max": [6, 4]},
-          "robot": {"type": "disc", "radius": 0.2, "mass": 1.0, "ground_friction": 0.1,
-                    "force_range": [0, 5], "max_force": 20, "max_speed": 3, "start": [1, 2]},
-          "movable": [{"name": "a", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
-                       "pose": [2, 1.2, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"},
-                      {"name": "b", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
-                       "pose": [2, 2.8, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
-          "goal": {"place": [{"object": "a", "position": [4, 1.2], "tolerance": 0.25},
-                             {"object": "b", "position": [4, 2.8], "tolerance": 0.25}]}})",
-                                   ".");
+        const auto ls = loadScene(twoCrates(""), ".");
         PlannerSettings st;
         st.planner = "kpiece";
         st.timeLimit = 600.0;
@@ -196,6 +203,56 @@ namespace
         assert_true(std::memcmp(&again.states.back().bodies[0], &sol.states.back().bodies[0],
                                 sizeof(BodyState) * sol.states.back().bodies.size()) == 0);
     }
+
+    /// With objects to place and no goal for the tool, KPIECE1's grid (also EST's and PDST's) is
+    /// over where the tool stands beside the next object to place, drawn in to that object's
+    /// approach reach, and how far the objects still must travel; in cells of the tool's radius.
+    void test_the_projection_follows_the_next_object_to_place(void **)
+    {
+        const auto ls = loadScene(twoCrates(""), ".");
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        const auto &si = problem.si();
+        const ompl::base::ProjectionEvaluatorPtr projection = si->getStateSpace()->getDefaultProjection();
+        assert_int_equal(projection->getDimension(), 3);
+        for (double c : projection->getCellSizes())
+            assert_true(std::fabs(c - 0.2) < 1e-6);  // the disc's radius (a float in Box2D), whatever the room's size
+        const double reach = ls->geometry->movableRadius(0) + 2.0 * ls->knowledge.regionDepth;
+        WorldState w;
+        problem.startState(w);
+        ompl::base::State *s = si->allocState();
+        Eigen::VectorXd p(3);
+        const auto project = [&](double x, double y) {
+            w.bodies[0].pose = {x, y, 0.0};
+            problem.space().write(w, s);
+            projection->project(s, p);
+        };
+        project(1.5, 1.2);  // half a metre west of crate a, the first to place
+        assert_true(std::fabs(p(0) + 0.5) < 1e-6 && std::fabs(p(1)) < 1e-6);
+        assert_true(std::fabs(p(2) - 4.0) < 0.05);  // both crates 2 m from their places
+        project(1.0, 3.9);  // far: only the direction from a is told apart
+        assert_true(std::fabs(std::hypot(p(0), p(1)) - reach) < 1e-6);
+        assert_true(std::fabs(std::atan2(p(1), p(0)) - std::atan2(2.7, -1.0)) < 1e-6);
+        w.object(0).pose = {4.0, 1.2, 0.0};  // a in its place: the grid follows b
+        project(1.5, 2.8);
+        assert_true(std::fabs(p(0) + 0.5) < 1e-6 && std::fabs(p(1)) < 1e-6);
+        assert_true(std::fabs(p(2) - 2.0) < 0.05);
+        w.object(1).pose = {4.0, 2.8, 0.0};  // both placed: it stays with the last listed
+        project(4.0, 3.3);
+        assert_true(std::fabs(p(0)) < 1e-6 && std::fabs(p(1) - 0.5) < 1e-6);
+        si->freeState(s);
+
+        // With a goal for the tool too, the grid is over the tool's place in the room.
+        const auto both = loadScene(twoCrates(R"("position": [5, 3.5], "tolerance": 0.3, )"), ".");
+        Problem toolToo(both->scene, *both->geometry, *both->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        WorldState v;
+        toolToo.startState(v);
+        v.bodies[0].pose = {1.5, 1.2, 0.0};
+        ompl::base::State *t = toolToo.si()->allocState();
+        toolToo.space().write(v, t);
+        toolToo.si()->getStateSpace()->getDefaultProjection()->project(t, p);
+        assert_true(std::fabs(p(0) - 1.5) < 1e-6 && std::fabs(p(1) - 1.2) < 1e-6);
+        toolToo.si()->freeState(t);
+    }
 }  // namespace
 
 int main()
@@ -209,6 +266,7 @@ int main()
         cmocka_unit_test(test_the_goal_accepts_distance_zero),
         cmocka_unit_test(test_a_crate_is_pushed_into_its_place),
         cmocka_unit_test(test_two_crates_in_stages),
+        cmocka_unit_test(test_the_projection_follows_the_next_object_to_place),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

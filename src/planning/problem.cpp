@@ -31,7 +31,7 @@ namespace kpmp
         std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
         baselineRange_ = baselineRange(scene, reasoner.knowledge(), mode);
 
-        space_ = std::make_shared<PushStateSpace>(scene, geometry.robot(), reasoner.routes());
+        space_ = std::make_shared<PushStateSpace>(scene, geometry, reasoner);
         std::shared_ptr<SeedSequence> seeds = seeds_;
         space_->setStateSamplerAllocator([seeds](const ob::StateSpace *s) -> ob::StateSamplerPtr {
             std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());

@@ -14,16 +14,23 @@ namespace kpmp
         constexpr double kCellsAcross = 24.0;
     }  // namespace
 
-    PushStateSpace::PushStateSpace(const Scene &scene, const RobotModel &robot, const PlaceRoutes &routes)
-      : robot_(robot), objects_(scene.movable.size()), routes_(routes)
+    PushStateSpace::PushStateSpace(const Scene &scene, const SceneGeometry &geometry, const Reasoner &reasoner)
+      : robot_(geometry.robot()), objects_(scene.movable.size()), reasoner_(reasoner)
     {
+        const RobotModel &robot = robot_;
         for (const MovableObject &m : scene.movable)
             objectStarts_.push_back({m.pose.x, m.pose.y});
+        const double regionDepth = reasoner.knowledge().regionDepth;
         for (const PlaceGoal &p : scene.goal.place)
+        {
             placed_.push_back(static_cast<std::size_t>(p.objectIndex));
+            approachReach_.push_back(geometry.movableRadius(placed_.back()) + 2.0 * regionDepth);
+        }
+        followsPlacing_ = !placed_.empty() && !scene.goal.forTool;
         setName("PushStateSpace");
         const Workspace &ws = scene.workspace;
-        cellSize_ = std::max(ws.max.x - ws.min.x, ws.max.y - ws.min.y) / kCellsAcross;
+        cellSize_ = followsPlacing_ ? geometry.robotRadius()
+                                    : std::max(ws.max.x - ws.min.x, ws.max.y - ws.min.y) / kCellsAcross;
         robot.addSubspaces(*this, scene);
         for (std::size_t i = 0; i < objects_; ++i)
             addBodySubspaces(*this, scene, kObjectPoseWeight, kObjectVelocityWeight);
@@ -83,15 +90,31 @@ namespace kpmp
         if (!placed_.empty())
         {
             // Objects to place: how far they still must travel to their places.
+            const PlaceRoutes &routes = reasoner_.routes();
             double left = 0.0;
             for (std::size_t k = 0; k < placed_.size(); ++k)
-                left += routes_.distance(k, {w.object(placed_[k]).pose.x, w.object(placed_[k]).pose.y});
+                left += routes.distance(k, {w.object(placed_[k]).pose.x, w.object(placed_[k]).pose.y});
             return left;
         }
         double moved = 0.0;
         for (std::size_t i = 0; i < objects_; ++i)
             moved += std::hypot(w.object(i).pose.x - objectStarts_[i].x, w.object(i).pose.y - objectStarts_[i].y);
         return moved;
+    }
+
+    Vec2 PushStateSpace::toolBesidePlacing(const WorldState &w) const
+    {
+        const int next = reasoner_.nextToPlace(w);
+        std::size_t k = placed_.size() - 1;
+        while (next >= 0 && placed_[k] != static_cast<std::size_t>(next))
+            --k;
+        const Pose &o = w.object(placed_[k]).pose, &tool = w.robot().pose;
+        Vec2 v{tool.x - o.x, tool.y - o.y};
+        // Farther out only the direction is told apart: a tool roaming the room is one ring of cells.
+        const double d = length(v);
+        if (d > approachReach_[k])
+            v = (approachReach_[k] / d) * v;
+        return v;
     }
 
     void PushStateSpace::registerProjections()
@@ -113,8 +136,17 @@ namespace kpmp
     {
         thread_local WorldState w;
         space_->read(state, w);
-        projection(0) = w.robot().pose.x;
-        projection(1) = w.robot().pose.y;
+        if (space_->followsPlacing())
+        {
+            const Vec2 v = space_->toolBesidePlacing(w);
+            projection(0) = v.x;
+            projection(1) = v.y;
+        }
+        else
+        {
+            projection(0) = w.robot().pose.x;
+            projection(1) = w.robot().pose.y;
+        }
         if (space_->objectCount() > 0)
             projection(2) = space_->objectDisplacement(w);
     }

@@ -4,14 +4,16 @@
 // angles and speeds), then for every movable object an SE(2) pose and a
 // 3-vector of linear and angular velocity. The default projection (what
 // KPIECE1, EST and PDST discretise) is the position of the robot's tool and
-// how far the objects have moved from their start, with cell sizes set so
-// that StateSpace::setup() cannot swap in a random projection.
+// how far the objects have moved from their start (with objects to place and
+// no goal for the tool: where the tool is beside the next object to place, and
+// how far the objects still must travel), with cell sizes set so that
+// StateSpace::setup() cannot swap in a random projection.
 #include <atomic>
 #include <vector>
 
 #include <ompl/base/StateSpace.h>
 
-#include "knowledge/place_routes.hpp"
+#include "knowledge/reasoner.hpp"
 #include "physics/world_state.hpp"
 #include "robot/robot_model.hpp"
 #include "scene/scene.hpp"
@@ -21,8 +23,8 @@ namespace kpmp
     class PushStateSpace : public ompl::base::CompoundStateSpace
     {
     public:
-        /// `routes` (the reasoner's) must outlive the space.
-        PushStateSpace(const Scene &scene, const RobotModel &robot, const PlaceRoutes &routes);
+        /// `reasoner` and `geometry` must outlive the space.
+        PushStateSpace(const Scene &scene, const SceneGeometry &geometry, const Reasoner &reasoner);
 
         void read(const ompl::base::State *state, WorldState &out) const;
         void write(const WorldState &in, ompl::base::State *state) const;
@@ -39,6 +41,20 @@ namespace kpmp
         std::size_t objectCount() const
         {
             return objects_;
+        }
+        /// Does the projection follow the next object to place (goal.place without a goal for the tool)?
+        bool followsPlacing() const
+        {
+            return followsPlacing_;
+        }
+        /// The tool's position relative to the next object to place (Reasoner::nextToPlace; the
+        /// last listed once all are in place), drawn in to at most that object's approach reach.
+        Vec2 toolBesidePlacing(const WorldState &w) const;
+        /// The projection's cell width: the tool's own width when it follows the object to place
+        /// (what tells one side of a crate from the next at any room size), else a share of the room.
+        double cellSize() const
+        {
+            return cellSize_;
         }
         const RobotModel &robot() const
         {
@@ -60,7 +76,11 @@ namespace kpmp
         std::size_t objects_;
         std::vector<Vec2> objectStarts_;
         std::vector<std::size_t> placed_;  ///< the objects goal.place lists, in its order
-        const PlaceRoutes &routes_;
+        const Reasoner &reasoner_;
+        bool followsPlacing_ = false;
+        /// Per goal.place entry: how far from its object's centre the tool's place beside it is
+        /// told apart (the object's radius and two region depths: its regions and the way round them).
+        std::vector<double> approachReach_;
         double cellSize_;
         mutable std::atomic<std::size_t> live_{0};
     };
@@ -72,7 +92,12 @@ namespace kpmp
     /// The third coordinate tells pushed worlds apart, in cells as wide as the
     /// tool's (a push of about one cell is a new place to grow from). With
     /// objects to place it is how far they still must travel, so the
-    /// grid orders pushed worlds by their progress.
+    /// grid orders pushed worlds by their progress; and, without a goal for the
+    /// tool, the first two are where the tool is beside the next object to place
+    /// (PushStateSpace::toolBesidePlacing): over the whole room the tree spent
+    /// its cells on the tool roaming among boxes far from the crate, the few
+    /// cells beside the crate, where progress is made, a shrinking share of a
+    /// growing room (docs/architecture.md, "Objects to place").
     class ToolAndPushProjection : public ompl::base::ProjectionEvaluator
     {
     public:
