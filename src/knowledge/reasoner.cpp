@@ -222,9 +222,15 @@ namespace kpmp
     bool Reasoner::regionActive(const WorldState &state, std::size_t object, std::size_t region,
                                 Occupancy *ahead) const
     {
+        return regionActive(state, object, region, occupancy(state, object, region), ahead);
+    }
+
+    bool Reasoner::regionActive(const WorldState &state, std::size_t object, std::size_t region,
+                                const Occupancy &standing, Occupancy *ahead) const
+    {
         // Blocked regions are switched off, and so are their opposites: pushing
         // from there would drive the object into whatever blocks the other side.
-        if (occupancy(state, object, region).blocked)
+        if (standing.blocked)
             return false;
         // Pushing from here drives the object into what stands ahead: allowed
         // unless that blocks (occupancy() counts the force it takes).
@@ -264,7 +270,7 @@ namespace kpmp
         {
             const Occupancy occ = occupancy(state, object, r);
             a.occupied[r] = occ.blocked || occ.pushable > 0.0;
-            a.active[r] = !occ.blocked && (!pushedInto(state, object, r).blocked || pushFollowsRoute(state, object, r));
+            a.active[r] = regionActive(state, object, r, occ);
             a.constrained = a.constrained || !a.active[r];
         }
         a.constrained = a.constrained || km_.objects[object].objectClass == KPMP_OBJECT_CONSTRAINED;

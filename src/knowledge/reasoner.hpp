@@ -118,6 +118,9 @@ namespace kpmp
         bool touchesRegion(Vec2 normalLocal, Vec2 pointLocal, std::size_t object, std::size_t region) const;
 
     private:
+        /// regionActive() given what occupies the region itself (`standing`, from occupancy()).
+        bool regionActive(const WorldState &state, std::size_t object, std::size_t region, const Occupancy &standing,
+                          Occupancy *ahead = nullptr) const;
         /// What occupancy() looks at: the region the robot would stand in, or a slab a few
         /// centimetres deep along the region's face (what the object would be pressed into there).
         enum class Extent

@@ -17,7 +17,6 @@ namespace kpmp
     PushStateSpace::PushStateSpace(const Scene &scene, const SceneGeometry &geometry, const Reasoner &reasoner)
       : robot_(geometry.robot()), objects_(scene.movable.size()), reasoner_(reasoner)
     {
-        const RobotModel &robot = robot_;
         for (const MovableObject &m : scene.movable)
             objectStarts_.push_back({m.pose.x, m.pose.y});
         const double regionDepth = reasoner.knowledge().regionDepth;
@@ -31,7 +30,7 @@ namespace kpmp
         const Workspace &ws = scene.workspace;
         cellSize_ = followsPlacing_ ? geometry.robotRadius()
                                     : std::max(ws.max.x - ws.min.x, ws.max.y - ws.min.y) / kCellsAcross;
-        robot.addSubspaces(*this, scene);
+        robot_.addSubspaces(*this, scene);
         for (std::size_t i = 0; i < objects_; ++i)
             addBodySubspaces(*this, scene, kObjectPoseWeight, kObjectVelocityWeight);
         lock();

@@ -50,12 +50,6 @@ namespace kpmp
         /// The tool's position relative to the next object to place (Reasoner::nextToPlace; the
         /// last listed once all are in place), drawn in to at most that object's approach reach.
         Vec2 toolBesidePlacing(const WorldState &w) const;
-        /// The projection's cell width: the tool's own width when it follows the object to place
-        /// (what tells one side of a crate from the next at any room size), else a share of the room.
-        double cellSize() const
-        {
-            return cellSize_;
-        }
         const RobotModel &robot() const
         {
             return robot_;
@@ -81,6 +75,8 @@ namespace kpmp
         /// Per goal.place entry: how far from its object's centre the tool's place beside it is
         /// told apart (the object's radius and two region depths: its regions and the way round them).
         std::vector<double> approachReach_;
+        /// The projection's cells: the tool's radius when it follows the object to place (what
+        /// tells one side of a crate from the next at any room size), else a 24th of the room.
         double cellSize_;
         mutable std::atomic<std::size_t> live_{0};
     };
