@@ -36,8 +36,9 @@ namespace
 
     const char *kPlace = R"({"place": [{"object": "crate", "position": [4, 2], "tolerance": 0.2}]})";
 
-    /// Crates a and b to places 2 m east of them; `toolGoal` may add a goal for the tool.
-    std::string twoCrates(const std::string &toolGoal)
+    /// Crates a and b to places 2 m east of them; `toolGoal` may add a goal for the tool, and
+    /// `onlyA` leaves b as clutter.
+    std::string twoCrates(const std::string &toolGoal, bool onlyA = false)
     {
         return R"({"format": "kpmp-scene", "version": 1, "name": "two",
           "workspace": {"min": [0, 0], "max": [6, 4]},
@@ -47,8 +48,8 @@ namespace
                        "pose": [2, 1.2, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"},
                       {"name": "b", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
                        "pose": [2, 2.8, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
-          "goal": {)" + toolGoal + R"("place": [{"object": "a", "position": [4, 1.2], "tolerance": 0.25},
-                             {"object": "b", "position": [4, 2.8], "tolerance": 0.25}]}})";
+          "goal": {)" + toolGoal + R"("place": [{"object": "a", "position": [4, 1.2], "tolerance": 0.25})" +
+               (onlyA ? std::string() : R"(, {"object": "b", "position": [4, 2.8], "tolerance": 0.25})") + "]}}";
     }
 
     void test_met_in_place_and_at_rest(void **)
@@ -253,6 +254,40 @@ namespace
         assert_true(std::fabs(p(0) - 1.5) < 1e-6 && std::fabs(p(1) - 1.2) < 1e-6);
         toolToo.si()->freeState(t);
     }
+
+    /// RRT's, SST's and SyCLoP's random targets with an object to place: the robot and that object
+    /// anywhere, the clutter where the scene puts it (it is not the task).
+    void test_random_targets_leave_the_clutter_in_place(void **)
+    {
+        const auto ls = loadScene(twoCrates("", true), ".");
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        const auto &si = problem.si();
+        const ompl::base::StateSamplerPtr sampler = si->allocStateSampler();
+        ompl::base::State *s = si->allocState();
+        WorldState w;
+        double crateTravel = 0.0, robotTravel = 0.0;
+        for (int k = 0; k < 20; ++k)
+        {
+            sampler->sampleUniform(s);
+            problem.space().read(s, w);
+            const BodyState &b = w.object(1);
+            assert_true(b.pose.x == 2.0 && b.pose.y == 2.8 && b.pose.theta == 0.0);
+            assert_true(b.vx == 0.0 && b.vy == 0.0 && b.w == 0.0);
+            crateTravel += std::hypot(w.object(0).pose.x - 2.0, w.object(0).pose.y - 1.2);
+            robotTravel += std::hypot(w.robot().pose.x - 1.0, w.robot().pose.y - 2.0);
+        }
+        assert_true(crateTravel > 10.0 && robotTravel > 10.0);  // both drawn over the 6 m by 4 m room
+        si->freeState(s);
+        // Without objects to place every object is drawn.
+        const auto tool = loadScene(scene("free", R"({"position": [5, 3], "tolerance": 0.3})"), ".");
+        Problem toolOnly(tool->scene, *tool->geometry, *tool->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        ompl::base::State *t = toolOnly.si()->allocState();
+        toolOnly.si()->allocStateSampler()->sampleUniform(t);
+        WorldState v;
+        toolOnly.space().read(t, v);
+        assert_true(v.object(0).pose.x != 2.0 || v.object(0).pose.y != 2.0);
+        toolOnly.si()->freeState(t);
+    }
 }  // namespace
 
 int main()
@@ -267,6 +302,7 @@ int main()
         cmocka_unit_test(test_a_crate_is_pushed_into_its_place),
         cmocka_unit_test(test_two_crates_in_stages),
         cmocka_unit_test(test_the_projection_follows_the_next_object_to_place),
+        cmocka_unit_test(test_random_targets_leave_the_clutter_in_place),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

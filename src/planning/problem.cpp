@@ -33,8 +33,11 @@ namespace kpmp
 
         space_ = std::make_shared<PushStateSpace>(scene, geometry, reasoner);
         std::shared_ptr<SeedSequence> seeds = seeds_;
-        space_->setStateSamplerAllocator([seeds](const ob::StateSpace *s) -> ob::StateSamplerPtr {
+        const PushStateSpace *push = space_.get();  // owns the allocator: outlives it
+        space_->setStateSamplerAllocator([seeds, push](const ob::StateSpace *s) -> ob::StateSamplerPtr {
             std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
+            if (s == push && push->objectsToPlace() > 0)
+                return std::make_shared<PlaceTaskStateSampler>(push, seeds->next());
             return std::make_shared<SeededStateSampler>(s, seeds->next());
         });
 

@@ -18,7 +18,10 @@ namespace kpmp
       : robot_(geometry.robot()), objects_(scene.movable.size()), reasoner_(reasoner)
     {
         for (const MovableObject &m : scene.movable)
+        {
             objectStarts_.push_back({m.pose.x, m.pose.y});
+            startPoses_.push_back(m.pose);
+        }
         const double regionDepth = reasoner.knowledge().regionDepth;
         for (const PlaceGoal &p : scene.goal.place)
         {
@@ -114,6 +117,21 @@ namespace kpmp
         if (d > approachReach_[k])
             v = (approachReach_[k] / d) * v;
         return v;
+    }
+
+    void PushStateSpace::keepOthersAtStart(ob::State *state) const
+    {
+        if (placed_.empty())
+            return;
+        thread_local WorldState w;
+        read(state, w);
+        for (std::size_t i = 0; i < objects_; ++i)
+            if (std::find(placed_.begin(), placed_.end(), i) == placed_.end())
+            {
+                w.object(i) = BodyState{};
+                w.object(i).pose = startPoses_[i];
+            }
+        write(w, state);
     }
 
     void PushStateSpace::registerProjections()

@@ -14,6 +14,7 @@
 #include <ompl/base/StateSpace.h>
 
 #include "knowledge/reasoner.hpp"
+#include "planning/seeded_samplers.hpp"
 #include "physics/world_state.hpp"
 #include "robot/robot_model.hpp"
 #include "scene/scene.hpp"
@@ -50,6 +51,12 @@ namespace kpmp
         /// The tool's position relative to the next object to place (Reasoner::nextToPlace; the
         /// last listed once all are in place), drawn in to at most that object's approach reach.
         Vec2 toolBesidePlacing(const WorldState &w) const;
+        std::size_t objectsToPlace() const
+        {
+            return placed_.size();
+        }
+        /// Puts every movable object that is not one to place back where the scene puts it, at rest.
+        void keepOthersAtStart(ompl::base::State *state) const;
         const RobotModel &robot() const
         {
             return robot_;
@@ -69,6 +76,7 @@ namespace kpmp
         const RobotModel &robot_;
         std::size_t objects_;
         std::vector<Vec2> objectStarts_;
+        std::vector<Pose> startPoses_;  ///< every movable object's, as the scene puts it
         std::vector<std::size_t> placed_;  ///< the objects goal.place lists, in its order
         const Reasoner &reasoner_;
         bool followsPlacing_ = false;
@@ -79,6 +87,28 @@ namespace kpmp
         /// tells one side of a crate from the next at any room size), else a 24th of the room.
         double cellSize_;
         mutable std::atomic<std::size_t> live_{0};
+    };
+
+    /// The random states RRT, SST and SyCLoP grow towards, with objects to place: the robot and
+    /// the objects to place anywhere (as SeededStateSampler draws them), every other object
+    /// where the scene puts it. Drawn anywhere, twenty boxes' poses outweighed the robot's and the
+    /// crate's in the distance to the nearest tree state, and the tree grew from states near a
+    /// random clutter, not from those near the target; the clutter is not the task.
+    class PlaceTaskStateSampler : public SeededStateSampler
+    {
+    public:
+        PlaceTaskStateSampler(const PushStateSpace *space, std::uint32_t seed)
+          : SeededStateSampler(space, seed), push_(space)
+        {
+        }
+        void sampleUniform(ompl::base::State *state) override
+        {
+            SeededStateSampler::sampleUniform(state);
+            push_->keepOthersAtStart(state);
+        }
+
+    private:
+        const PushStateSpace *push_;
     };
 
     /// The tool's position and, when there are objects, how far they have
