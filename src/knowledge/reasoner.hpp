@@ -87,6 +87,8 @@ namespace kpmp
 
         /// With objects to place (goal.place): the first not yet in its place, or -1 when all are.
         int nextToPlace(const WorldState &state) const;
+        /// The index in goal.place of `object` (an object goal.place lists).
+        std::size_t placeOf(int object) const;
         /// Where the tool heads in free space: its own goal; with an object to place, the centre of
         /// that object's active mRegion whose push carries it most along its route (PlaceRoutes).
         Vec2 errand(const WorldState &state) const;
@@ -161,8 +163,6 @@ namespace kpmp
                               Vec2 none) const;
         /// Has `object` a place (goal.place) and is it within its tolerance there (moving or not)?
         bool inPlace(const WorldState &state, int object) const;
-        /// The index in goal.place of `object` (an object goal.place lists).
-        std::size_t placeOf(int object) const;
         /// The region of `object` the tool faces and may push from, or -1.
         int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
         /// The region of `object` the tool touches (Box2D's contact, within the

@@ -18,10 +18,7 @@ namespace kpmp
       : robot_(geometry.robot()), objects_(scene.movable.size()), reasoner_(reasoner)
     {
         for (const MovableObject &m : scene.movable)
-        {
-            objectStarts_.push_back({m.pose.x, m.pose.y});
             startPoses_.push_back(m.pose);
-        }
         const double regionDepth = reasoner.knowledge().regionDepth;
         for (const PlaceGoal &p : scene.goal.place)
         {
@@ -100,16 +97,14 @@ namespace kpmp
         }
         double moved = 0.0;
         for (std::size_t i = 0; i < objects_; ++i)
-            moved += std::hypot(w.object(i).pose.x - objectStarts_[i].x, w.object(i).pose.y - objectStarts_[i].y);
+            moved += std::hypot(w.object(i).pose.x - startPoses_[i].x, w.object(i).pose.y - startPoses_[i].y);
         return moved;
     }
 
     Vec2 PushStateSpace::toolBesidePlacing(const WorldState &w) const
     {
         const int next = reasoner_.nextToPlace(w);
-        std::size_t k = placed_.size() - 1;
-        while (next >= 0 && placed_[k] != static_cast<std::size_t>(next))
-            --k;
+        const std::size_t k = next >= 0 ? reasoner_.placeOf(next) : placed_.size() - 1;
         const Pose &o = w.object(placed_[k]).pose, &tool = w.robot().pose;
         Vec2 v{tool.x - o.x, tool.y - o.y};
         // Farther out only the direction is told apart: a tool roaming the room is one ring of cells.

@@ -75,7 +75,6 @@ namespace kpmp
     private:
         const RobotModel &robot_;
         std::size_t objects_;
-        std::vector<Vec2> objectStarts_;
         std::vector<Pose> startPoses_;  ///< every movable object's, as the scene puts it
         std::vector<std::size_t> placed_;  ///< the objects goal.place lists, in its order
         const Reasoner &reasoner_;
@@ -123,7 +122,7 @@ namespace kpmp
     /// (PushStateSpace::toolBesidePlacing): over the whole room the tree spent
     /// its cells on the tool roaming among boxes far from the crate, the few
     /// cells beside the crate, where progress is made, a shrinking share of a
-    /// growing room (docs/architecture.md, "Objects to place").
+    /// growing room (docs/architecture.md, "Projection").
     class ToolAndPushProjection : public ompl::base::ProjectionEvaluator
     {
     public:
