@@ -140,6 +140,30 @@ namespace
         assert_true(routes.distance(0, {3.0, 1.0}) >= 1.0);
     }
 
+    void test_the_route_keeps_a_turned_box_off_the_jambs(void **)
+    {
+        // Across the doorway, the way is shortest where the crate fits turned any way: its
+        // farthest corner (0.28 m from its centre) clears both jambs. The shortest way alone
+        // would graze the lower jamb at the crate's half-width (0.2 m), where a turned crate jams.
+        const auto ls = loadScene(doorway(), ".");
+        const PlaceRoutes &routes = ls->reasoner->routes();
+        const double reach = ls->geometry->movableRadius(0), cell = 0.05;  // a quarter of 0.2 m
+        double bestY = 0.0, best = 1e9;
+        for (double y = 2.5; y <= 3.5; y += 0.01)
+        {
+            const double d = routes.distance(0, {3.0, y});
+            if (d < best)
+            {
+                best = d;
+                bestY = y;
+            }
+        }
+        assert_true(bestY >= 2.5 + reach - cell && bestY <= 3.5 - reach + cell);
+        // Where the doorway leaves no room the tight way stays open: it costs more, not infinitely.
+        assert_true(std::isfinite(routes.distance(0, {3.0, 2.65})));
+        assert_true(routes.distance(0, {3.0, 2.65}) > best);
+    }
+
     void test_an_open_floor_route_is_straight(void **)
     {
         const auto ls = loadScene(scene("free", kPlace), ".");
@@ -297,6 +321,7 @@ int main()
         cmocka_unit_test(test_a_fixed_object_cannot_be_placed),
         cmocka_unit_test(test_written_and_drawn),
         cmocka_unit_test(test_the_route_goes_through_the_doorway),
+        cmocka_unit_test(test_the_route_keeps_a_turned_box_off_the_jambs),
         cmocka_unit_test(test_an_open_floor_route_is_straight),
         cmocka_unit_test(test_the_goal_accepts_distance_zero),
         cmocka_unit_test(test_a_crate_is_pushed_into_its_place),

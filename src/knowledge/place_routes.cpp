@@ -18,15 +18,12 @@ namespace kpmp
         constexpr double kMaxCells = 250000.0;
         /// A cell where the object's centre fits but its narrowest half-width would touch a body
         /// costs this much more to cross: the route keeps off walls where it can, but a doorway
-        /// only the object's narrow side fits through stays open.
+        /// only the object's narrow side fits through stays open. Between that and the object's
+        /// reach (its farthest point from its centre: it fits there only turned the right way) the
+        /// cost falls linearly to 1, so where there is room the route keeps the object clear of
+        /// walls whatever its heading; a push seldom keeps a box's heading.
         constexpr float kTightCost = 4.0f;
-
-        enum class Room : unsigned char
-        {
-            Free,
-            Tight,   ///< within the object's half-width of a body that does not move
-            Closed   ///< inside such a body, or off the workspace
-        };
+        constexpr float kClosed = std::numeric_limits<float>::infinity();
 
         /// The bodies that do not move, as shapes and poses.
         struct Obstacle
@@ -79,44 +76,52 @@ namespace kpmp
         for (const PlaceGoal &p : scene.goal.place)
         {
             const double clearance = clearanceOf(p);
-            // What each cell is for this object: a point probe of the object's half-width.
-            std::vector<Room> room(cells, Room::Free);
-            b2CircleShape probe;
-            probe.m_radius = 0.0f;
+            const double reach = std::max(geometry.movableRadius(static_cast<std::size_t>(p.objectIndex)), clearance);
+            // What it costs the object's centre to cross each cell, from the gap between the cell's
+            // centre and the nearest body that does not move (or the workspace's edge).
+            const auto costOf = [&](double gap) {
+                if (gap <= 0.0)
+                    return kClosed;
+                if (gap < clearance)
+                    return kTightCost;
+                if (gap >= reach || reach <= clearance)
+                    return 1.0f;
+                return static_cast<float>(1.0 + (kTightCost - 1.0) * (reach - gap) / (reach - clearance));
+            };
+            std::vector<float> gaps(cells, std::numeric_limits<float>::infinity());
             for (std::size_t c = 0; c < cells; ++c)
             {
                 const Vec2 at = centreOf(c);
-                if (at.x < ws.min.x + clearance || at.x > ws.max.x - clearance || at.y < ws.min.y + clearance ||
-                    at.y > ws.max.y - clearance)
-                    room[c] = Room::Tight;
-                if (at.x < ws.min.x || at.x > ws.max.x || at.y < ws.min.y || at.y > ws.max.y)
-                    room[c] = Room::Closed;
+                gaps[c] = static_cast<float>(
+                    std::min({at.x - ws.min.x, ws.max.x - at.x, at.y - ws.min.y, ws.max.y - at.y}));
             }
+            b2CircleShape probe;
+            probe.m_radius = 0.0f;
             for (const Obstacle &o : obstacles)
             {
-                // Only the cells near the body's box can be within the half-width of it.
+                // Only the cells near the body's box can be within the object's reach of it.
                 const auto index = [&](double v, double lo, std::size_t n) {
                     return static_cast<std::size_t>(std::clamp(std::floor((v - lo) / cell_), 0.0, double(n - 1)));
                 };
-                const std::size_t c0 = index(o.box.lowerBound.x - clearance, origin_.x, columns_);
-                const std::size_t c1 = index(o.box.upperBound.x + clearance, origin_.x, columns_);
-                const std::size_t r0 = index(o.box.lowerBound.y - clearance, origin_.y, rows_);
-                const std::size_t r1 = index(o.box.upperBound.y + clearance, origin_.y, rows_);
+                const std::size_t c0 = index(o.box.lowerBound.x - reach, origin_.x, columns_);
+                const std::size_t c1 = index(o.box.upperBound.x + reach, origin_.x, columns_);
+                const std::size_t r0 = index(o.box.lowerBound.y - reach, origin_.y, rows_);
+                const std::size_t r1 = index(o.box.upperBound.y + reach, origin_.y, rows_);
                 for (std::size_t r = r0; r <= r1; ++r)
                     for (std::size_t c = c0; c <= c1; ++c)
                     {
                         const std::size_t at = r * columns_ + c;
-                        if (room[at] == Room::Closed)
+                        if (gaps[at] <= 0.0f)
                             continue;
                         const Vec2 centre = centreOf(at);
                         const double gap = shapeDistance(probe, {centre.x, centre.y, 0.0}, 0.0, *o.shape, o.pose,
-                                                         o.radius, clearance + cell_);
-                        if (gap <= 0.0)
-                            room[at] = Room::Closed;
-                        else if (gap < clearance)
-                            room[at] = Room::Tight;
+                                                         o.radius, reach + cell_);
+                        gaps[at] = std::min(gaps[at], static_cast<float>(gap));
                     }
             }
+            std::vector<float> cost(cells);
+            for (std::size_t c = 0; c < cells; ++c)
+                cost[c] = costOf(gaps[c]);
 
             // Dijkstra from the cells of the place outwards, 8-connected.
             Field f;
@@ -129,7 +134,7 @@ namespace kpmp
             {
                 const Vec2 at = centreOf(c);
                 const double d = std::hypot(at.x - p.position.x, at.y - p.position.y);
-                if (room[c] != Room::Closed && d <= std::max(p.tolerance, cell_))
+                if (std::isfinite(cost[c]) && d <= std::max(p.tolerance, cell_))
                 {
                     f.metres[c] = static_cast<float>(d);
                     open.push({f.metres[c], c});
@@ -151,10 +156,9 @@ namespace kpmp
                             nc >= static_cast<long>(columns_))
                             continue;
                         const std::size_t n = static_cast<std::size_t>(nr) * columns_ + static_cast<std::size_t>(nc);
-                        if (room[n] == Room::Closed)
+                        if (!std::isfinite(cost[n]))
                             continue;
-                        const float step = (dr != 0 && dc != 0 ? diagonal : straight) *
-                                           (room[n] == Room::Tight ? kTightCost : 1.0f);
+                        const float step = (dr != 0 && dc != 0 ? diagonal : straight) * cost[n];
                         if (d + step < f.metres[n])
                         {
                             f.metres[n] = d + step;
