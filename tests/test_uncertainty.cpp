@@ -11,6 +11,9 @@
 #include "core/error.hpp"
 #include "planning/problem.hpp"
 #include "planning/robust_worlds.hpp"
+#include "planning/step.hpp"
+
+#include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 
@@ -154,6 +157,77 @@ namespace
             assert_int_equal(problem.si()->isValid(start.get()), share < 1.0);
         }
     }
+
+    /// Propagates `from` under a uniform (not directed) control of heading `heading` at full force.
+    void pushOnce(Problem &problem, const WorldState &from, double heading, WorldState &end)
+    {
+        const auto &si = problem.si();
+        ompl::base::State *a = si->allocState(), *b = si->allocState();
+        ompl::control::Control *c = si->allocControl();
+        double *u = c->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+        u[0] = heading;
+        u[1] = 1.0;
+        u[2] = 0.99;  // uniform
+        problem.space().write(from, a);
+        si->getStatePropagator()->propagate(a, c, si->getPropagationStepSize(), b);
+        problem.space().read(b, end);
+        si->freeControl(c);
+        si->freeState(a);
+        si->freeState(b);
+    }
+
+    /// One step north from the scene's start in three drawn worlds (±20 % mass and friction, 1 cm
+    /// of pose noise): each world's end must be the one its own simulation gives. How many of
+    /// the three took the nominal robot's end unsimulated.
+    std::size_t followedInOneStep(const std::string &text, bool robotAsNominal)
+    {
+        const auto ls = loadScene(text, ".");
+        std::vector<std::unique_ptr<DrawnWorld>> drawn;
+        std::vector<ParticleWorld> worlds;
+        for (std::uint64_t k = 0; k < 3; ++k)
+        {
+            drawn.push_back(drawWorld(ls->scene, 7, k, 3));
+            worlds.push_back({&drawn.back()->scene, drawn.back()->geometry.get(), drawn.back()->start, robotAsNominal});
+        }
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        problem.setRobust(std::make_unique<RobustWorlds>(worlds, 0.5, false));
+        const RobustWorlds &robust = *problem.robust();
+        WorldState start, end;
+        problem.startState(start);
+        const std::shared_ptr<const Particles> before = robust.find(start);
+        assert_non_null(before.get());
+        const std::vector<double> u{M_PI / 2.0, 1.0, 0.99};  // north, full force, uniform
+        pushOnce(problem, start, u[0], end);
+        const std::shared_ptr<const Particles> after = robust.find(end);
+        assert_non_null(after.get());
+        assert_int_equal(robust.followedSteps() + robust.simulatedSteps(), worlds.size());
+        const StepDecision d = problem.decide(start, u.data());
+        const int steps = static_cast<int>(std::lround(problem.si()->getPropagationStepSize() /
+                                                       ls->scene.physics.timeStep)) * d.hold;
+        for (std::size_t k = 0; k < worlds.size(); ++k)
+        {
+            WorldState own = before->states[k];
+            playStep(problem, *worlds[k].scene, *worlds[k].geometry, own, d.actuation, steps, false);
+            assert_int_equal(own.bodies.size(), after->states[k].bodies.size());
+            assert_memory_equal(own.bodies.data(), after->states[k].bodies.data(), own.bodies.size() * sizeof(BodyState));
+        }
+        return robust.followedSteps();
+    }
+
+    void test_drawn_worlds_take_a_free_step_as_they_would_simulate_it(void **)
+    {
+        const std::string spreads = R"({"objects": {"mass": {"uniform": [0.8, 1.2], "relative": true},
+            "ground_friction": {"uniform": [0.8, 1.2], "relative": true}, "position": {"gaussian": 0.01}}})";
+        // From (1, 2), north: both boxes out of reach. Every world follows the nominal robot.
+        assert_int_equal(followedInOneStep(scene("", spreads), true), 3);
+        // A drawn robot, or one the nominal robot's end does not stand for: each world simulates.
+        assert_int_equal(followedInOneStep(scene("", spreads), false), 0);
+        // Just south of box b (at (3, 3)), pushing it north: each world simulates its own push.
+        std::string beside = scene("", spreads);
+        beside.replace(beside.find(R"("start": [1, 2])"), 15, R"("start": [3, 2.55])");
+        assert_int_equal(followedInOneStep(beside, true), 0);
+    }
+
 }  // namespace
 
 int main()
@@ -164,6 +238,7 @@ int main()
         cmocka_unit_test(test_a_bodys_draws_ignore_other_bodies_spreads),
         cmocka_unit_test(test_a_start_drawn_into_a_wall_is_settled_out),
         cmocka_unit_test(test_a_broken_world_counts_against_the_share),
+        cmocka_unit_test(test_drawn_worlds_take_a_free_step_as_they_would_simulate_it),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -65,7 +65,7 @@ namespace kpmp
             return;
         std::vector<ParticleWorld> worlds;
         for (const std::unique_ptr<DrawnWorld> &w : drawn_)
-            worlds.push_back({&w->scene, w->geometry.get(), w->start});
+            worlds.push_back({&w->scene, w->geometry.get(), w->start, !w->scene.robot.uncertainty.any()});
         // Half of each propagation's worlds on a second thread, where the machine has a second core.
         problem.setRobust(std::make_unique<RobustWorlds>(
             std::move(worlds), parameterValue(settings_.parameters, "robust.success_share"),

@@ -25,7 +25,8 @@ namespace kpmp
             // the tree holds it (read from it); the result's particles go with its stored form.
             thread_local WorldState held;
             space.read(result, held);
-            robust->propagate(problem_, from, held, out.decision.actuation, steps * out.decision.hold);
+            robust->propagate(problem_, from, held, out.decision.actuation, steps * out.decision.hold,
+                              out.robotAlone);
         }
     }
 }  // namespace kpmp

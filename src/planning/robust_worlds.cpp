@@ -1,5 +1,6 @@
 #include "planning/robust_worlds.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -8,6 +9,8 @@
 #include "planning/problem.hpp"
 #include "planning/step.hpp"
 #include "planning/validity_checker.hpp"
+#include "world/physics_world.hpp"
+#include "world/reach.hpp"
 
 namespace kpmp
 {
@@ -109,33 +112,73 @@ namespace kpmp
         store(start, std::move(p));
     }
 
-    void RobustWorlds::advance(const Problem &problem, Particles &p, std::size_t k, const Actuation &a,
-                               int boxSteps) const
+    bool RobustWorlds::followsNominal(std::size_t k, const WorldState &s, const WorldState &from, const Actuation &a,
+                                      int boxSteps) const
+    {
+        if (!worlds_[k].robotAsNominal || s.robotBodies != from.robotBodies)
+            return false;
+        // The robot's bodies as the nominal world's, bit for bit.
+        for (std::size_t b = 0; b < s.robotBodies; ++b)
+        {
+            const BodyState &x = s.bodies[b], &y = from.bodies[b];
+            if (std::memcmp(&x, &y, sizeof x) != 0)
+                return false;
+        }
+        // Nothing of this world's in the robot's reach (nor moving): its step would build the
+        // robot and the same fixed bodies the nominal step built, and nothing else.
+        thread_local SimulatedBodies reach;
+        bodiesInReach(*worlds_[k].scene, *worlds_[k].geometry, s, boxSteps * worlds_[k].scene->physics.timeStep, a,
+                      reach);
+        return std::none_of(reach.objects.begin(), reach.objects.end(), [](char c) { return c; });
+    }
+
+    void RobustWorlds::advance(const Problem &problem, Particles &p, std::size_t k, const Actuation &a, int boxSteps,
+                               const NominalStep *nominal) const
     {
         if (p.fates[k] != ParticleFate::Going)
             return;  // a broken world stays broken; an arrived one has stopped
         WorldState &s = p.states[k];
-        if (!playStep(problem, *worlds_[k].scene, *worlds_[k].geometry, s, a, boxSteps, false).empty())
+        std::string why;
+        if (nominal && followsNominal(k, s, *nominal->from, a, boxSteps))
+        {
+            // The nominal robot's end, as the tree holds it; the objects stay where they rest, as a
+            // step gives back what it left out.
+            std::copy(nominal->to->bodies.begin(), nominal->to->bodies.begin() + static_cast<long>(s.robotBodies),
+                      s.bodies.begin());
+            for (std::size_t i = 0; i < s.objectCount(); ++i)
+                s.object(i) = outOfReach(s.object(i), worlds_[k].geometry->movableCentre(i));
+            problem.space().settle(s);
+            why = static_cast<const PhysicsValidityChecker &>(*problem.si()->getStateValidityChecker()).whyInvalid(s);
+            followed_.fetch_add(1, std::memory_order_relaxed);
+        }
+        else
+        {
+            why = playStep(problem, *worlds_[k].scene, *worlds_[k].geometry, s, a, boxSteps, false);
+            simulated_.fetch_add(1, std::memory_order_relaxed);
+        }
+        if (!why.empty())
             p.fates[k] = ParticleFate::Broken;
         else if (goalReached(problem.scene().goal, s))
             p.fates[k] = ParticleFate::Arrived;
     }
 
     void RobustWorlds::propagate(const Problem &problem, const WorldState &from, const WorldState &to,
-                                 const Actuation &a, int boxSteps) const
+                                 const Actuation &a, int boxSteps, bool robotAlone) const
     {
         const std::shared_ptr<const Particles> before = find(from);
         if (!before)
             return;  // counted by find(): the state's particles are unknown, so are its successors'
         auto after = std::make_shared<Particles>(*before);
         const std::size_t n = worlds_.size();
+        const NominalStep step{&from, &to};
+        const NominalStep *nominal = robotAlone ? &step : nullptr;
         // The helper takes the odd worlds, this thread the even ones.
         const bool shared = helper_ && helper_->start([&] {
             for (std::size_t k = 1; k < n; k += 2)
-                advance(problem, *after, k, a, boxSteps);
+                advance(problem, *after, k, a, boxSteps, nominal);
         });
         for (std::size_t k = 0; k < n; k += shared ? 2 : 1)
-            advance(problem, *after, k, a, boxSteps);
+            advance(problem, *after, k, a, boxSteps, nominal);
         if (shared)
             helper_->wait();
         store(to, std::move(after));

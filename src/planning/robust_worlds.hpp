@@ -10,6 +10,7 @@
 // valid when its nominal world is and at least the share p of the K + 1 worlds
 // are still going or arrived; the goal is met when the nominal world is in it
 // and at least p of the K + 1 have arrived (docs/robustness.md).
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -35,6 +36,10 @@ namespace kpmp
         const Scene *scene = nullptr;
         const SceneGeometry *geometry = nullptr;
         WorldState start;
+        /// Its robot is the nominal one (the scene spreads nothing of the robot): where its robot
+        /// stands as the nominal world's and nothing is in its reach, a step moves it as it moves
+        /// the nominal robot.
+        bool robotAsNominal = false;
     };
 
     /// How a drawn world fares along the branch to a state.
@@ -99,9 +104,13 @@ namespace kpmp
         /// The particles of the start: each world's own start. `start` as the tree holds it.
         void setStart(const Problem &problem, const WorldState &start);
         /// The particles of `from` (as the tree holds it) carried under `a` for `boxSteps` Box2D
-        /// steps, kept for `to` (the nominal result, as the tree holds it).
+        /// steps, kept for `to` (the nominal result, as the tree holds it). `robotAlone`: the
+        /// nominal step simulated no object and ran to its end (StepOutcome::robotAlone). Then a
+        /// drawn world whose robot is the nominal one, stands where the nominal robot stood and
+        /// has nothing in its reach takes the nominal robot's end without a simulation of its own:
+        /// its Box2D world would have been the nominal one's, body for body, and its objects stay.
         void propagate(const Problem &problem, const WorldState &from, const WorldState &to, const Actuation &a,
-                       int boxSteps) const;
+                       int boxSteps, bool robotAlone) const;
         /// The particles that go with nominal state `w` (as the tree holds it); null when none were
         /// propagated to it (counted: misses()).
         std::shared_ptr<const Particles> find(const WorldState &w) const;
@@ -114,6 +123,15 @@ namespace kpmp
             const std::lock_guard<std::mutex> lock(mutex_);
             return misses_;
         }
+        /// Drawn-world steps taken from the nominal robot's (propagate()) and simulated.
+        std::size_t followedSteps() const
+        {
+            return followed_.load(std::memory_order_relaxed);
+        }
+        std::size_t simulatedSteps() const
+        {
+            return simulated_.load(std::memory_order_relaxed);
+        }
         std::size_t stored() const
         {
             const std::lock_guard<std::mutex> lock(mutex_);
@@ -124,8 +142,17 @@ namespace kpmp
         static std::uint64_t key(const WorldState &w);
         void store(const WorldState &w, std::shared_ptr<const Particles> p) const;
 
-        /// Carries drawn world k of `p` one step on (its fate updated).
-        void advance(const Problem &problem, Particles &p, std::size_t k, const Actuation &a, int boxSteps) const;
+        /// Carries drawn world k of `p` one step on (its fate updated); `nominal`, when given, the
+        /// nominal step's start and end, which world k follows where it can (propagate()).
+        struct NominalStep
+        {
+            const WorldState *from, *to;
+        };
+        void advance(const Problem &problem, Particles &p, std::size_t k, const Actuation &a, int boxSteps,
+                     const NominalStep *nominal) const;
+        /// Can world k, at `s`, take the nominal robot's step from `from` (propagate())?
+        bool followsNominal(std::size_t k, const WorldState &s, const WorldState &from, const Actuation &a,
+                            int boxSteps) const;
 
         std::vector<ParticleWorld> worlds_;
         std::unique_ptr<HelperThread> helper_;
@@ -134,5 +161,6 @@ namespace kpmp
         mutable std::mutex mutex_;
         mutable std::unordered_map<std::uint64_t, std::shared_ptr<const Particles>> map_;
         mutable std::size_t misses_ = 0;
+        mutable std::atomic<std::size_t> followed_{0}, simulated_{0};
     };
 }  // namespace kpmp

@@ -1,5 +1,7 @@
 #include "planning/step.hpp"
 
+#include <algorithm>
+
 #include "planning/step_hook.hpp"
 #include "planning/validity_checker.hpp"
 #include "world/physics_world.hpp"
@@ -13,7 +15,8 @@ namespace kpmp
     }
 
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
-                    const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to)
+                    const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
+                    bool *robotAlone)
     {
         const StepRule *rule = problem.stepRule();
         const auto run = [&](const SimulatedBodies *bodies) {
@@ -27,8 +30,10 @@ namespace kpmp
         if (!fullWorld)
             bodiesInReach(scene, geometry, from, steps * scene.physics.timeStep, a, simulated);
         RunEnd end = run(fullWorld ? nullptr : &simulated);
+        bool everyBody = fullWorld;
         if (end == RunEnd::ReachedCulled)
         {
+            everyBody = true;
             // The reach bound left out a body that the step then met: simulate
             // it again with every body, so a step is always the full world's.
             problem.countCullingMiss();
@@ -36,6 +41,9 @@ namespace kpmp
                 *watch = {};
             end = run(nullptr);
         }
+        if (robotAlone)
+            *robotAlone = from.objectCount() == 0 ||
+                          (!everyBody && std::none_of(simulated.objects.begin(), simulated.objects.end(), [](char c) { return c; }));
         return end;
     }
 
@@ -65,8 +73,9 @@ namespace kpmp
         out.decision = problem.decide(from, u);
         const int steps = boxSteps * out.decision.hold;
         const RunEnd end = simulate(problem, problem.scene(), problem.geometry(), from, out.decision.actuation, steps,
-                                    extras.fullWorld, extras.watch ? &out.watch : nullptr, to);
+                                    extras.fullWorld, extras.watch ? &out.watch : nullptr, to, &out.robotAlone);
         out.forbiddenOnTheWay = end == RunEnd::Forbidden;
+        out.robotAlone = out.robotAlone && end == RunEnd::Completed;
         if (extras.settle)
             problem.space().settle(to);
         if (extras.power)

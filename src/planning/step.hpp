@@ -17,6 +17,10 @@ namespace kpmp
         /// A robot body touched a fixed object, or broke a touch rule, after a Box2D step
         /// part-way: the run stopped there and its state is invalid.
         bool forbiddenOnTheWay = false;
+        /// Only the robot (and fixed bodies) was simulated, to the step's end: no object was in
+        /// reach, so every object is as it was. Robust planning's drawn worlds follow such a step
+        /// without simulating it (planning/robust_worlds.hpp).
+        bool robotAlone = false;
         double power = 0.0;         ///< the step's power, W (when asked for)
         RunWatch watch;             ///< object speeds and robot contacts seen during the step (when asked for)
     };
@@ -35,9 +39,11 @@ namespace kpmp
     /// Simulates `steps` Box2D steps of actuation `a` from `from` in the world of `scene` and
     /// `geometry` (the problem's own, or a drawn one's of the same bodies) into `to`, under
     /// `problem`'s step rule: only the bodies in reach unless `fullWorld`, and again with every
-    /// body when a body left out was met. How the run ended.
+    /// body when a body left out was met. How the run ended; `robotAlone`, when given, whether no
+    /// object was simulated.
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
-                    const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to);
+                    const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
+                    bool *robotAlone = nullptr);
 
     /// Plays one step of a plan as it acted (actuation `a` for `boxSteps` Box2D steps) in the world
     /// of `scene` and `geometry` from `w`, which becomes the step's end as the state space holds it:

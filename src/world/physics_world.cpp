@@ -172,6 +172,22 @@ namespace kpmp
         return RunEnd::Completed;
     }
 
+    BodyState outOfReach(const BodyState &was, const b2Vec2 &localCentre)
+    {
+        // In float, its origin recomputed from its centre of mass as every Box2D step does.
+        const b2Transform xf = toB2Transform(was.pose);
+        const b2Vec2 centre = b2Mul(xf, localCentre);
+        const b2Vec2 origin = centre - b2Mul(xf.q, localCentre);
+        BodyState s;
+        s.pose.x = origin.x;
+        s.pose.y = origin.y;
+        s.pose.theta = std::remainder(static_cast<double>(static_cast<float>(was.pose.theta)), 2.0 * M_PI);
+        s.vx = static_cast<float>(was.vx);
+        s.vy = static_cast<float>(was.vy);
+        s.w = static_cast<float>(was.w);
+        return s;
+    }
+
     void PhysicsWorld::read(WorldState &out) const
     {
         out.bodies.resize(bodies_.size());
@@ -183,20 +199,7 @@ namespace kpmp
             BodyState &s = out.bodies[i];
             if (!b)
             {
-                // Out of reach: at rest where it was, to the bit as a full world
-                // gives it back: in float, its origin recomputed from its centre
-                // of mass as every Box2D step does.
-                const BodyState &was = start_.bodies[i];
-                const b2Transform xf = toB2Transform(was.pose);
-                const b2Vec2 &local = geometry_.movableCentre(i - robotBodies_);
-                const b2Vec2 centre = b2Mul(xf, local);
-                const b2Vec2 origin = centre - b2Mul(xf.q, local);
-                s.pose.x = origin.x;
-                s.pose.y = origin.y;
-                s.pose.theta = std::remainder(static_cast<double>(static_cast<float>(was.pose.theta)), 2.0 * M_PI);
-                s.vx = static_cast<float>(was.vx);
-                s.vy = static_cast<float>(was.vy);
-                s.w = static_cast<float>(was.w);
+                s = outOfReach(start_.bodies[i], geometry_.movableCentre(i - robotBodies_));
                 continue;
             }
             s.pose.x = b->GetPosition().x;

@@ -52,6 +52,10 @@ namespace kpmp
         ReachedCulled,  ///< a simulated body met one left out: the step must be simulated with every body
     };
 
+    /// An object a step left out of reach, as the step gives it back: at rest where it was, to
+    /// the bit as a full world would (`localCentre`: its centre of mass in its own frame).
+    BodyState outOfReach(const BodyState &was, const b2Vec2 &localCentre);
+
     class PhysicsWorld
     {
     public:
