@@ -229,6 +229,31 @@ namespace
                                 sizeof(BodyState) * sol.states.back().bodies.size()) == 0);
     }
 
+    void test_a_stage_knows_every_object_to_place(void **)
+    {
+        // Stage 1 of two (place_stages) holds for crate a alone, but its knowledge still sees b as
+        // an object to place: a push on b is steered and judged as in the scene itself, where
+        // the joined path is replayed.
+        const auto ls = loadScene(twoCrates(""), ".");
+        LiveState s = startState(ls);
+        s.objects[0].pose = {4.0, 1.2, 0.0};  // a in its place, at rest; b where it starts
+        Goal first = ls->scene.goal;
+        first.placeRequired = 1;
+        const auto stage = deriveScene(s, first);
+        const auto whole = deriveScene(s, ls->scene.goal);
+        const WorldState w = startWorldState(stage->scene, stage->geometry->robot());
+        assert_true(goalReached(stage->scene.goal, w));
+        assert_false(goalReached(whole->scene.goal, w));
+        assert_true(std::abs(goalDistance(whole->scene.goal, w) - 1.75) < 1e-9);  // b: 2 m, 0.25 m tolerance
+        assert_int_equal(stage->reasoner->nextToPlace(w), 1);
+        assert_int_equal(stage->reasoner->routes().size(), 2);
+        for (std::size_t r = 0; r < stage->knowledge.objects[1].regions.size(); ++r)
+            assert_int_equal(stage->reasoner->pushFollowsRoute(w, 1, r), whole->reasoner->pushFollowsRoute(w, 1, r));
+        const Vec2 errand = stage->reasoner->errand(w), wholeErrand = whole->reasoner->errand(w);
+        assert_true(errand.x == wholeErrand.x && errand.y == wholeErrand.y);
+        assert_true(errand.x < 2.0);  // the region west of b, which pushes it east to its place
+    }
+
     /// With objects to place and no goal for the tool, KPIECE1's grid (also EST's and PDST's) is
     /// over where the tool stands beside the next object to place, drawn in to that object's
     /// approach reach, and how far the objects still must travel; in cells of the tool's radius.
@@ -326,6 +351,7 @@ int main()
         cmocka_unit_test(test_the_goal_accepts_distance_zero),
         cmocka_unit_test(test_a_crate_is_pushed_into_its_place),
         cmocka_unit_test(test_two_crates_in_stages),
+        cmocka_unit_test(test_a_stage_knows_every_object_to_place),
         cmocka_unit_test(test_the_projection_follows_the_next_object_to_place),
         cmocka_unit_test(test_random_targets_leave_the_clutter_in_place),
     };

@@ -1,6 +1,8 @@
 // Several objects to place, one search each (the planner parameter place_stages = 1): search k
 // starts from the state search k - 1 left and asks for the first k objects of goal.place in
-// their places (the earlier ones must stay, and the tool's goal comes with the last). The
+// their places (the earlier ones must stay, and the tool's goal comes with the last). Its
+// knowledge sees the whole goal (Goal::placeRequired): a push on an object placed later is
+// steered and judged in each stage as in the scene, which the joined path is replayed in. The
 // searches' controls, joined, are one path of the scene itself: replayed from its start and
 // judged as any solve's path, so a stage's start that its derived scene settled differently
 // shows as a path that does not reach the goal, never as a false success.
@@ -30,10 +32,8 @@ namespace kpmp
         for (std::size_t k = 1; k <= goal.place.size(); ++k)
         {
             Goal stageGoal = goal;
-            stageGoal.place.resize(k);
+            stageGoal.placeRequired = k;
             stageGoal.forTool = goal.forTool && k == goal.place.size();
-            if (!stageGoal.forTool)
-                stageGoal.object.clear();
             const std::shared_ptr<const LoadedScene> stageScene = deriveScene(state, stageGoal);
 
             PlannerSettings st = settings_;

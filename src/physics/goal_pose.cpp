@@ -32,8 +32,8 @@ namespace kpmp
         if (goal.place.empty())
             return toolGoalDistance(goal, w);
         double beyond = goal.forTool ? std::max(0.0, toolGoalDistance(goal, w) - goal.tolerance) : 0.0;
-        for (const PlaceGoal &p : goal.place)
-            beyond += std::max(0.0, placeDistance(p, w) - p.tolerance);
+        for (std::size_t k = 0; k < goal.requiredPlaces(); ++k)
+            beyond += std::max(0.0, placeDistance(goal.place[k], w) - goal.place[k].tolerance);
         return beyond;
     }
 
@@ -50,9 +50,9 @@ namespace kpmp
     double placedRestlessness(const Goal &goal, const WorldState &w)
     {
         double excess = 0.0;
-        for (const PlaceGoal &p : goal.place)
+        for (std::size_t k = 0; k < goal.requiredPlaces(); ++k)
         {
-            const BodyState &o = w.object(static_cast<std::size_t>(p.objectIndex));
+            const BodyState &o = w.object(static_cast<std::size_t>(goal.place[k].objectIndex));
             excess += std::max(0.0, std::hypot(o.vx, o.vy) - kPlacedRestSpeed);
         }
         return excess;

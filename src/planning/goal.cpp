@@ -69,7 +69,7 @@ namespace kpmp
         {
             const Reasoner &reasoner = problem_.reasoner();
             const PlaceRoutes &routes = reasoner.routes();
-            for (std::size_t k = 0; k < goal.place.size(); ++k)
+            for (std::size_t k = 0; k < goal.requiredPlaces(); ++k)
             {
                 const Pose &o = w.object(static_cast<std::size_t>(goal.place[k].objectIndex)).pose;
                 const Vec2 place = goal.place[k].position;
@@ -99,8 +99,9 @@ namespace kpmp
                                         rng_.uniformReal(-M_PI, M_PI)};
         }
         // Objects to place: each inside its place, at rest.
-        for (const PlaceGoal &p : goal.place)
+        for (std::size_t k = 0; k < goal.requiredPlaces(); ++k)
         {
+            const PlaceGoal &p = goal.place[k];
             const double r = p.tolerance * std::sqrt(rng_.uniform01());
             const double a = rng_.uniformReal(-M_PI, M_PI);
             BodyState &o = w.object(static_cast<std::size_t>(p.objectIndex));

@@ -2,6 +2,7 @@
 // The scene model: everything a planning problem is made of, validated and
 // complete. Built by scene_parser from JSON, completed from the ontology by
 // the knowledge loader, then never changed: planners share it read-only.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -158,6 +159,16 @@ namespace kpmp
         /// Objects to put where they belong ("goal.place"); the goal holds when every one is placed
         /// (and the tool is at its goal, when there is one).
         std::vector<PlaceGoal> place;
+        /// How many of `place`, the first listed, the goal holds for: all unless a search places
+        /// them in stages (place_stages), whose stage k holds for the first k. The knowledge sees
+        /// every entry in every stage, so a stage steers and judges a push as the whole scene does
+        /// and the joined path replays in the scene as the stages planned it.
+        std::size_t placeRequired = std::numeric_limits<std::size_t>::max();
+        /// The entries of `place` the goal holds for.
+        std::size_t requiredPlaces() const
+        {
+            return std::min(placeRequired, place.size());
+        }
     };
 
     struct Workspace
