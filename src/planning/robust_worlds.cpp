@@ -117,19 +117,15 @@ namespace kpmp
     {
         if (!worlds_[k].robotAsNominal || s.robotBodies != from.robotBodies)
             return false;
-        // The robot's bodies as the nominal world's, bit for bit.
-        for (std::size_t b = 0; b < s.robotBodies; ++b)
-        {
-            const BodyState &x = s.bodies[b], &y = from.bodies[b];
-            if (std::memcmp(&x, &y, sizeof x) != 0)
-                return false;
-        }
+        // The robot's bodies (at the front, contiguous) as the nominal world's, bit for bit.
+        if (std::memcmp(s.bodies.data(), from.bodies.data(), s.robotBodies * sizeof(BodyState)) != 0)
+            return false;
         // Nothing of this world's in the robot's reach (nor moving): its step would build the
         // robot and the same fixed bodies the nominal step built, and nothing else.
         thread_local SimulatedBodies reach;
         bodiesInReach(*worlds_[k].scene, *worlds_[k].geometry, s, boxSteps * worlds_[k].scene->physics.timeStep, a,
                       reach);
-        return std::none_of(reach.objects.begin(), reach.objects.end(), [](char c) { return c; });
+        return reach.noObject();
     }
 
     void RobustWorlds::advance(const Problem &problem, Particles &p, std::size_t k, const Actuation &a, int boxSteps,

@@ -1,7 +1,5 @@
 #include "planning/step.hpp"
 
-#include <algorithm>
-
 #include "planning/step_hook.hpp"
 #include "planning/validity_checker.hpp"
 #include "world/physics_world.hpp"
@@ -43,7 +41,7 @@ namespace kpmp
         }
         if (robotAlone)
             *robotAlone = from.objectCount() == 0 ||
-                          (!everyBody && std::none_of(simulated.objects.begin(), simulated.objects.end(), [](char c) { return c; }));
+                          (!everyBody && simulated.noObject());
         return end;
     }
 

@@ -15,6 +15,7 @@
 // plus what it coasts; contact margins are added to every radius. The bound
 // decides only the cost: a step that meets a body left out is simulated again
 // with every body (world/physics_world.hpp).
+#include <algorithm>
 #include <vector>
 
 #include "physics/world_state.hpp"
@@ -28,6 +29,12 @@ namespace kpmp
         std::vector<char> objects;  ///< per movable object: built and stepped
         std::vector<char> fixed;    ///< per fixed object: built
         std::size_t culled = 0;     ///< bodies left out
+
+        /// No movable object is simulated: the step moves the robot alone.
+        bool noObject() const
+        {
+            return std::none_of(objects.begin(), objects.end(), [](char c) { return c != 0; });
+        }
     };
 
     /// The bodies a propagation of `seconds` from `state` under the robot's
