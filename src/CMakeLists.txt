@@ -29,6 +29,7 @@ add_library(kpmp_core STATIC
   planning/problem.cpp
   planning/propagator.cpp
   planning/step.cpp
+  planning/straggler_aimed_sampler.cpp
   planning/robust_worlds.cpp
   planning/target_aimed_sampler.cpp
   planning/validity_checker.cpp

@@ -1,7 +1,8 @@
 // Drawing worlds from a scene's uncertainty: spreads read from a scene file
 // (an object's own over the scene-wide default), draws that follow their
 // distribution, a body's draws independent of every other body's spreads, and
-// a drawn start that overlaps a wall settled out of it.
+// a drawn start that overlaps a wall settled out of it; robust planning's worlds: a broken one
+// counts against the share, a free step taken unsimulated, target controls heading a straggler.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -228,6 +229,59 @@ namespace
         assert_int_equal(followedInOneStep(beside, true), 0);
     }
 
+    /// The headings of the target-band controls among `samples` sampled at `state`, as KPIECE1 samples.
+    std::vector<double> targetBandHeadings(Problem &problem, const ompl::base::State *state, int samples)
+    {
+        const auto &si = problem.si();
+        ompl::control::ControlSamplerPtr sampler = si->allocControlSampler();
+        ompl::control::Control *c = si->allocControl(), *previous = si->allocControl();
+        const ReasoningSettings &rs = problem.reasoner().knowledge().settings;
+        std::vector<double> headings;
+        for (int i = 0; i < samples; ++i)
+        {
+            sampler->sampleNext(c, previous, state);  // as KPIECE1 asks
+            const double *u = c->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+            if (rs.selectorBand(u[2]) == ReasoningSettings::Selector::Target)
+                headings.push_back(u[0]);
+        }
+        si->freeControl(c);
+        si->freeControl(previous);
+        return headings;
+    }
+
+    void test_once_a_world_arrives_target_controls_head_a_straggler_home(void **)
+    {
+        const auto ls = loadScene(scene("", ""), ".");
+        // Two drawn worlds: one whose robot starts in the goal (4, 2): arrived; one whose robot
+        // starts at (1, 3.5): on its way. The nominal robot starts at (1, 2).
+        Scene atGoal = ls->scene, north = ls->scene;
+        atGoal.robot.start = {4.0, 2.0, 0.0};
+        north.robot.start = {1.0, 3.5, 0.0};
+        const SceneGeometry atGoalGeometry(atGoal), northGeometry(north);
+        const std::vector<ParticleWorld> worlds{
+            {&atGoal, &atGoalGeometry, startWorldState(atGoal, atGoalGeometry.robot())},
+            {&north, &northGeometry, startWorldState(north, northGeometry.robot())}};
+        for (const bool robust : {true, false})
+        {
+            Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+            if (robust)
+                problem.setRobust(std::make_unique<RobustWorlds>(worlds, 0.5, false));
+            ompl::base::ScopedState<> start(problem.si());
+            WorldState w;
+            problem.startState(w);
+            problem.space().settle(w);
+            problem.space().write(w, start.get());
+            const std::vector<double> headings = targetBandHeadings(problem, start.get(), 400);
+            assert_true(headings.size() > 20);  // 15 % of the selector's range
+            // With the worlds: each heads the straggler from (1, 3.5) straight for the goal.
+            // Without: uniform, as every other control.
+            std::size_t aimed = 0;
+            for (const double h : headings)
+                aimed += std::fabs(h - std::atan2(2.0 - 3.5, 4.0 - 1.0)) < 1e-9;
+            assert_int_equal(aimed, robust ? headings.size() : 0);
+        }
+    }
+
 }  // namespace
 
 int main()
@@ -239,6 +293,7 @@ int main()
         cmocka_unit_test(test_a_start_drawn_into_a_wall_is_settled_out),
         cmocka_unit_test(test_a_broken_world_counts_against_the_share),
         cmocka_unit_test(test_drawn_worlds_take_a_free_step_as_they_would_simulate_it),
+        cmocka_unit_test(test_once_a_world_arrives_target_controls_head_a_straggler_home),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

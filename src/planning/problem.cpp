@@ -9,6 +9,7 @@
 #include "physics/goal_pose.hpp"
 #include "planning/goal.hpp"
 #include "planning/propagator.hpp"
+#include "planning/straggler_aimed_sampler.hpp"
 #include "planning/target_aimed_sampler.hpp"
 #include "planning/validity_checker.hpp"
 
@@ -49,8 +50,11 @@ namespace kpmp
             bounds.high.push_back(1.0);
         }
         controls->setBounds(bounds);
-        controls->setControlSamplerAllocator([seeds](const oc::ControlSpace *cs) -> oc::ControlSamplerPtr {
+        const bool kappa = mode_ == KPMP_MODE_KAPPA;
+        controls->setControlSamplerAllocator([seeds, kappa, this](const oc::ControlSpace *cs) -> oc::ControlSamplerPtr {
             std::lock_guard<std::recursive_mutex> lock(rngConstructionMutex());
+            if (kappa)  // its target band is robust planning's (it leaves every control alone without it)
+                return std::make_shared<StragglerAimedControlSampler>(cs, seeds->next(), *this);
             return std::make_shared<SeededControlSampler>(cs, seeds->next());
         });
 
