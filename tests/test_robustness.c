@@ -2,7 +2,8 @@
  * without spreads is the plan's own; a shifted start shifts where a free-space
  * plan ends by the shift; the same seed gives the same worlds, sample k whatever
  * the count; the share's interval is Wilson's; bad spreads and results are
- * refused naming their field. */
+ * refused naming their field; robust planning's drawn worlds count against the
+ * state limit. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -291,6 +292,38 @@ static void test_a_robust_plan_holds_in_its_planning_worlds(void **state)
     kpmp_scene_destroy(scene);
 }
 
+/* max_tree_states bounds a robust search's memory: the drawn worlds' states it keeps (K for each
+ * propagation's end, taken into the tree or not) count with the tree's. */
+static void test_the_state_limit_counts_the_drawn_worlds_states(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.seed = 1;
+    def.max_propagations = 100000; /* far more than the limit lets it make */
+    def.max_tree_states = 450;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_uncertainty(planner, kSpreads), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_param(planner, "robust.particles", 8), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_planner_destroy(planner);
+    kpmp_metrics m;
+    m.struct_size = sizeof m;
+    assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
+    /* Every propagation's end keeps 8 drawn states, taken into the tree or not, so they fill the
+     * 450 before the tree has a ninth of them (the nominal plan alone needs more than twice that),
+     * give or take one last expansion; and the limit, not the budget, ended the search. */
+    assert_false(m.solved);
+    assert_true(m.tree_states <= 450 / 9 + 12);
+    assert_true(m.propagations < def.max_propagations);
+    kpmp_solution_destroy(solution);
+    kpmp_scene_destroy(scene);
+}
+
 static void test_robust_planning_needs_spreads(void **state)
 {
     (void)state;
@@ -320,6 +353,7 @@ int main(void)
         cmocka_unit_test(test_the_same_seed_draws_the_same_worlds),
         cmocka_unit_test(test_bad_spreads_and_results_are_named),
         cmocka_unit_test(test_a_robust_plan_holds_in_its_planning_worlds),
+        cmocka_unit_test(test_the_state_limit_counts_the_drawn_worlds_states),
         cmocka_unit_test(test_robust_planning_needs_spreads),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -312,7 +312,8 @@ typedef struct kpmp_planner_def {
     kpmp_progress_fn progress; /**< optional */
     void *progress_user;
     double progress_interval_s; /**< <= 0: 0.5 s */
-    size_t max_tree_states;    /**< stop when this many states are alive (bounds memory); 0: no limit */
+    size_t max_tree_states;    /**< stop when this many states are alive (bounds memory; in robust planning
+                                    every drawn world's state kept counts too); 0: no limit */
     /* The planner parameters below are the 0.1 fields, kept for programs
      * built against 0.1; kpmp_planner_set_param() sets these and every other. */
     int grid_cells;            /**< SyCLoP: cells per side of the workspace grid; <= 0: the scene's (default 12) */

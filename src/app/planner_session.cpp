@@ -315,6 +315,13 @@ namespace kpmp
             const std::size_t live = problem.space().liveStates();
             return live > baseStates ? live - baseStates : 0;
         };
+        // What the state limit bounds: the tree's states and, in robust planning, every drawn
+        // world's state kept beside a nominal one (K of them for each propagation's end), which
+        // outgrow the tree: they are kept for every propagation, taken into the tree or not.
+        const auto keptStates = [&] {
+            const RobustWorlds *robust = problem.robust();
+            return treeStates() + (robust ? robust->stored() * robust->count() : 0);
+        };
         // OMPL evaluates this between iterations: every stop request (cancel,
         // time, state limit, work budget, progress) takes effect within one
         // expansion. The state limit and the work budget are counted, not timed:
@@ -325,7 +332,7 @@ namespace kpmp
             if (cancel_.load(std::memory_order_relaxed) || race.over.load(std::memory_order_relaxed) ||
                 (parentCancel_ && parentCancel_->load(std::memory_order_relaxed)))
                 return true;
-            if (st.maxTreeStates > 0 && treeStates() >= st.maxTreeStates)
+            if (st.maxTreeStates > 0 && keptStates() >= st.maxTreeStates)
                 return true;
             if (st.maxPropagations > 0 && problem.propagations() >= st.maxPropagations)
                 return true;
