@@ -242,20 +242,27 @@ static const char *kSpreads = "{\"objects\": {\"mass\": {\"uniform\": [0.8, 1.2]
                               " \"ground_friction\": {\"uniform\": [0.8, 1.2], \"relative\": true},"
                               " \"position\": {\"gaussian\": 0.01}}}";
 
+/* A robust solve under kSpreads with `particles` drawn worlds and the share `share` of them. */
+static kpmp_solution *robust_solve(kpmp_scene *scene, const kpmp_planner_def *def, int particles, double share)
+{
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, def), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_uncertainty(planner, kSpreads), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_param(planner, "robust.particles", particles), KPMP_OK);
+    assert_int_equal(kpmp_planner_set_param(planner, "robust.success_share", share), KPMP_OK);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_planner_destroy(planner);
+    return solution;
+}
+
 static kpmp_solution *robust_plan(kpmp_scene *scene, uint32_t seed, char **json)
 {
     kpmp_planner_def def;
     kpmp_planner_def_default(&def);
     def.seed = seed;
     def.max_propagations = 60000; /* a work budget: the same plan on any machine */
-    kpmp_planner *planner = NULL;
-    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-    assert_int_equal(kpmp_planner_set_uncertainty(planner, kSpreads), KPMP_OK);
-    assert_int_equal(kpmp_planner_set_param(planner, "robust.particles", 4), KPMP_OK);
-    assert_int_equal(kpmp_planner_set_param(planner, "robust.success_share", 1.0), KPMP_OK);
-    kpmp_solution *solution = NULL;
-    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
-    kpmp_planner_destroy(planner);
+    kpmp_solution *solution = robust_solve(scene, &def, 4, 1.0);
     assert_int_equal(kpmp_solution_json(solution, KPMP_JSON_PATH, json), KPMP_OK);
     return solution;
 }
@@ -304,13 +311,7 @@ static void test_the_state_limit_counts_the_drawn_worlds_states(void **state)
     def.seed = 1;
     def.max_propagations = 100000; /* far more than the limit lets it make */
     def.max_tree_states = 450;
-    kpmp_planner *planner = NULL;
-    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-    assert_int_equal(kpmp_planner_set_uncertainty(planner, kSpreads), KPMP_OK);
-    assert_int_equal(kpmp_planner_set_param(planner, "robust.particles", 8), KPMP_OK);
-    kpmp_solution *solution = NULL;
-    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
-    kpmp_planner_destroy(planner);
+    kpmp_solution *solution = robust_solve(scene, &def, 8, 0.9);
     kpmp_metrics m;
     m.struct_size = sizeof m;
     assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
