@@ -40,14 +40,10 @@ namespace kpmp
             return;
         // Only once the goal has been reached somewhere: before, heading for it is the knowledge's
         // steering on the nominal state.
-        bool reached = goalReached(goal, nominal);
-        std::size_t going = 0;
-        for (const ParticleFate f : p->fates)
-        {
-            reached = reached || f == ParticleFate::Arrived;
-            going += f == ParticleFate::Going;
-        }
-        if (!reached || going == 0)
+        const std::size_t arrived = robust->arrived(*p);
+        // The drawn worlds still on their way (alive() counts the nominal world too).
+        const std::size_t going = robust->alive(*p) - 1 - arrived;
+        if (going == 0 || (arrived == 0 && !goalReached(goal, nominal)))
             return;
         std::size_t pick = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(going) - 1));
         for (std::size_t k = 0; k < p->fates.size(); ++k)
