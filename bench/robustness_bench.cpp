@@ -4,7 +4,8 @@
 // each played in W fresh worlds drawn from the uncertainty (a seed of their own, never
 // the planning worlds'). Prints, per scene and K: plans solved, median planning time and
 // its ratio to the nominal planner's, and the plans' success in the fresh worlds (mean,
-// least, how many reach the target share), besides reaching the goal with rules broken.
+// least, how many reach the target share), besides reaching the goal with rules broken, and
+// the median time the solved plans spent shortcutting after the search (not in the planning time).
 //
 //   build/bench/robustness_bench --uncertainty FILE [--seeds N] [--time-limit S] [--worlds W]
 //       [--particles K1,K2,...] [--share p] [--target t] [--planner NAME] [--mode M] SCENE...
@@ -43,6 +44,7 @@ namespace
     {
         bool solved = false;
         double time = 0.0;             ///< planning time, s (the limit when unsolved)
+        double shortcut = 0.0;         ///< shortcutting after the search, s (0 when unsolved)
         double share = 0.0;            ///< fresh worlds that succeed (0 without a plan)
         double reached = 0.0;          ///< fresh worlds that reach the goal, rules broken or not
         double planned = 0.0;          ///< robust plans: the share of their planning worlds
@@ -83,6 +85,7 @@ namespace
         Run r;
         r.solved = m.solved != 0;
         r.time = m.planning_time_s;
+        r.shortcut = m.shortcut_time_s;
         if (r.solved)
         {
             // Fresh worlds: a seed of their own (the planning worlds are drawn from a seed derived otherwise).
@@ -169,7 +172,7 @@ int main(int argc, char **argv)
                 "plans need %.2f of their K + 1 worlds; a plan 'holds' at %.0f %% of the fresh worlds\n\n",
                 o.mode.c_str(), o.planner.c_str(), o.seeds, o.timeLimit, o.worlds, o.share, 100.0 * o.target);
     std::printf("| scene | K | solved | median time s | time ratio | mean success %% | least %% | plans holding | "
-                "mean reached %% | mean planned %% |\n|---|---|---|---|---|---|---|---|---|---|\n");
+                "mean reached %% | mean planned %% | median shortcut s |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string &path : o.scenes)
     {
         kpmp_scene *scene = nullptr;
@@ -191,12 +194,14 @@ int main(int argc, char **argv)
         const double nominalMedian = median(nominalTimes);
         for (std::size_t k = 0; k < ks.size(); ++k)
         {
-            std::vector<double> times;
+            std::vector<double> times, shortcuts;
             double share = 0.0, reached = 0.0, planned = 0.0, least = 1.0;
             int solved = 0, holding = 0;
             for (const Run &r : runs[k])
             {
                 times.push_back(r.time);
+                if (r.solved)
+                    shortcuts.push_back(r.shortcut);
                 solved += r.solved ? 1 : 0;
                 holding += r.solved && r.share >= o.target ? 1 : 0;
                 share += r.share;
@@ -205,10 +210,12 @@ int main(int argc, char **argv)
                 least = std::min(least, r.share);
             }
             const double n = static_cast<double>(runs[k].size());
-            std::printf("| %s | %d | %d/%zu | %.3f | %.1f | %.1f | %.1f | %d/%zu | %.1f | %s |\n", kpmp_scene_name(scene),
-                        ks[k], solved, runs[k].size(), median(times), median(times) / nominalMedian,
-                        100.0 * share / n, 100.0 * least, holding, runs[k].size(), 100.0 * reached / n,
-                        ks[k] > 0 ? std::to_string(static_cast<int>(100.0 * planned / n + 0.5)).c_str() : "-");
+            std::printf("| %s | %d | %d/%zu | %.3f | %.1f | %.1f | %.1f | %d/%zu | %.1f | %s | %.3f |\n",
+                        kpmp_scene_name(scene), ks[k], solved, runs[k].size(), median(times),
+                        median(times) / nominalMedian, 100.0 * share / n, 100.0 * least, holding, runs[k].size(),
+                        100.0 * reached / n,
+                        ks[k] > 0 ? std::to_string(static_cast<int>(100.0 * planned / n + 0.5)).c_str() : "-",
+                        median(shortcuts));
         }
         kpmp_scene_destroy(scene);
     }

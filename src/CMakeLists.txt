@@ -46,6 +46,7 @@ add_library(kpmp_core STATIC
   app/planner_session.cpp
   app/place_stages.cpp
   app/robust_planning.cpp
+  app/plan_judge.cpp
   app/slice_gate.cpp
   app/sliced_query.cpp
   app/tree_path.cpp

@@ -9,6 +9,7 @@
 
 #include "app/drawn_world.hpp"
 #include "app/loaded_scene.hpp"
+#include "app/plan_judge.hpp"
 #include "core/error.hpp"
 #include "planning/problem.hpp"
 #include "planning/robust_worlds.hpp"
@@ -282,6 +283,82 @@ namespace
         }
     }
 
+    /// `plan` with each step from `from` on turned by `turn` radians.
+    std::vector<PlayedStep> turnedFrom(std::vector<PlayedStep> plan, std::size_t from, double turn)
+    {
+        for (std::size_t k = from; k < plan.size(); ++k)
+        {
+            const Vec2 f = plan[k].actuation.force;
+            plan[k].actuation.force = {std::cos(turn) * f.x - std::sin(turn) * f.y,
+                                       std::sin(turn) * f.x + std::cos(turn) * f.y};
+        }
+        return plan;
+    }
+
+    void test_a_judged_edit_counts_what_a_play_from_the_start_counts(void **)
+    {
+        const std::string spreads = R"({"objects": {"mass": {"uniform": [0.8, 1.2], "relative": true},
+            "ground_friction": {"uniform": [0.8, 1.2], "relative": true}, "position": {"gaussian": 0.01}}})";
+        // The robot starts at (1, 2) beside box a at (1.4, 2): each world pushes its own box a
+        // (another mass, friction and pose) east towards the goal at (4, 2).
+        std::string text = scene("", spreads, 1.45);
+        const std::string south = std::to_string(1.45) + ", 1, 0]";
+        text.replace(text.find(south), south.size(), std::to_string(1.45) + ", 2, 0]");
+        const std::string heavy = R"("mass": 2.0, "ground_friction": 0.5)";
+        text.replace(text.find(heavy), heavy.size(), R"("mass": 0.5, "ground_friction": 0.3)");
+        const auto ls = loadScene(text, ".");
+        const Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_PLAIN, 1, 1, 1);
+        std::vector<std::unique_ptr<DrawnWorld>> drawn;
+        std::vector<PlanJudge::World> worlds(1, PlanJudge::World{&ls->scene, ls->geometry.get(), WorldState{}});
+        problem.startState(worlds[0].start);
+        for (std::uint64_t k = 0; k < 6; ++k)
+        {
+            drawn.push_back(drawWorld(ls->scene, 7, k, 6));
+            worlds.push_back({&drawn.back()->scene, drawn.back()->geometry.get(), drawn.back()->start});
+        }
+        // East at 4 N, 0.1 s a step; then each edit turns the steps from some step on.
+        std::vector<PlayedStep> plan(60);
+        for (PlayedStep &p : plan)
+            p = {Actuation{{4.0, 0.0}, 0.0, {}}, 6};
+        PlanJudge judge(problem, worlds, plan, 3);
+        std::size_t most = 0, split = 0;
+        for (const std::size_t from : {0u, 8u, 15u, 25u})
+            for (const double turn : {0.0, 0.08, -0.15, 0.3, 1.2})
+            {
+                const std::vector<PlayedStep> edit = turnedFrom(plan, from, turn);
+                const PlanJudge::Count fresh = PlanJudge(problem, worlds, edit, 3).successes();
+                const PlanJudge::Count judged = judge.judge(edit, {});
+                assert_int_equal(judged.first, fresh.first);
+                assert_int_equal(judged.all, fresh.all);
+                // Asked for more than it succeeds in, it stops short of that.
+                assert_true(judge.judge(edit, {0, fresh.all + 1}).all <= fresh.all);
+                assert_true(judge.judge(edit, {fresh.first + 1, 0}).first <= fresh.first);
+                most = std::max(most, fresh.all);
+                split += fresh.all > 0 && fresh.all < worlds.size();
+            }
+        // The edits tell the worlds apart: some succeed in every world, some in some of them.
+        assert_int_equal(most, worlds.size());
+        assert_true(split > 0);
+        // An accepted edit is the plan the next edit is played from.
+        const std::vector<PlayedStep> first = turnedFrom(plan, 20, 0.1), second = turnedFrom(first, 10, -0.1);
+        judge.judge(first, {});
+        judge.accept();
+        assert_int_equal(judge.successes().all, PlanJudge(problem, worlds, first, 3).successes().all);
+        assert_int_equal(judge.judge(second, {}).all, PlanJudge(problem, worlds, second, 3).successes().all);
+        // One stopped short cannot be accepted.
+        judge.judge(turnedFrom(plan, 0, 1.2), {0, worlds.size() + 1});
+        kpmp_status refused = KPMP_OK;
+        try
+        {
+            judge.accept();
+        }
+        catch (const Error &e)
+        {
+            refused = e.status();
+        }
+        assert_int_equal(refused, KPMP_E_INTERNAL);
+    }
+
 }  // namespace
 
 int main()
@@ -294,6 +371,7 @@ int main()
         cmocka_unit_test(test_a_broken_world_counts_against_the_share),
         cmocka_unit_test(test_drawn_worlds_take_a_free_step_as_they_would_simulate_it),
         cmocka_unit_test(test_once_a_world_arrives_target_controls_head_a_straggler_home),
+        cmocka_unit_test(test_a_judged_edit_counts_what_a_play_from_the_start_counts),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

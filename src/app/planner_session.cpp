@@ -20,6 +20,7 @@
 #include "core/random.hpp"
 #include "planning/goal.hpp"
 #include "app/replay.hpp"
+#include "app/robustness.hpp"
 #include "app/shortcut.hpp"
 #include "app/slice_gate.hpp"
 #include "app/tree_path.hpp"
@@ -480,18 +481,30 @@ namespace kpmp
         };
         sol.shortcutCost = st.shortcutCost;
         // Robust planning: an edit is kept only when the edited path succeeds in as many of the
-        // planning worlds as the path it edits (its other checks are the nominal world's).
+        // planning worlds, and of those and robust.shortcut_worlds more, as the path it edits
+        // (its other checks are the nominal world's). A found path succeeds in all of its planning worlds
+        // as a rule, so they alone cannot see an edit that makes it less robust; the more worlds
+        // can (holonomic-push seed 3: an edit kept by the 9 planning worlds took the plan from
+        // 85 % of 200 fresh worlds to 74 %).
         std::function<bool(const std::vector<Segment> &)> keepsShare;
         const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
-        double share = drawn_.empty() ? 0.0 : robustShareOf(judge, sol.steps);
+        std::vector<std::unique_ptr<DrawnWorld>> moreWorlds;  // the judge's worlds refer to them
+        std::unique_ptr<PlanJudge> robustJudge;
         if (!drawn_.empty())
+        {
+            moreWorlds = drawShortcutWorlds();
+            robustJudge = std::make_unique<PlanJudge>(judge, judgeWorlds(moreWorlds, judge),
+                                                      playedSteps(ls.scene, sol.steps), drawn_.size() + 1);
             keepsShare = [&](const std::vector<Segment> &candidate) {
-                const double s = robustShareOf(judge, replayPath(judge, candidate).steps);
-                if (s < share)
+                PlanJudge &j = *robustJudge;
+                const PlanJudge::Count was = j.successes(),
+                                       now = j.judge(playedSteps(ls.scene, replayPath(judge, candidate).steps), was);
+                if (now.first < was.first || now.all < was.all)
                     return false;
-                share = s;
+                j.accept();
                 return true;
             };
+        }
         ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget,
                                           static_cast<unsigned>(st.maxControlSteps), st.shortcutCost, stop, keepsShare);
         sol.shortcutEdits = cut.accepted;

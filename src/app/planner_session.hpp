@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/drawn_world.hpp"
+#include "app/plan_judge.hpp"
 #include "app/loaded_scene.hpp"
 #include "app/solution.hpp"
 #include "planning/planner_table.hpp"
@@ -108,9 +109,13 @@ namespace kpmp
         void drawRobustWorlds();
         /// Gives a search's problem the drawn worlds.
         void armRobust(Problem &problem) const;
-        /// Of the nominal world and the drawn ones, the share in which `steps` (played as kpmp
-        /// robustness plays a plan) reach the goal keeping the rules of `judge` (the plan's mode).
-        double robustShareOf(const Problem &judge, const std::vector<StepRecord> &steps) const;
+        /// The worlds a robust plan is judged in (app/plan_judge.hpp): the nominal one, the
+        /// planning worlds and `more`, each from its start.
+        std::vector<PlanJudge::World> judgeWorlds(const std::vector<std::unique_ptr<DrawnWorld>> &more,
+                                                  const Problem &judge) const;
+        /// The robust.shortcut_worlds worlds that judge shortcut edits besides the planning ones:
+        /// drawn from a seed of their own, stratified as the planning worlds are.
+        std::vector<std::unique_ptr<DrawnWorld>> drawShortcutWorlds() const;
         /// The returned path's share of the planning worlds, into the solution.
         void judgeRobust(Solution &sol) const;
         /// solve() but for robust planning's worlds: one search, a race, or stages.

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "app/planner_session.hpp"
+#include "app/plan_judge.hpp"
 #include "app/robustness.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
@@ -21,6 +22,14 @@ namespace kpmp
         std::uint32_t planningWorldsSeed(std::uint32_t seed)
         {
             const auto s = static_cast<std::uint32_t>(splitmix64(0x726f627573742d77ull ^ seed));
+            return s == 0 ? 1u : s;
+        }
+
+        /// The seed of the worlds that judge shortcut edits: other worlds than the planning ones
+        /// and than those `kpmp robustness` draws.
+        std::uint32_t shortcutWorldsSeed(std::uint32_t seed)
+        {
+            const auto s = static_cast<std::uint32_t>(splitmix64(0x726f627573742d63ull ^ seed));
             return s == 0 ? 1u : s;
         }
     }  // namespace
@@ -72,16 +81,37 @@ namespace kpmp
             std::thread::hardware_concurrency() > 1));
     }
 
-    double PlannerSession::robustShareOf(const Problem &judge, const std::vector<StepRecord> &steps) const
+    std::vector<std::unique_ptr<DrawnWorld>> PlannerSession::drawShortcutWorlds() const
+    {
+        std::vector<std::unique_ptr<DrawnWorld>> worlds;
+        const auto n = static_cast<std::size_t>(parameterValue(settings_.parameters, "robust.shortcut_worlds"));
+        const Scene &from = uncertainScene_ ? *uncertainScene_ : scene_->scene;
+        const std::uint32_t seed = shortcutWorldsSeed(settings_.seed);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            // A world whose start never comes to rest judges nothing (the planning worlds settled:
+            // the search ran). Left out, so the path the search found is never lost over it.
+            try
+            {
+                worlds.push_back(drawWorld(from, seed, i, n));
+            }
+            catch (const Error &)
+            {
+            }
+        }
+        return worlds;
+    }
+
+    std::vector<PlanJudge::World> PlannerSession::judgeWorlds(const std::vector<std::unique_ptr<DrawnWorld>> &more,
+                                                              const Problem &judge) const
     {
         const LoadedScene &ls = *scene_;
-        const std::vector<PlayedStep> plan = playedSteps(ls.scene, steps);
-        WorldState start;
-        judge.startState(start);
-        std::size_t succeeded = playPlan(judge, ls.scene, *ls.geometry, start, plan).succeeded() ? 1 : 0;
-        for (const std::unique_ptr<DrawnWorld> &w : drawn_)
-            succeeded += playPlan(judge, w->scene, *w->geometry, w->start, plan).succeeded() ? 1 : 0;
-        return static_cast<double>(succeeded) / static_cast<double>(drawn_.size() + 1);
+        std::vector<PlanJudge::World> worlds(1, PlanJudge::World{&ls.scene, ls.geometry.get(), WorldState{}});
+        judge.startState(worlds[0].start);
+        for (const auto *drawn : {&drawn_, &more})
+            for (const std::unique_ptr<DrawnWorld> &w : *drawn)
+                worlds.push_back({&w->scene, w->geometry.get(), w->start});
+        return worlds;
     }
 
     void PlannerSession::judgeRobust(Solution &sol) const
@@ -92,6 +122,9 @@ namespace kpmp
         sol.robustShare = parameterValue(settings_.parameters, "robust.success_share");
         const LoadedScene &ls = *scene_;
         const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
-        sol.robustPlannedShare = sol.steps.empty() ? 0.0 : robustShareOf(judge, sol.steps);
+        const PlanJudge planned(judge, judgeWorlds({}, judge), playedSteps(ls.scene, sol.steps), drawn_.size() + 1);
+        sol.robustPlannedShare = sol.steps.empty() ? 0.0
+                                                   : static_cast<double>(planned.successes().first) /
+                                                         static_cast<double>(drawn_.size() + 1);
     }
 }  // namespace kpmp

@@ -146,6 +146,11 @@ namespace kpmp
             "robust.success_share", false, 0.01, 1.0, 0.9,
             "robust planning: the share of the robust.particles + 1 worlds (the nominal one counted) that must keep "
             "the rules, and reach the goal"};
+        const PlannerParameter kRobustShortcutWorlds{
+            "robust.shortcut_worlds", true, 0.0, 256.0, 32.0,
+            "robust planning: besides the planning worlds, this many more drawn worlds judge a shortcut edit, kept "
+            "only when the path succeeds in no fewer of the planning worlds and no fewer of them all (0: the "
+            "planning worlds alone)"};
 
         /// A seeded planner of type P with its goal bias, when one is given.
         template <typename P>
@@ -191,19 +196,19 @@ namespace kpmp
     {
         static const std::vector<PlannerRow> table{
             {"kpiece", "KPIECE1: grows the tree from the least explored cells of a grid over the tool's position",
-             {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare}, makeWithGoalBias<oc::KPIECE1>},
-            {"rrt", "RRT: grows the tree from the node nearest to a random state", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare},
+             {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds}, makeWithGoalBias<oc::KPIECE1>},
+            {"rrt", "RRT: grows the tree from the node nearest to a random state", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds},
              makeWithGoalBias<oc::RRT>},
             {"sycloprrt", "SyCLoP with RRT: leads through a workspace grid, RRT inside the cells",
-             {&kGridCells, &kPlaceStages, &kRobustParticles, &kRobustShare}, makeSyclop<oc::SyclopRRT>},
+             {&kGridCells, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds}, makeSyclop<oc::SyclopRRT>},
             {"syclopest", "SyCLoP with EST: leads through a workspace grid, EST inside the cells",
-             {&kGridCells, &kPlaceStages, &kRobustParticles, &kRobustShare}, makeSyclop<oc::SyclopEST>},
-            {"est", "EST: expands from sparsely explored regions of a projection", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare},
+             {&kGridCells, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds}, makeSyclop<oc::SyclopEST>},
+            {"est", "EST: expands from sparsely explored regions of a projection", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds},
              makeWithGoalBias<oc::EST>},
-            {"pdst", "PDST: path-directed subdivision trees over a projection", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare},
+            {"pdst", "PDST: path-directed subdivision trees over a projection", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds},
              makeWithGoalBias<oc::PDST>},
             {"sst", "SST: stable sparse trees, optimising path length until the limit",
-             {&kGoalBias, &kSelectionRadius, &kPruningRadius, &kPlaceStages, &kRobustParticles, &kRobustShare}, makeSst},
+             {&kGoalBias, &kSelectionRadius, &kPruningRadius, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds}, makeSst},
         };
         return table;
     }
