@@ -2,14 +2,15 @@
 # Builds and tests under sanitizers. usage: scripts/sanitize.sh address|thread
 #   address: ASan + UBSan (and LeakSanitizer), the whole test suite
 #   thread:  ThreadSanitizer, the concurrency test, the sliced queries (a worker thread each) and
-#            robustness (worlds on two threads, robust planning's helper thread)
+#            robustness (worlds on two threads, robust planning's helper thread, the shortcut's
+#            judge of a robust plan)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:-address}
 bash scripts/install-deps.sh
 case $kind in
   address) build=build-asan; flags="address,undefined"; tests=() ;;
-  thread)  build=build-tsan; flags="thread"; tests=(-R "test_concurrency|test_live_world|test_robustness") ;;
+  thread)  build=build-tsan; flags="thread"; tests=(-R "test_concurrency|test_live_world|test_robustness|test_uncertainty") ;;
   *) echo "usage: $0 address|thread" >&2; exit 2 ;;
 esac
 cmake -S . -B "$build" -DKPMP_SANITIZE="$flags" -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build.configure.log"

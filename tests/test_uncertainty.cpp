@@ -320,7 +320,9 @@ namespace
         std::vector<PlayedStep> plan(60);
         for (PlayedStep &p : plan)
             p = {Actuation{{4.0, 0.0}, 0.0, {}}, 6};
-        PlanJudge judge(problem, worlds, plan, 3);
+        // The judge plays on two threads (a problem each); each fresh count is one thread's.
+        const Problem other(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_PLAIN, 1, 1, 1);
+        PlanJudge judge(problem, worlds, plan, 3, &other);
         std::size_t most = 0, split = 0;
         for (const std::size_t from : {0u, 8u, 15u, 25u})
             for (const double turn : {0.0, 0.08, -0.15, 0.3, 1.2})

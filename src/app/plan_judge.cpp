@@ -1,6 +1,10 @@
 #include "app/plan_judge.hpp"
 
+#include <atomic>
 #include <cstring>
+#include <exception>
+#include <functional>
+#include <thread>
 
 #include "core/error.hpp"
 #include "physics/goal_pose.hpp"
@@ -23,39 +27,86 @@ namespace kpmp
     }  // namespace
 
     PlanJudge::PlanJudge(const Problem &problem, std::vector<World> worlds, std::vector<PlayedStep> plan,
-                         std::size_t first)
-      : problem_(problem), worlds_(std::move(worlds)), plan_(std::move(plan)), first_(first)
+                         std::size_t first, const Problem *second)
+      : problem_(problem), second_(second), worlds_(std::move(worlds)), plan_(std::move(plan)), first_(first)
     {
-        const auto &checker =
-            *static_cast<const PhysicsValidityChecker *>(problem_.si()->getStateValidityChecker().get());
         plays_.resize(worlds_.size());
+        eachWorld([this](const Problem &p, std::size_t i) {
+            const auto &checker = *static_cast<const PhysicsValidityChecker *>(p.si()->getStateValidityChecker().get());
+            Play &play = plays_[i];
+            play.trail.push_back(worlds_[i].start);
+            WorldState &w = play.trail.back();
+            p.space().settle(w);  // the start as a plan's path holds it
+            if (!checker.whyInvalid(w).empty())
+                play.end = End::Broken;
+            else if (goalReached(p.scene().goal, w))
+                play.end = End::Arrived;
+            else
+                playOn(p, worlds_[i], play, plan_);
+        }, [] { return false; });
         for (std::size_t i = 0; i < worlds_.size(); ++i)
         {
-            Play &p = plays_[i];
-            p.trail.push_back(worlds_[i].start);
-            WorldState &w = p.trail.back();
-            problem_.space().settle(w);  // the start as a plan's path holds it
-            if (!checker.whyInvalid(w).empty())
-                p.end = End::Broken;
-            else if (goalReached(problem_.scene().goal, w))
-                p.end = End::Arrived;
-            else
-                playOn(worlds_[i], p, plan_);
-            const std::size_t arrived = p.end == End::Arrived ? 1 : 0;
+            const std::size_t arrived = plays_[i].end == End::Arrived ? 1 : 0;
             successes_.all += arrived;
             successes_.first += i < first_ ? arrived : 0;
         }
     }
 
-    void PlanJudge::playOn(const World &world, Play &play, const std::vector<PlayedStep> &plan) const
+    void PlanJudge::eachWorld(const std::function<void(const Problem &, std::size_t)> &play,
+                              const std::function<bool()> &stop) const
     {
-        const Goal &goal = problem_.scene().goal;
+        std::atomic<std::size_t> next{0};
+        const std::size_t n = worlds_.size();
+        const auto work = [&](const Problem &problem) {
+            while (!stop())
+            {
+                const std::size_t i = next.fetch_add(1);
+                if (i >= n)
+                    return;
+                play(problem, i);
+            }
+        };
+        std::exception_ptr failure;
+        std::thread helper;
+        if (second_)
+            helper = std::thread([&] {
+                try
+                {
+                    work(*second_);
+                }
+                catch (...)
+                {
+                    failure = std::current_exception();
+                    next.store(n);
+                }
+            });
+        try
+        {
+            work(problem_);
+        }
+        catch (...)
+        {
+            next.store(n);  // the helper stops after its world
+            if (helper.joinable())
+                helper.join();
+            throw;
+        }
+        if (helper.joinable())
+            helper.join();
+        if (failure)
+            std::rethrow_exception(failure);
+    }
+
+    void PlanJudge::playOn(const Problem &problem, const World &world, Play &play,
+                           const std::vector<PlayedStep> &plan) const
+    {
+        const Goal &goal = problem.scene().goal;
         play.end = End::PlayedOut;
         for (std::size_t k = play.trail.size() - 1; k < plan.size(); ++k)
         {
             WorldState w = play.trail.back();
             const std::string why =
-                playStep(problem_, *world.scene, *world.geometry, w, plan[k].actuation, plan[k].boxSteps, true);
+                playStep(problem, *world.scene, *world.geometry, w, plan[k].actuation, plan[k].boxSteps, true);
             play.trail.push_back(std::move(w));
             if (!why.empty())
             {
@@ -77,14 +128,18 @@ namespace kpmp
             ++same;
         candidate_ = candidate;
         trial_.assign(worlds_.size(), Play{});
-        trialSuccesses_ = Count{};
         trialComplete_ = false;
-        for (std::size_t i = 0; i < worlds_.size(); ++i)
-        {
-            const Count &got = trialSuccesses_;
-            if (got.all + (worlds_.size() - i) < needed.all ||
-                (i < first_ && got.first + (first_ - i) < needed.first))
-                return got;  // short of `needed` whatever the rest do
+        // The failures each count can take before it falls short of `needed`.
+        const std::size_t n = worlds_.size();
+        if (needed.all > n || needed.first > first_)
+            return Count{};
+        const std::size_t spareAll = n - needed.all, spareFirst = first_ - needed.first;
+        std::atomic<std::size_t> failedAll{0}, failedFirst{0};
+        const auto shortOf = [&] {
+            return failedAll.load(std::memory_order_relaxed) > spareAll ||
+                   failedFirst.load(std::memory_order_relaxed) > spareFirst;
+        };
+        eachWorld([&](const Problem &problem, std::size_t i) {
             const Play &was = plays_[i];
             Play &now = trial_[i];
             // A world whose play ended within the shared steps ends there again.
@@ -94,14 +149,23 @@ namespace kpmp
             else
             {
                 now.trail.assign(was.trail.begin(), was.trail.begin() + static_cast<std::ptrdiff_t>(same + 1));
-                playOn(worlds_[i], now, candidate_);
+                playOn(problem, worlds_[i], now, candidate_);
             }
-            const std::size_t arrived = now.end == End::Arrived ? 1 : 0;
-            trialSuccesses_.all += arrived;
-            trialSuccesses_.first += i < first_ ? arrived : 0;
-        }
+            if (now.end != End::Arrived)
+            {
+                failedAll.fetch_add(1, std::memory_order_relaxed);
+                if (i < first_)
+                    failedFirst.fetch_add(1, std::memory_order_relaxed);
+            }
+        }, shortOf);
+        Count got;
+        got.all = n - failedAll.load();
+        got.first = first_ - failedFirst.load();
+        if (shortOf())
+            return got;  // short of `needed` (worlds left unplayed are counted as succeeding)
+        trialSuccesses_ = got;
         trialComplete_ = true;
-        return trialSuccesses_;
+        return got;
     }
 
     void PlanJudge::accept()

@@ -9,6 +9,7 @@
 // start gives. The first worlds (the nominal and planning ones) are also
 // counted on their own, so an edit can be held to both counts.
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "app/robustness.hpp"
@@ -32,9 +33,11 @@ namespace kpmp
         };
 
         /// Plays `plan` in each of `worlds`, judged by `problem`'s rules (the plan's mode); the
-        /// first `first` of them are counted on their own too.
+        /// first `first` of them are counted on their own too. With `second` (a problem of the
+        /// same scene and mode: a rule checker serves one thread), the worlds are played on two
+        /// threads, with the same counts.
         PlanJudge(const Problem &problem, std::vector<World> worlds, std::vector<PlayedStep> plan,
-                  std::size_t first);
+                  std::size_t first, const Problem *second = nullptr);
 
         /// The worlds the current plan succeeds in.
         Count successes() const
@@ -61,10 +64,15 @@ namespace kpmp
             std::vector<WorldState> trail;  ///< the start, then each played step's end
             End end = End::PlayedOut;
         };
-        /// Plays `plan` on in `play` from the end of its trail.
-        void playOn(const World &world, Play &play, const std::vector<PlayedStep> &plan) const;
+        /// Calls `play` with each world's index and the problem to judge it by, on two threads
+        /// when there is a second problem, until every world is played or `stop` says so.
+        void eachWorld(const std::function<void(const Problem &, std::size_t)> &play,
+                       const std::function<bool()> &stop) const;
+        /// Plays `plan` on in `play` from the end of its trail, by `problem`'s rules.
+        void playOn(const Problem &problem, const World &world, Play &play, const std::vector<PlayedStep> &plan) const;
 
         const Problem &problem_;
+        const Problem *second_;
         std::vector<World> worlds_;
         std::vector<PlayedStep> plan_, candidate_;
         std::vector<Play> plays_, trial_;

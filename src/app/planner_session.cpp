@@ -490,11 +490,15 @@ namespace kpmp
         const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
         std::vector<std::unique_ptr<DrawnWorld>> moreWorlds;  // the judge's worlds refer to them
         std::unique_ptr<PlanJudge> robustJudge;
+        std::optional<Problem> secondJudge;  // the judge's second thread, where there is a second core
         if (!drawn_.empty())
         {
             moreWorlds = drawShortcutWorlds();
+            if (std::thread::hardware_concurrency() > 1)
+                secondJudge.emplace(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
             robustJudge = std::make_unique<PlanJudge>(judge, judgeWorlds(moreWorlds, judge),
-                                                      playedSteps(ls.scene, sol.steps), drawn_.size() + 1);
+                                                      playedSteps(ls.scene, sol.steps), drawn_.size() + 1,
+                                                      secondJudge ? &*secondJudge : nullptr);
             keepsShare = [&](const std::vector<Segment> &candidate) {
                 PlanJudge &j = *robustJudge;
                 const PlanJudge::Count was = j.successes(),
