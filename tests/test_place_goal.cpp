@@ -191,6 +191,41 @@ namespace
         assert_true(distance > 0.0);
     }
 
+    void test_a_goal_sample_puts_the_tool_beside_a_placed_object(void **)
+    {
+        // Crates a and b to place, among them nothing else but each other: every sample has both
+        // in their places and the tool beside one of them, facing it, never at its start (RRT grew
+        // from the start towards such samples). With only a to place, b stays where it starts.
+        for (const bool onlyA : {false, true})
+        {
+            const auto ls = loadScene(twoCrates("", onlyA), ".");
+            Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+            const auto pdef = problem.makeProblemDefinition();
+            const auto *goal = pdef->getGoal()->as<ompl::base::GoalSampleableRegion>();
+            ompl::base::ScopedState<> s(problem.si());
+            const double reach = ls->geometry->movableRadius(0) + ls->geometry->robotRadius();
+            int besideA = 0, besideB = 0;
+            for (int k = 0; k < 200; ++k)
+            {
+                goal->sampleGoal(s.get());
+                WorldState w;
+                problem.space().read(s.get(), w);
+                const Pose &a = w.object(0).pose, &b = w.object(1).pose, &tool = w.robot().pose;
+                assert_true(std::hypot(a.x - 4.0, a.y - 1.2) <= 0.25);
+                if (onlyA)
+                    assert_true(b.x == 2.0 && b.y == 2.8);
+                else
+                    assert_true(std::hypot(b.x - 4.0, b.y - 2.8) <= 0.25);
+                const double da = std::hypot(tool.x - a.x, tool.y - a.y), db = std::hypot(tool.x - b.x, tool.y - b.y);
+                besideA += std::fabs(da - reach) < 1e-9;
+                besideB += std::fabs(db - reach) < 1e-9;
+                assert_true(std::fabs(da - reach) < 1e-9 || std::fabs(db - reach) < 1e-9);
+            }
+            assert_true(besideA > 0);
+            assert_true(onlyA ? besideB == 0 : besideB > 0);
+        }
+    }
+
     void test_a_crate_is_pushed_into_its_place(void **)
     {
         const auto ls = loadScene(scene("free", kPlace), ".");
@@ -349,6 +384,7 @@ int main()
         cmocka_unit_test(test_the_route_keeps_a_turned_box_off_the_jambs),
         cmocka_unit_test(test_an_open_floor_route_is_straight),
         cmocka_unit_test(test_the_goal_accepts_distance_zero),
+        cmocka_unit_test(test_a_goal_sample_puts_the_tool_beside_a_placed_object),
         cmocka_unit_test(test_a_crate_is_pushed_into_its_place),
         cmocka_unit_test(test_two_crates_in_stages),
         cmocka_unit_test(test_a_stage_knows_every_object_to_place),

@@ -90,7 +90,7 @@ namespace kpmp
         // others: a goal that is only reachable once objects have been pushed
         // away (the arm's grasp pose behind the yellow box) still has valid
         // samples, which SyCLoP needs. The goal's own object stays put.
-        if (rng_.uniform01() < 0.5)
+        if (goal.place.empty() && rng_.uniform01() < 0.5)
         {
             const Workspace &ws = problem_.scene().workspace;
             for (std::size_t i = 0; i < w.objectCount(); ++i)
@@ -112,6 +112,16 @@ namespace kpmp
         }
         if (!goal.forTool)
         {
+            // The tool beside an object in its place, facing it, from any side: where a push that
+            // placed it ends. Left at its start, the tool made the sample's nearest tree state one
+            // near the start (the robot weighs most in the distance), grown back towards the start.
+            const PlaceGoal &p = goal.place[rng_.uniformInt(0, static_cast<int>(goal.requiredPlaces()) - 1)];
+            const auto i = static_cast<std::size_t>(p.objectIndex);
+            const Pose &o = w.object(i).pose;
+            const double reach = problem_.geometry().movableRadius(i) + problem_.geometry().robotRadius();
+            const double side = rng_.uniformReal(-M_PI, M_PI);
+            problem_.robot().placeTool(w, {o.x + reach * std::cos(side), o.y + reach * std::sin(side)},
+                                       std::remainder(side + M_PI, 2.0 * M_PI));
             problem_.space().write(w, state);
             si_->enforceBounds(state);
             return;

@@ -2,7 +2,8 @@
 // The goal region: the robot's tool within `tolerance` of the goal point (and
 // of its heading, when one is given), the point fixed in the workspace or
 // attached to an object (a grasp pose). Sampleable, as SyCLoP requires: a goal
-// sample is the start state with the tool moved into the goal.
+// sample is the start state with the tool moved into the goal; with objects to
+// place, each in its place and (without a goal for the tool) the tool beside one.
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/util/RandomNumbers.h>
 
