@@ -309,12 +309,12 @@ namespace
         const auto ls = loadScene(text, ".");
         const Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_PLAIN, 1, 1, 1);
         std::vector<std::unique_ptr<DrawnWorld>> drawn;
-        std::vector<PlanJudge::World> worlds(1, PlanJudge::World{&ls->scene, ls->geometry.get(), WorldState{}});
+        std::vector<ParticleWorld> worlds(1, ParticleWorld{&ls->scene, ls->geometry.get(), WorldState{}, true});
         problem.startState(worlds[0].start);
         for (std::uint64_t k = 0; k < 6; ++k)
         {
             drawn.push_back(drawWorld(ls->scene, 7, k, 6));
-            worlds.push_back({&drawn.back()->scene, drawn.back()->geometry.get(), drawn.back()->start});
+            worlds.push_back(particleWorld(*drawn.back()));
         }
         // East at 4 N, 0.1 s a step; then each edit turns the steps from some step on.
         std::vector<PlayedStep> plan(60);

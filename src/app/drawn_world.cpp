@@ -138,4 +138,9 @@ namespace kpmp
         w->start = startWorldState(w->scene, w->geometry->robot());
         return w;
     }
+
+    ParticleWorld particleWorld(const DrawnWorld &world)
+    {
+        return {&world.scene, world.geometry.get(), world.start, !world.scene.robot.uncertainty.any()};
+    }
 }  // namespace kpmp

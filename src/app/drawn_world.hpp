@@ -11,6 +11,7 @@
 
 #include "app/settle_start.hpp"
 #include "physics/world_state.hpp"
+#include "planning/robust_worlds.hpp"
 #include "scene/scene.hpp"
 #include "world/scene_geometry.hpp"
 
@@ -39,4 +40,7 @@ namespace kpmp
     /// naming the object when the drawn start never comes to rest.
     std::unique_ptr<DrawnWorld> drawWorld(const Scene &nominal, std::uint32_t seed, std::uint64_t sample,
                                           std::size_t strata = 0);
+
+    /// `world` as a robust search and a plan's judge play it (it must outlive the result).
+    ParticleWorld particleWorld(const DrawnWorld &world);
 }  // namespace kpmp

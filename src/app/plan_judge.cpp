@@ -26,7 +26,7 @@ namespace kpmp
         }
     }  // namespace
 
-    PlanJudge::PlanJudge(const Problem &problem, std::vector<World> worlds, std::vector<PlayedStep> plan,
+    PlanJudge::PlanJudge(const Problem &problem, std::vector<ParticleWorld> worlds, std::vector<PlayedStep> plan,
                          std::size_t first, const Problem *second)
       : problem_(problem), second_(second), worlds_(std::move(worlds)), plan_(std::move(plan)), first_(first)
     {
@@ -97,7 +97,7 @@ namespace kpmp
             std::rethrow_exception(failure);
     }
 
-    void PlanJudge::playOn(const Problem &problem, const World &world, Play &play,
+    void PlanJudge::playOn(const Problem &problem, const ParticleWorld &world, Play &play,
                            const std::vector<PlayedStep> &plan) const
     {
         const Goal &goal = problem.scene().goal;

@@ -13,30 +13,25 @@
 #include <vector>
 
 #include "app/robustness.hpp"
+#include "planning/robust_worlds.hpp"
 
 namespace kpmp
 {
     class PlanJudge
     {
     public:
-        struct World
-        {
-            const Scene *scene;
-            const SceneGeometry *geometry;
-            WorldState start;
-        };
-
         /// Worlds succeeded in: of the first ones (the constructor's `first`), and of all.
         struct Count
         {
             std::size_t first = 0, all = 0;
         };
 
-        /// Plays `plan` in each of `worlds`, judged by `problem`'s rules (the plan's mode); the
+        /// Plays `plan` in each of `worlds` (their robots played in full whatever `robotAsNominal`
+        /// says: a judge has no nominal play to follow), judged by `problem`'s rules (the plan's mode); the
         /// first `first` of them are counted on their own too. With `second` (a problem of the
         /// same scene and mode: a rule checker serves one thread), the worlds are played on two
         /// threads, with the same counts.
-        PlanJudge(const Problem &problem, std::vector<World> worlds, std::vector<PlayedStep> plan,
+        PlanJudge(const Problem &problem, std::vector<ParticleWorld> worlds, std::vector<PlayedStep> plan,
                   std::size_t first, const Problem *second = nullptr);
 
         /// The worlds the current plan succeeds in.
@@ -69,11 +64,11 @@ namespace kpmp
         void eachWorld(const std::function<void(const Problem &, std::size_t)> &play,
                        const std::function<bool()> &stop) const;
         /// Plays `plan` on in `play` from the end of its trail, by `problem`'s rules.
-        void playOn(const Problem &problem, const World &world, Play &play, const std::vector<PlayedStep> &plan) const;
+        void playOn(const Problem &problem, const ParticleWorld &world, Play &play, const std::vector<PlayedStep> &plan) const;
 
         const Problem &problem_;
         const Problem *second_;
-        std::vector<World> worlds_;
+        std::vector<ParticleWorld> worlds_;
         std::vector<PlayedStep> plan_, candidate_;
         std::vector<Play> plays_, trial_;
         std::size_t first_;

@@ -111,7 +111,7 @@ namespace kpmp
         void armRobust(Problem &problem) const;
         /// The worlds a robust plan is judged in (app/plan_judge.hpp): the nominal one, the
         /// planning worlds and `more`, each from its start.
-        std::vector<PlanJudge::World> judgeWorlds(const std::vector<std::unique_ptr<DrawnWorld>> &more,
+        std::vector<ParticleWorld> judgeWorlds(const std::vector<std::unique_ptr<DrawnWorld>> &more,
                                                   const Problem &judge) const;
         /// The robust.shortcut_worlds worlds that judge shortcut edits besides the planning ones:
         /// drawn from a seed of their own, stratified as the planning worlds are.

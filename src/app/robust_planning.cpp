@@ -74,7 +74,7 @@ namespace kpmp
             return;
         std::vector<ParticleWorld> worlds;
         for (const std::unique_ptr<DrawnWorld> &w : drawn_)
-            worlds.push_back({&w->scene, w->geometry.get(), w->start, !w->scene.robot.uncertainty.any()});
+            worlds.push_back(particleWorld(*w));
         // Half of each propagation's worlds on a second thread, where the machine has a second core.
         problem.setRobust(std::make_unique<RobustWorlds>(
             std::move(worlds), parameterValue(settings_.parameters, "robust.success_share"),
@@ -102,15 +102,15 @@ namespace kpmp
         return worlds;
     }
 
-    std::vector<PlanJudge::World> PlannerSession::judgeWorlds(const std::vector<std::unique_ptr<DrawnWorld>> &more,
-                                                              const Problem &judge) const
+    std::vector<ParticleWorld> PlannerSession::judgeWorlds(const std::vector<std::unique_ptr<DrawnWorld>> &more,
+                                                           const Problem &judge) const
     {
         const LoadedScene &ls = *scene_;
-        std::vector<PlanJudge::World> worlds(1, PlanJudge::World{&ls.scene, ls.geometry.get(), WorldState{}});
+        std::vector<ParticleWorld> worlds(1, ParticleWorld{&ls.scene, ls.geometry.get(), WorldState{}, true});
         judge.startState(worlds[0].start);
         for (const auto *drawn : {&drawn_, &more})
             for (const std::unique_ptr<DrawnWorld> &w : *drawn)
-                worlds.push_back({&w->scene, w->geometry.get(), w->start});
+                worlds.push_back(particleWorld(*w));
         return worlds;
     }
 
