@@ -159,8 +159,10 @@ namespace kpmp
                 occ.blocked = true;
                 return occ;
             }
+        const b2AABB box = shapeBox(shape, op);
         for (std::size_t f = 0; f < scene_.fixed.size(); ++f)
-            if (shapeDistance(shape, op, radius, geometry_.fixedShape(f), scene_.fixed[f].pose, geometry_.fixedRadius(f),
+            if (!boxesApart(box, geometry_.fixedBox(f), 0.0) &&
+                shapeDistance(shape, op, radius, geometry_.fixedShape(f), scene_.fixed[f].pose, geometry_.fixedRadius(f),
                               0.0) <= 0.0)
             {
                 occ.blocked = true;

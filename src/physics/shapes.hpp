@@ -52,6 +52,25 @@ namespace kpmp
     /// millimetre keeps them on the safe side). 0 when it cannot.
     double pressedDepth(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb);
 
+    /// The world box of a posed shape, its skin included (Box2D's own box).
+    inline b2AABB shapeBox(const b2Shape &s, const Pose &p)
+    {
+        b2AABB box;
+        s.ComputeAABB(&box, toB2Transform(p), 0);
+        return box;
+    }
+
+    /// Whether two world boxes lie farther apart than `gap` along x or y. The shapes in them are
+    /// then farther apart than `gap` too, so no GJK call need say so: a long wall's bounding
+    /// circle holds half a room, its box does not. A tenth of a millimetre more keeps float
+    /// rounding on the side of asking GJK.
+    inline bool boxesApart(const b2AABB &a, const b2AABB &b, double gap)
+    {
+        const float g = static_cast<float>(gap + 1e-4);
+        return a.lowerBound.x - b.upperBound.x > g || b.lowerBound.x - a.upperBound.x > g ||
+               a.lowerBound.y - b.upperBound.y > g || b.lowerBound.y - a.upperBound.y > g;
+    }
+
     inline double shapeDistance(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
                                 double rb, double cutoff)
     {

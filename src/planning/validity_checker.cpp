@@ -118,8 +118,10 @@ namespace kpmp
                 continue;
             const Pose &pose = s.bodies[b].pose;
             const double radius = robot.bodyRadius(b);
+            const b2AABB box = shapeBox(robot.bodyShape(b), pose);
             for (std::size_t f = 0; f < scene.fixed.size(); ++f)
-                if (shapeDistance(robot.bodyShape(b), pose, radius, g.fixedShape(f), scene.fixed[f].pose,
+                if (!boxesApart(box, g.fixedBox(f), tolerance) &&
+                    shapeDistance(robot.bodyShape(b), pose, radius, g.fixedShape(f), scene.fixed[f].pose,
                                             g.fixedRadius(f), tolerance) <= tolerance)
                     return "the robot touches fixed object '" + scene.fixed[f].name + "'";
             // Only the tool may touch objects: no arm link other than the end effector.

@@ -13,6 +13,7 @@ namespace kpmp
         {
             fixed_.push_back(makeB2Shape(f.shape));
             fixedRadius_.push_back(f.shape.boundingRadius());
+            fixedBox_.push_back(shapeBox(*fixed_.back(), f.pose));
         }
         for (const MovableObject &m : scene.movable)
         {

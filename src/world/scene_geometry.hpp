@@ -39,6 +39,11 @@ namespace kpmp
         {
             return *movable_[i];
         }
+        /// Fixed object i's world box at its pose (fixed bodies never move).
+        const b2AABB &fixedBox(std::size_t i) const
+        {
+            return fixedBox_[i];
+        }
         double fixedRadius(std::size_t i) const
         {
             return fixedRadius_[i];
@@ -65,5 +70,6 @@ namespace kpmp
         std::vector<std::unique_ptr<b2Shape>> fixed_, movable_;
         std::vector<double> fixedRadius_, movableRadius_, movableSpeedFactor_;
         std::vector<b2Vec2> movableCentre_;
+        std::vector<b2AABB> fixedBox_;
     };
 }  // namespace kpmp
