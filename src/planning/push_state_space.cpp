@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
 namespace ob = ompl::base;
 
 namespace kpmp
@@ -34,6 +37,41 @@ namespace kpmp
         for (std::size_t i = 0; i < objects_; ++i)
             addBodySubspaces(*this, scene, kObjectPoseWeight, kObjectVelocityWeight);
         lock();
+        if (objects_ > 0)
+        {
+            const auto &se2 = *components_[robot_.subspaceCount()]->as<ob::CompoundStateSpace>();
+            planeWeight_ = se2.getSubspaceWeight(0);
+            turnWeight_ = se2.getSubspaceWeight(1);
+        }
+    }
+
+    double PushStateSpace::distance(const ob::State *a, const ob::State *b) const
+    {
+        const auto *ca = a->as<StateType>(), *cb = b->as<StateType>();
+        const unsigned first = robot_.subspaceCount();
+        double d = 0.0;
+        for (unsigned i = 0; i < first; ++i)
+            d += weights_[i] * components_[i]->distance(ca->components[i], cb->components[i]);
+        // Each object: an SE2 space (its plane and heading weighed as OMPL builds it), then its
+        // velocity; the sums in CompoundStateSpace's order, so the value is the same double.
+        for (unsigned i = first; i < componentCount_; i += 2)
+        {
+            const auto *pa = ca->components[i]->as<ob::SE2StateSpace::StateType>();
+            const auto *pb = cb->components[i]->as<ob::SE2StateSpace::StateType>();
+            const double dx = pa->getX() - pb->getX(), dy = pa->getY() - pb->getY();
+            const double turn = std::fabs(pa->getYaw() - pb->getYaw());
+            double se2 = 0.0;
+            se2 += planeWeight_ * std::sqrt(0.0 + dx * dx + dy * dy);
+            se2 += turnWeight_ * (turn > M_PI ? 2.0 * M_PI - turn : turn);
+            const double *va = ca->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
+            const double *vb = cb->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
+            double v2 = 0.0;
+            for (int k = 0; k < 3; ++k)
+                v2 += (va[k] - vb[k]) * (va[k] - vb[k]);
+            d += weights_[i] * se2;
+            d += weights_[i + 1] * std::sqrt(v2);
+        }
+        return d;
     }
 
     void PushStateSpace::read(const ob::State *state, WorldState &out) const

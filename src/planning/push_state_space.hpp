@@ -64,6 +64,12 @@ namespace kpmp
 
         void registerProjections() override;
 
+        /// The compound distance OMPL's CompoundStateSpace gives, bit for bit, with each object's
+        /// pose and velocity read in place: RRT's, SST's and SyCLoP's nearest-neighbour queries
+        /// call it for most tree states, and among twenty boxes OMPL's nested virtual calls (an
+        /// SE2 space of two more per object) took half a search's time.
+        double distance(const ompl::base::State *a, const ompl::base::State *b) const override;
+
         /// Counted, so a solve can be bounded by the memory its tree holds.
         ompl::base::State *allocState() const override;
         void freeState(ompl::base::State *state) const override;
@@ -85,6 +91,7 @@ namespace kpmp
         /// The projection's cells: the tool's radius when it follows the object to place (what
         /// tells one side of a crate from the next at any room size), else a 24th of the room.
         double cellSize_;
+        double planeWeight_ = 1.0, turnWeight_ = 0.5;  ///< an object's SE2 space's own weights
         mutable std::atomic<std::size_t> live_{0};
     };
 
