@@ -12,8 +12,11 @@ namespace kpmp
 {
     namespace
     {
-        // Object poses matter less than the robot's for distances, velocities least.
-        constexpr double kObjectPoseWeight = 0.3, kObjectVelocityWeight = 0.02;
+        // Object poses matter less than the robot's for distances, velocities least; an object to
+        // place is the task, and weighs as the robot does. At 0.3 the nearest tree state to a random
+        // state was the one whose robot stood nearest, whatever its crate: on generated relocate
+        // scenes (10 and 20 boxes, 100,000 propagations) κ-RRT placed 4 of 10 at 0.3, 8 at 1 and 3.
+        constexpr double kObjectPoseWeight = 0.3, kPlacedPoseWeight = 1.0, kObjectVelocityWeight = 0.02;
         constexpr double kCellsAcross = 24.0;
     }  // namespace
 
@@ -35,7 +38,10 @@ namespace kpmp
                                     : std::max(ws.max.x - ws.min.x, ws.max.y - ws.min.y) / kCellsAcross;
         robot_.addSubspaces(*this, scene);
         for (std::size_t i = 0; i < objects_; ++i)
-            addBodySubspaces(*this, scene, kObjectPoseWeight, kObjectVelocityWeight);
+        {
+            const bool toPlace = std::find(placed_.begin(), placed_.end(), i) != placed_.end();
+            addBodySubspaces(*this, scene, toPlace ? kPlacedPoseWeight : kObjectPoseWeight, kObjectVelocityWeight);
+        }
         lock();
         if (objects_ > 0)
         {
