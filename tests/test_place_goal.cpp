@@ -226,6 +226,39 @@ namespace
         }
     }
 
+    void test_the_state_distance_weighs_an_object_to_place_as_the_robot(void **)
+    {
+        // Crate a to place, b not: moved 1 m along x, the robot, a and b lie 1, 1 and 0.3 away
+        // (their pose weights). RRT grows from the tree state nearest to a random one by this
+        // distance; at 0.3 for a too, the nearest was the one whose robot stood nearest.
+        const auto ls = loadScene(twoCrates("", true), ".");
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        const PushStateSpace &space = problem.space();
+        WorldState w;
+        problem.startState(w);
+        ompl::base::ScopedState<> s(problem.si()), t(problem.si());
+        space.write(w, s.get());
+        const auto moved = [&](std::size_t body) {
+            WorldState v = w;
+            v.bodies[body].pose.x += 1.0;
+            space.write(v, t.get());
+            return space.distance(s.get(), t.get());
+        };
+        assert_true(std::fabs(moved(0) - 1.0) < 1e-12);
+        assert_true(std::fabs(moved(w.robotBodies) - 1.0) < 1e-12);
+        assert_true(std::fabs(moved(w.robotBodies + 1) - 0.3) < 1e-12);
+        // Read in place, the distance is OMPL's compound one, bit for bit (the same paths).
+        const ompl::base::StateSamplerPtr sampler = space.allocDefaultStateSampler();
+        for (int k = 0; k < 500; ++k)
+        {
+            sampler->sampleUniform(s.get());
+            sampler->sampleUniform(t.get());
+            const double fast = space.distance(s.get(), t.get());
+            const double nested = space.ompl::base::CompoundStateSpace::distance(s.get(), t.get());
+            assert_memory_equal(&fast, &nested, sizeof fast);
+        }
+    }
+
     void test_a_crate_is_pushed_into_its_place(void **)
     {
         const auto ls = loadScene(scene("free", kPlace), ".");
@@ -385,6 +418,7 @@ int main()
         cmocka_unit_test(test_an_open_floor_route_is_straight),
         cmocka_unit_test(test_the_goal_accepts_distance_zero),
         cmocka_unit_test(test_a_goal_sample_puts_the_tool_beside_a_placed_object),
+        cmocka_unit_test(test_the_state_distance_weighs_an_object_to_place_as_the_robot),
         cmocka_unit_test(test_a_crate_is_pushed_into_its_place),
         cmocka_unit_test(test_two_crates_in_stages),
         cmocka_unit_test(test_a_stage_knows_every_object_to_place),
