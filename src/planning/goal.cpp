@@ -113,8 +113,8 @@ namespace kpmp
         if (!goal.forTool)
         {
             // The tool beside an object in its place, facing it, from any side: where a push that
-            // placed it ends. Left at its start, the tool made the sample's nearest tree state one
-            // near the start (the robot weighs most in the distance), grown back towards the start.
+            // placed it ends. Left at its start, the tool would pull the sample's nearest tree state
+            // towards a robot near the start (the robot weighs as much as the object to place).
             const PlaceGoal &p = goal.place[rng_.uniformInt(0, static_cast<int>(goal.requiredPlaces()) - 1)];
             const auto i = static_cast<std::size_t>(p.objectIndex);
             const Pose &o = w.object(i).pose;

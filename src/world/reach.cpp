@@ -65,11 +65,9 @@ namespace kpmp
         // them apart, by at most the depth. Only bodies whose boxes (skins
         // included) overlap can be pressed: the boxes answer first.
         thread_local std::vector<b2AABB> boxes;
-        boxes.resize(n + nf);
+        boxes.resize(n);
         for (std::size_t i = 0; i < n; ++i)
-            geometry.movableShape(i).ComputeAABB(&boxes[i], toB2Transform(state.object(i).pose), 0);
-        for (std::size_t f = 0; f < nf; ++f)
-            geometry.fixedShape(f).ComputeAABB(&boxes[n + f], toB2Transform(scene.fixed[f].pose), 0);
+            boxes[i] = shapeBox(geometry.movableShape(i), state.object(i).pose);
         const auto press = [&](std::size_t i, double d) {
             if (d > 0.0)
                 budget[i] = std::max(budget[i], d);
@@ -87,7 +85,7 @@ namespace kpmp
                     press(j, d);
                 }
             for (std::size_t f = 0; f < nf; ++f)
-                if (b2TestOverlap(boxes[i], boxes[n + f]))
+                if (b2TestOverlap(boxes[i], geometry.fixedBox(f)))
                     press(i, pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
                                           geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f)));
         }
