@@ -607,6 +607,52 @@ namespace
         assert_null(dynamic_cast<TargetAimedControlSampler *>(plain.problem->si()->allocDirectedControlSampler().get()));
     }
 
+    /// directed_samples k: each extension tries k controls towards its target and keeps the one
+    /// that ends nearest (both modes; OMPL's own sampler for a baseline at k = 1). The kept control,
+    /// run again from the tree state for the steps returned, reaches the end returned, bit for bit;
+    /// and over the same targets the ends of k = 8 lie nearer than those of one control.
+    void test_directed_samples_keep_the_nearest_of_k(void **)
+    {
+        for (const kpmp_mode mode : {KPMP_MODE_KAPPA, KPMP_MODE_PLAIN})
+        {
+            double meanDistance[2] = {0.0, 0.0};
+            for (const unsigned k : {1u, 8u})
+            {
+                Fixture f(scene(), mode);
+                f.problem->setDirectedSamples(k);
+                const auto &si = f.problem->si();
+                const oc::DirectedControlSamplerPtr sampler = si->allocDirectedControlSampler();
+                if (k > 1 || mode == KPMP_MODE_KAPPA)
+                    assert_non_null(dynamic_cast<TargetAimedControlSampler *>(sampler.get()));
+                f.robotAt(0.5, 0.5);
+                ompl::base::State *from = si->allocState(), *to = si->allocState(), *target = si->allocState(),
+                                  *again = si->allocState();
+                oc::Control *c = si->allocControl();
+                f.problem->space().write(f.w, from);
+                const int n = 100;
+                for (int j = 0; j < n; ++j)
+                {
+                    WorldState t = f.w;
+                    t.bodies[0].pose = {0.5 + 2.0 * std::cos(0.37 * j), 0.5 + 2.0 * std::sin(0.37 * j), 0.0};
+                    f.problem->space().write(t, target);
+                    si->copyState(to, target);
+                    const unsigned steps = sampler->sampleTo(c, from, to);
+                    meanDistance[k > 1] += si->distance(to, target) / n;
+                    if (steps == 0)
+                        continue;
+                    si->propagate(from, c, steps, again);
+                    assert_true(si->equalStates(again, to));
+                }
+                si->freeState(from);
+                si->freeState(to);
+                si->freeState(target);
+                si->freeState(again);
+                si->freeControl(c);
+            }
+            assert_true(meanDistance[1] < meanDistance[0]);
+        }
+    }
+
     /// KPIECE1, EST and PDST discretise the default projection: the tool's
     /// position and how far the objects have moved in all, so that a tree tells
     /// a world where something was pushed from the one where it was not.
@@ -654,6 +700,7 @@ int main()
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region_with_any_tool),
         cmocka_unit_test(test_no_graze_outside_the_regions_is_accepted_part_way),
         cmocka_unit_test(test_target_aimed_controls_head_for_the_target),
+        cmocka_unit_test(test_directed_samples_keep_the_nearest_of_k),
         cmocka_unit_test(test_default_projection_tells_pushed_worlds_apart),
         cmocka_unit_test(test_a_constrained_object_stays_on_its_axis),
         cmocka_unit_test(test_plain_range_counts_only_pushable_objects),

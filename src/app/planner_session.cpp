@@ -280,6 +280,7 @@ namespace kpmp
         // A fresh problem per solve: repeated solves start from nothing and agree.
         Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps, st.maxControlSteps, seed);
         armRobust(problem);
+        problem.setDirectedSamples(static_cast<unsigned>(parameterValue(st.parameters, "directed_samples")));
 
         WorldState start;
         problem.startState(start);

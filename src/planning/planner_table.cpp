@@ -133,6 +133,11 @@ namespace kpmp
         const PlannerParameter kPruningRadius{"pruning_radius", false, 1e-4, 1e3, kOwnDefault,
                                               "SST's pruning radius (OMPL's default 0.1)"};
 
+        const PlannerParameter kDirectedSamples{
+            "directed_samples", true, 1.0, 64.0, 1.0,
+            "controls each extension tries from the tree state towards its target, keeping the one that ends "
+            "nearest (OMPL's SimpleDirectedControlSampler k; each costs a propagation)"};
+
         const PlannerParameter kPlaceStages{
             "place_stages", true, 0.0, 1.0, 0.0,
             "with several objects to place (goal.place): 1 plans them one after another, each search from the "
@@ -197,15 +202,15 @@ namespace kpmp
         static const std::vector<PlannerRow> table{
             {"kpiece", "KPIECE1: grows the tree from the least explored cells of a grid over the tool's position",
              {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds}, makeWithGoalBias<oc::KPIECE1>},
-            {"rrt", "RRT: grows the tree from the node nearest to a random state", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds},
+            {"rrt", "RRT: grows the tree from the node nearest to a random state", {&kGoalBias, &kDirectedSamples, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds},
              makeWithGoalBias<oc::RRT>},
             {"sycloprrt", "SyCLoP with RRT: leads through a workspace grid, RRT inside the cells",
-             {&kGridCells, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds}, makeSyclop<oc::SyclopRRT>},
+             {&kGridCells, &kDirectedSamples, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds}, makeSyclop<oc::SyclopRRT>},
             {"syclopest", "SyCLoP with EST: leads through a workspace grid, EST inside the cells",
              {&kGridCells, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds}, makeSyclop<oc::SyclopEST>},
-            {"est", "EST: expands from sparsely explored regions of a projection", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds},
+            {"est", "EST: expands from sparsely explored regions of a projection", {&kGoalBias, &kDirectedSamples, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds},
              makeWithGoalBias<oc::EST>},
-            {"pdst", "PDST: path-directed subdivision trees over a projection", {&kGoalBias, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds},
+            {"pdst", "PDST: path-directed subdivision trees over a projection", {&kGoalBias, &kDirectedSamples, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds},
              makeWithGoalBias<oc::PDST>},
             {"sst", "SST: stable sparse trees, optimising path length until the limit",
              {&kGoalBias, &kSelectionRadius, &kPruningRadius, &kPlaceStages, &kRobustParticles, &kRobustShare, &kRobustShortcutWorlds}, makeSst},

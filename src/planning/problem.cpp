@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/control/SimpleDirectedControlSampler.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "physics/goal_pose.hpp"
@@ -64,13 +65,16 @@ namespace kpmp
         si_->setStatePropagator(std::make_shared<KnowledgePropagator>(si_, *this));
         auto checker = std::make_shared<PhysicsValidityChecker>(si_, *this);
         si_->setStateValidityChecker(checker);
-        if (mode_ == KPMP_MODE_KAPPA)  // the baselines keep OMPL's default (one random control) and no touch rules
-        {
+        if (mode_ == KPMP_MODE_KAPPA)  // the baselines have no touch rules
             stepRule_ = std::make_unique<TouchRulesOnTheWay>(checker);
-            si_->setDirectedControlSamplerAllocator([this](const oc::SpaceInformation *si) {
-                return std::make_shared<TargetAimedControlSampler>(si, *this);
-            });
-        }
+        // Read when a planner is set up, after setDirectedSamples. The baselines keep OMPL's default
+        // (one random control) unless more are asked for.
+        si_->setDirectedControlSamplerAllocator([this](const oc::SpaceInformation *si) -> oc::DirectedControlSamplerPtr {
+            const bool kappa = mode_ == KPMP_MODE_KAPPA;
+            if (!kappa && directedSamples_ == 1)
+                return std::make_shared<oc::SimpleDirectedControlSampler>(si);
+            return std::make_shared<TargetAimedControlSampler>(si, *this, directedSamples_, kappa);
+        });
         si_->setup();
     }
 

@@ -74,6 +74,13 @@ namespace kpmp
         {
             return reasoner_;
         }
+        /// How many controls a directed extension (the sampleTo of RRT, EST, PDST and SyclopRRT) tries
+        /// towards its target, keeping the one whose end lies nearest (planner parameter
+        /// directed_samples; TargetAimedControlSampler). 1 by default. Call before the planner's setup.
+        void setDirectedSamples(unsigned k)
+        {
+            directedSamples_ = k < 1 ? 1 : k;
+        }
         /// A new problem definition: start state and goal region.
         ompl::base::ProblemDefinitionPtr makeProblemDefinition() const;
         void startState(WorldState &out) const;
@@ -141,6 +148,7 @@ namespace kpmp
         const Scene &scene_;
         const SceneGeometry &geometry_;
         kpmp_mode mode_;
+        unsigned directedSamples_ = 1;
         const Reasoner &reasoner_;
         ControlRange baselineRange_;  ///< the baselines' one fixed range (unused in kappa mode)
         std::shared_ptr<SeedSequence> seeds_;

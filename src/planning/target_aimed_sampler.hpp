@@ -11,7 +11,13 @@
 // already (selector at or above steer_share); the rest stay uniform, so every
 // planner stays probabilistically complete. The force magnitude still comes
 // from the reasoning's range. KPIECE1, SyclopEST and SST give no target and
-// are unaffected; plain modes keep OMPL's default sampler.
+// are unaffected; plain modes aim nothing.
+//
+// With the planner parameter `directed_samples` k above 1 (both modes) it tries
+// k controls from the tree state and keeps the one whose end lies nearest the
+// target (as OMPL's SimpleDirectedControlSampler with k does), preferring any
+// that ran the planner's least duration over one that did not (the planner
+// drops those). With k = 1 a plain mode keeps OMPL's own sampler.
 #include <ompl/control/ControlSampler.h>
 #include <ompl/control/DirectedControlSampler.h>
 
@@ -22,7 +28,10 @@ namespace kpmp
     class TargetAimedControlSampler : public ompl::control::DirectedControlSampler
     {
     public:
-        TargetAimedControlSampler(const ompl::control::SpaceInformation *si, const Problem &problem);
+        /// `candidates`: k, at least 1. `aims`: kappa mode (a plain mode's controls stay as drawn).
+        TargetAimedControlSampler(const ompl::control::SpaceInformation *si, const Problem &problem,
+                                  unsigned candidates, bool aims);
+        ~TargetAimedControlSampler() override;
 
         unsigned int sampleTo(ompl::control::Control *control, const ompl::base::State *source,
                               ompl::base::State *dest) override;
@@ -30,13 +39,22 @@ namespace kpmp
                               const ompl::base::State *source, ompl::base::State *dest) override;
 
     private:
-        /// Draws a control (after `previous` when given), aims it at `dest` when
-        /// its selector falls in the target band, and propagates it from
-        /// `source` for a sampled number of steps while valid into `dest`.
-        unsigned int sample(ompl::control::Control *control, const ompl::control::Control *previous,
+        /// The best of k candidates (bestOf), from `source` towards the target `dest` holds; the
+        /// end reached into `dest`.
+        unsigned int bestOf(ompl::control::Control *control, const ompl::control::Control *previous,
                             const ompl::base::State *source, ompl::base::State *dest);
+        /// Draws a control (after `previous` when given), aims it at `target` when its selector
+        /// falls in the target band, and propagates it from `source` for a sampled number of
+        /// steps while valid into `end`.
+        unsigned int candidate(ompl::control::Control *control, const ompl::control::Control *previous,
+                               const ompl::base::State *source, const ompl::base::State *target,
+                               ompl::base::State *end);
 
         const Problem &problem_;
         ompl::control::ControlSamplerPtr controls_;
+        const unsigned candidates_;
+        const bool aims_;
+        ompl::base::State *target_ = nullptr, *tryEnd_ = nullptr;  ///< k > 1: the target, a candidate's end
+        ompl::control::Control *tryControl_ = nullptr;             ///< k > 1: a candidate's control
     };
 }  // namespace kpmp
