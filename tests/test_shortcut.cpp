@@ -8,11 +8,14 @@
 // cube all the way (measured).
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/loaded_scene.hpp"
 #include "app/path_simulator.hpp"
+#include "app/planner_session.hpp"
 #include "app/replay.hpp"
 #include "app/shortcut.hpp"
 #include "physics/goal_pose.hpp"
@@ -107,6 +110,34 @@ namespace
     }
 
     /// The edit rules, on hand-made costs (time s, P W) of a path planned at 10 s and 100 W.
+    /// OMPL checks the goal where a motion ends; a solved path still ends at the step that first
+    /// reaches it, where a replay, `kpmp robustness` or an executor stops. Long free-space holds
+    /// make motions that pass through the goal more likely, so the car holds 12.
+    void test_a_solved_path_ends_where_it_first_reaches_the_goal(void **)
+    {
+        std::ifstream in(KPMP_SOURCE_DIR "/scenes/car-push.json");
+        std::stringstream text;
+        text << in.rdbuf();
+        std::string json = text.str();
+        const std::string was = "\"reasoning\": { \"alpha\": 0.5 }";
+        json.replace(json.find(was), was.size(), "\"reasoning\": { \"alpha\": 0.5, \"free_space_hold\": 12 }");
+        const auto ls = loadScene(json, KPMP_SOURCE_DIR "/scenes");
+        for (unsigned seed = 1; seed <= 4; ++seed)
+        {
+            PlannerSettings st;
+            st.planner = "kpiece";
+            st.seed = seed;
+            st.timeLimit = 600.0;
+            st.maxPropagations = 60000;  // a work budget: the same result on any machine
+            st.shortcutBudget = -1;      // the path as the search returned it
+            const Solution sol = PlannerSession(ls, st).solve();
+            assert_true(sol.solved && sol.replayOk);
+            assert_true(goalReached(ls->scene.goal, sol.states.back()));
+            for (std::size_t k = 0; k + 1 < sol.states.size(); ++k)
+                assert_false(goalReached(ls->scene.goal, sol.states[k]));
+        }
+    }
+
     void test_each_cost_has_its_edit_rule(void **)
     {
         using shortcutting::Cost;
@@ -138,6 +169,7 @@ int main()
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_shortcutting_ends_a_push_early_in_kappa_mode),
         cmocka_unit_test(test_each_cost_has_its_edit_rule),
+        cmocka_unit_test(test_a_solved_path_ends_where_it_first_reaches_the_goal),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -406,10 +406,33 @@ namespace kpmp
             }
         }
 
+        if (sol.exact && !problem.robust())  // a robust goal is the worlds' share, not the nominal state
+            endAtFirstArrival(sol, planned);
         judgePath(sol, planned);
         if (problem.robust())
             sol.robustUnknownStates = problem.robust()->misses();
         return sol;
+    }
+
+    void PlannerSession::endAtFirstArrival(Solution &sol, std::vector<WorldState> &planned) const
+    {
+        // OMPL checks the goal at a motion's end; a motion of several steps may reach it sooner.
+        // The path ends at the step that first reaches it, where a replay or an executor stops.
+        const LoadedScene &ls = *scene_;
+        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
+        const Replay r = replayPath(judge, sol.segments);
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < sol.segments.size(); ++i)
+            for (unsigned s = 0; s < sol.segments[i].steps; ++s)
+                if (goalReached(ls.scene.goal, r.states[++k]))
+                {
+                    // A segment cut short no longer ends at its tree state.
+                    const bool whole = s + 1 == sol.segments[i].steps;
+                    sol.segments[i].steps = s + 1;
+                    sol.segments.resize(i + 1);
+                    planned.resize(std::min(planned.size(), whole ? i + 1 : i));
+                    return;
+                }
     }
 
     void PlannerSession::judgePath(Solution &sol, const std::vector<WorldState> &planned) const

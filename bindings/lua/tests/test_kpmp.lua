@@ -105,7 +105,7 @@ check("a live world: state, query in slices, the rest checked", function()
   local check = assert(kpmp.check_from(result, 0, assert(kpmp.state_from_solution(result, 0))))
   assert(check.reaches_goal and check.departs_at == -1, check.departs_at)
   local own = assert(kpmp.robustness(result, 3))
-  assert(own.succeeded == 3 and not own.uncertain and own.goal_distance_max == result.goal_distance)
+  assert(own.succeeded == 3 and not own.uncertain and own.goal_distance_max == result.goal_distance, string.format("%d %s %.17g %.17g", own.succeeded, tostring(own.uncertain), own.goal_distance_max, result.goal_distance))
   local spreads = '{"objects": {"ground_friction": {"uniform": [0.8, 1.2], "relative": true}}}'
   local drawn = assert(kpmp.robustness(result, 4, 2, spreads))
   assert(drawn.uncertain and drawn.success_low <= drawn.success_share and drawn.success_share <= drawn.success_high)
