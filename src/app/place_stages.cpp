@@ -71,7 +71,7 @@ namespace kpmp
         out.exact = reached;
         out.approximate = !reached;
         out.pathCheckOk = checked;
-        judgePath(out, {});
+        judgePath(out, {}, out.exact);
         if (out.exact && !goalReached(goal, out.states.back()))
         {
             // The joined path, replayed from the start, misses: reported as the approximate path it is.

@@ -130,6 +130,30 @@ namespace kpmp
     {
         /// OMPL's own check of a path given as replayed states and controls:
         /// it re-propagates every control and compares with the states.
+        /// OMPL checks the goal at a motion's end; a motion of several steps may reach it sooner. The
+        /// path, its tree states and its replay are cut at the step that first reaches it, where a
+        /// replay or an executor stops.
+        void cutAtFirstArrival(const Goal &goal, std::vector<Segment> &segments, std::vector<WorldState> &planned,
+                               Replay &r)
+        {
+            std::size_t k = 0;  // the step's index in r.states (0: the start)
+            for (std::size_t i = 0; i < segments.size(); ++i)
+                for (unsigned s = 0; s < segments[i].steps; ++s)
+                    if (goalReached(goal, r.states[++k]))
+                    {
+                        // A segment cut short no longer ends at its tree state.
+                        const bool whole = s + 1 == segments[i].steps;
+                        segments[i].steps = s + 1;
+                        segments.resize(i + 1);
+                        planned.resize(std::min(planned.size(), whole ? i + 1 : i));
+                        r.states.resize(k + 1);
+                        r.steps.resize(k);
+                        r.segmentEnds.resize(i + 1);
+                        r.segmentEnds[i] = k;
+                        return;
+                    }
+        }
+
         bool checkPath(const Problem &problem, const Replay &r, const std::vector<Segment> &segments)
         {
             const oc::SpaceInformationPtr &si = problem.si();
@@ -355,7 +379,7 @@ namespace kpmp
                 best.segments = treePathNearestGoal(problem, *planner, pdef);
                 best.approximate = true;
                 best.pathCheckOk = true;  // a path of the tree's own motions (tree_path.hpp), replayed below
-                judgePath(best, {});
+                judgePath(best, {}, false);
                 return best;
             });
         const ob::PlannerStatus status = planner->solve(ptc);
@@ -406,42 +430,22 @@ namespace kpmp
             }
         }
 
-        if (sol.exact && !problem.robust())  // a robust goal is the worlds' share, not the nominal state
-            endAtFirstArrival(sol, planned);
-        judgePath(sol, planned);
+        // A robust goal is the worlds' share, not the nominal state: its path ends where the search found it.
+        judgePath(sol, std::move(planned), sol.exact && !problem.robust());
         if (problem.robust())
             sol.robustUnknownStates = problem.robust()->misses();
         return sol;
     }
 
-    void PlannerSession::endAtFirstArrival(Solution &sol, std::vector<WorldState> &planned) const
-    {
-        // OMPL checks the goal at a motion's end; a motion of several steps may reach it sooner.
-        // The path ends at the step that first reaches it, where a replay or an executor stops.
-        const LoadedScene &ls = *scene_;
-        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
-        const Replay r = replayPath(judge, sol.segments);
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < sol.segments.size(); ++i)
-            for (unsigned s = 0; s < sol.segments[i].steps; ++s)
-                if (goalReached(ls.scene.goal, r.states[++k]))
-                {
-                    // A segment cut short no longer ends at its tree state.
-                    const bool whole = s + 1 == sol.segments[i].steps;
-                    sol.segments[i].steps = s + 1;
-                    sol.segments.resize(i + 1);
-                    planned.resize(std::min(planned.size(), whole ? i + 1 : i));
-                    return;
-                }
-    }
-
-    void PlannerSession::judgePath(Solution &sol, const std::vector<WorldState> &planned) const
+    void PlannerSession::judgePath(Solution &sol, std::vector<WorldState> planned, bool endAtFirstArrival) const
     {
         const LoadedScene &ls = *scene_;
         // The path as an executor sees it: the controls replayed from the start,
         // and each propagation judged by a world of every body.
         const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
         Replay r = replayPath(judge, sol.segments);
+        if (endAtFirstArrival)
+            cutAtFirstArrival(ls.scene.goal, sol.segments, planned, r);
         double worst = fullWorldDeviation(judge, sol.segments, r);
         for (std::size_t i = 0; i < planned.size(); ++i)
             worst = std::max(worst, stateDeviation(planned[i], r.states[r.segmentEnds[i]]));

@@ -101,11 +101,9 @@ namespace kpmp
         /// propagation agree with the plan, and an exact path's replay ends in the goal.
         bool replayVerdict(const Solution &sol) const;
         /// Replays `sol.segments` (the path the planner found, ending at the `planned` states),
-        /// judges every propagation in full worlds and takes the replay as the path.
-        void judgePath(Solution &sol, const std::vector<WorldState> &planned) const;
-        /// An exact path cut at the step that first reaches the goal (and `planned`, the tree's
-        /// states at the segments' ends, with it).
-        void endAtFirstArrival(Solution &sol, std::vector<WorldState> &planned) const;
+        /// judges every propagation in full worlds and takes the replay as the path;
+        /// `endAtFirstArrival`: the path cut first at the step that first reaches the goal.
+        void judgePath(Solution &sol, std::vector<WorldState> planned, bool endAtFirstArrival) const;
         /// Robust planning (robust.particles > 0; app/robust_planning.cpp): the worlds drawn once per
         /// solve, from the scene (with setUncertainty's spreads) and a seed derived from the solve's.
         std::size_t robustParticles() const;

@@ -14,7 +14,7 @@ namespace kpmp
       : ompl::control::DirectedControlSampler(si)
       , problem_(problem)
       , controls_(si->allocControlSampler())
-      , candidates_(candidates < 1 ? 1 : candidates)
+      , candidates_(candidates)
       , aims_(aims)
     {
         if (candidates_ > 1)

@@ -28,7 +28,7 @@ namespace kpmp
     class TargetAimedControlSampler : public ompl::control::DirectedControlSampler
     {
     public:
-        /// `candidates`: k, at least 1. `aims`: kappa mode (a plain mode's controls stay as drawn).
+        /// `candidates`: k, at least 1 (Problem::setDirectedSamples clamps it). `aims`: kappa mode (a plain mode's controls stay as drawn).
         TargetAimedControlSampler(const ompl::control::SpaceInformation *si, const Problem &problem,
                                   unsigned candidates, bool aims);
         ~TargetAimedControlSampler() override;
