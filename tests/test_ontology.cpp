@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "knowledge/ontology.hpp"
+#include "app/drawn_world.hpp"
 #include "app/loaded_scene.hpp"
 #include "report/reports.hpp"
 #include "robot/robot_model.hpp"
@@ -152,18 +155,26 @@ namespace
         std::remove("base.ttl");
     }
 
-    /// The holonomic scene with `individual` (Turtle) added to its ontology and
-    /// its "reasoning" object replaced by `reasoning`, loaded.
-    std::shared_ptr<const LoadedScene> loadWithReasoning(const std::string &individual, const std::string &reasoning)
+    /// The holonomic scene with `statements` (Turtle) added to its ontology and the scene file
+    /// edited by `edits` (pairs of text and replacement), loaded.
+    std::shared_ptr<const LoadedScene> loadWithStatements(const std::string &statements,
+                                                          const std::vector<std::pair<std::string, std::string>> &edits = {})
     {
         std::string ttl = readText(kDir + "/holonomic-push.ttl");
         replace(ttl, "<ontology/kpmp.ttl>", "<file://" + kDir + "/ontology/kpmp.ttl>");
-        ttl += "\n" + individual + "\n";
-        std::ofstream("test_reasoning_case.ttl") << ttl;
+        ttl += "\n" + statements + "\n";
+        std::ofstream("test_statements_case.ttl") << ttl;
         std::string json = readText(kDir + "/holonomic-push.json");
-        replace(json, "\"holonomic-push.ttl\"", "\"test_reasoning_case.ttl\"");
-        replace(json, "\"reasoning\": { \"alpha\": 0.5 }", "\"reasoning\": " + reasoning);
+        replace(json, "\"holonomic-push.ttl\"", "\"test_statements_case.ttl\"");
+        for (const auto &[from, to] : edits)
+            replace(json, from, to);
         return loadScene(json, ".");
+    }
+
+    /// The same with the scene's "reasoning" object replaced by `reasoning`.
+    std::shared_ptr<const LoadedScene> loadWithReasoning(const std::string &individual, const std::string &reasoning)
+    {
+        return loadWithStatements(individual, {{"\"reasoning\": { \"alpha\": 0.5 }", "\"reasoning\": " + reasoning}});
     }
 
     void test_reasoning_settings_come_from_the_ontology_too(void **)
@@ -213,7 +224,99 @@ namespace
         {
             expect(e, KPMP_E_ONTOLOGY, "kp:hasReasoningRule: \"greedy\" is not one of");
         }
-        std::remove("test_reasoning_case.ttl");
+        std::remove("test_statements_case.ttl");
+    }
+
+    Error spreadError(const std::string &statements, const std::vector<std::pair<std::string, std::string>> &edits = {})
+    {
+        try
+        {
+            loadWithStatements(statements, edits);
+        }
+        catch (const Error &e)
+        {
+            return e;
+        }
+        fail_msg("the scene loaded although its spreads were wrong");
+        return Error(KPMP_OK, "");
+    }
+
+    const std::string kBlueMassSpread =
+        ":blue_cube kp:hasMassSpread [ a kp:UniformSpread ; kp:hasLow 0.8 ; kp:hasHigh 1.2 ; kp:isRelative true ] .";
+
+    /// The knowledge may say what it does not know exactly: an object's and the robot's spreads
+    /// in the ontology are theirs, as in the scene, and worlds are drawn from them.
+    void test_spreads_come_from_the_ontology_too(void **)
+    {
+        const auto ls = loadWithStatements(
+            kBlueMassSpread + "\n:robot kp:hasPositionSpread [ a kp:GaussianSpread ; kp:hasStandardDeviation 0.005 ] .",
+            // The scene-wide spreads fill what a body does not state, in the scene or its ontology.
+            {{"\"movable\": [", R"("uncertainty": { "objects": { "mass": { "gaussian": 0.1, "relative": true } } }, "movable": [)"}});
+        const Scene &s = ls->scene;
+        const Spread &blue = s.movable[0].uncertainty.mass, &purple = s.movable[1].uncertainty.mass;
+        assert_true(blue.kind == Spread::Kind::Uniform && blue.relative && blue.low == 0.8 && blue.high == 1.2);
+        assert_true(purple.kind == Spread::Kind::Gaussian && purple.relative && purple.low == 0.1);
+        assert_true(s.robot.uncertainty.position.kind == Spread::Kind::Gaussian && s.robot.uncertainty.position.low == 0.005);
+        assert_false(s.robot.uncertainty.mass.given());
+        // Drawn worlds take the blue cube's mass within ±20 % of the ontology's 1 kg.
+        double lightest = 10.0, heaviest = 0.0;
+        for (std::uint64_t k = 0; k < 40; ++k)
+        {
+            Scene drawn = s;
+            drawScene(drawn, 7, k);
+            lightest = std::min(lightest, drawn.movable[0].mass);
+            heaviest = std::max(heaviest, drawn.movable[0].mass);
+        }
+        assert_true(lightest >= 0.8 && heaviest <= 1.2 && heaviest - lightest > 0.2);
+        std::remove("test_statements_case.ttl");
+    }
+
+    void test_a_bad_spread_in_the_ontology_names_where_it_stands(void **)
+    {
+        // The scene's checks, naming the file, the line, the individual, the property and the field.
+        Error e = spreadError(":blue_cube kp:hasMassSpread [ a kp:UniformSpread ; kp:hasLow 0.8 ; kp:hasHigh 20 ; kp:isRelative true ] .");
+        expect(e, KPMP_E_SCENE, "individual 'blue_cube' property kp:hasMassSpread: factors of the nominal value must lie "
+                                "in (0, 10] (movable[0].uncertainty.mass.uniform)");
+        expect(e, KPMP_E_SCENE, "ontology file './test_statements_case.ttl' line ");
+        e = spreadError(":blue_cube kp:hasPositionSpread [ a kp:GaussianSpread ; kp:hasStandardDeviation 0.01 ; kp:isRelative true ] .");
+        expect(e, KPMP_E_SCENE, "a pose's spread is an offset, in m or rad, never relative (movable[0].uncertainty.position.relative)");
+        e = spreadError(":blue_cube kp:hasMassSpread [ a kp:Spread ; kp:hasLow 0.8 ; kp:hasHigh 1.2 ] .");
+        expect(e, KPMP_E_ONTOLOGY, "property kp:hasMassSpread: the spread must be of one class, kp:UniformSpread or kp:GaussianSpread");
+        e = spreadError(":blue_cube kp:hasMassSpread [ a kp:UniformSpread ; kp:hasLow 0.8 ] .");
+        expect(e, KPMP_E_ONTOLOGY, "property kp:hasMassSpread: the spread lacks kp:hasHigh (movable[0].uncertainty.mass)");
+        e = spreadError(":blue_cube kp:hasMassSpread [ a kp:GaussianSpread ; kp:hasStandardDeviation 0.1 ; kp:hasLow 0.8 ] .");
+        expect(e, KPMP_E_ONTOLOGY, "a kp:GaussianSpread has no kp:hasLow");
+        e = spreadError(":blue_cube kp:hasMassSpread [ a kp:UniformSpread ; kp:hasLow 0.8 ; kp:hasHigh 1.2 ; kp:isRelative \"yes\" ] .");
+        expect(e, KPMP_E_ONTOLOGY, "kp:isRelative: expected true or false (xsd:boolean)");
+        // One source of truth: the object's own spread in the scene must agree with its ontology's.
+        e = spreadError(kBlueMassSpread, {{"\"pose\": [5.0, 2.0, 0.0] }",
+                                           R"("pose": [5.0, 2.0, 0.0], "uncertainty": { "mass": { "uniform": [0.5, 1.5] } } })"}});
+        expect(e, KPMP_E_ONTOLOGY, "movable[0].uncertainty.mass: the scene says uniform [0.5, 1.5] but ontology individual "
+                                   "'blue_cube' has kp:hasMassSpread uniform [0.8, 1.2] relative");
+        std::remove("test_statements_case.ttl");
+    }
+
+    /// A robot's kind refuses a spread it does not simulate wherever the spread is stated.
+    void test_a_robot_spread_its_kind_refuses_names_the_ontology(void **)
+    {
+        std::string ttl = readText(kDir + "/car-push.ttl");
+        replace(ttl, "<ontology/kpmp.ttl>", "<file://" + kDir + "/ontology/kpmp.ttl>");
+        ttl += "\n:car kp:hasFrictionSpread [ a kp:UniformSpread ; kp:hasLow 0.8 ; kp:hasHigh 1.2 ; kp:isRelative true ] .\n";
+        std::ofstream("test_car_spread_case.ttl") << ttl;
+        std::string json = readText(kDir + "/car-push.json");
+        replace(json, "\"car-push.ttl\"", "\"test_car_spread_case.ttl\"");
+        try
+        {
+            loadScene(json, ".");
+            fail_msg("a car with a floor friction spread loaded");
+        }
+        catch (const Error &e)
+        {
+            expect(e, KPMP_E_SCENE, "ontology file './test_car_spread_case.ttl' line ");
+            expect(e, KPMP_E_SCENE, "individual 'car' property kp:hasFrictionSpread: a robot of kind \"car\" has no floor "
+                                    "friction of its own to draw (uncertainty.robot.ground_friction)");
+        }
+        std::remove("test_car_spread_case.ttl");
     }
 
     void test_malformed_turtle_gives_line_and_column(void **)
@@ -255,6 +358,9 @@ int main()
         cmocka_unit_test(test_a_manipulatable_class_is_required),
         cmocka_unit_test(test_a_relative_import_climbs_from_the_importing_file),
         cmocka_unit_test(test_reasoning_settings_come_from_the_ontology_too),
+        cmocka_unit_test(test_spreads_come_from_the_ontology_too),
+        cmocka_unit_test(test_a_bad_spread_in_the_ontology_names_where_it_stands),
+        cmocka_unit_test(test_a_robot_spread_its_kind_refuses_names_the_ontology),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

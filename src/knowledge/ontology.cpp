@@ -212,6 +212,10 @@ namespace kpmp
         SerdReader *reader = serd_reader_new(SERD_TURTLE, &handler, nullptr, &SerdHandler::onBase,
                                              &SerdHandler::onPrefix, &SerdHandler::onStatement, nullptr);
         serd_reader_set_strict(reader, true);
+        // Blank node labels are the file's own: two files' "_:b1" (or two anonymous [ ... ]) are
+        // different nodes.
+        const std::string blankPrefix = "f" + std::to_string(files_.size()) + "_";
+        serd_reader_add_blank_prefix(reader, reinterpret_cast<const uint8_t *>(blankPrefix.c_str()));
         serd_reader_set_error_sink(reader, &SerdHandler::onError, &handler);
         const SerdStatus st = serd_reader_read_source(reader, &SerdHandler::read, &SerdHandler::streamError, &handler,
                                                       reinterpret_cast<const uint8_t *>(name.c_str()), 1);

@@ -14,6 +14,7 @@
 #include "knowledge/ontology.hpp"
 #include "robot/robot_kind.hpp"
 #include "scene/reasoning_fields.hpp"
+#include "scene/uncertainty_json.hpp"
 
 namespace kpmp
 {
@@ -91,6 +92,26 @@ namespace kpmp
                 if (t->kind != RdfTerm::Literal || !(t->datatype.empty() || t->datatype == vocab::kXsd + "string"))
                     throw Error(KPMP_E_ONTOLOGY, where + ": expected a string, found " + describe(*t));
                 return t->value;
+            }
+            /// The boolean `property` gives (xsd:boolean, `true` in Turtle), or `otherwise` when absent.
+            bool flag(const std::string &property, bool otherwise) const
+            {
+                std::string where;
+                const std::optional<RdfTerm> t = single(property, where);
+                if (!t)
+                    return otherwise;
+                if (t->kind == RdfTerm::Literal && t->datatype == vocab::kXsd + "boolean")
+                {
+                    if (t->value == "true" || t->value == "1")
+                        return true;
+                    if (t->value == "false" || t->value == "0")
+                        return false;
+                }
+                throw Error(KPMP_E_ONTOLOGY, where + ": expected true or false (xsd:boolean), found " + describe(*t));
+            }
+            bool has(const std::string &property) const
+            {
+                return !o_.values(iri_, ns() + property).empty();
             }
             bool isA(const std::string &cls) const
             {
@@ -262,6 +283,92 @@ namespace kpmp
         }
     }  // namespace
 
+    namespace
+    {
+        /// The ontology's spread properties, by the scene key of the spread each gives.
+        struct SpreadProperty
+        {
+            const char *key, *property;
+            Spread BodyUncertainty::*spread;
+        };
+        constexpr SpreadProperty kSpreadProperties[] = {
+            {"mass", "hasMassSpread", &BodyUncertainty::mass},
+            {"ground_friction", "hasFrictionSpread", &BodyUncertainty::groundFriction},
+            {"position", "hasPositionSpread", &BodyUncertainty::position},
+            {"heading", "hasHeadingSpread", &BodyUncertainty::heading}};
+
+        std::string describeSpread(const Spread &s)
+        {
+            const std::string relative = s.relative ? " relative" : "";
+            return s.kind == Spread::Kind::Uniform ? "uniform [" + fmt(s.low) + ", " + fmt(s.high) + "]" + relative
+                                                   : "gaussian " + fmt(s.low) + relative;
+        }
+
+        bool sameSpread(const Spread &a, const Spread &b)
+        {
+            const auto close = [](double x, double y) {
+                return std::fabs(x - y) <= 1e-9 * std::max({1.0, std::fabs(x), std::fabs(y)});
+            };
+            return a.kind == b.kind && a.relative == b.relative && close(a.low, b.low) && close(a.high, b.high);
+        }
+
+        /// The spread the individual `node` (of class kp:UniformSpread or kp:GaussianSpread) states;
+        /// `owner` links to it by `property`, filling the scene's `scenePath`.
+        Spread readSpread(const Ontology &o, const std::string &node, const Individual &owner,
+                          const std::string &property, const std::string &key, const std::string &scenePath)
+        {
+            const Individual n(o, node);
+            const std::string where = owner.where(property);
+            const bool uniform = n.isA("UniformSpread"), gaussian = n.isA("GaussianSpread");
+            if (uniform == gaussian)
+                throw Error(KPMP_E_ONTOLOGY, where + ": the spread must be of one class, kp:UniformSpread or "
+                                                     "kp:GaussianSpread (" + scenePath + ")");
+            const char *own = uniform ? "hasLow" : "hasStandardDeviation";
+            const char *other = uniform ? "hasStandardDeviation" : "hasLow";
+            if (n.has(other) || (!uniform && n.has("hasHigh")))
+                throw Error(KPMP_E_ONTOLOGY, where + ": a kp:" + (uniform ? "UniformSpread" : "GaussianSpread") +
+                                                 " has no kp:" + (n.has(other) ? other : "hasHigh") + " (" +
+                                                 scenePath + ")");
+            Spread s;
+            s.kind = uniform ? Spread::Kind::Uniform : Spread::Kind::Gaussian;
+            s.relative = n.flag("isRelative", false);
+            s.low = n.number(own);
+            s.high = uniform ? n.number("hasHigh") : 0.0;
+            if (isUnset(s.low) || isUnset(s.high))
+                throw Error(KPMP_E_ONTOLOGY, where + ": the spread lacks kp:" + (isUnset(s.low) ? own : "hasHigh") +
+                                                 " (" + scenePath + ")");
+            // The checks of the scene's own spreads, naming where the ontology says it.
+            const SpreadProblem problem = spreadProblem(s, key);
+            if (!problem.message.empty())
+                throw Error(KPMP_E_SCENE, where + ": " + problem.message + " (" + scenePath + "." + problem.field + ")");
+            return s;
+        }
+
+        /// A body's spreads from its individual, one source of truth as for every value: a spread
+        /// the scene states for the body itself must agree; one the scene-wide "uncertainty.objects"
+        /// gave gives way to the body's own.
+        void completeSpreads(BodyUncertainty &b, const std::string &prefix, const Ontology &o, const Individual &ind,
+                             Scene &scene)
+        {
+            for (const SpreadProperty &sp : kSpreadProperties)
+            {
+                const std::string node = ind.link(sp.property);
+                if (node.empty())
+                    continue;
+                const std::string scenePath = prefix + sp.key;
+                const Spread given = readSpread(o, node, ind, sp.property, sp.key, scenePath);
+                Spread &spread = b.*sp.spread;
+                const bool shared = scene.sharedSpreads.erase(scenePath) > 0;
+                if (spread.given() && !shared && !sameSpread(spread, given))
+                    throw Error(KPMP_E_ONTOLOGY, scenePath + ": the scene says " + describeSpread(spread) +
+                                                     " but ontology individual '" + ind.name() + "' has kp:" +
+                                                     sp.property + " " + describeSpread(given));
+                spread = given;
+                scene.ontologySources[scenePath] = ind.where(sp.property);
+            }
+        }
+    }  // namespace
+
     void completeFromOntology(Scene &scene)
     {
         if (!scene.ontologyPath.empty())
@@ -387,6 +494,7 @@ namespace kpmp
         if (robot == byName.end())
             throw Error(KPMP_E_ONTOLOGY, "the ontology has no individual '" + scene.robot.name + "' of class kp:Robot");
         completeRobot(scene.robot, o, Individual(o, robot->second), scene.ontologySources);
+        completeSpreads(scene.robot.uncertainty, "uncertainty.robot.", o, Individual(o, robot->second), scene);
 
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
@@ -396,6 +504,8 @@ namespace kpmp
                 throw Error(KPMP_E_ONTOLOGY, "the ontology has no individual '" + m.name + "' (movable[" +
                                                  std::to_string(i) + "])");
             completeMovable(m, i, Individual(o, it->second), scene.ontologySources);
+            completeSpreads(m.uncertainty, "movable[" + std::to_string(i) + "].uncertainty.", o,
+                            Individual(o, it->second), scene);
         }
         for (std::size_t i = 0; i < scene.fixed.size(); ++i)
         {

@@ -285,6 +285,9 @@ namespace kpmp
         /// "movable[1].mass", to "ontology file 'x.ttl' line 12: individual 'box' property
         /// kp:hasMass"), so a check of that value can name its source.
         std::map<std::string, std::string> ontologySources;
+        /// The objects' spreads the scene-wide "uncertainty.objects" gave ("movable[1].uncertainty.mass"):
+        /// an object's own, in the scene or its ontology, comes before them.
+        std::set<std::string> sharedSpreads;
 
         /// Does the scene state any uncertainty (docs/scene-format.md, "Uncertainty")?
         bool uncertain() const

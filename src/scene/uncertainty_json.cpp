@@ -1,6 +1,7 @@
 #include "scene/uncertainty_json.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "core/error.hpp"
 #include "scene/scene_parser.hpp"
@@ -31,6 +32,14 @@ namespace kpmp
             return v.get<double>();
         }
 
+        const Quantity *findQuantity(const std::string &key)
+        {
+            for (const Quantity *q : {&kMass, &kFriction, &kPosition, &kHeading})
+                if (key == q->key)
+                    return q;
+            return nullptr;
+        }
+
         Spread readSpread(const JsonReader &parent, const Quantity &q)
         {
             Spread s;
@@ -45,8 +54,6 @@ namespace kpmp
                 const nlohmann::json &v = r.node()["relative"];
                 if (!v.is_boolean())
                     throw sceneError(r.childPath("relative"), "expected true or false");
-                if (v.get<bool>() && !q.mayBeRelative)
-                    throw sceneError(r.childPath("relative"), "a pose's spread is an offset, in m or rad, never relative");
                 s.relative = v.get<bool>();
             }
             if (r.has("uniform"))
@@ -58,27 +65,15 @@ namespace kpmp
                 s.kind = Spread::Kind::Uniform;
                 s.low = finite(v[0], path + "[0]");
                 s.high = finite(v[1], path + "[1]");
-                if (s.low > s.high)
-                    throw sceneError(path, "low is above high");
-                if (s.relative)
-                {
-                    if (!(s.low > 0.0) || s.high > kMaxFactor)
-                        throw sceneError(path, "factors of the nominal value must lie in (0, 10]");
-                }
-                else if (s.low < q.lowest || s.high > q.highest)
-                    throw sceneError(path, "must lie within [" + std::to_string(q.lowest) + ", " +
-                                               std::to_string(q.highest) + "]" +
-                                               (q.mayBeRelative ? " (or give factors with \"relative\": true)" : ""));
             }
             else
             {
-                const std::string path = r.childPath("gaussian");
                 s.kind = Spread::Kind::Gaussian;
-                s.low = finite(r.node()["gaussian"], path);
-                const double most = s.relative ? kMaxFactor : q.highest - q.lowest;
-                if (s.low < 0.0 || s.low > most)
-                    throw sceneError(path, "a standard deviation in [0, " + std::to_string(most) + "]");
+                s.low = finite(r.node()["gaussian"], r.childPath("gaussian"));
             }
+            const SpreadProblem problem = spreadProblem(s, q.key);
+            if (!problem.message.empty())
+                throw sceneError(r.childPath(problem.field.c_str()), problem.message);
             return s;
         }
 
@@ -87,6 +82,32 @@ namespace kpmp
             return top.given() ? top : base;
         }
     }  // namespace
+
+    SpreadProblem spreadProblem(const Spread &s, const std::string &quantity)
+    {
+        const Quantity *q = findQuantity(quantity);
+        if (!q)
+            return {"", "not a quantity with a spread"};
+        if (s.relative && !q->mayBeRelative)
+            return {"relative", "a pose's spread is an offset, in m or rad, never relative"};
+        if (s.kind == Spread::Kind::Uniform)
+        {
+            if (s.low > s.high)
+                return {"uniform", "low is above high"};
+            if (s.relative && (!(s.low > 0.0) || s.high > kMaxFactor))
+                return {"uniform", "factors of the nominal value must lie in (0, 10]"};
+            if (!s.relative && (s.low < q->lowest || s.high > q->highest))
+                return {"uniform", "must lie within [" + std::to_string(q->lowest) + ", " + std::to_string(q->highest) +
+                                       "]" + (q->mayBeRelative ? " (or give factors with \"relative\": true)" : "")};
+        }
+        else if (s.kind == Spread::Kind::Gaussian)
+        {
+            const double most = s.relative ? kMaxFactor : q->highest - q->lowest;
+            if (s.low < 0.0 || s.low > most)
+                return {"gaussian", "a standard deviation in [0, " + std::to_string(most) + "]"};
+        }
+        return {};
+    }
 
     BodyUncertainty readBodyUncertainty(const JsonReader &r)
     {
@@ -111,8 +132,26 @@ namespace kpmp
         if (r.has("objects"))
         {
             const BodyUncertainty every = readBodyUncertainty(r.object("objects"));
-            for (MovableObject &m : scene.movable)
-                m.uncertainty = overrideObjects ? overlay(m.uncertainty, every) : overlay(every, m.uncertainty);
+            for (std::size_t i = 0; i < scene.movable.size(); ++i)
+            {
+                MovableObject &m = scene.movable[i];
+                if (overrideObjects)
+                {
+                    m.uncertainty = overlay(m.uncertainty, every);
+                    continue;
+                }
+                // Recorded, so that a spread the object's ontology individual states comes first.
+                const std::string path = "movable[" + std::to_string(i) + "].uncertainty.";
+                const BodyUncertainty &own = m.uncertainty;
+                for (const auto &[key, filled] :
+                     {std::pair{"mass", !own.mass.given() && every.mass.given()},
+                      {"ground_friction", !own.groundFriction.given() && every.groundFriction.given()},
+                      {"position", !own.position.given() && every.position.given()},
+                      {"heading", !own.heading.given() && every.heading.given()}})
+                    if (filled)
+                        scene.sharedSpreads.insert(path + key);
+                m.uncertainty = overlay(every, m.uncertainty);
+            }
         }
         if (r.has("robot"))
             scene.robot.uncertainty =

@@ -10,6 +10,15 @@
 
 namespace kpmp
 {
+    /// What a spread of `quantity` ("mass", "ground_friction", "position", "heading") may not
+    /// say, by both of its readers (the scene's JSON, the ontology): which part of it is wrong
+    /// ("uniform", "gaussian", "relative") and why; an empty message when nothing is.
+    struct SpreadProblem
+    {
+        std::string field, message;
+    };
+    SpreadProblem spreadProblem(const Spread &s, const std::string &quantity);
+
     /// One body's spreads from `r`, an object with "mass", "ground_friction", "position",
     /// "heading" (each optional). The robot may state only what its kind simulates: its
     /// kind checks that (validateRobot).
