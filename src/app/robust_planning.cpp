@@ -75,7 +75,7 @@ namespace kpmp
         std::vector<ParticleWorld> worlds;
         for (const std::unique_ptr<DrawnWorld> &w : drawn_)
             worlds.push_back(particleWorld(*w));
-        // Half of each propagation's worlds on a second thread, where the machine has a second core.
+        // Each propagation's worlds shared with a second thread, where the machine has a second core.
         problem.setRobust(std::make_unique<RobustWorlds>(
             std::move(worlds), parameterValue(settings_.parameters, "robust.success_share"),
             std::thread::hardware_concurrency() > 1));

@@ -16,17 +16,41 @@ namespace kpmp
         space.read(state, from);
         const double *u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
         const int steps = static_cast<int>(std::lround(duration / problem_.scene().physics.timeStep));
-        const StepOutcome out = step(problem_, from, u, steps, to);
+        const RobustWorlds *robust = problem_.robust();
+        if (!robust)
+        {
+            const StepOutcome out = step(problem_, from, u, steps, to);
+            space.write(to, result);
+            problem_.noteStepEnd(result, to, out.forbiddenOnTheWay);
+            return;
+        }
+        // The drawn worlds follow under the actuation chosen on the nominal state, from `from` as
+        // the tree holds it (read from it); they start once it is chosen, beside the nominal
+        // step, and the result's particles go with the result's stored form.
+        struct StartWorlds final : StepStart
+        {
+            const RobustWorlds &robust;
+            const Problem &problem;
+            const WorldState &from;
+            RobustWorlds::Propagation &propagation;
+            StartWorlds(const RobustWorlds &r, const Problem &p, const WorldState &f, RobustWorlds::Propagation &g)
+              : robust(r), problem(p), from(f), propagation(g)
+            {
+            }
+            void decided(const StepDecision &d, int held) override
+            {
+                robust.begin(problem, from, d.actuation, held, propagation);
+            }
+        };
+        RobustWorlds::Propagation propagation;
+        StartWorlds start(*robust, problem_, from, propagation);
+        StepExtras extras;
+        extras.start = &start;
+        const StepOutcome out = step(problem_, from, u, steps, to, extras);
         space.write(to, result);
         problem_.noteStepEnd(result, to, out.forbiddenOnTheWay);
-        if (const RobustWorlds *robust = problem_.robust())
-        {
-            // The drawn worlds follow under the actuation chosen on the nominal state. `from` is as
-            // the tree holds it (read from it); the result's particles go with its stored form.
-            thread_local WorldState held;
-            space.read(result, held);
-            robust->propagate(problem_, from, held, out.decision.actuation, steps * out.decision.hold,
-                              out.robotAlone);
-        }
+        thread_local WorldState held;
+        space.read(result, held);
+        robust->finish(problem_, propagation, held, out.robotAlone);
     }
 }  // namespace kpmp

@@ -129,18 +129,15 @@ namespace kpmp
     }
 
     void RobustWorlds::advance(const Problem &problem, Particles &p, std::size_t k, const Actuation &a, int boxSteps,
-                               const NominalStep *nominal) const
+                               const WorldState *to) const
     {
-        if (p.fates[k] != ParticleFate::Going)
-            return;  // a broken world stays broken; an arrived one has stopped
         WorldState &s = p.states[k];
         std::string why;
-        if (nominal && followsNominal(k, s, *nominal->from, a, boxSteps))
+        if (to)
         {
             // The nominal robot's end, as the tree holds it; the objects stay where they rest, as a
             // step gives back what it left out.
-            std::copy(nominal->to->bodies.begin(), nominal->to->bodies.begin() + static_cast<long>(s.robotBodies),
-                      s.bodies.begin());
+            std::copy(to->bodies.begin(), to->bodies.begin() + static_cast<long>(s.robotBodies), s.bodies.begin());
             for (std::size_t i = 0; i < s.objectCount(); ++i)
                 s.object(i) = outOfReach(s.object(i), worlds_[k].geometry->movableCentre(i));
             problem.space().settle(s);
@@ -158,26 +155,59 @@ namespace kpmp
             p.fates[k] = ParticleFate::Arrived;
     }
 
-    void RobustWorlds::propagate(const Problem &problem, const WorldState &from, const WorldState &to,
-                                 const Actuation &a, int boxSteps, bool robotAlone) const
+    RobustWorlds::Propagation::~Propagation()
+    {
+        if (helper)
+            helper->wait();  // the helper's job refers to this propagation
+    }
+
+    void RobustWorlds::advanceUntaken(Propagation &g) const
+    {
+        Particles &p = *g.after;
+        for (std::size_t k = g.next.fetch_add(1, std::memory_order_relaxed); k < worlds_.size();
+             k = g.next.fetch_add(1, std::memory_order_relaxed))
+        {
+            if (p.fates[k] != ParticleFate::Going)
+                continue;  // a broken world stays broken; an arrived one has stopped
+            if (followsNominal(k, p.states[k], *g.from, g.actuation, g.boxSteps))
+                g.waits[k] = 1;
+            else
+                advance(*g.problem, p, k, g.actuation, g.boxSteps, nullptr);
+        }
+    }
+
+    void RobustWorlds::begin(const Problem &problem, const WorldState &from, const Actuation &a, int boxSteps,
+                             Propagation &g) const
     {
         const std::shared_ptr<const Particles> before = find(from);
         if (!before)
             return;  // counted by find(): the state's particles are unknown, so are its successors'
-        auto after = std::make_shared<Particles>(*before);
-        const std::size_t n = worlds_.size();
-        const NominalStep step{&from, &to};
-        const NominalStep *nominal = robotAlone ? &step : nullptr;
-        // The helper takes the odd worlds, this thread the even ones.
-        const bool shared = helper_ && helper_->start([&] {
-            for (std::size_t k = 1; k < n; k += 2)
-                advance(problem, *after, k, a, boxSteps, nominal);
-        });
-        for (std::size_t k = 0; k < n; k += shared ? 2 : 1)
-            advance(problem, *after, k, a, boxSteps, nominal);
-        if (shared)
-            helper_->wait();
-        store(to, std::move(after));
+        g.after = std::make_shared<Particles>(*before);
+        g.problem = &problem;
+        g.from = &from;
+        g.actuation = a;
+        g.boxSteps = boxSteps;
+        g.waits.assign(worlds_.size(), 0);
+        // Both threads take the next world not yet taken: the helper starts on them while this
+        // thread simulates the nominal step, and this one joins when that is done.
+        if (helper_ && helper_->start([this, &g] { advanceUntaken(g); }))
+            g.helper = helper_.get();
+    }
+
+    void RobustWorlds::finish(const Problem &problem, Propagation &g, const WorldState &to, bool robotAlone) const
+    {
+        if (!g.after)
+            return;
+        advanceUntaken(g);
+        if (g.helper)
+        {
+            g.helper->wait();
+            g.helper = nullptr;
+        }
+        for (std::size_t k = 0; k < worlds_.size(); ++k)
+            if (g.waits[k])
+                advance(problem, *g.after, k, g.actuation, g.boxSteps, robotAlone ? &to : nullptr);
+        store(to, std::move(g.after));
     }
 
     std::shared_ptr<const Particles> RobustWorlds::find(const WorldState &w) const

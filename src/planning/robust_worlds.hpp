@@ -57,9 +57,9 @@ namespace kpmp
         std::vector<ParticleFate> fates;
     };
 
-    /// A second thread that takes half of one propagation's drawn worlds while the caller takes
-    /// the other half: the worlds of one propagation share two cores. Each world's result is the
-    /// same whichever thread simulates it.
+    /// A second thread that takes one propagation's drawn worlds beside the caller: the worlds of
+    /// one propagation share two cores. Each world's result is the same whichever thread
+    /// simulates it.
     class HelperThread
     {
     public:
@@ -84,8 +84,8 @@ namespace kpmp
     class RobustWorlds
     {
     public:
-        /// `share`: p, of the K + 1 worlds (the nominal one counted). `helper`: simulate half of
-        /// each propagation's worlds on a second thread.
+        /// `share`: p, of the K + 1 worlds (the nominal one counted). `helper`: share each
+        /// propagation's worlds with a second thread.
         RobustWorlds(std::vector<ParticleWorld> worlds, double share, bool helper);
 
         std::size_t count() const
@@ -103,14 +103,36 @@ namespace kpmp
         }
         /// The particles of the start: each world's own start. `start` as the tree holds it.
         void setStart(const Problem &problem, const WorldState &start);
-        /// The particles of `from` (as the tree holds it) carried under `a` for `boxSteps` Box2D
-        /// steps, kept for `to` (the nominal result, as the tree holds it). `robotAlone`: the
-        /// nominal step simulated no object and ran to its end (StepOutcome::robotAlone). Then a
-        /// drawn world whose robot is the nominal one, stands where the nominal robot stood and
-        /// has nothing in its reach takes the nominal robot's end without a simulation of its own:
-        /// its Box2D world would have been the nominal one's, body for body, and its objects stay.
-        void propagate(const Problem &problem, const WorldState &from, const WorldState &to, const Actuation &a,
-                       int boxSteps, bool robotAlone) const;
+        /// One propagation of the drawn worlds: begun once the nominal step's actuation is chosen,
+        /// beside the nominal simulation, and finished after it.
+        struct Propagation
+        {
+            std::shared_ptr<Particles> after;  ///< null: the start's particles are unknown (find())
+            const Problem *problem = nullptr;
+            const WorldState *from = nullptr;
+            Actuation actuation;
+            int boxSteps = 0;
+            std::vector<char> waits;           ///< world k may take the nominal robot's step: known at its end
+            std::atomic<std::size_t> next{0};  ///< the next world not yet taken, by either thread
+            HelperThread *helper = nullptr;    ///< set while the helper works on it
+
+            Propagation() = default;
+            Propagation(const Propagation &) = delete;
+            Propagation &operator=(const Propagation &) = delete;
+            ~Propagation();
+        };
+        /// Starts carrying the particles of `from` (as the tree holds it) under `a` for `boxSteps`
+        /// Box2D steps: the helper thread simulates the worlds that cannot follow the nominal robot
+        /// while the caller simulates the nominal step.
+        void begin(const Problem &problem, const WorldState &from, const Actuation &a, int boxSteps,
+                   Propagation &g) const;
+        /// Ends it and keeps the particles for `to` (the nominal result, as the tree holds it).
+        /// `robotAlone`: the nominal step simulated no object and ran to its end
+        /// (StepOutcome::robotAlone). Then a drawn world whose robot is the nominal one, stands where
+        /// the nominal robot stood and has nothing in its reach takes the nominal robot's end without
+        /// a simulation of its own: its Box2D world would have been the nominal one's, body for body,
+        /// and its objects stay.
+        void finish(const Problem &problem, Propagation &g, const WorldState &to, bool robotAlone) const;
         /// The particles that go with nominal state `w` (as the tree holds it); null when none were
         /// propagated to it (counted: misses()).
         std::shared_ptr<const Particles> find(const WorldState &w) const;
@@ -123,7 +145,7 @@ namespace kpmp
             const std::lock_guard<std::mutex> lock(mutex_);
             return misses_;
         }
-        /// Drawn-world steps taken from the nominal robot's (propagate()) and simulated.
+        /// Drawn-world steps taken from the nominal robot's (finish()) and simulated.
         std::size_t followedSteps() const
         {
             return followed_.load(std::memory_order_relaxed);
@@ -142,15 +164,14 @@ namespace kpmp
         static std::uint64_t key(const WorldState &w);
         void store(const WorldState &w, std::shared_ptr<const Particles> p) const;
 
-        /// Carries drawn world k of `p` one step on (its fate updated); `nominal`, when given, the
-        /// nominal step's start and end, which world k follows where it can (propagate()).
-        struct NominalStep
-        {
-            const WorldState *from, *to;
-        };
+        /// Takes the worlds of `g` not yet taken, one at a time: simulates each that cannot follow
+        /// the nominal robot, and leaves the others to finish().
+        void advanceUntaken(Propagation &g) const;
+        /// Carries drawn world k of `p` one step on by simulating it, or (`to`: the nominal step's
+        /// end) as the nominal robot went; its fate updated.
         void advance(const Problem &problem, Particles &p, std::size_t k, const Actuation &a, int boxSteps,
-                     const NominalStep *nominal) const;
-        /// Can world k, at `s`, take the nominal robot's step from `from` (propagate())?
+                     const WorldState *to) const;
+        /// Can world k, at `s`, take the nominal robot's step from `from`, if that step is robotAlone?
         bool followsNominal(std::size_t k, const WorldState &s, const WorldState &from, const Actuation &a,
                             int boxSteps) const;
 

@@ -70,6 +70,8 @@ namespace kpmp
         StepOutcome out;
         out.decision = problem.decide(from, u);
         const int steps = boxSteps * out.decision.hold;
+        if (extras.start)
+            extras.start->decided(out.decision, steps);
         const RunEnd end = simulate(problem, problem.scene(), problem.geometry(), from, out.decision.actuation, steps,
                                     extras.fullWorld, extras.watch ? &out.watch : nullptr, to, &out.robotAlone);
         out.forbiddenOnTheWay = end == RunEnd::Forbidden;

@@ -25,7 +25,18 @@ namespace kpmp
         RunWatch watch;             ///< object speeds and robot contacts seen during the step (when asked for)
     };
 
-    /// What a caller outside the search wants besides the next state.
+    /// Told the step's decision before its simulation starts (robust planning starts its drawn
+    /// worlds there, beside the nominal one).
+    class StepStart
+    {
+    public:
+        virtual void decided(const StepDecision &decision, int steps) = 0;
+
+    protected:
+        ~StepStart() = default;
+    };
+
+    /// What a caller wants besides the next state.
     struct StepExtras
     {
         /// Leave `to` as the state space holds it (the OMPL propagator writes
@@ -34,6 +45,7 @@ namespace kpmp
         bool power = false;  ///< compute the step's power (replay and reports need it; the search does not)
         bool watch = false;  ///< watch object speeds and robot contacts between Box2D steps (replay)
         bool fullWorld = false;  ///< simulate every body, no culling (the judge of a returned path)
+        StepStart *start = nullptr;  ///< told the decision and the Box2D steps it holds for
     };
 
     /// Simulates `steps` Box2D steps of actuation `a` from `from` in the world of `scene` and
