@@ -296,6 +296,23 @@ namespace
         std::remove("test_statements_case.ttl");
     }
 
+    /// Each file's blank nodes are its own: the importing file's anonymous spread and the
+    /// imported file's are two nodes, though the parser labels both its first.
+    void test_blank_nodes_of_two_files_stay_apart(void **)
+    {
+        std::ofstream("spreads_part.ttl")
+            << "@prefix : <urn:kpmp:scene:holonomic-push#> .\n@prefix kp: <urn:kpmp:ontology#> .\n"
+               ":purple_cube kp:hasMassSpread [ a kp:UniformSpread ; kp:hasLow 0.5 ; kp:hasHigh 1.5 ; "
+               "kp:isRelative true ] .\n";
+        const auto ls = loadWithStatements("<urn:kpmp:scene:holonomic-push> owl:imports <spreads_part.ttl> .\n" +
+                                           kBlueMassSpread);
+        const Spread &blue = ls->scene.movable[0].uncertainty.mass, &purple = ls->scene.movable[1].uncertainty.mass;
+        assert_true(blue.low == 0.8 && blue.high == 1.2);
+        assert_true(purple.low == 0.5 && purple.high == 1.5);
+        std::remove("spreads_part.ttl");
+        std::remove("test_statements_case.ttl");
+    }
+
     /// A robot's kind refuses a spread it does not simulate wherever the spread is stated.
     void test_a_robot_spread_its_kind_refuses_names_the_ontology(void **)
     {
@@ -361,6 +378,7 @@ int main()
         cmocka_unit_test(test_spreads_come_from_the_ontology_too),
         cmocka_unit_test(test_a_bad_spread_in_the_ontology_names_where_it_stands),
         cmocka_unit_test(test_a_robot_spread_its_kind_refuses_names_the_ontology),
+        cmocka_unit_test(test_blank_nodes_of_two_files_stay_apart),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
