@@ -128,8 +128,6 @@ namespace kpmp
 
     namespace
     {
-        /// OMPL's own check of a path given as replayed states and controls:
-        /// it re-propagates every control and compares with the states.
         /// OMPL checks the goal at a motion's end; a motion of several steps may reach it sooner. The
         /// path, its tree states and its replay are cut at the step that first reaches it, where a
         /// replay or an executor stops.
@@ -154,6 +152,8 @@ namespace kpmp
                     }
         }
 
+        /// OMPL's own check of a path given as replayed states and controls:
+        /// it re-propagates every control and compares with the states.
         bool checkPath(const Problem &problem, const Replay &r, const std::vector<Segment> &segments)
         {
             const oc::SpaceInformationPtr &si = problem.si();

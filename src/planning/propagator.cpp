@@ -51,6 +51,6 @@ namespace kpmp
         problem_.noteStepEnd(result, to, out.forbiddenOnTheWay);
         thread_local WorldState held;
         space.read(result, held);
-        robust->finish(problem_, propagation, held, out.robotAlone);
+        robust->finish(propagation, held, out.robotAlone);
     }
 }  // namespace kpmp

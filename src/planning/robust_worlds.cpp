@@ -194,7 +194,7 @@ namespace kpmp
             g.helper = helper_.get();
     }
 
-    void RobustWorlds::finish(const Problem &problem, Propagation &g, const WorldState &to, bool robotAlone) const
+    void RobustWorlds::finish(Propagation &g, const WorldState &to, bool robotAlone) const
     {
         if (!g.after)
             return;
@@ -206,7 +206,7 @@ namespace kpmp
         }
         for (std::size_t k = 0; k < worlds_.size(); ++k)
             if (g.waits[k])
-                advance(problem, *g.after, k, g.actuation, g.boxSteps, robotAlone ? &to : nullptr);
+                advance(*g.problem, *g.after, k, g.actuation, g.boxSteps, robotAlone ? &to : nullptr);
         store(to, std::move(g.after));
     }
 

@@ -132,7 +132,7 @@ namespace kpmp
         /// the nominal robot stood and has nothing in its reach takes the nominal robot's end without
         /// a simulation of its own: its Box2D world would have been the nominal one's, body for body,
         /// and its objects stay.
-        void finish(const Problem &problem, Propagation &g, const WorldState &to, bool robotAlone) const;
+        void finish(Propagation &g, const WorldState &to, bool robotAlone) const;
         /// The particles that go with nominal state `w` (as the tree holds it); null when none were
         /// propagated to it (counted: misses()).
         std::shared_ptr<const Particles> find(const WorldState &w) const;
