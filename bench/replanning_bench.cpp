@@ -16,13 +16,12 @@
 #include <cstring>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <ompl/util/Console.h>
 
+#include "bench_files.hpp"
 #include "app/drawn_world.hpp"
 #include "app/execution_check.hpp"
 #include "app/live_state.hpp"
@@ -182,10 +181,11 @@ int main(int argc, char **argv)
             o.tolerance = std::atof(argv[++i]);
         else if (a == "--uncertainty" && v)
         {
-            std::ifstream in(argv[++i]);
-            std::ostringstream text;
-            text << in.rdbuf();
-            o.uncertainty = text.str();
+            if (!bench::readTextFile(argv[++i], o.uncertainty))
+            {
+                std::fprintf(stderr, "replanning_bench: cannot open %s\n", argv[i]);
+                return 2;
+            }
         }
         else if (!a.empty() && a[0] == '-')
         {

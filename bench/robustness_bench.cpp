@@ -13,11 +13,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench_files.hpp"
 #include "kpmp/kpmp.h"
 
 namespace
@@ -144,15 +144,11 @@ int main(int argc, char **argv)
             o.mode = argv[++i];
         else if (a == "--uncertainty" && v)
         {
-            std::ifstream in(argv[++i]);
-            if (!in)
+            if (!bench::readTextFile(argv[++i], o.uncertainty))
             {
                 std::fprintf(stderr, "robustness_bench: cannot open %s\n", argv[i]);
                 return 2;
             }
-            std::ostringstream text;
-            text << in.rdbuf();
-            o.uncertainty = text.str();
         }
         else if (!a.empty() && a[0] == '-')
         {

@@ -143,6 +143,28 @@ namespace cli
         return true;
     }
 
+    int reportOnPlan(const std::string &command, const std::vector<std::string> &files, const PlanReport &make,
+                     std::string &report)
+    {
+        if (files.size() != 2)
+            return usageError(command + " needs a SCENE file and a RESULT.json (from kpmp plan --json --trace)");
+        std::string result;
+        if (!readFile(files[1], result))
+            return usageError(command + ": cannot open " + files[1]);
+        kpmp_scene *scene = nullptr;
+        kpmp_status st = kpmp_scene_load_file(&scene, files[0].c_str());
+        if (st != KPMP_OK)
+            return libraryError(st);
+        char *text = nullptr;
+        st = make(scene, result, &text);
+        kpmp_scene_destroy(scene);
+        if (st != KPMP_OK)
+            return libraryError(st);
+        report = text;
+        kpmp_string_free(text);
+        return kExitSolved;
+    }
+
     bool parseShortcutCost(const std::string &text, kpmp_shortcut_cost &out)
     {
         for (kpmp_shortcut_cost c : {KPMP_SHORTCUT_DURATION, KPMP_SHORTCUT_POWER, KPMP_SHORTCUT_BALANCED})

@@ -1,5 +1,6 @@
 #pragma once
 // What every kpmp subcommand shares: exit codes, error reporting, number parsing.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,14 @@ namespace cli
     int robustnessCommand(const std::vector<std::string> &args);
     /// A file's whole text into `out`; false when it cannot be read.
     bool readFile(const std::string &path, std::string &out);
+
+    /// A C ABI call that reports on a plan's result (its JSON text) in a scene, as JSON text.
+    using PlanReport = std::function<kpmp_status(const kpmp_scene *scene, const std::string &result, char **report)>;
+    /// What `kpmp replay` and `kpmp robustness` share: loads `files`, a SCENE file and a RESULT.json
+    /// (from kpmp plan --json --trace), has `make` report on them and puts the report's text in
+    /// `report`. Returns kExitSolved, or the exit code of the error it printed (`command` names it).
+    int reportOnPlan(const std::string &command, const std::vector<std::string> &files, const PlanReport &make,
+                     std::string &report);
 
     /// "KEY=VALUE" of --param into its key and number.
     bool parseParam(const std::string &text, std::string &key, double &value);

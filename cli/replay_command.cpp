@@ -25,24 +25,18 @@ namespace cli
             else
                 files.push_back(a);
         }
-        if (files.size() != 2)
-            return usageError("replay needs a SCENE file and a RESULT.json (from kpmp plan --json --trace)");
-        std::string result;
-        if (!readFile(files[1], result))
-            return usageError("replay: cannot open " + files[1]);
-
-        kpmp_scene *scene = nullptr;
-        kpmp_status st = kpmp_scene_load_file(&scene, files[0].c_str());
-        if (st != KPMP_OK)
-            return libraryError(st);
-        char *report = nullptr;
-        st = kpmp_replay_json(scene, result.data(), result.size(), &report);
-        kpmp_scene_destroy(scene);
-        if (st != KPMP_OK)
-            return libraryError(st);
+        std::string report;
+        const int code = reportOnPlan(
+            "replay", files,
+            [](const kpmp_scene *scene, const std::string &result, char **out) {
+                return kpmp_replay_json(scene, result.data(), result.size(), out);
+            },
+            report);
+        if (code != kExitSolved)
+            return code;
         const nlohmann::json r = nlohmann::json::parse(report);
         if (json)
-            std::printf("%s\n", report);
+            std::printf("%s\n", report.c_str());
         else
         {
             std::printf("%s, %s: %zu steps replayed in full worlds\n", r["scene"].get<std::string>().c_str(),
@@ -63,7 +57,6 @@ namespace cli
                     std::printf(", first above 1e-4 m after step %zu\n", r["departs_at_step"].get<std::size_t>());
             }
         }
-        kpmp_string_free(report);
         return r["reaches_goal"].get<bool>() && r["invalid_steps"].get<std::size_t>() == 0 ? 0 : 1;
     }
 }  // namespace cli

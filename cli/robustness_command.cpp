@@ -64,25 +64,20 @@ namespace cli
             else
                 files.push_back(a);
         }
-        if (files.size() != 2)
-            return usageError("robustness needs a SCENE file and a RESULT.json (from kpmp plan --json --trace)");
-        std::string result;
-        if (!readFile(files[1], result))
-            return usageError("robustness: cannot open " + files[1]);
-
-        kpmp_scene *scene = nullptr;
-        kpmp_status st = kpmp_scene_load_file(&scene, files[0].c_str());
-        if (st != KPMP_OK)
-            return libraryError(st);
-        char *report = nullptr;
-        st = kpmp_robustness_json(scene, result.data(), result.size(), haveUncertainty ? uncertainty.c_str() : nullptr,
-                                  static_cast<size_t>(samples), static_cast<uint32_t>(seed), &report);
-        kpmp_scene_destroy(scene);
-        if (st != KPMP_OK)
-            return libraryError(st);
+        std::string report;
+        const int code = reportOnPlan(
+            "robustness", files,
+            [&](const kpmp_scene *scene, const std::string &result, char **out) {
+                return kpmp_robustness_json(scene, result.data(), result.size(),
+                                            haveUncertainty ? uncertainty.c_str() : nullptr,
+                                            static_cast<size_t>(samples), static_cast<uint32_t>(seed), out);
+            },
+            report);
+        if (code != kExitSolved)
+            return code;
         const nlohmann::json r = nlohmann::json::parse(report);
         if (json)
-            std::printf("%s\n", report);
+            std::printf("%s\n", report.c_str());
         else
         {
             const auto n = r["samples"].get<std::size_t>();
@@ -106,7 +101,6 @@ namespace cli
                             100.0 * o["tolerance_m"].get<double>(), o["within_tolerance"].get<std::size_t>(),
                             spread(o["error_m"], 100.0, "cm").c_str());
         }
-        kpmp_string_free(report);
         return kExitSolved;
     }
 }  // namespace cli
