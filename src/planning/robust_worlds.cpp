@@ -166,14 +166,8 @@ namespace kpmp
         Particles &p = *g.after;
         for (std::size_t k = g.next.fetch_add(1, std::memory_order_relaxed); k < worlds_.size();
              k = g.next.fetch_add(1, std::memory_order_relaxed))
-        {
-            if (p.fates[k] != ParticleFate::Going)
-                continue;  // a broken world stays broken; an arrived one has stopped
-            if (followsNominal(k, p.states[k], *g.from, g.actuation, g.boxSteps))
-                g.waits[k] = 1;
-            else
+            if (p.fates[k] == ParticleFate::Going && !g.waits[k])
                 advance(*g.problem, p, k, g.actuation, g.boxSteps, nullptr);
-        }
     }
 
     void RobustWorlds::begin(const Problem &problem, const WorldState &from, const Actuation &a, int boxSteps,
@@ -187,10 +181,20 @@ namespace kpmp
         g.from = &from;
         g.actuation = a;
         g.boxSteps = boxSteps;
+        // A broken world stays broken and an arrived one has stopped; of the others, those that may
+        // take the nominal robot's step wait for it.
         g.waits.assign(worlds_.size(), 0);
+        bool simulate = false;
+        for (std::size_t k = 0; k < worlds_.size(); ++k)
+            if (g.after->fates[k] == ParticleFate::Going)
+            {
+                g.waits[k] = followsNominal(k, g.after->states[k], from, a, boxSteps) ? 1 : 0;
+                simulate = simulate || !g.waits[k];
+            }
         // Both threads take the next world not yet taken: the helper starts on them while this
-        // thread simulates the nominal step, and this one joins when that is done.
-        if (helper_ && helper_->start([this, &g] { advanceUntaken(g); }))
+        // thread simulates the nominal step, and this one joins when that is done. With none to
+        // simulate (a step in free space before any push) the helper is not woken for nothing.
+        if (simulate && helper_ && helper_->start([this, &g] { advanceUntaken(g); }))
             g.helper = helper_.get();
     }
 

@@ -112,7 +112,7 @@ namespace kpmp
             const WorldState *from = nullptr;
             Actuation actuation;
             int boxSteps = 0;
-            std::vector<char> waits;           ///< world k may take the nominal robot's step: known at its end
+            std::vector<char> waits;           ///< world k may take the nominal robot's step if it meets nothing (begin())
             std::atomic<std::size_t> next{0};  ///< the next world not yet taken, by either thread
             HelperThread *helper = nullptr;    ///< set while the helper works on it
 
