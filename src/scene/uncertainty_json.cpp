@@ -1,7 +1,6 @@
 #include "scene/uncertainty_json.hpp"
 
 #include <cmath>
-#include <utility>
 
 #include "core/error.hpp"
 #include "scene/scene_parser.hpp"
@@ -16,12 +15,15 @@ namespace kpmp
             const char *key;
             double lowest, highest;  ///< the quantity's own range (an offset's, for poses)
             bool mayBeRelative;
+            Spread BodyUncertainty::*spread;  ///< where a body's spread of it is kept
         };
 
-        const Quantity kMass{"mass", 1e-3, limits::kMaxMass, true};
-        const Quantity kFriction{"ground_friction", 0.0, limits::kMaxFriction, true};
-        const Quantity kPosition{"position", -1.0, 1.0, false};  // an offset of up to a metre per axis
-        const Quantity kHeading{"heading", -M_PI, M_PI, false};
+        const Quantity kMass{"mass", 1e-3, limits::kMaxMass, true, &BodyUncertainty::mass};
+        const Quantity kFriction{"ground_friction", 0.0, limits::kMaxFriction, true, &BodyUncertainty::groundFriction};
+        // An offset of up to a metre per axis.
+        const Quantity kPosition{"position", -1.0, 1.0, false, &BodyUncertainty::position};
+        const Quantity kHeading{"heading", -M_PI, M_PI, false, &BodyUncertainty::heading};
+        const Quantity *const kQuantities[] = {&kMass, &kFriction, &kPosition, &kHeading};
         /// A relative spread's factors, and a relative standard deviation, stay below this.
         constexpr double kMaxFactor = 10.0;
 
@@ -34,7 +36,7 @@ namespace kpmp
 
         const Quantity *findQuantity(const std::string &key)
         {
-            for (const Quantity *q : {&kMass, &kFriction, &kPosition, &kHeading})
+            for (const Quantity *q : kQuantities)
                 if (key == q->key)
                     return q;
             return nullptr;
@@ -142,14 +144,9 @@ namespace kpmp
                 }
                 // Recorded, so that a spread the object's ontology individual states comes first.
                 const std::string path = "movable[" + std::to_string(i) + "].uncertainty.";
-                const BodyUncertainty &own = m.uncertainty;
-                for (const auto &[key, filled] :
-                     {std::pair{"mass", !own.mass.given() && every.mass.given()},
-                      {"ground_friction", !own.groundFriction.given() && every.groundFriction.given()},
-                      {"position", !own.position.given() && every.position.given()},
-                      {"heading", !own.heading.given() && every.heading.given()}})
-                    if (filled)
-                        scene.sharedSpreads.insert(path + key);
+                for (const Quantity *q : kQuantities)
+                    if (!(m.uncertainty.*q->spread).given() && (every.*q->spread).given())
+                        scene.sharedSpreads.insert(path + q->key);
                 m.uncertainty = overlay(every, m.uncertainty);
             }
         }
