@@ -258,7 +258,7 @@ static void test_state_limit_bounds_the_tree(void **state)
 }
 
 /* A result replayed through the ABI: its own scene reproduces it exactly; a scene
- * whose blue cube is twice as heavy (one more kilogram) departs from it; a result
+ * whose cubes are a kilogram heavier departs from it; a result
  * that is not a plan is refused naming the field. */
 static void test_replay_checks_a_result_in_another_world(void **state)
 {
@@ -285,14 +285,16 @@ static void test_replay_checks_a_result_in_another_world(void **state)
     assert_non_null(strstr(report, "\"max_deviation_m\": 0.0"));
     kpmp_string_free(report);
 
-    /* The same scene with the ontology's blue cube at 2 kg instead of 1. */
+    /* The same scene with the ontology's cubes a kilogram heavier (blue 2 kg, purple 5 kg):
+     * whichever the path pushes, it departs. */
     FILE *in = fopen(source_path("scenes/holonomic-push.ttl"), "rb");
     assert_non_null(in);
     char ttl[16384];
     const size_t n = fread(ttl, 1, sizeof ttl - 1, in);
     fclose(in);
     ttl[n] = '\0';
-    char *heavier = replace_once(ttl, "kp:hasMass \"1.0\"", "kp:hasMass \"2.0\"");
+    char *heavierBlue = replace_once(ttl, "kp:hasMass \"1.0\"", "kp:hasMass \"2.0\"");
+    char *heavier = replace_once(heavierBlue, "kp:hasMass \"4.0\"", "kp:hasMass \"5.0\"");
     char *base = replace_once(heavier, "<ontology/kpmp.ttl>", "<file://" KPMP_SOURCE_DIR "/scenes/ontology/kpmp.ttl>");
     FILE *out = fopen("test_capi_heavier.ttl", "wb");
     fputs(base, out);
@@ -310,6 +312,7 @@ static void test_replay_checks_a_result_in_another_world(void **state)
     assert_null(strstr(report, "\"max_deviation_m\": 0.0"));
     kpmp_string_free(report);
     remove("test_capi_heavier.ttl");
+    free(heavierBlue);
     free(heavier);
     free(base);
     free(other);

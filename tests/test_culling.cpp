@@ -4,6 +4,7 @@
 // full world (every body), and must end the same, bit for bit; and the reach
 // bound must never leave out a body the step then meets (such a step would be
 // simulated again in full: correct, but the bound would not be conservative).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -200,6 +201,79 @@ namespace
         assert_true(moved > 50);
         assert_true(leftOut > 50);
     }
+
+    /// Resting boxes corner to corner: a box and a neighbour (movable or fixed, either turned a
+    /// little) whose corners stand 0 to 30 mm apart along the diagonal, where Box2D's polygon
+    /// manifold presses them apart though their skins barely meet, and a disc somewhere within
+    /// two metres, driven at random. Each propagation from the scene's settled start is
+    /// simulated culled and in a full world: the two agree bit for bit (pose, heading and
+    /// velocities).
+    void test_resting_corners_culled_as_in_full(void **)
+    {
+        std::uint64_t lcg = 0x5851F42D4C957F2Dull;
+        const auto next = [&lcg] {
+            lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+            return static_cast<double>(lcg >> 11) / 9007199254740992.0;
+        };
+        std::size_t cases = 0, differing = 0, leftOut = 0, pressedMoved = 0;
+        double worst = 0.0;
+        for (int scene = 0; cases < 10000; ++scene)
+        {
+            // Box A at (6, 4); B beyond A's north-east corner, its own south-west corner
+            // `gap` away along the diagonal (cores), each turned up to 0.1 rad.
+            const double half = 0.15, gap = 0.03 * next(), ta = 0.2 * next() - 0.1, tb = 0.2 * next() - 0.1;
+            const double ca = std::cos(ta), sa = std::sin(ta), cb = std::cos(tb), sb = std::sin(tb);
+            const double cornerAx = 6.0 + half * (ca - sa), cornerAy = 4.0 + half * (sa + ca);
+            const double bx = cornerAx + gap / std::sqrt(2.0) + half * (cb - sb);
+            const double by = cornerAy + gap / std::sqrt(2.0) + half * (sb + cb);
+            const bool fixedB = scene % 3 == 2;
+            const std::string a = R"({"name": "a", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [6, 4, )" +
+                                  std::to_string(ta) + R"(], "mass": 0.5, "ground_friction": 0.5, "class": "free"})";
+            const std::string b = R"({"name": "b", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [)" +
+                                  std::to_string(bx) + ", " + std::to_string(by) + ", " + std::to_string(tb) + "]" +
+                                  (fixedB ? "}" : R"(, "mass": 0.5, "ground_friction": 0.5, "class": "free"})");
+            const double rx = 6.0 + 4.0 * next() - 2.0, ry = 4.0 + 4.0 * next() - 2.0;
+            if (std::hypot(rx - 6.0, ry - 4.0) < 0.45 || std::hypot(rx - bx, ry - by) < 0.45)
+                continue;
+            const std::string json =
+                R"({"format": "kpmp-scene", "version": 1, "name": "corners", "workspace": {"min": [0, 0], "max": [12, 8]},
+                "robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12], "max_force": 40,
+                "max_speed": 4, "start": [)" + std::to_string(rx) + ", " + std::to_string(ry) + R"(]}, )" +
+                (fixedB ? R"("fixed": [)" + b + R"(], "movable": [)" + a + "]"
+                        : R"("movable": [)" + a + ", " + b + "]") +
+                R"(, "goal": {"position": [10, 1], "tolerance": 0.2}})";
+            std::string full = json;
+            full.insert(full.find("\"workspace\""), "\"physics\": {\"culling\": \"off\"}, ");
+            const auto ls = loadScene(json, ".");
+            const auto lf = loadScene(full, ".");
+            const kpmp_mode mode = scene % 2 ? KPMP_MODE_KAPPA : KPMP_MODE_PLAIN;
+            Problem culled(ls->scene, *ls->geometry, *ls->reasoner, mode, 1, 10, 1);
+            Problem whole(lf->scene, *lf->geometry, *lf->reasoner, mode, 1, 10, 1);
+            const int boxSteps = ls->scene.physics.stepsPerPropagation;
+            WorldState w, x, y;
+            culled.startState(w);
+            for (int k = 0; k < 20; ++k, ++cases)
+            {
+                const double u[3] = {2 * M_PI * next() - M_PI, next(), 0.99};  // undirected
+                const StepDecision d = culled.decide(w, u);
+                SimulatedBodies sim;
+                bodiesInReach(ls->scene, *ls->geometry, w, ls->scene.physics.timeStep * boxSteps * d.hold,
+                              d.actuation, sim);
+                leftOut += sim.culled;
+                step(culled, w, u, boxSteps, x);
+                step(whole, w, u, boxSteps, y);
+                const double dev = stateDeviation(x, y);
+                worst = std::max(worst, dev);
+                differing += dev > 1e-9;
+                for (std::size_t i = 0; i < w.objectCount(); ++i)
+                    pressedMoved += y.object(i).pose.x != w.object(i).pose.x && std::hypot(rx - 6.0, ry - 4.0) > 1.5;
+            }
+        }
+        print_message("%zu propagations, %zu bodies left out, %zu moves of a resting box, worst difference %g\n",
+                      cases, leftOut, pressedMoved, worst);
+        assert_int_equal(differing, 0);
+        assert_true(leftOut > 3000);  // culling did leave bodies out
+    }
 }  // namespace
 
 int main()
@@ -207,6 +281,7 @@ int main()
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_random_off_centre_impacts_culled_as_in_full),
         cmocka_unit_test(test_a_spinning_rod_stays_within_the_bound),
+        cmocka_unit_test(test_resting_corners_culled_as_in_full),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -27,14 +27,17 @@ namespace kpmp
             return out;
         }
 
-        /// The farthest an object moved between two states, and which.
-        std::pair<double, int> farthest(const WorldState &a, const WorldState &b)
+        /// The farthest any point of an object moved between two states, and which object: its
+        /// origin's move and its turn times its bounding radius (a resting pair that only turns
+        /// is not at rest).
+        std::pair<double, int> farthest(const SceneGeometry &geometry, const WorldState &a, const WorldState &b)
         {
             std::pair<double, int> worst{0.0, -1};
             for (std::size_t i = 0; i < a.objectCount(); ++i)
             {
                 const Pose &p = a.object(i).pose, &q = b.object(i).pose;
-                const double d = std::hypot(p.x - q.x, p.y - q.y);
+                const double d = std::hypot(p.x - q.x, p.y - q.y) +
+                                 geometry.movableRadius(i) * std::fabs(std::remainder(p.theta - q.theta, 2.0 * M_PI));
                 if (d > worst.first)
                     worst = {d, static_cast<int>(i)};
             }
@@ -55,7 +58,7 @@ namespace kpmp
     double restlessness(const Scene &scene, const SceneGeometry &geometry, double seconds)
     {
         const WorldState start = startWorldState(scene, geometry.robot());
-        return farthest(start, simulate(scene, geometry, start, seconds)).first;
+        return farthest(geometry, start, simulate(scene, geometry, start, seconds)).first;
     }
 
     SettleReport settleStart(Scene &scene, const SceneGeometry &geometry)
@@ -68,7 +71,7 @@ namespace kpmp
         for (int second = 0; second < kSettleSeconds; ++second)
         {
             WorldState next = simulate(scene, geometry, w, 1.0);
-            const auto [moved, object] = farthest(w, next);
+            const auto [moved, object] = farthest(geometry, w, next);
             if (second == 0 && moved <= kRounding)
                 return report;  // at rest as the file gives it: the file's poses stay
             // The robot is held where it starts, every object at rest where it got to.
@@ -81,7 +84,7 @@ namespace kpmp
             {
                 for (std::size_t i = 0; i < scene.movable.size(); ++i)
                     scene.movable[i].pose = w.object(i).pose;
-                const auto [largest, which] = farthest(start, w);
+                const auto [largest, which] = farthest(geometry, start, w);
                 report.largestMove = largest;
                 report.object = which;
                 return report;

@@ -4,8 +4,9 @@
 // Box2D's position solver then moves them on its own, in every propagation
 // that simulates them and in none that leaves them out, so a plan would hold
 // only for kpmp's culled stepping. At load the start is simulated with every
-// body and the robot held, a second at a time, until no object moves more
-// than kSettledMove in one second; the objects' poses become where they
+// body and the robot held, a second at a time, until no point of an object
+// (its origin's move plus its turn times its radius) moves more than
+// kSettledMove in one second; the objects' poses become where they
 // came to rest. A scene whose objects never come to rest is refused. A start
 // in motion (a velocity given) is taken as it is.
 #include <string>
@@ -22,7 +23,7 @@ namespace kpmp
 
     struct SettleReport
     {
-        double largestMove = 0.0;  ///< how far the farthest-moved object went to rest, m
+        double largestMove = 0.0;  ///< how far a point of the farthest-moved object went to rest, m
         int object = -1;           ///< which (-1: nothing moved beyond Box2D's float rounding)
     };
 

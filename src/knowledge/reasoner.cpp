@@ -44,6 +44,12 @@ namespace kpmp
         // The tool is near a face when it could reach it: what is left of the
         // region's depth once the tool itself is in it.
         nearGap_ = std::max(km.regionDepth - geometry.robotRadius(), 2.0 * scene.physics.contactTolerance);
+        // Box2D's polygon manifold holds points while the separating axis it tries (a face's
+        // normal) shows the skins within reach: at a square corner that is up to sqrt(2) times the
+        // skins apart, more at sharper corners. Three times the skins and the tolerance covers
+        // corners down to 70 degrees off a face normal; beyond it no manifold is computed.
+        touchReach_ = 3.0 * (2.0 * b2_polygonRadius + scene.physics.contactTolerance);
+        probeReach_ = std::max(nearGap_, touchReach_);
         for (const ObjectKnowledge &o : km.objects)
         {
             std::vector<RegionShapes> shapes;
@@ -301,13 +307,21 @@ namespace kpmp
         return t > kFaceEndMargin && t < len - kFaceEndMargin;
     }
 
-    int Reasoner::activeTouchedRegion(const WorldState &state, std::size_t object, Occupancy *ahead) const
+    ContactPatch Reasoner::toolContact(const WorldState &state, std::size_t object) const
     {
-        const Pose &op = state.object(object).pose;
-        const ContactPatch c = contactPatch(geometry_.robotShape(), state.robot().pose, geometry_.movableShape(object), op,
-                                            scene_.physics.contactTolerance);
+        // Box2D's own manifold, as its next collision pass computes it, widened by the contact
+        // tolerance: every contact Box2D's solver would act on is a touch, skins and corners
+        // included (a distance query calls a corner-to-corner touch no touch).
+        return contactPatch(geometry_.robotShape(), state.robot().pose, geometry_.movableShape(object),
+                            state.object(object).pose, scene_.physics.contactTolerance);
+    }
+
+    int Reasoner::activeTouchedRegion(const WorldState &state, std::size_t object, const ContactPatch &c,
+                                      Occupancy *ahead) const
+    {
         if (!c.touching)
             return -1;
+        const Pose &op = state.object(object).pose;
         const Vec2 normal = rotate(-op.theta, c.normal);
         const Vec2 point = toLocal(op, c.point);
         for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
@@ -318,31 +332,34 @@ namespace kpmp
 
     Reasoner::Touch Reasoner::touch(const WorldState &state, std::size_t object) const
     {
-        const double tolerance = scene_.physics.contactTolerance;
-        if (robotGap(state, object, tolerance) > tolerance)
+        if (robotGap(state, object, touchReach_) > touchReach_)  // far apart: no manifold to compute
+            return Touch::None;
+        const ContactPatch c = toolContact(state, object);
+        if (!c.touching)
             return Touch::None;
         if (!km_.objects[object].manipulatable())
             return Touch::NotManipulable;
-        return activeTouchedRegion(state, object) >= 0 ? Touch::Allowed : Touch::OutsideRegions;
+        return activeTouchedRegion(state, object, c) >= 0 ? Touch::Allowed : Touch::OutsideRegions;
     }
 
     Kappa Reasoner::reason(const WorldState &state) const
     {
         const RobotKnowledge &rk = km_.robot;
-        const double tolerance = scene_.physics.contactTolerance;
         Kappa k;
         double pushForce = 0.0;
         for (std::size_t i = 0; i < km_.objects.size(); ++i)
         {
-            const Closest c = probe(state, i, nearGap_);
-            const double gap = c.gap;
-            if (gap > nearGap_)
+            const Closest c = probe(state, i, probeReach_);
+            if (c.gap > probeReach_)
                 continue;
-            if (gap <= tolerance)
+            // In contact when Box2D would solve a contact between the tool and the object (the
+            // validity checker's touch, touch()).
+            const ContactPatch patch = c.gap <= touchReach_ ? toolContact(state, i) : ContactPatch{};
+            if (patch.touching)
             {
                 pushForce += km_.objects[i].pushForce;  // several touched objects are pushed together
                 Occupancy ahead;
-                const int region = km_.objects[i].manipulatable() ? activeTouchedRegion(state, i, &ahead) : -1;
+                const int region = km_.objects[i].manipulatable() ? activeTouchedRegion(state, i, patch, &ahead) : -1;
                 if (region >= 0)  // what stands ahead of the push is pushed along: its mu*m*g too
                     pushForce += ahead.pushable;
                 if (k.contactObject < 0)
@@ -352,7 +369,7 @@ namespace kpmp
                 }
                 continue;
             }
-            if (k.nearObject >= 0 || !km_.objects[i].manipulatable())
+            if (c.gap > nearGap_ || k.nearObject >= 0 || !km_.objects[i].manipulatable())
                 continue;
             const int region = activeFacedRegion(state, i, c);
             if (region >= 0)

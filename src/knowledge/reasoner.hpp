@@ -60,8 +60,16 @@ namespace kpmp
             NotManipulable,  ///< it touches an object the knowledge classifies as fixed
             OutsideRegions   ///< it touches it outside the active mRegions
         };
-        /// The validity checker's question, with one distance query per object.
+        /// The validity checker's question: a touch is any contact Box2D's solver would act on
+        /// (its manifold, skins and corners included, within the contact tolerance).
         Touch touch(const WorldState &state, std::size_t object) const;
+
+        /// The gap beyond which Box2D computes no manifold between a robot body and an object:
+        /// nearer, a touch is decided by the manifold.
+        double touchReach() const
+        {
+            return touchReach_;
+        }
 
         /// Gap between the robot and movable object `object`, m.
         double robotGap(const WorldState &state, std::size_t object, double cutoff) const;
@@ -165,15 +173,20 @@ namespace kpmp
         bool inPlace(const WorldState &state, int object) const;
         /// The region of `object` the tool faces and may push from, or -1.
         int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
-        /// The region of `object` the tool touches (Box2D's contact, within the
-        /// contact tolerance) and may push from, or -1; `ahead` as regionActive's, for that region.
-        int activeTouchedRegion(const WorldState &state, std::size_t object, Occupancy *ahead = nullptr) const;
+        /// Box2D's contact between the tool and `object`, within the contact tolerance.
+        ContactPatch toolContact(const WorldState &state, std::size_t object) const;
+        /// The region of `object` the tool touches (`c`, from toolContact()) and may push from, or -1;
+        /// `ahead` as regionActive's, for that region.
+        int activeTouchedRegion(const WorldState &state, std::size_t object, const ContactPatch &c,
+                                Occupancy *ahead = nullptr) const;
 
         const Scene &scene_;
         const SceneGeometry &geometry_;
         const ManipulationKnowledge &km_;
         PlaceRoutes routes_;
         std::vector<std::vector<RegionShapes>> regionShapes_;  ///< per object, per region
-        double nearGap_;  ///< gap under which the tool is near an object's face
+        double nearGap_;     ///< gap under which the tool is near an object's face
+        double touchReach_;  ///< gap beyond which Box2D computes no manifold between the tool and an object
+        double probeReach_;  ///< the larger of the two: how far reason() looks
     };
 }  // namespace kpmp

@@ -33,46 +33,63 @@ namespace kpmp
         return r + p.m_radius;
     }
 
+    namespace
+    {
+        /// Box2D's manifold between two shapes at two transforms, a's skin grown by `grow`; the
+        /// world manifold too when `wm` is given. Box2D's normal points from its first shape to
+        /// its second: `sign` is -1 when the pair was swapped (a circle and a polygon).
+        b2Manifold collide(const b2Shape &a, const b2Transform &xa, const b2Shape &b, const b2Transform &xb, float grow,
+                           b2WorldManifold *wm, float &sign)
+        {
+            b2PolygonShape polyA, polyB;
+            b2CircleShape circleA, circleB;
+            const bool aCircle = a.m_type == b2Shape::e_circle, bCircle = b.m_type == b2Shape::e_circle;
+            if (aCircle)
+                circleA = static_cast<const b2CircleShape &>(a);
+            else
+                polyA = static_cast<const b2PolygonShape &>(a);
+            if (bCircle)
+                circleB = static_cast<const b2CircleShape &>(b);
+            else
+                polyB = static_cast<const b2PolygonShape &>(b);
+            (aCircle ? circleA.m_radius : polyA.m_radius) += grow;
+            b2Manifold m;
+            sign = 1.0f;
+            if (!aCircle && !bCircle)
+            {
+                b2CollidePolygons(&m, &polyA, xa, &polyB, xb);
+                if (wm)
+                    wm->Initialize(&m, xa, polyA.m_radius, xb, polyB.m_radius);
+            }
+            else if (!aCircle)
+            {
+                b2CollidePolygonAndCircle(&m, &polyA, xa, &circleB, xb);
+                if (wm)
+                    wm->Initialize(&m, xa, polyA.m_radius, xb, circleB.m_radius);
+            }
+            else if (!bCircle)
+            {
+                b2CollidePolygonAndCircle(&m, &polyB, xb, &circleA, xa);
+                if (wm)
+                    wm->Initialize(&m, xb, polyB.m_radius, xa, circleA.m_radius);
+                sign = -1.0f;
+            }
+            else
+            {
+                b2CollideCircles(&m, &circleA, xa, &circleB, xb);
+                if (wm)
+                    wm->Initialize(&m, xa, circleA.m_radius, xb, circleB.m_radius);
+            }
+            return m;
+        }
+    }  // namespace
+
     ContactPatch contactPatch(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb, double slack)
     {
-        const b2Transform xa = toB2Transform(pa), xb = toB2Transform(pb);
-        const float grow = static_cast<float>(slack);
-        b2PolygonShape polyA, polyB;
-        b2CircleShape circleA, circleB;
-        const bool aCircle = a.m_type == b2Shape::e_circle, bCircle = b.m_type == b2Shape::e_circle;
-        if (aCircle)
-            circleA = static_cast<const b2CircleShape &>(a);
-        else
-            polyA = static_cast<const b2PolygonShape &>(a);
-        if (bCircle)
-            circleB = static_cast<const b2CircleShape &>(b);
-        else
-            polyB = static_cast<const b2PolygonShape &>(b);
-        (aCircle ? circleA.m_radius : polyA.m_radius) += grow;
-        b2Manifold m;
         b2WorldManifold wm;
-        float sign = 1.0f;  // Box2D's normal points from its first shape to its second
-        if (!aCircle && !bCircle)
-        {
-            b2CollidePolygons(&m, &polyA, xa, &polyB, xb);
-            wm.Initialize(&m, xa, polyA.m_radius, xb, polyB.m_radius);
-        }
-        else if (!aCircle)
-        {
-            b2CollidePolygonAndCircle(&m, &polyA, xa, &circleB, xb);
-            wm.Initialize(&m, xa, polyA.m_radius, xb, circleB.m_radius);
-        }
-        else if (!bCircle)
-        {
-            b2CollidePolygonAndCircle(&m, &polyB, xb, &circleA, xa);
-            wm.Initialize(&m, xb, polyB.m_radius, xa, circleA.m_radius);
-            sign = -1.0f;
-        }
-        else
-        {
-            b2CollideCircles(&m, &circleA, xa, &circleB, xb);
-            wm.Initialize(&m, xa, circleA.m_radius, xb, circleB.m_radius);
-        }
+        float sign = 1.0f;
+        const b2Manifold m =
+            collide(a, toB2Transform(pa), b, toB2Transform(pb), static_cast<float>(slack), &wm, sign);
         ContactPatch patch;
         if (m.pointCount == 0)
             return patch;
@@ -83,30 +100,40 @@ namespace kpmp
         return patch;
     }
 
+    bool manifoldTouch(const b2Shape &a, const b2Transform &xa, const b2Shape &b, const b2Transform &xb)
+    {
+        float sign = 1.0f;
+        return collide(a, xa, b, xb, 0.0f, nullptr, sign).pointCount > 0;
+    }
+
     double pressedDepth(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb)
     {
+        // A manifold point may stand while the cores are apart by the skins times the factor a
+        // corner's separating axis leaves (sqrt 2 at a square corner): three covers corners to
+        // 70 degrees off a face's normal (as Reasoner's touch reach does).
+        const double reach = ra + rb + 3.0 * (skin(a) + skin(b));
         const double dx = pa.x - pb.x, dy = pa.y - pb.y;
-        if (dx * dx + dy * dy >= (ra + rb) * (ra + rb))  // on the hot path: no hypot
+        if (dx * dx + dy * dy >= reach * reach)  // on the hot path: no hypot
             return 0.0;
-        b2DistanceInput in;
-        in.proxyA.Set(&a, 0);
-        in.proxyB.Set(&b, 0);
-        in.transformA = toB2Transform(pa);
-        in.transformB = toB2Transform(pb);
-        in.useRadii = false;  // between the cores: the skins' overlap is what Box2D corrects
-        b2SimplexCache cache;
-        cache.count = 0;
-        b2DistanceOutput out;
-        b2Distance(&out, &cache, &in);
+        b2WorldManifold wm;
+        float sign = 1.0f;
+        const b2Manifold m = collide(a, toB2Transform(pa), b, toB2Transform(pb), 0.0f, &wm, sign);
+        double deepest = 0.0;  // the most negative separation, skins included
+        for (int i = 0; i < m.pointCount; ++i)
+            deepest = std::min(deepest, static_cast<double>(wm.separations[i]));
         constexpr double kSafety = 0.001;  // m
-        const double depth = static_cast<double>(a.m_radius + b.m_radius) - out.distance - b2_linearSlop + kSafety;
-        return std::max(depth, 0.0);
+        const double depth = -deepest - b2_linearSlop + kSafety;
+        return m.pointCount > 0 ? std::max(depth, 0.0) : 0.0;
     }
 
     Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
                           double cutoff)
     {
         // Most pairs on the hot path are far apart: answered from the centres, squared (no hypot).
+        // The skins count (the distance below includes them): a bounding radius that leaves a
+        // polygon's skin out would call a touch through the skin no touch.
+        ra += skin(a);
+        rb += skin(b);
         const double dx = pa.x - pb.x, dy = pa.y - pb.y, reach = cutoff + ra + rb;
         const double d2 = dx * dx + dy * dy;
         if (reach < 0.0 || d2 > reach * reach)

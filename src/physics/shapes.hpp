@@ -24,14 +24,22 @@ namespace kpmp
     /// Radius of the smallest circle about the body origin holding a Box2D shape.
     double shapeRadius(const b2Shape &s);
 
+    /// Box2D's skin around a shape's core: a polygon's radius (b2_polygonRadius); a circle has none
+    /// beyond its own radius.
+    inline double skin(const b2Shape &s)
+    {
+        return s.m_type == b2Shape::e_polygon ? s.m_radius : 0.0;
+    }
+
     struct Closest
     {
         double gap;  ///< as shapeDistance()
         Vec2 onB;    ///< the point of b nearest to a, world frame (valid when gap <= cutoff)
     };
 
-    /// Gap between two shapes (0 when they overlap). Bounding circles (radii
-    /// ra, rb) answer first, so far-apart pairs cost no GJK call.
+    /// Gap between two shapes, skins included (0 when they overlap). Bounding circles (radii
+    /// ra, rb, grown by the skins when they leave them out) answer first, so far-apart pairs cost
+    /// no GJK call.
     Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
                           double cutoff);
     /// Where two shapes touch, from Box2D's own contact manifold: the normal
@@ -44,12 +52,22 @@ namespace kpmp
     };
     ContactPatch contactPatch(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb, double slack);
 
-    /// How far two shapes' skins (Box2D's polygon radius, a circle's radius)
-    /// overlap beyond Box2D's linear slop, less a millimetre: above 0, Box2D's
-    /// position solver may push the two apart even when neither moves (bodies
-    /// pushed together come to rest right at the slop, where its float
-    /// manifold and this distance query may disagree in the last bits: the
-    /// millimetre keeps them on the safe side). 0 when it cannot.
+    /// Would Box2D's collision pass give the two posed shapes manifold points, that is a contact
+    /// its solver acts on (with a's skin widened by `slack`)? This is Box2D's own test, not the
+    /// distance: at corners its manifold holds points while the skins are still apart.
+    inline bool manifoldTouch(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb, double slack)
+    {
+        return contactPatch(a, pa, b, pb, slack).touching;
+    }
+    /// The same at bodies' own transforms, with no slack: exactly Box2D's next collision pass.
+    bool manifoldTouch(const b2Shape &a, const b2Transform &xa, const b2Shape &b, const b2Transform &xb);
+
+    /// How far Box2D's position solver may push two resting shapes apart: the deepest point of
+    /// their contact manifold (Box2D's own, so a corner pressed into a corner counts as its
+    /// solver sees it, not as the distance between the cores does) beyond Box2D's linear slop,
+    /// plus a millimetre (the manifold's float world points and the solver's own in the last
+    /// bits). 0 when it cannot: no point deeper than the slop. `ra` and `rb` are bounding radii
+    /// of the cores; pairs farther apart than they allow for answer first.
     double pressedDepth(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb);
 
     /// The world box of a posed shape, its skin included (Box2D's own box).

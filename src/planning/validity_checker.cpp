@@ -112,6 +112,7 @@ namespace kpmp
         const double tolerance = scene.physics.contactTolerance;
         const RobotModel &robot = g.robot();
         const bool kappa = problem_.mode() == KPMP_MODE_KAPPA;
+        const double reach = problem_.reasoner().touchReach();
         for (std::size_t b = 0; b < robot.bodyCount(); ++b)
         {
             if (!robot.bodyCollides(b))
@@ -125,10 +126,12 @@ namespace kpmp
                                             g.fixedRadius(f), tolerance) <= tolerance)
                     return "the robot touches fixed object '" + scene.fixed[f].name + "'";
             // Only the tool may touch objects: no arm link other than the end effector.
+            // A touch is Box2D's (its manifold, as the tool's is in Reasoner::touch).
             if (kappa && b != robot.toolBody())
                 for (std::size_t i = 0; i < scene.movable.size(); ++i)
                     if (shapeDistance(robot.bodyShape(b), pose, radius, g.movableShape(i), s.object(i).pose,
-                                                g.movableRadius(i), tolerance) <= tolerance)
+                                      g.movableRadius(i), reach) <= reach &&
+                        manifoldTouch(robot.bodyShape(b), pose, g.movableShape(i), s.object(i).pose, tolerance))
                         return "a robot link other than the end effector touches '" + scene.movable[i].name + "'";
         }
         return "";

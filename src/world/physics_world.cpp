@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "physics/body_helpers.hpp"
+#include "physics/shapes.hpp"
 
 namespace kpmp
 {
@@ -86,19 +87,28 @@ namespace kpmp
         ++placeholders_;
     }
 
-    bool PhysicsWorld::reachedCulled() const
+    bool PhysicsWorld::reachedCulled(bool nextStep) const
     {
         if (placeholders_ == 0)
             return false;
-        // A sensor's contact is touching when the shapes (with their skins)
-        // overlap, which is when a real contact would have manifold points.
+        // A sensor's contact is touching when the shapes (with their skins) overlap. A real
+        // contact's manifold may hold points before that, at corners: so the bodies as they stand
+        // now are also tested as the next step's collision pass will test them, with Box2D's own
+        // manifold. (Before the first step, the reach bound answers for that: bodiesInReach.)
         const auto culled = [](const b2Fixture *f) {
             // Box2D 2.4 has no const accessor for a body's user data.
             return const_cast<b2Body *>(f->GetBody())->GetUserData().pointer == kCulledBodyTag;
         };
         for (const b2Contact *c = world_.GetContactList(); c; c = c->GetNext())
-            if (c->IsTouching() && (culled(c->GetFixtureA()) || culled(c->GetFixtureB())))
+        {
+            const b2Fixture *a = c->GetFixtureA(), *b = c->GetFixtureB();
+            if (!culled(a) && !culled(b))
+                continue;
+            if (c->IsTouching() ||
+                (nextStep && manifoldTouch(*a->GetShape(), a->GetBody()->GetTransform(), *b->GetShape(),
+                                           b->GetBody()->GetTransform())))
                 return true;
+        }
         return false;
     }
 
@@ -121,23 +131,30 @@ namespace kpmp
                 if ((data & kTagBits) != kObjectBodyTag)
                     continue;
                 // Box2D's flag is from this step's collision pass, before the solver moved
-                // the bodies: a graze may be over by now, or begin now. The shapes as they
-                // stand after the step decide too.
+                // the bodies: a graze may be over by now. Its manifold at the bodies as they
+                // stand now is what the next step's pass acts on: the rule judges both here.
                 const b2Contact *c = e->contact;
                 if (c->IsTouching() ||
-                    b2TestOverlap(c->GetFixtureA()->GetShape(), c->GetChildIndexA(), c->GetFixtureB()->GetShape(),
-                                  c->GetChildIndexB(), c->GetFixtureA()->GetBody()->GetTransform(),
-                                  c->GetFixtureB()->GetBody()->GetTransform()))
+                    manifoldTouch(*c->GetFixtureA()->GetShape(), c->GetFixtureA()->GetBody()->GetTransform(),
+                                  *c->GetFixtureB()->GetShape(), c->GetFixtureB()->GetBody()->GetTransform()))
                     out.push_back({b, static_cast<std::size_t>(data >> 2)});
             }
     }
 
-    void PhysicsWorld::observe(RunWatch &watch) const
+    void PhysicsWorld::observe(RunWatch &watch, std::vector<b2Vec2> &was) const
     {
+        // An object's speed over the Box2D step, from how far it went: its velocity, and what
+        // the position solver moved it besides (bodies pressed apart move without velocity). So
+        // no propagation's mean object speed exceeds the peak.
+        const float perSecond = static_cast<float>(1.0 / scene_.physics.timeStep);
         for (std::size_t i = robotBodies_; i < bodies_.size(); ++i)
             if (bodies_[i])
-                watch.peakObjectSpeed =
-                    std::max(watch.peakObjectSpeed, static_cast<double>(bodies_[i]->GetLinearVelocity().Length()));
+            {
+                const b2Vec2 at = bodies_[i]->GetPosition();
+                const double speed = std::max(bodies_[i]->GetLinearVelocity().Length(), perSecond * (at - was[i]).Length());
+                watch.peakObjectSpeed = std::max(watch.peakObjectSpeed, speed);
+                was[i] = at;
+            }
         watch.contactSteps += robotTouches(kObjectBodyTag) ? 1 : 0;
     }
 
@@ -146,16 +163,24 @@ namespace kpmp
         const Physics &p = scene_.physics;
         thread_local WorldState now;
         thread_local std::vector<RobotTouch> touches;
+        thread_local std::vector<b2Vec2> was;  // the bodies' positions before the step (watch)
+        if (watch)
+        {
+            was.assign(bodies_.size(), b2Vec2_zero);
+            for (std::size_t i = robotBodies_; i < bodies_.size(); ++i)
+                if (bodies_[i])
+                    was[i] = bodies_[i]->GetPosition();
+        }
         for (int i = 0; i < steps; ++i)
         {
             robot_.actuate(bodies_, a);
             world_.Step(static_cast<float>(p.timeStep), p.velocityIterations, p.positionIterations);
             // The step's collision pass ran before its solver: a body left out
             // that is touching now took part in this step in a full world.
-            if (reachedCulled())
+            if (reachedCulled(i + 1 < steps))
                 return RunEnd::ReachedCulled;
             if (watch)
-                observe(*watch);
+                observe(*watch, was);
             if (robotTouches(kFixedBodyTag))
                 return RunEnd::Forbidden;
             if (rule)

@@ -20,7 +20,7 @@ namespace kpmp
     /// (kpmp_metrics): replay asks for it, the search does not.
     struct RunWatch
     {
-        double peakObjectSpeed = 0.0;  ///< largest linear speed of any object after any Box2D step, m/s
+        double peakObjectSpeed = 0.0;  ///< largest speed of any object over any Box2D step, m/s (velocity or displacement)
         int contactSteps = 0;          ///< Box2D steps after which the robot touched an object
     };
 
@@ -103,10 +103,12 @@ namespace kpmp
         bool robotTouches(uintptr_t tag) const;
         /// The robot's touching contacts with movable objects.
         void robotTouchesObjects(std::vector<RobotTouch> &out) const;
-        /// Is a body left out in contact with a simulated one (since this step's collision pass)?
-        bool reachedCulled() const;
+        /// Is a body left out in contact with a simulated one: in this step's collision pass, or
+        /// (`nextStep`: another step follows) in the next one's?
+        bool reachedCulled(bool nextStep) const;
         void addPlaceholder(const b2Shape &shape, const Pose &pose);
-        void observe(RunWatch &watch) const;
+        /// Records the step in `watch`; `was` holds the objects' positions before it, and then after.
+        void observe(RunWatch &watch, std::vector<b2Vec2> &was) const;
 
         const Scene &scene_;
         const SceneGeometry &geometry_;
