@@ -50,13 +50,19 @@ namespace cli
                             r["first_invalid_step"].get<std::size_t>(), r["first_invalid_why"].get<std::string>().c_str());
             if (r["compared_with_path"].get<bool>())
             {
-                std::printf("  largest deviation from the result's path %.3g m", r["max_deviation_m"].get<double>());
+                std::printf("  largest deviation from the result's path %.3g m, %.3g rad",
+                            r["max_deviation_m"].get<double>(), r["max_heading_deviation_rad"].get<double>());
                 if (r["departs_at_step"].is_null())
-                    std::printf(" (it never departs by more than 1e-4 m)\n");
+                    std::printf(" (it never departs by more than 1e-4 m or 1e-4 rad)\n");
                 else
-                    std::printf(", first above 1e-4 m after step %zu\n", r["departs_at_step"].get<std::size_t>());
+                    std::printf(", first above 1e-4 m or 1e-4 rad after step %zu\n",
+                                r["departs_at_step"].get<std::size_t>());
             }
         }
-        return r["reaches_goal"].get<bool>() && r["invalid_steps"].get<std::size_t>() == 0 ? 0 : 1;
+        // 0: the plan holds in this scene (goal reached, every state valid, never departing from
+        // the result's path); 1: it does not; 2: bad input (docs/metrics.md, "Checking a plan").
+        const bool holds = r["reaches_goal"].get<bool>() && r["invalid_steps"].get<std::size_t>() == 0 &&
+                           r["departs_at_step"].is_null();
+        return holds ? kExitSolved : kExitUnsolved;
     }
 }  // namespace cli

@@ -19,21 +19,33 @@ namespace kpmp
     {
         using nlohmann::json;
 
-        /// How far replayed state `w` lies from the result's path entry `e`: the
-        /// tool and every object the entry names (a missing one does not count).
-        double departure(const Scene &scene, const WorldState &w, const json &e)
+        /// How far replayed state `w` lies from the result's path entry `e`: the tool and every
+        /// object the entry names (a missing one does not count), in position and in heading.
+        struct Departure
         {
-            const auto off = [](const Pose &p, const json &q) {
+            double position = 0.0, heading = 0.0;
+            bool departs() const
+            {
+                return position > kDepartureTolerance || heading > kHeadingDepartureTolerance;
+            }
+        };
+        Departure departure(const Scene &scene, const WorldState &w, const json &e)
+        {
+            Departure d;
+            const auto off = [&d](const Pose &p, const json &q) {
                 if (!q.is_array() || q.size() < 2 || !q[0].is_number() || !q[1].is_number())
-                    return 0.0;
-                return std::hypot(p.x - q[0].get<double>(), p.y - q[1].get<double>());
+                    return;
+                d.position = std::max(d.position, std::hypot(p.x - q[0].get<double>(), p.y - q[1].get<double>()));
+                if (q.size() >= 3 && q[2].is_number())
+                    d.heading = std::max(d.heading, std::fabs(std::remainder(p.theta - q[2].get<double>(), 2.0 * M_PI)));
             };
-            double worst = e.contains("robot") ? off(w.robot().pose, e["robot"]) : 0.0;
+            if (e.contains("robot"))
+                off(w.robot().pose, e["robot"]);
             if (e.contains("objects") && e["objects"].is_object())
                 for (std::size_t i = 0; i < scene.movable.size(); ++i)
                     if (e["objects"].contains(scene.movable[i].name))
-                        worst = std::max(worst, off(w.object(i).pose, e["objects"][scene.movable[i].name]));
-            return worst;
+                        off(w.object(i).pose, e["objects"][scene.movable[i].name]);
+            return d;
         }
     }  // namespace
 
@@ -50,8 +62,9 @@ namespace kpmp
         const Replay r = replayPath(problem, segments, true);
         json steps = json::array();
         std::size_t invalid = 0;
-        double worst = path && !path->empty() ? departure(scene, r.states[0], (*path)[0]) : 0.0;
-        json departsAt = worst > kDepartureTolerance ? json(0) : json(), firstInvalid = json(), firstWhy = json();
+        const Departure first = path && !path->empty() ? departure(scene, r.states[0], (*path)[0]) : Departure{};
+        double worst = first.position, worstHeading = first.heading;
+        json departsAt = first.departs() ? json(0) : json(), firstInvalid = json(), firstWhy = json();
         bool reached = goalReached(scene.goal, r.states[0]);
         for (std::size_t k = 0; k < r.steps.size(); ++k)
         {
@@ -59,9 +72,10 @@ namespace kpmp
             std::string why = checker->whyInvalid(next);
             if (why.empty() && r.steps[k].forbiddenOnTheWay)
                 why = "a rule was broken part-way through the step";
-            const double dev = path && k + 1 < path->size() ? departure(scene, next, (*path)[k + 1]) : 0.0;
-            worst = std::max(worst, dev);
-            if (dev > kDepartureTolerance && departsAt.is_null())
+            const Departure dev = path && k + 1 < path->size() ? departure(scene, next, (*path)[k + 1]) : Departure{};
+            worst = std::max(worst, dev.position);
+            worstHeading = std::max(worstHeading, dev.heading);
+            if (dev.departs() && departsAt.is_null())
                 departsAt = k + 1;
             if (!why.empty())
             {
@@ -73,7 +87,8 @@ namespace kpmp
                 }
             }
             reached = reached || goalReached(scene.goal, next);
-            json entry = {{"step", k + 1}, {"valid", why.empty()}, {"deviation_m", dev}};
+            json entry = {{"step", k + 1}, {"valid", why.empty()}, {"deviation_m", dev.position},
+                          {"heading_deviation_rad", dev.heading}};
             if (!why.empty())
                 entry["why"] = why;
             steps.push_back(entry);
@@ -89,6 +104,7 @@ namespace kpmp
                              {"first_invalid_step", firstInvalid},
                              {"first_invalid_why", firstWhy},
                              {"max_deviation_m", worst},
+                             {"max_heading_deviation_rad", worstHeading},
                              {"departs_at_step", departsAt},
                              {"compared_with_path", path != nullptr},
                              {"per_step", steps}};

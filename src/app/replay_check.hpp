@@ -12,8 +12,10 @@
 
 namespace kpmp
 {
-    /// Above this a replayed state departs from the result's path, m.
+    /// Above this a replayed state departs from the result's path: in position, m, and in
+    /// heading, rad (a pose the result writes in full: replaying the planner's own world gives 0).
     constexpr double kDepartureTolerance = 1e-4;
+    constexpr double kHeadingDepartureTolerance = 1e-4;
 
     /// The report (JSON, docs/metrics.md "Checking a plan"). Throws kpmp::Error
     /// (KPMP_E_PARSE, KPMP_E_INVALID_ARGUMENT) naming the result's bad field.
