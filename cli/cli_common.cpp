@@ -36,7 +36,12 @@ namespace cli
              "charts to DIR; --threads T runs T campaign runs at a time, --search-threads N races N searches\n"
              "in each run; --robustness W plays each solved plan in W fresh worlds drawn from the scenes'\n"
              "uncertainty, or from the spreads --uncertainty lays on them (which robust planning's\n"
-             "--param robust.particles=K draws from too), and adds a Robustness table\n"},
+             "--param robust.particles=K draws from too), and adds a Robustness table.\n"
+             "defaults: --planners rrt,kpiece,sycloprrt --modes kappa,plain,plain-narrow --runs 10\n"
+             "--time-limit 20 --seed 1 --threads 1 (a bare `kpmp bench SCENE --out DIR` is 90 runs of up\n"
+             "to 20 s); two scenes of one name are refused (their files would overwrite each other);\n"
+             "--merge refuses shards of other campaigns and fails naming the shards it lacks.\n"
+             "exit status: 0 every run solved, 1 some run did not solve, 2 a run failed or bad input\n"},
             {"render",
              "kpmp render SCENE [--out FILE.svg] [--plan [planner options] [--tree] | --result PLAN.json]\n"
              "                  [--animate FILE.html]\n",
@@ -54,8 +59,9 @@ namespace cli
              "pushed onto N places along the east wall, among M boxes of clutter (--clutter, default 10)\n"},
             {"replay", "kpmp replay SCENE RESULT.json [--json]\n",
              "re-simulates a result's controls (plan --json --trace) in SCENE, in full worlds, and reports\n"
-             "each step's validity and deviation from the result's path.\n"
-             "exit status: 0 the goal reached and every state valid, 1 not, 2 bad input\n"},
+             "each step's validity and deviation (position and heading) from the result's path.\n"
+             "exit status: 0 the goal reached, every state valid and no departure from the path (1e-4 m,\n"
+             "1e-4 rad), 1 not, 2 bad input\n"},
             {"robustness",
              "kpmp robustness SCENE RESULT.json [--samples N] [--seed S] [--uncertainty JSON|@FILE] [--json]\n",
              "plays a result's forces and torques (plan --json --trace), step by step, in N worlds (default\n"

@@ -14,8 +14,9 @@ campaign = [kpmp, "bench", str(source / "scenes/holonomic-push.json"), "--planne
 
 
 def run(args):
+    """A campaign that ran: exit 0 when every run solved, 1 when some did not (the work budget)."""
     done = subprocess.run(args, capture_output=True, text=True)
-    if done.returncode != 0:
+    if done.returncode not in (0, 1) or (done.returncode == 1 and "runs did not solve" not in done.stderr):
         sys.exit(f"{' '.join(args)}: exit {done.returncode}\n{done.stdout}\n{done.stderr}")
 
 
@@ -51,4 +52,25 @@ refused = subprocess.run([kpmp, "bench", "--merge", str(work / "s1"), str(work /
                           str(work / "mixed")], capture_output=True, text=True)
 if refused.returncode == 0 or "shortcutting differ" not in refused.stderr:
     sys.exit(f"merging shards shortcut differently: exit {refused.returncode}\n{refused.stderr}")
-print("2 shards merged equal the whole campaign (12 runs); a shard without shortcutting is refused")
+# A merge that lacks a shard fails, naming it, and writes nothing.
+lacking = subprocess.run([kpmp, "bench", "--merge", str(work / "s1"), "--out", str(work / "half")],
+                         capture_output=True, text=True)
+if lacking.returncode != 2 or "missing shard 2/2" not in lacking.stderr or (work / "half" / "runs.csv").exists():
+    sys.exit(f"merging one shard of two: exit {lacking.returncode}\n{lacking.stderr}")
+nosuch = subprocess.run([kpmp, "bench", "--merge", str(work / "nosuch"), "--out", str(work / "none")],
+                        capture_output=True, text=True)
+if nosuch.returncode != 2 or "cannot open" not in nosuch.stderr:
+    sys.exit(f"merging a folder that does not exist: exit {nosuch.returncode}\n{nosuch.stderr}")
+# Two scenes of one name would overwrite each other's logs: refused, naming both files.
+twin = work / "twin"
+twin.mkdir(parents=True, exist_ok=True)
+for name in ("a", "b"):
+    shutil.copy(source / "scenes/holonomic-push.json", twin / f"{name}.json")
+    shutil.copy(source / "scenes/holonomic-push.ttl", twin / "holonomic-push.ttl")
+shutil.copytree(source / "scenes/ontology", twin / "ontology", dirs_exist_ok=True)
+same = subprocess.run([kpmp, "bench", str(twin / "a.json"), str(twin / "b.json"), "--runs", "1", "--out",
+                       str(work / "same")], capture_output=True, text=True)
+if same.returncode != 2 or 'two scenes are named "holonomic-push"' not in same.stderr or "b.json" not in same.stderr:
+    sys.exit(f"two scenes of one name: exit {same.returncode}\n{same.stderr}")
+print("2 shards merged equal the whole campaign (12 runs); a shard without shortcutting, a merge lacking a "
+      "shard and two scenes of one name are refused")

@@ -80,6 +80,20 @@ namespace cli
             return failures;
         }
 
+        /// The campaign's exit status (kpmp bench --help): 2 when a run failed with an error, 1
+        /// when every run answered but some did not solve, 0 when every run solved.
+        int exitCode(int failures, const std::vector<bench::RunResult> &results)
+        {
+            if (failures)
+                return kExitBadInput;
+            std::size_t unsolved = 0;
+            for (const bench::RunResult &r : results)
+                unsolved += !r.m.exact;
+            if (unsolved)
+                std::fprintf(stderr, "kpmp bench: %zu of %zu runs did not solve\n", unsolved, results.size());
+            return unsolved ? kExitUnsolved : kExitSolved;
+        }
+
         /// --merge: the shards' runs.json joined, in campaign order, into one set of reports.
         int mergeShards(bench::Settings s)
         {
@@ -100,10 +114,31 @@ namespace cli
             const std::size_t expected = merged.sceneNames.size() * merged.modes.size() * merged.planners.size() *
                                          static_cast<std::size_t>(merged.runs);
             if (results.size() != expected)
-                std::fprintf(stderr, "kpmp bench: --merge: %zu of the campaign's %zu runs\n", results.size(), expected);
+            {
+                // Name what is missing: the shards none of the folders holds (a shard's runs are
+                // the campaign's indices k with k % N == K - 1), else the runs.
+                std::vector<char> present(expected, 0), shardSeen(merged.shards + 1, 0);
+                for (const bench::RunResult &r : results)
+                    if (r.index < expected)
+                        present[r.index] = 1;
+                std::string missing;
+                std::size_t absent = 0;
+                for (std::size_t k = 0; k < expected; ++k)
+                    if (present[k])
+                        shardSeen[k % merged.shards + 1] = 1;
+                    else
+                        ++absent;
+                for (std::size_t k = 1; k <= merged.shards; ++k)
+                    if (!shardSeen[k])
+                        missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(merged.shards);
+                return usageError("--merge: " + std::to_string(absent) + " of the campaign's " +
+                                  std::to_string(expected) + " runs are in none of the folders given" +
+                                  (missing.empty() ? std::string(" (runs missing from a shard)")
+                                                   : "; missing shard" + std::string(missing.find(',') == std::string::npos ? " " : "s ") + missing));
+            }
             merged.out = s.out;
             merged.threads = s.threads;
-            return writeReports(merged, results, seconds) ? kExitBadInput : 0;
+            return exitCode(writeReports(merged, results, seconds), results);
         }
     }  // namespace
 
@@ -216,7 +251,16 @@ namespace cli
             }
             owned.push_back(scene);
             scenes.push_back(scene);
-            s.sceneNames.push_back(kpmp_scene_name(scene));
+            const std::string name = kpmp_scene_name(scene);
+            for (std::size_t k = 0; k < s.sceneNames.size(); ++k)
+                if (fileStem(s.sceneNames[k]) == fileStem(name))
+                {
+                    release();
+                    return usageError("two scenes are named \"" + name + "\" (" + s.scenePaths[k] + " and " + path +
+                                      "): their logs and charts would overwrite each other; give one another "
+                                      "\"name\" (kpmp generate --name NAME)");
+                }
+            s.sceneNames.push_back(name);
         }
         // A bad planner name fails here, before any run starts.
         for (const std::string &planner : s.planners)
@@ -260,6 +304,6 @@ namespace cli
             results[k].index = indices[k];
         const int failures = writeReports(s, results, total);
         release();
-        return failures ? kExitBadInput : 0;
+        return exitCode(failures, results);
     }
 }  // namespace cli

@@ -23,7 +23,8 @@ namespace cli::bench
                     {"shortcut_cost", kpmp_shortcut_cost_name(s.shortcutCost)},
                     {"shortcut_budget", s.shortcutBudget},
                     {"robustness_worlds", s.robustnessWorlds},
-                    {"uncertainty", s.uncertainty}};
+                    {"uncertainty", s.uncertainty},
+                    {"shard", s.shard},           {"shards", s.shards}};
         }
     }  // namespace
 
@@ -46,8 +47,13 @@ namespace cli::bench
                   std::string &error)
     {
         std::ifstream in(path);
+        if (!in.is_open())
+        {
+            error = path + ": cannot open it (is the folder a kpmp bench --out folder?)";
+            return false;
+        }
         const json doc = json::parse(in, nullptr, false);
-        if (!in || doc.is_discarded() || !doc.contains("settings") || !doc.contains("runs"))
+        if (doc.is_discarded() || !doc.contains("settings") || !doc.contains("runs"))
         {
             error = path + ": not the runs.json of a kpmp bench run";
             return false;
@@ -73,16 +79,32 @@ namespace cli::bench
             read.shortcutBudget = g.value("shortcut_budget", 0LL);
             read.robustnessWorlds = g.value("robustness_worlds", std::size_t{0});
             read.uncertainty = g.value("uncertainty", std::string());
-            if (!s.sceneNames.empty() &&
-                (read.sceneNames != s.sceneNames || read.planners != s.planners || read.modes != s.modes ||
-                 read.runs != s.runs || read.seed != s.seed || read.timeLimit != s.timeLimit ||
-                 read.maxPropagations != s.maxPropagations || read.shortcutCost != s.shortcutCost ||
-                 read.shortcutBudget != s.shortcutBudget || read.robustnessWorlds != s.robustnessWorlds ||
-                 read.uncertainty != s.uncertainty))
+            read.shards = g.value("shards", std::size_t{1});  // 0.6's runs.json has none
+            read.shard = g.value("shard", std::size_t{0});
+            if (!s.sceneNames.empty())
             {
-                error = path + ": a shard of another campaign (scenes, planners, modes, runs, seed, limits or "
-                               "shortcutting differ, or robustness)";
-                return false;
+                // Name every setting that differs from the first shard's.
+                std::string differ;
+                const auto compare = [&differ](bool same, const char *what) {
+                    if (!same)
+                        differ += (differ.empty() ? "" : ", ") + std::string(what);
+                };
+                compare(read.sceneNames == s.sceneNames, "scenes");
+                compare(read.planners == s.planners, "planners");
+                compare(read.modes == s.modes, "modes");
+                compare(read.runs == s.runs, "runs");
+                compare(read.seed == s.seed, "seed");
+                compare(read.timeLimit == s.timeLimit && read.maxPropagations == s.maxPropagations, "limits");
+                compare(read.shortcutCost == s.shortcutCost && read.shortcutBudget == s.shortcutBudget,
+                        "shortcutting");
+                compare(read.robustnessWorlds == s.robustnessWorlds && read.uncertainty == s.uncertainty,
+                        "robustness");
+                compare(read.shards == s.shards, "the number of shards");
+                if (!differ.empty())
+                {
+                    error = path + ": a shard of another campaign (" + differ + " differ)";
+                    return false;
+                }
             }
             s = read;
             seconds += doc.value("seconds", 0.0);
