@@ -205,6 +205,17 @@ local function failure(status)
   return nil, ffi.string(C.kpmp_status_name(status)) .. ": " .. ffi.string(C.kpmp_last_error())
 end
 
+-- The FFI turns a negative Lua number into a huge unsigned one without a word (a count of -1
+-- becomes "no limit", an index of -1 becomes 18446744073709551615): counts and indices are
+-- checked first. Returns nil when `v` is a whole number of 0 or more, else the message.
+local function not_whole(what, v)
+  if v == nil then return nil end
+  if type(v) ~= "number" or v ~= math.floor(v) or v < 0 then
+    return "KPMP_E_INVALID_ARGUMENT: " .. what .. " must be a whole number of 0 or more, got " .. tostring(v)
+  end
+  return nil
+end
+
 function M.version() return ffi.string(C.kpmp_version_string()) end
 
 --- Loads and validates a scene file; returns the scene, or nil and the message.
@@ -287,6 +298,11 @@ end
 -- A planner with the options of M.plan; the progress callback (if any) is returned to be freed.
 local function make_planner(scene, options)
   options = options or {}
+  for _, key in ipairs({"seed", "min_control_steps", "max_control_steps", "max_tree_states", "max_propagations",
+                        "threads"}) do
+    local bad = not_whole(key, options[key])
+    if bad then return nil, bad end
+  end
   local def = ffi.new("kpmp_planner_def")
   assert(C.kpmp_planner_def_init(def, ffi.sizeof(def)) == 0)
   if options.planner then def.planner = options.planner end
@@ -460,6 +476,8 @@ end
 
 --- State `index` (0 .. step_count) of a result of M.plan or a query.
 function M.state_from_solution(result, index)
+  local bad = not_whole("index", index)
+  if bad then return nil, bad end
   local out = ffi.new("kpmp_state*[1]")
   local st = C.kpmp_state_from_solution(result.handle, index, out)
   if st ~= 0 then return failure(st) end
@@ -507,18 +525,24 @@ function State:set_joints(angles, rates)
 end
 --- Object `index` (0-based, as in the scene file): pose, velocity, whether it is in the world.
 function State:object(index)
+  local bad = not_whole("index", index)
+  if bad then return nil, bad end
   local p, v, present = ffi.new("kpmp_pose"), ffi.new("kpmp_twist"), ffi.new("int[1]")
   local st = C.kpmp_state_object(self.handle, index, p, v, present)
   if st ~= 0 then return failure(st) end
   return {x = p.x, y = p.y, theta = p.theta}, {vx = v.vx, vy = v.vy, w = v.w}, present[0] ~= 0
 end
 function State:set_object(index, pose, velocity)
+  local bad = not_whole("index", index)
+  if bad then return nil, bad end
   local v = velocity and ffi.new("kpmp_twist", velocity.vx or 0, velocity.vy or 0, velocity.w or 0) or nil
   local st = C.kpmp_state_set_object(self.handle, index, ffi.new("kpmp_pose", pose.x, pose.y, pose.theta or 0), v)
   if st ~= 0 then return failure(st) end
   return true
 end
 function State:set_present(index, present)
+  local bad = not_whole("index", index)
+  if bad then return nil, bad end
   local st = C.kpmp_state_set_present(self.handle, index, present and 1 or 0)
   if st ~= 0 then return failure(st) end
   return true
@@ -619,6 +643,11 @@ end
 
 --- At most `propagations` more steps or `milliseconds` (0: no bound of that kind): "running", "solved", "failed".
 function Query:advance(propagations, milliseconds)
+  local bad = not_whole("propagations", propagations)
+  if bad then return nil, bad end
+  if milliseconds and not (milliseconds >= 0) then
+    return nil, "KPMP_E_INVALID_ARGUMENT: milliseconds must be 0 (no limit) or more, got " .. tostring(milliseconds)
+  end
   local status = ffi.new("kpmp_query_status[1]")
   local st = C.kpmp_query_advance(self.handle, propagations or 0, milliseconds or 0, status)
   if st ~= 0 then return failure(st) end
@@ -640,6 +669,8 @@ end
 --- The rest of a result's plan from step `index`, re-simulated from `measured` (a State):
 --- {reaches_goal, valid, first_invalid, departs_at, start_deviation, max_deviation, goal_distance, steps}.
 function M.check_from(result, index, measured, tolerance)
+  local bad = not_whole("index", index)
+  if bad then return nil, bad end
   local c = ffi.new("kpmp_execution_check")
   c.struct_size = ffi.sizeof(c)
   local st = C.kpmp_solution_check_from(result.handle, index, measured.handle, tolerance or 0, c)
@@ -653,6 +684,8 @@ end
 --- text laid on it): {samples, succeeded, reached_goal, broke_rule, unsettled, success_share, success_low,
 --- success_high, nominal_succeeds, uncertain, goal_distance_median, goal_distance_max, place_error_max, seconds}.
 function M.robustness(result, samples, seed, uncertainty)
+  local bad = not_whole("samples", samples) or not_whole("seed", seed)
+  if bad then return nil, bad end
   local r = ffi.new("kpmp_robustness")
   r.struct_size = ffi.sizeof(r)
   local st = C.kpmp_solution_robustness(result.handle, uncertainty, samples or 100, seed or 1, r)

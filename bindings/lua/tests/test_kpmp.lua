@@ -97,6 +97,11 @@ check("a live world: state, query in slices, the rest checked", function()
   goal.y = goal.y - 0.2
   local query = assert(kpmp.query(scene, {planner = "kpiece", mode = "kappa", seed = 2, max_propagations = 60000},
                                   state, goal))
+  -- A negative count or index is refused, naming it (the FFI would wrap it into "no limit").
+  local none, why = query:advance(-1, 0)
+  assert(none == nil and why:find("propagations must be a whole number of 0 or more, got %-1"), why)
+  none, why = state:set_object(-1, {x = 0, y = 0})
+  assert(none == nil and why:find("index must be"), why)
   local slices, status = 0, "running"
   while status == "running" do status = assert(query:advance(500, 0)); slices = slices + 1 end
   local result = assert(query:finish())

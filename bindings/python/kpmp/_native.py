@@ -9,46 +9,71 @@ from .errors import raise_for_status
 
 ABI_VERSION = 1
 
+# C's unsigned types: ctypes turns a negative Python int into a huge one without a word (a
+# count of -1 becomes "no limit", an index of -1 becomes 18446744073709551615), so every
+# argument and struct field of these types is checked before the library sees it.
+_UNSIGNED = (ctypes.c_size_t, ctypes.c_uint32, ctypes.c_uint64, ctypes.c_uint)
+
+
+def _whole(what, value):
+    """`value` as a non-negative whole number, or a ValueError naming `what`."""
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(f"{what} must be a whole number, got {value!r}")
+    if value < 0:
+        raise ValueError(f"{what} must be 0 or more, got {value}")
+    return value
+
+
+class Struct(ctypes.Structure):
+    """A public struct's mirror whose unsigned fields refuse negative values, naming the field."""
+
+    def __setattr__(self, name, value):
+        for field, kind in type(self)._fields_:
+            if field == name and kind in _UNSIGNED:
+                _whole(f"{type(self).__name__}.{name}", value)
+        super().__setattr__(name, value)
+
+
 # Mirrors of the public structs (include/kpmp/kpmp.h); sizes are checked by the library.
 class Pose(ctypes.Structure):
     _fields_ = [("x", ctypes.c_double), ("y", ctypes.c_double), ("theta", ctypes.c_double)]
 
 
-class ObjectInfo(ctypes.Structure):
+class ObjectInfo(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("name", ctypes.c_char_p), ("object_class", ctypes.c_int),
                 ("mass", ctypes.c_double), ("ground_friction", ctypes.c_double), ("push_force", ctypes.c_double),
                 ("region_count", ctypes.c_size_t), ("start", Pose)]
 
 
-class Twist(ctypes.Structure):
+class Twist(Struct):
     _fields_ = [("vx", ctypes.c_double), ("vy", ctypes.c_double), ("w", ctypes.c_double)]
 
 
-class GoalDef(ctypes.Structure):
+class GoalDef(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("x", ctypes.c_double), ("y", ctypes.c_double),
                 ("tolerance", ctypes.c_double), ("has_heading", ctypes.c_int), ("heading", ctypes.c_double),
                 ("heading_tolerance", ctypes.c_double), ("object", ctypes.c_char_p)]
 
 
-class PlaceDef(ctypes.Structure):
+class PlaceDef(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("object", ctypes.c_char_p), ("x", ctypes.c_double),
                 ("y", ctypes.c_double), ("tolerance", ctypes.c_double), ("has_heading", ctypes.c_int),
                 ("heading", ctypes.c_double), ("heading_tolerance", ctypes.c_double)]
 
 
-class PlaceOutcome(ctypes.Structure):
+class PlaceOutcome(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("object", ctypes.c_size_t), ("error_m", ctypes.c_double),
                 ("heading_error", ctypes.c_double), ("speed_m_s", ctypes.c_double), ("in_place", ctypes.c_int)]
 
 
-class ExecutionCheck(ctypes.Structure):
+class ExecutionCheck(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("reaches_goal", ctypes.c_int), ("valid", ctypes.c_int),
                 ("first_invalid", ctypes.c_longlong), ("departs_at", ctypes.c_longlong),
                 ("start_deviation", ctypes.c_double), ("max_deviation", ctypes.c_double),
                 ("goal_distance", ctypes.c_double), ("steps", ctypes.c_size_t)]
 
 
-class RobustnessDef(ctypes.Structure):
+class RobustnessDef(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("samples", ctypes.c_size_t), ("succeeded", ctypes.c_size_t),
                 ("reached_goal", ctypes.c_size_t), ("broke_rule", ctypes.c_size_t), ("unsettled", ctypes.c_size_t),
                 ("success_share", ctypes.c_double), ("success_low", ctypes.c_double),
@@ -60,7 +85,7 @@ class RobustnessDef(ctypes.Structure):
 PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t, ctypes.c_size_t)
 
 
-class PlannerDef(ctypes.Structure):
+class PlannerDef(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("planner", ctypes.c_char_p), ("mode", ctypes.c_int),
                 ("seed", ctypes.c_uint32), ("time_limit_s", ctypes.c_double),
                 ("min_control_steps", ctypes.c_int), ("max_control_steps", ctypes.c_int),
@@ -72,7 +97,7 @@ class PlannerDef(ctypes.Structure):
                 ("reserved_0_2_padding", ctypes.c_uint), ("shortcut_cost", ctypes.c_int)]
 
 
-class Metrics(ctypes.Structure):
+class Metrics(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("solved", ctypes.c_int), ("exact", ctypes.c_int),
                 ("goal_distance", ctypes.c_double), ("planning_time_s", ctypes.c_double),
                 ("power", ctypes.c_double), ("energy_j", ctypes.c_double), ("path_duration_s", ctypes.c_double),
@@ -92,7 +117,7 @@ class Metrics(ctypes.Structure):
                 ("place_error_max_m", ctypes.c_double)]
 
 
-class StepInfo(ctypes.Structure):
+class StepInfo(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("force_x", ctypes.c_double), ("force_y", ctypes.c_double),
                 ("duration_s", ctypes.c_double), ("range_min", ctypes.c_double), ("range_max", ctypes.c_double),
                 ("location", ctypes.c_int), ("contact_object", ctypes.c_int), ("power", ctypes.c_double)]
@@ -238,7 +263,21 @@ def _load():
         fn.restype = restype
         if checked:
             fn.errcheck = _check
+        unsigned = [i for i, kind in enumerate(argtypes) if kind in _UNSIGNED]
+        if unsigned:
+            setattr(lib, name, _refusing_negatives(name, fn, unsigned))
     return lib
+
+
+def _refusing_negatives(name, fn, positions):
+    """`fn`, with its unsigned arguments (at `positions`) checked first."""
+    def call(*args):
+        for i in positions:
+            if i < len(args):
+                _whole(f"{name}: argument {i + 1}", args[i])
+        return fn(*args)
+    call.__name__ = name
+    return call
 
 
 def _check(status, func, args):

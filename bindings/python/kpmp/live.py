@@ -5,7 +5,7 @@ import weakref
 from dataclasses import dataclass
 from typing import Optional, Sequence, Tuple
 
-from ._native import ExecutionCheck, GoalDef, PlaceDef, Pose, Twist, lib
+from ._native import ExecutionCheck, GoalDef, PlaceDef, Pose, Twist, _whole, lib
 
 
 @dataclass
@@ -156,6 +156,9 @@ class Query:
         self._finalizer = weakref.finalize(self, lib.kpmp_query_destroy, handle)
 
     def advance(self, propagations: int = 0, milliseconds: float = 0.0) -> str:
+        _whole("advance: propagations (0: no limit)", propagations)
+        if not milliseconds >= 0.0:
+            raise ValueError(f"advance: milliseconds must be 0 (no limit) or more, got {milliseconds}")
         status = ctypes.c_int()
         lib.kpmp_query_advance(self._handle, propagations, milliseconds, ctypes.byref(status))
         return self._STATUS[status.value]

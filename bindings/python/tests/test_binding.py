@@ -237,6 +237,23 @@ class LiveWorldTest(unittest.TestCase):
             state.set_robot((float("nan"), 3.0))
         self.assertEqual(kpmp.status_name(-5), "KPMP_E_SCENE")
 
+    def test_negative_counts_and_indices_raise(self):
+        # ctypes would wrap -1 into a huge unsigned value: "no limit", or an index far out of range.
+        scene = kpmp.Scene.load(str(ROOT / "scenes" / "holonomic-push.json"))
+        state = scene.start_state()
+        with self.assertRaises(ValueError) as caught:
+            state.set_object(-1, (5.0, 3.0, 0.0))
+        self.assertIn("0 or more, got -1", str(caught.exception))
+        query = kpmp.Planner(scene, planner="kpiece", seed=1).query(state)
+        with self.assertRaises(ValueError) as caught:
+            query.advance(propagations=-1)
+        self.assertIn("propagations", str(caught.exception))
+        with self.assertRaises(ValueError):
+            query.advance(milliseconds=-4.0)
+        with self.assertRaises(ValueError) as caught:
+            kpmp.Planner(scene, planner="kpiece", max_propagations=-5)
+        self.assertIn("PlannerDef.max_propagations", str(caught.exception))
+
     def test_arm_by_its_joints(self):
         scene = kpmp.Scene.load(str(ROOT / "scenes" / "arm-push.json"))
         state = scene.start_state()
