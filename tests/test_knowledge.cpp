@@ -37,10 +37,10 @@ namespace
     constexpr double kPush = 0.5 * 1.0 * 9.81;  // mu m g of "box"
 
     std::string scene(const std::string &cls = "free", const std::string &axis = "", const std::string &blockerMass = "1.0",
-                      const std::string &rule = "chain")
+                      const std::string &rule = "chain", int vertexPushes = 1)
     {
         std::string s = kScene;
-        s.replace(s.find("RULE"), 4, rule);
+        s.replace(s.find("RULE"), 5, rule + "\", \"vertex_pushes\": " + std::to_string(vertexPushes));
         s.replace(s.find("CLASS"), 5, cls);
         s.replace(s.find("AXIS"), 4, axis);
         s.replace(s.find("MASS"), 4, blockerMass);
@@ -346,13 +346,87 @@ namespace
 
     void test_a_corner_touch_counts_for_no_region(void **)
     {
-        Fixture f(scene());
+        Fixture f(scene("free", "", "1.0", "chain", 0));  // the face regions alone
         f.robotAt(1.8 - 0.1412, 2.2 + 0.1412);  // touching the box's north-west corner
         assert_true(f.why().find("outside its active mRegions") != std::string::npos);
         f.robotAt(1.595, 2.15);  // in front of the west face, 5 cm inside its end: counts
         assert_string_equal(f.why().c_str(), "");
         f.robotAt(1.595, 2.195);  // in front of the west face but at its end: does not
         assert_true(f.why().find("outside its active mRegions") != std::string::npos);
+    }
+
+    /// A disc touching the box's north-west corner at `degrees` from the corner's outward
+    /// diagonal (0: on the line through the centre of mass).
+    void touchCorner(Fixture &f, double degrees)
+    {
+        const double th = (135.0 + degrees) * M_PI / 180.0;
+        f.robotAt(1.8 + 0.203 * std::cos(th), 2.2 + 0.203 * std::sin(th));
+    }
+
+    void test_a_stable_corner_push_is_admitted(void **)
+    {
+        // docs/scene-format.md, "Vertex pushes": the friction cone's half-angle is atan(0.5),
+        // 26.6 degrees, for the default surface frictions of 0.5.
+        Fixture f(scene());
+        for (double degrees : {0.0, 10.0, -20.0})
+        {
+            touchCorner(f, degrees);
+            assert_string_equal(f.why().c_str(), "");
+            const Kappa k = f.reason();
+            assert_int_equal(k.location, KPMP_LOCATION_CONTACT);
+            assert_true(k.contactVertex);
+            assert_int_equal(k.contactRegion, -1);
+            assert_true(std::fabs(k.range.max - (5.0 + kPush)) < 1e-9);  // F + mu m g, as any contact
+        }
+        for (double degrees : {35.0, -32.0})  // the line of force passes outside the cone: it spins the box
+        {
+            touchCorner(f, degrees);
+            assert_true(f.why().find("outside its active mRegions") != std::string::npos);
+        }
+        // The paper's rule, and vertex_pushes 0, keep the face regions alone.
+        Fixture paper(scene("free", "", "1.0", "paper"));
+        touchCorner(paper, 0.0);
+        assert_true(paper.why().find("outside its active mRegions") != std::string::npos);
+        Fixture off(scene("free", "", "1.0", "chain", 0));
+        touchCorner(off, 0.0);
+        assert_true(off.why().find("outside its active mRegions") != std::string::npos);
+        // A constrained object takes no corner push.
+        Fixture slider(scene("constrained", R"(, "axis": "x")"));
+        touchCorner(slider, 0.0);
+        assert_true(slider.why().find("outside its active mRegions") != std::string::npos);
+    }
+
+    /// A box turned 45 degrees that nearly fills a doorway: every face's region overlaps a wall,
+    /// so no face region is active; pushed at its corner through its centre, along the doorway,
+    /// it slides past the walls beside it and the push is admitted. Pressed into a wall ahead, not.
+    void test_a_wedged_box_is_pushed_at_its_corner(void **)
+    {
+        const auto json = [](double crateX, double wallX) {
+            return R"({"format": "kpmp-scene", "version": 1, "name": "wedged",
+              "workspace": {"min": [0, 0], "max": [6, 4]},
+              "robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12], "max_force": 40,
+                        "max_speed": 4, "start": [1.0, 2.0]},
+              "fixed": [{"name": "wall_lower", "shape": {"type": "box", "width": 0.2, "depth": 1.7}, "pose": [3.0, 0.85]},
+                        {"name": "wall_upper", "shape": {"type": "box", "width": 0.2, "depth": 1.7}, "pose": [3.0, 3.15]},
+                        {"name": "ahead", "shape": {"type": "box", "width": 0.2, "depth": 0.6}, "pose": [)" +
+                   std::to_string(wallX) + R"(, 2.0]}],
+              "movable": [{"name": "crate", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                           "pose": [)" + std::to_string(crateX) + R"(, 2.0, 0.7853981634],
+                           "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
+              "goal": {"position": [5.0, 3.0], "tolerance": 0.2}})";
+        };
+        const double corner = 0.2 * std::sqrt(2.0);  // from the crate's centre to its west corner
+        Fixture f(json(3.0, 5.5));
+        const RegionActivity a = f.problem->reasoner().regions(f.w, 0);
+        for (char active : a.active)
+            assert_false(active);  // every face's region is against a wall
+        f.robotAt(3.0 - corner - 0.203, 2.0);
+        assert_string_equal(f.why().c_str(), "");
+        assert_true(f.reason().contactVertex);
+        // The same push with a wall 3 cm ahead of the crate's east corner: pinned, not admitted.
+        Fixture pinned(json(3.0, 3.0 + corner + 0.01 + 0.03 + 0.1));
+        pinned.robotAt(3.0 - corner - 0.203, 2.0);
+        assert_true(pinned.why().find("outside its active mRegions") != std::string::npos);
     }
 
     /// A tool of any shape resting on a cube's corner touches no region; the
@@ -364,7 +438,7 @@ namespace
           "workspace": {"min": [-3, -3], "max": [6, 6]}, "robot": )" + robot + R"(,
           "movable": [{"name": "cube", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [5, 5, 0],
                        "mass": 0.75, "ground_friction": 0.5, "class": "free"}],
-          "goal": {"position": [4, -2], "tolerance": 0.2}})";
+          "goal": {"position": [4, -2], "tolerance": 0.2}, "reasoning": {"vertex_pushes": 0}})";
         const auto ls = loadScene(json, ".");
         const Reasoner &reasoner = *ls->reasoner;
         const RobotModel &model = ls->geometry->robot();
@@ -697,6 +771,8 @@ int main()
         cmocka_unit_test(test_an_object_in_its_place_is_let_go),
         cmocka_unit_test(test_an_object_left_with_no_region_is_a_load_warning),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region),
+        cmocka_unit_test(test_a_stable_corner_push_is_admitted),
+        cmocka_unit_test(test_a_wedged_box_is_pushed_at_its_corner),
         cmocka_unit_test(test_a_corner_touch_counts_for_no_region_with_any_tool),
         cmocka_unit_test(test_no_graze_outside_the_regions_is_accepted_part_way),
         cmocka_unit_test(test_target_aimed_controls_head_for_the_target),

@@ -50,6 +50,16 @@ namespace kpmp
         // corners down to 70 degrees off a face normal; beyond it no manifold is computed.
         touchReach_ = 3.0 * (2.0 * b2_polygonRadius + scene.physics.contactTolerance);
         probeReach_ = std::max(nearGap_, touchReach_);
+        // Box2D mixes two fixtures' friction as the square root of their product (b2MixFriction):
+        // the cone a corner push must keep its line of force in.
+        for (std::size_t i = 0; i < km.objects.size(); ++i)
+        {
+            const bool on = km.settings.chainPushes && km.settings.vertexPushes != 0 &&
+                            km.objects[i].manipulatable() && km.objects[i].objectClass != KPMP_OBJECT_CONSTRAINED &&
+                            scene.movable[i].shape.type != ShapeType::Circle;
+            const double mu = std::sqrt(scene.robot.surfaceFriction * scene.movable[i].surfaceFriction);
+            vertexCone_.push_back(on ? std::cos(std::atan(mu)) : -2.0);
+        }
         for (const ObjectKnowledge &o : km.objects)
         {
             std::vector<RegionShapes> shapes;
@@ -339,7 +349,75 @@ namespace kpmp
             return Touch::None;
         if (!km_.objects[object].manipulatable())
             return Touch::NotManipulable;
-        return activeTouchedRegion(state, object, c) >= 0 ? Touch::Allowed : Touch::OutsideRegions;
+        if (activeTouchedRegion(state, object, c) >= 0 || vertexPush(state, object, c, nullptr))
+            return Touch::Allowed;
+        return Touch::OutsideRegions;
+    }
+
+    bool Reasoner::vertexPush(const WorldState &state, std::size_t object, const ContactPatch &c,
+                              Occupancy *ahead) const
+    {
+        const double cone = vertexCone_[object];
+        if (cone < -1.0 || !c.touching)
+            return false;
+        const Pose &op = state.object(object).pose;
+        // A corner's touch only: one that presses on a face counts for that face's region, and
+        // is judged by it (an inactive face region stays off).
+        const Vec2 normalLocal = rotate(-op.theta, c.normal), pointLocal = toLocal(op, c.point);
+        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
+            if (touchesRegion(normalLocal, pointLocal, object, r))
+                return false;
+        const b2Vec2 &lc = geometry_.movableCentre(object);
+        const Vec2 toCentre = toWorld(op, {lc.x, lc.y}) - c.point;
+        const double d = length(toCentre);
+        if (d <= 0.0 || dot(c.normal, toCentre) < cone * d)
+            return false;  // the line of force passes the centre of mass outside the cone: the object spins
+        // An object on its way to its place is pushed along its route, as from a face (pushFollowsRoute).
+        for (std::size_t k = 0; k < scene_.goal.place.size(); ++k)
+            if (scene_.goal.place[k].objectIndex == static_cast<int>(object) &&
+                dot(c.normal, routes_.way(k, {op.x, op.y})) < std::cos(km_.settings.steerCone))
+                return false;
+        const Occupancy front = vertexAhead(state, object, c.normal);
+        if (ahead)
+            *ahead = front;
+        return !front.blocked;
+    }
+
+    Occupancy Reasoner::vertexAhead(const WorldState &state, std::size_t object, Vec2 along) const
+    {
+        Occupancy occ;
+        const Pose &op = state.object(object).pose;
+        const Pose moved{op.x + kPinDepth * along.x, op.y + kPinDepth * along.y, op.theta};
+        const b2Shape &shape = geometry_.movableShape(object);
+        if (!scene_.workspace.contains({moved.x, moved.y}))
+            return {true, 0.0};
+        // A body the move closes on stands ahead: the move brings the cores nearer and within the
+        // two skins (a circle's radius is its skin here). One it only slides along (a wall beside
+        // a box pushed through a gap) does not.
+        const auto closesOn = [&](const b2Shape &other, const Pose &at) {
+            const double after = coreDistance(shape, moved, other, at);
+            return after <= shape.m_radius + other.m_radius && after < coreDistance(shape, op, other, at) - 1e-4;
+        };
+        const b2AABB box = shapeBox(shape, moved);
+        for (std::size_t f = 0; f < scene_.fixed.size(); ++f)
+            if (!boxesApart(box, geometry_.fixedBox(f), 0.0) &&
+                closesOn(geometry_.fixedShape(f), scene_.fixed[f].pose))
+                return {true, 0.0};
+        for (std::size_t m = 0; m < scene_.movable.size(); ++m)
+        {
+            if (m == object || boxesApart(box, shapeBox(geometry_.movableShape(m), state.object(m).pose), 0.0) ||
+                !closesOn(geometry_.movableShape(m), state.object(m).pose))
+                continue;
+            if (!km_.objects[m].manipulatable() || static_cast<int>(m) == scene_.goal.objectIndex)
+                return {true, 0.0};
+            // Pushed along in turn, unless it is pinned (the chain rule of occupancy()).
+            const Occupancy next = aheadOf(state, m, along, 1);
+            if (next.blocked)
+                return {true, 0.0};
+            occ.pushable += km_.objects[m].pushForce + next.pushable;
+        }
+        occ.blocked = km_.objects[object].pushForce + occ.pushable > km_.robot.maxForce;
+        return occ;
     }
 
     Kappa Reasoner::reason(const WorldState &state) const
@@ -360,12 +438,14 @@ namespace kpmp
                 pushForce += km_.objects[i].pushForce;  // several touched objects are pushed together
                 Occupancy ahead;
                 const int region = km_.objects[i].manipulatable() ? activeTouchedRegion(state, i, patch, &ahead) : -1;
-                if (region >= 0)  // what stands ahead of the push is pushed along: its mu*m*g too
+                const bool vertex = region < 0 && vertexPush(state, i, patch, &ahead);
+                if (region >= 0 || vertex)  // what stands ahead of the push is pushed along: its mu*m*g too
                     pushForce += ahead.pushable;
                 if (k.contactObject < 0)
                 {
                     k.contactObject = static_cast<int>(i);
                     k.contactRegion = region;
+                    k.contactVertex = vertex;
                 }
                 continue;
             }
@@ -449,6 +529,14 @@ namespace kpmp
         if (kappa.location == KPMP_LOCATION_CONTACT && kappa.contactRegion >= 0)
             return inPlace(state, kappa.contactObject) ? awayFrom(kappa.contactObject)
                                                        : towardsPlace(kappa.contactObject, kappa.contactRegion);
+        if (kappa.location == KPMP_LOCATION_CONTACT && kappa.contactVertex)
+        {
+            // A corner push: through the centre of mass, where it stays stable.
+            const std::size_t i = static_cast<std::size_t>(kappa.contactObject);
+            const b2Vec2 &lc = geometry_.movableCentre(i);
+            return inPlace(state, kappa.contactObject) ? awayFrom(kappa.contactObject)
+                                                       : heading(toWorld(state.object(i).pose, {lc.x, lc.y}));
+        }
         if (kappa.location == KPMP_LOCATION_INTERACTION)
             return inPlace(state, kappa.nearObject) ? awayFrom(kappa.nearObject)
                                                     : towardsPlace(kappa.nearObject, kappa.nearRegion);

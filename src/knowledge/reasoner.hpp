@@ -24,6 +24,8 @@ namespace kpmp
         int contactObject = -1;  ///< first object touched, -1 if none
         int contactRegion = -1;  ///< the active mRegion of contactObject the tool pushes from, -1 if none
         int nearObject = -1, nearRegion = -1;  ///< the active mRegion the robot is in (C_int)
+        /// The tool pushes contactObject at a corner, stably (no face region: Reasoner::vertexPush).
+        bool contactVertex = false;
         ControlRange range;
     };
 
@@ -56,7 +58,7 @@ namespace kpmp
         enum class Touch
         {
             None,            ///< the tool does not touch the object
-            Allowed,         ///< it touches it from an active mRegion
+            Allowed,         ///< it touches it from an active mRegion, or at a corner, stably (vertexPush)
             NotManipulable,  ///< it touches an object the knowledge classifies as fixed
             OutsideRegions   ///< it touches it outside the active mRegions
         };
@@ -169,6 +171,16 @@ namespace kpmp
         template <typename Alignment>
         Vec2 bestRegionCentre(const WorldState &state, std::size_t object, const Alignment &alignment,
                               Vec2 none) const;
+        /// A touch `c` (toolContact) at a corner of polygon `object`, counting for no face
+        /// region, that pushes it stably: the line from the contact point to the object's centre
+        /// of mass lies inside the contact's friction cone about the contact normal (quasi-static
+        /// pushing: the pusher sticks and the object translates), and nothing stands ahead of the
+        /// object along the push that it cannot push along (vertexAhead). `ahead` receives what is
+        /// pushed along. Off under the paper rule and for constrained objects.
+        bool vertexPush(const WorldState &state, std::size_t object, const ContactPatch &c, Occupancy *ahead) const;
+        /// What `object`, moved kPinDepth along world direction `along`, closes on: a fixed body
+        /// (or one too heavy, or the goal's object) blocks; a movable one it can push is pushed along.
+        Occupancy vertexAhead(const WorldState &state, std::size_t object, Vec2 along) const;
         /// Has `object` a place (goal.place) and is it within its tolerance there (moving or not)?
         bool inPlace(const WorldState &state, int object) const;
         /// The region of `object` the tool faces and may push from, or -1.
@@ -186,6 +198,7 @@ namespace kpmp
         PlaceRoutes routes_;
         std::vector<std::vector<RegionShapes>> regionShapes_;  ///< per object, per region
         double nearGap_;     ///< gap under which the tool is near an object's face
+        std::vector<double> vertexCone_;  ///< per object: cos of the friction cone's half-angle at a corner push; -2: none
         double touchReach_;  ///< gap beyond which Box2D computes no manifold between the tool and an object
         double probeReach_;  ///< the larger of the two: how far reason() looks
     };

@@ -126,6 +126,21 @@ namespace kpmp
         return m.pointCount > 0 ? std::max(depth, 0.0) : 0.0;
     }
 
+    double coreDistance(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb)
+    {
+        b2DistanceInput in;
+        in.proxyA.Set(&a, 0);
+        in.proxyB.Set(&b, 0);
+        in.transformA = toB2Transform(pa);
+        in.transformB = toB2Transform(pb);
+        in.useRadii = false;
+        b2SimplexCache cache;
+        cache.count = 0;
+        b2DistanceOutput out;
+        b2Distance(&out, &cache, &in);
+        return out.distance;
+    }
+
     Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
                           double cutoff)
     {

@@ -70,6 +70,10 @@ namespace kpmp
     /// of the cores; pairs farther apart than they allow for answer first.
     double pressedDepth(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb);
 
+    /// Distance between two shapes' cores (without Box2D's skins: a circle's core is its centre),
+    /// 0 when they overlap. Always one GJK call.
+    double coreDistance(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb);
+
     /// The world box of a posed shape, its skin included (Box2D's own box).
     inline b2AABB shapeBox(const b2Shape &s, const Pose &p)
     {

@@ -238,6 +238,11 @@ namespace kpmp
         /// pushed stays active, and so does its opposite, with the neighbour's
         /// mu*m*g added to the contact range. Off: the paper's rule exactly.
         bool chainPushes = true;
+        /// Vertex pushes: a touch at an object's corner, which counts for no face's mRegion, is
+        /// admitted when the push is stable (the line from the contact to the centre of mass lies
+        /// inside the contact's friction cone) and nothing stands close ahead of the object
+        /// (docs/scene-format.md). 1 on, 0 off; never under the paper rule (chainPushes off).
+        int vertexPushes = 1;
         double driftTolerance = 0.05;     ///< m: a constrained object's sideways drift off its axis
         double rotationTolerance = 0.15;  ///< rad: a constrained object's rotation
 
