@@ -116,9 +116,10 @@ namespace cli
         return kExitBadInput;
     }
 
-    int libraryError(kpmp_status status)
+    int libraryError(kpmp_status status, const std::string &context)
     {
-        std::fprintf(stderr, "kpmp: %s: %s\n", kpmp_status_name(status), kpmp_last_error());
+        std::fprintf(stderr, "kpmp: %s%s%s: %s\n", context.c_str(), context.empty() ? "" : ": ",
+                     kpmp_status_name(status), kpmp_last_error());
         return kExitBadInput;
     }
 

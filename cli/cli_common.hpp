@@ -17,7 +17,7 @@ namespace cli
     /// Prints `message` and a hint to `kpmp COMMAND --help` to stderr; returns kExitBadInput.
     int usageError(const std::string &message);
     /// Prints the library's status and message to stderr; returns kExitBadInput.
-    int libraryError(kpmp_status status);
+    int libraryError(kpmp_status status, const std::string &context = "");
     bool parseNumber(const char *text, double &out);
     bool parseWhole(const char *text, long long lo, long long hi, long long &out);
 

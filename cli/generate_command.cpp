@@ -396,6 +396,13 @@ namespace cli
                 if (!robot)
                     return usageError("generate --robot: " + type + " is not disc or car");
             }
+            else if (a == "--objects" || a == "--clutter")
+                return usageError("generate " + a + " needs a whole number from 0 to 128" +
+                                  (a == "--clutter" && family != "sort" ? " (and only sort takes it)" : "") +
+                                  (hasValue ? ", not " + args[i + 1] : ""));
+            else if (a == "--seed")
+                return usageError("generate --seed needs a whole number from 0 to 4294967295" +
+                                  (hasValue ? ", not " + args[i + 1] : ""));
             else
                 return usageError("generate: bad or incomplete option " + a);
         }

@@ -245,9 +245,8 @@ namespace cli
             const kpmp_status st = kpmp_scene_load_file(&scene, path.c_str());
             if (st != KPMP_OK)
             {
-                std::fprintf(stderr, "kpmp: %s: ", path.c_str());
                 release();
-                return libraryError(st);
+                return libraryError(st, path);
             }
             owned.push_back(scene);
             scenes.push_back(scene);
