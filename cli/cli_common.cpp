@@ -51,12 +51,14 @@ namespace cli
             {"planners", "kpmp planners [--markdown | --json]\n",
              "lists every planner and its parameters for --param\n"},
             {"generate",
-             "kpmp generate corridor|goal-ring|relocate|sort --out DIR [--objects N] [--seed S] [--name NAME]\n"
+             "kpmp generate corridor|goal-ring|relocate|sort|gap --out DIR [--objects N] [--seed S] [--name NAME]\n"
              "                  [--clutter M] [--robot disc|car] [--base-ontology PATH]\n",
              "writes a generated scene (deterministic by seed) and its ontology to DIR:\n"
              "corridor and goal-ring put N boxes between the robot and its goal; relocate asks for one crate\n"
              "pushed onto a place among N boxes (the room grows with N); sort asks for N crates (default 3)\n"
-             "pushed onto N places along the east wall, among M boxes of clutter (--clutter, default 10)\n"},
+             "pushed onto N places along the east wall, among M boxes of clutter (--clutter, default 10);\n"
+             "gap puts a wall across the room whose doorway a box, turned at random, nearly fills (2 to 6 cm\n"
+             "to spare) between the robot and its goal, among N boxes of clutter\n"},
             {"replay", "kpmp replay SCENE RESULT.json [--json]\n",
              "re-simulates a result's controls (plan --json --trace) in SCENE, in full worlds, and reports\n"
              "each step's validity and deviation (position and heading) from the result's path.\n"

@@ -4,7 +4,10 @@
 //   goal-ring  a goal in the middle of a room, surrounded by rings of boxes;
 //   relocate   a room, growing with N, where one crate must be pushed onto a place
 //              among N boxes (goal.place);
-//   sort       K crates to K places in a row along the east wall, among clutter.
+//   sort       K crates to K places in a row along the east wall, among clutter;
+//   gap        a wall across the room with a doorway that a box, turned at random,
+//              nearly fills (2 to 6 cm to spare), between the robot and the goal,
+//              among N boxes of clutter.
 // The robot is one of the bundled mobile bases, with its bundled parameters
 // (their sources are in the bundled scene's ontology): the holonomic disc of
 // scenes/holonomic-push.ttl or the car of scenes/car-push.ttl. The boxes are
@@ -81,6 +84,8 @@ namespace cli
             /// Objects to place (relocate, sort): crate k goes to places[k]; the goal is theirs.
             std::vector<Box> crates;
             std::vector<std::array<double, 2>> places;
+            /// Fixed bodies besides the outer walls (gap): width, depth, x, y.
+            std::vector<std::array<double, 4>> walls;
         };
 
         constexpr double kWall = 0.2, kGap = 0.05;
@@ -146,7 +151,7 @@ namespace cli
         /// Boxes anywhere in the corridor between x = 2.5 and 10.5, clear of the start and goal.
         bool corridor(Stream &rng, int n, Layout &l)
         {
-            l = {13.0, 4.0, 1.0, 2.0, 12.0, 2.0, {}, {}, {}};
+            l = {13.0, 4.0, 1.0, 2.0, 12.0, 2.0, {}, {}, {}, {}};
             for (int i = 0, tries = 0; i < n; ++tries)
             {
                 if (tries > 20000)
@@ -162,7 +167,7 @@ namespace cli
         bool goalRing(Stream &rng, int n, Layout &l)
         {
             const double side = 10.0;
-            l = {side, side, 1.0, 1.0, 0.5 * side, 0.5 * side, {}, {}, {}};
+            l = {side, side, 1.0, 1.0, 0.5 * side, 0.5 * side, {}, {}, {}, {}};
             const double first = 0.9, spacing = 0.75;
             for (int ring = 0, placed = 0; placed < n; ++ring)
             {
@@ -222,7 +227,7 @@ namespace cli
         bool relocate(Stream &rng, int n, Layout &l)
         {
             const double side = roomSide(n + 1);
-            l = {side, side, 1.0, 1.0, 0.0, 0.0, {}, {}, {}};
+            l = {side, side, 1.0, 1.0, 0.0, 0.0, {}, {}, {}, {}};
             for (int tries = 0;; ++tries)
             {
                 if (tries > 10000)
@@ -244,7 +249,7 @@ namespace cli
         bool sort(Stream &rng, int k, int clutter, Layout &l)
         {
             const double side = roomSide(2 * k + clutter);
-            l = {side, side, 1.0, 1.0, 0.0, 0.0, {}, {}, {}};
+            l = {side, side, 1.0, 1.0, 0.0, 0.0, {}, {}, {}, {}};
             for (int i = 0; i < k; ++i)
                 l.places.push_back({side - 1.0, side * (i + 1.0) / (k + 1.0)});
             for (int i = 0, tries = 0; i < k; ++tries)
@@ -260,6 +265,34 @@ namespace cli
             return scatterBoxes(rng, clutter, l);
         }
 
+        /// A room 8 m by 5 m split at x = 4 by a wall with a doorway; in it a 0.4 m box turned at
+        /// random, the doorway as wide as the box is across it (its extent along y) and 2 to 6 cm
+        /// more; the robot west of the wall, its goal east; n boxes of clutter on either side.
+        bool gap(Stream &rng, int n, Layout &l)
+        {
+            l = {8.0, 5.0, 1.0, 2.5, 7.0, 2.5, {}, {}, {}, {}};
+            const double theta = rng.uniform(-M_PI, M_PI), doorY = rng.uniform(1.6, 3.4);
+            const double across = kCrateSize * (std::fabs(std::cos(theta)) + std::fabs(std::sin(theta)));
+            const double half = 0.5 * (across + rng.uniform(0.02, 0.06));
+            const double wallX = 4.0, lowTop = doorY - half, highBottom = doorY + half;
+            l.walls.push_back({kWall, lowTop - kWall, wallX, 0.5 * (kWall + lowTop)});
+            l.walls.push_back({kWall, l.height - kWall - highBottom, wallX, 0.5 * (highBottom + l.height - kWall)});
+            l.boxes.push_back({wallX, doorY, theta, kCrateSize, kCrateMass});
+            for (int i = 0, tries = 0; i < n; ++tries)
+            {
+                if (tries > 50000)
+                    return false;
+                const Box b = randomBox(rng, rng.uniform(kWall + 0.4, l.width - kWall - 0.4),
+                                        rng.uniform(kWall + 0.4, l.height - kWall - 0.4));
+                if (std::fabs(b.x - wallX) < 0.5 * kWall + b.size * M_SQRT1_2 + kGap ||
+                    std::hypot(b.x - l.startX, b.y - l.startY) < 0.6 + b.size ||
+                    std::hypot(b.x - l.goalX, b.y - l.goalY) < 0.5 + b.size || !clear(l.boxes, b, kGap))
+                    continue;
+                l.boxes.push_back(b), ++i;
+            }
+            return true;
+        }
+
         nlohmann::json sceneJson(const std::string &name, const Layout &l, const RobotTemplate &robot)
         {
             using nlohmann::json;
@@ -271,6 +304,9 @@ namespace cli
                                       wall("wall_west", kWall, l.height - 2 * kWall, 0.5 * kWall, 0.5 * l.height),
                                       wall("wall_east", kWall, l.height - 2 * kWall, l.width - 0.5 * kWall,
                                            0.5 * l.height)});
+            for (std::size_t i = 0; i < l.walls.size(); ++i)
+                fixed.push_back(wall(i == 0 ? "wall_door_south" : "wall_door_north", l.walls[i][0], l.walls[i][1],
+                                     l.walls[i][2], l.walls[i][3]));
             json movable = json::array(), place = json::array();
             for (std::size_t i = 0; i < l.crates.size(); ++i)
             {
@@ -364,8 +400,9 @@ namespace cli
     int generateCommand(const std::vector<std::string> &args)
     {
         if (args.empty() ||
-            (args[0] != "corridor" && args[0] != "goal-ring" && args[0] != "relocate" && args[0] != "sort"))
-            return usageError("generate needs a family: corridor, goal-ring, relocate or sort");
+            (args[0] != "corridor" && args[0] != "goal-ring" && args[0] != "relocate" && args[0] != "sort" &&
+             args[0] != "gap"))
+            return usageError("generate needs a family: corridor, goal-ring, relocate, sort or gap");
         const std::string family = args[0];
         long long n = family == "sort" ? 3 : 10, seed = 1, clutter = 10;
         std::string out, name, base;
@@ -417,6 +454,7 @@ namespace cli
         const bool ok = family == "corridor"    ? corridor(rng, count, layout)
                         : family == "goal-ring" ? goalRing(rng, count, layout)
                         : family == "relocate"  ? relocate(rng, count, layout)
+                        : family == "gap"       ? gap(rng, count, layout)
                                                 : sort(rng, count, static_cast<int>(clutter), layout);
         if (!ok)
             return usageError("generate: " + std::to_string(n) + " objects do not fit a " + family + " scene");

@@ -96,15 +96,16 @@ add_test(NAME planners_doc
          COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_planners_doc.cmake)
 
-add_test(NAME generate_scenes
-         COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generate-check -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generate.cmake)
 
 add_test(NAME bench_smoke
          COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.cmake)
 
 find_package(Python3 COMPONENTS Interpreter)
+add_test(NAME generate_scenes
+         COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DPYTHON=${Python3_EXECUTABLE}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generate-check -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generate.cmake)
 if(Python3_FOUND)
   add_test(NAME bench_shards
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_shards.py $<TARGET_FILE:kpmp_cli>

@@ -29,6 +29,37 @@ foreach(family corridor goal-ring)
     message(FATAL_ERROR "${family}: seed 2 failed or gave the seed-1 scene")
   endif()
 endforeach()
+# gap: the same seed gives the same files; the doorway is as wide as the turned box across it,
+# and 2 to 6 cm more.
+foreach(run a b)
+  execute_process(COMMAND ${KPMP} generate gap --objects 5 --seed 3 --out ${WORK}/gap-${run}
+                  --base-ontology ${SOURCE}/scenes/ontology/kpmp.ttl RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "kpmp generate gap failed")
+  endif()
+endforeach()
+file(READ ${WORK}/gap-a/gap-5.json gap_a)
+file(READ ${WORK}/gap-b/gap-5.json gap_b)
+if(NOT gap_a STREQUAL gap_b)
+  message(FATAL_ERROR "kpmp generate gap is not deterministic")
+endif()
+string(JSON south GET "${gap_a}" fixed 4)
+string(JSON north GET "${gap_a}" fixed 5)
+string(JSON box GET "${gap_a}" movable 0)
+string(JSON south_y GET "${south}" pose 1)
+string(JSON south_d GET "${south}" shape depth)
+string(JSON north_y GET "${north}" pose 1)
+string(JSON north_d GET "${north}" shape depth)
+string(JSON theta GET "${box}" pose 2)
+# CMake's math has no floating point: Python, where there is one, says whether the doorway fits.
+if(PYTHON)
+  execute_process(COMMAND ${PYTHON} -c
+    "import math; w=(${north_y}-${north_d}/2)-(${south_y}+${south_d}/2); a=0.4*(abs(math.cos(${theta}))+abs(math.sin(${theta}))); exit(0 if 0.02-1e-9<=w-a<=0.06+1e-9 else 1)"
+    RESULT_VARIABLE fits)
+  if(NOT fits EQUAL 0)
+    message(FATAL_ERROR "the doorway does not fit the box it holds: ${south} ${north} ${box}")
+  endif()
+endif()
 execute_process(COMMAND ${KPMP} generate goal-ring --objects 128 --out ${WORK}
                 --base-ontology ${SOURCE}/scenes/ontology/kpmp.ttl RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "do not fit")
