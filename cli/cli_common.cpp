@@ -24,7 +24,8 @@ namespace cli
              "per step, the force, the robot's location class and the control range in force.\n"
              "exit status: 0 solved, 1 not solved in time, 2 bad input or usage\n"},
             {"knowledge", "kpmp knowledge SCENE [--json]\n",
-             "prints the manipulation knowledge (classes, mRegions, the robot's limits) and the load's warnings\n"},
+             "prints the manipulation knowledge (classes, mRegions, the robot's limits) and the load's warnings\n"
+             "exit status: 0 printed, 2 bad input or usage\n"},
             {"bench",
              "kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain,plain-narrow] [--runs N]\n"
              "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
@@ -49,7 +50,8 @@ namespace cli
              "and as an animated HTML page; the files' directories are created.\n"
              "exit status: 0 written (a plan that reaches the goal), 1 the plan does not reach it, 2 bad input\n"},
             {"planners", "kpmp planners [--markdown | --json]\n",
-             "lists every planner and its parameters for --param\n"},
+             "lists every planner and its parameters for --param\n"
+             "exit status: 0 listed, 2 usage\n"},
             {"generate",
              "kpmp generate corridor|goal-ring|relocate|sort|gap --out DIR [--objects N] [--seed S] [--name NAME]\n"
              "                  [--clutter M] [--robot disc|car] [--base-ontology PATH]\n",
@@ -58,7 +60,9 @@ namespace cli
              "pushed onto a place among N boxes (the room grows with N); sort asks for N crates (default 3)\n"
              "pushed onto N places along the east wall, among M boxes of clutter (--clutter, default 10);\n"
              "gap puts a wall across the room whose doorway a box, turned at random, nearly fills (2 to 6 cm\n"
-             "to spare) between the robot and its goal, among N boxes of clutter\n"},
+             "to spare) between the robot and its goal, among N boxes of clutter.\n"
+             "defaults: --objects 10 (sort: 3 crates), --seed 1, --name FAMILY-N, the robot disc\n"
+             "exit status: 0 written (and loaded back), 2 bad input, usage, or N objects that do not fit\n"},
             {"replay", "kpmp replay SCENE RESULT.json [--json]\n",
              "re-simulates a result's controls (plan --json --trace) in SCENE, in full worlds, and reports\n"
              "each step's validity and deviation (position and heading) from the result's path.\n"
@@ -71,7 +75,7 @@ namespace cli
              "poses; docs/scene-format.md), or from the spreads --uncertainty lays on it, in full physics,\n"
              "and reports the share that reach the goal breaking no rule, with its 95 % interval.\n"
              "exit status: 0 the report was made, 2 bad input\n"},
-            {"version", "kpmp version\n", "prints the library's version and ABI\n"},
+            {"version", "kpmp version\n", "prints the library's version and ABI\nexit status: 0\n"},
         };
 
         const char *kPlannerNotes =

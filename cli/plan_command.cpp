@@ -13,10 +13,19 @@ namespace cli
 {
     namespace
     {
+        /// On a terminal the progress line is rewritten in place; elsewhere (a cluster job's log,
+        /// a pipe) each report is a line of its own.
+        bool progressInPlace()
+        {
+            static const bool tty = isatty(STDERR_FILENO) != 0;
+            return tty;
+        }
+
         int reportProgress(void *, double elapsed, size_t propagations, size_t treeStates)
         {
-            std::fprintf(stderr, "\rkpmp: planning %6.1f s, %zu tree states, %zu propagations", elapsed, treeStates,
-                         propagations);
+            std::fprintf(stderr, "%skpmp: planning %6.1f s, %zu tree states, %zu propagations%s",
+                         progressInPlace() ? "\r" : "", elapsed, treeStates, propagations,
+                         progressInPlace() ? "" : "\n");
             std::fflush(stderr);
             return 0;
         }
@@ -71,7 +80,7 @@ namespace cli
         }
         kpmp_solution *solution = nullptr;
         st = kpmp_planner_solve(p, &solution);
-        if (progress)
+        if (progress && progressInPlace())
             std::fprintf(stderr, "\n");
         int code = kExitBadInput;
         if (st != KPMP_OK)

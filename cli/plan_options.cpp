@@ -9,7 +9,10 @@ namespace cli
         "  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
         "  [--max-propagations N] [--param KEY=VALUE]... [--threads N]\n"
         "  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
-        "  [--uncertainty JSON|@FILE]\n";
+        "  [--uncertainty JSON|@FILE]\n"
+        "  defaults: the scene's \"planner\" block, else its defaults (docs/scene-format.md: kpiece, kappa,\n"
+        "  seed 1, 30 s); --time-limit bounds the search and shortcutting together; shortcutting is on, within as\n"
+        "  many re-simulated steps as the search propagated\n";
 
     PlanOptions::PlanOptions()
     {

@@ -151,3 +151,12 @@ run(1 replay ${SOURCE}/scenes/holonomic-push.json ${CMAKE_CURRENT_BINARY_DIR}/pl
 if(NOT out MATCHES "first above 1e-4 m or 1e-4 rad after step 3")
   message(FATAL_ERROR "replay of a result whose path was moved: ${out}")
 endif()
+# --progress into a file or pipe writes one line a report (no carriage returns); the scene's
+# doorway box under the paper's rule is never solved, so the reports come.
+file(READ ${SOURCE}/bench/scenes/wedged-doorway.json wedged)
+string(REPLACE "\"planner\":" "\"reasoning\": {\"rule\": \"paper\"}, \"planner\":" wedged "${wedged}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/wedged-paper.json "${wedged}")
+run(1 plan ${CMAKE_CURRENT_BINARY_DIR}/wedged-paper.json --progress --time-limit 2.5 --no-shortcut)
+if(NOT err MATCHES "kpmp: planning +1\\.[0-9] s, [0-9]+ tree states, [0-9]+ propagations\n" OR err MATCHES "\r")
+  message(FATAL_ERROR "--progress into a pipe: ${err}")
+endif()

@@ -121,6 +121,21 @@ namespace
         expect(e, KPMP_E_ONTOLOGY, "ontology file './test_ontology_case.ttl' line ");
     }
 
+    void test_an_unknown_class_is_named_as_a_class(void **)
+    {
+        // Not "the ontology has no individual": the individual is there, its class is not.
+        const Error typed = loadWithOntology([](std::string &t) { replace(t, ", :Cube ;", ", kp:FreeObject ;"); });
+        expect(typed, KPMP_E_ONTOLOGY, "individual 'blue_cube' is of class kp:FreeObject, which is not a class of "
+                                       "kpmp's vocabulary (did you mean kp:FreeManipulatableObject?)");
+        const Error sub = loadWithOntology([](std::string &t) {
+            replace(t, "rdfs:subClassOf kp:FreeManipulatableObject", "rdfs:subClassOf kp:FreeObject");
+        });
+        expect(sub, KPMP_E_ONTOLOGY, "class 'Cube' is a subclass of kp:FreeObject, which is not a class of kpmp's "
+                                     "vocabulary (did you mean kp:FreeManipulatableObject?)");
+        const Error other = loadWithOntology([](std::string &t) { replace(t, ", :Cube ;", ", :Thing ;"); });
+        expect(other, KPMP_E_ONTOLOGY, "ontology individual 'blue_cube' (movable[0]) is of no object class of kpmp's");
+    }
+
     void test_wrong_type_is_rejected(void **)
     {
         const Error e = loadWithOntology([](std::string &t) {
@@ -356,8 +371,8 @@ namespace
     void test_a_manipulatable_class_is_required(void **)
     {
         const Error e = loadWithOntology([](std::string &t) { replace(t, ":purple_cube a owl:NamedIndividual, :Cube", ":purple_cube a owl:NamedIndividual"); });
-        // Without a class it is no ObjectClassification individual, so the scene's object has none.
-        expect(e, KPMP_E_ONTOLOGY, "the ontology has no individual 'purple_cube'");
+        // Without a class it is no ObjectClassification individual: the message says so.
+        expect(e, KPMP_E_ONTOLOGY, "ontology individual 'purple_cube' (movable[1]) is of no object class of kpmp's");
     }
 }  // namespace
 
@@ -366,6 +381,7 @@ int main()
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_bundled_ontology_gives_the_values),
         cmocka_unit_test(test_missing_property_names_individual_and_property),
+        cmocka_unit_test(test_an_unknown_class_is_named_as_a_class),
         cmocka_unit_test(test_wrong_type_is_rejected),
         cmocka_unit_test(test_a_bad_ontology_value_names_file_line_individual_and_property),
         cmocka_unit_test(test_an_unknown_property_is_an_error_with_the_nearest_name),

@@ -484,8 +484,9 @@ namespace kpmp
 
     void PlannerSession::shortcut(Solution &sol)
     {
-        // Shortcutting by re-simulation, within a budget of re-simulated steps
-        // (by default as many as the search propagated: it costs about as much again at most).
+        // Shortcutting by re-simulation, within a budget of re-simulated steps (by default as
+        // many as the search propagated: it costs about as much again at most) and within what
+        // the time limit leaves after the search.
         const PlannerSettings &st = settings_;
         if (!sol.exact || st.shortcutBudget < 0 || sol.replayMaxError > kReplayTolerance)
             return;
@@ -499,6 +500,9 @@ namespace kpmp
             if (cancel_.load(std::memory_order_relaxed))
                 return true;
             const double since = seconds(shortcutting);
+            // The time limit bounds the search and shortcutting together: what the search left.
+            if (sol.planningTime + since >= st.timeLimit)
+                return true;
             if (st.progress && since >= nextReport)
             {
                 nextReport = since + st.progressInterval;

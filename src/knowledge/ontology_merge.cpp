@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/spelling.hpp"
 #include "knowledge/ontology.hpp"
 #include "robot/robot_kind.hpp"
 #include "scene/reasoning_fields.hpp"
@@ -430,24 +431,6 @@ namespace kpmp
 
     namespace
     {
-        std::size_t editDistance(const std::string &a, const std::string &b)
-        {
-            std::vector<std::size_t> row(b.size() + 1);
-            for (std::size_t j = 0; j <= b.size(); ++j)
-                row[j] = j;
-            for (std::size_t i = 1; i <= a.size(); ++i)
-            {
-                std::size_t diagonal = row[0];
-                row[0] = i;
-                for (std::size_t j = 1; j <= b.size(); ++j)
-                {
-                    const std::size_t up = row[j];
-                    row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-                    diagonal = up;
-                }
-            }
-            return row[b.size()];
-        }
 
         /// Every kp: property a statement uses must be one the vocabulary declares
         /// (an owl:DatatypeProperty or owl:ObjectProperty of the loaded ontologies,
@@ -462,21 +445,49 @@ namespace kpmp
                     if (iri.compare(0, ns().size(), ns()) == 0 &&
                         (t.value == owl + "DatatypeProperty" || t.value == owl + "ObjectProperty"))
                         known.insert(iri);
+            // Every kp: class an individual is typed with is one the vocabulary declares too (an
+            // unknown one would leave the individual out, and the message name it missing).
+            std::set<std::string> classes;
+            for (const std::string &iri : o.individuals())
+                for (const RdfTerm &t : o.values(iri, vocab::kRdfType))
+                    if (iri.compare(0, ns().size(), ns()) == 0 && t.value == owl + "Class")
+                        classes.insert(iri);
+            for (const std::string &iri : o.individuals())
+                for (const RdfTerm &t : o.values(iri, vocab::kRdfType))
+                    if (t.value.compare(0, ns().size(), ns()) == 0 && !classes.count(t.value))
+                    {
+                        std::vector<std::string> names;
+                        for (const std::string &c : classes)
+                            names.push_back(Ontology::localName(c));
+                        const std::string nearest = nearestName(Ontology::localName(t.value), names, false);
+                        throw Error(KPMP_E_ONTOLOGY,
+                                    "ontology file '" + t.file + "' line " + std::to_string(t.line) + ": individual '" +
+                                        Ontology::localName(iri) + "' is of class kp:" + Ontology::localName(t.value) +
+                                        ", which is not a class of kpmp's vocabulary" +
+                                        (nearest.empty() ? std::string() : " (did you mean kp:" + nearest + "?)"));
+                    }
+            const std::string subClassOf = "http://www.w3.org/2000/01/rdf-schema#subClassOf";
+            o.forEachStatement([&](const std::string &subject, const std::string &predicate, const RdfTerm &t) {
+                if (predicate != subClassOf || t.value.compare(0, ns().size(), ns()) != 0 || classes.count(t.value))
+                    return;
+                std::vector<std::string> names;
+                for (const std::string &c : classes)
+                    names.push_back(Ontology::localName(c));
+                const std::string nearest = nearestName(Ontology::localName(t.value), names, false);
+                throw Error(KPMP_E_ONTOLOGY, "ontology file '" + t.file + "' line " + std::to_string(t.line) +
+                                                 ": class '" + Ontology::localName(subject) + "' is a subclass of kp:" +
+                                                 Ontology::localName(t.value) +
+                                                 ", which is not a class of kpmp's vocabulary" +
+                                                 (nearest.empty() ? std::string() : " (did you mean kp:" + nearest + "?)"));
+            });
             o.forEachStatement([&](const std::string &subject, const std::string &predicate, const RdfTerm &t) {
                 if (predicate.compare(0, ns().size(), ns()) != 0 || known.count(predicate))
                     return;
                 const std::string name = Ontology::localName(predicate);
-                std::string nearest;
-                std::size_t best = SIZE_MAX;
+                std::vector<std::string> names;
                 for (const std::string &k : known)
-                {
-                    const std::size_t d = editDistance(name, Ontology::localName(k));
-                    if (d < best)
-                    {
-                        best = d;
-                        nearest = Ontology::localName(k);
-                    }
-                }
+                    names.push_back(Ontology::localName(k));
+                const std::string nearest = nearestName(name, names, false);
                 throw Error(KPMP_E_ONTOLOGY, locate(t, Ontology::localName(subject), name) +
                                                  ": not a property of kpmp's vocabulary" +
                                                  (nearest.empty() ? std::string() : " (did you mean kp:" + nearest + "?)"));
@@ -501,8 +512,16 @@ namespace kpmp
             MovableObject &m = scene.movable[i];
             const auto it = byName.find(m.name);
             if (it == byName.end())
+            {
+                for (const std::string &iri : o.individuals())
+                    if (Ontology::localName(iri) == m.name)
+                        throw Error(KPMP_E_ONTOLOGY, "ontology individual '" + m.name + "' (movable[" + std::to_string(i) +
+                                                         "]) is of no object class of kpmp's (kp:FreeManipulatableObject, "
+                                                         "kp:ConstraintOrientedManipulatableObject, kp:FixedObject or a "
+                                                         "subclass of one)");
                 throw Error(KPMP_E_ONTOLOGY, "the ontology has no individual '" + m.name + "' (movable[" +
                                                  std::to_string(i) + "])");
+            }
             completeMovable(m, i, Individual(o, it->second), scene.ontologySources);
             completeSpreads(m.uncertainty, "movable[" + std::to_string(i) + "].uncertainty.", o,
                             Individual(o, it->second), scene);

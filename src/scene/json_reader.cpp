@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/spelling.hpp"
 
 namespace kpmp
 {
@@ -42,8 +43,11 @@ namespace kpmp
             bool known = false;
             for (const char *k : allowed)
                 known = known || it.key() == k;
-            if (!known)
-                throw sceneError(childPath(it.key().c_str()), "unknown field");
+            if (known)
+                continue;
+            const std::string nearest = nearestName(it.key(), std::vector<std::string>(allowed.begin(), allowed.end()), true);
+            throw sceneError(childPath(it.key().c_str()),
+                             "unknown field" + (nearest.empty() ? std::string() : " (did you mean \"" + nearest + "\"?)"));
         }
     }
 
