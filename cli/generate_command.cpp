@@ -411,9 +411,9 @@ namespace cli
         {
             const std::string &a = args[i];
             const bool hasValue = i + 1 < args.size();
-            if (a == "--objects" && hasValue && parseWhole(args[i + 1].c_str(), 0, 128, n))
+            if (a == "--objects" && hasValue && parseWhole(args[i + 1].c_str(), 0, 1024, n))
                 ++i;
-            else if (a == "--clutter" && hasValue && family == "sort" && parseWhole(args[i + 1].c_str(), 0, 128, clutter))
+            else if (a == "--clutter" && hasValue && family == "sort" && parseWhole(args[i + 1].c_str(), 0, 1024, clutter))
                 ++i;
             else if (a == "--seed" && hasValue && parseWhole(args[i + 1].c_str(), 0, 4294967295LL, seed))
                 ++i;
@@ -434,7 +434,7 @@ namespace cli
                     return usageError("generate --robot: " + type + " is not disc or car");
             }
             else if (a == "--objects" || a == "--clutter")
-                return usageError("generate " + a + " needs a whole number from 0 to 128" +
+                return usageError("generate " + a + " needs a whole number from 0 to 1024" +
                                   (a == "--clutter" && family != "sort" ? " (and only sort takes it)" : "") +
                                   (hasValue ? ", not " + args[i + 1] : ""));
             else if (a == "--seed")

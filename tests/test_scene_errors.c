@@ -193,15 +193,15 @@ static void test_absurd_object_count_is_rejected(void **state)
           " \"workspace\": {\"min\": [0, 0], \"max\": [100, 100]},"
           " \"robot\": {\"radius\": 0.2, \"mass\": 1, \"ground_friction\": 0.1, \"force_range\": [0, 5],"
           " \"max_force\": 20, \"max_speed\": 3, \"start\": [99, 99]}, \"movable\": [", out);
-    for (int i = 0; i < 129; ++i)
+    for (int i = 0; i < 1025; ++i)
         fprintf(out, "%s{\"name\": \"b%d\", \"shape\": {\"type\": \"box\", \"width\": 0.2, \"depth\": 0.2},"
                      " \"pose\": [%d, %d], \"mass\": 1, \"ground_friction\": 0.5, \"class\": \"free\"}",
-                i ? ", " : "", i, 1 + i % 10, 1 + i / 10);
+                i ? ", " : "", i, 1 + 2 * (i % 40), 1 + 2 * (i / 40));
     fputs("], \"goal\": {\"position\": [50, 50], \"tolerance\": 1}}", out);
     fclose(out);
     kpmp_scene *scene = NULL;
     assert_int_equal(kpmp_scene_load_string(&scene, text, length, NULL), KPMP_E_SCENE);
-    assert_non_null(strstr(kpmp_last_error(), "movable: expected 0 to 128 elements, found 129"));
+    assert_non_null(strstr(kpmp_last_error(), "movable: expected 0 to 1024 elements, found 1025"));
     free(text);
 }
 

@@ -34,7 +34,7 @@ namespace kpmp
         constexpr double kMaxForce = 1.0e6;   ///< N
         constexpr double kMaxFriction = 10.0;
         constexpr std::size_t kMaxFixed = 1024;
-        constexpr std::size_t kMaxMovable = 128;
+        constexpr std::size_t kMaxMovable = 1024;
         constexpr int kMaxPolygonVertices = 8;  ///< b2_maxPolygonVertices in Debian's Box2D
         constexpr double kMaxTimeLimit = 86400.0;
         constexpr int kMaxControlSteps = 10000;

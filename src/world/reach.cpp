@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "physics/shapes.hpp"
+#include "world/box_grid.hpp"
 
 namespace kpmp
 {
@@ -32,8 +33,18 @@ namespace kpmp
         if (!scene.physics.culling)
             return;
         const double m = margin(scene);
-        thread_local std::vector<double> speed, budget;  // scratch, reused: this runs on every propagation
-        thread_local std::vector<char> done;
+        // Scratch, reused: this runs on every propagation. References taken once, so the hot loops
+        // do not look the thread-local storage up again.
+        thread_local std::vector<double> speedStore, budgetStore;
+        thread_local std::vector<char> doneStore;
+        thread_local std::vector<b2AABB> boxStore;
+        thread_local BoxGrid gridStore;
+        thread_local std::vector<std::pair<double, std::size_t>> heapStore;
+        thread_local std::vector<std::size_t> inPlayStore;
+        std::vector<double> &speed = speedStore, &budget = budgetStore;
+        std::vector<char> &done = doneStore;
+        std::vector<b2AABB> &boxes = boxStore;
+        BoxGrid &grid = gridStore;
         speed.resize(n);
         double fastest = 0.0;  // the fastest point of any object
         for (std::size_t i = 0; i < n; ++i)
@@ -63,11 +74,12 @@ namespace kpmp
         // Bodies pressed into each other (or into a fixed body) deeper than
         // Box2D's slop move without any velocity: its position solver pushes
         // them apart, by at most the depth. Only bodies whose boxes (skins
-        // included) overlap can be pressed: the boxes answer first.
-        thread_local std::vector<b2AABB> boxes;
+        // included) overlap can be pressed: the boxes answer first, found through
+        // a grid of them (the cost follows the pairs that are near, not all pairs).
         boxes.resize(n);
         for (std::size_t i = 0; i < n; ++i)
             boxes[i] = shapeBox(geometry.movableShape(i), state.object(i).pose);
+        grid.build(boxes);
         const auto press = [&](std::size_t i, double d) {
             if (d > 0.0)
                 budget[i] = std::max(budget[i], d);
@@ -75,49 +87,62 @@ namespace kpmp
         for (std::size_t i = 0; i < n; ++i)
         {
             const Pose &pi = state.object(i).pose;
-            for (std::size_t j = i + 1; j < n; ++j)
-                if (b2TestOverlap(boxes[i], boxes[j]))
-                {
-                    const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
-                                                  geometry.movableShape(j), state.object(j).pose,
-                                                  geometry.movableRadius(j));
-                    press(i, d);
-                    press(j, d);
-                }
+            grid.near(boxes[i], 0.0f, i + 1, [&](std::size_t j) {
+                if (!b2TestOverlap(boxes[i], boxes[j]))
+                    return;
+                const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
+                                              geometry.movableShape(j), state.object(j).pose, geometry.movableRadius(j));
+                press(i, d);
+                press(j, d);
+            });
             for (std::size_t f = 0; f < nf; ++f)
                 if (b2TestOverlap(boxes[i], geometry.fixedBox(f)))
                     press(i, pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
                                           geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f)));
         }
         // Pass budgets on along object-object gaps, largest budget first (as in
-        // Dijkstra's shortest paths): each object in play is expanded once. An
+        // Dijkstra's shortest paths, with a heap): each object in play is expanded once, and the
+        // order among equal budgets does not change the budgets it ends with. An
         // object pushed by another gets no spin factor: compounded along a row of
         // boxes it put every box in play (a factor of 2.7 per link), and what a
         // chain's spin adds is caught by the miss check (docs/architecture.md).
         const double tol = scene.physics.contactTolerance;
         done.assign(n, 0);
-        for (;;)
+        std::vector<std::pair<double, std::size_t>> &heap = heapStore;
+        heap.clear();
+        for (std::size_t i = 0; i < n; ++i)
+            if (budget[i] >= 0.0)
+                heap.emplace_back(budget[i], i);
+        std::make_heap(heap.begin(), heap.end());
+        std::vector<std::size_t> &inPlay = inPlayStore;
+        inPlay.clear();
+        while (!heap.empty())
         {
-            std::size_t i = n;
-            for (std::size_t k = 0; k < n; ++k)
-                if (!done[k] && budget[k] >= 0.0 && (i == n || budget[k] > budget[i]))
-                    i = k;
-            if (i == n)
-                break;
+            std::pop_heap(heap.begin(), heap.end());
+            const auto [b, i] = heap.back();
+            heap.pop_back();
+            if (done[i] || b != budget[i])
+                continue;  // expanded already, or raised since this entry
             done[i] = 1;
-            for (std::size_t j = 0; j < n; ++j)
-            {
+            inPlay.push_back(i);
+            // A neighbour whose box lies farther than the budget (and the margins) cannot be
+            // reached: its shapes lie farther still.
+            grid.near(boxes[i], static_cast<float>(budget[i] + m), 0, [&](std::size_t j) {
                 if (done[j] || budget[j] >= budget[i])
-                    continue;
+                    return;
                 // The shape distance counts Box2D's skins already: only the contact gap is added.
                 const double g = std::max(
                     0.0, shapeDistance(geometry.movableShape(i), state.object(i).pose, geometry.movableRadius(i),
                                        geometry.movableShape(j), state.object(j).pose, geometry.movableRadius(j),
                                        budget[i] + m) -
                              tol);
-                if (g <= budget[i])
-                    budget[j] = std::max(budget[j], budget[i] - g);
-            }
+                if (g <= budget[i] && budget[i] - g > budget[j])
+                {
+                    budget[j] = budget[i] - g;
+                    heap.emplace_back(budget[j], j);
+                    std::push_heap(heap.begin(), heap.end());
+                }
+            });
         }
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -128,10 +153,12 @@ namespace kpmp
         {
             const Pose &p = scene.fixed[f].pose;
             bool reached = centreGap(p, geometry.fixedRadius(f), robotAt, robot.radius) <= robot.travel + m;
-            for (std::size_t i = 0; i < n && !reached; ++i)
-                reached = budget[i] >= 0.0 &&
-                          centreGap(p, geometry.fixedRadius(f), state.object(i).pose, geometry.movableRadius(i)) <=
-                              budget[i] + m;
+            for (std::size_t k = 0; k < inPlay.size() && !reached; ++k)
+            {
+                const std::size_t i = inPlay[k];
+                reached = centreGap(p, geometry.fixedRadius(f), state.object(i).pose, geometry.movableRadius(i)) <=
+                          budget[i] + m;
+            }
             out.fixed[f] = reached;
             out.culled += !reached;
         }

@@ -1,0 +1,65 @@
+#pragma once
+// A uniform grid over a set of world boxes, rebuilt in O(n) for each state, that answers
+// "which boxes come within `gap` of this one" by the cells they cover: the reach bound asks
+// it for pressed pairs and for the objects a pushed object can reach, so its cost follows
+// what is near, not the scene's size.
+#include <cstdint>
+#include <vector>
+
+#include <box2d/b2_collision.h>
+
+namespace kpmp
+{
+    class BoxGrid
+    {
+    public:
+        /// Indexes `boxes` (kept by reference until the next build). The cell side is twice the
+        /// boxes' mean extent, widened so that there are at most about 4 cells a box.
+        void build(const std::vector<b2AABB> &boxes);
+
+        /// Calls `f(j)` once for every box j >= `from` whose box may lie within `gap` of `box` (a
+        /// superset: every box that does, and some that do not). Inlined, with `f`, into the hot
+        /// loops that ask it.
+        template <typename F>
+        [[gnu::always_inline]] inline void near(const b2AABB &box, float gap, std::size_t from, F &&f)
+        {
+            if (boxes_ == nullptr || boxes_->empty())
+                return;
+            if (nx_ == 1 && ny_ == 1)  // one cell: every box, once each
+            {
+                for (std::size_t j = from; j < boxes_->size(); ++j)
+                    f(j);
+                return;
+            }
+            ++stamp_;
+            const int x0 = cellX(box.lowerBound.x - gap), x1 = cellX(box.upperBound.x + gap);
+            const int y0 = cellY(box.lowerBound.y - gap), y1 = cellY(box.upperBound.y + gap);
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x)
+                {
+                    const std::size_t c = static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) +
+                                          static_cast<std::size_t>(x);
+                    for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+                    {
+                        const std::uint32_t j = items_[k];
+                        if (j < from || seen_[j] == stamp_)
+                            continue;
+                        seen_[j] = stamp_;
+                        f(static_cast<std::size_t>(j));
+                    }
+                }
+        }
+
+    private:
+        /// Up to this many boxes the grid is one cell.
+        static constexpr std::size_t kOneCell = 16;
+        int cellX(float x) const;
+        int cellY(float y) const;
+
+        const std::vector<b2AABB> *boxes_ = nullptr;
+        float x0_ = 0.0f, y0_ = 0.0f, cell_ = 1.0f;
+        int nx_ = 1, ny_ = 1;
+        std::vector<std::uint32_t> start_, items_, seen_;
+        std::uint32_t stamp_ = 0;
+    };
+}  // namespace kpmp
