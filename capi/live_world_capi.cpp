@@ -376,7 +376,7 @@ kpmp_status kpmp_state_validate(const kpmp_state *state, const kpmp_goal *goal)
 {
     return guard([&] {
         require(state, "state");
-        kpmp::deriveScene(state->rep, readGoal(goal, *state->from));
+        kpmp::requireValidStart(*kpmp::deriveScene(state->rep, readGoal(goal, *state->from)));
     });
 }
 
@@ -400,6 +400,8 @@ kpmp_status kpmp_query_begin(kpmp_query **out, const kpmp_planner *planner, cons
         quietOmpl();
         const auto &base = planner->session->scene();
         std::shared_ptr<const kpmp::LoadedScene> scene = base;
+        if (state)
+            kpmp::requireStateOf(*base, state->rep, "state", "the planner's");
         if (state || goal)
         {
             const kpmp::LiveState from = state ? state->rep : kpmp::startState(base);

@@ -342,6 +342,74 @@ static void test_bad_states_are_named(void **unused)
     assert_int_equal(kpmp_state_set_joints(state, &q, NULL, 1), KPMP_E_INVALID_ARGUMENT);
     assert_non_null(strstr(kpmp_last_error(), "has 0 joints"));
     assert_int_equal(kpmp_state_set_present(state, 7, 0), KPMP_E_INDEX);
+
+    /* A state of another scene (here another load of the same file) does not start a query of
+     * this planner's scene: it would plan that other scene. */
+    kpmp_scene *other = load("holonomic-push");
+    kpmp_state *foreign = NULL;
+    assert_int_equal(kpmp_state_from_scene(other, &foreign), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    kpmp_query *query = NULL;
+    assert_int_equal(kpmp_query_begin(&query, planner, foreign, NULL), KPMP_E_INVALID_ARGUMENT);
+    assert_null(query);
+    assert_non_null(strstr(kpmp_last_error(), "state: it belongs to scene 'holonomic-push' (another load), not to "
+                                              "the planner's scene file"));
+    assert_int_equal(kpmp_query_begin(&query, planner, state, NULL), KPMP_OK);
+    kpmp_query_destroy(query);
+    kpmp_planner_destroy(planner);
+    kpmp_state_destroy(foreign);
+    kpmp_scene_destroy(other);
+    kpmp_state_destroy(state);
+    kpmp_scene_destroy(scene);
+}
+
+/* kpmp_state_validate runs the planner's own start checks: a robot touching a cube outside its
+ * mRegions (at its corner, turned across the touch) breaks kappa's rules, and validate says so and
+ * that plain mode accepts it, as the first advance of a kappa query refuses it and a plain query
+ * plans from it. */
+static void test_validate_refuses_what_advance_would(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = load("holonomic-push");
+    kpmp_state *state = NULL;
+    assert_int_equal(kpmp_state_from_scene(scene, &state), KPMP_OK);
+    /* blue_cube (0.6 m) at (5, 2) turned 45 degrees towards the robot's west: its west corner at
+     * x = 5 - 0.3 sqrt 2; the disc (0.2 m) touches it from the north-west, off the line through
+     * the cube's centre, so no face's region and no stable corner push. */
+    const kpmp_pose turned = {5.0, 2.0, M_PI / 4.0};
+    assert_int_equal(kpmp_state_set_object(state, 0, &turned, NULL), KPMP_OK);
+    const double corner = 5.0 - 0.3 * sqrt(2.0), reach = 0.2 + 0.005;
+    const kpmp_pose touching = {corner + reach * cos(0.75 * M_PI), 2.0 + reach * sin(0.75 * M_PI), 0.0};
+    assert_int_equal(kpmp_state_set_robot(state, &touching, NULL), KPMP_OK);
+    assert_int_equal(kpmp_state_validate(state, NULL), KPMP_E_SCENE);
+    assert_non_null(strstr(kpmp_last_error(), "robot.start: the start state is invalid in kappa mode: the robot "
+                                              "touches 'blue_cube' outside its active mRegions (plain and "
+                                              "plain-narrow modes accept it)"));
+    for (int mode = KPMP_MODE_KAPPA; mode <= KPMP_MODE_PLAIN; ++mode)
+    {
+        kpmp_planner_def def;
+        kpmp_planner_def_default(&def);
+        def.mode = (kpmp_mode)mode;
+        def.max_propagations = 200;
+        kpmp_planner *planner = NULL;
+        assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+        kpmp_query *query = NULL;
+        assert_int_equal(kpmp_query_begin(&query, planner, state, NULL), KPMP_OK);
+        kpmp_query_status status = KPMP_QUERY_RUNNING;
+        const kpmp_status st = kpmp_query_advance(query, 100, 0.0, &status);
+        if (mode == KPMP_MODE_KAPPA)
+        {
+            assert_int_equal(st, KPMP_E_SCENE);
+            assert_non_null(strstr(kpmp_last_error(), "invalid in kappa mode: the robot touches 'blue_cube' outside"));
+        }
+        else
+            assert_int_equal(st, KPMP_OK);
+        kpmp_query_destroy(query);
+        kpmp_planner_destroy(planner);
+    }
     kpmp_state_destroy(state);
     kpmp_scene_destroy(scene);
 }
@@ -451,7 +519,7 @@ int main(void)
         cmocka_unit_test(test_holonomic_from_state), cmocka_unit_test(test_car_from_state),
         cmocka_unit_test(test_arm_from_state),       cmocka_unit_test(test_slices_equal_one_solve),
         cmocka_unit_test(test_best_path_so_far),     cmocka_unit_test(test_bad_states_are_named),
-        cmocka_unit_test(test_car_at_full_lock),
+        cmocka_unit_test(test_car_at_full_lock),      cmocka_unit_test(test_validate_refuses_what_advance_would),
         cmocka_unit_test(test_object_taken_out),     cmocka_unit_test(test_check_rest_of_plan),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -283,7 +283,11 @@ KPMP_API kpmp_status kpmp_scene_place(const kpmp_scene *scene, size_t index, kpm
 KPMP_API kpmp_status kpmp_scene_derive_places(kpmp_scene **out, const kpmp_state *state, const kpmp_goal *goal,
                                               const kpmp_place *places, size_t count);
 
-/** Checks `state` (with `goal`, NULL as for kpmp_scene_derive) as kpmp_scene_derive does. */
+/** Checks `state` (with `goal`, NULL as for kpmp_scene_derive) as kpmp_scene_derive does, and then
+ *  as a planner checks its start: KPMP_E_SCENE naming robot.start when the start breaks the rules
+ *  of every mode (a fixed object touched, a limit exceeded), or kappa's alone ("... invalid in
+ *  kappa mode: the robot touches 'box' outside its active mRegions (plain and plain-narrow modes
+ *  accept it)"), as the first kpmp_query_advance of a query in that mode would. */
 KPMP_API kpmp_status kpmp_state_validate(const kpmp_state *state, const kpmp_goal *goal);
 /** The scene file `scene` is (for a derived scene: its file with the derived start and goal, the
  *  ontology path absolute). Loading it gives the same scene and the same plans. */
@@ -379,7 +383,8 @@ typedef enum kpmp_query_status {
 /** Begins a query with `planner`'s settings (copied: the planner may be changed or destroyed
  *  after), from `state` (NULL: the planner's scene's start) to `goal` (NULL: the goal of the
  *  scene the state was taken from, or the planner's scene's). No work is done until advanced.
- *  One search: a planner with `threads` > 1 is refused. */
+ *  One search: a planner with `threads` > 1 is refused. A state of another scene (another load,
+ *  even of the same file) is refused, KPMP_E_INVALID_ARGUMENT naming `state`. */
 KPMP_API kpmp_status kpmp_query_begin(kpmp_query **out, const kpmp_planner *planner, const kpmp_state *state,
                                       const kpmp_goal *goal);
 /** Works on the query until `propagations` more propagation steps are simulated (the search's,

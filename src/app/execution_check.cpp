@@ -13,10 +13,7 @@ namespace kpmp
 {
     WorldState worldStateIn(const LoadedScene &ls, const LiveState &state)
     {
-        const LoadedScene &root = ls.root ? *ls.root : ls;
-        if (state.root.get() != &root)
-            throw Error(KPMP_E_INVALID_ARGUMENT, "state: it belongs to scene '" + state.root->scene.name +
-                                                     "' (another load), not to this plan's scene file");
+        requireStateOf(ls, state, "state", "this plan's");
         WorldState w = robotStateIn(ls, state);
         for (std::size_t i = 0; i < ls.rootObjects.size(); ++i)
         {

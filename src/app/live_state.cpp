@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "planning/problem.hpp"
+#include "planning/validity_checker.hpp"
 #include "robot/robot_kind.hpp"
 #include "scene/goal_json.hpp"
 #include "scene/scene_parser.hpp"
@@ -60,6 +62,35 @@ namespace kpmp
             return out;
         }
     }  // namespace
+
+    std::string startRuleBroken(const LoadedScene &scene, kpmp_mode mode)
+    {
+        const Problem problem(scene.scene, *scene.geometry, *scene.reasoner, mode, 1, 1, 1);
+        WorldState start;
+        problem.startState(start);
+        const auto *checker = static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
+        return checker->whyInvalid(start);
+    }
+
+    void requireValidStart(const LoadedScene &scene)
+    {
+        const std::string plain = startRuleBroken(scene, KPMP_MODE_PLAIN);
+        if (!plain.empty())
+            throw Error(KPMP_E_SCENE, "robot.start: the start state is invalid in every mode: " + plain);
+        const std::string kappa = startRuleBroken(scene, KPMP_MODE_KAPPA);
+        if (!kappa.empty())
+            throw Error(KPMP_E_SCENE, "robot.start: the start state is invalid in kappa mode: " + kappa +
+                                          " (plain and plain-narrow modes accept it)");
+    }
+
+    void requireStateOf(const LoadedScene &scene, const LiveState &state, const char *field, const char *whose)
+    {
+        const LoadedScene &root = scene.root ? *scene.root : scene;
+        if (state.root.get() != &root)
+            throw Error(KPMP_E_INVALID_ARGUMENT, std::string(field) + ": it belongs to scene '" +
+                                                     state.root->scene.name + "' (another load), not to " + whose +
+                                                     " scene file ('" + root.scene.name + "')");
+    }
 
     LiveState startState(const std::shared_ptr<const LoadedScene> &scene)
     {

@@ -31,6 +31,11 @@ namespace kpmp
         std::vector<LiveObject> objects;
     };
 
+    /// Throws KPMP_E_INVALID_ARGUMENT naming `field` unless `state` is a state of `scene`'s root
+    /// (the scene loaded from a file; another load of the same file is another scene). `whose`
+    /// says whose scene it is in the message ("the planner's", "this plan's").
+    void requireStateOf(const LoadedScene &scene, const LiveState &state, const char *field, const char *whose);
+
     /// The start of `scene` (a loaded or a derived one) as a state of its root.
     LiveState startState(const std::shared_ptr<const LoadedScene> &scene);
     /// World state `w` of `scene` (a state of a solution planned on it) as a state of its root.
@@ -40,6 +45,13 @@ namespace kpmp
     /// names resolved among the objects present), loaded without file I/O. Throws kpmp::Error
     /// naming the field of the scene file that would hold the bad value.
     std::shared_ptr<const LoadedScene> deriveScene(const LiveState &state, const Goal &goal);
+
+    /// The planner's own check of `scene`'s start in `mode` (the validity checker's: limits,
+    /// fixed bodies, and in κ mode the touch rules): "" when the start is valid, else why not.
+    std::string startRuleBroken(const LoadedScene &scene, kpmp_mode mode);
+    /// Throws KPMP_E_SCENE (field robot.start) when the start breaks κ's rules or plain's,
+    /// saying which mode would accept it (kpmp_state_validate).
+    void requireValidStart(const LoadedScene &scene);
 
     /// The scene file `scene` is: a loaded one's as read, a derived one's its root's file
     /// with the derived start and goal (the ontology path made absolute). Loading it gives

@@ -21,6 +21,7 @@
 #include "planning/goal.hpp"
 #include "app/replay.hpp"
 #include "app/robustness.hpp"
+#include "app/live_state.hpp"
 #include "app/shortcut.hpp"
 #include "app/slice_gate.hpp"
 #include "app/tree_path.hpp"
@@ -311,7 +312,11 @@ namespace kpmp
         const auto *checker = static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
         const std::string why = checker->whyInvalid(start);
         if (!why.empty())
-            throw Error(KPMP_E_SCENE, "robot.start: the start state is invalid: " + why);
+            throw Error(KPMP_E_SCENE, "robot.start: the start state is invalid in " + std::string(modeName(st.mode)) +
+                                          " mode: " + why +
+                                          (st.mode == KPMP_MODE_KAPPA && startRuleBroken(ls, KPMP_MODE_PLAIN).empty()
+                                               ? " (plain and plain-narrow modes accept it)"
+                                               : ""));
 
         ob::PlannerPtr planner;
         ob::ProblemDefinitionPtr pdef;
