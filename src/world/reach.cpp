@@ -119,7 +119,9 @@ namespace kpmp
         while (!heap.empty())
         {
             std::pop_heap(heap.begin(), heap.end());
-            const auto [b, i] = heap.back();
+            // Not a structured binding: a lambda below captures `i` (C++17 forbids that).
+            const double b = heap.back().first;
+            const std::size_t i = heap.back().second;
             heap.pop_back();
             if (done[i] || b != budget[i])
                 continue;  // expanded already, or raised since this entry
