@@ -457,6 +457,26 @@ void kpmp_query_destroy(kpmp_query *query)
     delete query;
 }
 
+kpmp_status kpmp_query_cancel(kpmp_query *query)
+{
+    return guard([&] {
+        require(query, "query");
+        query->rep->cancel();
+    });
+}
+
+kpmp_status kpmp_query_progress(const kpmp_query *query, kpmp_query_info *out)
+{
+    return guard([&] {
+        require(query, "query");
+        writeResult(out, "kpmp_query_info", [&](kpmp_query_info &p) {
+            p.propagations = query->rep->work();
+            p.last_advance_propagations = query->rep->lastAdvanceWork();
+            p.end = query->rep->end();
+        });
+    });
+}
+
 kpmp_status kpmp_solution_check_from(const kpmp_solution *solution, size_t step_index, const kpmp_state *measured,
                                      double tolerance, kpmp_execution_check *out)
 {

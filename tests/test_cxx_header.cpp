@@ -77,8 +77,15 @@ namespace
         planner.definition().max_propagations = 60000;
         kpmp::Query query = planner.query(&state, &goal);
         int slices = 0;
+        std::size_t work = 0;
         while (query.advance(500) == KPMP_QUERY_RUNNING)
+        {
             ++slices;
+            work += query.progress().last_advance_propagations;
+        }
+        work += query.progress().last_advance_propagations;
+        assert_int_equal(query.progress().propagations, work);
+        assert_int_equal(query.progress().end, KPMP_QUERY_END_SOLVED);
         const kpmp::Solution s = query.finish();
         assert_true(s.solved() && slices > 0);
         assert_int_equal(s.robotBodies(0).size(), 5);

@@ -414,6 +414,88 @@ static void test_validate_refuses_what_advance_would(void **unused)
     kpmp_scene_destroy(scene);
 }
 
+/* Progress: every advance's work adds up to the query's, none exceeds its slice by more than one
+ * expansion (max_control_steps), the search's propagations are counted, and the end says why.
+ * A cancelled query winds down at its next advance and gives its best path as approximate. */
+static void test_progress_and_cancel(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = load("holonomic-push");
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.seed = 2;
+    def.max_propagations = 4000;
+    def.time_limit_s = 600;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+
+    kpmp_query *query = NULL;
+    assert_int_equal(kpmp_query_begin(&query, planner, NULL, NULL), KPMP_OK);
+    kpmp_query_info info = {.struct_size = sizeof info};
+    assert_int_equal(kpmp_query_progress(query, &info), KPMP_OK);
+    assert_int_equal(info.propagations, 0);
+    assert_int_equal(info.end, KPMP_QUERY_END_NONE);
+    kpmp_query_status status = KPMP_QUERY_RUNNING;
+    size_t sum = 0, slices = 0;
+    while (status == KPMP_QUERY_RUNNING)
+    {
+        assert_int_equal(kpmp_query_advance(query, 300, 0.0, &status), KPMP_OK);
+        assert_int_equal(kpmp_query_progress(query, &info), KPMP_OK);
+        assert_true(info.last_advance_propagations <= 300 + 10);
+        sum += info.last_advance_propagations;
+        ++slices;
+        assert_int_equal(info.propagations, sum);
+    }
+    assert_true(slices > 1);
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_query_finish(query, &solution), KPMP_OK);
+    kpmp_metrics m = {.struct_size = sizeof m};
+    assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
+    assert_true(info.propagations >= m.propagations);
+    assert_int_equal(info.end, m.solved ? KPMP_QUERY_END_SOLVED : KPMP_QUERY_END_WORK);
+    kpmp_solution_destroy(solution);
+    kpmp_query_destroy(query);
+
+    /* Cancelled after one slice: the next advance ends it; the result is the best path so far. */
+    assert_int_equal(kpmp_query_begin(&query, planner, NULL, NULL), KPMP_OK);
+    assert_int_equal(kpmp_query_advance(query, 200, 0.0, &status), KPMP_OK);
+    assert_int_equal(status, KPMP_QUERY_RUNNING);
+    assert_int_equal(kpmp_query_cancel(query), KPMP_OK);
+    /* The search stops at once; what is left is judging its best path (a replay), in slices too. */
+    int after = 0;
+    while (status == KPMP_QUERY_RUNNING && after < 10)
+    {
+        assert_int_equal(kpmp_query_advance(query, 200, 0.0, &status), KPMP_OK);
+        ++after;
+    }
+    assert_int_equal(status, KPMP_QUERY_FAILED);
+    assert_int_equal(kpmp_query_progress(query, &info), KPMP_OK);
+    assert_int_equal(info.end, KPMP_QUERY_END_CANCELLED);
+    assert_int_equal(kpmp_query_finish(query, &solution), KPMP_OK);
+    assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
+    assert_false(m.solved);
+    assert_true(m.approximate);
+    assert_true(m.path_steps > 0);
+    kpmp_solution_destroy(solution);
+    kpmp_query_destroy(query);
+
+    /* Cancelled before it began: the first advance ends it, having searched nothing. */
+    assert_int_equal(kpmp_query_begin(&query, planner, NULL, NULL), KPMP_OK);
+    assert_int_equal(kpmp_query_cancel(query), KPMP_OK);
+    status = KPMP_QUERY_RUNNING;
+    for (int k = 0; k < 10 && status == KPMP_QUERY_RUNNING; ++k)
+        assert_int_equal(kpmp_query_advance(query, 200, 0.0, &status), KPMP_OK);
+    assert_int_equal(status, KPMP_QUERY_FAILED);
+    assert_int_equal(kpmp_query_progress(query, &info), KPMP_OK);
+    assert_int_equal(info.end, KPMP_QUERY_END_CANCELLED);
+    assert_true(info.propagations < 200);
+    kpmp_query_destroy(query);
+    assert_int_equal(kpmp_query_cancel(NULL), KPMP_E_INVALID_ARGUMENT);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 /* A car measured at full lock: Box2D holds its steering joint at the limit only to within its
  * angular slop (2 degrees), so a state a little past it derives a scene; far past it, it does not. */
 static void test_car_at_full_lock(void **unused)
@@ -520,6 +602,7 @@ int main(void)
         cmocka_unit_test(test_arm_from_state),       cmocka_unit_test(test_slices_equal_one_solve),
         cmocka_unit_test(test_best_path_so_far),     cmocka_unit_test(test_bad_states_are_named),
         cmocka_unit_test(test_car_at_full_lock),      cmocka_unit_test(test_validate_refuses_what_advance_would),
+        cmocka_unit_test(test_progress_and_cancel),
         cmocka_unit_test(test_object_taken_out),     cmocka_unit_test(test_check_rest_of_plan),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

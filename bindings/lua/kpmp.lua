@@ -148,6 +148,9 @@ kpmp_status kpmp_query_advance(kpmp_query *query, size_t propagations, double mi
 kpmp_status kpmp_query_best(kpmp_query *query, kpmp_solution **out);
 kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out);
 void kpmp_query_destroy(kpmp_query *query);
+typedef struct kpmp_query_info { size_t struct_size; size_t propagations; size_t last_advance_propagations; int end; } kpmp_query_info;
+kpmp_status kpmp_query_cancel(kpmp_query *query);
+kpmp_status kpmp_query_progress(const kpmp_query *query, kpmp_query_info *out);
 typedef struct kpmp_execution_check {
     size_t struct_size; int reaches_goal; int valid; long long first_invalid; long long departs_at;
     double start_deviation; double max_deviation; double goal_distance; size_t steps;
@@ -658,6 +661,23 @@ function Query:best()
   local st = C.kpmp_query_best(self.handle, so)
   if st ~= 0 then return failure(st) end
   return solution_table(ffi.gc(so[0], C.kpmp_solution_destroy), self.scene)
+end
+--- Asks the query to stop: the following advances wind it down (kpmp_query_cancel).
+function Query:cancel()
+  local st = C.kpmp_query_cancel(self.handle)
+  if st ~= 0 then return failure(st) end
+  return true
+end
+local QUERY_END = {[0] = nil, "solved", "time", "work", "states", "cancelled"}
+--- {propagations, last_advance_propagations, end}: the work so far, the last advance's, and why the
+--- search ended (nil while it runs; "solved", "time", "work", "states", "cancelled").
+function Query:progress()
+  local info = ffi.new("kpmp_query_info")
+  info.struct_size = ffi.sizeof(info)
+  local st = C.kpmp_query_progress(self.handle, info)
+  if st ~= 0 then return failure(st) end
+  return {propagations = tonumber(info.propagations),
+          last_advance_propagations = tonumber(info.last_advance_propagations), ["end"] = QUERY_END[tonumber(info["end"])]}
 end
 function Query:finish()
   local so = ffi.new("kpmp_solution*[1]")

@@ -404,6 +404,35 @@ KPMP_API kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out);
 /** Stops a query's work (a running query is cancelled) and releases it. */
 KPMP_API void kpmp_query_destroy(kpmp_query *query);
 
+/** Why a query's search ended (since 0.6). */
+typedef enum kpmp_query_end {
+    KPMP_QUERY_END_NONE = 0,      /**< not over: advance again */
+    KPMP_QUERY_END_SOLVED = 1,    /**< a path reaches the goal */
+    KPMP_QUERY_END_TIME = 2,      /**< the planner's time limit (working time) */
+    KPMP_QUERY_END_WORK = 3,      /**< the work budget (max_propagations) */
+    KPMP_QUERY_END_STATES = 4,    /**< the tree-state limit (max_tree_states) */
+    KPMP_QUERY_END_CANCELLED = 5  /**< kpmp_query_cancel, or the progress callback */
+} kpmp_query_end;
+
+/** A query's work so far (since 0.6). */
+typedef struct kpmp_query_info {
+    size_t struct_size;                /**< set to sizeof(kpmp_query_info) before the call */
+    size_t propagations;               /**< propagation steps simulated so far: the search's, then those that judge
+                                            and shortcut its path (more than kpmp_metrics.propagations) */
+    size_t last_advance_propagations;  /**< of those, the ones the last kpmp_query_advance simulated */
+    kpmp_query_end end;                /**< why the search ended, once it has (kpmp_query_advance said so) */
+} kpmp_query_info;
+
+/** Asks the query to stop (from the thread that advances it, between advances); returns at
+ *  once. The search stops at the next advance; what is left is judging the path it has (a
+ *  replay, in slices as well, no shortcutting), after which kpmp_query_advance reports
+ *  KPMP_QUERY_FAILED (KPMP_QUERY_SOLVED if it had solved) and kpmp_query_finish gives the best
+ *  path the search had, as an approximate result; kpmp_query_progress says
+ *  KPMP_QUERY_END_CANCELLED. */
+KPMP_API kpmp_status kpmp_query_cancel(kpmp_query *query);
+/** The query's work so far and, once over, why it ended. */
+KPMP_API kpmp_status kpmp_query_progress(const kpmp_query *query, kpmp_query_info *out);
+
 /* ---- solution ------------------------------------------------------------ */
 
 typedef struct kpmp_metrics {

@@ -601,6 +601,19 @@ namespace kpmp
             detail::check(kpmp_query_finish(handle_.get(), &s));
             return Solution(s);
         }
+        /// Asks the query to stop: the following advances wind it down (kpmp_query_cancel).
+        void cancel()
+        {
+            detail::check(kpmp_query_cancel(handle_.get()));
+        }
+        /// Its work so far and, once over, why it ended (kpmp_query_progress).
+        kpmp_query_info progress() const
+        {
+            kpmp_query_info info{};
+            info.struct_size = sizeof info;
+            detail::check(kpmp_query_progress(handle_.get(), &info));
+            return info;
+        }
 
     private:
         friend class Planner;

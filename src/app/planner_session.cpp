@@ -391,6 +391,7 @@ namespace kpmp
         if (gate_)
         {
             gate_->setBestSource(nullptr);
+            gate_->checkpoint(problem.propagations());  // the search's last expansions counted
             gate_->pauseAtSteps(true);  // what follows pauses before each step it simulates
         }
         // Exact means the path reaches the goal, as the problem definition records it:
@@ -413,6 +414,13 @@ namespace kpmp
             throw Error(KPMP_E_PLANNER, st.planner + ": " + status.asString());
 
         // "solved" means the goal is reached; an approximate path is reported as such.
+        const bool cancelled = cancel_.load(std::memory_order_relaxed) ||
+                               (parentCancel_ && parentCancel_->load(std::memory_order_relaxed));
+        sol.end = exact       ? KPMP_QUERY_END_SOLVED
+                  : cancelled ? KPMP_QUERY_END_CANCELLED
+                  : st.maxPropagations > 0 && problem.propagations() >= st.maxPropagations ? KPMP_QUERY_END_WORK
+                  : st.maxTreeStates > 0 && keptStates() >= st.maxTreeStates              ? KPMP_QUERY_END_STATES
+                                                                                          : KPMP_QUERY_END_TIME;
         sol.exact = exact;
         sol.solved = sol.exact;
         sol.approximate = approximate;
@@ -502,7 +510,8 @@ namespace kpmp
         // (the callback sees the time and propagation steps of search and shortcutting together).
         double nextReport = st.progressInterval;  // s since shortcutting began
         const auto stop = [&](std::size_t steps) {
-            if (cancel_.load(std::memory_order_relaxed))
+            if (cancel_.load(std::memory_order_relaxed) ||
+                (parentCancel_ && parentCancel_->load(std::memory_order_relaxed)))
                 return true;
             const double since = seconds(shortcutting);
             // The time limit bounds the search and shortcutting together: what the search left.

@@ -59,6 +59,12 @@ namespace kpmp
         {
             cancel_.store(true);
         }
+        /// A cancel request from outside that the next solve does not clear (a query's, which
+        /// may come before its solve starts); it must outlive the session's solves.
+        void cancelWith(const std::atomic<bool> *request)
+        {
+            parentCancel_ = request;
+        }
         const PlannerSettings &settings() const
         {
             return settings_;

@@ -124,6 +124,12 @@ namespace kpmp
         return std::move(bestAnswer_);
     }
 
+    std::size_t SliceGate::work() const
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return work_;
+    }
+
     bool SliceGate::done() const
     {
         std::lock_guard<std::mutex> lock(mutex_);

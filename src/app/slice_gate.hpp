@@ -50,6 +50,8 @@ namespace kpmp
         /// The worker's best path so far, built on the worker at its pause; nullopt when it has none.
         std::optional<Solution> best();
         bool done() const;
+        /// Propagation steps the worker has simulated, as of its last pause.
+        std::size_t work() const;
 
     private:
         enum class Phase

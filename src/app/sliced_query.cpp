@@ -10,6 +10,7 @@ namespace kpmp
         if (session_.settings().threads > 1)
             throw Error(KPMP_E_INVALID_ARGUMENT, "threads: a query in slices runs one search (threads 0 or 1)");
         session_.setGate(&gate_);
+        session_.cancelWith(&cancelled_);
         worker_ = std::thread([this] {
             gate_.awaitFirstSlice();
             try
@@ -34,7 +35,10 @@ namespace kpmp
 
     kpmp_query_status SlicedQuery::advance(std::size_t propagations, double milliseconds)
     {
-        if (!gate_.advance(propagations, milliseconds))
+        const std::size_t before = gate_.work();
+        const bool over = gate_.advance(propagations, milliseconds);
+        lastAdvance_ = gate_.work() - before;
+        if (!over)
             return KPMP_QUERY_RUNNING;
         return result().solved ? KPMP_QUERY_SOLVED : KPMP_QUERY_FAILED;
     }
@@ -53,6 +57,13 @@ namespace kpmp
         if (error_)
             std::rethrow_exception(error_);
         return *result_;
+    }
+
+    kpmp_query_end SlicedQuery::end() const
+    {
+        if (!gate_.done() || error_)
+            return KPMP_QUERY_END_NONE;
+        return result_->end;
     }
 
     std::optional<Solution> SlicedQuery::best()

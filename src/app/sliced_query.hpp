@@ -4,6 +4,7 @@
 // a SliceGate, so that slices of any size give the solve's own result. The
 // caller's thread waits while a slice runs: from its side each advance() is
 // a call that returns within its budget and one expansion.
+#include <atomic>
 #include <exception>
 #include <memory>
 #include <optional>
@@ -29,12 +30,30 @@ namespace kpmp
         const Solution &finish();
         /// The best path so far (the result once over); nullopt while the search has no tree yet.
         std::optional<Solution> best();
+        /// Asks the solve to stop: the next advance winds it down (kpmp_query_cancel).
+        void cancel()
+        {
+            cancelled_.store(true);
+        }
+        /// Propagation steps so far, and in the last advance.
+        std::size_t work() const
+        {
+            return gate_.work();
+        }
+        std::size_t lastAdvanceWork() const
+        {
+            return lastAdvance_;
+        }
+        /// Why the search ended; KPMP_QUERY_END_NONE while it runs.
+        kpmp_query_end end() const;
 
     private:
         const Solution &result();
 
+        std::atomic<bool> cancelled_{false};  // before session_: its solves read it
         PlannerSession session_;
         SliceGate gate_;
+        std::size_t lastAdvance_ = 0;
         std::optional<Solution> result_;
         std::exception_ptr error_;
         std::thread worker_;

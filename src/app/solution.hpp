@@ -40,6 +40,7 @@ namespace kpmp
         bool solved = false;       ///< the path reaches the goal (the same as exact)
         bool exact = false;
         bool approximate = false;  ///< a path was returned that ends short of the goal (goalDistance says how far)
+        kpmp_query_end end = KPMP_QUERY_END_NONE;  ///< why the search ended
         double goalDistance = 0.0;
         /// With objects to place: how each ends up at the path's end (goal.place's order).
         std::vector<PlaceOutcome> placed;

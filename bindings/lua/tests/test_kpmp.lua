@@ -102,8 +102,13 @@ check("a live world: state, query in slices, the rest checked", function()
   assert(none == nil and why:find("propagations must be a whole number of 0 or more, got %-1"), why)
   none, why = state:set_object(-1, {x = 0, y = 0})
   assert(none == nil and why:find("index must be"), why)
-  local slices, status = 0, "running"
-  while status == "running" do status = assert(query:advance(500, 0)); slices = slices + 1 end
+  local slices, status, work = 0, "running", 0
+  while status == "running" do
+    status = assert(query:advance(500, 0)); slices = slices + 1
+    work = work + assert(query:progress()).last_advance_propagations
+  end
+  local progress = assert(query:progress())
+  assert(progress.propagations == work and progress["end"] == "solved", tostring(progress["end"]))
   local result = assert(query:finish())
   assert(result.solved and result.replay_ok and slices > 1)
   assert(#result.robot_bodies == 5 and #result.steps[1].torques == 5)

@@ -85,6 +85,11 @@ class RobustnessDef(Struct):
 PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t, ctypes.c_size_t)
 
 
+class QueryInfo(Struct):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("propagations", ctypes.c_size_t),
+                ("last_advance_propagations", ctypes.c_size_t), ("end", ctypes.c_int)]
+
+
 class PlannerDef(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("planner", ctypes.c_char_p), ("mode", ctypes.c_int),
                 ("seed", ctypes.c_uint32), ("time_limit_s", ctypes.c_double),
@@ -205,6 +210,8 @@ FUNCTIONS = {
     "kpmp_query_best": ([_p, _pp], _status, True),
     "kpmp_query_finish": ([_p, _pp], _status, True),
     "kpmp_query_destroy": ([_p], None, False),
+    "kpmp_query_cancel": ([_p], _status, True),
+    "kpmp_query_progress": ([_p, ctypes.POINTER(QueryInfo)], _status, True),
     "kpmp_solution_check_from": ([_p, ctypes.c_size_t, _p, ctypes.c_double, ctypes.POINTER(ExecutionCheck)],
                                  _status, True),
     "kpmp_planner_set_uncertainty": ([_p, _str], _status, True),

@@ -5,7 +5,7 @@ import weakref
 from dataclasses import dataclass
 from typing import Optional, Sequence, Tuple
 
-from ._native import ExecutionCheck, GoalDef, PlaceDef, Pose, Twist, _whole, lib
+from ._native import ExecutionCheck, GoalDef, PlaceDef, Pose, QueryInfo, Twist, _whole, lib
 
 
 @dataclass
@@ -175,6 +175,20 @@ class Query:
         out = ctypes.c_void_p()
         lib.kpmp_query_finish(self._handle, ctypes.byref(out))
         return Solution(out, self.scene)
+
+    _END = {0: None, 1: "solved", 2: "time", 3: "work", 4: "states", 5: "cancelled"}
+
+    def cancel(self) -> None:
+        """Asks the query to stop: the following advances wind it down (kpmp_query_cancel)."""
+        lib.kpmp_query_cancel(self._handle)
+
+    def progress(self) -> dict:
+        """{"propagations", "last_advance_propagations", "end"}: the work so far, the last advance's,
+        and why the search ended (None while it runs; "solved", "time", "work", "states", "cancelled")."""
+        info = QueryInfo(struct_size=ctypes.sizeof(QueryInfo))
+        lib.kpmp_query_progress(self._handle, ctypes.byref(info))
+        return {"propagations": info.propagations, "last_advance_propagations": info.last_advance_propagations,
+                "end": self._END[info.end]}
 
 
 @dataclass(frozen=True)

@@ -204,12 +204,25 @@ class LiveWorldTest(unittest.TestCase):
         goal.y += 0.2
         planner = kpmp.Planner(scene, planner="kpiece", mode="kappa", seed=4, max_propagations=60000)
         query = planner.query(state, goal)
-        slices = 1
+        slices, work = 1, 0
         while query.advance(propagations=500) == "running":
             slices += 1
+            work += query.progress()["last_advance_propagations"]
+        work += query.progress()["last_advance_propagations"]
         solution = query.finish()
         self.assertTrue(solution.solved and solution.replay_ok)
         self.assertGreater(slices, 1)
+        self.assertEqual(query.progress()["end"], "solved")
+        self.assertEqual(query.progress()["propagations"], work)  # the slices' work adds up
+        self.assertGreaterEqual(work, solution.propagations)
+        # Cancelled: wound down by the next advances, its best path approximate.
+        cancelled = planner.query(state, goal)
+        cancelled.advance(propagations=200)
+        cancelled.cancel()
+        while cancelled.advance(propagations=200) == "running":
+            pass
+        self.assertEqual(cancelled.progress()["end"], "cancelled")
+        self.assertTrue(cancelled.finish().approximate)
         # The same plan from the derived scene, and from the scene file it writes.
         derived = kpmp.Scene.derive(state, goal)
         again = kpmp.Planner(kpmp.Scene.from_string(derived.to_json()), planner="kpiece", mode="kappa", seed=4,
