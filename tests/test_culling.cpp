@@ -1,5 +1,5 @@
 // Off-centre impacts, at random: rods, boxes, a hexagon and a circle around
-// a disc, a car and an arm, pushed with the whole range of either mode. Each
+// a disc, a car and an arm (clutter_fixtures.hpp), pushed with the whole range of either mode. Each
 // propagation is simulated twice from the same state, with culling and in a
 // full world (every body), and must end the same, bit for bit; and the reach
 // bound must never leave out a body the step then meets (such a step would be
@@ -17,43 +17,13 @@
 #include "planning/validity_checker.hpp"
 #include "world/reach.hpp"
 
+#include "clutter_fixtures.hpp"
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 
 using namespace kpmp;
 
 namespace
 {
-    /// Objects of every shape kind within a metre of `c`: a long rod (where an
-    /// off-centre hit spins fastest), a small box beside each end where the
-    /// spin takes it, a hexagon, a circle and a turned box.
-    std::string objectsAround(double cx, double cy)
-    {
-        const auto at = [&](double dx, double dy, double th) {
-            return "[" + std::to_string(cx + dx) + ", " + std::to_string(cy + dy) + ", " + std::to_string(th) + "]";
-        };
-        const std::string common = R"(, "ground_friction": 0.5, "class": "free"})";
-        return R"([{"name": "rod", "shape": {"type": "box", "width": 1.2, "depth": 0.1}, "pose": )" + at(0, 0, 0.3) +
-               R"(, "mass": 0.6)" + common + R"(,
-          {"name": "small", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": )" + at(0.50, 0.42, 0) +
-               R"(, "mass": 0.3)" + common + R"(,
-          {"name": "other_end", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": )" + at(-0.50, -0.42, 0) +
-               R"(, "mass": 0.3)" + common + R"(,
-          {"name": "hexagon", "shape": {"type": "polygon", "vertices": [[0.2, 0], [0.1, 0.17], [-0.1, 0.17], [-0.2, 0],
-            [-0.1, -0.17], [0.1, -0.17]]}, "pose": )" + at(-0.9, 0.15, 0.2) + R"(, "mass": 0.8)" + common + R"(,
-          {"name": "circle", "shape": {"type": "circle", "radius": 0.18}, "pose": )" + at(0.75, -0.5, 0) +
-               R"(, "mass": 0.5)" + common + R"(,
-          {"name": "turned", "shape": {"type": "box", "width": 0.4, "depth": 0.3}, "pose": )" + at(-0.2, 0.75, 0.6) +
-               R"(, "mass": 1.0)" + common + "]";
-    }
-
-    std::string scene(const std::string &robot, const std::string &workspace, double cx, double cy)
-    {
-        return R"({"format": "kpmp-scene", "version": 1, "name": "impacts", "workspace": )" + workspace +
-               R"(, "robot": )" + robot + R"(, "movable": )" + objectsAround(cx, cy) +
-               R"(, "goal": {"position": [)" + std::to_string(cx + 0.3) + ", " + std::to_string(cy - 0.9) +
-               R"(], "tolerance": 0.2}})";
-    }
-
     struct Counts
     {
         std::size_t cases = 0, differing = 0, misses = 0, leftOut = 0, objectsMoved = 0;
@@ -125,23 +95,13 @@ namespace
 
     void test_random_off_centre_impacts_culled_as_in_full(void **)
     {
-        const std::string room = R"({"min": [0, 0], "max": [12, 8]})";
-        const std::string disc = R"({"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12],
-                                     "max_force": 40, "max_speed": 4, "start": [1, 1]})";
-        const std::string car = R"({"type": "car", "mass": 4, "start": [1, 1, 0], "chassis": {"length": 0.8,
-                                    "width": 0.4}, "force_range": [0, 20], "max_force": 30, "max_speed": 4})";
-        const std::string arm = R"({"type": "arm", "base": [0.0, 0.0], "links": [{"length": 0.6, "width": 0.06,
-            "mass": 1.0, "limits": [-0.2, 3.0], "start": -0.1}, {"length": 0.5, "width": 0.05, "mass": 0.8,
-            "limits": [-2.6, 2.6], "start": 0.0}, {"length": 0.35, "width": 0.04, "mass": 0.5, "limits": [-2.6, 2.6],
-            "start": 0.0}], "effector": {"length": 0.1, "width": 0.08, "mass": 0.2}, "max_joint_torque": 8.0,
-            "max_moment": 0.5, "joint_friction": 0.3, "max_joint_speed": 3.0, "max_force": 20, "force_range": [0, 8],
-            "max_speed": 3})";
+        using namespace clutter;
         Counts c;
         for (kpmp_mode mode : {KPMP_MODE_PLAIN, KPMP_MODE_KAPPA})
         {
-            walk(scene(disc, room, 6, 4), mode, {6, 4}, 1.3, 1700, c);
-            walk(scene(car, room, 6, 4), mode, {6, 4}, 1.5, 1700, c);
-            walk(scene(arm, R"({"min": [-2, -2], "max": [2, 2.5]})", 0.1, 1.1), mode, {0.2, 0.9}, 0.6, 1700, c);
+            walk(scene("impacts", kDisc, kRoom, 6, 4), mode, {6, 4}, 1.3, 1700, c);
+            walk(scene("impacts", kCar, kRoom, 6, 4), mode, {6, 4}, 1.5, 1700, c);
+            walk(scene("impacts", kArm, kArmRoom, 0.1, 1.1), mode, {0.2, 0.9}, 0.6, 1700, c);
         }
         print_message("%zu propagations, %zu bodies left out, %zu object motions, %zu bound misses\n", c.cases,
                       c.leftOut, c.objectsMoved, c.misses);

@@ -1,6 +1,6 @@
 // The touch rules against Box2D itself. Random propagations, with the disc, the
 // car and the arm, among the bundled scenes' objects and among rods, boxes, a
-// hexagon and a circle, are each simulated a second time in a full world that
+// hexagon and a circle (clutter_fixtures.hpp), are each simulated a second time in a full world that
 // reports every contact Box2D acts on: for every Box2D step, the robot-object
 // contacts it solved with an impulse, or pressed apart through their skins. A
 // propagation the search accepts (no rule broken part-way, a valid end) must not
@@ -17,6 +17,7 @@
 #include "planning/validity_checker.hpp"
 #include "world/physics_world.hpp"
 
+#include "clutter_fixtures.hpp"
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 
 using namespace kpmp;
@@ -193,36 +194,6 @@ namespace
         }
     }
 
-    std::string objectsAround(double cx, double cy)
-    {
-        const auto at = [&](double dx, double dy, double th) {
-            return "[" + std::to_string(cx + dx) + ", " + std::to_string(cy + dy) + ", " + std::to_string(th) + "]";
-        };
-        const std::string common = R"(, "ground_friction": 0.5, "class": "free"})";
-        return R"([{"name": "rod", "shape": {"type": "box", "width": 1.2, "depth": 0.1}, "pose": )" + at(0, 0, 0.3) +
-               R"(, "mass": 0.6)" + common + R"(,
-          {"name": "small", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": )" + at(0.50, 0.42, 0) +
-               R"(, "mass": 0.3)" + common + R"(,
-          {"name": "rod_2", "shape": {"type": "box", "width": 0.8, "depth": 0.08}, "pose": )" + at(-0.45, -0.5, -0.4) +
-               R"(, "mass": 0.4)" + common + R"(,
-          {"name": "hexagon", "shape": {"type": "polygon", "vertices": [[0.2, 0], [0.1, 0.17], [-0.1, 0.17], [-0.2, 0],
-            [-0.1, -0.17], [0.1, -0.17]]}, "pose": )" + at(-0.9, 0.15, 0.2) + R"(, "mass": 0.8)" + common + R"(,
-          {"name": "circle", "shape": {"type": "circle", "radius": 0.18}, "pose": )" + at(0.75, -0.5, 0) +
-               R"(, "mass": 0.5)" + common + R"(,
-          {"name": "turned", "shape": {"type": "box", "width": 0.4, "depth": 0.3}, "pose": )" + at(-0.2, 0.75, 0.6) +
-               R"(, "mass": 1.0)" + common + "]";
-    }
-
-    std::shared_ptr<const LoadedScene> clutter(const std::string &name, const std::string &robot,
-                                               const std::string &workspace, double cx, double cy)
-    {
-        return loadScene(R"({"format": "kpmp-scene", "version": 1, "name": ")" + name + R"(", "workspace": )" +
-                             workspace + R"(, "robot": )" + robot + R"(, "movable": )" + objectsAround(cx, cy) +
-                             R"(, "goal": {"position": [)" + std::to_string(cx + 0.3) + ", " +
-                             std::to_string(cy - 0.9) + R"(], "tolerance": 0.2}})",
-                         ".");
-    }
-
     constexpr std::size_t kCases = 20000;
 
     void expectEveryPushJudged(const Counts &c, std::size_t pushesAtLeast)
@@ -248,21 +219,11 @@ namespace
 
     void test_every_push_among_rods_and_clutter_is_judged(void **)
     {
-        const std::string room = R"({"min": [0, 0], "max": [12, 8]})";
-        const std::string disc = R"({"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12],
-                                     "max_force": 40, "max_speed": 4, "start": [1, 1]})";
-        const std::string car = R"({"type": "car", "mass": 4, "start": [1, 1, 0], "chassis": {"length": 0.8,
-                                    "width": 0.4}, "force_range": [0, 20], "max_force": 30, "max_speed": 4})";
-        const std::string arm = R"({"type": "arm", "base": [0.0, 0.0], "links": [{"length": 0.6, "width": 0.06,
-            "mass": 1.0, "limits": [-0.2, 3.0], "start": -0.1}, {"length": 0.5, "width": 0.05, "mass": 0.8,
-            "limits": [-2.6, 2.6], "start": 0.0}, {"length": 0.35, "width": 0.04, "mass": 0.5, "limits": [-2.6, 2.6],
-            "start": 0.0}], "effector": {"length": 0.1, "width": 0.08, "mass": 0.2}, "max_joint_torque": 8.0,
-            "max_moment": 0.5, "joint_friction": 0.3, "max_joint_speed": 3.0, "max_force": 20, "force_range": [0, 8],
-            "max_speed": 3})";
+        using namespace clutter;
         const std::pair<std::string, std::shared_ptr<const LoadedScene>> scenes[] = {
-            {"disc among rods", clutter("disc-rods", disc, room, 6, 4)},
-            {"car among clutter", clutter("car-clutter", car, room, 6, 4)},
-            {"arm among rods", clutter("arm-rods", arm, R"({"min": [-2, -2], "max": [2, 2.5]})", 0.1, 1.1)},
+            {"disc among rods", loadScene(scene("disc-rods", kDisc, kRoom, 6, 4), ".")},
+            {"car among clutter", loadScene(scene("car-clutter", kCar, kRoom, 6, 4), ".")},
+            {"arm among rods", loadScene(scene("arm-rods", kArm, kArmRoom, 0.1, 1.1), ".")},
         };
         for (const auto &[name, ls] : scenes)
         {
