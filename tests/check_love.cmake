@@ -20,3 +20,12 @@ if(CMAKE_MATCH_2 LESS 1)
   message(FATAL_ERROR "the kicked box did not make the demo plan again:\n${out}")
 endif()
 message(STATUS "${out}")
+# The headless bench where libkpmp cannot be found exits non-zero at once, saying why (it used to
+# wait on LÖVE's error screen until it was killed).
+execute_process(COMMAND ${CMAKE_COMMAND} -E env KPMP_LIBRARY=${SHOT}.no-such-library
+                        ${XVFB_RUN} -a -s "-screen 0 1024x768x24" ${LOVE} ${SOURCE}/examples/love --closed-loop-bench
+                        --seeds 1
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(rc EQUAL 0 OR NOT err MATCHES "libkpmp not found")
+  message(FATAL_ERROR "the headless bench without libkpmp: exit ${rc}\n${out}\n${err}")
+endif()

@@ -67,9 +67,6 @@ function love.load(args)
   local root = sourceDir() .. "/../.."
   package.path = root .. "/bindings/lua/?.lua;" .. sourceDir() .. "/?.lua;" .. package.path
   package.cpath = "/usr/lib/x86_64-linux-gnu/lua/5.1/?.so;" .. package.cpath
-  cjson = require("cjson")
-  kpmp = require("kpmp")
-  LoveWorld, Executor = require("love_world"), require("executor")
   local scenes, seeds, bench = {}, 10, false
   for i = 1, #args do
     if args[i] == "--screenshot" then app.screenshot = args[i + 1]
@@ -79,12 +76,16 @@ function love.load(args)
     elseif args[i]:match("%.json$") then scenes[#scenes + 1] = args[i] end
   end
   if app.screenshot or bench then
-    -- Headless: an error must end the program, not wait in LÖVE's error screen.
+    -- Headless: an error must end the program, not wait in LÖVE's error screen; so this comes
+    -- before anything that may fail, libkpmp's loading among them.
     love.errorhandler = function(msg)
-      print("error: " .. tostring(msg) .. "\n" .. debug.traceback())
+      io.stderr:write("error: " .. tostring(msg) .. "\n" .. debug.traceback() .. "\n")
       os.exit(1)
     end
   end
+  cjson = require("cjson")
+  kpmp = require("kpmp")
+  LoveWorld, Executor = require("love_world"), require("executor")
   if bench then
     if #scenes == 0 then scenes = {root .. "/scenes/holonomic-push.json", root .. "/scenes/car-push.json"} end
     require("closed_loop_bench").run(kpmp, cjson, scenes, seeds)
