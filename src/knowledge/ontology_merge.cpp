@@ -432,6 +432,16 @@ namespace kpmp
     namespace
     {
 
+        /// " (did you mean kp:X?)" for the vocabulary IRI of `iris` nearest to local name `name`, or "".
+        std::string didYouMean(const std::string &name, const std::set<std::string> &iris)
+        {
+            std::vector<std::string> names;
+            for (const std::string &k : iris)
+                names.push_back(Ontology::localName(k));
+            const std::string nearest = nearestName(name, names, false);
+            return nearest.empty() ? std::string() : " (did you mean kp:" + nearest + "?)";
+        }
+
         /// Every kp: property a statement uses must be one the vocabulary declares
         /// (an owl:DatatypeProperty or owl:ObjectProperty of the loaded ontologies,
         /// scenes/ontology/kpmp.ttl among them): a misspelt one would silently give
@@ -456,41 +466,28 @@ namespace kpmp
                 for (const RdfTerm &t : o.values(iri, vocab::kRdfType))
                     if (t.value.compare(0, ns().size(), ns()) == 0 && !classes.count(t.value))
                     {
-                        std::vector<std::string> names;
-                        for (const std::string &c : classes)
-                            names.push_back(Ontology::localName(c));
-                        const std::string nearest = nearestName(Ontology::localName(t.value), names, false);
                         throw Error(KPMP_E_ONTOLOGY,
                                     "ontology file '" + t.file + "' line " + std::to_string(t.line) + ": individual '" +
                                         Ontology::localName(iri) + "' is of class kp:" + Ontology::localName(t.value) +
                                         ", which is not a class of kpmp's vocabulary" +
-                                        (nearest.empty() ? std::string() : " (did you mean kp:" + nearest + "?)"));
+                                        didYouMean(Ontology::localName(t.value), classes));
                     }
             const std::string subClassOf = "http://www.w3.org/2000/01/rdf-schema#subClassOf";
             o.forEachStatement([&](const std::string &subject, const std::string &predicate, const RdfTerm &t) {
                 if (predicate != subClassOf || t.value.compare(0, ns().size(), ns()) != 0 || classes.count(t.value))
                     return;
-                std::vector<std::string> names;
-                for (const std::string &c : classes)
-                    names.push_back(Ontology::localName(c));
-                const std::string nearest = nearestName(Ontology::localName(t.value), names, false);
                 throw Error(KPMP_E_ONTOLOGY, "ontology file '" + t.file + "' line " + std::to_string(t.line) +
                                                  ": class '" + Ontology::localName(subject) + "' is a subclass of kp:" +
                                                  Ontology::localName(t.value) +
                                                  ", which is not a class of kpmp's vocabulary" +
-                                                 (nearest.empty() ? std::string() : " (did you mean kp:" + nearest + "?)"));
+                                                 didYouMean(Ontology::localName(t.value), classes));
             });
             o.forEachStatement([&](const std::string &subject, const std::string &predicate, const RdfTerm &t) {
                 if (predicate.compare(0, ns().size(), ns()) != 0 || known.count(predicate))
                     return;
                 const std::string name = Ontology::localName(predicate);
-                std::vector<std::string> names;
-                for (const std::string &k : known)
-                    names.push_back(Ontology::localName(k));
-                const std::string nearest = nearestName(name, names, false);
                 throw Error(KPMP_E_ONTOLOGY, locate(t, Ontology::localName(subject), name) +
-                                                 ": not a property of kpmp's vocabulary" +
-                                                 (nearest.empty() ? std::string() : " (did you mean kp:" + nearest + "?)"));
+                                                 ": not a property of kpmp's vocabulary" + didYouMean(name, known));
             });
         }
     }  // namespace

@@ -44,11 +44,8 @@ namespace kpmp
         // The tool is near a face when it could reach it: what is left of the
         // region's depth once the tool itself is in it.
         nearGap_ = std::max(km.regionDepth - geometry.robotRadius(), 2.0 * scene.physics.contactTolerance);
-        // Box2D's polygon manifold holds points while the separating axis it tries (a face's
-        // normal) shows the skins within reach: at a square corner that is up to sqrt(2) times the
-        // skins apart, more at sharper corners. Three times the skins and the tolerance covers
-        // corners down to 70 degrees off a face normal; beyond it no manifold is computed.
-        touchReach_ = 3.0 * (2.0 * b2_polygonRadius + scene.physics.contactTolerance);
+        // Nearer than this, a touch is decided by Box2D's manifold (physics/shapes.hpp, kManifoldReach).
+        touchReach_ = kManifoldReach * (2.0 * b2_polygonRadius + scene.physics.contactTolerance);
         probeReach_ = std::max(nearGap_, touchReach_);
         // Box2D mixes two fixtures' friction as the square root of their product (b2MixFriction):
         // the cone a corner push must keep its line of force in.

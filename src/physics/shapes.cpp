@@ -35,6 +35,22 @@ namespace kpmp
 
     namespace
     {
+        /// Box2D's distance query (GJK) between two posed shapes, with their skins or between cores.
+        b2DistanceOutput gjk(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb, bool withSkins)
+        {
+            b2DistanceInput in;
+            in.proxyA.Set(&a, 0);
+            in.proxyB.Set(&b, 0);
+            in.transformA = toB2Transform(pa);
+            in.transformB = toB2Transform(pb);
+            in.useRadii = withSkins;
+            b2SimplexCache cache;
+            cache.count = 0;
+            b2DistanceOutput out;
+            b2Distance(&out, &cache, &in);
+            return out;
+        }
+
         /// Box2D's manifold between two shapes at two transforms, a's skin grown by `grow`; the
         /// world manifold too when `wm` is given. Box2D's normal points from its first shape to
         /// its second: `sign` is -1 when the pair was swapped (a circle and a polygon).
@@ -108,10 +124,7 @@ namespace kpmp
 
     double pressedDepth(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb)
     {
-        // A manifold point may stand while the cores are apart by the skins times the factor a
-        // corner's separating axis leaves (sqrt 2 at a square corner): three covers corners to
-        // 70 degrees off a face's normal (as Reasoner's touch reach does).
-        const double reach = ra + rb + 3.0 * (skin(a) + skin(b));
+        const double reach = ra + rb + kManifoldReach * (skin(a) + skin(b));
         const double dx = pa.x - pb.x, dy = pa.y - pb.y;
         if (dx * dx + dy * dy >= reach * reach)  // on the hot path: no hypot
             return 0.0;
@@ -128,17 +141,7 @@ namespace kpmp
 
     double coreDistance(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb)
     {
-        b2DistanceInput in;
-        in.proxyA.Set(&a, 0);
-        in.proxyB.Set(&b, 0);
-        in.transformA = toB2Transform(pa);
-        in.transformB = toB2Transform(pb);
-        in.useRadii = false;
-        b2SimplexCache cache;
-        cache.count = 0;
-        b2DistanceOutput out;
-        b2Distance(&out, &cache, &in);
-        return out.distance;
+        return gjk(a, pa, b, pb, false).distance;
     }
 
     Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
@@ -153,16 +156,7 @@ namespace kpmp
         const double d2 = dx * dx + dy * dy;
         if (reach < 0.0 || d2 > reach * reach)
             return {std::sqrt(d2) - ra - rb, {pb.x, pb.y}};
-        b2DistanceInput in;
-        in.proxyA.Set(&a, 0);
-        in.proxyB.Set(&b, 0);
-        in.transformA = toB2Transform(pa);
-        in.transformB = toB2Transform(pb);
-        in.useRadii = true;
-        b2SimplexCache cache;
-        cache.count = 0;
-        b2DistanceOutput out;
-        b2Distance(&out, &cache, &in);
+        const b2DistanceOutput out = gjk(a, pa, b, pb, true);
         return {out.distance, {out.pointB.x, out.pointB.y}};
     }
 }  // namespace kpmp

@@ -52,6 +52,13 @@ namespace kpmp
     };
     ContactPatch contactPatch(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb, double slack);
 
+    /// How far apart, in units of the skins (and the contact tolerance, where it widens them), two
+    /// shapes' cores may stand while Box2D's manifold still holds a point: its separating axis is
+    /// a face's normal, which at a square corner shows the cores sqrt 2 times nearer than they are,
+    /// more at sharper corners. Three covers corners to 70 degrees off a face's normal; beyond it
+    /// no manifold is computed (pressedDepth, Reasoner::touchReach).
+    constexpr double kManifoldReach = 3.0;
+
     /// Would Box2D's collision pass give the two posed shapes manifold points, that is a contact
     /// its solver acts on (with a's skin widened by `slack`)? This is Box2D's own test, not the
     /// distance: at corners its manifold holds points while the skins are still apart.
