@@ -11,8 +11,8 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "world/physics_world.hpp"
-#include "app/loaded_scene.hpp"
-#include "app/planner_session.hpp"
+#include "loading/loaded_scene.hpp"
+#include "session/planner_session.hpp"
 #include "planning/problem.hpp"
 
 namespace oc = ompl::control;

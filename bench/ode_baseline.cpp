@@ -22,7 +22,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "kpmp/kpmp.h"
-#include "app/loaded_scene.hpp"
+#include "loading/loaded_scene.hpp"
 #include "robot/disc_robot.hpp"
 #include "planning/problem.hpp"
 

@@ -20,7 +20,7 @@ MASK = (1 << 64) - 1
 
 
 def race_seed(seed, k):
-    """The seed of race search k, as raceSeed() in src/app/planner_session.cpp derives it."""
+    """The seed of race search k, as raceSeed() in src/session/planner_session.cpp derives it."""
     if k == 0:
         return seed
     z = (((seed << 32) | k) + 0x9E3779B97F4A7C15) & MASK

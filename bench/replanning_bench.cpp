@@ -22,12 +22,12 @@
 #include <ompl/util/Console.h>
 
 #include "bench_files.hpp"
-#include "app/drawn_world.hpp"
-#include "app/execution_check.hpp"
-#include "app/live_state.hpp"
-#include "app/loaded_scene.hpp"
-#include "app/planner_session.hpp"
-#include "app/robustness.hpp"
+#include "robustness/drawn_world.hpp"
+#include "checks/execution_check.hpp"
+#include "loading/live_state.hpp"
+#include "loading/loaded_scene.hpp"
+#include "session/planner_session.hpp"
+#include "robustness/robustness.hpp"
 #include "core/error.hpp"
 #include "physics/goal_pose.hpp"
 #include "planning/problem.hpp"

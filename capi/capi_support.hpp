@@ -12,10 +12,10 @@
 
 #include <ompl/util/Console.h>
 
-#include "app/live_state.hpp"
-#include "app/loaded_scene.hpp"
-#include "app/planner_session.hpp"
-#include "app/sliced_query.hpp"
+#include "loading/live_state.hpp"
+#include "loading/loaded_scene.hpp"
+#include "session/planner_session.hpp"
+#include "session/sliced_query.hpp"
 #include "core/error.hpp"
 #include "kpmp/kpmp.h"
 

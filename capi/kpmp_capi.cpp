@@ -15,9 +15,9 @@
 #include "core/names.hpp"
 #include "knowledge/reasoner.hpp"
 #include "kpmp/kpmp.h"
-#include "app/loaded_scene.hpp"
-#include "app/replay_check.hpp"
-#include "app/planner_session.hpp"
+#include "loading/loaded_scene.hpp"
+#include "checks/replay_check.hpp"
+#include "session/planner_session.hpp"
 #include "planning/planner_table.hpp"
 #include "report/reports.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <limits>
 
-#include "app/execution_check.hpp"
+#include "checks/execution_check.hpp"
 #include "capi_support.hpp"
 
 using namespace kpmp_capi;

@@ -4,9 +4,9 @@
 #include <optional>
 #include <thread>
 
-#include "app/planner_session.hpp"
-#include "app/result_json.hpp"
-#include "app/robustness.hpp"
+#include "session/planner_session.hpp"
+#include "checks/result_json.hpp"
+#include "robustness/robustness.hpp"
 #include "capi_support.hpp"
 #include "report/reports.hpp"
 #include "robot/robot_kind.hpp"

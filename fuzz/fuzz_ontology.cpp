@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "knowledge/ontology.hpp"
 #include "knowledge/ontology_merge.hpp"
-#include "app/loaded_scene.hpp"
+#include "loading/loaded_scene.hpp"
 
 namespace
 {

@@ -22,8 +22,12 @@ add_library(kpmp_core STATIC
   world/reach.cpp
   knowledge/ontology.cpp
   knowledge/ontology_merge.cpp
+  knowledge/ontology_individual.cpp
+  knowledge/vocabulary_check.cpp
   knowledge/manipulation_knowledge.cpp
   knowledge/reasoner.cpp
+  knowledge/reasoner_occupancy.cpp
+  knowledge/reasoner_aim.cpp
   knowledge/place_routes.cpp
   planning/push_state_space.cpp
   planning/seeded_samplers.cpp
@@ -36,25 +40,27 @@ add_library(kpmp_core STATIC
   planning/validity_checker.cpp
   planning/goal.cpp
   planning/planner_table.cpp
-  app/loaded_scene.cpp
-  app/live_state.cpp
-  app/settle_start.cpp
-  app/path_figures.cpp
-  app/replay.cpp
-  app/replay_check.cpp
-  app/path_simulator.cpp
-  app/shortcut.cpp
-  app/planner_session.cpp
-  app/place_stages.cpp
-  app/robust_planning.cpp
-  app/plan_judge.cpp
-  app/slice_gate.cpp
-  app/sliced_query.cpp
-  app/tree_path.cpp
-  app/execution_check.cpp
-  app/drawn_world.cpp
-  app/robustness.cpp
-  app/result_json.cpp
+  loading/loaded_scene.cpp
+  loading/live_state.cpp
+  loading/settle_start.cpp
+  paths/path_figures.cpp
+  paths/replay.cpp
+  checks/replay_check.cpp
+  paths/path_simulator.cpp
+  shortcut/shortcut.cpp
+  session/planner_session.cpp
+  session/planner_settings.cpp
+  session/session_path.cpp
+  session/place_stages.cpp
+  session/robust_planning.cpp
+  robustness/plan_judge.cpp
+  session/slice_gate.cpp
+  session/sliced_query.cpp
+  paths/tree_path.cpp
+  checks/execution_check.cpp
+  robustness/drawn_world.cpp
+  robustness/robustness.cpp
+  checks/result_json.cpp
   report/knowledge_json.cpp
   report/solution_json.cpp
   report/scene_json.cpp

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "app/loaded_scene.hpp"
-#include "app/replay.hpp"
+#include "loading/loaded_scene.hpp"
+#include "paths/replay.hpp"
 #include "planning/problem.hpp"
 #include "planning/step.hpp"
 #include "planning/validity_checker.hpp"

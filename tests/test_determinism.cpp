@@ -12,7 +12,7 @@
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
-#include "app/loaded_scene.hpp"
+#include "loading/loaded_scene.hpp"
 #include "planning/problem.hpp"
 #include "planning/step.hpp"
 #include "robot/robot_kind.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "app/loaded_scene.hpp"
+#include "loading/loaded_scene.hpp"
 #include "planning/problem.hpp"
 #include "planning/step.hpp"
 #include "planning/target_aimed_sampler.hpp"

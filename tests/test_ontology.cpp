@@ -11,8 +11,8 @@
 
 #include "core/error.hpp"
 #include "knowledge/ontology.hpp"
-#include "app/drawn_world.hpp"
-#include "app/loaded_scene.hpp"
+#include "robustness/drawn_world.hpp"
+#include "loading/loaded_scene.hpp"
 #include "report/reports.hpp"
 #include "robot/robot_model.hpp"
 

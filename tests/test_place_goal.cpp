@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/live_state.hpp"
-#include "app/loaded_scene.hpp"
-#include "app/planner_session.hpp"
+#include "loading/live_state.hpp"
+#include "loading/loaded_scene.hpp"
+#include "session/planner_session.hpp"
 #include "planning/goal.hpp"
 #include "planning/problem.hpp"
 #include "core/error.hpp"

@@ -5,7 +5,7 @@
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
-#include "app/loaded_scene.hpp"
+#include "loading/loaded_scene.hpp"
 #include "planning/problem.hpp"
 #include "robot/arm_robot.hpp"
 #include "robot/car_robot.hpp"

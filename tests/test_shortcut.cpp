@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "app/loaded_scene.hpp"
-#include "app/path_simulator.hpp"
-#include "app/planner_session.hpp"
-#include "app/replay.hpp"
-#include "app/shortcut.hpp"
+#include "loading/loaded_scene.hpp"
+#include "paths/path_simulator.hpp"
+#include "session/planner_session.hpp"
+#include "paths/replay.hpp"
+#include "shortcut/shortcut.hpp"
 #include "physics/goal_pose.hpp"
 #include "planning/problem.hpp"
 #include "planning/step.hpp"

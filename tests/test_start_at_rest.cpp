@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/loaded_scene.hpp"
-#include "app/settle_start.hpp"
+#include "loading/loaded_scene.hpp"
+#include "loading/settle_start.hpp"
 #include "knowledge/ontology_merge.hpp"
 #include "report/reports.hpp"
 

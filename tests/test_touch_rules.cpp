@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "app/loaded_scene.hpp"
+#include "loading/loaded_scene.hpp"
 #include "planning/problem.hpp"
 #include "planning/step.hpp"
 #include "planning/validity_checker.hpp"

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "app/drawn_world.hpp"
-#include "app/loaded_scene.hpp"
-#include "app/plan_judge.hpp"
+#include "robustness/drawn_world.hpp"
+#include "loading/loaded_scene.hpp"
+#include "robustness/plan_judge.hpp"
 #include "core/error.hpp"
 #include "planning/problem.hpp"
 #include "planning/robust_worlds.hpp"

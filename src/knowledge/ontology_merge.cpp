@@ -13,6 +13,8 @@
 #include "core/error.hpp"
 #include "core/spelling.hpp"
 #include "knowledge/ontology.hpp"
+#include "knowledge/ontology_individual.hpp"
+#include "knowledge/vocabulary_check.hpp"
 #include "robot/robot_kind.hpp"
 #include "scene/reasoning_fields.hpp"
 #include "scene/uncertainty_json.hpp"
@@ -25,128 +27,6 @@ namespace kpmp
         {
             return vocab::kNs;
         }
-
-        std::string fmt(double v)
-        {
-            std::ostringstream s;
-            s.precision(12);
-            s << v;
-            return s.str();
-        }
-
-        /// "ontology file 'f' line n: individual 'x' property kp:p": where a statement stands.
-        std::string locate(const RdfTerm &t, const std::string &individual, const std::string &property)
-        {
-            return "ontology file '" + t.file + "' line " + std::to_string(t.line) + ": individual '" + individual +
-                   "' property kp:" + property;
-        }
-
-        /// Reads data properties of one individual, naming it in every error.
-        class Individual
-        {
-        public:
-            Individual(const Ontology &o, std::string iri) : o_(o), iri_(std::move(iri))
-            {
-            }
-            std::string name() const
-            {
-                return Ontology::localName(iri_);
-            }
-            /// The number `property` gives, or kUnset when absent.
-            double number(const std::string &property) const
-            {
-                std::string where;
-                const std::optional<RdfTerm> t = single(property, where);
-                if (!t)
-                    return kUnset;
-                static const std::set<std::string> numeric{
-                    vocab::kXsd + "double",  vocab::kXsd + "decimal", vocab::kXsd + "float",
-                    vocab::kXsd + "integer", vocab::kXsd + "int",     vocab::kXsd + "long",
-                    vocab::kXsd + "nonNegativeInteger", vocab::kXsd + "positiveInteger"};
-                if (t->kind != RdfTerm::Literal || (!t->datatype.empty() && !numeric.count(t->datatype)))
-                    throw Error(KPMP_E_ONTOLOGY, where + ": expected a number (xsd:double), found " + describe(*t));
-                errno = 0;
-                char *end = nullptr;
-                const double d = std::strtod(t->value.c_str(), &end);
-                if (t->value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d))
-                    throw Error(KPMP_E_ONTOLOGY, where + ": \"" + t->value + "\" is not a finite number");
-                return d;
-            }
-            /// The single IRI `property` links to, or "".
-            std::string link(const std::string &property) const
-            {
-                std::string where;
-                const std::optional<RdfTerm> t = single(property, where);
-                if (!t)
-                    return "";
-                if (t->kind == RdfTerm::Literal)
-                    throw Error(KPMP_E_ONTOLOGY, where + ": expected an individual, found " + describe(*t));
-                return t->value;
-            }
-            /// The plain string `property` gives, or "" when absent.
-            std::string text(const std::string &property) const
-            {
-                std::string where;
-                const std::optional<RdfTerm> t = single(property, where);
-                if (!t)
-                    return "";
-                if (t->kind != RdfTerm::Literal || !(t->datatype.empty() || t->datatype == vocab::kXsd + "string"))
-                    throw Error(KPMP_E_ONTOLOGY, where + ": expected a string, found " + describe(*t));
-                return t->value;
-            }
-            /// The boolean `property` gives (xsd:boolean, `true` in Turtle), or `otherwise` when absent.
-            bool flag(const std::string &property, bool otherwise) const
-            {
-                std::string where;
-                const std::optional<RdfTerm> t = single(property, where);
-                if (!t)
-                    return otherwise;
-                if (t->kind == RdfTerm::Literal && t->datatype == vocab::kXsd + "boolean")
-                {
-                    if (t->value == "true" || t->value == "1")
-                        return true;
-                    if (t->value == "false" || t->value == "0")
-                        return false;
-                }
-                throw Error(KPMP_E_ONTOLOGY, where + ": expected true or false (xsd:boolean), found " + describe(*t));
-            }
-            bool has(const std::string &property) const
-            {
-                return !o_.values(iri_, ns() + property).empty();
-            }
-            bool isA(const std::string &cls) const
-            {
-                return o_.isA(iri_, ns() + cls);
-            }
-            /// Where `property`'s value stands: file, line, individual and property.
-            std::string where(const std::string &property) const
-            {
-                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
-                return v.empty() ? "ontology individual '" + name() + "' property kp:" + property
-                                 : locate(v[0], name(), property);
-            }
-
-        private:
-            /// The one value of `property` (none when absent; more than one is an
-            /// error); `where` names the individual and property for messages.
-            std::optional<RdfTerm> single(const std::string &property, std::string &where) const
-            {
-                const std::vector<RdfTerm> v = o_.values(iri_, ns() + property);
-                where = v.empty() ? "ontology individual '" + name() + "' property kp:" + property
-                                  : locate(v[0], name(), property);
-                if (v.size() > 1)
-                    throw Error(KPMP_E_ONTOLOGY, where + ": has " + std::to_string(v.size()) + " values, expected one");
-                return v.empty() ? std::nullopt : std::optional<RdfTerm>(v[0]);
-            }
-            static std::string describe(const RdfTerm &t)
-            {
-                if (t.kind != RdfTerm::Literal)
-                    return "<" + t.value + ">";
-                return "\"" + t.value + "\"" + (t.datatype.empty() ? "" : "^^<" + t.datatype + ">");
-            }
-            const Ontology &o_;
-            std::string iri_;
-        };
 
         /// One source of truth: take the ontology's value where the scene has
         /// none, insist on agreement where both have one, fail where neither has.
@@ -170,8 +50,8 @@ namespace kpmp
             }
             const double scale = std::max({1.0, std::fabs(sceneValue), std::fabs(ontologyValue)});
             if (std::fabs(sceneValue - ontologyValue) > 1e-9 * scale)
-                throw Error(KPMP_E_ONTOLOGY, scenePath + ": the scene says " + fmt(sceneValue) + " but ontology individual '" +
-                                                 ind.name() + "' has kp:" + property + " " + fmt(ontologyValue));
+                throw Error(KPMP_E_ONTOLOGY, scenePath + ": the scene says " + ontologyNumber(sceneValue) + " but ontology individual '" +
+                                                 ind.name() + "' has kp:" + property + " " + ontologyNumber(ontologyValue));
         }
 
         /// The scene body each object individual stands for.
@@ -301,8 +181,8 @@ namespace kpmp
         std::string describeSpread(const Spread &s)
         {
             const std::string relative = s.relative ? " relative" : "";
-            return s.kind == Spread::Kind::Uniform ? "uniform [" + fmt(s.low) + ", " + fmt(s.high) + "]" + relative
-                                                   : "gaussian " + fmt(s.low) + relative;
+            return s.kind == Spread::Kind::Uniform ? "uniform [" + ontologyNumber(s.low) + ", " + ontologyNumber(s.high) + "]" + relative
+                                                   : "gaussian " + ontologyNumber(s.low) + relative;
         }
 
         bool sameSpread(const Spread &a, const Spread &b)
@@ -400,9 +280,9 @@ namespace kpmp
                     continue;
                 const std::string where = ind.where(f.property);
                 if (v < f.min || v > f.max || (f.integer() && v != std::floor(v)))
-                    throw Error(KPMP_E_ONTOLOGY, where + ": " + fmt(v) + " must be " +
-                                                     (f.integer() ? "a whole number " : "") + "in [" + fmt(f.min) +
-                                                     ", " + fmt(f.max) + "]");
+                    throw Error(KPMP_E_ONTOLOGY, where + ": " + ontologyNumber(v) + " must be " +
+                                                     (f.integer() ? "a whole number " : "") + "in [" + ontologyNumber(f.min) +
+                                                     ", " + ontologyNumber(f.max) + "]");
                 const std::string scenePath = std::string("reasoning.") + f.key;
                 if (scene.reasoningGiven.count(f.key))
                 {
@@ -426,69 +306,6 @@ namespace kpmp
                                                  "\" but ontology individual '" + ind.name() + "' has kp:" +
                                                  ReasoningRuleField::property + " \"" + rule + "\"");
             scene.reasoning.chainPushes = chain;
-        }
-    }  // namespace
-
-    namespace
-    {
-
-        /// " (did you mean kp:X?)" for the vocabulary IRI of `iris` nearest to local name `name`, or "".
-        std::string didYouMean(const std::string &name, const std::set<std::string> &iris)
-        {
-            std::vector<std::string> names;
-            for (const std::string &k : iris)
-                names.push_back(Ontology::localName(k));
-            const std::string nearest = nearestName(name, names, false);
-            return nearest.empty() ? std::string() : " (did you mean kp:" + nearest + "?)";
-        }
-
-        /// Every kp: property a statement uses must be one the vocabulary declares
-        /// (an owl:DatatypeProperty or owl:ObjectProperty of the loaded ontologies,
-        /// scenes/ontology/kpmp.ttl among them): a misspelt one would silently give
-        /// nothing, as an unknown scene field would, and a scene field is an error.
-        void checkVocabulary(const Ontology &o)
-        {
-            const std::string owl = "http://www.w3.org/2002/07/owl#";
-            std::set<std::string> known;
-            for (const std::string &iri : o.individuals())
-                for (const RdfTerm &t : o.values(iri, vocab::kRdfType))
-                    if (iri.compare(0, ns().size(), ns()) == 0 &&
-                        (t.value == owl + "DatatypeProperty" || t.value == owl + "ObjectProperty"))
-                        known.insert(iri);
-            // Every kp: class an individual is typed with is one the vocabulary declares too (an
-            // unknown one would leave the individual out, and the message name it missing).
-            std::set<std::string> classes;
-            for (const std::string &iri : o.individuals())
-                for (const RdfTerm &t : o.values(iri, vocab::kRdfType))
-                    if (iri.compare(0, ns().size(), ns()) == 0 && t.value == owl + "Class")
-                        classes.insert(iri);
-            for (const std::string &iri : o.individuals())
-                for (const RdfTerm &t : o.values(iri, vocab::kRdfType))
-                    if (t.value.compare(0, ns().size(), ns()) == 0 && !classes.count(t.value))
-                    {
-                        throw Error(KPMP_E_ONTOLOGY,
-                                    "ontology file '" + t.file + "' line " + std::to_string(t.line) + ": individual '" +
-                                        Ontology::localName(iri) + "' is of class kp:" + Ontology::localName(t.value) +
-                                        ", which is not a class of kpmp's vocabulary" +
-                                        didYouMean(Ontology::localName(t.value), classes));
-                    }
-            const std::string subClassOf = "http://www.w3.org/2000/01/rdf-schema#subClassOf";
-            o.forEachStatement([&](const std::string &subject, const std::string &predicate, const RdfTerm &t) {
-                if (predicate != subClassOf || t.value.compare(0, ns().size(), ns()) != 0 || classes.count(t.value))
-                    return;
-                throw Error(KPMP_E_ONTOLOGY, "ontology file '" + t.file + "' line " + std::to_string(t.line) +
-                                                 ": class '" + Ontology::localName(subject) + "' is a subclass of kp:" +
-                                                 Ontology::localName(t.value) +
-                                                 ", which is not a class of kpmp's vocabulary" +
-                                                 didYouMean(Ontology::localName(t.value), classes));
-            });
-            o.forEachStatement([&](const std::string &subject, const std::string &predicate, const RdfTerm &t) {
-                if (predicate.compare(0, ns().size(), ns()) != 0 || known.count(predicate))
-                    return;
-                const std::string name = Ontology::localName(predicate);
-                throw Error(KPMP_E_ONTOLOGY, locate(t, Ontology::localName(subject), name) +
-                                                 ": not a property of kpmp's vocabulary" + didYouMean(name, known));
-            });
         }
     }  // namespace
 

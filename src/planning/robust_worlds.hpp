@@ -29,7 +29,7 @@ namespace kpmp
 {
     class Problem;
 
-    /// One drawn world a robust search simulates (app/drawn_world.hpp draws it): its scene, with
+    /// One drawn world a robust search simulates (robustness/drawn_world.hpp draws it): its scene, with
     /// the drawn masses and frictions, its geometry and its settled start.
     struct ParticleWorld
     {

@@ -5,9 +5,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "app/loaded_scene.hpp"
-#include "app/robustness.hpp"
-#include "app/solution.hpp"
+#include "loading/loaded_scene.hpp"
+#include "robustness/robustness.hpp"
+#include "paths/solution.hpp"
 
 namespace kpmp
 {

@@ -119,7 +119,7 @@ namespace kpmp
         std::vector<double> joints, jointRates;
         /// How its mass, floor friction and start pose may differ ("uncertainty.robot").
         BodyUncertainty uncertainty;
-        /// Does any body move at the start? (A moving start is not settled: app/settle_start.hpp.)
+        /// Does any body move at the start? (A moving start is not settled: loading/settle_start.hpp.)
         bool moving() const
         {
             for (double r : jointRates)

@@ -3,7 +3,7 @@
 // its mass, ground friction and start pose may differ from the values it gives
 // (docs/scene-format.md, "Uncertainty"). None by default: a scene without an
 // "uncertainty" block describes one world. Read by scene/uncertainty_json.hpp,
-// drawn from by app/drawn_world.hpp.
+// drawn from by robustness/drawn_world.hpp.
 #include <vector>
 
 namespace kpmp

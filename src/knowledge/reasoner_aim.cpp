@@ -1,0 +1,152 @@
+// Where the knowledge steers the search: the direction a directed control
+// sampler aims (at the active region best placed for a push towards the
+// goal, or the object to place next), and which object of goal.place is next.
+#include "knowledge/reasoner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/goal_pose.hpp"
+
+namespace kpmp
+{
+    template <typename Alignment>
+    Vec2 Reasoner::bestRegionCentre(const WorldState &state, std::size_t object, const Alignment &alignment,
+                                    Vec2 none) const
+    {
+        const Pose &op = state.object(object).pose;
+        double bestAlign = -2.0;
+        Vec2 centreOfBest = none;
+        for (std::size_t r = 0; r < km_.objects[object].regions.size(); ++r)
+        {
+            if (!regionActive(state, object, r))
+                continue;
+            const double align = alignment(r);
+            if (align > bestAlign)
+            {
+                bestAlign = align;
+                centreOfBest = toWorld(op, regionShapes_[object][r].room.centre);
+            }
+        }
+        return centreOfBest;
+    }
+
+    double Reasoner::aim(const WorldState &state, const Kappa &kappa, double selector, Vec2 goal) const
+    {
+        const Pose &tool = state.robot().pose;
+        const auto heading = [&](Vec2 to) { return std::atan2(to.y - tool.y, to.x - tool.x); };
+        const auto pushDirection = [&](int object, int region) {
+            const Vec2 n = km_.objects[static_cast<std::size_t>(object)].regions[static_cast<std::size_t>(region)].normal;
+            const double th = state.object(static_cast<std::size_t>(object)).pose.theta;
+            return std::atan2(-(std::sin(th) * n.x + std::cos(th) * n.y), -(std::cos(th) * n.x - std::sin(th) * n.y));
+        };
+        // Pushing the object to place: along its route, within the cone of the region's push.
+        const int placing = nextToPlace(state);
+        const auto towardsPlace = [&](int object, int region) {
+            const double push = pushDirection(object, region);
+            if (object != placing)
+                return push;
+            const Pose &o = state.object(static_cast<std::size_t>(object)).pose;
+            const Vec2 way = routes_.way(placeOf(object), {o.x, o.y});
+            const double wanted = std::atan2(way.y, way.x);
+            const double off = std::remainder(wanted - push, 2.0 * M_PI);
+            return push + std::clamp(off, -km_.settings.steerCone, km_.settings.steerCone);
+        };
+        // An object already in its place is let go: the tool backs away from it, so the object
+        // comes to rest there (a push from its region would carry it on, out of the place).
+        const auto awayFrom = [&](int object) {
+            const Pose &o = state.object(static_cast<std::size_t>(object)).pose;
+            return std::atan2(tool.y - o.y, tool.x - o.x);
+        };
+        if (kappa.location == KPMP_LOCATION_CONTACT && kappa.contactRegion >= 0)
+            return inPlace(state, kappa.contactObject) ? awayFrom(kappa.contactObject)
+                                                       : towardsPlace(kappa.contactObject, kappa.contactRegion);
+        if (kappa.location == KPMP_LOCATION_CONTACT && kappa.contactVertex)
+        {
+            // A corner push: through the centre of mass, where it stays stable.
+            const std::size_t i = static_cast<std::size_t>(kappa.contactObject);
+            const b2Vec2 &lc = geometry_.movableCentre(i);
+            return inPlace(state, kappa.contactObject) ? awayFrom(kappa.contactObject)
+                                                       : heading(toWorld(state.object(i).pose, {lc.x, lc.y}));
+        }
+        if (kappa.location == KPMP_LOCATION_INTERACTION)
+            return inPlace(state, kappa.nearObject) ? awayFrom(kappa.nearObject)
+                                                    : towardsPlace(kappa.nearObject, kappa.nearRegion);
+        if (selector < 0.5 * km_.settings.steerShare)
+            return heading(goal);
+        // An object in the way: its centre within reach of the segment tool -> goal, and between them.
+        const Vec2 from{tool.x, tool.y}, way = goal - from;
+        const double wayLength2 = dot(way, way);
+        int best = -1;
+        double bestT = 1.0;  // only objects between the tool and the goal stand in the way
+        for (std::size_t i = 0; i < km_.objects.size(); ++i)
+        {
+            if (!km_.objects[i].manipulatable() || static_cast<int>(i) == scene_.goal.objectIndex ||
+                static_cast<int>(i) == placing || wayLength2 <= 0.0)
+                continue;
+            const Vec2 c{state.object(i).pose.x, state.object(i).pose.y};
+            const double t = dot(c - from, way) / wayLength2;
+            const Vec2 foot = from + t * way;
+            if (t > 0.0 && t < bestT && length(c - foot) <= geometry_.movableRadius(i) + geometry_.robotRadius() + km_.regionDepth)
+            {
+                best = static_cast<int>(i);
+                bestT = t;
+            }
+        }
+        if (best < 0)
+            return heading(goal);
+        // Of its active regions, the one whose push points most along the way to the goal.
+        const std::size_t i = static_cast<std::size_t>(best);
+        const double toGoal = heading(goal);
+        return heading(bestRegionCentre(state, i, [&](std::size_t r) {
+            return std::cos(pushDirection(best, static_cast<int>(r)) - toGoal);
+        }, goal));
+    }
+
+
+    int Reasoner::nextToPlace(const WorldState &state) const
+    {
+        for (const PlaceGoal &p : scene_.goal.place)
+            if (placeDistance(p, state) > p.tolerance)
+                return p.objectIndex;
+        return -1;
+    }
+
+    bool Reasoner::inPlace(const WorldState &state, int object) const
+    {
+        for (const PlaceGoal &p : scene_.goal.place)
+            if (p.objectIndex == object)
+                return placeDistance(p, state) <= p.tolerance;
+        return false;
+    }
+
+    std::size_t Reasoner::placeOf(int object) const
+    {
+        for (std::size_t k = 0; k < scene_.goal.place.size(); ++k)
+            if (scene_.goal.place[k].objectIndex == object)
+                return k;
+        return 0;  // not reached: callers pass an object goal.place lists
+    }
+
+    Vec2 Reasoner::errand(const WorldState &state) const
+    {
+        const int placing = nextToPlace(state);
+        if (placing < 0)
+        {
+            if (scene_.goal.forTool)
+            {
+                const Pose g = goalPose(scene_.goal, state);
+                return {g.x, g.y};
+            }
+            return {state.robot().pose.x, state.robot().pose.y};  // all placed: nowhere to go
+        }
+        // The active region whose push points most along the object's route; its centre is where to go.
+        const std::size_t i = static_cast<std::size_t>(placing);
+        const Pose &op = state.object(i).pose;
+        const Vec2 way = routes_.way(placeOf(placing), {op.x, op.y});
+        return bestRegionCentre(state, i, [&](std::size_t r) {
+            const Vec2 n = km_.objects[i].regions[r].normal;  // the face's outward normal: the push is against it
+            return dot(rotate(op.theta, Vec2{-n.x, -n.y}), way);
+        }, {op.x, op.y});
+    }
+}  // namespace kpmp

@@ -1,0 +1,54 @@
+#pragma once
+// A scene ready to plan on: the validated scene, its Box2D shapes and its
+// manipulation knowledge. Immutable once loaded; shared by planners.
+#include <memory>
+#include <string>
+
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "knowledge/manipulation_knowledge.hpp"
+#include "loading/settle_start.hpp"
+#include "knowledge/reasoner.hpp"
+#include "world/scene_geometry.hpp"
+
+namespace kpmp
+{
+    struct LoadedScene
+    {
+        Scene scene;
+        std::unique_ptr<SceneGeometry> geometry;
+        ManipulationKnowledge knowledge;
+        /// The reasoning process over this scene (its region shapes built once, here).
+        std::unique_ptr<Reasoner> reasoner;
+        /// How the start came to rest at load (loading/settle_start.hpp).
+        SettleReport settled;
+        /// What the load accepted but a user should know ("kpmp knowledge" prints them).
+        std::vector<std::string> warnings;
+
+        /// The scene file this scene is loaded from, as parsed. A scene derived from a
+        /// state (loading/live_state.hpp) shares its root's: the file it would be is that
+        /// one with its start and goal (sceneFileJson).
+        std::shared_ptr<const nlohmann::json> document;
+        /// The scene loaded from a file that this one derives from (null: it is that scene),
+        /// and each of this scene's objects' index there (a state taken out some objects).
+        std::shared_ptr<const LoadedScene> root;
+        std::vector<std::size_t> rootObjects;
+        /// The objects' start poses as given, before settling moved any (sceneFileJson writes these).
+        std::vector<Pose> givenPoses;
+    };
+
+    /// The scene file parsed (robot kinds included), not yet completed from the ontology.
+    Scene readScene(const std::string &json, const std::string &baseDir);
+    /// Every range and consistency check of a complete scene, the robot's included.
+    void checkScene(const Scene &scene);
+
+    /// Parses, completes from the ontology, validates, checks the start state,
+    /// settles it at rest and infers K_M. Throws kpmp::Error naming what is wrong.
+    std::shared_ptr<const LoadedScene> loadScene(const std::string &json, const std::string &baseDir);
+    std::shared_ptr<const LoadedScene> loadSceneFile(const std::string &path);
+    /// What a load does once the scene is complete: the checks, settling, K_M and the
+    /// reasoner, for a scene read from a file or derived from a state (`loaded.scene` set).
+    void finishLoad(LoadedScene &loaded);
+}  // namespace kpmp

@@ -1,0 +1,75 @@
+#include "session/sliced_query.hpp"
+
+#include "core/error.hpp"
+
+namespace kpmp
+{
+    SlicedQuery::SlicedQuery(std::shared_ptr<const LoadedScene> scene, PlannerSettings settings)
+      : session_(std::move(scene), std::move(settings))
+    {
+        if (session_.settings().threads > 1)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "threads: a query in slices runs one search (threads 0 or 1)");
+        session_.setGate(&gate_);
+        session_.cancelWith(&cancelled_);
+        worker_ = std::thread([this] {
+            gate_.awaitFirstSlice();
+            try
+            {
+                result_ = session_.solve();
+            }
+            catch (...)
+            {
+                error_ = std::current_exception();
+            }
+            gate_.finished();
+        });
+    }
+
+    SlicedQuery::~SlicedQuery()
+    {
+        session_.cancel();
+        gate_.release();
+        if (worker_.joinable())
+            worker_.join();
+    }
+
+    kpmp_query_status SlicedQuery::advance(std::size_t propagations, double milliseconds)
+    {
+        const std::size_t before = gate_.work();
+        const bool over = gate_.advance(propagations, milliseconds);
+        lastAdvance_ = gate_.work() - before;
+        if (!over)
+            return KPMP_QUERY_RUNNING;
+        return result().solved ? KPMP_QUERY_SOLVED : KPMP_QUERY_FAILED;
+    }
+
+    const Solution &SlicedQuery::finish()
+    {
+        gate_.release();
+        if (worker_.joinable())
+            worker_.join();
+        return result();
+    }
+
+    const Solution &SlicedQuery::result()
+    {
+        // The worker has finished: what it wrote is visible after the gate's lock.
+        if (error_)
+            std::rethrow_exception(error_);
+        return *result_;
+    }
+
+    kpmp_query_end SlicedQuery::end() const
+    {
+        if (!gate_.done() || error_)
+            return KPMP_QUERY_END_NONE;
+        return result_->end;
+    }
+
+    std::optional<Solution> SlicedQuery::best()
+    {
+        if (gate_.done())
+            return result();
+        return gate_.best();
+    }
+}  // namespace kpmp

@@ -1,0 +1,61 @@
+#pragma once
+// A query a game advances in frame-sized slices (the C ABI's kpmp_query):
+// one solve, run on a worker thread of its own and paused between slices by
+// a SliceGate, so that slices of any size give the solve's own result. The
+// caller's thread waits while a slice runs: from its side each advance() is
+// a call that returns within its budget and one expansion.
+#include <atomic>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "session/planner_session.hpp"
+#include "session/slice_gate.hpp"
+
+namespace kpmp
+{
+    class SlicedQuery
+    {
+    public:
+        /// Refuses settings that race several searches (KPMP_E_INVALID_ARGUMENT).
+        SlicedQuery(std::shared_ptr<const LoadedScene> scene, PlannerSettings settings);
+        ~SlicedQuery();
+        SlicedQuery(const SlicedQuery &) = delete;
+        SlicedQuery &operator=(const SlicedQuery &) = delete;
+
+        /// Runs one slice (budgets as SliceGate::advance). Rethrows what the solve threw.
+        kpmp_query_status advance(std::size_t propagations, double milliseconds);
+        /// Runs to the end; the result.
+        const Solution &finish();
+        /// The best path so far (the result once over); nullopt while the search has no tree yet.
+        std::optional<Solution> best();
+        /// Asks the solve to stop: the next advance winds it down (kpmp_query_cancel).
+        void cancel()
+        {
+            cancelled_.store(true);
+        }
+        /// Propagation steps so far, and in the last advance.
+        std::size_t work() const
+        {
+            return gate_.work();
+        }
+        std::size_t lastAdvanceWork() const
+        {
+            return lastAdvance_;
+        }
+        /// Why the search ended; KPMP_QUERY_END_NONE while it runs.
+        kpmp_query_end end() const;
+
+    private:
+        const Solution &result();
+
+        std::atomic<bool> cancelled_{false};  // before session_: its solves read it
+        PlannerSession session_;
+        SliceGate gate_;
+        std::size_t lastAdvance_ = 0;
+        std::optional<Solution> result_;
+        std::exception_ptr error_;
+        std::thread worker_;
+    };
+}  // namespace kpmp
