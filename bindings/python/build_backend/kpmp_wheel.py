@@ -4,7 +4,9 @@ The package is pure Python (ctypes over libkpmp), so a wheel is the kpmp/ folder
 plus the dist-info files that the wheel format asks for (PEP 427 and 376)."""
 import base64
 import hashlib
+import os
 import pathlib
+import subprocess
 import tomllib
 import zipfile
 
@@ -30,17 +32,41 @@ def _record_line(name, data):
     return f"{name},sha256={digest},{len(data)}"
 
 
-def _installed_libraries():
-    """libkpmp as CMake installs of this checkout placed it (each build directory's install_manifest.txt,
-    the newest install first), so that the package finds a non-system prefix with no variable set."""
-    manifests = sorted(HERE.parents[1].glob("*/install_manifest.txt"), key=lambda p: p.stat().st_mtime, reverse=True)
+def _pkg_config_libdir():
+    """The libdir of kpmp.pc as pkg-config finds it (PKG_CONFIG_PATH, then its default search), or None."""
+    try:
+        out = subprocess.run(["pkg-config", "--variable=libdir", "kpmp"], capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return out.stdout.strip() if out.returncode == 0 and out.stdout.strip() else None
+
+
+def _cmake_prefix_libraries():
+    """libkpmp in each prefix of CMAKE_PREFIX_PATH, where find_package(kpmp) would find its config
+    (<prefix>/lib*/cmake/kpmp or <prefix>/lib/<arch>/cmake/kpmp; the library lies in that lib folder)."""
     found = []
-    for manifest in manifests:
-        for line in manifest.read_text().splitlines():
-            path = pathlib.Path(line.strip())
-            if path.name == "libkpmp.so" and path.exists() and str(path) not in found:
-                found.append(str(path))
+    for prefix in filter(None, os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep)):
+        root = pathlib.Path(prefix)
+        for config in sorted(list(root.glob("lib*/cmake/kpmp/kpmpConfig.cmake")) +
+                             list(root.glob("lib/*/cmake/kpmp/kpmpConfig.cmake"))):
+            library = config.parents[2] / "libkpmp.so"
+            if library.exists():
+                found.append(str(library.resolve()))
     return found
+
+
+def _library_at_install():
+    """libkpmp as CMake installed it, named the standard way when the package is installed: the
+    prefix pkg-config finds kpmp.pc in (PKG_CONFIG_PATH), else the first prefix of CMAKE_PREFIX_PATH
+    that holds kpmp's CMake config. (library path, what named it), or (None, None)."""
+    libdir = _pkg_config_libdir()
+    if libdir and (pathlib.Path(libdir) / "libkpmp.so").exists():
+        named = "PKG_CONFIG_PATH" if os.environ.get("PKG_CONFIG_PATH") else "pkg-config's default search path"
+        return str((pathlib.Path(libdir) / "libkpmp.so").resolve()), named
+    libraries = _cmake_prefix_libraries()
+    if libraries:
+        return libraries[0], "CMAKE_PREFIX_PATH"
+    return None, None
 
 
 def get_requires_for_build_wheel(config_settings=None):
@@ -55,8 +81,9 @@ def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
     files = {}
     for path in sorted((HERE / "kpmp").glob("*.py")):
         files[f"kpmp/{path.name}"] = path.read_bytes()
-    files["kpmp/_install.py"] = ('"""Written when the package was built: libkpmp as CMake installed it."""\n'
-                                 f"LIBRARIES = {_installed_libraries()!r}\n").encode()
+    library, named_by = _library_at_install()
+    files["kpmp/_install.py"] = ('"""Written when the package was built: libkpmp as CMake installed it, and what named it."""\n'
+                                 f"LIBRARY = {library!r}\nNAMED_BY = {named_by!r}\n").encode()
     files[f"{dist_info}/METADATA"] = _metadata(project).encode()
     files[f"{dist_info}/WHEEL"] = b"Wheel-Version: 1.0\nGenerator: kpmp_wheel\nRoot-Is-Purelib: true\nTag: py3-none-any\n"
     record = [_record_line(n, d) for n, d in files.items()] + [f"{dist_info}/RECORD,,"]

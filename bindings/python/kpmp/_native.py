@@ -230,12 +230,17 @@ def _candidates():
         return
     here = Path(__file__).resolve().parent
     yield str(here / "libkpmp.so"), "beside the package"
-    try:  # written by the build backend: the libraries a CMake install of this checkout put in its prefix
-        from ._install import LIBRARIES
+    try:  # written by the build backend: the library pkg-config or CMAKE_PREFIX_PATH named at install time
+        from ._install import LIBRARY, NAMED_BY
     except ImportError:
-        LIBRARIES = []
-    for path in LIBRARIES:
-        yield path, "the CMake install prefix recorded when the package was installed"
+        LIBRARY = NAMED_BY = None
+    if LIBRARY:
+        if not Path(LIBRARY).exists():
+            raise OSError(f"libkpmp is no longer where {NAMED_BY} named it when the package was installed: {LIBRARY} "
+                          "(the prefix moved or was removed); set KPMP_LIBRARY to the library's path, or reinstall "
+                          "the package with PKG_CONFIG_PATH=<prefix>/lib/pkgconfig or CMAKE_PREFIX_PATH=<prefix>")
+        yield LIBRARY, f"the CMake install {NAMED_BY} named when the package was installed"
+        return
     if (here.parents[2] / "CMakeLists.txt").exists():  # a source checkout: its build/
         yield str(here.parents[2] / "build" / "capi" / "libkpmp.so"), "this source checkout's build/"
     try:
