@@ -181,18 +181,24 @@ const char *kpmp_scene_name(const kpmp_scene *scene)
 
 size_t kpmp_scene_object_count(const kpmp_scene *scene)
 {
-    return scene ? scene->rep->scene.movable.size() : 0;
+    return scene ? kpmp::fileObjectCount(*scene->rep) : 0;
 }
 
 kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object_info *out)
 {
     return guard([&] {
         require(scene, "scene");
-        const auto &objects = scene->rep->knowledge.objects;
-        if (index >= objects.size())
+        const kpmp::LoadedScene &ls = *scene->rep;
+        const std::size_t count = kpmp::fileObjectCount(ls);
+        if (index >= count)
             throw kpmp::Error(KPMP_E_INDEX, "index: " + std::to_string(index) + " is past the last object (" +
-                                                std::to_string(objects.size()) + " objects)");
-        const kpmp::ObjectKnowledge &o = objects[index];
+                                                std::to_string(count) + " objects)");
+        // The scene file's numbering: an object a derived scene's state took out is described as
+        // the file has it, and marked absent.
+        const int local = kpmp::objectOfFile(ls, index);
+        const kpmp::LoadedScene &described = local >= 0 ? ls : *ls.root;
+        const std::size_t at = local >= 0 ? static_cast<std::size_t>(local) : index;
+        const kpmp::ObjectKnowledge &o = described.knowledge.objects[at];
         writeResult(out, "kpmp_object_info", [&](kpmp_object_info &i) {
             i.name = o.name.c_str();
             i.object_class = o.objectClass;
@@ -200,7 +206,8 @@ kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object
             i.ground_friction = o.groundFriction;
             i.push_force = o.pushForce;
             i.region_count = o.regions.size();
-            i.start = toPose(scene->rep->scene.movable[index].pose);
+            i.start = toPose(described.scene.movable[at].pose);
+            i.present = local >= 0 ? 1 : 0;
         });
     });
 }
@@ -328,7 +335,7 @@ kpmp_status kpmp_solution_place_outcome(const kpmp_solution *solution, size_t in
                                                 std::to_string(placed.size()) + ")");
         const kpmp::PlaceOutcome &p = placed[index];
         writeResult(out, "kpmp_place_outcome", [&](kpmp_place_outcome &o) {
-            o.object = static_cast<size_t>(p.object);
+            o.object = solution->scene->rootObjects[static_cast<std::size_t>(p.object)];
             o.error_m = p.error;
             o.heading_error = p.headingError;
             o.speed_m_s = p.speed;
@@ -421,11 +428,18 @@ kpmp_status kpmp_solution_object_pose(const kpmp_solution *solution, size_t stat
         require(solution, "solution");
         require(out, "out");
         const kpmp::WorldState &w = stateAt(solution, state_index);
-        if (object_index >= w.objectCount())
+        const kpmp::LoadedScene &ls = *solution->scene;
+        const std::size_t count = kpmp::fileObjectCount(ls);
+        if (object_index >= count)
             throw kpmp::Error(KPMP_E_INDEX, "object_index: " + std::to_string(object_index) +
-                                                " is past the last object (" + std::to_string(w.objectCount()) +
-                                                " objects)");
-        *out = toPose(w.object(object_index).pose);
+                                                " is past the last object (" + std::to_string(count) + " objects)");
+        const int local = kpmp::objectOfFile(ls, object_index);
+        if (local < 0)
+            throw kpmp::Error(KPMP_E_INVALID_ARGUMENT,
+                              "object_index: object " + std::to_string(object_index) + " ('" +
+                                  ls.root->scene.movable[object_index].name +
+                                  "') is not in this solution's world (its state took it out)");
+        *out = toPose(w.object(static_cast<std::size_t>(local)).pose);
     });
 }
 
@@ -483,7 +497,9 @@ kpmp_status kpmp_solution_step(const kpmp_solution *solution, size_t step_index,
             i.range_min = r.kappa.range.min;
             i.range_max = r.kappa.range.max;
             i.location = r.kappa.location;
-            i.contact_object = r.kappa.contactObject;
+            i.contact_object = r.kappa.contactObject >= 0
+                                   ? static_cast<int>(solution->scene->rootObjects[static_cast<std::size_t>(r.kappa.contactObject)])
+                                   : -1;
             i.power = r.power;
         });
     });

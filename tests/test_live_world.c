@@ -524,16 +524,46 @@ static void test_object_taken_out(void **unused)
     kpmp_state *state = NULL;
     assert_int_equal(kpmp_state_from_scene(scene, &state), KPMP_OK);
     assert_int_equal(kpmp_state_set_present(state, 0, 0), KPMP_OK);
+    /* purple_cube to be pushed through its doorway, so the plan touches it and places it. */
+    const kpmp_place place = {.struct_size = sizeof place, .object = "purple_cube", .x = 6.0, .y = 4.0,
+                              .tolerance = 0.3};
     kpmp_scene *derived = NULL;
-    assert_int_equal(kpmp_scene_derive(&derived, state, NULL), KPMP_OK);
-    assert_int_equal(kpmp_scene_object_count(derived), 1);
+    assert_int_equal(kpmp_scene_derive_places(&derived, state, NULL, &place, 1), KPMP_OK);
+    /* Every object keeps the scene file's index: the one taken out is there, marked absent. */
+    assert_int_equal(kpmp_scene_object_count(derived), 2);
     kpmp_object_info info = {.struct_size = sizeof info};
     assert_int_equal(kpmp_scene_object(derived, 0, &info), KPMP_OK);
+    assert_string_equal(info.name, "blue_cube");
+    assert_int_equal(info.present, 0);
+    assert_int_equal(kpmp_scene_object(derived, 1, &info), KPMP_OK);
     assert_string_equal(info.name, "purple_cube");
+    assert_int_equal(info.present, 1);
+    assert_int_equal(kpmp_scene_object(scene, 0, &info), KPMP_OK);
+    assert_int_equal(info.present, 1);
     kpmp_solution *solution = solve(derived, KPMP_MODE_KAPPA, 60000);
     kpmp_metrics m = {.struct_size = sizeof m};
     assert_int_equal(kpmp_solution_metrics(solution, &m), KPMP_OK);
     assert_true(m.solved);
+    /* The plan's poses and contacts use the same numbering: object 1 is purple_cube, pushed. */
+    kpmp_pose at;
+    assert_int_equal(kpmp_solution_object_pose(solution, 0, 0, &at), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "object_index: object 0 ('blue_cube') is not in this solution's world"));
+    assert_int_equal(kpmp_solution_object_pose(solution, 0, 1, &at), KPMP_OK);
+    assert_true(fabs(at.x - 5.0) < 1e-6 && fabs(at.y - 4.0) < 1e-6); /* purple_cube, where the file has it */
+    assert_int_equal(kpmp_solution_object_pose(solution, 0, 2, &at), KPMP_E_INDEX);
+    int touched = 0;
+    for (size_t i = 0; i < kpmp_solution_step_count(solution); ++i)
+    {
+        kpmp_step_info step = {.struct_size = sizeof step};
+        assert_int_equal(kpmp_solution_step(solution, i, &step), KPMP_OK);
+        assert_true(step.contact_object == -1 || step.contact_object == 1);
+        touched |= step.contact_object == 1;
+    }
+    assert_true(touched);
+    kpmp_place_outcome outcome = {.struct_size = sizeof outcome};
+    assert_int_equal(kpmp_solution_place_outcome(solution, 0, &outcome), KPMP_OK);
+    assert_int_equal(outcome.object, 1);
+    assert_true(outcome.in_place);
     kpmp_state *end = NULL;
     assert_int_equal(kpmp_state_from_solution(solution, kpmp_solution_step_count(solution), &end), KPMP_OK);
     assert_int_equal(kpmp_state_object_count(end), 2);

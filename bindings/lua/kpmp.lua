@@ -48,7 +48,7 @@ const char *kpmp_scene_name(const kpmp_scene *scene);
 size_t kpmp_scene_object_count(const kpmp_scene *scene);
 typedef struct kpmp_object_info {
     size_t struct_size; const char *name; kpmp_object_class object_class; double mass; double ground_friction;
-    double push_force; size_t region_count; kpmp_pose start;
+    double push_force; size_t region_count; kpmp_pose start; int present;
 } kpmp_object_info;
 kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object_info *out);
 kpmp_status kpmp_scene_knowledge_json(const kpmp_scene *scene, char **out);
@@ -244,7 +244,8 @@ function M.objects(scene)
     info.struct_size = ffi.sizeof(info)
     assert(C.kpmp_scene_object(scene, i, info) == 0)
     list[#list + 1] = {name = ffi.string(info.name), class = CLASSES[tonumber(info.object_class)],
-                       mass = info.mass, push_force = info.push_force, regions = tonumber(info.region_count)}
+                       mass = info.mass, push_force = info.push_force, regions = tonumber(info.region_count),
+                       present = info.present ~= 0}
   end
   return list
 end
@@ -396,8 +397,9 @@ local function solution_table(sol, scene)
   -- every robot body per state (a car's chassis and tyres, an arm's links and effector)
   for b = 1, tonumber(C.kpmp_solution_robot_body_count(sol)) do result.robot_bodies[b] = {} end
   local pose = ffi.new("kpmp_pose")
+  -- objects by the scene file's index (1-based here); one a state took out of the world has no trail
   local count = tonumber(C.kpmp_scene_object_count(scene))
-  for o = 1, count do result.objects[o] = {} end
+  for o = 1, count do result.objects[o] = C.kpmp_solution_object_pose(sol, 0, o - 1, pose) == 0 and {} or false end
   for i = 0, result.path_steps do
     assert(C.kpmp_solution_robot_pose(sol, i, pose) == 0)
     result.robot[#result.robot + 1] = {x = pose.x, y = pose.y, theta = pose.theta}
@@ -406,9 +408,11 @@ local function solution_table(sol, scene)
       trail[#trail + 1] = {x = pose.x, y = pose.y, theta = pose.theta}
     end
     for o = 1, count do
-      assert(C.kpmp_solution_object_pose(sol, i, o - 1, pose) == 0)
       local trail = result.objects[o]
-      trail[#trail + 1] = {x = pose.x, y = pose.y, theta = pose.theta}
+      if trail then
+        assert(C.kpmp_solution_object_pose(sol, i, o - 1, pose) == 0)
+        trail[#trail + 1] = {x = pose.x, y = pose.y, theta = pose.theta}
+      end
     end
   end
   local step = ffi.new("kpmp_step_info")

@@ -17,9 +17,11 @@ local MAX_FRAMES = 3600  -- a minute of the game's time at 60 Hz
 function M.kickOf(plan)
   local best, far, dir = 1, -1, {0, 1}
   for i, trail in ipairs(plan.objects) do
-    local a, b = trail[1], trail[#trail]
-    local d = math.sqrt((b.x - a.x) ^ 2 + (b.y - a.y) ^ 2)
-    if d > far then best, far, dir = i, d, {a.x - b.x, a.y - b.y} end
+    if trail then  -- false: an object the plan's state took out of the world
+      local a, b = trail[1], trail[#trail]
+      local d = math.sqrt((b.x - a.x) ^ 2 + (b.y - a.y) ^ 2)
+      if d > far then best, far, dir = i, d, {a.x - b.x, a.y - b.y} end
+    end
   end
   if far < 1e-6 then dir = {0, 1} end
   return best, dir, KICK_DISTANCE

@@ -162,7 +162,9 @@ KPMP_API kpmp_status kpmp_scene_load_string(kpmp_scene **out, const char *json, 
 KPMP_API void kpmp_scene_destroy(kpmp_scene *scene);
 
 KPMP_API const char *kpmp_scene_name(const kpmp_scene *scene);
-/** Number of movable (manipulatable) objects; they are indexed in file order. */
+/** Number of movable (manipulatable) objects in the scene file. Every object index the API hands
+ *  out or takes is the scene file's (its order of "movable"), for a derived scene and its
+ *  solutions too: an object a state took out of the world keeps its index, marked absent. */
 KPMP_API size_t kpmp_scene_object_count(const kpmp_scene *scene);
 
 typedef struct kpmp_object_info {
@@ -173,7 +175,9 @@ typedef struct kpmp_object_info {
     double ground_friction;      /**< mu against the floor */
     double push_force;           /**< mu*m*g, N */
     size_t region_count;         /**< mRegions the knowledge gives it */
-    kpmp_pose start;             /**< initial pose */
+    kpmp_pose start;             /**< initial pose (an absent object's: the scene file's) */
+    /* since 0.6 */
+    int present;                 /**< in the scene's world; 0: a derived scene's state took it out */
 } kpmp_object_info;
 
 KPMP_API kpmp_status kpmp_scene_object(const kpmp_scene *scene, size_t index, kpmp_object_info *out);
@@ -255,7 +259,8 @@ KPMP_API kpmp_status kpmp_scene_goal(const kpmp_scene *scene, kpmp_goal *out);
 /** A new scene: the scene `state` belongs to with `state` as its start and `goal` as its goal
  *  (NULL: the goal of the scene the state was taken from), checked, settled at rest when nothing
  *  moves, and its manipulation knowledge inferred for that state, without reading any file
- *  (docs/live-world.md). Its objects are those in the world, in file order. KPMP_E_SCENE naming
+ *  (docs/live-world.md). Its world holds the objects the state has in it; each keeps the scene file's
+ *  index (kpmp_scene_object says which are absent). KPMP_E_SCENE naming
  *  the scene file's field for a state or goal a scene file could not have. */
 KPMP_API kpmp_status kpmp_scene_derive(kpmp_scene **out, const kpmp_state *state, const kpmp_goal *goal);
 /** An object to put in its place, as a scene file's "goal.place" entry states it: met when the
@@ -494,7 +499,7 @@ KPMP_API uint32_t kpmp_solution_seed(const kpmp_solution *solution);
 /** How one object to place ends up at the end of a solution's path (since 0.5). */
 typedef struct kpmp_place_outcome {
     size_t struct_size;   /**< set to sizeof(kpmp_place_outcome) before the call */
-    size_t object;        /**< the object's index in the solution's scene (kpmp_scene_object) */
+    size_t object;        /**< the object's index in the scene file (kpmp_scene_object) */
     double error_m;       /**< its centre's distance from its place */
     double heading_error; /**< |heading - wanted| in rad; NAN when any heading will do */
     double speed_m_s;
@@ -511,6 +516,8 @@ KPMP_API kpmp_status kpmp_solution_place_outcome(const kpmp_solution *solution, 
 KPMP_API size_t kpmp_solution_step_count(const kpmp_solution *solution);
 KPMP_API kpmp_status kpmp_solution_robot_pose(const kpmp_solution *solution, size_t state_index,
                                               kpmp_pose *out);
+/** Object `object_index` (the scene file's index) at state `state_index`; KPMP_E_INVALID_ARGUMENT
+ *  naming it for an object the solution's state took out of the world. */
 KPMP_API kpmp_status kpmp_solution_object_pose(const kpmp_solution *solution, size_t state_index,
                                                size_t object_index, kpmp_pose *out);
 
@@ -528,7 +535,7 @@ typedef struct kpmp_step_info {
     double duration_s;      /**< kappa mode holds free-space steps longer (reasoning.free_space_hold) */
     double range_min, range_max; /**< control range in force for this step, N */
     kpmp_location location; /**< where the reasoning placed the robot */
-    int contact_object;     /**< index of the object the tool touches at the step's start (every mode), -1 if none */
+    int contact_object;     /**< the scene file's index of the object the tool touches at the step's start (every mode), -1 if none */
     double power;           /**< this step's |f.d| / dt (|tau.omega| per motor), W */
 } kpmp_step_info;
 

@@ -1,5 +1,7 @@
 #include "loading/loaded_scene.hpp"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -233,5 +235,17 @@ namespace kpmp
         const std::size_t slash = path.find_last_of('/');
         const std::string dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
         return loadScene(text.str(), dir);
+    }
+
+    std::size_t fileObjectCount(const LoadedScene &scene)
+    {
+        return scene.root ? scene.root->scene.movable.size() : scene.scene.movable.size();
+    }
+
+    int objectOfFile(const LoadedScene &scene, std::size_t fileIndex)
+    {
+        const auto at = std::lower_bound(scene.rootObjects.begin(), scene.rootObjects.end(), fileIndex);
+        return at != scene.rootObjects.end() && *at == fileIndex ? static_cast<int>(at - scene.rootObjects.begin())
+                                                                 : -1;
     }
 }  // namespace kpmp

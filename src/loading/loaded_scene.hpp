@@ -39,6 +39,12 @@ namespace kpmp
         std::vector<Pose> givenPoses;
     };
 
+    /// How many movable objects the scene file has: every index the C ABI hands out or takes is
+    /// the file's (a derived scene leaves out the objects its state took out of the world).
+    std::size_t fileObjectCount(const LoadedScene &scene);
+    /// The scene file's object `fileIndex` as an object of `scene`, or -1 when its state took it out.
+    int objectOfFile(const LoadedScene &scene, std::size_t fileIndex);
+
     /// The scene file parsed (robot kinds included), not yet completed from the ontology.
     Scene readScene(const std::string &json, const std::string &baseDir);
     /// Every range and consistency check of a complete scene, the robot's included.

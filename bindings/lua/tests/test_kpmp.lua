@@ -146,5 +146,17 @@ check("objects to place: read, derived, planned, reported", function()
   assert(not ok and err:find("goal.place[0].position", 1, true), err)
 end)
 
-print(("%d passed, %d failed"):format(8 - failures, failures))
+check("an object taken out keeps every index", function()
+  local scene = assert(kpmp.load_scene(root .. "/scenes/holonomic-push.json"))
+  local state = assert(kpmp.state_from_scene(scene))
+  assert(state:set_present(0, false))
+  local derived = assert(kpmp.derive(state))
+  local objects = kpmp.objects(derived)
+  assert(#objects == 2 and objects[1].name == "blue_cube" and not objects[1].present and objects[2].present)
+  local result = assert(kpmp.plan(derived, {planner = "kpiece", mode = "plain", max_propagations = 20000,
+                                            time_limit = 60}))
+  assert(result.objects[1] == false and math.abs(result.objects[2][1].y - 4.0) < 1e-9)
+end)
+
+print(("%d passed, %d failed"):format(9 - failures, failures))
 os.exit(failures == 0 and 0 or 1)

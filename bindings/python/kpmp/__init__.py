@@ -78,6 +78,7 @@ class ObjectClass:
     push_force: float
     region_count: int
     start: tuple
+    present: bool = True  # in the scene's world; False: a derived scene's state took it out (it keeps its index)
 
 
 class Scene:
@@ -113,7 +114,7 @@ class Scene:
             lib.kpmp_scene_object(self._handle, i, ctypes.byref(info))
             out.append(ObjectClass(info.name.decode(), _CLASSES.get(info.object_class, "?"), info.mass,
                                    info.ground_friction, info.push_force, info.region_count,
-                                   (info.start.x, info.start.y, info.start.theta)))
+                                   (info.start.x, info.start.y, info.start.theta), bool(info.present)))
         return out
 
     def geometry(self) -> Dict[str, Any]:

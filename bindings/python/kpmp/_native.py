@@ -42,7 +42,7 @@ class Pose(ctypes.Structure):
 class ObjectInfo(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("name", ctypes.c_char_p), ("object_class", ctypes.c_int),
                 ("mass", ctypes.c_double), ("ground_friction", ctypes.c_double), ("push_force", ctypes.c_double),
-                ("region_count", ctypes.c_size_t), ("start", Pose)]
+                ("region_count", ctypes.c_size_t), ("start", Pose), ("present", ctypes.c_int)]
 
 
 class Twist(Struct):

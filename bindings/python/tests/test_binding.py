@@ -300,6 +300,20 @@ class PlaceTest(unittest.TestCase):
         self.assertIn("goal.place[0].position", str(caught.exception))
 
 
+class NumberingTest(unittest.TestCase):
+    def test_an_object_taken_out_keeps_every_index(self):
+        scene = kpmp.Scene.load(str(ROOT / "scenes" / "holonomic-push.json"))
+        state = scene.start_state().set_present(0, False)
+        derived = kpmp.Scene.derive(state)
+        self.assertEqual([(o.name, o.present) for o in derived.objects],
+                         [("blue_cube", False), ("purple_cube", True)])
+        solution = kpmp.Planner(derived, "kpiece", mode="plain", max_propagations=20000).solve(60.0)
+        self.assertAlmostEqual(solution.object_poses(1)[0][1], 4.0)
+        with self.assertRaises(kpmp.InvalidArgumentError) as caught:
+            solution.object_poses(0)
+        self.assertIn("object 0 ('blue_cube') is not in this solution's world", str(caught.exception))
+
+
 class AbiTest(unittest.TestCase):
     def test_table_declares_exactly_the_exported_functions(self):
         exported = {line.strip() for line in (ROOT / "tests" / "exported-symbols.txt").read_text().splitlines()
