@@ -1,10 +1,11 @@
 // A live world's costs, over the C ABI as a game links it (docs/live-world.md):
-//  1. frame slices: queries on each bundled scene, kappa and plain, advanced with a time budget per
-//     call until they end; the calls' durations (median, 99th percentile, largest);
+//  1. a game loop: queries on each scene, kappa and plain, advanced with a time budget per frame
+//     until they end, the best path so far asked every 15 frames, then finished and destroyed;
+//     every call's duration by kind (median, 99th percentile, largest);
 //  2. replanning: from a changed state and goal, derived without file I/O (kpmp_scene_derive), against
 //     loading the same scene from its JSON text, and the search itself, side by side per seed.
 //
-//   build/bench/live_world_bench [--seeds N] [--budget-ms B] [--max-propagations P] [SCENE...]
+//   build/bench/live_world_bench [--seeds N] [--budget-ms B] [--best-every F] [--max-propagations P] [SCENE...]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -90,6 +91,7 @@ namespace
 int main(int argc, char **argv)
 {
     int seeds = 10;
+    int bestEvery = 15;  // frames between kpmp_query_best calls; 0: never
     double budgetMs = 4.0;
     std::size_t maxPropagations = 200000;
     std::vector<std::string> scenes;
@@ -98,6 +100,8 @@ int main(int argc, char **argv)
         const std::string a = argv[i];
         if (a == "--seeds" && i + 1 < argc)
             seeds = std::atoi(argv[++i]);
+        else if (a == "--best-every" && i + 1 < argc)
+            bestEvery = std::atoi(argv[++i]);
         else if (a == "--budget-ms" && i + 1 < argc)
             budgetMs = std::atof(argv[++i]);
         else if (a == "--max-propagations" && i + 1 < argc)
@@ -108,43 +112,76 @@ int main(int argc, char **argv)
     if (scenes.empty())
         scenes = {"scenes/holonomic-push.json", "scenes/car-push.json", "scenes/arm-push.json"};
 
-    std::printf("# 1. frame slices: kpmp_query_advance(query, 0, %.1f ms) until the query ends, %d seeds\n\n",
-                budgetMs, seeds);
-    std::printf("| scene | mode | solved | calls | median ms | p99 ms | largest ms |\n|---|---|---|---|---|---|---|\n");
-    std::vector<double> all;
+    // A game loop: one kpmp_query_advance per frame with the budget, kpmp_query_best every
+    // `bestEvery` frames (a game drawing the plan so far), then finish and destroy; every call a
+    // host makes is timed, by kind.
+    std::printf("# 1. a game loop: begin, kpmp_query_advance(query, 0, %.1f ms) per frame until the query ends "
+                "(best every %d frames), finish, destroy; %d seeds, work budget %zu\n\n",
+                budgetMs, bestEvery, seeds, maxPropagations);
+    std::printf("| scene | mode | solved | calls | advance median ms | advance p99 ms | advance largest ms | "
+                "last advance largest ms | best largest ms | finish largest ms | destroy largest ms | "
+                "every call p99 ms | every call largest ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::vector<double> all, allBest, allDestroy;
     for (const std::string &path : scenes)
     {
         kpmp_scene *scene = nullptr;
         check(kpmp_scene_load_file(&scene, path.c_str()), path.c_str());
         for (kpmp_mode mode : {KPMP_MODE_KAPPA, KPMP_MODE_PLAIN})
         {
-            std::vector<double> calls;
+            std::vector<double> advances, last, best, finish, destroy, every;
             int solved = 0;
             for (int s = 1; s <= seeds; ++s)
             {
                 kpmp_planner *planner = makePlanner(scene, mode, static_cast<uint32_t>(s), maxPropagations);
+                auto t0 = clock_type::now();
                 kpmp_query *query = nullptr;
                 check(kpmp_query_begin(&query, planner, nullptr, nullptr), "query");
+                every.push_back(msSince(t0));
                 kpmp_query_status status = KPMP_QUERY_RUNNING;
-                while (status == KPMP_QUERY_RUNNING)
+                for (int frame = 1; status == KPMP_QUERY_RUNNING; ++frame)
                 {
-                    const auto t0 = clock_type::now();
+                    t0 = clock_type::now();
                     check(kpmp_query_advance(query, 0, budgetMs, &status), "advance");
-                    calls.push_back(msSince(t0));
+                    advances.push_back(msSince(t0));
+                    every.push_back(advances.back());
+                    if ((bestEvery > 0 && frame % bestEvery == 0) || status != KPMP_QUERY_RUNNING)
+                    {
+                        kpmp_solution *sofar = nullptr;
+                        t0 = clock_type::now();
+                        const kpmp_status st = kpmp_query_best(query, &sofar);
+                        best.push_back(msSince(t0));
+                        every.push_back(best.back());
+                        if (st == KPMP_OK)
+                            kpmp_solution_destroy(sofar);
+                    }
                 }
+                last.push_back(advances.back());
                 solved += status == KPMP_QUERY_SOLVED;
+                kpmp_solution *result = nullptr;
+                t0 = clock_type::now();
+                check(kpmp_query_finish(query, &result), "finish");
+                finish.push_back(msSince(t0));
+                every.push_back(finish.back());
+                kpmp_solution_destroy(result);
+                t0 = clock_type::now();
                 kpmp_query_destroy(query);
+                destroy.push_back(msSince(t0));
+                every.push_back(destroy.back());
                 kpmp_planner_destroy(planner);
             }
-            all.insert(all.end(), calls.begin(), calls.end());
-            std::printf("| %s | %s | %d/%d | %zu | %.3f | %.3f | %.3f |\n", kpmp_scene_name(scene),
-                        kpmp_mode_name(mode), solved, seeds, calls.size(), quantile(calls, 0.5), quantile(calls, 0.99),
-                        quantile(calls, 1.0));
+            all.insert(all.end(), every.begin(), every.end());
+            allBest.insert(allBest.end(), best.begin(), best.end());
+            allDestroy.insert(allDestroy.end(), destroy.begin(), destroy.end());
+            std::printf("| %s | %s | %d/%d | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n",
+                        kpmp_scene_name(scene), kpmp_mode_name(mode), solved, seeds, every.size(),
+                        quantile(advances, 0.5), quantile(advances, 0.99), quantile(advances, 1.0),
+                        quantile(last, 1.0), quantile(best, 1.0), quantile(finish, 1.0), quantile(destroy, 1.0),
+                        quantile(every, 0.99), quantile(every, 1.0));
         }
         kpmp_scene_destroy(scene);
     }
-    std::printf("| all | | | %zu | %.3f | %.3f | %.3f |\n\n", all.size(), quantile(all, 0.5), quantile(all, 0.99),
-                quantile(all, 1.0));
+    std::printf("| all | | | %zu | | | | | %.3f | | %.3f | %.3f | %.3f |\n\n", all.size(), quantile(allBest, 1.0),
+                quantile(allDestroy, 1.0), quantile(all, 0.99), quantile(all, 1.0));
 
     std::printf("# 2. replanning from a changed state and goal (kappa, work budget %zu), per seed side by side\n\n",
                 maxPropagations);

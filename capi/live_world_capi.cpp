@@ -7,6 +7,7 @@
 
 #include "checks/execution_check.hpp"
 #include "capi_support.hpp"
+#include "session/background_release.hpp"
 
 using namespace kpmp_capi;
 
@@ -437,7 +438,9 @@ kpmp_status kpmp_query_best(kpmp_query *query, kpmp_solution **out)
         require(query, "query");
         std::optional<kpmp::Solution> best = query->rep->best();
         if (!best)
-            throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, "query: no path yet (advance it first)");
+            throw kpmp::Error(KPMP_E_INVALID_ARGUMENT,
+                              "query: no best path built yet (this call asked kpmp's worker for one, built at its "
+                              "next pause: ask again after the next advance)");
         *out = newSolution(std::move(*best), query->scene);
     });
 }
@@ -454,7 +457,12 @@ kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out)
 
 void kpmp_query_destroy(kpmp_query *query)
 {
-    delete query;
+    if (!query)
+        return;
+    // O(1) for the caller: the search is told to stop, and it unwinds and frees its tree on
+    // kpmp's release thread.
+    query->rep->stop();
+    kpmp::releaseInBackground([query] { delete query; });
 }
 
 kpmp_status kpmp_query_cancel(kpmp_query *query)

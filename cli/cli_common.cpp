@@ -54,14 +54,15 @@ namespace cli
              "exit status: 0 listed, 2 usage\n"},
             {"generate",
              "kpmp generate corridor|goal-ring|relocate|sort|gap --out DIR [--objects N] [--seed S] [--name NAME]\n"
-             "                  [--clutter M] [--robot disc|car] [--base-ontology PATH]\n",
+             "                  [--clutter M] [--robot disc|car] [--shapes boxes|mixed] [--base-ontology PATH]\n",
              "writes a generated scene (deterministic by seed) and its ontology to DIR:\n"
              "corridor and goal-ring put N boxes between the robot and its goal; relocate asks for one crate\n"
              "pushed onto a place among N boxes (the room grows with N); sort asks for N crates (default 3)\n"
              "pushed onto N places along the east wall, among M boxes of clutter (--clutter, default 10);\n"
              "gap puts a wall across the room whose doorway a box, turned at random, nearly fills (2 to 6 cm\n"
-             "to spare) between the robot and its goal, among N boxes of clutter.\n"
-             "defaults: --objects 10 (sort: 3 crates), --seed 1, --name FAMILY-N, the robot disc\n"
+             "to spare) between the robot and its goal, among N boxes of clutter. --shapes mixed makes the\n"
+             "clutter boxes, circles and regular pentagons or hexagons, a third each, in the same layout.\n"
+             "defaults: --objects 10 (sort: 3 crates), --seed 1, --name FAMILY-N, the robot disc, --shapes boxes\n"
              "exit status: 0 written (and loaded back), 2 bad input, usage, or N objects that do not fit\n"},
             {"replay", "kpmp replay SCENE RESULT.json [--json]\n",
              "re-simulates a result's controls (plan --json --trace) in SCENE, in full worlds, and reports\n"

@@ -8,6 +8,7 @@
 //   gap        a wall across the room with a doorway that a box, turned at random,
 //              nearly fills (2 to 6 cm to spare), between the robot and the goal,
 //              among N boxes of clutter.
+// --shapes mixed turns the clutter into boxes, circles and regular polygons in the same layout.
 // The robot is one of the bundled mobile bases, with its bundled parameters
 // (their sources are in the bundled scene's ontology): the holonomic disc of
 // scenes/holonomic-push.ttl or the car of scenes/car-push.ttl. The boxes are
@@ -62,9 +63,19 @@ namespace cli
             std::uint64_t state_;
         };
 
+        /// What a clutter body is (--shapes mixed); every kind fits in its box's corner circle.
+        enum class Kind
+        {
+            Box,
+            Circle,   ///< radius size / 2
+            Polygon,  ///< regular, `sides` corners on a circle of radius size / 2
+        };
+
         struct Box
         {
             double x, y, theta, size, mass;
+            Kind kind = Kind::Box;
+            int sides = 4;
         };
 
         /// Two boxes (as circles around their corners) keep `gap` apart.
@@ -293,6 +304,42 @@ namespace cli
             return true;
         }
 
+        /// --shapes mixed: the layout's clutter (not its crates, not the gap's doorway box) turned
+        /// into boxes, circles and regular pentagons or hexagons, a third each, drawn from a stream
+        /// of their own, so the layout is the one `--shapes boxes` gives.
+        void mixShapes(std::uint64_t seed, Layout &l, bool keepFirst)
+        {
+            Stream rng = Stream::independent(seed ^ 0x5348415045ull);  // "SHAPE"
+            for (std::size_t i = keepFirst ? 1 : 0; i < l.boxes.size(); ++i)
+            {
+                const double pick = rng.uniform(0.0, 3.0);
+                Box &b = l.boxes[i];
+                b.kind = pick < 1.0 ? Kind::Box : pick < 2.0 ? Kind::Circle : Kind::Polygon;
+                b.sides = rng.uniform(0.0, 1.0) < 0.5 ? 5 : 6;
+            }
+        }
+
+        const char *kindName(const Box &b)
+        {
+            return b.kind == Kind::Box ? "box" : b.kind == Kind::Circle ? "circle" : b.sides == 5 ? "pentagon" : "hexagon";
+        }
+
+        nlohmann::json shapeJson(const Box &b)
+        {
+            if (b.kind == Kind::Box)
+                return {{"type", "box"}};
+            if (b.kind == Kind::Circle)
+                return {{"type", "circle"}};
+            nlohmann::json vertices = nlohmann::json::array();
+            for (int k = 0; k < b.sides; ++k)
+            {
+                const double a = 2.0 * M_PI * k / b.sides;
+                vertices.push_back({std::round(0.5 * b.size * std::cos(a) * 1e4) / 1e4,
+                                    std::round(0.5 * b.size * std::sin(a) * 1e4) / 1e4});
+            }
+            return {{"type", "polygon"}, {"vertices", vertices}};
+        }
+
         nlohmann::json sceneJson(const std::string &name, const Layout &l, const RobotTemplate &robot)
         {
             using nlohmann::json;
@@ -322,8 +369,8 @@ namespace cli
                                   ? json{{"position", {l.goalX, l.goalY}}, {"tolerance", robot.goalTolerance}}
                                   : json{{"place", place}};
             for (std::size_t i = 0; i < l.boxes.size(); ++i)
-                movable.push_back({{"name", "box_" + std::to_string(i)},
-                                   {"shape", {{"type", "box"}}},
+                movable.push_back({{"name", std::string(kindName(l.boxes[i])) + "_" + std::to_string(i)},
+                                   {"shape", shapeJson(l.boxes[i])},
                                    {"pose", {l.boxes[i].x, l.boxes[i].y, l.boxes[i].theta}}});
             return {{"format", "kpmp-scene"},
                     {"version", 1},
@@ -368,16 +415,32 @@ namespace cli
                               i, kCrateSize, kCrateSize, kCrateSize, kCrateMass);
                 t += line;
             }
-            t += "# Light boxes, free-mObjects, with the bundled cubes' floor friction.\n";
+            bool mixed = false;
+            for (const Box &b : l.boxes)
+                mixed = mixed || b.kind != Kind::Box;
+            t += mixed ? "# Light boxes, circles and regular polygons, free-mObjects, with the bundled cubes' floor friction.\n"
+                       : "# Light boxes, free-mObjects, with the bundled cubes' floor friction.\n";
             for (std::size_t i = 0; i < l.boxes.size(); ++i)
             {
                 const Box &b = l.boxes[i];
+                // A box's size is the ontology's; a circle's radius too; a polygon's corners are the scene's.
+                std::string size;
+                if (b.kind == Kind::Box)
+                {
+                    std::snprintf(line, sizeof line, "    kp:hasWidth \"%.4f\"^^xsd:double ;\n    kp:hasDepth \"%.4f\"^^xsd:double ;\n",
+                                  b.size, b.size);
+                    size = line;
+                }
+                else if (b.kind == Kind::Circle)
+                {
+                    std::snprintf(line, sizeof line, "    kp:hasRadius \"%.4f\"^^xsd:double ;\n", 0.5 * b.size);
+                    size = line;
+                }
                 std::snprintf(line, sizeof line,
-                              ":box_%zu a owl:NamedIndividual, kp:FreeManipulatableObject ;\n"
-                              "    kp:hasWidth \"%.4f\"^^xsd:double ;\n    kp:hasDepth \"%.4f\"^^xsd:double ;\n"
+                              ":%s_%zu a owl:NamedIndividual, kp:FreeManipulatableObject ;\n%s"
                               "    kp:hasHeight \"%.4f\"^^xsd:double ;\n    kp:hasMass \"%.4f\"^^xsd:double ;\n"
                               "    kp:hasFriction \"0.5\"^^xsd:double ;\n    kp:hasGravity true .\n",
-                              i, b.size, b.size, b.size, b.mass);
+                              kindName(b), i, size.c_str(), b.size, b.mass);
                 t += line;
             }
             return t;
@@ -407,6 +470,7 @@ namespace cli
         long long n = family == "sort" ? 3 : 10, seed = 1, clutter = 10;
         std::string out, name, base;
         const RobotTemplate *robot = &kRobots[0];
+        bool mixed = false;
         for (std::size_t i = 1; i < args.size(); ++i)
         {
             const std::string &a = args[i];
@@ -423,6 +487,10 @@ namespace cli
                 name = args[++i];
             else if (a == "--base-ontology" && hasValue)
                 base = args[++i];
+            else if (a == "--shapes" && hasValue && (args[i + 1] == "boxes" || args[i + 1] == "mixed"))
+                mixed = args[++i] == "mixed";
+            else if (a == "--shapes")
+                return usageError("generate --shapes needs boxes or mixed" + (hasValue ? ", not " + args[i + 1] : ""));
             else if (a == "--robot" && hasValue)
             {
                 const std::string type = args[++i];
@@ -458,6 +526,8 @@ namespace cli
                                                 : sort(rng, count, static_cast<int>(clutter), layout);
         if (!ok)
             return usageError("generate: " + std::to_string(n) + " objects do not fit a " + family + " scene");
+        if (mixed)
+            mixShapes(static_cast<std::uint64_t>(seed), layout, family == "gap");
         std::error_code ec;
         std::filesystem::create_directories(out, ec);
         if (ec)
@@ -479,7 +549,8 @@ namespace cli
         std::ofstream(scenePath) << sceneJson(name, layout, *robot).dump(2) << "\n";
         std::ofstream(ontologyPath) << ontologyTurtle(name, family, static_cast<int>(n),
                                                       static_cast<std::uint64_t>(seed), import, layout, *robot,
-                                                      family == "sort" ? " --clutter " + std::to_string(clutter) : "");
+                                                      (family == "sort" ? " --clutter " + std::to_string(clutter) : "") +
+                                                          (mixed ? " --shapes mixed" : ""));
         // The generated pair must load: check it the way every user of the scene will.
         kpmp_scene *scene = nullptr;
         const kpmp_status st = kpmp_scene_load_file(&scene, scenePath.c_str());

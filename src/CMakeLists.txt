@@ -56,6 +56,7 @@ add_library(kpmp_core STATIC
   robustness/plan_judge.cpp
   session/slice_gate.cpp
   session/sliced_query.cpp
+  session/background_release.cpp
   paths/tree_path.cpp
   checks/execution_check.cpp
   robustness/drawn_world.cpp

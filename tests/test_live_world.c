@@ -256,6 +256,13 @@ static void test_best_path_so_far(void **unused)
     kpmp_query_status status;
     assert_int_equal(kpmp_query_advance(query, 400, 0.0, &status), KPMP_OK);
     assert_int_equal(status, KPMP_QUERY_RUNNING);
+    /* best never waits: a call asks the worker, which builds the path at its next pause (the one
+     * before the first advance may have been answered at the end of that advance already). */
+    if (kpmp_query_best(query, &best) == KPMP_OK)
+        kpmp_solution_destroy(best);
+    else
+        assert_non_null(strstr(kpmp_last_error(), "ask again after the next advance"));
+    assert_int_equal(kpmp_query_advance(query, 1, 0.0, &status), KPMP_OK);
     assert_int_equal(kpmp_query_best(query, &best), KPMP_OK);
     kpmp_metrics m = {.struct_size = sizeof m};
     assert_int_equal(kpmp_solution_metrics(best, &m), KPMP_OK);

@@ -394,19 +394,26 @@ KPMP_API kpmp_status kpmp_query_begin(kpmp_query **out, const kpmp_planner *plan
                                       const kpmp_goal *goal);
 /** Works on the query until `propagations` more propagation steps are simulated (the search's,
  *  then shortcutting's) or `milliseconds` have passed, whichever comes first (0: no bound of that
- *  kind; at least one must be given), then returns within one expansion. The work is a solve's,
- *  paused: advancing by any slices of a work budget gives the same path as one
- *  kpmp_planner_solve with the same seed and total budget. The progress callback, if any, is
- *  called from kpmp's worker thread while this call waits. The time limit counts working time
- *  only. */
+ *  kind; at least one must be given). With a time budget the call returns within it, whatever
+ *  the work: a part kpmp's worker cannot pause in (reading or freeing a large tree) goes on in
+ *  the background and the worker pauses at its next checkpoint; with a work budget alone it
+ *  returns once the worker has paused, within one expansion. The work is a solve's, paused:
+ *  advancing by any slices gives the same path as one kpmp_planner_solve with the same seed and
+ *  total budget. The progress callback, if any, is called from kpmp's worker thread. The time
+ *  limit counts working time only. */
 KPMP_API kpmp_status kpmp_query_advance(kpmp_query *query, size_t propagations, double milliseconds,
                                         kpmp_query_status *status);
-/** The best path so far as a solution: while searching, the tree's path that ends nearest the
- *  goal (approximate, not shortcut); once solved, the path as found, or once over, the result. */
+/** The best path so far as a solution, without waiting: while searching, the newest path kpmp's
+ *  worker built (the tree's path that ends nearest the goal, approximate, not shortcut), at a
+ *  pause after an earlier call asked for it; this call asks for a newer one. KPMP_E_INVALID_ARGUMENT
+ *  when none is built yet (ask again after the next advance). Once over, the result. */
 KPMP_API kpmp_status kpmp_query_best(kpmp_query *query, kpmp_solution **out);
-/** Advances the query to its end and returns its result, as kpmp_planner_solve does. */
+/** Advances the query to its end and returns its result, as kpmp_planner_solve does: once
+ *  kpmp_query_advance has reported the end it returns at once; on a running query it runs the
+ *  rest of the solve (not for a frame: advance with a budget, or kpmp_query_cancel, instead). */
 KPMP_API kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out);
-/** Stops a query's work (a running query is cancelled) and releases it. */
+/** Stops a query's work and releases it, returning at once: a running search is cancelled, and
+ *  it unwinds and frees its tree on kpmp's release thread (the program's exit waits for that). */
 KPMP_API void kpmp_query_destroy(kpmp_query *query);
 
 /** Why a query's search ended (since 0.6). */

@@ -38,7 +38,7 @@ namespace kpmp
     }
 
     Solution PlannerSession::solutionHeader(const Problem &problem, const ob::Planner &planner, std::uint32_t seed,
-                                            double planningTime) const
+                                            double planningTime, bool withTree) const
     {
         const LoadedScene &ls = *scene_;
         Solution sol;
@@ -53,6 +53,8 @@ namespace kpmp
         sol.propagationsContact = problem.propagations(KPMP_LOCATION_CONTACT);
         for (const MovableObject &m : ls.scene.movable)
             sol.objectNames.push_back(m.name);
+        if (!withTree)
+            return sol;
         ob::PlannerData data(problem.si());
         planner.getPlannerData(data);
         sol.treeStates = data.numVertices();
@@ -241,7 +243,9 @@ namespace kpmp
         });
         if (gate_)
             gate_->setBestSource([&] {
-                Solution best = solutionHeader(problem, *planner, seed, seconds(searching));
+                // No copy of the tree beyond the path's: the states alive count it.
+                Solution best = solutionHeader(problem, *planner, seed, seconds(searching), false);
+                best.treeStates = treeStates();
                 best.segments = treePathNearestGoal(problem, *planner, pdef);
                 best.approximate = true;
                 best.pathCheckOk = true;  // a path of the tree's own motions (tree_path.hpp), replayed below

@@ -130,9 +130,10 @@ namespace kpmp
 
         /// A stage's session stops when its parent is cancelled (solveInStages).
         const std::atomic<bool> *parentCancel_ = nullptr;
-        /// A solution's figures of the search so far (no path yet).
+        /// A solution's figures of the search so far (no path yet); `withTree`: the tree's
+        /// states counted and its edges copied (a full read of the tree).
         Solution solutionHeader(const Problem &problem, const ompl::base::Planner &planner, std::uint32_t seed,
-                                double planningTime) const;
+                                double planningTime, bool withTree = true) const;
         /// When a timed part of a solve began, and how long a sliced solve had paused by then.
         struct WorkingClock
         {

@@ -19,7 +19,14 @@ namespace kpmp
 
     void SliceGate::passLocked(std::unique_lock<std::mutex> &lock)
     {
-        if (phase_ != Phase::Working || (work_ < workEnd_ && clock::now() < deadline_))
+        const auto spent = [&] { return phase_ == Phase::Working && (work_ >= workEnd_ || clock::now() >= deadline_); };
+        if (!spent())
+            return;
+        // A best path asked for during the slice is built at its end, before the pause: the
+        // caller's next kpmp_query_best has it. (The build may pause in its turn, and a new
+        // slice begin meanwhile.)
+        buildBestLocked(lock);
+        if (!spent())
             return;
         phase_ = Phase::Paused;
         changed_.notify_all();
@@ -51,20 +58,26 @@ namespace kpmp
         {
             if (bestWanted_)
             {
-                std::function<Solution()> source = bestSource_;
-                lock.unlock();
-                std::optional<Solution> answer;
-                if (source)
-                    answer = source();
-                lock.lock();
-                bestAnswer_ = std::move(answer);
-                bestWanted_ = false;
-                changed_.notify_all();
+                buildBestLocked(lock);  // asked for while paused: built now, in the background
                 continue;
             }
             changed_.wait(lock);
         }
         paused_ += std::chrono::duration<double>(clock::now() - since).count();
+    }
+
+    void SliceGate::buildBestLocked(std::unique_lock<std::mutex> &lock)
+    {
+        if (!bestWanted_)
+            return;
+        bestWanted_ = false;
+        std::function<Solution()> source = bestSource_;
+        if (!source)
+            return;  // no tree to read (before the search, or after it): the last path stands
+        lock.unlock();
+        std::optional<Solution> answer = source();
+        lock.lock();
+        bestAnswer_ = std::move(answer);
     }
 
     void SliceGate::setBestSource(std::function<Solution()> source)
@@ -100,7 +113,13 @@ namespace kpmp
                                        : clock::time_point::max();
         phase_ = Phase::Working;
         changed_.notify_all();
-        changed_.wait(lock, [&] { return phase_ == Phase::Paused || phase_ == Phase::Done; });
+        const auto stopped = [&] { return phase_ == Phase::Paused || phase_ == Phase::Done; };
+        // A time budget bounds the call itself: work the worker cannot pause in (freeing a large
+        // tree, copying it) goes on in the background, and it pauses at its next checkpoint.
+        if (milliseconds > 0.0)
+            changed_.wait_until(lock, deadline_, stopped);
+        else
+            changed_.wait(lock, stopped);
         return phase_ == Phase::Done;
     }
 
@@ -115,13 +134,14 @@ namespace kpmp
 
     std::optional<Solution> SliceGate::best()
     {
-        std::unique_lock<std::mutex> lock(mutex_);
-        if (phase_ != Phase::Paused)
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (phase_ == Phase::Done)
             return std::nullopt;
+        // Never waits: the newest path the worker built, and a request for a newer one, which the
+        // worker builds at its next pause.
         bestWanted_ = true;
         changed_.notify_all();
-        changed_.wait(lock, [&] { return !bestWanted_; });
-        return std::move(bestAnswer_);
+        return bestAnswer_;
     }
 
     std::size_t SliceGate::work() const

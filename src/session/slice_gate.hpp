@@ -43,11 +43,14 @@ namespace kpmp
 
         // ---- the caller's side
         /// Opens a slice of at most `propagations` more steps (0: unbounded) and `milliseconds`
-        /// (0: unbounded), and waits until the worker pauses or finishes. True once it has finished.
+        /// (0: unbounded), and waits until the worker pauses or finishes, or the time budget is
+        /// spent (the worker then pauses at its next checkpoint, in the background). True once it
+        /// has finished.
         bool advance(std::size_t propagations, double milliseconds);
         /// Lets the worker run to its end without pausing again.
         void release();
-        /// The worker's best path so far, built on the worker at its pause; nullopt when it has none.
+        /// Never waits: the newest best path so far the worker built (nullopt: none yet), and a
+        /// request for a newer one, which the worker builds at its next pause.
         std::optional<Solution> best();
         bool done() const;
         /// Propagation steps the worker has simulated, as of its last pause.
@@ -63,6 +66,8 @@ namespace kpmp
         };
         /// Pauses when the slice's budget is spent (`work_` is current).
         void passLocked(std::unique_lock<std::mutex> &lock);
+        /// Builds the best path asked for, if one was (the lock released meanwhile).
+        void buildBestLocked(std::unique_lock<std::mutex> &lock);
         /// Waits, paused, for the next slice, answering best-path requests meanwhile.
         void pauseLocked(std::unique_lock<std::mutex> &lock);
 

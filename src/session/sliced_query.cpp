@@ -27,10 +27,15 @@ namespace kpmp
 
     SlicedQuery::~SlicedQuery()
     {
-        session_.cancel();
-        gate_.release();
+        stop();
         if (worker_.joinable())
             worker_.join();
+    }
+
+    void SlicedQuery::stop()
+    {
+        session_.cancel();
+        gate_.release();
     }
 
     kpmp_query_status SlicedQuery::advance(std::size_t propagations, double milliseconds)

@@ -30,6 +30,9 @@ namespace kpmp
         const Solution &finish();
         /// The best path so far (the result once over); nullopt while the search has no tree yet.
         std::optional<Solution> best();
+        /// Tells the worker to stop for good and returns at once; the destructor then waits for it
+        /// (kpmp_query_destroy runs that on kpmp's release thread).
+        void stop();
         /// Asks the solve to stop: the next advance winds it down (kpmp_query_cancel).
         void cancel()
         {

@@ -164,7 +164,9 @@ class Query:
         return self._STATUS[status.value]
 
     def best(self):
-        """The best path so far as a Solution (approximate while searching)."""
+        """The best path so far as a Solution (approximate while searching), without waiting: the
+        newest one kpmp's worker built, and a request for a newer one (kpmp_query_best). Raises
+        InvalidArgumentError before the first is built: ask again after the next advance."""
         from . import Solution
         out = ctypes.c_void_p()
         lib.kpmp_query_best(self._handle, ctypes.byref(out))

@@ -1,0 +1,73 @@
+#include "session/background_release.hpp"
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+
+namespace kpmp
+{
+    namespace
+    {
+        class ReleaseThread
+        {
+        public:
+            ReleaseThread() : thread_([this] { run(); })
+            {
+            }
+            ~ReleaseThread()
+            {
+                {
+                    std::lock_guard<std::mutex> lock(mutex_);
+                    exiting_ = true;
+                }
+                changed_.notify_all();
+                thread_.join();
+            }
+            void post(std::function<void()> job)
+            {
+                {
+                    std::lock_guard<std::mutex> lock(mutex_);
+                    jobs_.push_back(std::move(job));
+                }
+                changed_.notify_all();
+            }
+
+        private:
+            void run()
+            {
+                std::unique_lock<std::mutex> lock(mutex_);
+                for (;;)
+                {
+                    changed_.wait(lock, [&] { return exiting_ || !jobs_.empty(); });
+                    if (jobs_.empty())
+                        return;  // exiting, and every release has run
+                    std::function<void()> job = std::move(jobs_.front());
+                    jobs_.pop_front();
+                    lock.unlock();
+                    job();
+                    lock.lock();
+                }
+            }
+
+            std::mutex mutex_;
+            std::condition_variable changed_;
+            std::deque<std::function<void()>> jobs_;
+            bool exiting_ = false;
+            std::thread thread_;  // last: it starts once the rest is built
+        };
+    }  // namespace
+
+    void releaseInBackground(std::function<void()> release)
+    {
+        try
+        {
+            static ReleaseThread thread;
+            thread.post(release);
+        }
+        catch (...)  // no thread (or no memory for the job): release it here, as before
+        {
+            release();
+        }
+    }
+}  // namespace kpmp
