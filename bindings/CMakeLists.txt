@@ -25,3 +25,11 @@ if(LUAJIT)
                                     ${PROJECT_SOURCE_DIR}/scenes/holonomic-push.json)
   set_tests_properties(lua_binding lua_example PROPERTIES ENVIRONMENT "KPMP_LIBRARY=$<TARGET_FILE:kpmp>")
 endif()
+
+# One vocabulary: docs/metrics.md's field list against every output (the C header, the JSON, the
+# bench's CSV, runs.json and OMPL log, Python and Lua).
+if(Python3_EXECUTABLE AND LUAJIT)
+  add_test(NAME result_fields
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/check_result_fields.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:kpmp_cli> $<TARGET_FILE:kpmp> ${LUAJIT} ${CMAKE_CURRENT_BINARY_DIR}/result-fields)
+endif()

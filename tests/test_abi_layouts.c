@@ -239,7 +239,7 @@ static void test_a_0_2_definition_leaves_the_0_3_fields_unread(void **state)
     assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
     char *json = NULL;
     assert_int_equal(kpmp_solution_json(solution, 0, &json), KPMP_OK);
-    assert_non_null(strstr(json, "\"cost\": \"duration\""));
+    assert_non_null(strstr(json, "\"shortcut_cost\": \"duration\""));
     kpmp_string_free(json);
     kpmp_solution_destroy(solution);
     kpmp_planner_destroy(planner);

@@ -262,7 +262,7 @@ static void assert_json_names_cost(const kpmp_solution *s, const char *cost)
 {
     char *json = NULL, expected[64];
     assert_int_equal(kpmp_solution_json(s, 0, &json), KPMP_OK);
-    snprintf(expected, sizeof expected, "\"cost\": \"%s\"", cost);
+    snprintf(expected, sizeof expected, "\"shortcut_cost\": \"%s\"", cost);
     assert_non_null(strstr(json, expected));
     kpmp_string_free(json);
 }

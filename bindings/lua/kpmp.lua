@@ -358,33 +358,29 @@ local function make_planner(scene, options)
   return planner, nil, callback
 end
 
+-- kpmp_metrics' fields: the numbers, and the flags (true or false here).
+local METRIC_FIELDS = {"goal_distance", "planning_time_s", "power", "energy_j", "path_duration_s", "path_steps",
+  "replay_max_error", "tree_states", "propagations", "propagations_move", "propagations_interaction",
+  "propagations_contact", "power_before", "path_duration_before_s", "path_steps_before", "shortcut_time_s",
+  "shortcut_edits", "mean_power_w", "peak_step_power_w", "object_travel_m", "peak_object_speed_m_s",
+  "contact_time_s", "energy_before_j", "mean_power_before_w", "peak_step_power_before_w", "object_travel_before_m",
+  "peak_object_speed_before_m_s", "contact_time_before_s", "objects_to_place", "objects_placed",
+  "place_error_max_m"}
+local METRIC_FLAGS = {"solved", "exact", "replay_ok", "approximate"}
+
 -- A solution handle as a plain Lua table (metrics, poses per state and per robot body, steps with
 -- torques); `handle` keeps the solution for M.state_from_solution and M.check_from.
 local function solution_table(sol, scene)
   local m = ffi.new("kpmp_metrics")
   m.struct_size = ffi.sizeof(m)
   assert(C.kpmp_solution_metrics(sol, m) == 0)
-  -- docs/metrics.md defines each figure.
-  local result = {solved = m.solved ~= 0, exact = m.exact ~= 0, approximate = m.approximate ~= 0, power = m.power, energy = m.energy_j,
-                  planning_time = m.planning_time_s, path_duration = m.path_duration_s,
-                  mean_power = m.mean_power_w, peak_step_power = m.peak_step_power_w,
-                  object_travel = m.object_travel_m, peak_object_speed = m.peak_object_speed_m_s,
-                  contact_time = m.contact_time_s,
-                  -- the path as the planner found it: the same figures, before shortcutting
-                  before_shortcut = {power = m.power_before, path_duration = m.path_duration_before_s,
-                                     path_steps = tonumber(m.path_steps_before), energy = m.energy_before_j,
-                                     mean_power = m.mean_power_before_w, peak_step_power = m.peak_step_power_before_w,
-                                     object_travel = m.object_travel_before_m,
-                                     peak_object_speed = m.peak_object_speed_before_m_s,
-                                     contact_time = m.contact_time_before_s},
-                  path_steps = tonumber(m.path_steps), replay_ok = m.replay_ok ~= 0,
-                  replay_max_error = m.replay_max_error, tree_states = tonumber(m.tree_states),
-                  goal_distance = m.goal_distance, planner = ffi.string(C.kpmp_solution_planner(sol)),
+  -- One vocabulary (docs/metrics.md, "Result fields"): every kpmp_metrics field by its C name.
+  local result = {planner = ffi.string(C.kpmp_solution_planner(sol)),
                   mode = ffi.string(C.kpmp_mode_name(C.kpmp_solution_mode(sol))),
                   seed = tonumber(C.kpmp_solution_seed(sol)), step_count = tonumber(C.kpmp_solution_step_count(sol)),
-                  objects_to_place = tonumber(m.objects_to_place), objects_placed = tonumber(m.objects_placed),
-                  place_error_max = m.place_error_max_m,
                   robot = {}, robot_bodies = {}, objects = {}, steps = {}, placed = {}}
+  for _, name in ipairs(METRIC_FIELDS) do result[name] = tonumber(m[name]) end
+  for _, name in ipairs(METRIC_FLAGS) do result[name] = m[name] ~= 0 end
   -- objects to place: how each ends up at the path's end (object is a 0-based index, as in the C ABI)
   local outcome = ffi.new("kpmp_place_outcome")
   for k = 0, tonumber(C.kpmp_solution_place_count(sol)) - 1 do

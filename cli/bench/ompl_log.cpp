@@ -88,7 +88,8 @@ namespace cli::bench
     {
         std::ofstream out(path);
         out.precision(17);
-        out << "scene,planner,mode,seed";
+        // The columns of runs.json's runs, but the per-step arrays (step_power, step_duration_s).
+        out << "index,scene,planner,mode,seed,ok";
         for (const RunField &f : runFields())
             out << "," << f.key;
         out << ",error\n";
@@ -98,7 +99,8 @@ namespace cli::bench
             for (char &c : error)
                 if (c == ',' || c == '\n' || c == '"')
                     c = ' ';
-            out << s.sceneNames[r.spec.scene] << "," << r.spec.planner << "," << r.spec.mode << "," << r.spec.seed;
+            out << r.index << "," << s.sceneNames[r.spec.scene] << "," << r.spec.planner << "," << r.spec.mode << ","
+                << r.spec.seed << "," << (r.ok ? 1 : 0);
             for (const RunField &f : runFields())
                 out << "," << f.value(r);
             out << "," << error << "\n";

@@ -15,18 +15,19 @@ namespace kpmp
             return {p.x, p.y, p.theta};
         }
 
-        /// The path's figures (docs/metrics.md), by the names kpmp_metrics gives them.
-        void addFigures(nlohmann::json &doc, const PathFigures &f)
+        /// The path's figures (docs/metrics.md), by the names kpmp_metrics gives them: `tag`
+        /// ("_before": the path as found, before shortcutting) goes before the unit, as there.
+        void addFigures(nlohmann::json &doc, const PathFigures &f, const std::string &tag)
         {
-            doc["power"] = f.power;
-            doc["energy_j"] = f.energy;
-            doc["path_duration_s"] = f.duration;
-            doc["path_steps"] = f.steps;
-            doc["mean_power_w"] = f.meanPower;
-            doc["peak_step_power_w"] = f.peakStepPower;
-            doc["object_travel_m"] = f.objectTravel;
-            doc["peak_object_speed_m_s"] = f.peakObjectSpeed;
-            doc["contact_time_s"] = f.contactTime;
+            doc["power" + tag] = f.power;
+            doc["energy" + tag + "_j"] = f.energy;
+            doc["path_duration" + tag + "_s"] = f.duration;
+            doc["path_steps" + tag] = f.steps;
+            doc["mean_power" + tag + "_w"] = f.meanPower;
+            doc["peak_step_power" + tag + "_w"] = f.peakStepPower;
+            doc["object_travel" + tag + "_m"] = f.objectTravel;
+            doc["peak_object_speed" + tag + "_m_s"] = f.peakObjectSpeed;
+            doc["contact_time" + tag + "_s"] = f.contactTime;
         }
     }  // namespace
 
@@ -39,14 +40,10 @@ namespace kpmp
                     {"seed", s.seed},
                     {"solved", s.solved},
                     {"approximate", s.approximate},
-                    {"shortcut",
-                     {{"cost", shortcutCostName(s.shortcutCost)},
-                      {"edits", s.shortcutEdits},
-                      {"time_s", s.shortcutTime},
-                      {"steps_resimulated", s.shortcutSteps},
-                      {"power_before", s.before.power},
-                      {"path_duration_before_s", s.before.duration},
-                      {"path_steps_before", s.before.steps}}},
+                    {"shortcut_cost", shortcutCostName(s.shortcutCost)},
+                    {"shortcut_edits", s.shortcutEdits},
+                    {"shortcut_time_s", s.shortcutTime},
+                    {"shortcut_steps_resimulated", s.shortcutSteps},
                     {"exact", s.exact},
                     {"goal_distance", s.goalDistance},
                     {"planning_time_s", s.planningTime},
@@ -56,11 +53,12 @@ namespace kpmp
                     {"replay_max_error", s.replayMaxError},
                     {"tree_states", s.treeStates},
                     {"propagations", s.propagations},
-                    {"propagations_by_location",
-                     {{"move", s.propagationsMove},
-                      {"interaction", s.propagationsInteraction},
-                      {"contact", s.propagationsContact}}}};
-        addFigures(doc, s.figures);
+                    {"propagations_move", s.propagationsMove},
+                    {"propagations_interaction", s.propagationsInteraction},
+                    {"propagations_contact", s.propagationsContact}};
+        // One vocabulary (docs/metrics.md, "Result fields"): kpmp_metrics' names, flat.
+        addFigures(doc, s.figures, "");
+        addFigures(doc, s.before, "_before");
         // kpmp_metrics' names: all 0 without objects to place.
         std::size_t placedCount = 0;
         double placeErrorMax = 0.0;
@@ -93,9 +91,6 @@ namespace kpmp
                              {"success_share", s.robustShare},
                              {"planned_share", s.robustPlannedShare},
                              {"unknown_states", s.robustUnknownStates}};
-        json before = json::object();
-        addFigures(before, s.before);
-        doc["shortcut"]["before"] = before;
         if (includePath)
         {
             json controls = json::array();

@@ -36,23 +36,26 @@ check("the narrow baseline and the path figures", function()
   local scene = assert(kpmp.load_scene(root .. "/scenes/holonomic-push.json"))
   local plan = assert(kpmp.plan(scene, {planner = "kpiece", mode = "plain-narrow", seed = 1, max_propagations = 40000}))
   assert(plan.exact and plan.replay_ok)
-  assert(math.abs(plan.mean_power - plan.energy / plan.path_duration) <= 1e-9 * plan.mean_power)
+  assert(math.abs(plan.mean_power_w - plan.energy_j / plan.path_duration_s) <= 1e-9 * plan.mean_power_w)
   local peak = 0
   for _, s in ipairs(plan.steps) do peak = math.max(peak, s.power) end
-  assert(plan.peak_step_power == peak)
+  assert(plan.peak_step_power_w == peak)
   local none, err = kpmp.plan(scene, {mode = "narrow"})
   assert(none == nil and err:find("plain-narrow", 1, true), err)
   local cheap = assert(kpmp.plan(scene, {planner = "kpiece", mode = "plain", seed = 1, shortcut_cost = "power"}))
-  assert(cheap.power <= cheap.before_shortcut.power and cheap.replay_ok)
+  assert(cheap.power <= cheap.power_before and cheap.replay_ok)
   local uncut = assert(kpmp.plan(scene, {planner = "kpiece", mode = "plain", seed = 1, shortcut_budget = -1}))
-  for _, name in ipairs({"energy", "mean_power", "peak_step_power", "object_travel", "peak_object_speed", "contact_time"}) do
-    assert(uncut.before_shortcut[name] == uncut[name], name)
+  for name, before in pairs({energy_j = "energy_before_j", mean_power_w = "mean_power_before_w",
+                              peak_step_power_w = "peak_step_power_before_w", object_travel_m = "object_travel_before_m",
+                              peak_object_speed_m_s = "peak_object_speed_before_m_s",
+                              contact_time_s = "contact_time_before_s"}) do
+    assert(uncut[before] == uncut[name], name)
   end
-  assert(uncut.peak_object_speed > 0)
+  assert(uncut.peak_object_speed_m_s > 0)
   local bad, why = kpmp.plan(scene, {shortcut_cost = "speed"})
   assert(bad == nil and why:find("duration, power or balanced", 1, true), why)
   local even = assert(kpmp.plan(scene, {planner = "kpiece", mode = "plain", seed = 1, shortcut_cost = "balanced"}))
-  local share = math.max(even.path_duration / even.before_shortcut.path_duration, even.power / even.before_shortcut.power)
+  local share = math.max(even.path_duration_s / even.path_duration_before_s, even.power / even.power_before)
   assert(share <= 1 and even.replay_ok, share)
 end)
 

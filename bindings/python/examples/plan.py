@@ -18,7 +18,7 @@ def main():
         print(f"{o.name}: {o.object_class}, push force {o.push_force:.2f} N, {o.region_count} mRegions")
     planner = kpmp.Planner(scene, planner="kpiece", mode="kappa", seed=1)
     solution = planner.solve(time_limit=30)
-    print(f"{scene.name}: {'solved' if solution.exact else 'not solved'} in {solution.planning_time:.2f} s, "
+    print(f"{scene.name}: {'solved' if solution.exact else 'not solved'} in {solution.planning_time_s:.2f} s, "
           f"{solution.path_steps} steps, power {solution.power:.1f} W, replay {'ok' if solution.replay_ok else 'FAILED'}")
     poses = solution.robot_poses()
     for (x, y, _), step in zip(poses[::10], solution.steps()[::10]):

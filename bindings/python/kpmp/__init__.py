@@ -302,6 +302,9 @@ class Planner:
         self._apply_params()
 
 
+_FLAGS = {"solved", "exact", "approximate", "replay_ok"}
+
+
 class Solution:
     """A planning result: metrics, the replayed path per step, and the controls."""
 
@@ -311,39 +314,11 @@ class Solution:
         self._finalizer = weakref.finalize(self, lib.kpmp_solution_destroy, handle)
         m = Metrics(struct_size=ctypes.sizeof(Metrics))
         lib.kpmp_solution_metrics(handle, ctypes.byref(m))
-        self.solved = bool(m.solved)  # the goal is reached
-        self.approximate = bool(m.approximate)  # a path that ends short of the goal
-        # The path as the planner found it: the same figures as below, before shortcutting.
-        self.before_shortcut = {"power": m.power_before, "path_duration": m.path_duration_before_s,
-                                "path_steps": m.path_steps_before, "energy": m.energy_before_j,
-                                "mean_power": m.mean_power_before_w, "peak_step_power": m.peak_step_power_before_w,
-                                "object_travel": m.object_travel_before_m,
-                                "peak_object_speed": m.peak_object_speed_before_m_s,
-                                "contact_time": m.contact_time_before_s}
-        self.shortcut_time = m.shortcut_time_s
-        self.shortcut_edits = m.shortcut_edits
-        self.exact = bool(m.exact)
-        self.goal_distance = m.goal_distance
-        self.planning_time = m.planning_time_s
-        self.power = m.power
-        self.energy = m.energy_j
-        self.path_duration = m.path_duration_s
-        self.path_steps = m.path_steps
-        # docs/metrics.md defines each figure.
-        self.mean_power = m.mean_power_w
-        self.peak_step_power = m.peak_step_power_w
-        self.object_travel = m.object_travel_m
-        self.peak_object_speed = m.peak_object_speed_m_s
-        self.contact_time = m.contact_time_s
-        self.objects_to_place = m.objects_to_place  # goal.place's objects, and how many rest in their places
-        self.objects_placed = m.objects_placed
-        self.place_error_max = m.place_error_max_m
-        self.replay_ok = bool(m.replay_ok)
-        self.replay_max_error = m.replay_max_error
-        self.tree_states = m.tree_states
-        self.propagations = m.propagations
-        self.propagations_by_location = {"move": m.propagations_move, "interaction": m.propagations_interaction,
-                                         "contact": m.propagations_contact}
+        # One vocabulary (docs/metrics.md, "Result fields"): every kpmp_metrics field by its C name,
+        # the flags as bools.
+        for name, _ in Metrics._fields_[1:]:
+            value = getattr(m, name)
+            setattr(self, name, bool(value) if name in _FLAGS else value)
         self.planner = lib.kpmp_solution_planner(handle).decode()
         self.mode = _MODE_NAMES.get(lib.kpmp_solution_mode(handle), "?")
         self.seed = lib.kpmp_solution_seed(handle)

@@ -75,31 +75,29 @@ class PlanTest(unittest.TestCase):
         s = kpmp.Planner(self.scene, planner="kpiece", mode="plain-narrow", seed=1, max_propagations=40000).solve()
         self.assertEqual(s.mode, "plain-narrow")
         self.assertTrue(s.exact and s.replay_ok)
-        self.assertAlmostEqual(s.mean_power, s.energy / s.path_duration, delta=1e-9 * s.mean_power)
-        self.assertEqual(s.peak_step_power, max(st.power for st in s.steps()))
-        self.assertGreaterEqual(s.contact_time, 0.0)
-        self.assertLessEqual(s.contact_time, s.path_duration + 1e-9)
+        self.assertAlmostEqual(s.mean_power_w, s.energy_j / s.path_duration_s, delta=1e-9 * s.mean_power_w)
+        self.assertEqual(s.peak_step_power_w, max(st.power for st in s.steps()))
+        self.assertGreaterEqual(s.contact_time_s, 0.0)
+        self.assertLessEqual(s.contact_time_s, s.path_duration_s + 1e-9)
         with self.assertRaises(kpmp.InvalidArgumentError) as cm:
             kpmp.Planner(self.scene, mode="narrow")
         self.assertIn("plain-narrow", str(cm.exception))
         p = kpmp.Planner(self.scene, planner="kpiece", mode="plain", seed=1, shortcut_cost="power").solve()
-        self.assertEqual(p.to_dict()["shortcut"]["cost"], "power")
-        self.assertLessEqual(p.power, p.before_shortcut["power"])
-        self.assertLessEqual(p.path_duration, p.before_shortcut["path_duration"] + 1e-9)
-        # The planned path's figures are the JSON's shortcut.before, and the final ones when nothing is cut.
-        planned = p.to_dict()["shortcut"]["before"]
-        for name, key in (("energy", "energy_j"), ("mean_power", "mean_power_w"),
-                          ("peak_step_power", "peak_step_power_w"), ("object_travel", "object_travel_m"),
-                          ("peak_object_speed", "peak_object_speed_m_s"), ("contact_time", "contact_time_s")):
-            self.assertEqual(p.before_shortcut[name], planned[key], name)
+        self.assertEqual(p.to_dict()["shortcut_cost"], "power")
+        self.assertLessEqual(p.power, p.power_before)
+        self.assertLessEqual(p.path_duration_s, p.path_duration_before_s + 1e-9)
+        # One vocabulary: the binding's figures carry the JSON's names and values, before shortcutting too.
+        doc = p.to_dict()
+        for name in ("energy_before_j", "mean_power_before_w", "peak_step_power_before_w", "object_travel_before_m",
+                     "peak_object_speed_before_m_s", "contact_time_before_s", "mean_power_w", "shortcut_edits"):
+            self.assertEqual(getattr(p, name), doc[name], name)
         uncut = kpmp.Planner(self.scene, planner="kpiece", mode="plain", seed=1, shortcut_budget=-1).solve()
-        self.assertEqual(uncut.before_shortcut["peak_object_speed"], uncut.peak_object_speed)
-        self.assertEqual(uncut.before_shortcut["mean_power"], uncut.mean_power)
-        self.assertGreater(uncut.peak_object_speed, 0.0)
+        self.assertEqual(uncut.peak_object_speed_before_m_s, uncut.peak_object_speed_m_s)
+        self.assertEqual(uncut.mean_power_before_w, uncut.mean_power_w)
+        self.assertGreater(uncut.peak_object_speed_m_s, 0.0)
         even = kpmp.Planner(self.scene, planner="kpiece", mode="plain", seed=1, shortcut_cost="balanced").solve()
-        self.assertEqual(even.to_dict()["shortcut"]["cost"], "balanced")
-        before = even.before_shortcut
-        self.assertLessEqual(max(even.path_duration / before["path_duration"], even.power / before["power"]), 1.0)
+        self.assertEqual(even.to_dict()["shortcut_cost"], "balanced")
+        self.assertLessEqual(max(even.path_duration_s / even.path_duration_before_s, even.power / even.power_before), 1.0)
         with self.assertRaises(kpmp.InvalidArgumentError):
             kpmp.Planner(self.scene, shortcut_cost="speed")
 
@@ -168,7 +166,7 @@ class PlanTest(unittest.TestCase):
         s = planner.solve(time_limit=120)
         timer.join()
         self.assertLess(time.monotonic() - t0, 30)
-        self.assertLess(s.planning_time, 30)
+        self.assertLess(s.planning_time_s, 30)
 
     def test_progress_callback_stops(self):
         calls = []
@@ -182,7 +180,7 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(len(calls), 1)
         self.assertGreater(calls[0][1], 0)
         self.assertGreater(calls[0][2], 0)
-        self.assertLess(s.planning_time, 30)
+        self.assertLess(s.planning_time_s, 30)
 
     def test_children_keep_parents_alive(self):
         planner = kpmp.Planner(kpmp.Scene.load(SCENE), seed=2)
