@@ -12,6 +12,7 @@
 
 #include <ompl/util/Console.h>
 
+#include "execution/closed_loop.hpp"
 #include "loading/live_state.hpp"
 #include "loading/loaded_scene.hpp"
 #include "session/planner_session.hpp"
@@ -39,6 +40,11 @@ struct kpmp_state
 {
     kpmp::LiveState rep;
     std::shared_ptr<const kpmp::LoadedScene> from;  ///< the scene it was taken from: its goal is the default
+};
+
+struct kpmp_executor
+{
+    std::unique_ptr<kpmp::ClosedLoop> rep;
 };
 
 struct kpmp_query
@@ -108,6 +114,12 @@ namespace kpmp_capi
                                                 offsetof(kpmp_metrics, mean_power_w),       // 0.2
                                                 offsetof(kpmp_metrics, objects_to_place),   // 0.3, 0.4
                                                 sizeof(kpmp_metrics)};
+    };
+    template <>
+    struct Layouts<kpmp_object_info>
+    {
+        static constexpr std::size_t sizes[] = {offsetof(kpmp_object_info, present),  // 0.1 to 0.5
+                                                sizeof(kpmp_object_info)};
     };
     template <>
     struct Layouts<kpmp_planner_def>

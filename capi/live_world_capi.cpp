@@ -1,11 +1,12 @@
 // The C ABI of a live world: states to read and edit, goals at run time,
 // scenes derived from them, queries in slices and the check of a plan's rest
-// from a measured state (kpmp.h, "since 0.4").
+// from a measured state (kpmp.h, "since 0.4"); a plan carried out closed loop (since 0.6).
 #include <cmath>
 #include <cstring>
 #include <limits>
 
 #include "checks/execution_check.hpp"
+#include "execution/closed_loop.hpp"
 #include "capi_support.hpp"
 #include "session/background_release.hpp"
 
@@ -510,6 +511,101 @@ kpmp_status kpmp_solution_check_from(const kpmp_solution *solution, size_t step_
             o.steps = c.steps;
         });
     });
+}
+
+void kpmp_executor_def_init(kpmp_executor_def *def)
+{
+    if (!def)
+        return;
+    const kpmp::ClosedLoopSettings d;
+    *def = {};
+    def->struct_size = sizeof *def;
+    def->budget_ms = d.budgetMs;
+    def->budget_propagations = d.budgetPropagations;
+    def->check_every = d.checkEvery;
+    def->max_replans = d.maxReplans;
+    def->tolerance = d.tolerance;
+    def->aim = d.aim;
+    def->rest_speed = d.restSpeed;
+    def->max_rest_steps = d.maxRestSteps;
+    def->open_loop = d.closed ? 0 : 1;
+}
+
+kpmp_status kpmp_executor_create(kpmp_executor **out, const kpmp_planner *planner, const kpmp_state *start,
+                                 const kpmp_goal *goal, const kpmp_executor_def *def)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(planner, "planner");
+        require(def, "def");
+        requireLayout<kpmp_executor_def>(def->struct_size, "kpmp_executor_def");
+        quietOmpl();
+        const auto &base = planner->session->scene();
+        const std::shared_ptr<const kpmp::LoadedScene> &root = base->root ? base->root : base;
+        const kpmp::LiveState from = start ? start->rep : kpmp::startState(base);
+        std::optional<kpmp::Goal> g;
+        if (goal)
+            g = readGoal(goal, *base);
+        else if (base->root)
+            g = base->scene.goal;  // a derived scene's own goal
+        kpmp::ClosedLoopSettings loop;
+        loop.budgetMs = def->budget_ms;
+        loop.budgetPropagations = def->budget_propagations;
+        loop.checkEvery = def->check_every;
+        loop.maxReplans = def->max_replans;
+        loop.tolerance = def->tolerance;
+        loop.aim = def->aim;
+        loop.restSpeed = def->rest_speed;
+        loop.maxRestSteps = def->max_rest_steps;
+        loop.closed = def->open_loop == 0;
+        auto executor = std::make_unique<kpmp_executor>();
+        executor->rep = std::make_unique<kpmp::ClosedLoop>(root, planner->session->settings(), from, g, loop);
+        *out = executor.release();
+    });
+}
+
+kpmp_status kpmp_executor_step(kpmp_executor *executor, const kpmp_state *measured, kpmp_command *out)
+{
+    return guard([&] {
+        require(executor, "executor");
+        require(measured, "measured");
+        const kpmp::ClosedLoop::Command c = executor->rep->step(measured->rep);
+        writeResult(out, "kpmp_command", [&](kpmp_command &o) {
+            o.phase = static_cast<kpmp_executor_phase>(c.phase);
+            o.force_x = c.actuation.force.x;
+            o.force_y = c.actuation.force.y;
+            o.torque_count = std::min<std::size_t>(c.actuation.torques.size(), 8);
+            for (std::size_t k = 0; k < o.torque_count; ++k)
+                o.torques[k] = c.actuation.torques[k];
+            o.plan_step = c.planStep;
+            o.replans = executor->rep->replans();
+            o.plain_fallbacks = executor->rep->plainFallbacks();
+        });
+    });
+}
+
+kpmp_status kpmp_executor_plan(const kpmp_executor *executor, kpmp_solution **out)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(executor, "executor");
+        const kpmp::Solution *plan = executor->rep->plan();
+        if (!plan)
+            throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, "executor: no plan made yet (step it until it executes)");
+        *out = newSolution(*plan, executor->rep->planScene());
+    });
+}
+
+const char *kpmp_executor_problem(const kpmp_executor *executor)
+{
+    return executor ? executor->rep->lastProblem().c_str() : "";
+}
+
+void kpmp_executor_destroy(kpmp_executor *executor)
+{
+    delete executor;  // the loop retires its query on the release thread
 }
 
 }  // extern "C"

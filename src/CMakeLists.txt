@@ -57,6 +57,7 @@ add_library(kpmp_core STATIC
   session/slice_gate.cpp
   session/sliced_query.cpp
   session/background_release.cpp
+  execution/closed_loop.cpp
   paths/tree_path.cpp
   checks/execution_check.cpp
   robustness/drawn_world.cpp

@@ -584,6 +584,64 @@ KPMP_API kpmp_status kpmp_solution_check_from(const kpmp_solution *solution, siz
                                               const kpmp_state *measured, double tolerance,
                                               kpmp_execution_check *out);
 
+/* ---- a plan carried out closed loop (since 0.6) ----------------------------- */
+
+/** Where a closed loop stands. */
+typedef enum kpmp_executor_phase {
+    KPMP_EXECUTOR_PLANNING = 0,  /**< a plan is being made (a query, within the budget per step); the robot idles */
+    KPMP_EXECUTOR_EXECUTING = 1, /**< the command is the plan's: apply it for this step */
+    KPMP_EXECUTOR_WAITING = 2,   /**< the robot idles until the world is at rest, then a plan is made again */
+    KPMP_EXECUTOR_REACHED = 3,   /**< the measured world meets the goal */
+    KPMP_EXECUTOR_FAILED = 4     /**< the replans are spent, or (open loop) the plan ended short */
+} kpmp_executor_phase;
+
+/** How a closed loop runs (kpmp_executor_def_init gives the defaults). */
+typedef struct kpmp_executor_def {
+    size_t struct_size;          /**< sizeof(kpmp_executor_def) */
+    double budget_ms;            /**< planning time per kpmp_executor_step, ms (default 4; 0: none) */
+    size_t budget_propagations;  /**< planning work per step (default 0: none; a work budget makes a run the same on
+                                      any machine; at least one of the two budgets) */
+    unsigned check_every;        /**< plan steps between checks of the rest of the plan (default 1) */
+    unsigned max_replans;        /**< default 30 */
+    double tolerance;            /**< how far the world may depart from the plan, m (default 0.05) */
+    double aim;                  /**< the share of the goal's tolerance plans aim within, (0, 1] (default 1) */
+    double rest_speed;           /**< at rest, for planning again: no body faster, m/s (default 0.001) */
+    unsigned max_rest_steps;     /**< Box2D steps to wait for rest at most (default 180) */
+    int open_loop;               /**< non-zero: the first plan played as it is, no checks, no replans */
+} kpmp_executor_def;
+
+/** What to apply for one Box2D step of the host's world. */
+typedef struct kpmp_command {
+    size_t struct_size;          /**< sizeof(kpmp_command) before the call */
+    kpmp_executor_phase phase;
+    double force_x, force_y;     /**< the tool's force, N (a disc's on its centre; an arm's effector force, as reported) */
+    size_t torque_count;         /**< the torques to apply (car: drive per tyre in body order, then steering; arm:
+                                      one per joint; disc: none); 0 while idle */
+    double torques[8];
+    size_t plan_step;            /**< the plan's step this command belongs to */
+    size_t replans;              /**< plans made again so far */
+    size_t plain_fallbacks;      /**< of the plans, those made in plain mode from a start kappa's rules refuse */
+} kpmp_command;
+
+typedef struct kpmp_executor kpmp_executor;
+
+KPMP_API void kpmp_executor_def_init(kpmp_executor_def *def);
+/** A closed loop that brings `planner`'s plans home in a world the host owns, from `start` (NULL: the
+ *  planner's scene's start) to `goal` (NULL: the scene's): the kernel's policy (docs/live-world.md,
+ *  "A closed loop"). It begins planning at once. KPMP_E_INVALID_ARGUMENT naming a bad field. */
+KPMP_API kpmp_status kpmp_executor_create(kpmp_executor **out, const kpmp_planner *planner, const kpmp_state *start,
+                                          const kpmp_goal *goal, const kpmp_executor_def *def);
+/** One Box2D step of the host's world (the scene's physics.time_step): `measured` is its state now (a state of the
+ *  planner's scene); `out` says what to apply for this step and where the loop stands. Planning work happens in this
+ *  call within the budget; checking the rest of the plan re-simulates it (once per check_every plan steps). */
+KPMP_API kpmp_status kpmp_executor_step(kpmp_executor *executor, const kpmp_state *measured, kpmp_command *out);
+/** The plan being executed (KPMP_E_INVALID_ARGUMENT before the first is made). */
+KPMP_API kpmp_status kpmp_executor_plan(const kpmp_executor *executor, kpmp_solution **out);
+/** Why the last plan could not begin, or its check failed ("" if none did); lives until the next step. */
+KPMP_API const char *kpmp_executor_problem(const kpmp_executor *executor);
+/** Returns at once; a running query is stopped and freed on kpmp's release thread. */
+KPMP_API void kpmp_executor_destroy(kpmp_executor *executor);
+
 /* ---- robustness: a plan in worlds that differ from the model (since 0.6) ---- */
 
 /** Spreads laid on the scene's (JSON text {"objects": {...}, "robot": {...}} as

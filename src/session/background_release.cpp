@@ -24,7 +24,8 @@ namespace kpmp
                 changed_.notify_all();
                 thread_.join();
             }
-            void post(std::function<void()> job)
+            /// Takes `job` (left empty) unless the queue cannot grow; then `job` is as it was.
+            void post(std::function<void()> &job)
             {
                 {
                     std::lock_guard<std::mutex> lock(mutex_);
@@ -60,6 +61,7 @@ namespace kpmp
 
     void releaseInBackground(std::function<void()> release)
     {
+        // Only the release thread may hold the last copy of what `release` owns: it is moved, not copied.
         try
         {
             static ReleaseThread thread;
@@ -67,7 +69,8 @@ namespace kpmp
         }
         catch (...)  // no thread (or no memory for the job): release it here, as before
         {
-            release();
+            if (release)
+                release();
         }
     }
 }  // namespace kpmp

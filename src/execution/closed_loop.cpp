@@ -1,0 +1,229 @@
+#include "execution/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "checks/execution_check.hpp"
+#include "core/error.hpp"
+#include "physics/goal_pose.hpp"
+#include "session/background_release.hpp"
+
+namespace kpmp
+{
+    namespace
+    {
+        /// The fastest body of the measured world (the robot's tool and the objects in it), m/s.
+        double fastest(const LiveState &m)
+        {
+            double v = std::hypot(m.robotVelocity.vx, m.robotVelocity.vy);
+            for (const LiveObject &o : m.objects)
+                if (o.present)
+                    v = std::max(v, std::hypot(o.velocity.vx, o.velocity.vy));
+            return v;
+        }
+
+        /// A query the loop is done with: stopped at once, freed on the release thread.
+        void retire(std::unique_ptr<SlicedQuery> &query)
+        {
+            if (!query)
+                return;
+            query->stop();
+            std::shared_ptr<SlicedQuery> last(std::move(query));
+            releaseInBackground([last] {});
+        }
+    }  // namespace
+
+    ClosedLoop::ClosedLoop(std::shared_ptr<const LoadedScene> root, PlannerSettings settings, const LiveState &start,
+                           std::optional<Goal> goal, ClosedLoopSettings loop)
+      : root_(std::move(root)), settings_(std::move(settings)), goal_(goal ? *goal : root_->scene.goal), loop_(loop)
+    {
+        const auto bad = [](double v) { return !std::isfinite(v) || v < 0.0; };
+        if (bad(loop_.budgetMs) || loop_.budgetMs > 1e6)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "budget_ms: a number from 0 to 1000000");
+        if (loop_.budgetMs == 0.0 && loop_.budgetPropagations == 0)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "budget_ms, budget_propagations: both 0; give a planning budget per step");
+        if (loop_.checkEvery == 0)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "check_every: at least 1 plan step");
+        if (bad(loop_.tolerance) || loop_.tolerance == 0.0 || loop_.tolerance > 100.0)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "tolerance: a distance above 0 and up to 100 m");
+        if (!(loop_.aim > 0.0 && loop_.aim <= 1.0))
+            throw Error(KPMP_E_INVALID_ARGUMENT, "aim: a share above 0 and up to 1 of the goal's tolerance");
+        if (bad(loop_.restSpeed) || loop_.restSpeed > 100.0)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "rest_speed: a speed from 0 to 100 m/s");
+        if (settings_.threads > 1)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "threads: a closed loop plans with one search (threads 0 or 1)");
+        requireStateOf(*root_, start, "start", "the planner's");
+        beginQuery(start);
+    }
+
+    ClosedLoop::~ClosedLoop()
+    {
+        retire(query_);
+    }
+
+    void ClosedLoop::beginQuery(const LiveState &measured)
+    {
+        Goal aimed = goal_;
+        if (aimed.forTool)
+            aimed.tolerance *= loop_.aim;
+        try
+        {
+            std::shared_ptr<const LoadedScene> scene = deriveScene(measured, aimed);
+            PlannerSettings s = settings_;
+            const std::string broken = startRuleBroken(*scene, s.mode);
+            if (!broken.empty())
+            {
+                // The documented fallback: a start that breaks κ's touch rules alone is planned in plain mode.
+                if (s.mode != KPMP_MODE_KAPPA || !startRuleBroken(*scene, KPMP_MODE_PLAIN).empty())
+                    throw Error(KPMP_E_SCENE, "robot.start: " + broken);
+                s.mode = KPMP_MODE_PLAIN;
+                ++plainFallbacks_;
+            }
+            query_ = std::make_unique<SlicedQuery>(scene, s);
+            queryScene_ = std::move(scene);
+            phase_ = Phase::Planning;
+        }
+        catch (const Error &e)
+        {
+            lastProblem_ = e.what();
+            planAgain();
+        }
+    }
+
+    void ClosedLoop::planAgain()
+    {
+        retire(query_);
+        if (!loop_.closed || replans_ >= loop_.maxReplans)
+        {
+            phase_ = Phase::Failed;
+            return;
+        }
+        ++replans_;
+        phase_ = Phase::Waiting;
+        restSteps_ = 0;
+    }
+
+    bool ClosedLoop::restReachesGoal(const LiveState &measured, std::size_t stepIndex)
+    {
+        try
+        {
+            return checkFrom(*planScene_, *plan_, stepIndex, worldStateIn(*planScene_, measured), loop_.tolerance)
+                .reachesGoal;
+        }
+        catch (const Error &e)  // the world no longer fits the plan (an object taken out or put in)
+        {
+            lastProblem_ = e.what();
+            return false;
+        }
+    }
+
+    bool ClosedLoop::goalMet(const LiveState &measured) const
+    {
+        const std::shared_ptr<const LoadedScene> &scene = planScene_ ? planScene_ : queryScene_;
+        if (!scene)
+            return false;
+        Goal judged = scene->scene.goal;  // its objects resolved in that scene; the whole tolerance
+        judged.tolerance = goal_.tolerance;
+        try
+        {
+            return goalReached(judged, worldStateIn(*scene, measured));
+        }
+        catch (const Error &)
+        {
+            return false;
+        }
+    }
+
+    ClosedLoop::Command ClosedLoop::idle() const
+    {
+        Command c;
+        c.phase = phase_;
+        c.planStep = step_;
+        return c;
+    }
+
+    ClosedLoop::Command ClosedLoop::step(const LiveState &measured)
+    {
+        requireStateOf(*root_, measured, "measured", "the executor's");
+        if (phase_ == Phase::Reached || phase_ == Phase::Failed)
+            return idle();
+        if (goalMet(measured))
+        {
+            retire(query_);
+            phase_ = Phase::Reached;
+            return idle();
+        }
+        switch (phase_)
+        {
+            case Phase::Waiting:
+                if (fastest(measured) < loop_.restSpeed || ++restSteps_ >= loop_.maxRestSteps)
+                    beginQuery(measured);
+                return idle();
+            case Phase::Planning:
+            {
+                kpmp_query_status status;
+                try
+                {
+                    status = query_->advance(loop_.budgetPropagations, loop_.budgetMs);
+                }
+                catch (const Error &e)
+                {
+                    lastProblem_ = e.what();
+                    planAgain();
+                    return idle();
+                }
+                if (status == KPMP_QUERY_RUNNING)
+                    return idle();
+                plan_ = query_->finish();
+                planScene_ = queryScene_;
+                retire(query_);
+                step_ = sub_ = 0;
+                checkDue_ = false;
+                phase_ = Phase::Executing;
+                // Planned from the world as it was when the query began: does it still hold?
+                if (loop_.closed && !restReachesGoal(measured, 0))
+                {
+                    planAgain();
+                    return idle();
+                }
+                return execute(measured);  // its first step, now
+            }
+            case Phase::Executing:
+                return execute(measured);
+            default:
+                return idle();
+        }
+    }
+
+    ClosedLoop::Command ClosedLoop::execute(const LiveState &measured)
+    {
+        if (checkDue_)
+        {
+            checkDue_ = false;
+            if (loop_.closed && step_ % loop_.checkEvery == 0 && !restReachesGoal(measured, step_))
+            {
+                planAgain();
+                return idle();
+            }
+        }
+        if (step_ >= plan_->steps.size())  // over short of the goal (else goalMet ended it)
+        {
+            planAgain();
+            return idle();
+        }
+        const StepRecord &r = plan_->steps[step_];
+        Command c;
+        c.phase = Phase::Executing;
+        c.actuation = r.actuation;
+        c.planStep = step_;
+        const long boxSteps =
+            std::max(1L, std::lround(r.duration / planScene_->scene.physics.timeStep));
+        if (static_cast<long>(++sub_) >= boxSteps)
+        {
+            ++step_;
+            sub_ = 0;
+            checkDue_ = true;
+        }
+        return c;
+    }
+}  // namespace kpmp

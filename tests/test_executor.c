@@ -1,0 +1,180 @@
+/* The kernel's closed loop through the C ABI (kpmp_executor). The host's world here is an
+ * ideal one, the plan's own states: each executed plan step takes it to the state the plan
+ * has after that step, and while the loop waits for rest it stands still. Undisturbed, the
+ * loop plans once and reaches the goal; with the robot carried back part-way, its check of the
+ * rest of the plan fails, it waits for rest, plans again from the world as it is, and still
+ * reaches the goal. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "kpmp/kpmp.h"
+#include "test_support.h"
+
+static kpmp_planner *holonomic_planner(kpmp_scene **scene)
+{
+    assert_int_equal(kpmp_scene_load_file(scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.seed = 1;
+    def.time_limit_s = 600.0;
+    def.max_propagations = 60000;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, *scene, &def), KPMP_OK);
+    return planner;
+}
+
+/* Runs the loop to its end in the ideal world; `kick_at` > 0: at that share of the first plan,
+ * the robot is carried 1 m back (-x), at rest, and stays behind the plan until the loop plans again. Returns the final phase; `replans` the plans made again. */
+static kpmp_executor_phase run(double kick_at, size_t *replans)
+{
+    kpmp_scene *scene = NULL;
+    kpmp_planner *planner = holonomic_planner(&scene);
+    kpmp_executor_def def;
+    kpmp_executor_def_init(&def);
+    def.budget_ms = 0.0;
+    def.budget_propagations = 2000; /* a work budget: the same run on any machine */
+    kpmp_executor *executor = NULL;
+    assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_OK);
+    kpmp_state *world = NULL;
+    assert_int_equal(kpmp_state_from_scene(scene, &world), KPMP_OK);
+    kpmp_solution *plan = NULL;
+    size_t plan_replans = (size_t)-1, first_plan_steps = 0;
+    int kicked = 0;
+    double carried = 0.0;
+    kpmp_command c = {.struct_size = sizeof c};
+    for (int call = 0; call < 200000; ++call)
+    {
+        c.struct_size = sizeof c;
+        assert_int_equal(kpmp_executor_step(executor, world, &c), KPMP_OK);
+        if (c.phase == KPMP_EXECUTOR_REACHED || c.phase == KPMP_EXECUTOR_FAILED)
+            break;
+        if (c.phase == KPMP_EXECUTOR_WAITING)
+        {
+            /* The world comes to rest where it is. */
+            kpmp_pose p;
+            assert_int_equal(kpmp_state_robot(world, &p, NULL), KPMP_OK);
+            assert_int_equal(kpmp_state_set_robot(world, &p, NULL), KPMP_OK);
+            for (size_t i = 0; i < kpmp_state_object_count(world); ++i)
+            {
+                assert_int_equal(kpmp_state_object(world, i, &p, NULL, NULL), KPMP_OK);
+                assert_int_equal(kpmp_state_set_object(world, i, &p, NULL), KPMP_OK);
+            }
+            continue;
+        }
+        if (c.phase != KPMP_EXECUTOR_EXECUTING)
+            continue;
+        if (c.replans != plan_replans)  /* a new plan: the world follows it from here */
+        {
+            carried = 0.0;
+            kpmp_solution_destroy(plan);
+            assert_int_equal(kpmp_executor_plan(executor, &plan), KPMP_OK);
+            plan_replans = c.replans;
+            if (!first_plan_steps)
+                first_plan_steps = kpmp_solution_step_count(plan);
+        }
+        /* The command is the plan's step. */
+        kpmp_step_info info = {.struct_size = sizeof info};
+        assert_int_equal(kpmp_solution_step(plan, c.plan_step, &info), KPMP_OK);
+        assert_true(c.force_x == info.force_x && c.force_y == info.force_y);
+        /* The ideal world: at the end of this plan step it is where the plan says. */
+        kpmp_state_destroy(world);
+        world = NULL;
+        assert_int_equal(kpmp_state_from_solution(plan, c.plan_step + 1, &world), KPMP_OK);
+        if (kick_at > 0.0 && !kicked && c.plan_step >= (size_t)(kick_at * (double)first_plan_steps))
+        {
+            carried = 1.0;  /* from now on the robot is 1 m behind where the plan has it */
+            kicked = 1;
+        }
+        if (carried > 0.0)
+        {
+            kpmp_pose r;
+            assert_int_equal(kpmp_state_robot(world, &r, NULL), KPMP_OK);
+            r.x -= carried;
+            assert_int_equal(kpmp_state_set_robot(world, &r, NULL), KPMP_OK);
+        }
+    }
+    *replans = c.replans;
+    if (c.phase != KPMP_EXECUTOR_REACHED)
+        fprintf(stderr, "the loop ended %d after %zu replans: %s\n", (int)c.phase, c.replans,
+                kpmp_executor_problem(executor));
+    kpmp_solution_destroy(plan);
+    kpmp_state_destroy(world);
+    kpmp_executor_destroy(executor);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+    return c.phase;
+}
+
+static void test_an_undisturbed_plan_reaches_the_goal_without_replanning(void **unused)
+{
+    (void)unused;
+    size_t replans = 99;
+    assert_int_equal(run(0.0, &replans), KPMP_EXECUTOR_REACHED);
+    assert_int_equal(replans, 0);
+}
+
+static void test_a_robot_carried_back_plans_again_and_still_arrives(void **unused)
+{
+    (void)unused;
+    size_t replans = 0;
+    assert_int_equal(run(0.4, &replans), KPMP_EXECUTOR_REACHED);
+    assert_true(replans >= 1);
+}
+
+static void test_bad_settings_are_named(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = NULL;
+    kpmp_planner *planner = holonomic_planner(&scene);
+    kpmp_executor_def def;
+    kpmp_executor_def_init(&def);
+    assert_true(def.budget_ms == 4.0 && def.check_every == 1 && def.max_replans == 30 && def.aim == 1.0);
+    kpmp_executor *executor = NULL;
+    def.budget_ms = 0.0;
+    assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "budget_ms, budget_propagations: both 0"));
+    assert_null(executor);
+    kpmp_executor_def_init(&def);
+    def.aim = 1.5;
+    assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "aim:"));
+    kpmp_executor_def_init(&def);
+    def.struct_size = 3;
+    assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_E_STRUCT_SIZE);
+    kpmp_executor_def_init(&def);
+    assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_OK);
+    kpmp_solution *plan = NULL;
+    assert_int_equal(kpmp_executor_plan(executor, &plan), KPMP_E_INVALID_ARGUMENT); /* none yet */
+    /* A state of another load is refused. */
+    kpmp_scene *other = NULL;
+    assert_int_equal(kpmp_scene_load_file(&other, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_state *foreign = NULL;
+    assert_int_equal(kpmp_state_from_scene(other, &foreign), KPMP_OK);
+    kpmp_command c = {.struct_size = sizeof c};
+    assert_int_equal(kpmp_executor_step(executor, foreign, &c), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "measured"));
+    kpmp_state_destroy(foreign);
+    kpmp_scene_destroy(other);
+    kpmp_executor_destroy(executor); /* mid-planning: returns at once */
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_an_undisturbed_plan_reaches_the_goal_without_replanning),
+        cmocka_unit_test(test_a_robot_carried_back_plans_again_and_still_arrives),
+        cmocka_unit_test(test_bad_settings_are_named),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
