@@ -123,12 +123,42 @@ namespace
     }
 }  // namespace
 
+namespace
+{
+    // The kernel's closed loop in C++: in the ideal world of the plan's own states, it plans,
+    // executes the plan's steps as they are, and arrives without planning again.
+    void test_closed_loop(void **)
+    {
+        const kpmp::Scene scene = kpmp::Scene::load(KPMP_SOURCE_DIR "/scenes/holonomic-push.json");
+        kpmp::Planner planner(scene, "kpiece", KPMP_MODE_KAPPA, 1);
+        planner.definition().max_propagations = 60000;
+        kpmp_executor_def def = kpmp::Executor::defaults();
+        def.budget_ms = 0.0;
+        def.budget_propagations = 2000;
+        kpmp::Executor executor = planner.executor(def);
+        kpmp::State world = scene.startState();
+        kpmp_command c{};
+        for (int call = 0; call < 100000; ++call)
+        {
+            c = executor.step(world);
+            if (c.phase != KPMP_EXECUTOR_PLANNING && c.phase != KPMP_EXECUTOR_EXECUTING)
+                break;
+            if (c.phase == KPMP_EXECUTOR_EXECUTING)
+                world = executor.plan().state(c.plan_step + 1);
+        }
+        assert_int_equal(c.phase, KPMP_EXECUTOR_REACHED);
+        assert_int_equal(c.replans, 0);
+        assert_true(executor.problem().empty());
+    }
+}  // namespace
+
 int main()
 {
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_plans_a_bundled_scene),
         cmocka_unit_test(test_errors_carry_status_and_message),
         cmocka_unit_test(test_live_world),
+        cmocka_unit_test(test_closed_loop),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -151,6 +151,22 @@ void kpmp_query_destroy(kpmp_query *query);
 typedef struct kpmp_query_info { size_t struct_size; size_t propagations; size_t last_advance_propagations; int end; } kpmp_query_info;
 kpmp_status kpmp_query_cancel(kpmp_query *query);
 kpmp_status kpmp_query_progress(const kpmp_query *query, kpmp_query_info *out);
+typedef struct kpmp_executor kpmp_executor;
+typedef struct kpmp_executor_def {
+    size_t struct_size; double budget_ms; size_t budget_propagations; unsigned check_every; unsigned max_replans;
+    double tolerance; double aim; double rest_speed; unsigned max_rest_steps; int open_loop;
+} kpmp_executor_def;
+typedef struct kpmp_command {
+    size_t struct_size; int phase; double force_x, force_y; size_t torque_count; double torques[8];
+    size_t plan_step; size_t replans; size_t plain_fallbacks;
+} kpmp_command;
+void kpmp_executor_def_init(kpmp_executor_def *def);
+kpmp_status kpmp_executor_create(kpmp_executor **out, const kpmp_planner *planner, const kpmp_state *start,
+                                 const kpmp_goal *goal, const kpmp_executor_def *def);
+kpmp_status kpmp_executor_step(kpmp_executor *executor, const kpmp_state *measured, kpmp_command *out);
+kpmp_status kpmp_executor_plan(const kpmp_executor *executor, kpmp_solution **out);
+const char *kpmp_executor_problem(const kpmp_executor *executor);
+void kpmp_executor_destroy(kpmp_executor *executor);
 typedef struct kpmp_execution_check {
     size_t struct_size; int reaches_goal; int valid; long long first_invalid; long long departs_at;
     double start_deviation; double max_deviation; double goal_distance; size_t steps;
@@ -688,6 +704,64 @@ end
 
 --- The rest of a result's plan from step `index`, re-simulated from `measured` (a State):
 --- {reaches_goal, valid, first_invalid, departs_at, start_deviation, max_deviation, goal_distance, steps}.
+local Executor = {}
+Executor.__index = Executor
+local EXECUTOR_PHASE = {[0] = "planning", [1] = "executing", [2] = "waiting", [3] = "reached", [4] = "failed"}
+local EXECUTOR_WHOLE = {budget_propagations = true, check_every = true, max_replans = true, max_rest_steps = true}
+
+--- The kernel's closed loop (kpmp_executor) with M.plan's options, from `state` (nil: the start) to `goal` (nil:
+--- the scene's); `settings` are kpmp_executor_def's fields (budget_ms, budget_propagations, check_every, max_replans,
+--- tolerance, aim, rest_speed, max_rest_steps, open_loop). Call executor:step(measured) once per Box2D step.
+function M.executor(scene, options, settings, state, goal)
+  local planner, err = make_planner(scene, options or {})
+  if not planner then return nil, err end
+  local def = ffi.new("kpmp_executor_def")
+  C.kpmp_executor_def_init(def)
+  for key, value in pairs(settings or {}) do
+    if key == "struct_size" or not pcall(function() return def[key] end) then
+      return nil, "KPMP_E_INVALID_ARGUMENT: executor: no setting " .. tostring(key)
+    end
+    if EXECUTOR_WHOLE[key] then
+      local bad = not_whole(key, value)
+      if bad then return nil, bad end
+    end
+    if key == "open_loop" then value = value and 1 or 0 end
+    def[key] = value
+  end
+  local out = ffi.new("kpmp_executor*[1]")
+  local st = C.kpmp_executor_create(out, planner, state and state.handle or nil, goal_struct(goal), def)
+  if st ~= 0 then return failure(st) end
+  return setmetatable({handle = ffi.gc(out[0], C.kpmp_executor_destroy), scene = scene,
+                       command = ffi.new("kpmp_command")}, Executor)
+end
+
+--- One Box2D step from the measured state: {phase, force = {x, y}, torques = {...}, plan_step, replans,
+--- plain_fallbacks}; apply force and torques for this step.
+function Executor:step(measured)
+  local c = self.command
+  c.struct_size = ffi.sizeof(c)
+  local st = C.kpmp_executor_step(self.handle, measured.handle, c)
+  if st ~= 0 then return failure(st) end
+  local torques = {}
+  for k = 0, tonumber(c.torque_count) - 1 do torques[k + 1] = c.torques[k] end
+  return {phase = EXECUTOR_PHASE[tonumber(c.phase)], force = {c.force_x, c.force_y}, torques = torques,
+          plan_step = tonumber(c.plan_step), replans = tonumber(c.replans),
+          plain_fallbacks = tonumber(c.plain_fallbacks)}
+end
+
+--- The plan being executed, as M.plan gives a result.
+function Executor:plan()
+  local so = ffi.new("kpmp_solution*[1]")
+  local st = C.kpmp_executor_plan(self.handle, so)
+  if st ~= 0 then return failure(st) end
+  return solution_table(ffi.gc(so[0], C.kpmp_solution_destroy), self.scene)
+end
+
+--- Why the last plan could not begin, or its check failed ("" if none did).
+function Executor:problem()
+  return ffi.string(C.kpmp_executor_problem(self.handle))
+end
+
 function M.check_from(result, index, measured, tolerance)
   local bad = not_whole("index", index)
   if bad then return nil, bad end

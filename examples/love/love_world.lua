@@ -67,6 +67,7 @@ function LoveWorld.new(geometry)
     if ref.robot then return self.robot[ref.robot + 1] end
     return self.objects[ref.object + 1]
   end
+  self.jointLimits = {}
   for _, j in ipairs(phys.joints) do
     local a, b = bodyOf(j.a), bodyOf(j.b)
     if j.type == "friction" then
@@ -83,12 +84,19 @@ function LoveWorld.new(geometry)
         joint:setLimits(j.limit[1], j.limit[2])
         joint:setLimitsEnabled(true)
         if j.b.robot == 1 then self.steerLimit = j.limit[2] end  -- a car's front tyre: its steering stop
+        if j.b.robot then self.jointLimits[j.b.robot + 1] = j.limit end  -- an arm's link: its joint's stops
       end
       if type(j.motor_torque) == "number" then
         joint:setMotorEnabled(true)
         joint:setMotorSpeed(0)
         joint:setMaxMotorTorque(j.motor_torque)
       end
+    elseif j.type == "weld" then  -- an arm's end effector on its last link
+      local xa, ya = a:getWorldPoint(j.anchor_a[1], j.anchor_a[2])
+      local xb, yb = b:getWorldPoint(j.anchor_b[1], j.anchor_b[2])
+      love.physics.newWeldJoint(a, b, xa, ya, xb, yb, false, j.reference_angle)
+    else
+      error("love_world: a joint of type " .. tostring(j.type) .. " this demo cannot rebuild")
     end
   end
   self.dt = phys.time_step
@@ -176,6 +184,9 @@ function LoveWorld:measure(state)
     for j = 1, #self.robot - 1 do
       local a, parent = self.robot[j], self.robot[j - 1]
       angles[j] = a:getAngle() - (parent and parent:getAngle() or 0)
+      -- Box2D's joint limits are soft: a link a hair past its stop is at the stop.
+      local limit = self.jointLimits[j]
+      if limit then angles[j] = math.max(limit[1], math.min(limit[2], angles[j])) end
       rates[j] = a:getAngularVelocity() - (parent and parent:getAngularVelocity() or 0)
     end
     assert(state:set_joints(angles, rates))

@@ -2,7 +2,7 @@
 -- (love_world.lua), a plan made in frame-sized slices (a kpmp query advanced by
 -- 8 ms a frame) and executed there, closed loop: every plan step the rest of
 -- the plan is checked from the world as it is, and planned again when it no
--- longer reaches the goal (executor.lua). Drag a box with the mouse to disturb
+-- longer reaches the goal (executor.lua, over kpmp's own closed loop). Drag a box with the mouse to disturb
 -- it; click elsewhere to set a new goal.
 --   love examples/love [SCENE.json] [--screenshot FILE.png [--kick]]
 --   love examples/love --closed-loop-bench [--seeds N] [SCENE.json...]
@@ -87,7 +87,9 @@ function love.load(args)
   kpmp = require("kpmp")
   LoveWorld, Executor = require("love_world"), require("executor")
   if bench then
-    if #scenes == 0 then scenes = {root .. "/scenes/holonomic-push.json", root .. "/scenes/car-push.json"} end
+    if #scenes == 0 then
+      scenes = {root .. "/scenes/holonomic-push.json", root .. "/scenes/car-push.json", root .. "/scenes/arm-push.json"}
+    end
     require("closed_loop_bench").run(kpmp, cjson, scenes, seeds)
     love.event.quit(0)
     return
@@ -200,14 +202,12 @@ function love.draw()
   end
   local w, h = love.graphics.getDimensions()
   love.graphics.setColor(0.1, 0.1, 0.1)
-  local what = {stopping = "stopping to plan again", planning = "planning in 8 ms slices", executing = "executing, checked every step",
-                reached = "goal reached", failed = "gave up"}
+  local what = {waiting = "waiting for rest to plan again", planning = "planning in 8 ms slices",
+                executing = "executing, checked every step", reached = "goal reached", failed = "gave up"}
   love.graphics.print(("%s (LÖVE's physics): %s; %d replans. Drag a box%s."):format(
     g.name, what[ex.phase] or ex.phase, ex.replans, ex.goal and "; click to set a goal" or ""), 20, h - 50)
-  if ex.lastCheck then
-    love.graphics.print(("rest of the plan from the world now: %s, departs at step %d, %.3f m off"):format(
-      ex.lastCheck.reaches_goal and "reaches the goal" or "misses the goal", ex.lastCheck.departs_at,
-      ex.lastCheck.max_deviation), 20, h - 30)
+  if ex.lastError and ex.lastError ~= "" then
+    love.graphics.print("last replan: " .. ex.lastError, 20, h - 30)
   end
 end
 
@@ -227,8 +227,7 @@ function love.mousepressed(sx, sy, button)
   -- objects to place keep their places).
   local ex = app.executor
   if not ex.goal then return end
-  ex.goal = {x = wx, y = wy, tolerance = ex.goal.tolerance, heading_tolerance = ex.goal.heading_tolerance}
-  ex:planFromWorld()
+  ex:setGoal({x = wx, y = wy, tolerance = ex.goal.tolerance, heading_tolerance = ex.goal.heading_tolerance})
 end
 
 function love.mousereleased()

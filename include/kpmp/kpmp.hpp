@@ -496,6 +496,7 @@ namespace kpmp
     private:
         friend class Planner;
         friend class Query;
+        friend class Executor;
         explicit Solution(kpmp_solution *s) : handle_(s)
         {
             metrics_.struct_size = sizeof metrics_;
@@ -561,6 +562,8 @@ namespace kpmp
         }
         /// A query in slices from `state` to `goal` with this planner's settings (Query below).
         class Query query(const State *state = nullptr, const Goal *goal = nullptr);
+        /// The kernel's closed loop from `state` to `goal` with this planner's settings (Executor below).
+        class Executor executor(const kpmp_executor_def &def, const State *state = nullptr, const Goal *goal = nullptr);
         /// Stops a running solve() soon; safe from any thread (a no-op between solves).
         void cancel() noexcept
         {
@@ -623,20 +626,82 @@ namespace kpmp
         std::unique_ptr<kpmp_query, detail::Deleter<kpmp_query, kpmp_query_destroy>> handle_;
     };
 
+    /// A plan carried out closed loop in a world the host owns (kpmp.h, kpmp_executor_*): call
+    /// step() once per Box2D step with the measured state, and apply the command it gives.
+    class Executor
+    {
+    public:
+        kpmp_command step(const State &measured)
+        {
+            kpmp_command c{};
+            c.struct_size = sizeof c;
+            detail::check(kpmp_executor_step(handle_.get(), measured.get(), &c));
+            return c;
+        }
+        /// The plan being executed.
+        Solution plan() const
+        {
+            kpmp_solution *s = nullptr;
+            detail::check(kpmp_executor_plan(handle_.get(), &s));
+            return Solution(s);
+        }
+        /// Why the last plan could not begin, or its check failed ("" if none did).
+        std::string problem() const
+        {
+            return kpmp_executor_problem(handle_.get());
+        }
+        static kpmp_executor_def defaults() noexcept
+        {
+            kpmp_executor_def def{};
+            kpmp_executor_def_init(&def);
+            return def;
+        }
+
+    private:
+        friend class Planner;
+        explicit Executor(kpmp_executor *e) : handle_(e)
+        {
+        }
+        std::unique_ptr<kpmp_executor, detail::Deleter<kpmp_executor, kpmp_executor_destroy>> handle_;
+    };
+
+    namespace detail
+    {
+        /// A C planner with `def`, the parameters and the spreads: what a query or an executor copies.
+        inline std::unique_ptr<kpmp_planner, Deleter<kpmp_planner, kpmp_planner_destroy>>
+        makePlanner(const kpmp_scene *scene, const kpmp_planner_def &def,
+                    const std::vector<std::pair<std::string, double>> &params, const std::string &uncertainty)
+        {
+            kpmp_planner *p = nullptr;
+            check(kpmp_planner_create(&p, scene, &def));
+            std::unique_ptr<kpmp_planner, Deleter<kpmp_planner, kpmp_planner_destroy>> planner(p);
+            for (const auto &[key, value] : params)
+                check(kpmp_planner_set_param(p, key.c_str(), value));
+            if (!uncertainty.empty())
+                check(kpmp_planner_set_uncertainty(p, uncertainty.c_str()));
+            return planner;
+        }
+    }  // namespace detail
+
     inline Query Planner::query(const State *state, const Goal *goal)
     {
         def_.planner = name_.empty() ? nullptr : name_.c_str();
-        kpmp_planner *p = nullptr;
-        detail::check(kpmp_planner_create(&p, scene_.get(), &def_));
-        std::unique_ptr<kpmp_planner, detail::Deleter<kpmp_planner, kpmp_planner_destroy>> planner(p);
-        for (const auto &[key, value] : params_)
-            detail::check(kpmp_planner_set_param(p, key.c_str(), value));
-        if (!uncertainty_.empty())
-            detail::check(kpmp_planner_set_uncertainty(p, uncertainty_.c_str()));
+        const auto planner = detail::makePlanner(scene_.get(), def_, params_, uncertainty_);
         const kpmp_goal g = goal ? goal->c() : kpmp_goal{};
         kpmp_query *q = nullptr;
-        detail::check(kpmp_query_begin(&q, p, state ? state->get() : nullptr, goal ? &g : nullptr));
+        detail::check(kpmp_query_begin(&q, planner.get(), state ? state->get() : nullptr, goal ? &g : nullptr));
         return Query(q);  // the query keeps what it needs of the planner
+    }
+
+    inline Executor Planner::executor(const kpmp_executor_def &def, const State *state, const Goal *goal)
+    {
+        def_.planner = name_.empty() ? nullptr : name_.c_str();
+        const auto planner = detail::makePlanner(scene_.get(), def_, params_, uncertainty_);
+        const kpmp_goal g = goal ? goal->c() : kpmp_goal{};
+        kpmp_executor *e = nullptr;
+        detail::check(
+            kpmp_executor_create(&e, planner.get(), state ? state->get() : nullptr, goal ? &g : nullptr, &def));
+        return Executor(e);  // the executor keeps what it needs of the planner
     }
 }  // namespace kpmp
 

@@ -12,10 +12,14 @@ namespace kpmp
 {
     namespace
     {
-        /// The fastest body of the measured world (the robot's tool and the objects in it), m/s.
-        double fastest(const LiveState &m)
+        /// The fastest body of the measured world (every robot body, as its joints and their rates
+        /// move it, and the objects in it), m/s.
+        double fastest(const LoadedScene &root, const LiveState &m)
         {
-            double v = std::hypot(m.robotVelocity.vx, m.robotVelocity.vy);
+            double v = 0.0;
+            const WorldState robot = robotStateIn(root, m);
+            for (std::size_t b = 0; b < robot.robotBodies; ++b)
+                v = std::max(v, std::hypot(robot.bodies[b].vx, robot.bodies[b].vy));
             for (const LiveObject &o : m.objects)
                 if (o.present)
                     v = std::max(v, std::hypot(o.velocity.vx, o.velocity.vy));
@@ -103,12 +107,18 @@ namespace kpmp
         restSteps_ = 0;
     }
 
-    bool ClosedLoop::restReachesGoal(const LiveState &measured, std::size_t stepIndex)
+    bool ClosedLoop::planHolds(const LiveState &measured, std::size_t stepIndex)
     {
         try
         {
-            return checkFrom(*planScene_, *plan_, stepIndex, worldStateIn(*planScene_, measured), loop_.tolerance)
-                .reachesGoal;
+            const WorldState world = worldStateIn(*planScene_, measured);
+            // Within the tolerance of where the plan has the tool and every object, the plan holds: a
+            // push is chaotic (an arm's plan that reaches the goal from its own start misses it from
+            // a start 1e-4 rad off), so a world a little off is followed, and checked again next step.
+            if (placeDeviation(plan_->states[stepIndex], world) <= loop_.tolerance)
+                return true;
+            // Farther off: does the rest of the plan, re-simulated from the world as it is, still arrive?
+            return checkFrom(*planScene_, *plan_, stepIndex, world, loop_.tolerance).reachesGoal;
         }
         catch (const Error &e)  // the world no longer fits the plan (an object taken out or put in)
         {
@@ -156,7 +166,7 @@ namespace kpmp
         switch (phase_)
         {
             case Phase::Waiting:
-                if (fastest(measured) < loop_.restSpeed || ++restSteps_ >= loop_.maxRestSteps)
+                if (fastest(*root_, measured) < loop_.restSpeed || ++restSteps_ >= loop_.maxRestSteps)
                     beginQuery(measured);
                 return idle();
             case Phase::Planning:
@@ -181,7 +191,7 @@ namespace kpmp
                 checkDue_ = false;
                 phase_ = Phase::Executing;
                 // Planned from the world as it was when the query began: does it still hold?
-                if (loop_.closed && !restReachesGoal(measured, 0))
+                if (loop_.closed && !planHolds(measured, 0))
                 {
                     planAgain();
                     return idle();
@@ -200,7 +210,7 @@ namespace kpmp
         if (checkDue_)
         {
             checkDue_ = false;
-            if (loop_.closed && step_ % loop_.checkEvery == 0 && !restReachesGoal(measured, step_))
+            if (loop_.closed && step_ % loop_.checkEvery == 0 && !planHolds(measured, step_))
             {
                 planAgain();
                 return idle();

@@ -5,9 +5,10 @@
 // it gets for that step. Planning runs as a sliced query within a budget per call, the robot
 // idling meanwhile; the plan aims within `aim` of the goal's tolerance (a plan that ends just
 // inside the goal leaves no room for a world that differs a little), and arrival is judged on
-// the measured world with the whole tolerance. Every `checkEvery` plan steps the rest of the
-// plan is re-simulated from the measured world (checks/execution_check.hpp); when it no longer
-// reaches the goal, or the plan ends short of it, the robot idles until the world is at rest
+// the measured world with the whole tolerance. Every `checkEvery` plan steps the measured world
+// is compared with the plan's state: within `tolerance` (tool and objects) the plan holds; farther
+// off, the rest of the plan is re-simulated from the measured world (checks/execution_check.hpp).
+// When it no longer reaches the goal, or the plan ends short of it, the robot idles until the world is at rest
 // (so that the world a new plan starts from is still the world when it is ready) and plans
 // again from the world as it is. A measured start that breaks κ's touch rules but not plain's
 // (the robot left touching an object outside its mRegions) is planned from in plain mode, once
@@ -99,7 +100,9 @@ namespace kpmp
         /// The executing phase: the check due at a plan step's end, then this Box2D step's command.
         Command execute(const LiveState &measured);
         void planAgain();
-        bool restReachesGoal(const LiveState &measured, std::size_t stepIndex);
+        /// Does the plan still hold at its step `stepIndex` in the measured world: the world within the
+        /// tolerance of the plan's state there, or the rest of the plan re-simulated from it arriving?
+        bool planHolds(const LiveState &measured, std::size_t stepIndex);
         bool goalMet(const LiveState &measured) const;
         Command idle() const;
 

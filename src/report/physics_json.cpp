@@ -71,6 +71,14 @@ namespace kpmp
                 d["limit"] = rj->IsLimitEnabled() ? json{rj->GetLowerLimit(), rj->GetUpperLimit()} : json();
                 d["motor_torque"] = rj->IsMotorEnabled() ? json(rj->GetMaxMotorTorque()) : json();
             }
+            else if (j->GetType() == e_weldJoint)
+            {
+                auto *wj = static_cast<b2WeldJoint *>(j);
+                d["type"] = "weld";  // an arm's end effector on its last link
+                d["anchor_a"] = vec(wj->GetLocalAnchorA());
+                d["anchor_b"] = vec(wj->GetLocalAnchorB());
+                d["reference_angle"] = wj->GetReferenceAngle();
+            }
             else
                 d["type"] = "other";
             joints.push_back(d);

@@ -161,5 +161,27 @@ check("an object taken out keeps every index", function()
   assert(result.objects[1] == false and math.abs(result.objects[2][1].y - 4.0) < 1e-9)
 end)
 
-print(("%d passed, %d failed"):format(9 - failures, failures))
+check("the closed loop executes the plan in an ideal world", function()
+  local scene = assert(kpmp.load_scene(root .. "/scenes/holonomic-push.json"))
+  local ex = assert(kpmp.executor(scene, {planner = "kpiece", seed = 1, max_propagations = 60000},
+                                  {budget_ms = 0, budget_propagations = 2000}))
+  local world = assert(kpmp.state_from_scene(scene))
+  local c, plan, planned
+  for _ = 1, 100000 do
+    c = assert(ex:step(world))
+    if c.phase ~= "planning" and c.phase ~= "executing" then break end
+    if c.phase == "executing" then
+      if planned ~= c.replans then plan, planned = assert(ex:plan()), c.replans end
+      assert(c.force[1] == plan.steps[c.plan_step + 1].fx)
+      world = assert(kpmp.state_from_solution(plan, c.plan_step + 1))
+    end
+  end
+  assert(c.phase == "reached" and c.replans == 0, c.phase)
+  local none, err = kpmp.executor(scene, {planner = "kpiece"}, {aim = 2})
+  assert(none == nil and err:find("aim:", 1, true), err)
+  none, err = kpmp.executor(scene, {planner = "kpiece"}, {budget = 1})
+  assert(none == nil and err:find("no setting budget", 1, true), err)
+end)
+
+print(("%d passed, %d failed"):format(10 - failures, failures))
 os.exit(failures == 0 and 0 or 1)

@@ -22,13 +22,15 @@ from dataclasses import dataclass
 
 from ._native import GoalDef, ObjectInfo, PlaceDef, PlaceOutcome as _PlaceOutcome, PlannerDef, Metrics, Pose, StepInfo, \
     PROGRESS_FN, lib
-from .live import Execution, Goal, ObjectState, Place, PlaceOutcome, Query, State, check_from as _check_from
+from .live import Execution, Executor, ExecutorCommand, Goal, ObjectState, Place, PlaceOutcome, Query, State, check_from as _check_from, \
+    executor_def as _executor_def
 from .robustness import Robustness, Uncertainty, result_robustness as _result_robustness, \
     solution_robustness as _solution_robustness, text as _uncertainty_text
 from .errors import (KpmpError, InvalidArgumentError, StructSizeError, KpmpIOError, ParseError, SceneError,
                      OntologyError, KpmpIndexError, PlannerError, KpmpMemoryError, InternalError)
 
 __all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "State", "Goal", "Place", "PlaceOutcome", "Query",
+           "Executor", "ExecutorCommand",
            "Execution", "Robustness",
            "ObjectState", "version", "version_number", "abi_version", "status_name", "KpmpError", "InvalidArgumentError",
            "StructSizeError", "KpmpIOError", "ParseError", "SceneError", "OntologyError", "KpmpIndexError",
@@ -287,6 +289,15 @@ class Planner:
         lib.kpmp_query_begin(ctypes.byref(out), self._handle, state._handle if state else None,
                              ctypes.byref(goal._c()) if goal else None)
         return Query(out, self.scene)
+
+    def executor(self, state: Optional[State] = None, goal: Optional[Goal] = None, **settings) -> Executor:
+        """The kernel's closed loop with this planner's settings, from ``state`` (None: the scene's start)
+        to ``goal``; ``settings`` are kpmp_executor_def's fields (Executor.defaults() lists them)."""
+        d = _executor_def(settings)
+        out = ctypes.c_void_p()
+        lib.kpmp_executor_create(ctypes.byref(out), self._handle, state._handle if state else None,
+                                 ctypes.byref(goal._c()) if goal else None, ctypes.byref(d))
+        return Executor(out, self.scene)
 
     def cancel(self) -> None:
         """Asks a running solve() to stop soon; safe from any thread."""

@@ -85,6 +85,19 @@ class RobustnessDef(Struct):
 PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t, ctypes.c_size_t)
 
 
+class ExecutorDef(Struct):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("budget_ms", ctypes.c_double),
+                ("budget_propagations", ctypes.c_size_t), ("check_every", ctypes.c_uint),
+                ("max_replans", ctypes.c_uint), ("tolerance", ctypes.c_double), ("aim", ctypes.c_double),
+                ("rest_speed", ctypes.c_double), ("max_rest_steps", ctypes.c_uint), ("open_loop", ctypes.c_int)]
+
+
+class Command(Struct):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("phase", ctypes.c_int), ("force_x", ctypes.c_double),
+                ("force_y", ctypes.c_double), ("torque_count", ctypes.c_size_t), ("torques", ctypes.c_double * 8),
+                ("plan_step", ctypes.c_size_t), ("replans", ctypes.c_size_t), ("plain_fallbacks", ctypes.c_size_t)]
+
+
 class QueryInfo(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("propagations", ctypes.c_size_t),
                 ("last_advance_propagations", ctypes.c_size_t), ("end", ctypes.c_int)]
@@ -212,6 +225,12 @@ FUNCTIONS = {
     "kpmp_query_destroy": ([_p], None, False),
     "kpmp_query_cancel": ([_p], _status, True),
     "kpmp_query_progress": ([_p, ctypes.POINTER(QueryInfo)], _status, True),
+    "kpmp_executor_def_init": ([ctypes.POINTER(ExecutorDef)], None, False),
+    "kpmp_executor_create": ([_pp, _p, _p, ctypes.POINTER(GoalDef), ctypes.POINTER(ExecutorDef)], _status, True),
+    "kpmp_executor_step": ([_p, _p, ctypes.POINTER(Command)], _status, True),
+    "kpmp_executor_plan": ([_p, _pp], _status, True),
+    "kpmp_executor_problem": ([_p], _str, False),
+    "kpmp_executor_destroy": ([_p], None, False),
     "kpmp_solution_check_from": ([_p, ctypes.c_size_t, _p, ctypes.c_double, ctypes.POINTER(ExecutionCheck)],
                                  _status, True),
     "kpmp_planner_set_uncertainty": ([_p, _str], _status, True),

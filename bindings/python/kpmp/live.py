@@ -5,7 +5,7 @@ import weakref
 from dataclasses import dataclass
 from typing import Optional, Sequence, Tuple
 
-from ._native import ExecutionCheck, GoalDef, PlaceDef, Pose, QueryInfo, Twist, _whole, lib
+from ._native import Command, ExecutionCheck, ExecutorDef, GoalDef, PlaceDef, Pose, QueryInfo, Twist, _whole, lib
 
 
 @dataclass
@@ -191,6 +191,64 @@ class Query:
         lib.kpmp_query_progress(self._handle, ctypes.byref(info))
         return {"propagations": info.propagations, "last_advance_propagations": info.last_advance_propagations,
                 "end": self._END[info.end]}
+
+
+@dataclass(frozen=True)
+class ExecutorCommand:
+    """What to apply for one Box2D step of the host's world (kpmp_command)."""
+    phase: str                 # "planning", "executing", "waiting", "reached" or "failed"
+    force: Tuple[float, float]  # the tool's force, N
+    torques: Tuple[float, ...]  # car: per tyre, then steering; arm: per joint; disc: none
+    plan_step: int
+    replans: int
+    plain_fallbacks: int
+
+
+class Executor:
+    """The kernel's closed loop (kpmp_executor): call ``step(measured)`` once per Box2D step of your
+    world with the state you measured, and apply the command it returns."""
+    _PHASES = {0: "planning", 1: "executing", 2: "waiting", 3: "reached", 4: "failed"}
+
+    def __init__(self, handle, scene):
+        self._handle = handle
+        self.scene = scene
+        self._finalizer = weakref.finalize(self, lib.kpmp_executor_destroy, handle)
+
+    @staticmethod
+    def defaults() -> dict:
+        d = ExecutorDef(struct_size=ctypes.sizeof(ExecutorDef))
+        lib.kpmp_executor_def_init(ctypes.byref(d))
+        return {name: getattr(d, name) for name, _ in ExecutorDef._fields_[1:]}
+
+    def step(self, measured: "State") -> ExecutorCommand:
+        c = Command(struct_size=ctypes.sizeof(Command))
+        lib.kpmp_executor_step(self._handle, measured._handle, ctypes.byref(c))
+        return ExecutorCommand(self._PHASES[c.phase], (c.force_x, c.force_y), tuple(c.torques[:c.torque_count]), c.plan_step,
+                    c.replans, c.plain_fallbacks)
+
+    def plan(self):
+        """The plan being executed (a Solution); raises InvalidArgumentError before the first."""
+        from . import Solution
+        out = ctypes.c_void_p()
+        lib.kpmp_executor_plan(self._handle, ctypes.byref(out))
+        return Solution(out, self.scene)
+
+    def problem(self) -> str:
+        """Why the last plan could not begin, or its check failed ("" if none did)."""
+        return lib.kpmp_executor_problem(self._handle).decode()
+
+
+def executor_def(settings: dict) -> ExecutorDef:
+    """A kpmp_executor_def: the defaults, with `settings` (its field names) over them."""
+    d = ExecutorDef(struct_size=ctypes.sizeof(ExecutorDef))
+    lib.kpmp_executor_def_init(ctypes.byref(d))
+    for key, value in settings.items():
+        if key not in dict(ExecutorDef._fields_) or key == "struct_size":
+            raise ValueError(f"executor: no setting {key!r} (settings: {', '.join(Executor.defaults())})")
+        if key in ("budget_propagations", "check_every", "max_replans", "max_rest_steps"):
+            _whole(f"executor: {key}", value)
+        setattr(d, key, value)
+    return d
 
 
 @dataclass(frozen=True)

@@ -298,6 +298,30 @@ class PlaceTest(unittest.TestCase):
         self.assertIn("goal.place[0].position", str(caught.exception))
 
 
+class ExecutorTest(unittest.TestCase):
+    def test_the_closed_loop_executes_the_plan_in_an_ideal_world(self):
+        scene = kpmp.Scene.load(str(ROOT / "scenes" / "holonomic-push.json"))
+        planner = kpmp.Planner(scene, "kpiece", mode="kappa", seed=1, max_propagations=60000)
+        self.assertEqual(kpmp.Executor.defaults()["check_every"], 1)
+        executor = planner.executor(budget_ms=0.0, budget_propagations=2000)
+        world = scene.start_state()
+        for _ in range(100000):
+            c = executor.step(world)
+            if c.phase not in ("planning", "executing"):
+                break
+            if c.phase == "executing":
+                plan = executor.plan()
+                self.assertEqual(c.force, (plan.steps()[c.plan_step].force))
+                world = plan.state(c.plan_step + 1)
+        self.assertEqual((c.phase, c.replans), ("reached", 0))
+        with self.assertRaises(ValueError) as caught:
+            planner.executor(budget=3)
+        self.assertIn("no setting 'budget'", str(caught.exception))
+        with self.assertRaises(kpmp.InvalidArgumentError) as caught:
+            planner.executor(aim=2.0)
+        self.assertIn("aim:", str(caught.exception))
+
+
 class NumberingTest(unittest.TestCase):
     def test_an_object_taken_out_keeps_every_index(self):
         scene = kpmp.Scene.load(str(ROOT / "scenes" / "holonomic-push.json"))
