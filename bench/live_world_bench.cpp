@@ -56,7 +56,8 @@ namespace
         return p;
     }
 
-    /// The scene's start with the robot (or an arm's first joint) and the first object moved, the goal moved.
+    /// The scene's start with the robot (or an arm's first joint) and the first object moved, the goal moved
+    /// (objects to place alone: `goal.struct_size` 0, the scene's goal kept).
     kpmp_state *changedState(const kpmp_scene *scene, kpmp_goal &goal, uint32_t seed)
     {
         kpmp_state *state = nullptr;
@@ -82,8 +83,13 @@ namespace
         o.x -= shift;
         check(kpmp_state_set_object(state, 0, &o, nullptr), "set object");
         goal.struct_size = sizeof goal;
-        check(kpmp_scene_goal(scene, &goal), "goal");
-        goal.y += goal.object ? 0.0 : shift;
+        if (kpmp_scene_place_count(scene) > 0 && kpmp_scene_goal(scene, &goal) != KPMP_OK)
+            goal.struct_size = 0;  // objects to place alone: the scene's goal stands (no goal for the tool to move)
+        else
+        {
+            check(kpmp_scene_goal(scene, &goal), "goal");
+            goal.y += goal.object ? 0.0 : shift;
+        }
         return state;
     }
 }  // namespace
@@ -200,7 +206,7 @@ int main(int argc, char **argv)
             // The derived scene, timed alone; the same scene from its file text (what replanning cost before).
             auto t0 = clock_type::now();
             kpmp_scene *derived = nullptr;
-            check(kpmp_scene_derive(&derived, state, &goal), "derive");
+            check(kpmp_scene_derive(&derived, state, goal.struct_size ? &goal : nullptr), "derive");
             derive.push_back(msSince(t0));
             char *json = nullptr;
             check(kpmp_scene_json(derived, &json), "scene json");
@@ -227,7 +233,7 @@ int main(int argc, char **argv)
                 {
                     t0 = clock_type::now();
                     kpmp_query *q = nullptr;
-                    check(kpmp_query_begin(&q, planner, state, &goal), "query");
+                    check(kpmp_query_begin(&q, planner, state, goal.struct_size ? &goal : nullptr), "query");
                     check(kpmp_query_finish(q, &solution), "finish");
                     query.push_back(msSince(t0));
                     kpmp_query_destroy(q);
@@ -251,7 +257,7 @@ int main(int argc, char **argv)
                 else
                 {
                     kpmp_query *q = nullptr;
-                    check(kpmp_query_begin(&q, planner, state, &goal), "query");
+                    check(kpmp_query_begin(&q, planner, state, goal.struct_size ? &goal : nullptr), "query");
                     check(kpmp_query_finish(q, &solution), "finish");
                     kpmp_query_destroy(q);
                     tinyQuery.push_back(msSince(t0));

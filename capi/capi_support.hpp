@@ -32,7 +32,13 @@ struct kpmp_planner
 
 struct kpmp_solution
 {
-    kpmp::Solution rep;
+    kpmp_solution(std::shared_ptr<const kpmp::Solution> s, std::shared_ptr<const kpmp::LoadedScene> planned)
+      : shared(std::move(s)), rep(*shared), scene(std::move(planned))
+    {
+    }
+    /// Immutable, so shared: a query's best path so far is handed out without a copy.
+    std::shared_ptr<const kpmp::Solution> shared;
+    const kpmp::Solution &rep;
     std::shared_ptr<const kpmp::LoadedScene> scene;  ///< the scene it was planned on
 };
 
@@ -181,12 +187,14 @@ namespace kpmp_capi
     }
 
     /// A solution handle for the caller, holding the scene it was planned on.
+    inline kpmp_solution *newSolution(std::shared_ptr<const kpmp::Solution> rep,
+                                      std::shared_ptr<const kpmp::LoadedScene> scene)
+    {
+        return new kpmp_solution(std::move(rep), std::move(scene));
+    }
     inline kpmp_solution *newSolution(kpmp::Solution rep, std::shared_ptr<const kpmp::LoadedScene> scene)
     {
-        auto solution = std::make_unique<kpmp_solution>();
-        solution->rep = std::move(rep);
-        solution->scene = std::move(scene);
-        return solution.release();
+        return newSolution(std::make_shared<const kpmp::Solution>(std::move(rep)), std::move(scene));
     }
 
     inline kpmp_pose toPose(const kpmp::Pose &p)

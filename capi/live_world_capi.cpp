@@ -437,12 +437,12 @@ kpmp_status kpmp_query_best(kpmp_query *query, kpmp_solution **out)
         require(out, "out");
         *out = nullptr;
         require(query, "query");
-        std::optional<kpmp::Solution> best = query->rep->best();
+        std::shared_ptr<const kpmp::Solution> best = query->rep->best();
         if (!best)
             throw kpmp::Error(KPMP_E_INVALID_ARGUMENT,
                               "query: no best path built yet (this call asked kpmp's worker for one, built at its "
                               "next pause: ask again after the next advance)");
-        *out = newSolution(std::move(*best), query->scene);
+        *out = newSolution(std::move(best), query->scene);
     });
 }
 

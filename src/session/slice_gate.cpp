@@ -75,7 +75,7 @@ namespace kpmp
         if (!source)
             return;  // no tree to read (before the search, or after it): the last path stands
         lock.unlock();
-        std::optional<Solution> answer = source();
+        std::shared_ptr<const Solution> answer = std::make_shared<const Solution>(source());
         lock.lock();
         bestAnswer_ = std::move(answer);
     }
@@ -132,11 +132,11 @@ namespace kpmp
         changed_.notify_all();
     }
 
-    std::optional<Solution> SliceGate::best()
+    std::shared_ptr<const Solution> SliceGate::best()
     {
         std::lock_guard<std::mutex> lock(mutex_);
         if (phase_ == Phase::Done)
-            return std::nullopt;
+            return nullptr;
         // Never waits: the newest path the worker built, and a request for a newer one, which the
         // worker builds at its next pause.
         bestWanted_ = true;

@@ -51,7 +51,7 @@ namespace kpmp
         void release();
         /// Never waits: the newest best path so far the worker built (nullopt: none yet), and a
         /// request for a newer one, which the worker builds at its next pause.
-        std::optional<Solution> best();
+        std::shared_ptr<const Solution> best();
         bool done() const;
         /// Propagation steps the worker has simulated, as of its last pause.
         std::size_t work() const;
@@ -79,7 +79,7 @@ namespace kpmp
         clock::time_point deadline_;
         double paused_ = 0.0;
         bool bestWanted_ = false;
-        std::optional<Solution> bestAnswer_;
+        std::shared_ptr<const Solution> bestAnswer_;
         std::function<Solution()> bestSource_;
     };
 }  // namespace kpmp

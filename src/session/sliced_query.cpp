@@ -71,10 +71,14 @@ namespace kpmp
         return result_->end;
     }
 
-    std::optional<Solution> SlicedQuery::best()
+    std::shared_ptr<const Solution> SlicedQuery::best()
     {
         if (gate_.done())
-            return result();
+        {
+            if (!finalCopy_)
+                finalCopy_ = std::make_shared<const Solution>(result());
+            return finalCopy_;
+        }
         return gate_.best();
     }
 }  // namespace kpmp

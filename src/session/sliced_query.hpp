@@ -28,8 +28,8 @@ namespace kpmp
         kpmp_query_status advance(std::size_t propagations, double milliseconds);
         /// Runs to the end; the result.
         const Solution &finish();
-        /// The best path so far (the result once over); nullopt while the search has no tree yet.
-        std::optional<Solution> best();
+        /// The best path so far (the result once over), shared, never copied; null before the first.
+        std::shared_ptr<const Solution> best();
         /// Tells the worker to stop for good and returns at once; the destructor then waits for it
         /// (kpmp_query_destroy runs that on kpmp's release thread).
         void stop();
@@ -58,6 +58,7 @@ namespace kpmp
         SliceGate gate_;
         std::size_t lastAdvance_ = 0;
         std::optional<Solution> result_;
+        std::shared_ptr<const Solution> finalCopy_;  ///< the result as best() hands it out
         std::exception_ptr error_;
         std::thread worker_;
     };
