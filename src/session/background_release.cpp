@@ -5,6 +5,10 @@
 #include <mutex>
 #include <thread>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 namespace kpmp
 {
     namespace
@@ -37,6 +41,9 @@ namespace kpmp
         private:
             void run()
             {
+                // Freeing is never urgent: the lowest priority, so that it takes no core from a
+                // game's frame (Linux gives each thread its own nice value).
+                setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
                 std::unique_lock<std::mutex> lock(mutex_);
                 for (;;)
                 {
@@ -59,13 +66,32 @@ namespace kpmp
         };
     }  // namespace
 
+    namespace
+    {
+        ReleaseThread &releaseThread()
+        {
+            static ReleaseThread thread;
+            return thread;
+        }
+    }  // namespace
+
+    void startReleaseThread()
+    {
+        try
+        {
+            releaseThread();
+        }
+        catch (...)  // no thread: releases run where they are asked for
+        {
+        }
+    }
+
     void releaseInBackground(std::function<void()> release)
     {
         // Only the release thread may hold the last copy of what `release` owns: it is moved, not copied.
         try
         {
-            static ReleaseThread thread;
-            thread.post(release);
+            releaseThread().post(release);
         }
         catch (...)  // no thread (or no memory for the job): release it here, as before
         {

@@ -1,6 +1,7 @@
 #include "session/sliced_query.hpp"
 
 #include "core/error.hpp"
+#include "session/background_release.hpp"
 
 namespace kpmp
 {
@@ -11,6 +12,7 @@ namespace kpmp
             throw Error(KPMP_E_INVALID_ARGUMENT, "threads: a query in slices runs one search (threads 0 or 1)");
         session_.setGate(&gate_);
         session_.cancelWith(&cancelled_);
+        startReleaseThread();  // where kpmp_query_destroy will free it
         worker_ = std::thread([this] {
             gate_.awaitFirstSlice();
             try
