@@ -452,7 +452,7 @@ kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out)
         require(out, "out");
         *out = nullptr;
         require(query, "query");
-        *out = newSolution(query->rep->finish(), query->scene);
+        *out = newSolution(query->rep->finishShared(), query->scene);
     });
 }
 
@@ -591,10 +591,10 @@ kpmp_status kpmp_executor_plan(const kpmp_executor *executor, kpmp_solution **ou
         require(out, "out");
         *out = nullptr;
         require(executor, "executor");
-        const kpmp::Solution *plan = executor->rep->plan();
+        const std::shared_ptr<const kpmp::Solution> &plan = executor->rep->plan();
         if (!plan)
             throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, "executor: no plan made yet (step it until it executes)");
-        *out = newSolution(*plan, executor->rep->planScene());
+        *out = newSolution(plan, executor->rep->planScene());
     });
 }
 

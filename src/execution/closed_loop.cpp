@@ -184,7 +184,7 @@ namespace kpmp
                 }
                 if (status == KPMP_QUERY_RUNNING)
                     return idle();
-                plan_ = query_->finish();
+                plan_ = query_->finishShared();
                 planScene_ = queryScene_;
                 retire(query_);
                 step_ = sub_ = 0;

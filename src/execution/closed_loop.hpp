@@ -86,9 +86,9 @@ namespace kpmp
             return lastProblem_;
         }
         /// The plan being executed (null before the first), and the scene it was planned on.
-        const Solution *plan() const
+        const std::shared_ptr<const Solution> &plan() const
         {
-            return plan_ ? &*plan_ : nullptr;
+            return plan_;
         }
         const std::shared_ptr<const LoadedScene> &planScene() const
         {
@@ -113,7 +113,7 @@ namespace kpmp
         Phase phase_ = Phase::Planning;
         std::unique_ptr<SlicedQuery> query_;
         std::shared_ptr<const LoadedScene> queryScene_, planScene_;
-        std::optional<Solution> plan_;
+        std::shared_ptr<const Solution> plan_;
         std::size_t step_ = 0, sub_ = 0;  ///< the plan's step, and Box2D steps of it applied
         bool checkDue_ = false;            ///< a plan step ended: check the rest at the next call
         unsigned restSteps_ = 0;

@@ -17,7 +17,7 @@ namespace kpmp
             gate_.awaitFirstSlice();
             try
             {
-                result_ = session_.solve();
+                result_ = std::make_shared<const Solution>(session_.solve());
             }
             catch (...)
             {
@@ -50,6 +50,12 @@ namespace kpmp
         return result().solved ? KPMP_QUERY_SOLVED : KPMP_QUERY_FAILED;
     }
 
+    std::shared_ptr<const Solution> SlicedQuery::finishShared()
+    {
+        finish();
+        return result_;
+    }
+
     const Solution &SlicedQuery::finish()
     {
         gate_.release();
@@ -77,9 +83,8 @@ namespace kpmp
     {
         if (gate_.done())
         {
-            if (!finalCopy_)
-                finalCopy_ = std::make_shared<const Solution>(result());
-            return finalCopy_;
+            result();  // rethrows what the solve threw
+            return result_;
         }
         return gate_.best();
     }

@@ -28,6 +28,8 @@ namespace kpmp
         kpmp_query_status advance(std::size_t propagations, double milliseconds);
         /// Runs to the end; the result.
         const Solution &finish();
+        /// The same, shared (the C ABI's solution holds it without a copy).
+        std::shared_ptr<const Solution> finishShared();
         /// The best path so far (the result once over), shared, never copied; null before the first.
         std::shared_ptr<const Solution> best();
         /// Tells the worker to stop for good and returns at once; the destructor then waits for it
@@ -57,8 +59,7 @@ namespace kpmp
         PlannerSession session_;
         SliceGate gate_;
         std::size_t lastAdvance_ = 0;
-        std::optional<Solution> result_;
-        std::shared_ptr<const Solution> finalCopy_;  ///< the result as best() hands it out
+        std::shared_ptr<const Solution> result_;  ///< shared: finish() and best() hand it out without a copy
         std::exception_ptr error_;
         std::thread worker_;
     };
