@@ -8,7 +8,6 @@
 #include "checks/execution_check.hpp"
 #include "execution/closed_loop.hpp"
 #include "capi_support.hpp"
-#include "session/background_release.hpp"
 
 using namespace kpmp_capi;
 
@@ -461,9 +460,9 @@ void kpmp_query_destroy(kpmp_query *query)
     if (!query)
         return;
     // O(1) for the caller: the search is told to stop, and it unwinds and frees its tree on
-    // kpmp's release thread.
-    query->rep->stop();
-    kpmp::releaseInBackground([query] { delete query; });
+    // kpmp's release thread; what is left here (the handle, a reference to the scene) is small.
+    kpmp::retire(query->rep);
+    delete query;
 }
 
 kpmp_status kpmp_query_cancel(kpmp_query *query)

@@ -6,7 +6,6 @@
 #include "checks/execution_check.hpp"
 #include "core/error.hpp"
 #include "physics/goal_pose.hpp"
-#include "session/background_release.hpp"
 
 namespace kpmp
 {
@@ -26,15 +25,6 @@ namespace kpmp
             return v;
         }
 
-        /// A query the loop is done with: stopped at once, freed on the release thread.
-        void retire(std::unique_ptr<SlicedQuery> &query)
-        {
-            if (!query)
-                return;
-            query->stop();
-            std::shared_ptr<SlicedQuery> last(std::move(query));
-            releaseInBackground([last] {});
-        }
     }  // namespace
 
     ClosedLoop::ClosedLoop(std::shared_ptr<const LoadedScene> root, PlannerSettings settings, const LiveState &start,

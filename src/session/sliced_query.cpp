@@ -88,4 +88,14 @@ namespace kpmp
         }
         return gate_.best();
     }
+
+    void retire(std::unique_ptr<SlicedQuery> &query)
+    {
+        if (!query)
+            return;
+        query->stop();
+        // The release thread holds the last reference: the join and the frees happen there.
+        std::shared_ptr<SlicedQuery> last(std::move(query));
+        releaseInBackground([last] {});
+    }
 }  // namespace kpmp

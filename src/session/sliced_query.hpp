@@ -63,4 +63,9 @@ namespace kpmp
         std::exception_ptr error_;
         std::thread worker_;
     };
+
+    /// A query its owner is done with: stopped at once (O(1) for the caller), its search unwound
+    /// and freed on kpmp's release thread (kpmp_query_destroy, a closed loop's replan). `query`
+    /// is left empty.
+    void retire(std::unique_ptr<SlicedQuery> &query);
 }  // namespace kpmp
