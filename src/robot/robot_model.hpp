@@ -132,8 +132,6 @@ namespace kpmp
     /// low bits (a movable object's index above them), so a contact check needs no lookup.
     constexpr uintptr_t kFixedBodyTag = 1;
     constexpr uintptr_t kObjectBodyTag = 2;
-    /// A body a propagation left out (world/physics_world.hpp): a static sensor where it stands.
-    constexpr uintptr_t kCulledBodyTag = 3;
     constexpr uintptr_t kTagBits = 3;
     inline uintptr_t objectUserData(std::size_t object)
     {

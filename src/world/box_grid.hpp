@@ -21,7 +21,7 @@ namespace kpmp
         /// superset: every box that does, and some that do not). Inlined, with `f`, into the hot
         /// loops that ask it.
         template <typename F>
-        [[gnu::always_inline]] inline void near(const b2AABB &box, float gap, std::size_t from, F &&f)
+        [[gnu::always_inline]] inline void near(const b2AABB &box, float gap, std::size_t from, F &&f) const
         {
             if (boxes_ == nullptr || boxes_->empty())
                 return;
@@ -59,7 +59,9 @@ namespace kpmp
         const std::vector<b2AABB> *boxes_ = nullptr;
         float x0_ = 0.0f, y0_ = 0.0f, cell_ = 1.0f;
         int nx_ = 1, ny_ = 1;
-        std::vector<std::uint32_t> start_, items_, seen_;
-        std::uint32_t stamp_ = 0;
+        std::vector<std::uint32_t> start_, items_;
+        // What near() has reported this call: scratch, so near() is const.
+        mutable std::vector<std::uint32_t> seen_;
+        mutable std::uint32_t stamp_ = 0;
     };
 }  // namespace kpmp

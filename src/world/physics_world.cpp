@@ -8,9 +8,17 @@
 
 namespace kpmp
 {
+    namespace
+    {
+        /// Canonical fixture ids (ContactOrder): the place of a fixture in the world of every
+        /// body, the same in every world that holds it.
+        constexpr std::uint64_t kFixedIds = 0, kRobotIds = 1ull << 40, kObjectIds = 2ull << 40;
+    }  // namespace
+
     PhysicsWorld::PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state,
                                const SimulatedBodies *simulate)
-      : scene_(scene), geometry_(geometry), robot_(geometry.robot()), world_(b2Vec2(0.0f, 0.0f)), start_(state)
+      : scene_(scene), geometry_(geometry), robot_(geometry.robot()), world_(b2Vec2(0.0f, 0.0f)), start_(state),
+        simulate_(simulate && simulate->culled > 0 ? simulate : nullptr)
     {
         world_.SetAllowSleeping(false);
         b2BodyDef groundDef;
@@ -19,10 +27,7 @@ namespace kpmp
         for (std::size_t i = 0; i < scene.fixed.size(); ++i)
         {
             if (simulate && !simulate->fixed[i])
-            {
-                addPlaceholder(geometry.fixedShape(i), scene.fixed[i].pose);
                 continue;
-            }
             b2BodyDef def;
             def.type = b2_staticBody;
             def.position.Set(static_cast<float>(scene.fixed[i].pose.x), static_cast<float>(scene.fixed[i].pose.y));
@@ -32,19 +37,20 @@ namespace kpmp
             b2FixtureDef fd;
             fd.shape = &geometry.fixedShape(i);
             fd.friction = 0.5f;
-            body->CreateFixture(&fd);
+            contacts_.name(body->CreateFixture(&fd), kFixedIds + i);
         }
 
         bodies_.reserve(state.bodies.size());
         robot_.build(world_, ground_, state, bodies_);
         robotBodies_ = bodies_.size();
+        std::uint64_t part = kRobotIds;
+        for (b2Body *body : bodies_)
+            for (b2Fixture *f = body->GetFixtureList(); f; f = f->GetNext())
+                contacts_.name(f, part++);
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
             if (simulate && !simulate->objects[i])
-            {
-                addPlaceholder(geometry.movableShape(i), state.object(i).pose);
                 bodies_.push_back(nullptr);
-            }
             else
                 addObject(geometry.movableShape(i), state.object(i), scene.movable[i]);
         }
@@ -64,51 +70,53 @@ namespace kpmp
         fd.shape = &shape;
         fd.friction = static_cast<float>(m.surfaceFriction);
         fd.density = 1.0f;
-        body->CreateFixture(&fd);
+        contacts_.name(body->CreateFixture(&fd), kObjectIds + (bodies_.size() - robotBodies_));
         setExactMass(body, m.mass);
         addFloorFriction(world_, ground_, body, m.groundFriction, scene_.physics.gravity);
         bodies_.push_back(body);
     }
 
-    void PhysicsWorld::addPlaceholder(const b2Shape &shape, const Pose &pose)
+    namespace
     {
-        // Static: never integrated, never in an island; a sensor: never in a
-        // contact constraint, and Box2D's time of impact skips it.
-        b2BodyDef def;
-        def.type = b2_staticBody;
-        def.position.Set(static_cast<float>(pose.x), static_cast<float>(pose.y));
-        def.angle = static_cast<float>(pose.theta);
-        def.userData.pointer = kCulledBodyTag;
-        b2Body *body = world_.CreateBody(&def);
-        b2FixtureDef fd;
-        fd.shape = &shape;
-        fd.isSensor = true;
-        body->CreateFixture(&fd);
-        ++placeholders_;
+        /// Would a fixture filtered by `filter` collide with an object's or a fixed body's fixture
+        /// (Box2D's default filter data)? A robot part that collides with nothing does not.
+        bool collidesWithScene(const b2Filter &filter)
+        {
+            const b2Filter scene;
+            return (filter.maskBits & scene.categoryBits) != 0 && (filter.categoryBits & scene.maskBits) != 0;
+        }
+    }  // namespace
+
+    bool PhysicsWorld::reachesCulled(const b2Body &body, const b2Fixture &fixture) const
+    {
+        // The fixture's box from the step just done (its sweep, skins included), against the
+        // boxes of the bodies left out; where they overlap, Box2D's manifold decides, as the
+        // next step's collision pass would in the world of every body: a manifold with points
+        // at corners comes before the shapes overlap.
+        const b2AABB &box = fixture.GetAABB(0);
+        const b2Shape &shape = *fixture.GetShape();
+        const b2Transform &at = body.GetTransform();
+        bool reached = false;
+        simulate_->grid.near(box, 0.0f, 0, [&](std::size_t j) {
+            if (!reached && !simulate_->objects[j] && b2TestOverlap(box, simulate_->boxes[j]))
+                reached = manifoldTouch(shape, at, geometry_.movableShape(j), toB2Transform(start_.object(j).pose));
+        });
+        for (std::size_t f = 0; f < scene_.fixed.size() && !reached; ++f)
+            reached = !simulate_->fixed[f] && b2TestOverlap(box, geometry_.fixedBox(f)) &&
+                      manifoldTouch(shape, at, geometry_.fixedShape(f), toB2Transform(scene_.fixed[f].pose));
+        return reached;
     }
 
-    bool PhysicsWorld::reachedCulled(bool nextStep) const
+    bool PhysicsWorld::reachedCulled() const
     {
-        if (placeholders_ == 0)
+        if (!simulate_)
             return false;
-        // A sensor's contact is touching when the shapes (with their skins) overlap. A real
-        // contact's manifold may hold points before that, at corners: so the bodies as they stand
-        // now are also tested as the next step's collision pass will test them, with Box2D's own
-        // manifold. (Before the first step, the reach bound answers for that: bodiesInReach.)
-        const auto culled = [](const b2Fixture *f) {
-            // Box2D 2.4 has no const accessor for a body's user data.
-            return const_cast<b2Body *>(f->GetBody())->GetUserData().pointer == kCulledBodyTag;
-        };
-        for (const b2Contact *c = world_.GetContactList(); c; c = c->GetNext())
-        {
-            const b2Fixture *a = c->GetFixtureA(), *b = c->GetFixtureB();
-            if (!culled(a) && !culled(b))
-                continue;
-            if (c->IsTouching() ||
-                (nextStep && manifoldTouch(*a->GetShape(), a->GetBody()->GetTransform(), *b->GetShape(),
-                                           b->GetBody()->GetTransform())))
-                return true;
-        }
+        // (Before the first step, the reach bound answers: bodiesInReach.)
+        for (const b2Body *body : bodies_)
+            if (body)
+                for (const b2Fixture *f = body->GetFixtureList(); f; f = f->GetNext())
+                    if (collidesWithScene(f->GetFilterData()) && reachesCulled(*body, *f))
+                        return true;
         return false;
     }
 
@@ -174,10 +182,11 @@ namespace kpmp
         for (int i = 0; i < steps; ++i)
         {
             robot_.actuate(bodies_, a);
+            contacts_.create();
             world_.Step(static_cast<float>(p.timeStep), p.velocityIterations, p.positionIterations);
-            // The step's collision pass ran before its solver: a body left out
-            // that is touching now took part in this step in a full world.
-            if (reachedCulled(i + 1 < steps))
+            // Checked after the last step too: the world of every body might have met a fixed body
+            // left out in the step's time-of-impact pass.
+            if (reachedCulled())
                 return RunEnd::ReachedCulled;
             if (watch)
                 observe(*watch, was);

@@ -9,6 +9,7 @@
 
 #include <box2d/box2d.h>
 
+#include "world/contact_order.hpp"
 #include "world/scene_geometry.hpp"
 #include "physics/world_state.hpp"
 #include "world/reach.hpp"
@@ -61,11 +62,11 @@ namespace kpmp
     public:
         /// Builds the robot and, of the scene's objects, those `simulate` marks
         /// (all when it is null); the others are copied through by read().
-        /// A body left out still stands in the world, as a static sensor of
-        /// its shape at its pose: Box2D's broad phase then holds the same
-        /// proxies in the same tree as in the full world, so it pairs the
-        /// simulated bodies in the same order and its solver computes the same
-        /// numbers; and the sensor tells when a simulated body reaches it.
+        /// A body left out is not in the world at all: contacts are made in an
+        /// order of kpmp's (ContactOrder), so the bodies that are pair, and are
+        /// solved, as in the world of every body, whatever else stands in it;
+        /// after each step the bodies left out are looked up near the simulated
+        /// ones (through `simulate`'s grid) to tell when one is reached.
         PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state,
                      const SimulatedBodies *simulate = nullptr);
         PhysicsWorld(const PhysicsWorld &) = delete;
@@ -103,10 +104,11 @@ namespace kpmp
         bool robotTouches(uintptr_t tag) const;
         /// The robot's touching contacts with movable objects.
         void robotTouchesObjects(std::vector<RobotTouch> &out) const;
-        /// Is a body left out in contact with a simulated one: in this step's collision pass, or
-        /// (`nextStep`: another step follows) in the next one's?
-        bool reachedCulled(bool nextStep) const;
-        void addPlaceholder(const b2Shape &shape, const Pose &pose);
+        /// Would a body left out be in contact with a simulated one in the next collision pass
+        /// (Box2D's manifold at the bodies as they stand now)?
+        bool reachedCulled() const;
+        /// Does `fixture` of simulated body `body` reach a body left out?
+        bool reachesCulled(const b2Body &body, const b2Fixture &fixture) const;
         /// Records the step in `watch`; `was` holds the objects' positions before it, and then after.
         void observe(RunWatch &watch, std::vector<b2Vec2> &was) const;
 
@@ -114,10 +116,11 @@ namespace kpmp
         const SceneGeometry &geometry_;
         const RobotModel &robot_;
         b2World world_;
+        ContactOrder contacts_{world_};
         b2Body *ground_ = nullptr;
         std::vector<b2Body *> bodies_;  // the robot's, then movable object i (null when not simulated)
         const WorldState &start_;       // what the bodies left out keep
+        const SimulatedBodies *simulate_;
         std::size_t robotBodies_ = 0;
-        std::size_t placeholders_ = 0;
     };
 }  // namespace kpmp

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "physics/shapes.hpp"
-#include "world/box_grid.hpp"
 
 namespace kpmp
 {
@@ -37,14 +36,12 @@ namespace kpmp
         // do not look the thread-local storage up again.
         thread_local std::vector<double> speedStore, budgetStore;
         thread_local std::vector<char> doneStore;
-        thread_local std::vector<b2AABB> boxStore;
-        thread_local BoxGrid gridStore;
         thread_local std::vector<std::pair<double, std::size_t>> heapStore;
         thread_local std::vector<std::size_t> inPlayStore;
         std::vector<double> &speed = speedStore, &budget = budgetStore;
         std::vector<char> &done = doneStore;
-        std::vector<b2AABB> &boxes = boxStore;
-        BoxGrid &grid = gridStore;
+        std::vector<b2AABB> &boxes = out.boxes;
+        BoxGrid &grid = out.grid;
         speed.resize(n);
         double fastest = 0.0;  // the fastest point of any object
         for (std::size_t i = 0; i < n; ++i)

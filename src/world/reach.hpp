@@ -20,6 +20,7 @@
 
 #include "physics/world_state.hpp"
 #include "scene/scene.hpp"
+#include "world/box_grid.hpp"
 #include "world/scene_geometry.hpp"
 
 namespace kpmp
@@ -29,6 +30,14 @@ namespace kpmp
         std::vector<char> objects;  ///< per movable object: built and stepped
         std::vector<char> fixed;    ///< per fixed object: built
         std::size_t culled = 0;     ///< bodies left out
+        /// The movable objects' boxes (skins included) in the state the bound was drawn for, and a
+        /// grid of them: the propagation looks the bodies it left out up in it (with culling on).
+        std::vector<b2AABB> boxes;
+        BoxGrid grid;
+
+        SimulatedBodies() = default;
+        SimulatedBodies(const SimulatedBodies &) = delete;  // the grid refers to `boxes`
+        SimulatedBodies &operator=(const SimulatedBodies &) = delete;
 
         /// No movable object is simulated: the step moves the robot alone.
         bool noObject() const
