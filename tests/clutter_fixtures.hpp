@@ -20,25 +20,46 @@ namespace clutter
         "max_moment": 0.5, "joint_friction": 0.3, "max_joint_speed": 3.0, "max_force": 20, "force_range": [0, 8],
         "max_speed": 3})";
 
-    /// The objects around (cx, cy), as a scene's "movable" array.
-    inline std::string objectsAround(double cx, double cy)
+    /// The objects around (cx, cy), as the elements of a scene's "movable" array (without the
+    /// brackets), their names ending in `suffix`.
+    inline std::string objectsAround(double cx, double cy, const std::string &suffix)
     {
         const auto at = [&](double dx, double dy, double th) {
             return "[" + std::to_string(cx + dx) + ", " + std::to_string(cy + dy) + ", " + std::to_string(th) + "]";
         };
         const std::string common = R"(, "ground_friction": 0.5, "class": "free"})";
-        return R"([{"name": "rod", "shape": {"type": "box", "width": 1.2, "depth": 0.1}, "pose": )" + at(0, 0, 0.3) +
+        return R"({"name": "rod)" + suffix + R"(", "shape": {"type": "box", "width": 1.2, "depth": 0.1}, "pose": )" + at(0, 0, 0.3) +
                R"(, "mass": 0.6)" + common + R"(,
-          {"name": "small", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": )" + at(0.50, 0.42, 0) +
+          {"name": "small)" + suffix + R"(", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": )" + at(0.50, 0.42, 0) +
                R"(, "mass": 0.3)" + common + R"(,
-          {"name": "other_end", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": )" + at(-0.50, -0.42, 0) +
+          {"name": "other_end)" + suffix + R"(", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": )" + at(-0.50, -0.42, 0) +
                R"(, "mass": 0.3)" + common + R"(,
-          {"name": "hexagon", "shape": {"type": "polygon", "vertices": [[0.2, 0], [0.1, 0.17], [-0.1, 0.17], [-0.2, 0],
+          {"name": "hexagon)" + suffix + R"(", "shape": {"type": "polygon", "vertices": [[0.2, 0], [0.1, 0.17], [-0.1, 0.17], [-0.2, 0],
             [-0.1, -0.17], [0.1, -0.17]]}, "pose": )" + at(-0.9, 0.15, 0.2) + R"(, "mass": 0.8)" + common + R"(,
-          {"name": "circle", "shape": {"type": "circle", "radius": 0.18}, "pose": )" + at(0.75, -0.5, 0) +
+          {"name": "circle)" + suffix + R"(", "shape": {"type": "circle", "radius": 0.18}, "pose": )" + at(0.75, -0.5, 0) +
                R"(, "mass": 0.5)" + common + R"(,
-          {"name": "turned", "shape": {"type": "box", "width": 0.4, "depth": 0.3}, "pose": )" + at(-0.2, 0.75, 0.6) +
-               R"(, "mass": 1.0)" + common + "]";
+          {"name": "turned)" + suffix + R"(", "shape": {"type": "box", "width": 0.4, "depth": 0.3}, "pose": )" + at(-0.2, 0.75, 0.6) +
+               R"(, "mass": 1.0)" + common;
+    }
+
+    /// The objects around (cx, cy), as a scene's "movable" array.
+    inline std::string objectsAround(double cx, double cy)
+    {
+        return "[" + objectsAround(cx, cy, "") + "]";
+    }
+
+    /// A crowd: the objects around each point of a `columns` x `rows` lattice 2.6 m apart (six
+    /// each), as a scene's "movable" array, and the workspace that holds it.
+    inline std::string crowd(int columns, int rows, std::string &workspace)
+    {
+        std::string all;
+        for (int r = 0; r < rows; ++r)
+            for (int c = 0; c < columns; ++c)
+                all += (all.empty() ? "" : ", ") +
+                       objectsAround(2.0 + 2.6 * c, 2.0 + 2.6 * r, "_" + std::to_string(r * columns + c));
+        workspace = R"({"min": [0, 0], "max": [)" + std::to_string(2.6 * columns + 1.4) + ", " +
+                    std::to_string(2.6 * rows + 1.4) + "]}";
+        return "[" + all + "]";
     }
 
     /// A scene of `robot` among the objects around (cx, cy), its goal 0.9 m south-east of them.

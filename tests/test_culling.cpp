@@ -111,6 +111,29 @@ namespace
         assert_true(c.objectsMoved > 1000);  // the walks pushed things
         assert_true(c.leftOut > 5000);       // and the bound left things out
     }
+    /// A crowd of 432 objects (72 groups of the six above, 2.6 m apart): culling leaves out
+    /// hundreds of bodies a propagation, and what it simulates must still be the world of every
+    /// body's, bit for bit, whatever the crowd's broad-phase tree would have made of it.
+    void test_a_crowd_culled_as_in_full(void **)
+    {
+        using namespace clutter;
+        std::string room;
+        const std::string objects = crowd(9, 8, room);
+        Counts c;
+        for (const std::string *robot : {&kDisc, &kCar})
+        {
+            const std::string json = R"({"format": "kpmp-scene", "version": 1, "name": "crowd", "workspace": )" + room +
+                                     R"(, "robot": )" + *robot + R"(, "movable": )" + objects +
+                                     R"(, "goal": {"position": [1, 1], "tolerance": 0.2}})";
+            for (kpmp_mode mode : {KPMP_MODE_PLAIN, KPMP_MODE_KAPPA})
+                walk(json, mode, {12.4, 11.1}, 10.5, 500, c);
+        }
+        print_message("%zu propagations, %zu bodies left out, %zu object motions, %zu bound misses\n", c.cases,
+                      c.leftOut, c.objectsMoved, c.misses);
+        assert_int_equal(c.differing, 0);
+        assert_true(c.leftOut > 400 * c.cases);  // most of the crowd is left out of every step
+        assert_true(c.objectsMoved > 200);       // and the walks pushed things
+    }
     /// The case the bound once missed: a disc drives into a 1.2 m rod off its
     /// centre, the rod spins, and its end sweeps faster than the disc towards a
     /// small box beside it. From a sweep of gaps, offsets, speeds and efforts
@@ -240,6 +263,7 @@ int main()
 {
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_random_off_centre_impacts_culled_as_in_full),
+        cmocka_unit_test(test_a_crowd_culled_as_in_full),
         cmocka_unit_test(test_a_spinning_rod_stays_within_the_bound),
         cmocka_unit_test(test_resting_corners_culled_as_in_full),
     };
