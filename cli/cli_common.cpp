@@ -56,7 +56,8 @@ namespace cli
              "kpmp generate corridor|goal-ring|relocate|sort|gap --out DIR [--objects N] [--seed S] [--name NAME]\n"
              "                  [--clutter M] [--robot disc|car] [--shapes boxes|mixed] [--base-ontology PATH]\n",
              "writes a generated scene (deterministic by seed) and its ontology to DIR:\n"
-             "corridor and goal-ring put N boxes between the robot and its goal; relocate asks for one crate\n"
+             "corridor and goal-ring put N boxes between the robot and its goal (a corridor longer than 13 m\n"
+             "for more than 40); relocate asks for one crate\n"
              "pushed onto a place among N boxes (the room grows with N); sort asks for N crates (default 3)\n"
              "pushed onto N places along the east wall, among M boxes of clutter (--clutter, default 10);\n"
              "gap puts a wall across the room whose doorway a box, turned at random, nearly fills (2 to 6 cm\n"

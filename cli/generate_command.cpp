@@ -159,16 +159,22 @@ namespace cli
             return {x, y, rng.uniform(-M_PI, M_PI), rng.uniform(0.3, 0.5), rng.uniform(0.5, 1.5)};
         }
 
-        /// Boxes anywhere in the corridor between x = 2.5 and 10.5, clear of the start and goal.
+        /// Boxes anywhere in the corridor between x = 2.5 and 10.5 (longer for more than 40 boxes),
+        /// clear of the start and goal.
         bool corridor(Stream &rng, int n, Layout &l)
         {
-            l = {13.0, 4.0, 1.0, 2.0, 12.0, 2.0, {}, {}, {}, {}};
+            // 8 m of clutter up to 40 boxes; beyond, the corridor grows longer, 30 boxes to 8 m.
+            const double clutter = n <= 40 ? 8.0 : 8.0 * n / 30.0;
+            l = {clutter + 5.0, 4.0, 1.0, 2.0, clutter + 4.0, 2.0, {}, {}, {}, {}};
             for (int i = 0, tries = 0; i < n; ++tries)
             {
-                if (tries > 20000)
+                if (tries > std::max(20000, 500 * n))
                     return false;
-                const Box b = randomBox(rng, rng.uniform(2.5, 10.5), rng.uniform(kWall + 0.3, l.height - kWall - 0.3));
-                if (clear(l.boxes, b, kGap))
+                const Box b =
+                    randomBox(rng, rng.uniform(2.5, 2.5 + clutter), rng.uniform(kWall + 0.3, l.height - kWall - 0.3));
+                // Inside the walls however it is turned (as the circle around its corners).
+                const bool inside = std::fabs(b.y - 0.5 * l.height) + b.size * M_SQRT1_2 <= 0.5 * l.height - kWall;
+                if (inside && clear(l.boxes, b, kGap))
                     l.boxes.push_back(b), ++i;
             }
             return true;
@@ -346,11 +352,18 @@ namespace cli
             const auto wall = [](const char *n, double w, double d, double x, double y) {
                 return json{{"name", n}, {"shape", {{"type", "box"}, {"width", w}, {"depth", d}}}, {"pose", {x, y}}};
             };
-            json fixed = json::array({wall("wall_south", l.width, kWall, 0.5 * l.width, 0.5 * kWall),
-                                      wall("wall_north", l.width, kWall, 0.5 * l.width, l.height - 0.5 * kWall),
-                                      wall("wall_west", kWall, l.height - 2 * kWall, 0.5 * kWall, 0.5 * l.height),
-                                      wall("wall_east", kWall, l.height - 2 * kWall, l.width - 0.5 * kWall,
-                                           0.5 * l.height)});
+            json fixed = json::array();
+            // A long corridor's south and north walls in pieces of at most 50 m (a scene's limit on a
+            // box's side); one piece, and its plain name, up to that.
+            const int pieces = static_cast<int>(std::ceil(l.width / 50.0));
+            for (const auto &[side, y] : {std::pair{"wall_south", 0.5 * kWall}, {"wall_north", l.height - 0.5 * kWall}})
+                for (int k = 0; k < pieces; ++k)
+                {
+                    const std::string n = pieces == 1 ? side : std::string(side) + "_" + std::to_string(k);
+                    fixed.push_back(wall(n.c_str(), l.width / pieces, kWall, (k + 0.5) * l.width / pieces, y));
+                }
+            fixed.push_back(wall("wall_west", kWall, l.height - 2 * kWall, 0.5 * kWall, 0.5 * l.height));
+            fixed.push_back(wall("wall_east", kWall, l.height - 2 * kWall, l.width - 0.5 * kWall, 0.5 * l.height));
             for (std::size_t i = 0; i < l.walls.size(); ++i)
                 fixed.push_back(wall(i == 0 ? "wall_door_south" : "wall_door_north", l.walls[i][0], l.walls[i][1],
                                      l.walls[i][2], l.walls[i][3]));

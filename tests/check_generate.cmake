@@ -205,3 +205,16 @@ execute_process(COMMAND ${KPMP} generate corridor --shapes round --out ${WORK} R
 if(NOT rc EQUAL 2 OR NOT "${err}" MATCHES "--shapes needs boxes or mixed, not round")
   message(FATAL_ERROR "--shapes round: exit ${rc}, ${err}")
 endif()
+# A corridor of 1,024 boxes: longer (8 m of clutter for every 30 boxes), every box inside it.
+execute_process(COMMAND ${KPMP} generate corridor --objects 1024 --seed 3 --name long --out ${WORK}/long
+                --base-ontology ${SOURCE}/scenes/ontology/kpmp.ttl RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "kpmp generate corridor --objects 1024 failed")
+endif()
+file(READ ${WORK}/long/long.json long)
+string(JSON length GET "${long}" workspace max 0)
+string(JSON boxes LENGTH "${long}" movable)
+string(JSON last GET "${long}" movable 1023 pose 0)
+if(NOT boxes EQUAL 1024 OR length LESS 270 OR last GREATER length)
+  message(FATAL_ERROR "corridor of 1024 boxes: ${boxes} boxes, ${length} m long, a box at x = ${last}")
+endif()

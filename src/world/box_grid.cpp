@@ -60,17 +60,4 @@ namespace kpmp
         seen_.assign(n, 0);
     }
 
-    int BoxGrid::cellX(float x) const
-    {
-        if (nx_ == 1)
-            return 0;
-        return std::clamp(static_cast<int>(std::floor((x - x0_) / cell_)), 0, nx_ - 1);
-    }
-
-    int BoxGrid::cellY(float y) const
-    {
-        if (ny_ == 1)
-            return 0;
-        return std::clamp(static_cast<int>(std::floor((y - y0_) / cell_)), 0, ny_ - 1);
-    }
 }  // namespace kpmp

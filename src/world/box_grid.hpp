@@ -3,6 +3,8 @@
 // "which boxes come within `gap` of this one" by the cells they cover: the reach bound asks
 // it for pressed pairs and for the objects a pushed object can reach, so its cost follows
 // what is near, not the scene's size.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -53,8 +55,15 @@ namespace kpmp
     private:
         /// Up to this many boxes the grid is one cell.
         static constexpr std::size_t kOneCell = 16;
-        int cellX(float x) const;
-        int cellY(float y) const;
+        /// The cell column of x, clamped to the grid (inlined: near() and build() ask it per box).
+        int cellX(float x) const
+        {
+            return nx_ == 1 ? 0 : std::clamp(static_cast<int>(std::floor((x - x0_) / cell_)), 0, nx_ - 1);
+        }
+        int cellY(float y) const
+        {
+            return ny_ == 1 ? 0 : std::clamp(static_cast<int>(std::floor((y - y0_) / cell_)), 0, ny_ - 1);
+        }
 
         const std::vector<b2AABB> *boxes_ = nullptr;
         float x0_ = 0.0f, y0_ = 0.0f, cell_ = 1.0f;
