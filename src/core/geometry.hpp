@@ -67,4 +67,11 @@ namespace kpmp
         const double c = std::cos(angle), s = std::sin(angle);
         return {c * v.x - s * v.y, s * v.x + c * v.y};
     }
+
+    /// An angle in [-pi, pi]: std::remainder(a, 2 pi), to the bit, without its cost where `a`
+    /// already lies there (remainder returns such an angle itself: the quotient rounds to 0).
+    inline double wrapAngle(double a)
+    {
+        return std::fabs(a) <= M_PI ? a : std::remainder(a, 2.0 * M_PI);
+    }
 }  // namespace kpmp

@@ -322,7 +322,8 @@ namespace kpmp
         Closest c = closestPoints(geometry_.robotShape(), state.robot().pose, geometry_.robotRadius(),
                                   geometry_.movableShape(object), state.object(object).pose,
                                   geometry_.movableRadius(object), cutoff);
-        c.onB = toLocal(state.object(object).pose, c.onB);
+        if (c.gap <= cutoff)  // beyond, nothing reads the point (and most objects lie beyond)
+            c.onB = toLocal(state.object(object).pose, c.onB);
         return c;
     }
 

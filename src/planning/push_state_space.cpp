@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -48,7 +49,37 @@ namespace kpmp
             const auto &se2 = *components_[robot_.subspaceCount()]->as<ob::CompoundStateSpace>();
             planeWeight_ = se2.getSubspaceWeight(0);
             turnWeight_ = se2.getSubspaceWeight(1);
+            const ob::RealVectorBounds &plane = components_[robot_.subspaceCount()]->as<ob::SE2StateSpace>()->getBounds();
+            const ob::RealVectorBounds &speed =
+                components_[robot_.subspaceCount() + 1]->as<ob::RealVectorStateSpace>()->getBounds();
+            for (int k = 0; k < 2; ++k)
+                objectLow_[k] = plane.low[k], objectHigh_[k] = plane.high[k];
+            for (int k = 0; k < 3; ++k)
+                objectLow_[2 + k] = speed.low[k], objectHigh_[2 + k] = speed.high[k];
         }
+    }
+
+    bool PushStateSpace::satisfiesBounds(const ob::State *state) const
+    {
+        const auto *cs = state->as<StateType>();
+        const unsigned first = robot_.subspaceCount();
+        for (unsigned i = 0; i < first; ++i)
+            if (!components_[i]->satisfiesBounds(cs->components[i]))
+                return false;
+        // OMPL's tests: a real value within its bounds less a double's epsilon either way, a
+        // heading in [-pi, pi) (SO2StateSpace).
+        const double eps = std::numeric_limits<double>::epsilon();
+        const auto within = [&](double v, int k) { return !(v - eps > objectHigh_[k] || v + eps < objectLow_[k]); };
+        for (unsigned i = first; i < componentCount_; i += 2)
+        {
+            const auto *p = cs->components[i]->as<ob::SE2StateSpace::StateType>();
+            const double *v = cs->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
+            const double yaw = p->getYaw();
+            if (!within(p->getX(), 0) || !within(p->getY(), 1) || !(yaw < M_PI && yaw >= -M_PI) ||
+                !within(v[0], 2) || !within(v[1], 3) || !within(v[2], 4))
+                return false;
+        }
+        return true;
     }
 
     double PushStateSpace::distance(const ob::State *a, const ob::State *b) const
@@ -116,16 +147,80 @@ namespace kpmp
         return {scratch.robot().pose.x, scratch.robot().pose.y};
     }
 
+    namespace
+    {
+        /// One object's part of a state: an SE2 state (a plane and a heading) and a velocity, as
+        /// OMPL's subspaces would allocate them one by one.
+        struct ObjectStates
+        {
+            ob::SE2StateSpace::StateType pose;
+            ob::State *poseParts[2];
+            ob::RealVectorStateSpace::StateType plane;
+            ob::SO2StateSpace::StateType heading;
+            ob::RealVectorStateSpace::StateType speed;
+            double planeValues[2];
+            double speedValues[3];
+        };
+
+        /// A state of PushStateSpace: the robot's components as its subspaces allocate them, the
+        /// objects' in one block.
+        struct PushState : ob::CompoundStateSpace::StateType
+        {
+            ObjectStates *objects = nullptr;
+        };
+    }  // namespace
+
     ob::State *PushStateSpace::allocState() const
     {
         live_.fetch_add(1, std::memory_order_relaxed);
-        return ob::CompoundStateSpace::allocState();
+        auto *state = new PushState;
+        state->components = new ob::State *[componentCount_];
+        const unsigned first = robot_.subspaceCount();
+        for (unsigned i = 0; i < first; ++i)
+            state->components[i] = components_[i]->allocState();
+        state->objects = new ObjectStates[objects_];
+        for (std::size_t k = 0; k < objects_; ++k)
+        {
+            ObjectStates &o = state->objects[k];
+            o.pose.components = o.poseParts;
+            o.poseParts[0] = &o.plane;
+            o.poseParts[1] = &o.heading;
+            o.plane.values = o.planeValues;
+            o.speed.values = o.speedValues;
+            state->components[first + 2 * k] = &o.pose;
+            state->components[first + 2 * k + 1] = &o.speed;
+        }
+        return state;
     }
 
     void PushStateSpace::freeState(ob::State *state) const
     {
         live_.fetch_sub(1, std::memory_order_relaxed);
-        ob::CompoundStateSpace::freeState(state);
+        auto *s = static_cast<PushState *>(state);
+        for (unsigned i = 0; i < robot_.subspaceCount(); ++i)
+            components_[i]->freeState(s->components[i]);
+        delete[] s->objects;
+        delete[] s->components;
+        delete s;
+    }
+
+    void PushStateSpace::copyState(ob::State *destination, const ob::State *source) const
+    {
+        auto *d = destination->as<StateType>();
+        const auto *s = source->as<StateType>();
+        const unsigned first = robot_.subspaceCount();
+        for (unsigned i = 0; i < first; ++i)
+            components_[i]->copyState(d->components[i], s->components[i]);
+        for (unsigned i = first; i < componentCount_; i += 2)
+        {
+            const auto *from = s->components[i]->as<ob::SE2StateSpace::StateType>();
+            auto *to = d->components[i]->as<ob::SE2StateSpace::StateType>();
+            to->setXY(from->getX(), from->getY());
+            to->setYaw(from->getYaw());
+            const double *v = s->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
+            double *w = d->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
+            w[0] = v[0], w[1] = v[1], w[2] = v[2];
+        }
     }
 
     double PushStateSpace::objectDisplacement(const WorldState &w) const

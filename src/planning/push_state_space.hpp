@@ -70,9 +70,18 @@ namespace kpmp
         /// SE2 space of two more per object) took half a search's time.
         double distance(const ompl::base::State *a, const ompl::base::State *b) const override;
 
-        /// Counted, so a solve can be bounded by the memory its tree holds.
+        /// CompoundStateSpace's answer, the same for every state, with each object's pose and
+        /// velocity tested in place against the bounds its subspaces hold (OMPL's nested virtual
+        /// calls cost a thousand objects' states more than their propagation's physics).
+        bool satisfiesBounds(const ompl::base::State *state) const override;
+
+        /// Counted, so a solve can be bounded by the memory its tree holds. The objects' part of a
+        /// state is one block (OMPL's own state types, wired as CompoundStateSpace wires them):
+        /// one allocation where OMPL makes seven an object, and about half the memory.
         ompl::base::State *allocState() const override;
         void freeState(ompl::base::State *state) const override;
+        /// CompoundStateSpace's copy, value for value, with each object's read in place.
+        void copyState(ompl::base::State *destination, const ompl::base::State *source) const override;
         std::size_t liveStates() const
         {
             return live_.load(std::memory_order_relaxed);
@@ -92,6 +101,9 @@ namespace kpmp
         /// tells one side of a crate from the next at any room size), else a 24th of the room.
         double cellSize_;
         double planeWeight_ = 1.0, turnWeight_ = 0.5;  ///< an object's SE2 space's own weights
+        /// An object's bounds, as its subspaces hold them (the same for every object): x, y, then
+        /// vx, vy, w.
+        double objectLow_[5] = {}, objectHigh_[5] = {};
         mutable std::atomic<std::size_t> live_{0};
     };
 

@@ -215,7 +215,7 @@ namespace kpmp
         BodyState s;
         s.pose.x = origin.x;
         s.pose.y = origin.y;
-        s.pose.theta = std::remainder(static_cast<double>(static_cast<float>(was.pose.theta)), 2.0 * M_PI);
+        s.pose.theta = wrapAngle(static_cast<double>(static_cast<float>(was.pose.theta)));
         s.vx = static_cast<float>(was.vx);
         s.vy = static_cast<float>(was.vy);
         s.w = static_cast<float>(was.w);
@@ -238,7 +238,7 @@ namespace kpmp
             }
             s.pose.x = b->GetPosition().x;
             s.pose.y = b->GetPosition().y;
-            s.pose.theta = std::remainder(static_cast<double>(b->GetAngle()), 2.0 * M_PI);
+            s.pose.theta = wrapAngle(static_cast<double>(b->GetAngle()));
             s.vx = b->GetLinearVelocity().x;
             s.vy = b->GetLinearVelocity().y;
             s.w = b->GetAngularVelocity();
