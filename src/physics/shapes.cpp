@@ -144,18 +144,8 @@ namespace kpmp
         return gjk(a, pa, b, pb, false).distance;
     }
 
-    Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
-                          double cutoff)
+    Closest nearestPoints(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb)
     {
-        // Most pairs on the hot path are far apart: answered from the centres, squared (no hypot).
-        // The skins count (the distance below includes them): a bounding radius that leaves a
-        // polygon's skin out would call a touch through the skin no touch.
-        ra += skin(a);
-        rb += skin(b);
-        const double dx = pa.x - pb.x, dy = pa.y - pb.y, reach = cutoff + ra + rb;
-        const double d2 = dx * dx + dy * dy;
-        if (reach < 0.0 || d2 > reach * reach)
-            return {std::sqrt(d2) - ra - rb, {pb.x, pb.y}};
         const b2DistanceOutput out = gjk(a, pa, b, pb, true);
         return {out.distance, {out.pointB.x, out.pointB.y}};
     }

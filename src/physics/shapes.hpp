@@ -37,11 +37,26 @@ namespace kpmp
         Vec2 onB;    ///< the point of b nearest to a, world frame (valid when gap <= cutoff)
     };
 
+    /// Gap between two shapes, skins included (0 when they overlap), and b's nearest point, by GJK.
+    Closest nearestPoints(const b2Shape &a, const Pose &pa, const b2Shape &b, const Pose &pb);
+
     /// Gap between two shapes, skins included (0 when they overlap). Bounding circles (radii
     /// ra, rb, grown by the skins when they leave them out) answer first, so far-apart pairs cost
-    /// no GJK call.
-    Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb, double rb,
-                          double cutoff);
+    /// no GJK call; inline, as the loops over every object that ask it mostly meet such pairs.
+    inline Closest closestPoints(const b2Shape &a, const Pose &pa, double ra, const b2Shape &b, const Pose &pb,
+                                 double rb, double cutoff)
+    {
+        // Answered from the centres, squared (no hypot). The skins count (the distance below
+        // includes them): a bounding radius that leaves a polygon's skin out would call a touch
+        // through the skin no touch.
+        ra += skin(a);
+        rb += skin(b);
+        const double dx = pa.x - pb.x, dy = pa.y - pb.y, reach = cutoff + ra + rb;
+        const double d2 = dx * dx + dy * dy;
+        if (reach < 0.0 || d2 > reach * reach)
+            return {std::sqrt(d2) - ra - rb, {pb.x, pb.y}};
+        return nearestPoints(a, pa, b, pb);
+    }
     /// Where two shapes touch, from Box2D's own contact manifold: the normal
     /// (from a into b) and the mean of the contact points, world frame.
     /// `slack` widens a's skin, so shapes that far apart count as touching.

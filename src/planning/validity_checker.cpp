@@ -4,6 +4,15 @@
 
 namespace kpmp
 {
+    PhysicsValidityChecker::PhysicsValidityChecker(const ompl::base::SpaceInformationPtr &si, const Problem &problem)
+      : ompl::base::StateValidityChecker(si), problem_(problem)
+    {
+        const std::vector<ObjectKnowledge> &objects = problem.reasoner().knowledge().objects;
+        for (std::size_t i = 0; i < objects.size(); ++i)
+            if (objects[i].objectClass == KPMP_OBJECT_CONSTRAINED)
+                constrained_.push_back(i);
+    }
+
     bool PhysicsValidityChecker::isValid(const ompl::base::State *state) const
     {
         if (!si_->satisfiesBounds(state))
@@ -34,6 +43,9 @@ namespace kpmp
         if (!touch.empty())
             return touch;
         const bool kappa = problem_.mode() == KPMP_MODE_KAPPA;
+        // In the objects' order, as the messages come: an object out of the workspace, off its
+        // axis, or touched against the rules.
+        std::size_t next = 0;  // the next constrained object, in constrained_
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
         {
             const Pose &p = s.object(i).pose;
@@ -41,11 +53,16 @@ namespace kpmp
                 return "object '" + scene.movable[i].name + "' left the workspace";
             if (!kappa)
                 continue;
-            std::string rule = constrainedDrift(s, i);
-            if (rule.empty())
-                rule = objectTouch(s, i);
-            if (!rule.empty())
-                return rule;
+            if (next < constrained_.size() && constrained_[next] == i)
+            {
+                ++next;
+                std::string drift = constrainedDrift(s, i);
+                if (!drift.empty())
+                    return drift;
+            }
+            const Reasoner::Touch t = problem_.reasoner().touch(s, i);
+            if (t != Reasoner::Touch::None && t != Reasoner::Touch::Allowed)
+                return objectTouch(s, i);
         }
         return "";
     }
@@ -63,7 +80,7 @@ namespace kpmp
             if (!touch.empty())
                 return touch;
         }
-        for (std::size_t i = 0; i < scene.movable.size(); ++i)
+        for (std::size_t i : constrained_)
         {
             std::string drift = constrainedDrift(s, i);
             if (!drift.empty())

@@ -13,10 +13,7 @@ namespace kpmp
     class PhysicsValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
-        PhysicsValidityChecker(const ompl::base::SpaceInformationPtr &si, const Problem &problem)
-          : ompl::base::StateValidityChecker(si), problem_(problem)
-        {
-        }
+        PhysicsValidityChecker(const ompl::base::SpaceInformationPtr &si, const Problem &problem);
         bool isValid(const ompl::base::State *state) const override;
 
         /// Why a world state is invalid ("" when it is valid), for messages and tests.
@@ -43,6 +40,7 @@ namespace kpmp
         std::string objectTouch(const WorldState &s, std::size_t object) const;
 
         const Problem &problem_;
+        std::vector<std::size_t> constrained_;  ///< the constrained objects (the only ones with an axis to keep)
     };
 
     /// Kappa's touch rules checked after every Box2D step of a propagation

@@ -170,6 +170,7 @@ namespace kpmp
     {
         const Physics &p = scene_.physics;
         thread_local WorldState now;
+        bool nowRead = false;  // has this run read the whole world into `now`?
         thread_local std::vector<RobotTouch> touches;
         thread_local std::vector<b2Vec2> was;  // the bodies' positions before the step (watch)
         if (watch)
@@ -197,7 +198,9 @@ namespace kpmp
                 robotTouchesObjects(touches);
                 if (!touches.empty() || rule->everyStep())
                 {
-                    read(now);
+                    // The bodies left out read once a run: they stay where they were.
+                    read(now, nowRead ? Bodies::Simulated : Bodies::All);
+                    nowRead = true;
                     if (rule->broken(now, touches))
                         return RunEnd::Forbidden;
                 }
@@ -224,6 +227,11 @@ namespace kpmp
 
     void PhysicsWorld::read(WorldState &out) const
     {
+        read(out, Bodies::All);
+    }
+
+    void PhysicsWorld::read(WorldState &out, Bodies which) const
+    {
         out.bodies.resize(bodies_.size());
         out.robotBodies = robotBodies_;
         out.tool = robot_.toolBody();
@@ -233,7 +241,8 @@ namespace kpmp
             BodyState &s = out.bodies[i];
             if (!b)
             {
-                s = outOfReach(start_.bodies[i], geometry_.movableCentre(i - robotBodies_));
+                if (which == Bodies::All)
+                    s = outOfReach(start_.bodies[i], geometry_.movableCentre(i - robotBodies_));
                 continue;
             }
             s.pose.x = b->GetPosition().x;

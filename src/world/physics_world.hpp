@@ -100,6 +100,12 @@ namespace kpmp
         }
 
     private:
+        enum class Bodies
+        {
+            All,       ///< every body
+            Simulated  ///< the simulated ones: `out` holds the others from a read of this world's
+        };
+        void read(WorldState &out, Bodies which) const;
         void addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m);
         bool robotTouches(uintptr_t tag) const;
         /// The robot's touching contacts with movable objects.
