@@ -172,8 +172,10 @@ namespace cli
                     return false;
                 const Box b =
                     randomBox(rng, rng.uniform(2.5, 2.5 + clutter), rng.uniform(kWall + 0.3, l.height - kWall - 0.3));
-                // Inside the walls however it is turned (as the circle around its corners).
-                const bool inside = std::fabs(b.y - 0.5 * l.height) + b.size * M_SQRT1_2 <= 0.5 * l.height - kWall;
+                // Inside the walls as it is turned (a long corridor's many boxes find the walls;
+                // the scene check would refuse one across them).
+                const double reach = 0.5 * b.size * (std::fabs(std::cos(b.theta)) + std::fabs(std::sin(b.theta)));
+                const bool inside = std::fabs(b.y - 0.5 * l.height) + reach <= 0.5 * l.height - kWall;
                 if (inside && clear(l.boxes, b, kGap))
                     l.boxes.push_back(b), ++i;
             }
