@@ -19,6 +19,7 @@ add_library(kpmp_core STATIC
   world/scene_geometry.cpp
   world/physics_world.cpp
   world/box_grid.cpp
+  world/rest_index.cpp
   world/contact_order.cpp
   world/reach.cpp
   knowledge/ontology.cpp

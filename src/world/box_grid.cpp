@@ -34,7 +34,6 @@ namespace kpmp
         nx_ = std::max(1, static_cast<int>(std::ceil(width / cell)) + 1);
         ny_ = std::max(1, static_cast<int>(std::ceil(height / cell)) + 1);
         const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
-        stamp_ = 0;
         start_.assign(cells + 1, 0);
         // Counting sort of (cell, box): counts, prefix sums, then the boxes in cell order.
         for (const b2AABB &b : boxes)
@@ -44,11 +43,15 @@ namespace kpmp
         for (std::size_t c = 0; c < cells; ++c)
             start_[c + 1] += start_[c];
         items_.resize(start_[cells]);
-        std::vector<std::uint32_t> &fill = seen_;  // reused as each cell's next free slot, then cleared
+        thread_local std::vector<std::uint32_t> fill;  // each cell's next free slot
         fill.assign(cells, 0);
+        firstX_.resize(n);
+        firstY_.resize(n);
         for (std::size_t i = 0; i < n; ++i)
         {
             const b2AABB &b = boxes[i];
+            firstX_[i] = cellX(b.lowerBound.x);
+            firstY_[i] = cellY(b.lowerBound.y);
             for (int y = cellY(b.lowerBound.y); y <= cellY(b.upperBound.y); ++y)
                 for (int x = cellX(b.lowerBound.x); x <= cellX(b.upperBound.x); ++x)
                 {
@@ -57,7 +60,6 @@ namespace kpmp
                     items_[start_[c] + fill[c]++] = static_cast<std::uint32_t>(i);
                 }
         }
-        seen_.assign(n, 0);
     }
 
 }  // namespace kpmp

@@ -20,8 +20,10 @@ namespace kpmp
         void build(const std::vector<b2AABB> &boxes);
 
         /// Calls `f(j)` once for every box j >= `from` whose box may lie within `gap` of `box` (a
-        /// superset: every box that does, and some that do not). Inlined, with `f`, into the hot
-        /// loops that ask it.
+        /// superset: every box that does, and some that do not), in the order of the cells
+        /// scanned. Inlined, with `f`, into the hot loops that ask it. It changes nothing, so
+        /// threads may ask one grid at once: a box spanning several cells is reported from the
+        /// first of them the scan meets (the corner of its cells and the query's that lies lowest).
         template <typename F>
         [[gnu::always_inline]] inline void near(const b2AABB &box, float gap, std::size_t from, F &&f) const
         {
@@ -33,7 +35,6 @@ namespace kpmp
                     f(j);
                 return;
             }
-            ++stamp_;
             const int x0 = cellX(box.lowerBound.x - gap), x1 = cellX(box.upperBound.x + gap);
             const int y0 = cellY(box.lowerBound.y - gap), y1 = cellY(box.upperBound.y + gap);
             for (int y = y0; y <= y1; ++y)
@@ -44,9 +45,8 @@ namespace kpmp
                     for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
                     {
                         const std::uint32_t j = items_[k];
-                        if (j < from || seen_[j] == stamp_)
+                        if (j < from || x != std::max(x0, firstX_[j]) || y != std::max(y0, firstY_[j]))
                             continue;
-                        seen_[j] = stamp_;
                         f(static_cast<std::size_t>(j));
                     }
                 }
@@ -69,8 +69,6 @@ namespace kpmp
         float x0_ = 0.0f, y0_ = 0.0f, cell_ = 1.0f;
         int nx_ = 1, ny_ = 1;
         std::vector<std::uint32_t> start_, items_;
-        // What near() has reported this call: scratch, so near() is const.
-        mutable std::vector<std::uint32_t> seen_;
-        mutable std::uint32_t stamp_ = 0;
+        std::vector<int> firstX_, firstY_;  ///< per box: the first cell it covers (its lowest corner's)
     };
 }  // namespace kpmp

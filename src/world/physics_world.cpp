@@ -97,10 +97,19 @@ namespace kpmp
         const b2Shape &shape = *fixture.GetShape();
         const b2Transform &at = body.GetTransform();
         bool reached = false;
-        simulate_->grid.near(box, 0.0f, 0, [&](std::size_t j) {
-            if (!reached && !simulate_->objects[j] && b2TestOverlap(box, simulate_->boxes[j]))
-                reached = manifoldTouch(shape, at, geometry_.movableShape(j), toB2Transform(start_.object(j).pose));
+        const auto touches = [&](std::size_t j) {
+            return manifoldTouch(shape, at, geometry_.movableShape(j), toB2Transform(start_.object(j).pose));
+        };
+        // The objects at rest where the scene puts them lie inside their boxes in the rest index;
+        // the others' boxes the reach bound computed.
+        const RestIndex &rest = *simulate_->rest;
+        rest.grid().near(box, 0.0f, 0, [&](std::size_t j) {
+            if (!reached && !simulate_->objects[j] && !simulate_->moved[j] && b2TestOverlap(box, rest.box(j)))
+                reached = touches(j);
         });
+        for (std::size_t j : simulate_->movedList)
+            if (!reached && !simulate_->objects[j] && b2TestOverlap(box, simulate_->boxes[j]))
+                reached = touches(j);
         for (std::size_t f = 0; f < scene_.fixed.size() && !reached; ++f)
             reached = !simulate_->fixed[f] && b2TestOverlap(box, geometry_.fixedBox(f)) &&
                       manifoldTouch(shape, at, geometry_.fixedShape(f), toB2Transform(scene_.fixed[f].pose));

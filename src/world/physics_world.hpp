@@ -66,7 +66,7 @@ namespace kpmp
         /// order of kpmp's (ContactOrder), so the bodies that are pair, and are
         /// solved, as in the world of every body, whatever else stands in it;
         /// after each step the bodies left out are looked up near the simulated
-        /// ones (through `simulate`'s grid) to tell when one is reached.
+        /// ones (through the scene's rest index: world/rest_index.hpp) to tell when one is reached.
         PhysicsWorld(const Scene &scene, const SceneGeometry &geometry, const WorldState &state,
                      const SimulatedBodies *simulate = nullptr);
         PhysicsWorld(const PhysicsWorld &) = delete;

@@ -29,24 +29,53 @@ namespace kpmp
         out.objects.assign(n, 1);
         out.fixed.assign(nf, 1);
         out.culled = 0;
+        out.rest = nullptr;
+        out.movedList.clear();
         if (!scene.physics.culling)
             return;
+        const RestIndex &rest = geometry.rest();
+        out.rest = &rest;
         const double m = margin(scene);
         // Scratch, reused: this runs on every propagation. References taken once, so the hot loops
         // do not look the thread-local storage up again.
         thread_local std::vector<double> speedStore, budgetStore;
         thread_local std::vector<char> doneStore;
         thread_local std::vector<std::pair<double, std::size_t>> heapStore;
-        thread_local std::vector<std::size_t> inPlayStore;
+        thread_local std::vector<std::size_t> inPlayStore, candidateStore;
         std::vector<double> &speed = speedStore, &budget = budgetStore;
-        std::vector<char> &done = doneStore;
+        std::vector<char> &done = doneStore, &moved = out.moved;
+        std::vector<std::size_t> &movedList = out.movedList, &candidates = candidateStore;
         std::vector<b2AABB> &boxes = out.boxes;
-        BoxGrid &grid = out.grid;
+        // Boxes are computed where asked for (the objects that moved: all of them).
+        boxes.resize(n);
+        out.boxStamp.resize(n);
+        if (++out.stamp == 0)
+        {
+            std::fill(out.boxStamp.begin(), out.boxStamp.end(), 0u);
+            out.stamp = 1;
+        }
+        const auto boxOf = [&](std::size_t i) -> const b2AABB & {
+            if (out.boxStamp[i] != out.stamp)
+            {
+                boxes[i] = shapeBox(geometry.movableShape(i), state.object(i).pose);
+                out.boxStamp[i] = out.stamp;
+            }
+            return boxes[i];
+        };
+
+        // The objects the rest index does not hold (off their scene poses, or moving), and the
+        // fastest point of any object: an object the index holds is at rest.
+        moved.assign(n, 0);
         speed.resize(n);
-        double fastest = 0.0;  // the fastest point of any object
+        double fastest = 0.0;
         for (std::size_t i = 0; i < n; ++i)
         {
             const BodyState &o = state.object(i);
+            if (rest.holds(i, o))
+                continue;
+            moved[i] = 1;
+            movedList.push_back(i);
+            boxOf(i);
             speed[i] = std::sqrt(o.vx * o.vx + o.vy * o.vy) + std::fabs(o.w) * geometry.movableRadius(i);
             fastest = std::max(fastest, speed[i]);
         }
@@ -58,45 +87,78 @@ namespace kpmp
         // once it has closed the gap, the point it pushes moves no farther, and
         // the object's other points at most its speed factor times that (spin
         // from an off-centre push); a moving object may also coast as far as
-        // its speed takes it.
-        budget.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const double coast = speed[i] * seconds;
+        // its speed takes it. Only an object within the robot's travel of it, or one that
+        // moves, can have a budget: the others keep -1.
+        budget.assign(n, -1.0);
+        candidates.clear();
+        const auto fromRobot = [&](std::size_t i) {
+            const double coast = moved[i] ? speed[i] * seconds : 0.0;
             const double gap =
                 std::max(0.0, centreGap(state.object(i).pose, geometry.movableRadius(i), robotAt, robot.radius) - m);
             const double pushed = gap <= robot.travel ? geometry.movableSpeedFactor(i) * (robot.travel - gap) : -1.0;
             budget[i] = coast > 0.0 ? std::max(pushed, 0.0) + coast : pushed;
-        }
+            candidates.push_back(i);
+        };
+        // An object within the robot's travel has a point within twice its radius and the rest of
+        // the reach of the robot's centre: its box meets this square about it (with room for the
+        // boxes' float rounding).
+        const float reach = static_cast<float>(robot.radius + robot.travel + m + 2.0 * rest.largestRadius() + 1e-3);
+        b2AABB near;
+        near.lowerBound.Set(static_cast<float>(robot.centre.x) - reach, static_cast<float>(robot.centre.y) - reach);
+        near.upperBound.Set(static_cast<float>(robot.centre.x) + reach, static_cast<float>(robot.centre.y) + reach);
+        rest.grid().near(near, 0.0f, 0, [&](std::size_t i) {
+            if (!moved[i])
+                fromRobot(i);
+        });
+        for (std::size_t i : movedList)
+            fromRobot(i);
+
         // Bodies pressed into each other (or into a fixed body) deeper than
         // Box2D's slop move without any velocity: its position solver pushes
         // them apart, by at most the depth. Only bodies whose boxes (skins
-        // included) overlap can be pressed: the boxes answer first, found through
-        // a grid of them (the cost follows the pairs that are near, not all pairs).
-        boxes.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-            boxes[i] = shapeBox(geometry.movableShape(i), state.object(i).pose);
-        grid.build(boxes);
+        // included) overlap can be pressed: for two objects the index holds, a pair of its
+        // (their grown boxes overlap); for one that moved, what the index finds near it, and
+        // the others that moved.
         const auto press = [&](std::size_t i, double d) {
             if (d > 0.0)
+            {
                 budget[i] = std::max(budget[i], d);
+                candidates.push_back(i);
+            }
         };
-        for (std::size_t i = 0; i < n; ++i)
+        const auto pressedPair = [&](std::size_t i, std::size_t j) {  // i < j
+            if (!b2TestOverlap(boxOf(i), boxOf(j)))
+                return;
+            const double d = pressedDepth(geometry.movableShape(i), state.object(i).pose, geometry.movableRadius(i),
+                                          geometry.movableShape(j), state.object(j).pose, geometry.movableRadius(j));
+            press(i, d);
+            press(j, d);
+        };
+        const auto pressedOnFixed = [&](std::size_t i, std::size_t f) {
+            if (b2TestOverlap(boxOf(i), geometry.fixedBox(f)))
+                press(i, pressedDepth(geometry.movableShape(i), state.object(i).pose, geometry.movableRadius(i),
+                                      geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f)));
+        };
+        for (const auto &[i, j] : rest.pairs())
+            if (!moved[i] && !moved[j])
+                pressedPair(i, j);
+        for (const auto &[i, f] : rest.fixedPairs())
+            if (!moved[i])
+                pressedOnFixed(i, f);
+        for (std::size_t k = 0; k < movedList.size(); ++k)
         {
-            const Pose &pi = state.object(i).pose;
-            grid.near(boxes[i], 0.0f, i + 1, [&](std::size_t j) {
-                if (!b2TestOverlap(boxes[i], boxes[j]))
-                    return;
-                const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
-                                              geometry.movableShape(j), state.object(j).pose, geometry.movableRadius(j));
-                press(i, d);
-                press(j, d);
+            // Not a structured binding: the lambda below captures `i` (C++17 forbids that).
+            const std::size_t i = movedList[k];
+            rest.grid().near(boxOf(i), 0.0f, 0, [&](std::size_t j) {
+                if (!moved[j])
+                    pressedPair(std::min(i, j), std::max(i, j));
             });
+            for (std::size_t l = k + 1; l < movedList.size(); ++l)
+                pressedPair(i, movedList[l]);
             for (std::size_t f = 0; f < nf; ++f)
-                if (b2TestOverlap(boxes[i], geometry.fixedBox(f)))
-                    press(i, pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
-                                          geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f)));
+                pressedOnFixed(i, f);
         }
+
         // Pass budgets on along object-object gaps, largest budget first (as in
         // Dijkstra's shortest paths, with a heap): each object in play is expanded once, and the
         // order among equal budgets does not change the budgets it ends with. An
@@ -107,7 +169,7 @@ namespace kpmp
         done.assign(n, 0);
         std::vector<std::pair<double, std::size_t>> &heap = heapStore;
         heap.clear();
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i : candidates)
             if (budget[i] >= 0.0)
                 heap.emplace_back(budget[i], i);
         std::make_heap(heap.begin(), heap.end());
@@ -124,9 +186,7 @@ namespace kpmp
                 continue;  // expanded already, or raised since this entry
             done[i] = 1;
             inPlay.push_back(i);
-            // A neighbour whose box lies farther than the budget (and the margins) cannot be
-            // reached: its shapes lie farther still.
-            grid.near(boxes[i], static_cast<float>(budget[i] + m), 0, [&](std::size_t j) {
+            const auto passOn = [&](std::size_t j) {
                 if (done[j] || budget[j] >= budget[i])
                     return;
                 // The shape distance counts Box2D's skins already: only the contact gap is added.
@@ -141,7 +201,15 @@ namespace kpmp
                     heap.emplace_back(budget[j], j);
                     std::push_heap(heap.begin(), heap.end());
                 }
+            };
+            // A neighbour whose box lies farther than the budget (and the margins) cannot be
+            // reached: its shapes lie farther still.
+            rest.grid().near(boxOf(i), static_cast<float>(budget[i] + m), 0, [&](std::size_t j) {
+                if (!moved[j])
+                    passOn(j);
             });
+            for (std::size_t j : movedList)
+                passOn(j);
         }
         for (std::size_t i = 0; i < n; ++i)
         {

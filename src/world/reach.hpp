@@ -16,11 +16,12 @@
 // decides only the cost: a step that meets a body left out is simulated again
 // with every body (world/physics_world.hpp).
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "physics/world_state.hpp"
 #include "scene/scene.hpp"
-#include "world/box_grid.hpp"
+#include "world/rest_index.hpp"
 #include "world/scene_geometry.hpp"
 
 namespace kpmp
@@ -30,14 +31,18 @@ namespace kpmp
         std::vector<char> objects;  ///< per movable object: built and stepped
         std::vector<char> fixed;    ///< per fixed object: built
         std::size_t culled = 0;     ///< bodies left out
-        /// The movable objects' boxes (skins included) in the state the bound was drawn for, and a
-        /// grid of them: the propagation looks the bodies it left out up in it (with culling on).
+        /// With culling on: the scene's rest index, and per object whether it stands off its
+        /// scene pose or moves (the index does not hold it: RestIndex::holds), those objects in
+        /// order, and their boxes (skins included) in `boxes`. The propagation looks the bodies it
+        /// left out up in the index, and the objects that moved one by one.
+        const RestIndex *rest = nullptr;
+        std::vector<char> moved;
+        std::vector<std::size_t> movedList;
+        /// Objects' boxes in the state the bound was drawn for, where computed (every moved
+        /// object's; others' where `boxStamp` is `stamp`).
         std::vector<b2AABB> boxes;
-        BoxGrid grid;
-
-        SimulatedBodies() = default;
-        SimulatedBodies(const SimulatedBodies &) = delete;  // the grid refers to `boxes`
-        SimulatedBodies &operator=(const SimulatedBodies &) = delete;
+        std::vector<std::uint32_t> boxStamp;
+        std::uint32_t stamp = 0;
 
         /// No movable object is simulated: the step moves the robot alone.
         bool noObject() const

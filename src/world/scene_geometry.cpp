@@ -32,5 +32,6 @@ namespace kpmp
             const double g2 = (md.I - md.mass * md.center.LengthSquared()) / md.mass;
             movableSpeedFactor_.push_back(1.0 + rho / std::sqrt(std::max(g2, 1e-12)));
         }
+        rest_ = std::make_unique<RestIndex>(scene, *this);
     }
 }  // namespace kpmp

@@ -10,6 +10,7 @@
 #include "physics/shapes.hpp"
 #include "robot/robot_model.hpp"
 #include "scene/scene.hpp"
+#include "world/rest_index.hpp"
 
 namespace kpmp
 {
@@ -63,6 +64,11 @@ namespace kpmp
         {
             return movableCentre_[i];
         }
+        /// The objects at rest where the scene puts them (world/rest_index.hpp).
+        const RestIndex &rest() const
+        {
+            return *rest_;
+        }
 
     private:
         std::unique_ptr<RobotModel> robot_;
@@ -71,5 +77,6 @@ namespace kpmp
         std::vector<double> fixedRadius_, movableRadius_, movableSpeedFactor_;
         std::vector<b2Vec2> movableCentre_;
         std::vector<b2AABB> fixedBox_;
+        std::unique_ptr<RestIndex> rest_;
     };
 }  // namespace kpmp
