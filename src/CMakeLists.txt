@@ -29,6 +29,7 @@ add_library(kpmp_core STATIC
   knowledge/manipulation_knowledge.cpp
   knowledge/reasoner.cpp
   knowledge/reasoner_occupancy.cpp
+  knowledge/reasoner_neighbours.cpp
   knowledge/reasoner_aim.cpp
   knowledge/place_routes.cpp
   planning/push_state_space.cpp

@@ -46,6 +46,7 @@ add_test(NAME example_cpp COMMAND example_cpp ${PROJECT_SOURCE_DIR}/scenes/holon
 kpmp_core_test(test_determinism)
 kpmp_core_test(test_culling)
 kpmp_core_test(test_state_space)
+kpmp_core_test(test_reasoner_index)
 kpmp_core_test(test_touch_rules)
 kpmp_core_test(test_start_at_rest)
 kpmp_core_test(test_place_goal)

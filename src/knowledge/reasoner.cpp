@@ -181,6 +181,7 @@ namespace kpmp
 
     Reasoner::Touch Reasoner::touch(const WorldState &state, std::size_t object) const
     {
+        const Call call;
         if (robotGap(state, object, touchReach_) > touchReach_)  // far apart: no manifold to compute
             return Touch::None;
         const ContactPatch c = toolContact(state, object);
@@ -242,7 +243,9 @@ namespace kpmp
             if (!boxesApart(box, geometry_.fixedBox(f), 0.0) &&
                 closesOn(geometry_.fixedShape(f), scene_.fixed[f].pose))
                 return {true, 0.0};
-        for (std::size_t m = 0; m < scene_.movable.size(); ++m)
+        std::vector<std::size_t> near;
+        objectsNear(state, box, near);
+        for (std::size_t m : near)
         {
             if (m == object || boxesApart(box, shapeBox(geometry_.movableShape(m), state.object(m).pose), 0.0) ||
                 !closesOn(geometry_.movableShape(m), state.object(m).pose))
@@ -261,6 +264,7 @@ namespace kpmp
 
     Kappa Reasoner::reason(const WorldState &state) const
     {
+        const Call call;
         const RobotKnowledge &rk = km_.robot;
         Kappa k;
         double pushForce = 0.0;

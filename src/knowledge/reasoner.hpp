@@ -80,6 +80,13 @@ namespace kpmp
         {
             return km_;
         }
+        /// From how many movable objects on the occupancy tests read the scene's rest index
+        /// instead of looping over every object (32; the answers are the same either way: tests
+        /// set it to compare).
+        void indexObjectsFrom(std::size_t count)
+        {
+            indexFrom_ = count;
+        }
         /// The ways the objects to place must travel (empty without goal.place).
         const PlaceRoutes &routes() const
         {
@@ -130,6 +137,18 @@ namespace kpmp
         bool touchesRegion(Vec2 normalLocal, Vec2 pointLocal, std::size_t object, std::size_t region) const;
 
     private:
+        /// A reasoning call from outside (every public member that tests occupancy opens one):
+        /// within it, the objects that moved are found once for the state (objectsNear).
+        struct Call
+        {
+            Call();
+            ~Call();
+            Call(const Call &) = delete;
+            Call &operator=(const Call &) = delete;
+        };
+        /// The movable objects that may meet `box` in `state` (every one that does, and some that
+        /// do not), in index order (knowledge/reasoner_neighbours.cpp).
+        void objectsNear(const WorldState &state, const b2AABB &box, std::vector<std::size_t> &out) const;
         /// regionActive() given what occupies the region itself (`standing`, from occupancy()).
         bool regionActive(const WorldState &state, std::size_t object, std::size_t region, const Occupancy &standing,
                           Occupancy *ahead = nullptr) const;
@@ -201,5 +220,6 @@ namespace kpmp
         std::vector<double> vertexCone_;  ///< per object: cos of the friction cone's half-angle at a corner push; -2: none
         double touchReach_;  ///< gap beyond which Box2D computes no manifold between the tool and an object
         double probeReach_;  ///< the larger of the two: how far reason() looks
+        std::size_t indexFrom_ = 32;  ///< indexObjectsFrom()
     };
 }  // namespace kpmp

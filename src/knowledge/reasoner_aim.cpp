@@ -33,6 +33,7 @@ namespace kpmp
 
     double Reasoner::aim(const WorldState &state, const Kappa &kappa, double selector, Vec2 goal) const
     {
+        const Call call;
         const Pose &tool = state.robot().pose;
         const auto heading = [&](Vec2 to) { return std::atan2(to.y - tool.y, to.x - tool.x); };
         const auto pushDirection = [&](int object, int region) {
@@ -130,6 +131,7 @@ namespace kpmp
 
     Vec2 Reasoner::errand(const WorldState &state) const
     {
+        const Call call;
         const int placing = nextToPlace(state);
         if (placing < 0)
         {

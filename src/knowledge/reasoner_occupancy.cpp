@@ -22,6 +22,7 @@ namespace kpmp
 
     Occupancy Reasoner::occupancy(const WorldState &state, std::size_t object, std::size_t region) const
     {
+        const Call call;
         return occupancy(state, object, region, 0, Extent::Region);
     }
 
@@ -66,7 +67,9 @@ namespace kpmp
             }
         // What stands in the region is pushed along the region's outward normal.
         const Vec2 along = rotate(op.theta, km_.objects[object].regions[region].normal);
-        for (std::size_t m = 0; m < scene_.movable.size(); ++m)
+        std::vector<std::size_t> near;
+        objectsNear(state, box, near);
+        for (std::size_t m : near)
         {
             if (m == object || shapeDistance(shape, op, radius, geometry_.movableShape(m), state.object(m).pose,
                                              geometry_.movableRadius(m), 0.0) > 0.0)
@@ -120,6 +123,7 @@ namespace kpmp
     bool Reasoner::regionActive(const WorldState &state, std::size_t object, std::size_t region,
                                 Occupancy *ahead) const
     {
+        const Call call;
         return regionActive(state, object, region, occupancy(state, object, region), ahead);
     }
 
@@ -160,6 +164,7 @@ namespace kpmp
 
     RegionActivity Reasoner::regions(const WorldState &state, std::size_t object) const
     {
+        const Call call;
         const std::size_t n = km_.objects[object].regions.size();
         RegionActivity a;
         a.occupied.resize(n);

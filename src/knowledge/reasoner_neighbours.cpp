@@ -1,0 +1,74 @@
+// Which objects may stand near a box in a state, for the reasoning process's occupancy tests:
+// the objects the scene's rest index holds there (at rest where the scene puts them) read from
+// its grid, and the others, found by one scan of the state per reasoning call (Reasoner::Call).
+// In the objects' order, so the sums over them are the same doubles as a loop over every object.
+#include "knowledge/reasoner.hpp"
+
+#include <algorithm>
+
+namespace kpmp
+{
+    namespace
+    {
+        thread_local int callDepth = 0;
+        thread_local std::uint64_t calls = 0;
+
+        /// The objects the rest index does not hold in the state of the current call.
+        struct Moved
+        {
+            const Reasoner *reasoner = nullptr;
+            const WorldState *state = nullptr;
+            std::uint64_t call = 0;
+            std::vector<char> flag;
+            std::vector<std::size_t> list;
+        };
+        thread_local Moved moved;
+    }  // namespace
+
+    Reasoner::Call::Call()
+    {
+        if (callDepth++ == 0)
+            ++calls;
+    }
+
+    Reasoner::Call::~Call()
+    {
+        --callDepth;
+    }
+
+    void Reasoner::objectsNear(const WorldState &state, const b2AABB &box, std::vector<std::size_t> &out) const
+    {
+        out.clear();
+        const std::size_t n = scene_.movable.size();
+        if (n < indexFrom_)  // so few that a loop over every object costs less than the index
+        {
+            for (std::size_t m = 0; m < n; ++m)
+                out.push_back(m);
+            return;
+        }
+        // Outside a call (a caller may change a state in place between calls) nothing is kept.
+        Moved &mv = moved;
+        if (callDepth == 0 || mv.reasoner != this || mv.state != &state || mv.call != calls)
+        {
+            const RestIndex &rest = geometry_.rest();
+            mv.flag.assign(n, 0);
+            mv.list.clear();
+            for (std::size_t m = 0; m < n; ++m)
+                if (!rest.holds(m, state.object(m)))
+                {
+                    mv.flag[m] = 1;
+                    mv.list.push_back(m);
+                }
+            mv.reasoner = this;
+            mv.state = &state;
+            mv.call = callDepth == 0 ? 0 : calls;
+        }
+        const RestIndex &rest = geometry_.rest();
+        rest.grid().near(box, 0.0f, 0, [&](std::size_t m) {
+            if (!mv.flag[m] && b2TestOverlap(box, rest.box(m)))
+                out.push_back(m);
+        });
+        out.insert(out.end(), mv.list.begin(), mv.list.end());
+        std::sort(out.begin(), out.end());
+    }
+}  // namespace kpmp
