@@ -59,6 +59,7 @@ add_library(kpmp_core STATIC
   robustness/plan_judge.cpp
   session/slice_gate.cpp
   session/sliced_query.cpp
+  session/exit_drain.cpp
   session/background_release.cpp
   execution/closed_loop.cpp
   paths/tree_path.cpp

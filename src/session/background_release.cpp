@@ -9,6 +9,8 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include "session/exit_drain.hpp"
+
 namespace kpmp
 {
     namespace
@@ -79,6 +81,7 @@ namespace kpmp
     {
         try
         {
+            armExitDrain();  // first: destroyed after the release thread, before OMPL's statics
             releaseThread();
         }
         catch (...)  // no thread: releases run where they are asked for

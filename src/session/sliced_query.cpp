@@ -13,8 +13,15 @@ namespace kpmp
         session_.setGate(&gate_);
         session_.cancelWith(&cancelled_);
         startReleaseThread();  // where kpmp_query_destroy will free it
-        worker_ = std::thread([this] {
+        // Counted from here, so the drain at exit waits for it whenever it starts.
+        auto running = std::make_shared<RunningSearch>();
+        worker_ = std::thread([this, running] {  // the thread's copy goes when its work returns
             gate_.awaitFirstSlice();
+            if (stopped_.load())  // destroyed before its first slice: nothing to search
+            {
+                gate_.finished();
+                return;
+            }
             try
             {
                 result_ = std::make_shared<const Solution>(session_.solve());
@@ -29,6 +36,7 @@ namespace kpmp
 
     SlicedQuery::~SlicedQuery()
     {
+        drained_.withdraw();  // from here on its own destructor stops it
         stop();
         if (worker_.joinable())
             worker_.join();
@@ -36,6 +44,7 @@ namespace kpmp
 
     void SlicedQuery::stop()
     {
+        stopped_.store(true);
         session_.cancel();
         gate_.release();
     }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "session/exit_drain.hpp"
 #include "session/planner_session.hpp"
 #include "session/slice_gate.hpp"
 
@@ -55,7 +56,9 @@ namespace kpmp
     private:
         const Solution &result();
 
+        DrainedQuery drained_{*this};  // the drain at exit stops it (session/exit_drain.hpp)
         std::atomic<bool> cancelled_{false};  // before session_: its solves read it
+        std::atomic<bool> stopped_{false};    ///< stop(): for good (a query being destroyed)
         PlannerSession session_;
         SliceGate gate_;
         std::size_t lastAdvance_ = 0;
