@@ -181,7 +181,6 @@ namespace kpmp
 
     Reasoner::Touch Reasoner::touch(const WorldState &state, std::size_t object) const
     {
-        const Call call;
         if (robotGap(state, object, touchReach_) > touchReach_)  // far apart: no manifold to compute
             return Touch::None;
         const ContactPatch c = toolContact(state, object);
@@ -189,6 +188,7 @@ namespace kpmp
             return Touch::None;
         if (!km_.objects[object].manipulatable())
             return Touch::NotManipulable;
+        const Call call;  // here, where the occupancy tests begin: the validity checker asks every object
         if (activeTouchedRegion(state, object, c) >= 0 || vertexPush(state, object, c, nullptr))
             return Touch::Allowed;
         return Touch::OutsideRegions;
@@ -243,21 +243,21 @@ namespace kpmp
             if (!boxesApart(box, geometry_.fixedBox(f), 0.0) &&
                 closesOn(geometry_.fixedShape(f), scene_.fixed[f].pose))
                 return {true, 0.0};
-        std::vector<std::size_t> near;
-        objectsNear(state, box, near);
-        for (std::size_t m : near)
-        {
+        const bool clear = forEachNear(state, box, [&](std::size_t m) {
             if (m == object || boxesApart(box, shapeBox(geometry_.movableShape(m), state.object(m).pose), 0.0) ||
                 !closesOn(geometry_.movableShape(m), state.object(m).pose))
-                continue;
+                return true;
             if (!km_.objects[m].manipulatable() || static_cast<int>(m) == scene_.goal.objectIndex)
-                return {true, 0.0};
+                return false;
             // Pushed along in turn, unless it is pinned (the chain rule of occupancy()).
             const Occupancy next = aheadOf(state, m, along, 1);
             if (next.blocked)
-                return {true, 0.0};
+                return false;
             occ.pushable += km_.objects[m].pushForce + next.pushable;
-        }
+            return true;
+        });
+        if (!clear)
+            return {true, 0.0};
         occ.blocked = km_.objects[object].pushForce + occ.pushable > km_.robot.maxForce;
         return occ;
     }

@@ -147,8 +147,28 @@ namespace kpmp
             Call &operator=(const Call &) = delete;
         };
         /// The movable objects that may meet `box` in `state` (every one that does, and some that
-        /// do not), in index order (knowledge/reasoner_neighbours.cpp).
+        /// do not), in index order, from the rest index (knowledge/reasoner_neighbours.cpp).
         void objectsNear(const WorldState &state, const b2AABB &box, std::vector<std::size_t> &out) const;
+        /// Calls `body(m)` for those objects (every object in a scene of fewer than
+        /// indexObjectsFrom()), in index order, until it returns false; false if it did.
+        template <typename Body>
+        bool forEachNear(const WorldState &state, const b2AABB &box, Body &&body) const
+        {
+            const std::size_t n = scene_.movable.size();
+            if (n < indexFrom_)  // so few that a loop over every object costs less than the index
+            {
+                for (std::size_t m = 0; m < n; ++m)
+                    if (!body(m))
+                        return false;
+                return true;
+            }
+            std::vector<std::size_t> near;
+            objectsNear(state, box, near);
+            for (std::size_t m : near)
+                if (!body(m))
+                    return false;
+            return true;
+        }
         /// regionActive() given what occupies the region itself (`standing`, from occupancy()).
         bool regionActive(const WorldState &state, std::size_t object, std::size_t region, const Occupancy &standing,
                           Occupancy *ahead = nullptr) const;

@@ -40,12 +40,6 @@ namespace kpmp
     {
         out.clear();
         const std::size_t n = scene_.movable.size();
-        if (n < indexFrom_)  // so few that a loop over every object costs less than the index
-        {
-            for (std::size_t m = 0; m < n; ++m)
-                out.push_back(m);
-            return;
-        }
         // Outside a call (a caller may change a state in place between calls) nothing is kept.
         Moved &mv = moved;
         if (callDepth == 0 || mv.reasoner != this || mv.state != &state || mv.call != calls)

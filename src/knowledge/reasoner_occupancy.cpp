@@ -67,13 +67,10 @@ namespace kpmp
             }
         // What stands in the region is pushed along the region's outward normal.
         const Vec2 along = rotate(op.theta, km_.objects[object].regions[region].normal);
-        std::vector<std::size_t> near;
-        objectsNear(state, box, near);
-        for (std::size_t m : near)
-        {
+        const bool clear = forEachNear(state, box, [&](std::size_t m) {
             if (m == object || shapeDistance(shape, op, radius, geometry_.movableShape(m), state.object(m).pose,
                                              geometry_.movableRadius(m), 0.0) > 0.0)
-                continue;
+                return true;
             // A neighbour that can itself be pushed along leaves the region
             // usable (a chain push); a fixed, too heavy or goal-carrying one
             // does not, nor one that is pinned: what stands ahead of it blocks
@@ -82,11 +79,14 @@ namespace kpmp
                                   static_cast<int>(m) != scene_.goal.objectIndex && depth < kMaxChainDepth;
             const Occupancy ahead = pushable ? aheadOf(state, m, along, depth + 1) : Occupancy{true, 0.0};
             if (ahead.blocked)
-            {
-                occ.blocked = true;
-                return occ;
-            }
+                return false;
             occ.pushable += km_.objects[m].pushForce + ahead.pushable;
+            return true;
+        });
+        if (!clear)
+        {
+            occ.blocked = true;
+            return occ;
         }
         // Pushing the object and what stands there together must be within the
         // robot's force; beyond it the neighbour blocks as in the paper's rule.
