@@ -26,7 +26,7 @@ namespace
         requireFinite(p.theta, name + "->theta");
         if (std::fabs(p.theta) > 1000.0)
             throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, name + "->theta: beyond +-1000 rad");
-        return {p.x, p.y, std::remainder(p.theta, 2.0 * M_PI)};  // as a scene file's heading is read
+        return {p.x, p.y, kpmp::userHeading(p.theta)};  // as a scene file's heading is read
     }
 
     kpmp::Twist readTwist(const kpmp_twist *v, const std::string &name)

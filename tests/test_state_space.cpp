@@ -92,12 +92,32 @@ namespace
         print_message("%zu states, %zu outside their bounds\n", checked, outside);
         assert_true(outside > 1000 && outside < checked);  // both answers were asked for
     }
+    /// A heading of exactly pi (facing west) given by a user is -pi inside: OMPL's SO2 space holds
+    /// [-pi, pi), and a car started facing west was refused as an invalid start.
+    void test_a_start_facing_west_is_within_bounds(void **)
+    {
+        using namespace clutter;
+        std::string json = scene("west", kCar, kRoom, 6, 4);
+        json.replace(json.find("\"start\": [1, 1, 0]"), std::string("\"start\": [1, 1, 0]").size(),
+                     "\"start\": [1, 1, 3.141592653589793]");
+        const auto ls = loadScene(json, ".");
+        assert_true(ls->scene.robot.start.theta == -M_PI);
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        WorldState w;
+        problem.startState(w);
+        const PushStateSpace &space = problem.space();
+        ob::State *s = space.allocState();
+        space.write(w, s);
+        assert_true(space.satisfiesBounds(s));
+        space.freeState(s);
+    }
 }  // namespace
 
 int main()
 {
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_own_states_answer_as_ompl_does),
+        cmocka_unit_test(test_a_start_facing_west_is_within_bounds),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -68,6 +68,15 @@ namespace kpmp
         return {c * v.x - s * v.y, s * v.x + c * v.y};
     }
 
+    /// A heading a user gives (a scene file's, a live state's), in [-pi, pi): std::remainder(a, 2 pi)
+    /// with pi read as -pi, the same direction. OMPL's SO2 space holds [-pi, pi): a start facing
+    /// exactly west was out of its bounds, and refused as an invalid start.
+    inline double userHeading(double a)
+    {
+        const double h = std::remainder(a, 2.0 * M_PI);
+        return h == M_PI ? -M_PI : h;
+    }
+
     /// An angle in [-pi, pi]: std::remainder(a, 2 pi), to the bit, without its cost where `a`
     /// already lies there (remainder returns such an angle itself: the quotient rounds to 0).
     inline double wrapAngle(double a)

@@ -194,7 +194,7 @@ namespace kpmp
             p.theta = checkedNumber(a.node_[2], a.path_ + "[2]");
             if (std::fabs(p.theta) > 1000.0)
                 throw sceneError(a.path_ + "[2]", "heading beyond +-1000 rad");
-            p.theta = std::remainder(p.theta, 2.0 * M_PI);
+            p.theta = userHeading(p.theta);
         }
         return p;
     }
