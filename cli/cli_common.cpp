@@ -27,7 +27,7 @@ namespace cli
              "prints the manipulation knowledge (classes, mRegions, the robot's limits) and the load's warnings\n"
              "exit status: 0 printed, 2 bad input or usage\n"},
             {"bench",
-             "kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain,plain-narrow] [--runs N]\n"
+             "kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain,plain-narrow,kappa-first] [--runs N]\n"
              "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
              "                  [--threads T] [--search-threads N] [--shard K/N]\n"
              "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"

@@ -5,7 +5,7 @@
 namespace cli
 {
     const char *kPlanOptionsUsage =
-        "  [--planner NAME] [--mode kappa|plain|plain-narrow] [--seed N] [--time-limit S]\n"
+        "  [--planner NAME] [--mode kappa|plain|plain-narrow|kappa-first] [--seed N] [--time-limit S]\n"
         "  [--min-steps N] [--max-steps N] [--goal-bias B] [--max-states N] [--grid N]\n"
         "  [--max-propagations N] [--param KEY=VALUE]... [--threads N]\n"
         "  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
@@ -42,7 +42,7 @@ namespace cli
         else if (a == "--mode")
         {
             if (!(v = value()))
-                return bad("--mode needs kappa, plain or plain-narrow");
+                return bad("--mode needs kappa, plain, plain-narrow or kappa-first");
             if (kpmp_mode_from_name(v, &def.mode) != KPMP_OK)
                 return bad(std::string("--mode: ") + kpmp_last_error());
         }

@@ -180,7 +180,7 @@ static void test_planner_parameters_by_key(void **state)
         assert_null(p);
     }
     /* Names back to modes, each way round; an unknown name lists the known ones. */
-    for (int m = KPMP_MODE_SCENE_DEFAULT; m <= KPMP_MODE_PLAIN_NARROW; ++m)
+    for (int m = KPMP_MODE_SCENE_DEFAULT; m <= KPMP_MODE_KAPPA_FIRST; ++m)
     {
         kpmp_mode back = (kpmp_mode)-1;
         assert_int_equal(kpmp_mode_from_name(kpmp_mode_name(m), &back), KPMP_OK);

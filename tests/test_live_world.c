@@ -47,39 +47,6 @@ static kpmp_solution *solve(const kpmp_scene *scene, kpmp_mode mode, size_t budg
     return solution;
 }
 
-/* Two paths are the same when every body of every state is, bit for bit. */
-static void assert_same_path(const kpmp_solution *a, const kpmp_solution *b)
-{
-    const size_t n = kpmp_solution_step_count(a);
-    assert_int_equal(n, kpmp_solution_step_count(b));
-    const size_t bodies = kpmp_solution_robot_body_count(a), objects_a = kpmp_solution_robot_body_count(b);
-    assert_int_equal(bodies, objects_a);
-    for (size_t s = 0; s <= n; ++s)
-    {
-        for (size_t k = 0; k < bodies; ++k)
-        {
-            kpmp_pose p, q;
-            assert_int_equal(kpmp_solution_robot_body_pose(a, s, k, &p), KPMP_OK);
-            assert_int_equal(kpmp_solution_robot_body_pose(b, s, k, &q), KPMP_OK);
-            assert_memory_equal(&p, &q, sizeof p);
-        }
-        for (size_t i = 0;; ++i)
-        {
-            kpmp_pose p, q;
-            const kpmp_status sa = kpmp_solution_object_pose(a, s, i, &p);
-            assert_int_equal(sa, kpmp_solution_object_pose(b, s, i, &q));
-            if (sa != KPMP_OK)
-                break;
-            assert_memory_equal(&p, &q, sizeof p);
-        }
-    }
-    kpmp_metrics ma = {.struct_size = sizeof ma}, mb = {.struct_size = sizeof mb};
-    assert_int_equal(kpmp_solution_metrics(a, &ma), KPMP_OK);
-    assert_int_equal(kpmp_solution_metrics(b, &mb), KPMP_OK);
-    assert_int_equal(ma.solved, mb.solved);
-    assert_memory_equal(&ma.power, &mb.power, sizeof ma.power);
-}
-
 static void move_object(kpmp_state *state, size_t index, double dx, double dy, double dtheta)
 {
     kpmp_pose p;
@@ -383,14 +350,7 @@ static void test_validate_refuses_what_advance_would(void **unused)
     kpmp_scene *scene = load("holonomic-push");
     kpmp_state *state = NULL;
     assert_int_equal(kpmp_state_from_scene(scene, &state), KPMP_OK);
-    /* blue_cube (0.6 m) at (5, 2) turned 45 degrees towards the robot's west: its west corner at
-     * x = 5 - 0.3 sqrt 2; the disc (0.2 m) touches it from the north-west, off the line through
-     * the cube's centre, so no face's region and no stable corner push. */
-    const kpmp_pose turned = {5.0, 2.0, M_PI / 4.0};
-    assert_int_equal(kpmp_state_set_object(state, 0, &turned, NULL), KPMP_OK);
-    const double corner = 5.0 - 0.3 * sqrt(2.0), reach = 0.2 + 0.005;
-    const kpmp_pose touching = {corner + reach * cos(0.75 * M_PI), 2.0 + reach * sin(0.75 * M_PI), 0.0};
-    assert_int_equal(kpmp_state_set_robot(state, &touching, NULL), KPMP_OK);
+    touch_turned_cube_outside_regions(state);
     assert_int_equal(kpmp_state_validate(state, NULL), KPMP_E_SCENE);
     assert_non_null(strstr(kpmp_last_error(), "robot.start: the start state is invalid in kappa mode: the robot "
                                               "touches 'blue_cube' outside its active mRegions (plain and "

@@ -74,14 +74,6 @@ static kpmp_solution *plan_racing(const kpmp_scene *scene, uint32_t seed, unsign
     return solution;
 }
 
-static kpmp_metrics metrics_of(const kpmp_solution *s)
-{
-    kpmp_metrics m;
-    m.struct_size = sizeof m;
-    assert_int_equal(kpmp_solution_metrics(s, &m), KPMP_OK);
-    return m;
-}
-
 static void assert_replays_to_goal(const kpmp_solution *s)
 {
     const kpmp_metrics m = metrics_of(s);
@@ -161,23 +153,7 @@ static void test_same_seed_same_path_bit_for_bit(void **state)
     kpmp_scene *scene = load_holonomic();
     kpmp_solution *a = plan(scene, "kpiece", KPMP_MODE_KAPPA, 3);
     kpmp_solution *b = plan(scene, "kpiece", KPMP_MODE_KAPPA, 3);
-    const size_t n = kpmp_solution_step_count(a);
-    assert_int_equal(n, kpmp_solution_step_count(b));
-    for (size_t i = 0; i <= n; ++i)
-    {
-        kpmp_pose pa, pb;
-        kpmp_solution_robot_pose(a, i, &pa);
-        kpmp_solution_robot_pose(b, i, &pb);
-        assert_memory_equal(&pa, &pb, sizeof pa);
-        for (size_t o = 0; o < kpmp_scene_object_count(scene); ++o)
-        {
-            kpmp_solution_object_pose(a, i, o, &pa);
-            kpmp_solution_object_pose(b, i, o, &pb);
-            assert_memory_equal(&pa, &pb, sizeof pa);
-        }
-    }
-    const kpmp_metrics ma = metrics_of(a), mb = metrics_of(b);
-    assert_memory_equal(&ma.power, &mb.power, sizeof ma.power);
+    assert_same_path(a, b);
     kpmp_solution_destroy(a);
     kpmp_solution_destroy(b);
     kpmp_scene_destroy(scene);
@@ -195,17 +171,8 @@ static void test_racing_searches_report_a_reproducible_winner(void **state)
         const uint32_t winner = kpmp_solution_seed(raced);
         /* The winning seed alone plans the same path, bit for bit. */
         kpmp_solution *alone = plan_racing(scene, winner, 1);
-        const kpmp_metrics a = metrics_of(alone);
         assert_int_equal(kpmp_solution_seed(alone), winner);
-        assert_int_equal(a.path_steps, r.path_steps);
-        assert_memory_equal(&a.power, &r.power, sizeof a.power);
-        for (size_t i = 0; i <= a.path_steps; ++i)
-        {
-            kpmp_pose p, q;
-            kpmp_solution_robot_pose(alone, i, &p);
-            kpmp_solution_robot_pose(raced, i, &q);
-            assert_memory_equal(&p, &q, sizeof p);
-        }
+        assert_same_path(alone, raced);
         kpmp_solution_destroy(alone);
         kpmp_solution_destroy(raced);
     }

@@ -18,7 +18,8 @@ typedef enum kpmp_status {
     KPMP_E_INTERNAL = -10
 } kpmp_status;
 typedef enum kpmp_mode {
-    KPMP_MODE_SCENE_DEFAULT = 0, KPMP_MODE_KAPPA = 1, KPMP_MODE_PLAIN = 2, KPMP_MODE_PLAIN_NARROW = 3
+    KPMP_MODE_SCENE_DEFAULT = 0, KPMP_MODE_KAPPA = 1, KPMP_MODE_PLAIN = 2, KPMP_MODE_PLAIN_NARROW = 3,
+    KPMP_MODE_KAPPA_FIRST = 4
 } kpmp_mode;
 typedef enum kpmp_location {
     KPMP_LOCATION_MOVE = 0, KPMP_LOCATION_INTERACTION = 1, KPMP_LOCATION_CONTACT = 2, KPMP_LOCATION_PLAIN = 3
@@ -216,7 +217,7 @@ end
 local M = {lib = C}
 -- Enum names come from the library, the one place that names them.
 local MODES, LOCATIONS, CLASSES = {}, {}, {}
-for v = 0, 3 do MODES[ffi.string(C.kpmp_mode_name(v))] = v end
+for v = 0, 4 do MODES[ffi.string(C.kpmp_mode_name(v))] = v end
 for v = 0, 3 do LOCATIONS[v] = ffi.string(C.kpmp_location_name(v)) end
 for v = 0, 3 do CLASSES[v] = ffi.string(C.kpmp_object_class_name(v)) end
 
@@ -307,7 +308,7 @@ function M.planners_json()
   return text_from(C.kpmp_planners_json)
 end
 
---- Plans on `scene`. options: planner, mode ("kappa"|"plain"|"plain-narrow"), seed, time_limit,
+--- Plans on `scene`. options: planner, mode ("kappa"|"plain"|"plain-narrow"|"kappa-first"), seed, time_limit,
 --- min_control_steps, max_control_steps, goal_bias, max_tree_states, max_propagations,
 --- progress (function(elapsed, propagations, tree_states), true to stop), progress_interval
 --- (the work budget: a solve it ends is the same on any machine), threads (searches racing on

@@ -228,7 +228,7 @@ namespace cli
         {
             kpmp_mode mode;
             if (m == "scene" || kpmp_mode_from_name(m.c_str(), &mode) != KPMP_OK)
-                return usageError("--modes: \"" + m + "\" is not kappa, plain or plain-narrow");
+                return usageError("--modes: \"" + m + "\" is not kappa, plain, plain-narrow or kappa-first");
         }
         if (s.planners.empty() || s.modes.empty())
             return usageError("--planners and --modes need at least one name each");

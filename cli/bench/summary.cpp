@@ -137,12 +137,12 @@ namespace cli::bench
                                       &kpmp_metrics::mean_power_before_w, &kpmp_metrics::peak_object_speed_before_m_s,
                                       &kpmp_metrics::object_travel_before_m, false};
 
-        std::string claimsTable(const Settings &s, const std::vector<RunResult> &results, const char *baseline,
-                                const PathFields &f)
+        std::string claimsTable(const Settings &s, const std::vector<RunResult> &results, const char *subject,
+                                const char *baseline, const PathFields &f)
         {
-            std::string out = std::string("\n## kappa against ") + baseline + f.title + "\n\n";
+            std::string out = std::string("\n## ") + subject + " against " + baseline + f.title + "\n\n";
             if (f.search)
-                out += "Ratios kappa / baseline. Claims: less power (P and mean power), planning time no longer, "
+                out += std::string("Ratios ") + subject + " / baseline. Claims: less power (P and mean power), planning time no longer, "
                        "success no lower, objects pushed smoothly (peak object speed at most half). \"95 %\": a "
                        "bootstrap interval of the ratio of medians over the seeds (docs/metrics.md); an interval "
                        "that contains 1 does not tell the two apart.\n\n";
@@ -160,7 +160,7 @@ namespace cli::bench
             for (std::size_t sc = 0; sc < s.sceneNames.size(); ++sc)
                 for (const std::string &planner : s.planners)
                 {
-                    const auto k = select(results, sc, planner, "kappa");
+                    const auto k = select(results, sc, planner, subject);
                     const auto b = select(results, sc, planner, baseline);
                     const double pk = meanPowerOfSolved(k, f.power), pb = meanPowerOfSolved(b, f.power);
                     const double mk = medianOfSolved(k, f.meanPower), mb = medianOfSolved(b, f.meanPower);
@@ -213,13 +213,14 @@ namespace cli::bench
         // The paper's claims, kappa against each baseline the campaign ran:
         // on the final paths, then on the paths as the planners found them
         // (the paper has no shortcutting, and shortcutting changes both sides).
-        if (has(s, "kappa"))
-            for (const char *baseline : {"plain", "plain-narrow"})
-                if (has(s, baseline))
-                {
-                    out += claimsTable(s, results, baseline, kFinalPath);
-                    out += claimsTable(s, results, baseline, kPlannedPath);
-                }
+        for (const char *subject : {"kappa", "kappa-first"})
+            if (has(s, subject))
+                for (const char *baseline : {"plain", "plain-narrow"})
+                    if (has(s, baseline))
+                    {
+                        out += claimsTable(s, results, subject, baseline, kFinalPath);
+                        out += claimsTable(s, results, subject, baseline, kPlannedPath);
+                    }
 
         // Objects to place: how many ended in their places, over every run (solved or not).
         bool placing = false;

@@ -76,12 +76,19 @@ typedef enum kpmp_status {
  *  and only contact with fixed objects is invalid: PLAIN as the paper has it,
  *  F + the heaviest pushable object's mu*m*g; PLAIN_NARROW the narrowest
  *  range that still pushes that object, (1 + planner.narrow_margin) * mu*m*g
- *  (docs/metrics.md, "Baselines"). */
+ *  (docs/metrics.md, "Baselines"). KAPPA_FIRST is a search, not a set of rules: a
+ *  kappa search and a plain one race on the query's threads (docs/metrics.md, "kappa-first"). */
 typedef enum kpmp_mode {
     KPMP_MODE_SCENE_DEFAULT = 0, /**< what the scene's "planner.mode" says */
     KPMP_MODE_KAPPA = 1,
     KPMP_MODE_PLAIN = 2,
-    KPMP_MODE_PLAIN_NARROW = 3   /**< since 0.3 */
+    KPMP_MODE_PLAIN_NARROW = 3,  /**< since 0.3 */
+    KPMP_MODE_KAPPA_FIRST = 4    /**< since 0.6: a kappa search (`seed`) and a plain one (the same
+                                      seed) side by side, each on a thread of its own; the first exact
+                                      path wins and the other search stops. kpmp_solution_mode() says
+                                      whose path it is (KAPPA or PLAIN): planning the seed alone in that
+                                      mode gives the same path. A start kappa's rules refuse is planned
+                                      by the plain search alone. Not for queries in slices. */
 } kpmp_mode;
 
 /** What shortcutting lowers (kpmp_planner_def.shortcut_cost). Since 0.3. */

@@ -60,9 +60,9 @@ namespace kpmp
             throw bad("mode", "missing (\"kappa\", \"plain\" or \"plain-narrow\")");
         const std::string name = doc["mode"].get<std::string>();
         for (kpmp_mode m : kModes)
-            if (m != KPMP_MODE_SCENE_DEFAULT && name == modeName(m))
+            if (isRulesMode(m) && name == modeName(m))
                 return m;
-        throw bad("mode", "\"" + name + "\" is not a mode");
+        throw bad("mode", "\"" + name + "\" is not the mode of a path (\"kappa\", \"plain\" or \"plain-narrow\")");
     }
 
     std::vector<Segment> resultControls(const json &doc, unsigned dims)

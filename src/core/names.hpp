@@ -49,6 +49,8 @@ namespace kpmp
                 return "plain";
             case KPMP_MODE_PLAIN_NARROW:
                 return "plain-narrow";
+            case KPMP_MODE_KAPPA_FIRST:
+                return "kappa-first";
         }
         return "unknown";
     }
@@ -69,5 +71,12 @@ namespace kpmp
 
     /// Every mode a scene or a caller may name, KPMP_MODE_SCENE_DEFAULT first.
     constexpr kpmp_mode kModes[] = {KPMP_MODE_SCENE_DEFAULT, KPMP_MODE_KAPPA, KPMP_MODE_PLAIN,
-                                    KPMP_MODE_PLAIN_NARROW};
+                                    KPMP_MODE_PLAIN_NARROW, KPMP_MODE_KAPPA_FIRST};
+
+    /// A mode of rules a path can be judged by (kappa, plain, plain-narrow), not a search of
+    /// several (kappa-first) or the scene's.
+    constexpr bool isRulesMode(int m)
+    {
+        return m == KPMP_MODE_KAPPA || m == KPMP_MODE_PLAIN || m == KPMP_MODE_PLAIN_NARROW;
+    }
 }  // namespace kpmp

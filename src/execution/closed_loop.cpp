@@ -31,6 +31,9 @@ namespace kpmp
                            std::optional<Goal> goal, ClosedLoopSettings loop)
       : root_(std::move(root)), settings_(std::move(settings)), goal_(goal ? *goal : root_->scene.goal), loop_(loop)
     {
+        if (settings_.mode == KPMP_MODE_KAPPA_FIRST)  // its plans are queries in slices: one search each
+            throw Error(KPMP_E_INVALID_ARGUMENT, "mode: kappa-first races two searches, and a closed loop plans in "
+                                                 "slices, one search (kappa, with plain for a start kappa refuses)");
         const auto bad = [](double v) { return !std::isfinite(v) || v < 0.0; };
         if (bad(loop_.budgetMs) || loop_.budgetMs > 1e6)
             throw Error(KPMP_E_INVALID_ARGUMENT, "budget_ms: a number from 0 to 1000000");

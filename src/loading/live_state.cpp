@@ -65,7 +65,9 @@ namespace kpmp
 
     std::string startRuleBroken(const LoadedScene &scene, kpmp_mode mode)
     {
-        const Problem problem(scene.scene, *scene.geometry, *scene.reasoner, mode, 1, 1, 1);
+        // kappa-first plans a start kappa refuses by its plain searches alone: plain's rules decide.
+        const Problem problem(scene.scene, *scene.geometry, *scene.reasoner,
+                              mode == KPMP_MODE_KAPPA_FIRST ? KPMP_MODE_PLAIN : mode, 1, 1, 1);
         WorldState start;
         problem.startState(start);
         const auto *checker = static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());

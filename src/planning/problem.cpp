@@ -7,6 +7,8 @@
 #include <ompl/control/SimpleDirectedControlSampler.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
+#include "core/error.hpp"
+#include "core/names.hpp"
 #include "physics/goal_pose.hpp"
 #include "planning/goal.hpp"
 #include "planning/propagator.hpp"
@@ -27,6 +29,8 @@ namespace kpmp
       , reasoner_(reasoner)
       , seeds_(std::make_shared<SeedSequence>(samplerSeed))
     {
+        if (!isRulesMode(mode))  // kappa-first is several searches, each with a problem of its own mode
+            throw Error(KPMP_E_INTERNAL, std::string("a problem in mode ") + modeName(mode));
         // Setting up the state space constructs RNGs (OMPL's random projections
         // of the velocity subspaces) that draw from the process-wide seed
         // generator: never while another thread builds a planner from it.

@@ -112,8 +112,11 @@ namespace kpmp
                 if (!common.count(it.key()))
                     p.parameters[it.key()] = r.number(it.key().c_str());
             p.planner = r.string("name", p.planner);
-            const std::string mode = r.choice("mode", {"kappa", "plain", "plain-narrow"}, "kappa");
-            p.mode = mode == "plain" ? KPMP_MODE_PLAIN : mode == "plain-narrow" ? KPMP_MODE_PLAIN_NARROW : KPMP_MODE_KAPPA;
+            const std::string mode = r.choice("mode", {"kappa", "plain", "plain-narrow", "kappa-first"}, "kappa");
+            p.mode = mode == "plain"          ? KPMP_MODE_PLAIN
+                     : mode == "plain-narrow" ? KPMP_MODE_PLAIN_NARROW
+                     : mode == "kappa-first"  ? KPMP_MODE_KAPPA_FIRST
+                                              : KPMP_MODE_KAPPA;
             p.narrowMargin = r.number("narrow_margin", 0.0, 10.0, p.narrowMargin);
             p.seed = static_cast<std::uint32_t>(r.integer("seed", 1, 4294967295LL, p.seed));
             p.timeLimit = r.number("time_limit", 1e-3, limits::kMaxTimeLimit, p.timeLimit);

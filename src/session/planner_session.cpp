@@ -44,7 +44,7 @@ namespace kpmp
         Solution sol;
         sol.scene = ls.scene.name;
         sol.planner = settings_.planner;
-        sol.mode = settings_.mode;
+        sol.mode = problem.mode();  // kappa-first: the mode of the search whose path this is
         sol.seed = seed;
         sol.planningTime = planningTime;
         sol.propagations = problem.propagations();
@@ -110,26 +110,37 @@ namespace kpmp
             if (!drawn_.empty())
                 throw Error(KPMP_E_INVALID_ARGUMENT, "robust.particles: not with place_stages 1 (each stage would "
                                                      "start its drawn worlds afresh)");
+            if (settings_.mode == KPMP_MODE_KAPPA_FIRST)
+                throw Error(KPMP_E_INVALID_ARGUMENT, "mode: kappa-first is not for place_stages 1 (each stage's path "
+                                                     "could be another mode's, and the joined path has one)");
             return solveInStages();
         }
-        const unsigned n = settings_.threads > 1 ? settings_.threads : 1;
+        const bool portfolio = settings_.mode == KPMP_MODE_KAPPA_FIRST;
+        const unsigned n = std::max(settings_.threads, portfolio ? 2u : 1u);
         Race race;
         if (n == 1)
         {
-            Solution sol = std::move(*solveOne(settings_.seed, 0, race));
+            Solution sol = std::move(*solveOne(settings_.seed, settings_.mode, 0, race));
             shortcut(sol);
             return sol;
         }
-        // N searches with derived seeds race on the query; the first exact
-        // solution wins and stops the others within one expansion. Each search
-        // is exactly a solve with its seed alone (nothing a planner draws
-        // depends on other threads), so the winning seed reproduces the path.
+        // N searches race on the query; the first exact solution wins and stops
+        // the others within one expansion. Each search is exactly a solve with
+        // its mode and seed alone (nothing a planner draws depends on other
+        // threads), so the winner's mode and seed reproduce the path. Racing
+        // searches of one mode have derived seeds; kappa-first's alternate kappa
+        // and plain, each pair on one seed (search 0 kappa, 1 plain, 2 kappa with
+        // the first derived seed, ...).
         std::vector<std::optional<Solution>> results(n);
         std::vector<std::exception_ptr> errors(n);
         const auto run = [&](unsigned k) {
             try
             {
-                results[k] = solveOne(raceSeed(settings_.seed, k), k, race);
+                if (portfolio)
+                    results[k] = solveOne(raceSeed(settings_.seed, k / 2), k % 2 ? KPMP_MODE_PLAIN : KPMP_MODE_KAPPA,
+                                          k, race);
+                else
+                    results[k] = solveOne(raceSeed(settings_.seed, k), settings_.mode, k, race);
             }
             catch (...)
             {
@@ -161,12 +172,12 @@ namespace kpmp
         return std::move(*results[best]);
     }
 
-    std::optional<Solution> PlannerSession::solveOne(std::uint32_t seed, unsigned index, Race &race)
+    std::optional<Solution> PlannerSession::solveOne(std::uint32_t seed, kpmp_mode mode, unsigned index, Race &race)
     {
         const LoadedScene &ls = *scene_;
         const PlannerSettings &st = settings_;
         // A fresh problem per solve: repeated solves start from nothing and agree.
-        Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps, st.maxControlSteps, seed);
+        Problem problem(ls.scene, *ls.geometry, *ls.reasoner, mode, st.minControlSteps, st.maxControlSteps, seed);
         armRobust(problem);
         problem.setDirectedSamples(static_cast<unsigned>(parameterValue(st.parameters, "directed_samples")));
 
@@ -175,11 +186,18 @@ namespace kpmp
         const auto *checker = static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
         const std::string why = checker->whyInvalid(start);
         if (!why.empty())
-            throw Error(KPMP_E_SCENE, "robot.start: the start state is invalid in " + std::string(modeName(st.mode)) +
-                                          " mode: " + why +
-                                          (st.mode == KPMP_MODE_KAPPA && startRuleBroken(ls, KPMP_MODE_PLAIN).empty()
-                                               ? " (plain and plain-narrow modes accept it)"
-                                               : ""));
+        {
+            const bool plainAccepts = mode == KPMP_MODE_KAPPA && startRuleBroken(ls, KPMP_MODE_PLAIN).empty();
+            // kappa-first: a start that breaks kappa's rules alone is the plain searches' to plan.
+            if (plainAccepts && st.mode == KPMP_MODE_KAPPA_FIRST)
+            {
+                if (index == 0)
+                    race.reporter.store(1);  // the first plain search reports progress instead
+                return std::nullopt;
+            }
+            throw Error(KPMP_E_SCENE, "robot.start: the start state is invalid in " + std::string(modeName(mode)) +
+                                          " mode: " + why + (plainAccepts ? " (plain and plain-narrow modes accept it)" : ""));
+        }
 
         ob::PlannerPtr planner;
         ob::ProblemDefinitionPtr pdef;
@@ -233,7 +251,8 @@ namespace kpmp
             const double elapsed = seconds(searching);
             if (elapsed >= st.timeLimit)
                 return true;
-            if (st.progress && index == 0 && elapsed >= nextReport)
+            if (st.progress && static_cast<int>(index) == race.reporter.load(std::memory_order_relaxed) &&
+                elapsed >= nextReport)
             {
                 nextReport = elapsed + st.progressInterval;
                 if (st.progress(st.progressUser, elapsed, problem.propagations(), treeStates()) != 0)

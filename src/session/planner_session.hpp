@@ -38,7 +38,7 @@ namespace kpmp
         std::size_t maxTreeStates = 0;    ///< 0: no limit
         std::size_t maxPropagations = 0;  ///< the work budget; 0: no limit
         ParameterValues parameters;       ///< the planner's parameters (planner table keys)
-        unsigned threads = 1;             ///< searches racing on the query (derived seeds)
+        unsigned threads = 1;             ///< searches racing on the query (derived seeds); kappa-first: at least 2
         long long shortcutBudget = 0;     ///< re-simulated steps for shortcutting; 0: the search's propagations; < 0: off
         kpmp_shortcut_cost shortcutCost = KPMP_SHORTCUT_DURATION;  ///< what shortcutting lowers
     };
@@ -96,9 +96,11 @@ namespace kpmp
         {
             std::atomic<bool> over{false};
             std::atomic<int> winner{-1};  ///< index of the search whose exact solution won
+            std::atomic<int> reporter{0};  ///< index of the search that reports progress
         };
-        /// One search with `seed`; nullopt when another search of the race won first.
-        std::optional<Solution> solveOne(std::uint32_t seed, unsigned index, Race &race);
+        /// One search in `mode` (kappa, plain or plain-narrow) with `seed`; nullopt when another
+        /// search of the race won first, or, in kappa-first, when kappa's rules alone refuse the start.
+        std::optional<Solution> solveOne(std::uint32_t seed, kpmp_mode mode, unsigned index, Race &race);
         /// Shortens an exact solution's path (shortcut.hpp) and replays it again.
         void shortcut(Solution &sol);
         /// Takes `r` as the solution's path: states, steps, goal distance, replay verdict.

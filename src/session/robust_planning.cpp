@@ -121,7 +121,7 @@ namespace kpmp
         sol.robustParticles = drawn_.size();
         sol.robustShare = parameterValue(settings_.parameters, "robust.success_share");
         const LoadedScene &ls = *scene_;
-        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
+        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, sol.mode, 1, 1, 1);
         const PlanJudge planned(judge, judgeWorlds({}, judge), playedSteps(ls.scene, sol.steps), drawn_.size() + 1);
         sol.robustPlannedShare = sol.steps.empty() ? 0.0
                                                    : static_cast<double>(planned.successes().first) /

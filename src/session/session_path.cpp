@@ -83,7 +83,7 @@ namespace kpmp
         const LoadedScene &ls = *scene_;
         // The path as an executor sees it: the controls replayed from the start,
         // and each propagation judged by a world of every body.
-        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, settings_.mode, 1, 1, 1);
+        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, sol.mode, 1, 1, 1);
         Replay r = replayPath(judge, sol.segments);
         if (endAtFirstArrival)
             cutAtFirstArrival(ls.scene.goal, sol.segments, planned, r);
@@ -150,7 +150,7 @@ namespace kpmp
         // can (holonomic-push seed 3: an edit kept by the 9 planning worlds took the plan from
         // 85 % of 200 fresh worlds to 74 %).
         std::function<bool(const std::vector<Segment> &)> keepsShare;
-        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
+        const Problem judge(ls.scene, *ls.geometry, *ls.reasoner, sol.mode, 1, 1, 1);
         std::vector<std::unique_ptr<DrawnWorld>> moreWorlds;  // the judge's worlds refer to them
         std::unique_ptr<PlanJudge> robustJudge;
         std::optional<Problem> secondJudge;  // the judge's second thread, where there is a second core
@@ -158,7 +158,7 @@ namespace kpmp
         {
             moreWorlds = drawShortcutWorlds();
             if (std::thread::hardware_concurrency() > 1)
-                secondJudge.emplace(ls.scene, *ls.geometry, *ls.reasoner, st.mode, 1, 1, 1);
+                secondJudge.emplace(ls.scene, *ls.geometry, *ls.reasoner, sol.mode, 1, 1, 1);
             robustJudge = std::make_unique<PlanJudge>(judge, judgeWorlds(moreWorlds, judge),
                                                       playedSteps(ls.scene, sol.steps), drawn_.size() + 1,
                                                       secondJudge ? &*secondJudge : nullptr);
@@ -172,14 +172,14 @@ namespace kpmp
                 return true;
             };
         }
-        ShortcutResult cut = shortcutPath(ls, st.mode, sol.segments, budget,
+        ShortcutResult cut = shortcutPath(ls, sol.mode, sol.segments, budget,
                                           static_cast<unsigned>(st.maxControlSteps), st.shortcutCost, stop, keepsShare);
         sol.shortcutEdits = cut.accepted;
         sol.shortcutSteps = cut.steps;
         if (cut.accepted > 0)
         {
             // One problem of its own for the replay and OMPL's check of the final path.
-            const Problem problem(ls.scene, *ls.geometry, *ls.reasoner, st.mode, st.minControlSteps,
+            const Problem problem(ls.scene, *ls.geometry, *ls.reasoner, sol.mode, st.minControlSteps,
                                   st.maxControlSteps, sol.seed);
             Replay r = replayPath(problem, cut.segments);
             sol.segments = std::move(cut.segments);

@@ -10,6 +10,9 @@ namespace kpmp
     {
         if (session_.settings().threads > 1)
             throw Error(KPMP_E_INVALID_ARGUMENT, "threads: a query in slices runs one search (threads 0 or 1)");
+        if (session_.settings().mode == KPMP_MODE_KAPPA_FIRST)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "mode: kappa-first races two searches, and a query in slices runs "
+                                                 "one (kappa or plain)");
         session_.setGate(&gate_);
         session_.cancelWith(&cancelled_);
         startReleaseThread();  // where kpmp_query_destroy will free it

@@ -37,7 +37,7 @@ __all__ = ["Scene", "Planner", "Solution", "ObjectClass", "Step", "State", "Goal
            "PlannerError", "KpmpMemoryError", "InternalError"]
 
 # Enum names come from the library, the one place that names them.
-_MODES = {lib.kpmp_mode_name(v).decode(): v for v in (0, 1, 2, 3)}
+_MODES = {lib.kpmp_mode_name(v).decode(): v for v in (0, 1, 2, 3, 4)}
 _MODE_NAMES = {v: k for k, v in _MODES.items()}
 _LOCATIONS = {v: lib.kpmp_location_name(v).decode() for v in (0, 1, 2, 3)}
 _SHORTCUT_COSTS = {lib.kpmp_shortcut_cost_name(v).decode(): v for v in (0, 1, 2)}

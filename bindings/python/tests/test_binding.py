@@ -71,6 +71,13 @@ class PlanTest(unittest.TestCase):
         with self.assertRaises(kpmp.KpmpIndexError):
             s.object_poses(5)
 
+    def test_kappa_first_names_the_winning_mode(self):
+        s = kpmp.Planner(self.scene, planner="kpiece", mode="kappa-first", seed=2).solve()
+        self.assertIn(s.mode, ("kappa", "plain"))
+        self.assertTrue(s.exact and s.replay_ok)
+        alone = kpmp.Planner(self.scene, planner="kpiece", mode=s.mode, seed=2).solve()
+        self.assertEqual(alone.power, s.power)
+
     def test_the_narrow_baseline_and_the_path_figures(self):
         s = kpmp.Planner(self.scene, planner="kpiece", mode="plain-narrow", seed=1, max_propagations=40000).solve()
         self.assertEqual(s.mode, "plain-narrow")
