@@ -6,7 +6,10 @@ add_executable(kpmp_cli
   plan_options.cpp
   knowledge_command.cpp
   planners_command.cpp
-  generate_command.cpp
+  generate/generate_command.cpp
+  generate/generate_families.cpp
+  generate/generate_robots.cpp
+  generate/generate_files.cpp
   replay_command.cpp
   robustness_command.cpp
   bench/bench_command.cpp

@@ -53,15 +53,18 @@ namespace cli
              "lists every planner and its parameters for --param\n"
              "exit status: 0 listed, 2 usage\n"},
             {"generate",
-             "kpmp generate corridor|goal-ring|relocate|sort|gap --out DIR [--objects N] [--seed S] [--name NAME]\n"
-             "                  [--clutter M] [--robot disc|car] [--shapes boxes|mixed] [--base-ontology PATH]\n",
+             "kpmp generate corridor|goal-ring|relocate|sort|gap|arm-clutter --out DIR [--objects N] [--seed S]\n"
+             "                  [--name NAME] [--clutter M] [--robot disc|car] [--shapes boxes|mixed]\n"
+             "                  [--base-ontology PATH]\n",
              "writes a generated scene (deterministic by seed) and its ontology to DIR:\n"
              "corridor and goal-ring put N boxes between the robot and its goal (a corridor longer than 13 m\n"
              "for more than 40); relocate asks for one crate\n"
              "pushed onto a place among N boxes (the room grows with N); sort asks for N crates (default 3)\n"
              "pushed onto N places along the east wall, among M boxes of clutter (--clutter, default 10);\n"
              "gap puts a wall across the room whose doorway a box, turned at random, nearly fills (2 to 6 cm\n"
-             "to spare) between the robot and its goal, among N boxes of clutter. --shapes mixed makes the\n"
+             "to spare) between the robot and its goal, among N boxes of clutter; arm-clutter has the bundled\n"
+             "arm (arm-push's) push a crate to a goal within its reach, among N small boxes (0.1 to 0.18 m)\n"
+             "strewn where it sweeps (no --robot). --shapes mixed makes the\n"
              "clutter boxes, circles and regular pentagons or hexagons, a third each, in the same layout.\n"
              "defaults: --objects 10 (sort: 3 crates), --seed 1, --name FAMILY-N, the robot disc, --shapes boxes\n"
              "exit status: 0 written (and loaded back), 2 bad input, usage, or N objects that do not fit\n"},

@@ -218,3 +218,67 @@ string(JSON last GET "${long}" movable 1023 pose 0)
 if(NOT boxes EQUAL 1024 OR length LESS 270 OR last GREATER length)
   message(FATAL_ERROR "corridor of 1024 boxes: ${boxes} boxes, ${length} m long, a box at x = ${last}")
 endif()
+# arm-clutter: the bundled arm (its links and ontology), a crate whose goal lies within the arm's
+# reach, and small boxes clear of the crate, the goal and the arm's links at the start; the same
+# seed gives the same files; a robot cannot be chosen; the scene loads (generate checks it).
+foreach(run a b)
+  execute_process(COMMAND ${KPMP} generate arm-clutter --objects 12 --seed 5 --out ${WORK}/arm-${run}
+                  --base-ontology ${SOURCE}/scenes/ontology/kpmp.ttl RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "kpmp generate arm-clutter failed: ${err}")
+  endif()
+endforeach()
+file(READ ${WORK}/arm-a/arm-clutter-12.json arm_a)
+file(READ ${WORK}/arm-b/arm-clutter-12.json arm_b)
+file(READ ${WORK}/arm-a/arm-clutter-12.ttl arm_ttl)
+if(NOT arm_a STREQUAL arm_b)
+  message(FATAL_ERROR "kpmp generate arm-clutter is not deterministic")
+endif()
+if(NOT arm_ttl MATCHES "kp:hasForceRangeMax \"4.0\"" OR NOT arm_ttl MATCHES ":crate_0 a owl:NamedIndividual")
+  message(FATAL_ERROR "arm-clutter's ontology lacks the arm's dynamics or the crate")
+endif()
+if(PYTHON)
+  execute_process(COMMAND ${PYTHON} -c "
+import json, math, sys
+s = json.load(open(sys.argv[1]))
+r = s['robot']
+assert r['type'] == 'arm' and len(r['links']) == 3, r
+assert s['goal']['object'] == 'crate_0' and s['goal']['tolerance'] == 0.06, s['goal']
+bx, by = r['base']
+gx, gy = s['goal']['position']
+crate = s['movable'][0]
+assert crate['name'] == 'crate_0'
+reach = sum(l['length'] for l in r['links']) + r['effector']['length']
+for x, y in ((gx, gy), crate['pose'][:2]):
+    assert math.hypot(x - bx, y - by) < reach - 0.2, (x, y)
+pts, a = [(bx, by)], 0.0
+for l, k in zip(r['links'], range(3)):
+    a += l['start']
+    L = l['length'] + (r['effector']['length'] if k == 2 else 0.0)
+    pts.append((pts[-1][0] + L * math.cos(a), pts[-1][1] + L * math.sin(a)))
+def seg(x, y, p, q):
+    dx, dy = q[0] - p[0], q[1] - p[1]
+    t = max(0.0, min(1.0, ((x - p[0]) * dx + (y - p[1]) * dy) / (dx * dx + dy * dy)))
+    return math.hypot(x - p[0] - t * dx, y - p[1] - t * dy)
+boxes = s['movable'][1:]
+assert len(boxes) == 12
+for b in boxes:
+    x, y = b['pose'][:2]
+    assert min(seg(x, y, pts[k], pts[k + 1]) for k in range(3)) > 0.1 * math.sqrt(0.5), b
+    assert math.hypot(x - gx, y - gy) > 0.15, b
+print('arm-clutter ok')
+" ${WORK}/arm-a/arm-clutter-12.json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "arm-clutter's layout is wrong: ${out}${err}")
+  endif()
+endif()
+execute_process(COMMAND ${KPMP} generate arm-clutter --robot car --out ${WORK}/arm-car
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "its robot is the arm")
+  message(FATAL_ERROR "arm-clutter --robot must be refused: ${rc} ${err}")
+endif()
+execute_process(COMMAND ${KPMP} generate corridor --robot arm --out ${WORK}/corridor-arm
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "arm plans in the arm-clutter family only")
+  message(FATAL_ERROR "corridor --robot arm must be refused naming arm-clutter: ${rc} ${err}")
+endif()

@@ -1,0 +1,148 @@
+// The two files `kpmp generate` writes for a layout: the scene (JSON) and its ontology (Turtle).
+#include <cstdio>
+
+#include "generate/generate_layout.hpp"
+
+namespace cli::generate
+{
+    namespace
+    {
+        const char *kindName(const Box &b)
+        {
+            return b.kind == Kind::Box ? "box" : b.kind == Kind::Circle ? "circle" : b.sides == 5 ? "pentagon" : "hexagon";
+        }
+
+        nlohmann::json shapeJson(const Box &b)
+        {
+            if (b.kind == Kind::Box)
+                return {{"type", "box"}};
+            if (b.kind == Kind::Circle)
+                return {{"type", "circle"}};
+            nlohmann::json vertices = nlohmann::json::array();
+            for (int k = 0; k < b.sides; ++k)
+            {
+                const double a = 2.0 * M_PI * k / b.sides;
+                vertices.push_back({std::round(0.5 * b.size * std::cos(a) * 1e4) / 1e4,
+                                    std::round(0.5 * b.size * std::sin(a) * 1e4) / 1e4});
+            }
+            return {{"type", "polygon"}, {"vertices", vertices}};
+        }
+    }  // namespace
+
+    nlohmann::json sceneJson(const std::string &name, const Layout &l, const RobotTemplate &robot)
+    {
+        using nlohmann::json;
+        const auto wall = [](const char *n, double w, double d, double x, double y) {
+            return json{{"name", n}, {"shape", {{"type", "box"}, {"width", w}, {"depth", d}}}, {"pose", {x, y}}};
+        };
+        json fixed = json::array();
+        // A long corridor's south and north walls in pieces of at most 50 m (a scene's limit on a
+        // box's side); one piece, and its plain name, up to that.
+        const int pieces = static_cast<int>(std::ceil(l.width / 50.0));
+        for (const auto &[side, y] : {std::pair{"wall_south", 0.5 * kWall}, {"wall_north", l.height - 0.5 * kWall}})
+            for (int k = 0; k < pieces; ++k)
+            {
+                const std::string n = pieces == 1 ? side : std::string(side) + "_" + std::to_string(k);
+                fixed.push_back(wall(n.c_str(), l.width / pieces, kWall, (k + 0.5) * l.width / pieces, y));
+            }
+        fixed.push_back(wall("wall_west", kWall, l.height - 2 * kWall, 0.5 * kWall, 0.5 * l.height));
+        fixed.push_back(wall("wall_east", kWall, l.height - 2 * kWall, l.width - 0.5 * kWall, 0.5 * l.height));
+        for (std::size_t i = 0; i < l.walls.size(); ++i)
+            fixed.push_back(wall(i == 0 ? "wall_door_south" : "wall_door_north", l.walls[i][0], l.walls[i][1],
+                                 l.walls[i][2], l.walls[i][3]));
+        json movable = json::array(), place = json::array();
+        for (std::size_t i = 0; i < l.crates.size(); ++i)
+        {
+            const std::string crate = "crate_" + std::to_string(i);
+            movable.push_back({{"name", crate},
+                               {"shape", {{"type", "box"}}},
+                               {"pose", {l.crates[i].x, l.crates[i].y, l.crates[i].theta}}});
+            if (i < l.places.size())
+                place.push_back({{"object", crate},
+                                 {"position", {l.places[i][0], l.places[i][1]}},
+                                 {"tolerance", kPlaceTolerance}});
+        }
+        const json goal =
+            l.objectGoalTolerance > 0.0
+                ? json{{"object", "crate_0"}, {"position", {l.goalX, l.goalY}}, {"tolerance", l.objectGoalTolerance}}
+            : l.crates.empty() ? json{{"position", {l.goalX, l.goalY}}, {"tolerance", robot.goalTolerance}}
+                               : json{{"place", place}};
+        for (std::size_t i = 0; i < l.boxes.size(); ++i)
+            movable.push_back({{"name", std::string(kindName(l.boxes[i])) + "_" + std::to_string(i)},
+                               {"shape", shapeJson(l.boxes[i])},
+                               {"pose", {l.boxes[i].x, l.boxes[i].y, l.boxes[i].theta}}});
+        return {{"format", "kpmp-scene"},
+                {"version", 1},
+                {"name", name},
+                {"ontology", name + ".ttl"},
+                {"workspace", {{"min", {0, 0}}, {"max", {l.width, l.height}}}},
+                {"robot", robot.scene(l.startX, l.startY)},
+                {"fixed", fixed},
+                {"movable", movable},
+                {"goal", goal},
+                {"planner", {{"name", "kpiece"}, {"mode", "kappa"}, {"seed", 1}, {"time_limit", 60}}}};
+    }
+
+    std::string ontologyTurtle(const std::string &name, const std::string &family, int n, std::uint64_t seed,
+                               const std::string &base, const Layout &l, const RobotTemplate &robot,
+                               const std::string &familyOptions)
+    {
+        std::string t;
+        char line[512];
+        const std::string robotOption =
+            familyOptions + (&robot == &defaultRobot() || family == "arm-clutter" ? "" : std::string(" --robot ") + robot.type);
+        std::snprintf(line, sizeof line,
+                      "# Generated by `kpmp generate %s --objects %d --seed %llu%s`: semantic knowledge of %s.json.\n",
+                      family.c_str(), n, static_cast<unsigned long long>(seed), robotOption.c_str(), name.c_str());
+        t += line;
+        t += "@prefix :     <urn:kpmp:scene:" + name + "#> .\n"
+             "@prefix kp:   <urn:kpmp:ontology#> .\n"
+             "@prefix owl:  <http://www.w3.org/2002/07/owl#> .\n"
+             "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
+             "@prefix xsd:  <http://www.w3.org/2001/XMLSchema#> .\n\n"
+             "<urn:kpmp:scene:" + name + "> a owl:Ontology ;\n    owl:imports <" + base + "> .\n\n";
+        t += robot.turtle;
+        if (!l.crates.empty())
+            t += l.objectGoalTolerance > 0.0 ? "# The crate to push to the goal: a free-mObject.\n"
+                                             : "# The crates to place: free-mObjects, alike.\n";
+        for (std::size_t i = 0; i < l.crates.size(); ++i)
+        {
+            std::snprintf(line, sizeof line,
+                          ":crate_%zu a owl:NamedIndividual, kp:FreeManipulatableObject ;\n"
+                          "    kp:hasWidth \"%.4f\"^^xsd:double ;\n    kp:hasDepth \"%.4f\"^^xsd:double ;\n"
+                          "    kp:hasHeight \"%.4f\"^^xsd:double ;\n    kp:hasMass \"%.4f\"^^xsd:double ;\n"
+                          "    kp:hasFriction \"0.5\"^^xsd:double ;\n    kp:hasGravity true .\n",
+                          i, l.crates[i].size, l.crates[i].size, l.crates[i].size, l.crates[i].mass);
+            t += line;
+        }
+        bool mixed = false;
+        for (const Box &b : l.boxes)
+            mixed = mixed || b.kind != Kind::Box;
+        t += mixed ? "# Light boxes, circles and regular polygons, free-mObjects, with the bundled cubes' floor friction.\n"
+                   : "# Light boxes, free-mObjects, with the bundled cubes' floor friction.\n";
+        for (std::size_t i = 0; i < l.boxes.size(); ++i)
+        {
+            const Box &b = l.boxes[i];
+            // A box's size is the ontology's; a circle's radius too; a polygon's corners are the scene's.
+            std::string size;
+            if (b.kind == Kind::Box)
+            {
+                std::snprintf(line, sizeof line, "    kp:hasWidth \"%.4f\"^^xsd:double ;\n    kp:hasDepth \"%.4f\"^^xsd:double ;\n",
+                              b.size, b.size);
+                size = line;
+            }
+            else if (b.kind == Kind::Circle)
+            {
+                std::snprintf(line, sizeof line, "    kp:hasRadius \"%.4f\"^^xsd:double ;\n", 0.5 * b.size);
+                size = line;
+            }
+            std::snprintf(line, sizeof line,
+                          ":%s_%zu a owl:NamedIndividual, kp:FreeManipulatableObject ;\n%s"
+                          "    kp:hasHeight \"%.4f\"^^xsd:double ;\n    kp:hasMass \"%.4f\"^^xsd:double ;\n"
+                          "    kp:hasFriction \"0.5\"^^xsd:double ;\n    kp:hasGravity true .\n",
+                          kindName(b), i, size.c_str(), b.size, b.mass);
+            t += line;
+        }
+        return t;
+    }
+}  // namespace cli::generate
