@@ -3,7 +3,7 @@
 # run, on one commit, from a clean build, then the page written from what the run measured
 # (bench/results.py). Run it from the repository root on an otherwise idle machine:
 #
-#     bash bench/campaign.sh [OUT]        # OUT: /tmp/kpmp-campaign by default; about 45 min on 2 cores
+#     bash bench/campaign.sh [OUT]        # OUT: /tmp/kpmp-campaign by default; about 50 min on 2 cores
 #
 # Each stage writes its outputs under OUT/<stage>/ and its console under OUT/<stage>.log; a stage
 # whose folder holds a file named `done` is skipped, so a campaign cut short goes on where it

@@ -73,11 +73,13 @@ def interval(a, b, paired, seed):
 
 
 def fmt(r, digits=2):
-    return "–" if r is None else f"{r:.{digits}f}"
+    if r is None:
+        return "–"
+    return f"{r:.2g}" if 0 < abs(r) < 0.1 and digits == 2 else f"{r:.{digits}f}"
 
 
 def fmt_interval(iv):
-    return "–" if iv is None else f"{iv[0]:.2f}–{iv[1]:.2f}"
+    return "–" if iv is None else f"{fmt(iv[0])}–{fmt(iv[1])}"
 
 
 def solved(rows):
