@@ -102,11 +102,11 @@ add_test(NAME planners_doc
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_planners_doc.cmake)
 
 
+find_package(Python3 COMPONENTS Interpreter)
 add_test(NAME bench_smoke
-         COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
+         COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR} -DPYTHON=${Python3_EXECUTABLE}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.cmake)
 
-find_package(Python3 COMPONENTS Interpreter)
 add_test(NAME generate_scenes
          COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DPYTHON=${Python3_EXECUTABLE}

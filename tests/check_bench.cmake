@@ -40,3 +40,29 @@ if(STATS)
     message(FATAL_ERROR "ompl_benchmark_statistics rejected the log:\n${out}\n${err}")
   endif()
 endif()
+# The charts: axes on round ticks (a step of 1, 2 or 5 times a power of ten, from 0), whiskers on
+# the time and power bars, and one panel per planner along the path.
+if(PYTHON)
+  execute_process(COMMAND ${PYTHON} -c "
+import math, sys, xml.etree.ElementTree as ET
+ns = '{http://www.w3.org/2000/svg}'
+work = sys.argv[1]
+for name in ('power', 'time', 'success'):
+    root = ET.parse(f'{work}/holonomic-push-{name}.svg').getroot()
+    ticks = [float(t.text) for t in root.iter(ns + 'text') if t.get('text-anchor') == 'end']
+    assert ticks[0] == 0 and len(ticks) >= 2, (name, ticks)
+    step = ticks[1]
+    mantissa = step / 10 ** math.floor(math.log10(step))
+    assert any(abs(mantissa - m) < 1e-9 for m in (1, 2, 5)), (name, step)
+    assert all(abs(t - k * step) < 1e-9 * max(1, t) for k, t in enumerate(ticks)), (name, ticks)
+    whiskers = [p for p in root.iter(ns + 'path') if p.get('class') == 'whisker']
+    assert (len(whiskers) > 0) == (name != 'success'), (name, len(whiskers))
+root = ET.parse(f'{work}/holonomic-push-power-along-path.svg').getroot()
+panels = [g.get('id') for g in root.iter(ns + 'g') if g.get('class') == 'panel']
+assert panels == ['panel-kpiece', 'panel-rrt'], panels
+print('charts ok')
+" ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the charts are wrong: ${out}${err}")
+  endif()
+endif()

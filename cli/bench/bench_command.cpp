@@ -60,12 +60,23 @@ namespace cli
             {
                 const std::string stem = dir + fileStem(s.sceneNames[sc]);
                 bench::writeOmplLog(stem + ".log", sc, s, results, total);
-                bench::writeBarChart(stem + "-power.svg", "Average power of solved runs", "power (W)", s, results, sc,
-                                     [](const std::vector<const bench::RunResult *> &runs) {
-                                         return bench::meanPowerOfSolved(runs);
+                bench::writeBarChart(
+                    stem + "-power.svg", "Average power P of solved runs", "P (W)", s, results, sc,
+                    [](const std::vector<const bench::RunResult *> &runs) { return bench::meanPowerOfSolved(runs); },
+                    [](const std::vector<const bench::RunResult *> &runs) {
+                        std::vector<double> v;
+                        for (const bench::RunResult *r : runs)
+                            if (r->m.solved)
+                                v.push_back(r->m.power);
+                        return v;
+                    });
+                bench::writeBarChart(stem + "-time.svg", "Median planning time", "planning time (s)", s, results, sc,
+                                     bench::medianTime, [](const std::vector<const bench::RunResult *> &runs) {
+                                         std::vector<double> v;
+                                         for (const bench::RunResult *r : runs)
+                                             v.push_back(r->m.planning_time_s);
+                                         return v;
                                      });
-                bench::writeBarChart(stem + "-time.svg", "Median planning time", "time (s)", s, results, sc,
-                                     bench::medianTime);
                 bench::writeBarChart(stem + "-success.svg", "Success rate (solved and replayed)", "runs (%)", s,
                                      results, sc, bench::successRate);
                 bench::writePowerAlongPathChart(stem + "-power-along-path.svg", s, results, sc);

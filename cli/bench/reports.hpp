@@ -17,10 +17,13 @@ namespace cli::bench
     /// with the paper's claims checked, and shortcutting before and after.
     std::string summaryTable(const Settings &s, const std::vector<RunResult> &results);
 
+    /// Bars of `measure` per planner and mode, on round ticks; with `spread`, each bar's whisker
+    /// spans the interquartile range of the values it gives per run.
     void writeBarChart(const std::string &path, const std::string &title, const std::string &unit,
                        const Settings &s, const std::vector<RunResult> &results, std::size_t scene,
-                       double (*measure)(const std::vector<const RunResult *> &runs));
-    /// Power along the lowest-power solved path of each configuration, log scale.
+                       double (*measure)(const std::vector<const RunResult *> &runs),
+                       std::vector<double> (*spread)(const std::vector<const RunResult *> &runs) = nullptr);
+    /// Power along the lowest-power solved path of each mode, log scale, one panel per planner.
     void writePowerAlongPathChart(const std::string &path, const Settings &s, const std::vector<RunResult> &results,
                                   std::size_t scene);
 
