@@ -21,12 +21,15 @@ add_executable(kpmp_cli
   bench/stats.cpp
   bench/charts.cpp
   render_command.cpp
+  png_export.cpp
   render/svg.cpp
   render/html.cpp)
 set_target_properties(kpmp_cli PROPERTIES OUTPUT_NAME kpmp)
 target_include_directories(kpmp_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 find_package(Threads REQUIRED)
-target_link_libraries(kpmp_cli PRIVATE kpmp Threads::Threads nlohmann_json::nlohmann_json)
+# librsvg renders the bench charts to PNG beside their SVG.
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
+target_link_libraries(kpmp_cli PRIVATE kpmp Threads::Threads nlohmann_json::nlohmann_json PkgConfig::RSVG)
 target_compile_options(kpmp_cli PRIVATE -Wall -Wextra)
 # Where `kpmp generate` finds the base vocabulary when run outside the repository (the top
 # level installs scenes/ there).

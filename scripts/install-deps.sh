@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libbox2d-dev libompl-dev libeigen3-dev
-  libcmocka-dev nlohmann-json3-dev libserd-dev libode-dev libbenchmark-dev
+  libcmocka-dev nlohmann-json3-dev libserd-dev libode-dev libbenchmark-dev librsvg2-dev
   python3 python3-venv python3-numpy luajit ompl-demos
   love lua-cjson xvfb xauth libgl1-mesa-dri
 )

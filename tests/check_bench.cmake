@@ -57,6 +57,9 @@ for name in ('power', 'time', 'success'):
     assert all(abs(t - k * step) < 1e-9 * max(1, t) for k, t in enumerate(ticks)), (name, ticks)
     whiskers = [p for p in root.iter(ns + 'path') if p.get('class') == 'whisker']
     assert (len(whiskers) > 0) == (name != 'success'), (name, len(whiskers))
+for name in ('power', 'time', 'success', 'power-along-path'):
+    with open(f'{work}/holonomic-push-{name}.png', 'rb') as f:
+        assert f.read(8) == b'\\x89PNG\\r\\n\\x1a\\n', name
 root = ET.parse(f'{work}/holonomic-push-power-along-path.svg').getroot()
 panels = [g.get('id') for g in root.iter(ns + 'g') if g.get('class') == 'panel']
 assert panels == ['panel-kpiece', 'panel-rrt'], panels

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "png_export.hpp"
 #include "reports.hpp"
 
 namespace cli::bench
@@ -72,6 +73,16 @@ namespace cli::bench
             const double at = q * static_cast<double>(v.size() - 1);
             const std::size_t i = static_cast<std::size_t>(at);
             return i + 1 < v.size() ? v[i] + (at - i) * (v[i + 1] - v[i]) : v[i];
+        }
+
+        /// The chart as `path` (.svg) and beside it as .png; a PNG that cannot be made is said, not fatal.
+        void writeChart(const std::string &path, const std::string &svg)
+        {
+            std::ofstream(path) << svg;
+            const std::string png = path.substr(0, path.size() - 4) + ".png";
+            std::string error;
+            if (!writePng(svg, png, error))
+                std::fprintf(stderr, "kpmp bench: no %s: %s\n", png.c_str(), error.c_str());
         }
 
         void axes(std::ostream &o, const std::string &yLabel)
@@ -156,7 +167,7 @@ namespace cli::bench
         }
         legend(o, s.modes);
         o << "</svg>\n";
-        std::ofstream(path) << o.str();
+        writeChart(path, o.str());
     }
 
     void writePowerAlongPathChart(const std::string &path, const Settings &s, const std::vector<RunResult> &results,
@@ -247,6 +258,6 @@ namespace cli::bench
             o << "</g>\n";
         }
         o << "</svg>\n";
-        std::ofstream(path) << o.str();
+        writeChart(path, o.str());
     }
 }  // namespace cli::bench
