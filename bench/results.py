@@ -105,21 +105,26 @@ class Page:
         self.add("")
 
 
-def versus(rows, scenes, subject, baseline, seed):
-    """Rows of `subject` against `baseline` per scene and planner: P, mean power, time, solved."""
-    table = []
+def sides(rows, scenes, subject, baseline):
+    """(scene, planner, subject's runs, baseline's runs) for each scene and planner both ran."""
     for scene in scenes:
         for planner in ("kpiece", "rrt"):
             k = select(rows, scene=scene, planner=planner, mode=subject)
             b = select(rows, scene=scene, planner=planner, mode=baseline)
-            if not k or not b:
-                continue
-            pk, pb = mean_p(k), mean_p(b)
-            mk, mb = solved_field(k, "mean_power_w"), solved_field(b, "mean_power_w")
-            table.append([scene, PLANNER[planner], fmt(pk / pb if pk and pb else None),
-                          f"{fmt(ratio(mk, mb))} ({fmt_interval(interval(mk, mb, False, seed))})",
-                          f"{fmt(ratio(times(k), times(b)))} ({fmt_interval(interval(times(k), times(b), False, seed))})",
-                          f"{solved(k)} / {solved(b)}"])
+            if k and b:
+                yield scene, planner, k, b
+
+
+def versus(rows, scenes, subject, baseline, seed):
+    """Rows of `subject` against `baseline` per scene and planner: P, mean power, time, solved."""
+    table = []
+    for scene, planner, k, b in sides(rows, scenes, subject, baseline):
+        pk, pb = mean_p(k), mean_p(b)
+        mk, mb = solved_field(k, "mean_power_w"), solved_field(b, "mean_power_w")
+        table.append([scene, PLANNER[planner], fmt(pk / pb if pk and pb else None),
+                      f"{fmt(ratio(mk, mb))} ({fmt_interval(interval(mk, mb, False, seed))})",
+                      f"{fmt(ratio(times(k), times(b)))} ({fmt_interval(interval(times(k), times(b), False, seed))})",
+                      f"{solved(k)} / {solved(b)}"])
     return table
 
 
@@ -176,13 +181,9 @@ def spread(values):
 def pairs(rows, scenes, subject, baseline, field):
     """(ratio, interval) of `field` (times, or a solved runs' field) per scene and planner."""
     out = []
-    for scene in scenes:
-        for planner in ("kpiece", "rrt"):
-            k = select(rows, scene=scene, planner=planner, mode=subject)
-            b = select(rows, scene=scene, planner=planner, mode=baseline)
-            if k and b:
-                a, c = (times(k), times(b)) if field == "time" else (solved_field(k, field), solved_field(b, field))
-                out.append((ratio(a, c), interval(a, c, False, 11)))
+    for _, _, k, b in sides(rows, scenes, subject, baseline):
+        a, c = (times(k), times(b)) if field == "time" else (solved_field(k, field), solved_field(b, field))
+        out.append((ratio(a, c), interval(a, c, False, 11)))
     return out
 
 
