@@ -23,7 +23,8 @@ add_executable(kpmp_cli
   render_command.cpp
   png_export.cpp
   render/svg.cpp
-  render/html.cpp)
+  render/html.cpp
+  render/style.cpp)
 set_target_properties(kpmp_cli PROPERTIES OUTPUT_NAME kpmp)
 target_include_directories(kpmp_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 find_package(Threads REQUIRED)

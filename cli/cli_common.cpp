@@ -47,7 +47,8 @@ namespace cli
              "kpmp render SCENE [--out FILE.svg] [--plan [planner options] [--tree] | --result PLAN.json]\n"
              "                  [--animate FILE.html]\n",
              "draws SCENE, and a plan made now (--plan) or read from `kpmp plan --trace` (--result), as SVG\n"
-             "and as an animated HTML page; the files' directories are created.\n"
+             "(with a PNG beside an --out FILE.svg) and as an animated HTML page; the files' directories are\n"
+             "created. Each object has its own colour, its class is its outline; the legend names every mark.\n"
              "exit status: 0 written (a plan that reaches the goal), 1 the plan does not reach it, 2 bad input\n"},
             {"planners", "kpmp planners [--markdown | --json]\n",
              "lists every planner and its parameters for --param\n"

@@ -12,6 +12,7 @@
 
 #include "cli_common.hpp"
 #include "plan_options.hpp"
+#include "png_export.hpp"
 #include "render/render.hpp"
 
 namespace cli
@@ -148,11 +149,26 @@ namespace cli
                 return usageError("--result: it is a plan of scene \"" + in.solution.value("scene", "") + "\"");
             solved = in.solution.value("solved", false);
         }
-        if (!out.empty() && !(error = writeFile(out, render::sceneSvg(in))).empty())
-            return usageError("--out: " + error);
+        std::string png;  // beside an .svg, for documents that take raster images only
+        if (!out.empty())
+        {
+            const std::string svg = render::sceneSvg(in);
+            if (!(error = writeFile(out, svg)).empty())
+                return usageError("--out: " + error);
+            if (out.size() > 4 && out.compare(out.size() - 4, 4, ".svg") == 0)
+            {
+                png = out.substr(0, out.size() - 4) + ".png";
+                if (!writePng(svg, png, error))
+                {
+                    std::fprintf(stderr, "kpmp render: no %s: %s\n", png.c_str(), error.c_str());
+                    png.clear();
+                }
+            }
+        }
         if (!animate.empty() && !(error = writeFile(animate, render::animationHtml(in))).empty())
             return usageError("--animate: " + error);
-        std::printf("wrote %s%s%s%s\n", out.c_str(), out.empty() || animate.empty() ? "" : " and ", animate.c_str(),
+        std::printf("wrote %s%s%s%s%s\n", out.c_str(), png.empty() ? "" : (", " + png).c_str(),
+                    out.empty() || animate.empty() ? "" : " and ", animate.c_str(),
                     solved ? "" : " (the plan does not reach the goal)");
         // As `kpmp plan`: a picture of a plan that does not reach the goal exits 1.
         return solved ? kExitSolved : kExitUnsolved;

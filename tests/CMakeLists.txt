@@ -121,6 +121,9 @@ if(Python3_FOUND)
            COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
                    -DPYTHON=${Python3_EXECUTABLE} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render-check
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render.cmake)
+  add_test(NAME render_legends
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_pictures.py $<TARGET_FILE:kpmp_cli>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render-legends)
 endif()
 
 # The LÖVE demo (examples/love), headless, where LÖVE and Xvfb are installed.

@@ -1,6 +1,8 @@
 # kpmp render: the SVG parses with a real XML parser and shows what it should;
 # the animation page is self-contained. With Chromium installed, the page is
-# loaded headless and must run without script errors.
+# loaded headless and must run without script errors; with Node, its script runs
+# against a stand-in DOM. (check_pictures.py checks every bundled scene's legend,
+# colours and scale bar.)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 execute_process(COMMAND ${KPMP} render ${SOURCE}/scenes/holonomic-push.json --plan --seed 1 --tree
@@ -46,4 +48,14 @@ if(CHROMIUM)
     message(FATAL_ERROR "chromium took no screenshot:\n${err}")
   endif()
   message(STATUS "chromium loaded the page and took a screenshot")
+endif()
+# Where Node is installed, the page's script runs against a stand-in DOM (tests/check_animation.js).
+find_program(NODE NAMES node nodejs)
+if(NODE)
+  execute_process(COMMAND ${NODE} ${SOURCE}/tests/check_animation.js ${WORK}/plan.html --expect-push
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the animation page's script fails: ${out}${err}")
+  endif()
+  message(STATUS "${out}")
 endif()

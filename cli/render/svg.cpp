@@ -1,9 +1,13 @@
+// The scene picture: walls, mRegions, objects in their own colours with their names, places,
+// the goal, the robot at the start and the end, the path coloured by location class, a
+// legend of exactly the kinds of marks drawn, and a scale bar.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "render.hpp"
+#include "style.hpp"
 
 namespace cli::render
 {
@@ -11,13 +15,11 @@ namespace cli::render
     {
         using nlohmann::json;
 
-        // Colours: fixed objects red, as in the paper; movable ones by their class.
-        const char *kFixed = "#d62728", *kFree = "#1f77b4", *kConstrained = "#e6b800", *kTooHeavy = "#7b3294";
-        const char *kRobot = "#333333", *kGoal = "#2ca02c";
-
-        const char *locationColour(const std::string &l)
+        std::string fmt(double v)
         {
-            return l == "contact" ? "#d62728" : l == "interaction" ? "#ff7f0e" : l == "plain" ? "#555555" : "#1f9e89";
+            char t[32];
+            std::snprintf(t, sizeof t, "%.2f", v);
+            return t;
         }
 
         /// World (m, y up) to picture (px, y down).
@@ -33,21 +35,6 @@ namespace cli::render
                 return (y1 - y) * scale;
             }
         };
-
-        std::string fmt(double v)
-        {
-            char t[32];
-            std::snprintf(t, sizeof t, "%.2f", v);
-            return t;
-        }
-
-        std::string escape(const std::string &s)
-        {
-            std::string out;
-            for (char c : s)
-                out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
-            return out;
-        }
 
         /// A shape ({"circle": r} or {"polygon": [[x, y]...]}) placed at pose [x, y, theta].
         std::string shapeAt(const Frame &f, const json &shape, const json &pose, const std::string &attrs)
@@ -71,39 +58,64 @@ namespace cli::render
             return o.str();
         }
 
-        std::string classColour(const json &knowledgeObject, const json &kappaObject)
+        /// A name written over the picture, legible on any fill (a white halo).
+        std::string label(double x, double y, const std::string &text, double size, const std::string &colour = "#000")
         {
-            const std::string c = knowledgeObject.value("classification", "free");
-            if (c == "fixed")
-                return "#999999";
-            if (c == "too_heavy")
-                return kTooHeavy;
-            return kappaObject.value("class_now", c) == "constrained" ? kConstrained : kFree;
+            return "<text class=\"label\" x=\"" + fmt(x) + "\" y=\"" + fmt(y) + "\" text-anchor=\"middle\" font-size=\"" +
+                   fmt(size) + "\" paint-order=\"stroke\" stroke=\"#fff\" stroke-width=\"3\" fill=\"" + colour + "\">" +
+                   escape(text) + "</text>";
+        }
+
+        /// A round length (1, 2 or 5 × 10^k m) near a fifth of the picture's width.
+        double scaleBarLength(double widthMetres)
+        {
+            const double target = widthMetres / 5.0, ten = std::pow(10.0, std::floor(std::log10(target)));
+            double best = ten;
+            for (double m : {2.0, 5.0})
+                if (m * ten <= target)
+                    best = m * ten;
+            return best;
+        }
+
+        std::string lengthText(double metres)
+        {
+            char t[32];
+            if (metres >= 1.0)
+                std::snprintf(t, sizeof t, "%g m", metres);
+            else
+                std::snprintf(t, sizeof t, "%g cm", metres * 100.0);
+            return t;
         }
     }  // namespace
 
-    std::string sceneSvg(const Input &in)
+    std::string escape(const std::string &s)
+    {
+        std::string out;
+        for (char c : s)
+            out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
+        return out;
+    }
+
+    std::string sceneSvg(const Input &in, Layers layers)
     {
         const json &g = in.geometry;
         const double x0 = g["workspace"]["min"][0], y0 = g["workspace"]["min"][1];
         const double x1 = g["workspace"]["max"][0], y1 = g["workspace"]["max"][1];
-        const double scale = 900.0 / std::max(x1 - x0, y1 - y0);
+        const double scale = pictureScale(g);
         const Frame f{x0, y1, scale};
         const double width = (x1 - x0) * scale, height = (y1 - y0) * scale;
         const bool hasPath = in.solution.is_object() && in.solution.contains("path");
-        std::ostringstream o;
-        o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width)
-          << "\" height=\"" << fmt(height + 60) << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height + 60)
-          << "\" font-family=\"sans-serif\" font-size=\"13\">\n"
-          << "<defs><pattern id=\"hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
-             "patternTransform=\"rotate(45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#888\" "
-             "stroke-width=\"1.5\"/></pattern></defs>\n"
-          << "<rect id=\"workspace\" width=\"" << fmt(width) << "\" height=\"" << fmt(height)
-          << "\" fill=\"#fafafa\" stroke=\"#000\"/>\n";
+        // The animation page draws the objects, their regions, the robot and its path itself,
+        // moving; the still picture under it leaves them out, but its legend names them.
+        const bool still = layers == Layers::All;
+        std::ostringstream o, skipped;
+        std::ostream &moving = still ? static_cast<std::ostream &>(o) : skipped;
+        MarkKinds marks;
 
         if (in.solution.is_object() && in.solution.contains("tree"))
         {
-            o << "<g id=\"tree\" stroke=\"#b8b8b8\" stroke-width=\"0.6\">\n";
+            marks.insert("tree");
+            o << "<g id=\"tree\" data-mark=\"tree\" stroke=\"" << kTreeColour << "\" stroke-width=\"0.6\">\n";
             std::size_t n = 0;
             for (const json &e : in.solution["tree"])
             {
@@ -116,8 +128,16 @@ namespace cli::render
         }
 
         for (const json &fx : g["fixed"])
-            o << "<g id=\"fixed-" << escape(fx["name"]) << "\"><title>" << escape(fx["name"]) << " (fixed)</title>"
-              << shapeAt(f, fx["shape"], fx["pose"], std::string("fill=\"") + kFixed + "\"") << "</g>\n";
+        {
+            marks.insert("fixed");
+            o << "<g id=\"fixed-" << escape(fx["name"]) << "\" data-mark=\"fixed\"><title>" << escape(fx["name"])
+              << " (fixed)</title>" << shapeAt(f, fx["shape"], fx["pose"], std::string("fill=\"") + kFixedColour + "\"")
+              << "</g>\n";
+        }
+
+        const std::vector<std::string> colours = objectColours(movableNames(g));
+        std::ostringstream labels;  // drawn last, over the path, so that every name stays legible
+        std::ostream &movingLabels = still ? static_cast<std::ostream &>(labels) : skipped;
 
         // mRegions at the start: active filled, switched off hatched.
         const json &objects = in.knowledge["objects"];
@@ -127,48 +147,38 @@ namespace cli::render
             const json &pose = g["movable"][i]["pose"];
             for (std::size_t r = 0; r < objects[i]["regions"].size(); ++r)
             {
-                const json &region = objects[i]["regions"][r];
                 const bool active = kappa[i]["regions_active"][r].get<bool>();
+                const std::string kind = active ? "region-active" : "region-off";
+                marks.insert(kind);
                 const std::string id = "region-" + objects[i]["name"].get<std::string>() + "-" + std::to_string(r);
-                o << "<g id=\"" << escape(id) << "\" class=\"" << (active ? "active" : "inactive") << "\"><title>"
-                  << escape(objects[i]["name"]) << " mRegion " << r << (active ? " (active)" : " (switched off)")
-                  << "</title>"
-                  << shapeAt(f, json{{"polygon", region["polygon"]}}, pose,
-                             active ? "fill=\"#2ca02c\" fill-opacity=\"0.18\" stroke=\"#2ca02c\" stroke-width=\"0.8\""
-                                    : "fill=\"url(#hatch)\" stroke=\"#888\" stroke-width=\"0.8\"")
-                  << "</g>\n";
+                moving << "<g id=\"" << escape(id) << "\" data-mark=\"" << kind << "\" class=\""
+                       << (active ? "active" : "inactive") << "\"><title>" << escape(objects[i]["name"]) << " mRegion "
+                       << r << (active ? " (active)" : " (switched off)") << "</title>"
+                       << shapeAt(f, json{{"polygon", objects[i]["regions"][r]["polygon"]}}, pose, regionAttrs(active))
+                       << "</g>\n";
             }
         }
 
-        for (std::size_t i = 0; i < g["movable"].size(); ++i)
-        {
-            const json &m = g["movable"][i];
-            const std::string name = m["name"];
-            const std::string colour = classColour(objects[i], kappa[i]);
-            o << "<g id=\"object-" << escape(name) << "\"><title>" << escape(name) << " ("
-              << escape(kappa[i].value("class_now", "free")) << ")</title>"
-              << shapeAt(f, m["shape"], m["pose"], "fill=\"" + colour + "\" fill-opacity=\"0.85\" stroke=\"#000\"");
-            if (hasPath)
-            {
-                const json &path = in.solution["path"];
-                o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" stroke-dasharray=\"4 3\" points=\"";
-                for (const json &s : path)
-                    o << fmt(f.px(s["objects"][name][0])) << "," << fmt(f.py(s["objects"][name][1])) << " ";
-                o << "\"/>" << shapeAt(f, m["shape"], path.back()["objects"][name],
-                                       "fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"2\" stroke-dasharray=\"5 3\"");
-            }
-            o << "</g>\n";
-        }
-
-        // Goal (at the start pose of the object it may be attached to), start and path.
+        // Places objects must get to, each in its object's colour and named after it.
         const json &goal = g["goal"];
-        // Places objects must get to: dashed circles, each named after its object.
         if (goal.contains("place"))
             for (const json &p : goal["place"])
-                o << "<g class=\"place\"><title>place of " << p["object"].get<std::string>() << "</title><circle cx=\""
-                  << fmt(f.px(p["position"][0])) << "\" cy=\"" << fmt(f.py(p["position"][1])) << "\" r=\""
-                  << fmt(std::max(3.0, p["tolerance"].get<double>() * scale)) << "\" fill=\"" << kGoal
-                  << "\" fill-opacity=\"0.15\" stroke=\"" << kGoal << "\" stroke-width=\"2\" stroke-dasharray=\"6 3\"/></g>\n";
+            {
+                std::size_t index = 0;
+                while (index < g["movable"].size() && g["movable"][index]["name"] != p["object"])
+                    ++index;
+                const std::string colour = index < colours.size() ? colours[index] : "#555555", name = p["object"];
+                const double cx = f.px(p["position"][0]), cy = f.py(p["position"][1]);
+                const double r = std::max(3.0, p["tolerance"].get<double>() * scale);
+                marks.insert("place");
+                o << "<g class=\"place\" data-mark=\"place\"><title>place of " << escape(name) << "</title><circle cx=\""
+                  << fmt(cx) << "\" cy=\"" << fmt(cy) << "\" r=\"" << fmt(r) << "\" fill=\"" << colour
+                  << "\" fill-opacity=\"0.15\" stroke=\"" << colour << "\" stroke-width=\"2\" stroke-dasharray=\"6 3\"/>"
+                  << "</g>\n";
+                labels << label(cx, cy - r - 4, name, 11, colour) << "\n";
+            }
+
+        // The robot's goal, at the start pose of the object it may be attached to.
         const bool toolGoal = goal.contains("position");
         double gx = toolGoal ? goal["position"][0].get<double>() : 0.0, gy = toolGoal ? goal["position"][1].get<double>() : 0.0;
         if (toolGoal && goal.contains("object"))
@@ -180,50 +190,163 @@ namespace cli::render
                     gy = m["pose"][1].get<double>() + std::sin(t) * lx + std::cos(t) * ly;
                 }
         if (toolGoal)
-            o << "<g id=\"goal\"><title>goal</title><circle cx=\"" << fmt(f.px(gx)) << "\" cy=\"" << fmt(f.py(gy))
-              << "\" r=\"" << fmt(std::max(3.0, goal["tolerance"].get<double>() * scale)) << "\" fill=\"" << kGoal
-              << "\" fill-opacity=\"0.25\" stroke=\"" << kGoal << "\" stroke-width=\"2\"/></g>\n";
-        o << "<g id=\"robot-start\"><title>start</title>";
+        {
+            marks.insert("goal");
+            const double r = std::max(3.0, goal["tolerance"].get<double>() * scale);
+            o << "<g id=\"goal\" data-mark=\"goal\"><title>goal</title><circle cx=\"" << fmt(f.px(gx)) << "\" cy=\""
+              << fmt(f.py(gy)) << "\" r=\"" << fmt(r) << "\" fill=\"" << kGoalColour << "\" fill-opacity=\"0.25\" stroke=\""
+              << kGoalColour << "\" stroke-width=\"2\"/></g>\n";
+            labels << label(f.px(gx), f.py(gy) - r - 4, "goal", 11, kGoalColour) << "\n";
+        }
+
+        // Objects: each in its own colour, the class by its outline, its name on it; with a
+        // path, the way it went (dashed) and where it ended (dashed outline).
+        for (std::size_t i = 0; i < g["movable"].size(); ++i)
+        {
+            const json &m = g["movable"][i];
+            const std::string name = m["name"], colour = colours[i];
+            const std::string drawn =
+                drawnClass(objects[i].value("classification", "free"), kappa[i].value("class_now", "free"));
+            marks.insert("object-" + drawn);
+            moving << "<g id=\"object-" << escape(name) << "\" data-mark=\"object-" << drawn << "\"><title>" << escape(name)
+                   << " (" << escape(kappa[i].value("class_now", "free")) << ")</title>"
+                   << shapeAt(f, m["shape"], m["pose"], "fill=\"" + colour + "\" fill-opacity=\"0.85\" " + classOutline(drawn))
+                   << "</g>\n";
+            if (hasPath && still && objectMoves(in.solution["path"], name))
+            {
+                marks.insert("object-trajectory");
+                marks.insert("object-end");
+                const json &path = in.solution["path"];
+                moving << "<polyline data-mark=\"object-trajectory\" fill=\"none\" stroke=\"" << colour
+                       << "\" stroke-width=\"2\" stroke-dasharray=\"4 3\" points=\"";
+                for (const json &s : path)
+                    moving << fmt(f.px(s["objects"][name][0])) << "," << fmt(f.py(s["objects"][name][1])) << " ";
+                moving << "\"/><g data-mark=\"object-end\">"
+                       << shapeAt(f, m["shape"], path.back()["objects"][name],
+                                  "fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"2\" stroke-dasharray=\"5 3\"")
+                       << "</g>\n";
+            }
+            movingLabels << label(f.px(m["pose"][0]), f.py(m["pose"][1]) + 4, name, labelSize(m["shape"], name, scale))
+                         << "\n";
+        }
+
+        marks.insert(still ? "robot-start" : "robot");
+        moving << "<g id=\"robot-start\" data-mark=\"robot-start\"><title>start</title>";
         for (const json &b : g["robot"]["bodies"])
-            o << shapeAt(f, b["shape"], b["pose"], std::string("fill=\"#cccccc\" stroke=\"") + kRobot + "\"");
-        o << "</g>\n";
+            moving << shapeAt(f, b["shape"], b["pose"],
+                              std::string("fill=\"") + kRobotStartFill + "\" stroke=\"" + kRobotOutline + "\"");
+        moving << "</g>\n";
         if (hasPath)
         {
             const json &path = in.solution["path"];
-            o << "<g id=\"robot-path\" stroke-width=\"2.5\" fill=\"none\">\n";
+            moving << "<g id=\"robot-path\" stroke-width=\"2.5\" fill=\"none\">\n";
             for (std::size_t i = 0; i + 1 < path.size(); ++i)
-                o << "<line x1=\"" << fmt(f.px(path[i]["robot"][0])) << "\" y1=\"" << fmt(f.py(path[i]["robot"][1]))
-                  << "\" x2=\"" << fmt(f.px(path[i + 1]["robot"][0])) << "\" y2=\"" << fmt(f.py(path[i + 1]["robot"][1]))
-                  << "\" stroke=\"" << locationColour(path[i].value("location", "move")) << "\"/>\n";
-            o << "</g>\n<g id=\"robot-end\"><title>end</title>";
+            {
+                const std::string location = path[i].value("location", "move");
+                marks.insert("path-" + location);
+                moving << "<line data-mark=\"path-" << location << "\" x1=\"" << fmt(f.px(path[i]["robot"][0]))
+                       << "\" y1=\"" << fmt(f.py(path[i]["robot"][1])) << "\" x2=\"" << fmt(f.px(path[i + 1]["robot"][0]))
+                       << "\" y2=\"" << fmt(f.py(path[i + 1]["robot"][1])) << "\" stroke=\"" << locationColour(location)
+                       << "\"/>\n";
+            }
+            if (still)
+                marks.insert("robot-end");
+            moving << "</g>\n<g id=\"robot-end\" data-mark=\"robot-end\"><title>end</title>";
             const json &end = path.back()["robot_bodies"];
             for (std::size_t b = 0; b < g["robot"]["bodies"].size(); ++b)
-                o << shapeAt(f, g["robot"]["bodies"][b]["shape"], end[b],
-                             std::string("fill=\"#888888\" fill-opacity=\"0.6\" stroke=\"") + kRobot + "\"");
-            o << "</g>\n";
+                moving << shapeAt(f, g["robot"]["bodies"][b]["shape"], end[b],
+                                  std::string("fill=\"") + kRobotEndFill + "\" fill-opacity=\"0.6\" stroke=\"" +
+                                      kRobotOutline + "\"");
+            moving << "</g>\n";
         }
+        o << "<g id=\"labels\">\n" << labels.str() << "</g>\n";
 
-        // Legend and caption.
-        const double ly = height + 24;
-        const std::pair<const char *, const char *> legend[] = {{kFixed, "fixed"}, {kFree, "free-mObject"},
-                                                                {kConstrained, "constrained"}, {kTooHeavy, "too heavy"},
-                                                                {"#1f9e89", "path: move"}, {"#ff7f0e", "near"},
-                                                                {"#d62728", "contact"}};
-        double lx = 8;
-        for (const auto &[colour, text] : legend)
+        // The legend: one entry for each kind of mark drawn, in rows as wide as the picture.
+        std::ostringstream legend;
+        legend << "<g id=\"legend\">\n";
+        double lx = 8, ly = height + 22;
+        for (const std::string &kind : legendOrder(marks))
         {
-            o << "<rect x=\"" << fmt(lx) << "\" y=\"" << fmt(ly - 11) << "\" width=\"12\" height=\"12\" fill=\"" << colour
-              << "\"/><text x=\"" << fmt(lx + 16) << "\" y=\"" << fmt(ly) << "\">" << text << "</text>\n";
-            lx += 30 + 7.5 * std::string(text).size();
+            double w = 0.0;
+            std::string entry = legendEntry(kind, lx, ly, w);
+            if (lx > 8 && lx + w > width - 8)
+            {
+                lx = 8, ly += 20;
+                entry = legendEntry(kind, lx, ly, w);
+            }
+            legend << entry;
+            lx += w;
         }
+        legend << "</g>\n";
+        // The caption on the next row, and the scale bar at its right end.
+        ly += 26;
         if (in.solution.is_object())
-            o << "<text id=\"caption\" x=\"8\" y=\"" << fmt(ly + 22) << "\">"
-              << escape(g["name"].get<std::string>() + ": " + in.solution.value("mode", "") + "-" +
-                        in.solution.value("planner", "") + ", seed " + std::to_string(in.solution.value("seed", 0)) +
-                        (in.solution.value("exact", false) ? ", solved" : ", not solved") + ", power " +
-                        fmt(in.solution.value("power", 0.0)) + " W")
-              << "</text>\n";
-        o << "</svg>\n";
-        return o.str();
+            legend << "<text id=\"caption\" x=\"8\" y=\"" << fmt(ly) << "\">"
+                   << escape(g["name"].get<std::string>() + ": " + in.solution.value("mode", "") + "-" +
+                             in.solution.value("planner", "") + ", seed " + std::to_string(in.solution.value("seed", 0)) +
+                             (in.solution.value("exact", false) ? ", solved" : ", not solved") + ", power " +
+                             fmt(in.solution.value("power", 0.0)) + " W")
+                   << "</text>\n";
+        const double bar = scaleBarLength(x1 - x0), barPx = bar * scale, bx = width - 12 - barPx;
+        legend << "<g id=\"scale-bar\" data-length=\"" << bar << "\" stroke=\"#000\" stroke-width=\"1.5\"><line x1=\""
+               << fmt(bx) << "\" y1=\"" << fmt(ly - 4) << "\" x2=\"" << fmt(bx + barPx) << "\" y2=\"" << fmt(ly - 4)
+               << "\"/><line x1=\"" << fmt(bx) << "\" y1=\"" << fmt(ly - 9) << "\" x2=\"" << fmt(bx) << "\" y2=\""
+               << fmt(ly + 1) << "\"/><line x1=\"" << fmt(bx + barPx) << "\" y1=\"" << fmt(ly - 9) << "\" x2=\""
+               << fmt(bx + barPx) << "\" y2=\"" << fmt(ly + 1) << "\"/><text x=\"" << fmt(bx - 6) << "\" y=\"" << fmt(ly)
+               << "\" stroke=\"none\" text-anchor=\"end\">" << lengthText(bar) << "</text></g>\n";
+        const double total = ly + 14;
+
+        std::ostringstream svg;
+        svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
+            << fmt(width) << "\" height=\"" << fmt(total) << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(total)
+            << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+            << "<defs><pattern id=\"hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
+               "patternTransform=\"rotate(45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#888\" "
+               "stroke-width=\"1.5\"/></pattern></defs>\n"
+            << "<rect id=\"workspace\" width=\"" << fmt(width) << "\" height=\"" << fmt(height) << "\" data-width-m=\""
+            << (x1 - x0) << "\" fill=\"#fafafa\" stroke=\"#000\"/>\n"
+            << o.str() << legend.str() << "</svg>\n";
+        return svg.str();
+    }
+
+    double labelSize(const json &shape, const std::string &name, double scale)
+    {
+        double radius = 0.0;
+        if (shape.contains("circle"))
+            radius = shape["circle"].get<double>();
+        else
+            for (const json &v : shape["polygon"])
+                radius = std::max(radius, std::hypot(v[0].get<double>(), v[1].get<double>()));
+        const double fit = 1.8 * radius * scale / (0.6 * static_cast<double>(std::max<std::size_t>(name.size(), 1)));
+        return std::clamp(fit, 7.0, 11.0);
+    }
+
+    bool objectMoves(const json &path, const std::string &name)
+    {
+        const json &a = path.front()["objects"][name];
+        for (const json &s : path)
+        {
+            const json &b = s["objects"][name];
+            if (std::hypot(b[0].get<double>() - a[0].get<double>(), b[1].get<double>() - a[1].get<double>()) > 1e-3 ||
+                std::fabs(b[2].get<double>() - a[2].get<double>()) > 1e-2)
+                return true;
+        }
+        return false;
+    }
+
+    std::vector<std::string> movableNames(const json &geometry)
+    {
+        std::vector<std::string> names;
+        for (const json &m : geometry["movable"])
+            names.push_back(m["name"]);
+        return names;
+    }
+
+    double pictureScale(const json &geometry)
+    {
+        const json &w = geometry["workspace"];
+        const double dx = w["max"][0].get<double>() - w["min"][0].get<double>();
+        const double dy = w["max"][1].get<double>() - w["min"][1].get<double>();
+        return 900.0 / std::max(dx, dy);
     }
 }  // namespace cli::render
