@@ -27,3 +27,7 @@ target_link_libraries(robustness_bench PRIVATE kpmp)
 # Open against closed loop in drawn worlds: replanning from the measured world (docs/robustness.md).
 add_executable(replanning_bench replanning_bench.cpp)
 target_link_libraries(replanning_bench PRIVATE kpmp_core)
+
+# κ's cost per Box2D step against plain's, side by side on random trees (issue: cheap reasoning).
+add_executable(step_cost step_cost.cpp)
+target_link_libraries(step_cost PRIVATE kpmp_core)

@@ -221,6 +221,13 @@ def claims(p, out, paper, scenes):
     if big:
         rows.append(["µs per propagation among 1,000 objects, against 10", f"ratio {spread(big)}",
                      f"at most 1.5 in {sum(1 for v in big if v <= 1.5)} of {len(big)}", "`scaling`"])
+    cost = markdown_rows(os.path.join(out, "step-cost.log"))
+    if cost:
+        step = [float(r[7]) for r in cost]
+        body = [float(r[9]) for r in cost]
+        rows.append(["κ's cost per Box2D step at most 1.1 × plain's", f"ratio {spread(step)} over {len(step)} scenes; "
+                     f"per body and step {spread(body)}", f"at most 1.1 in {sum(1 for v in step if v <= 1.1)} of "
+                     f"{len(step)} (per body and step: {sum(1 for v in body if v <= 1.1)})", "`step-cost`"])
     live = markdown_rows(os.path.join(out, "live.log"), "all")
     if live:
         rows.append(["every call of a game loop within 4 ms budgets",
@@ -312,6 +319,18 @@ def page(out):
                 rows.append([r[0], r[1], r[3], first[4], r[4], r[5], r[7]])
         p.table(["family", "robot", "mode", "µs at 10", "µs at 1,000", "ratio", "peak MiB at 1,000"], rows)
 
+    cost = markdown_rows(os.path.join(out, "step-cost.log"))
+    if cost:
+        p.add("## What a Box2D step costs", "",
+              "Stage `step-cost`: `bench/step_cost`, κ and plain each grow a random tree (a tree state and a "
+              "uniform control drawn, one propagation, valid ends kept), 7 alternating rounds of 1,500 "
+              "propagations; medians over the rounds. κ holds free-space steps longer, so per propagation the "
+              "two differ by design; per Box2D step they compare, and per body and step they compare for the "
+              "same world (κ's trees push more objects). The decision is κ's reasoning, timed again apart.", "")
+        p.table(["scene", "µs/step κ", "µs/step plain", "κ / plain per step", "bodies a step κ / plain",
+                 "κ / plain per body-step", "κ decision µs/propagation"],
+                [[r[0], r[5], r[6], r[7], r[8], r[9], r[10]] for r in cost])
+
     live = markdown_rows(os.path.join(out, "live.log"), "all")
     if live:
         a = live[0]
@@ -330,7 +349,8 @@ def page(out):
         p.table(["scene", "K", "solved", "median time s", "mean success %", "least %"],
                 [[r[0], r[1], r[2], r[3], r[5], r[6]] for r in robust])
 
-    stages = [s for s in ("paper", "paper-rules", "corridor", "families", "place", "scaling", "live", "robust")
+    stages = [s for s in ("paper", "paper-rules", "corridor", "families", "place", "scaling", "step-cost", "live",
+                          "robust")
               if seconds(out, s) is not None]
     p.add("Stage times: " + ", ".join(f"{s} {seconds(out, s)} s" for s in stages) + ".", "")
     return p.lines

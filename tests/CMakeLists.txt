@@ -107,6 +107,13 @@ add_test(NAME bench_smoke
          COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR} -DPYTHON=${Python3_EXECUTABLE}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.cmake)
 
+# bench/step_cost runs and prints its table (a smoke run: its figures come from the campaign).
+add_test(NAME step_cost_smoke
+         COMMAND $<TARGET_FILE:step_cost> --rounds 1 --propagations 40 ${PROJECT_SOURCE_DIR}/scenes/holonomic-push.json
+                 ${PROJECT_SOURCE_DIR}/scenes/arm-push.json)
+set_tests_properties(step_cost_smoke PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\| holonomic-push \\|[^\n]*\n\\| arm-push \\| [0-9]")
+
 add_test(NAME generate_scenes
          COMMAND ${CMAKE_COMMAND} -DKPMP=$<TARGET_FILE:kpmp_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DPYTHON=${Python3_EXECUTABLE}

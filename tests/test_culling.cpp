@@ -27,6 +27,7 @@ namespace
     struct Counts
     {
         std::size_t cases = 0, differing = 0, misses = 0, leftOut = 0, objectsMoved = 0;
+        std::size_t miscounted = 0;  ///< steps whose count of Box2D steps or simulated bodies is wrong
     };
 
     /// Random walks of random controls from random tool placements around the objects.
@@ -78,8 +79,20 @@ namespace
             SimulatedBodies sim;
             bodiesInReach(ls->scene, *ls->geometry, w, dt * boxSteps * decision.hold, decision.actuation, sim);
             c.leftOut += sim.culled;
-            const StepOutcome oc = step(culled, w, u, boxSteps, a);
-            const StepOutcome of = step(whole, w, u, boxSteps, b);
+            StepExtras counting;
+            counting.count = true;
+            const std::size_t missesNow = culled.cullingMisses();
+            const StepOutcome oc = step(culled, w, u, boxSteps, a, counting);
+            const StepOutcome of = step(whole, w, u, boxSteps, b, counting);
+            // The full world simulates every body for every step it took: all of them unless it
+            // stopped at a broken rule; the culled one as many steps, on fewer bodies, unless it
+            // met a body it left out and ran again in full.
+            const long bodies = static_cast<long>(w.robotBodies + ls->scene.movable.size());
+            const int held = boxSteps * decision.hold;
+            c.miscounted += of.forbiddenOnTheWay ? !(of.boxSteps >= 1 && of.boxSteps <= held) : of.boxSteps != held;
+            c.miscounted += of.bodySteps != of.boxSteps * bodies;
+            if (culled.cullingMisses() == missesNow)
+                c.miscounted += oc.boxSteps != of.boxSteps || oc.bodySteps > of.bodySteps;
             ++k;
             ++c.cases;
             c.differing += stateDeviation(a, b) != 0.0 || oc.forbiddenOnTheWay != of.forbiddenOnTheWay;
@@ -107,6 +120,7 @@ namespace
                       c.leftOut, c.objectsMoved, c.misses);
         assert_true(c.cases >= 10000);
         assert_int_equal(c.differing, 0);  // culled and full worlds agree bit for bit
+        assert_int_equal(c.miscounted, 0);  // and each counted the Box2D steps and bodies it simulated
         assert_int_equal(c.misses, 0);     // and the bound never left out what a step met
         assert_true(c.objectsMoved > 1000);  // the walks pushed things
         assert_true(c.leftOut > 5000);       // and the bound left things out
@@ -131,6 +145,7 @@ namespace
         print_message("%zu propagations, %zu bodies left out, %zu object motions, %zu bound misses\n", c.cases,
                       c.leftOut, c.objectsMoved, c.misses);
         assert_int_equal(c.differing, 0);
+        assert_int_equal(c.miscounted, 0);
         assert_true(c.leftOut > 400 * c.cases);  // most of the crowd is left out of every step
         assert_true(c.objectsMoved > 200);       // and the walks pushed things
     }

@@ -14,12 +14,16 @@ namespace kpmp
 
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
                     const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
-                    bool *robotAlone)
+                    bool *robotAlone, int *boxSteps, long *bodySteps)
     {
         const StepRule *rule = problem.stepRule();
         const auto run = [&](const SimulatedBodies *bodies) {
             PhysicsWorld world(scene, geometry, from, bodies);
             const RunEnd end = world.run(a, steps, watch, rule);
+            if (boxSteps)
+                *boxSteps += world.stepsRun();
+            if (bodySteps)
+                *bodySteps += static_cast<long>(world.stepsRun()) * static_cast<long>(world.simulatedBodies());
             if (end != RunEnd::ReachedCulled)
                 world.read(to);
             return end;
@@ -73,7 +77,8 @@ namespace kpmp
         if (extras.start)
             extras.start->decided(out.decision, steps);
         const RunEnd end = simulate(problem, problem.scene(), problem.geometry(), from, out.decision.actuation, steps,
-                                    extras.fullWorld, extras.watch ? &out.watch : nullptr, to, &out.robotAlone);
+                                    extras.fullWorld, extras.watch ? &out.watch : nullptr, to, &out.robotAlone,
+                                    &out.boxSteps, extras.count ? &out.bodySteps : nullptr);
         out.forbiddenOnTheWay = end == RunEnd::Forbidden;
         out.robotAlone = out.robotAlone && end == RunEnd::Completed;
         if (extras.settle)

@@ -22,6 +22,8 @@ namespace kpmp
         /// without simulating it (planning/robust_worlds.hpp).
         bool robotAlone = false;
         double power = 0.0;         ///< the step's power, W (when asked for)
+        int boxSteps = 0;           ///< Box2D steps simulated (a run that stopped early, a full world's again)
+        long bodySteps = 0;         ///< of those, summed over the bodies each simulated (when asked for: StepExtras::count)
         RunWatch watch;             ///< object speeds and robot contacts seen during the step (when asked for)
     };
 
@@ -46,16 +48,18 @@ namespace kpmp
         bool watch = false;  ///< watch object speeds and robot contacts between Box2D steps (replay)
         bool fullWorld = false;  ///< simulate every body, no culling (the judge of a returned path)
         StepStart *start = nullptr;  ///< told the decision and the Box2D steps it holds for
+        bool count = false;  ///< count the bodies each Box2D step simulated (bench/step_cost)
     };
 
     /// Simulates `steps` Box2D steps of actuation `a` from `from` in the world of `scene` and
     /// `geometry` (the problem's own, or a drawn one's of the same bodies) into `to`, under
     /// `problem`'s step rule: only the bodies in reach unless `fullWorld`, and again with every
     /// body when a body left out was met. How the run ended; `robotAlone`, when given, whether no
-    /// object was simulated.
+    /// object was simulated; `boxSteps`, when given, the Box2D steps simulated; `bodySteps`, when
+    /// given, those steps times the bodies each simulated.
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
                     const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
-                    bool *robotAlone = nullptr);
+                    bool *robotAlone = nullptr, int *boxSteps = nullptr, long *bodySteps = nullptr);
 
     /// Plays one step of a plan as it acted (actuation `a` for `boxSteps` Box2D steps) in the world
     /// of `scene` and `geometry` from `w`, which becomes the step's end as the state space holds it:

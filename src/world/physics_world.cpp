@@ -194,6 +194,7 @@ namespace kpmp
             robot_.actuate(bodies_, a);
             contacts_.create();
             world_.Step(static_cast<float>(p.timeStep), p.velocityIterations, p.positionIterations);
+            ++stepsRun_;
             // Checked after the last step too: the world of every body might have met a fixed body
             // left out in the step's time-of-impact pass.
             if (reachedCulled())

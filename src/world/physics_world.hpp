@@ -5,6 +5,7 @@
 // not reproducible; a world built from scratch is, bit for bit, and costs less
 // than one step. Gravity is zero; floor friction is a b2FrictionJoint from a
 // static ground body to every object (and to the disc robot).
+#include <algorithm>
 #include <vector>
 
 #include <box2d/box2d.h>
@@ -83,6 +84,17 @@ namespace kpmp
 
         void read(WorldState &out) const;
 
+        /// Box2D steps the runs of this world have taken (a run that stops early counts those it took).
+        int stepsRun() const
+        {
+            return stepsRun_;
+        }
+        /// The robot's and the objects' bodies this world simulates.
+        std::size_t simulatedBodies() const
+        {
+            return static_cast<std::size_t>(std::count_if(bodies_.begin(), bodies_.end(), [](const b2Body *b) { return b; }));
+        }
+
         /// The Box2D world as built, to describe it to another engine (report/physics_json;
         /// Box2D's own getters are not const).
         b2World &box2d()
@@ -127,6 +139,7 @@ namespace kpmp
         std::vector<b2Body *> bodies_;  // the robot's, then movable object i (null when not simulated)
         const WorldState &start_;       // what the bodies left out keep
         const SimulatedBodies *simulate_;
+        int stepsRun_ = 0;
         std::size_t robotBodies_ = 0;
     };
 }  // namespace kpmp
