@@ -33,6 +33,7 @@ add_library(kpmp_core STATIC
   knowledge/reasoner_aim.cpp
   knowledge/place_routes.cpp
   planning/push_state_space.cpp
+  planning/objects_state_space.cpp
   planning/seeded_samplers.cpp
   planning/problem.cpp
   planning/propagator.cpp

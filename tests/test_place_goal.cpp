@@ -16,6 +16,7 @@
 #include "physics/goal_pose.hpp"
 #include "report/reports.hpp"
 
+#include "nested_space.hpp"
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 
 using namespace kpmp;
@@ -247,16 +248,23 @@ namespace
         assert_true(std::fabs(moved(0) - 1.0) < 1e-12);
         assert_true(std::fabs(moved(w.robotBodies) - 1.0) < 1e-12);
         assert_true(std::fabs(moved(w.robotBodies + 1) - 0.3) < 1e-12);
-        // Read in place, the distance is OMPL's compound one, bit for bit (the same paths).
+        // Read in place, the distance is OMPL's compound one of an SE2 and a velocity space an
+        // object, bit for bit (the same paths).
+        const auto reference = nested::space(ls->scene, space);
+        ompl::base::State *a = reference->allocState(), *b = reference->allocState();
         const ompl::base::StateSamplerPtr sampler = space.allocDefaultStateSampler();
         for (int k = 0; k < 500; ++k)
         {
             sampler->sampleUniform(s.get());
             sampler->sampleUniform(t.get());
+            nested::carry(space, s.get(), *reference, a);
+            nested::carry(space, t.get(), *reference, b);
             const double fast = space.distance(s.get(), t.get());
-            const double nested = space.ompl::base::CompoundStateSpace::distance(s.get(), t.get());
-            assert_memory_equal(&fast, &nested, sizeof fast);
+            const double slow = reference->distance(a, b);
+            assert_memory_equal(&fast, &slow, sizeof fast);
         }
+        reference->freeState(a);
+        reference->freeState(b);
     }
 
     void test_a_crate_is_pushed_into_its_place(void **)

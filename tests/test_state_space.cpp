@@ -1,6 +1,8 @@
-// PushStateSpace's own allocation, copy and bounds test against OMPL's CompoundStateSpace, whose
-// answers they must give value for value: random states of a disc, a car and an arm among the
-// clutter of every shape kind, with headings and coordinates at and beyond their bounds.
+// PushStateSpace's own allocation, copy, distance and bounds test against OMPL's CompoundStateSpace
+// of an SE2 and a velocity space an object (tests/nested_space.hpp), whose answers they must give
+// value for value: random states of a disc, a car and an arm among the clutter of every shape
+// kind, with headings and coordinates at and beyond their bounds. And the objects' blocks: a copy
+// shares them, a write copies the one it changes, and nothing is lost or freed twice.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -12,7 +14,10 @@
 #include <ompl/base/spaces/SO2StateSpace.h>
 
 #include "loading/loaded_scene.hpp"
+#include "paths/replay.hpp"
 #include "planning/problem.hpp"
+
+#include "nested_space.hpp"
 
 #include "clutter_fixtures.hpp"
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
@@ -45,45 +50,66 @@ namespace
             const auto ls = loadScene(scene("space", *robot, room, robot == &kArm ? 0.2 : 6, robot == &kArm ? 0.9 : 4), ".");
             Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
             const PushStateSpace &space = problem.space();
-            const ob::CompoundStateSpace &ompl = space;
+            const auto reference = nested::space(ls->scene, space);
+            const ob::CompoundStateSpace &ompl = *reference;
+            assert_true(space.getMaximumExtent() == ompl.getMaximumExtent());
+            assert_true(space.getMeasure() == ompl.getMeasure());
+            assert_int_equal(space.getDimension(), ompl.getDimension());
+            assert_int_equal(space.getSerializationLength(), ompl.getSerializationLength());
             const ob::StateSamplerPtr sampler = space.allocStateSampler();
-            const unsigned first = space.robot().subspaceCount();
             const std::size_t live = space.liveStates();
+            const ObjectsStateSpace &objects = *space.objectSpace();
             for (int k = 0; k < 2000; ++k)
             {
                 ob::State *a = space.allocState(), *b = space.allocState();
                 sampler->sampleUniform(a);
                 // Push some values to and past the bounds: headings at -pi and pi, coordinates a
                 // hair beyond, speeds at their limits.
-                auto *cs = a->as<ob::CompoundState>();
-                for (unsigned i = first; i < space.getSubspaceCount(); i += 2)
+                ob::State *os = a->as<ob::CompoundState>()->components[space.robot().subspaceCount()];
+                for (std::size_t i = 0; i < objects.objectCount(); ++i)
                 {
-                    auto *pose = cs->as<ob::SE2StateSpace::StateType>(i);
+                    double *o = objects.mutableObject(os, i);
                     const double r = next();
                     if (r < 0.05)
-                        pose->setYaw(M_PI);
+                        o[2] = M_PI;
                     else if (r < 0.1)
-                        pose->setYaw(-M_PI);
+                        o[2] = -M_PI;
                     else if (r < 0.13)
-                        pose->setX(ls->scene.workspace.max.x + 2e-16 * (next() < 0.5 ? 1 : 8));
+                        o[0] = ls->scene.workspace.max.x + 2e-16 * (next() < 0.5 ? 1 : 8);
                     else if (r < 0.16)
-                        pose->setY(ls->scene.workspace.min.y - 2e-16 * (next() < 0.5 ? 1 : 8));
+                        o[1] = ls->scene.workspace.min.y - 2e-16 * (next() < 0.5 ? 1 : 8);
                     else if (r < 0.19)
-                        cs->as<ob::RealVectorStateSpace::StateType>(i + 1)->values[2] =
-                            ls->scene.physics.maxAngularSpeed * (next() < 0.5 ? 1.0 : 1.0 + 1e-9);
+                        o[5] = ls->scene.physics.maxAngularSpeed * (next() < 0.5 ? 1.0 : 1.0 + 1e-9);
                 }
                 space.copyState(b, a);
                 assert_true(values(space, a) == values(space, b));
-                ob::State *c = ompl.ob::CompoundStateSpace::allocState();
-                ompl.ob::CompoundStateSpace::copyState(c, a);
-                assert_true(values(space, a) == values(space, c));
-                const bool own = space.satisfiesBounds(a), theirs = ompl.ob::CompoundStateSpace::satisfiesBounds(a);
+                ob::State *c = ompl.allocState(), *d = ompl.allocState();
+                nested::carry(space, a, ompl, c);
+                assert_true(values(space, a) == values(ompl, c));
+                const bool own = space.satisfiesBounds(a), theirs = ompl.satisfiesBounds(c);
                 assert_int_equal(own, theirs);
+                // OMPL's own answers through the objects' space (it delegates to an object's SE2 and
+                // velocity spaces), and the generic compound's.
+                assert_int_equal(space.ob::CompoundStateSpace::satisfiesBounds(a), theirs);
                 if (own)  // OMPL's SO2 distance asserts its bounds
-                    assert_true(space.distance(a, c) == ompl.ob::CompoundStateSpace::distance(a, c));
+                {
+                    sampler->sampleUniform(b);
+                    nested::carry(space, b, ompl, d);
+                    const double fast = space.distance(a, b), slow = ompl.distance(c, d);
+                    assert_memory_equal(&fast, &slow, sizeof fast);
+                    assert_true(std::fabs(space.ob::CompoundStateSpace::distance(a, b) - slow) <= 1e-12 * slow);
+                    // Bounds enforced and states interpolated as OMPL does them.
+                    space.interpolate(a, b, 0.37, b);
+                    ompl.interpolate(c, d, 0.37, d);
+                    assert_true(values(space, b) == values(ompl, d));
+                }
+                space.enforceBounds(a);
+                ompl.enforceBounds(c);
+                assert_true(values(space, a) == values(ompl, c));
                 outside += !own;
                 ++checked;
-                ompl.ob::CompoundStateSpace::freeState(c);
+                ompl.freeState(c);
+                ompl.freeState(d);
                 space.freeState(a);
                 space.freeState(b);
             }
@@ -111,6 +137,55 @@ namespace
         assert_true(space.satisfiesBounds(s));
         space.freeState(s);
     }
+    /// A copy shares every block; writing one object copies its block alone; the blocks are freed
+    /// with the last state that holds them; a thousand objects' tree of copies that each move one
+    /// object costs a block a state, not a thousand objects.
+    void test_copies_share_what_did_not_change(void **)
+    {
+        using namespace clutter;
+        std::string room;
+        const std::string objects = crowd(9, 8, room);  // 432 objects
+        const auto ls = loadScene(R"({"format": "kpmp-scene", "version": 1, "name": "crowd", "workspace": )" + room +
+                                      R"(, "robot": )" + kDisc + R"(, "movable": )" + objects +
+                                      R"(, "goal": {"position": [1, 1], "tolerance": 0.2}})",
+                                  ".");
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        const PushStateSpace &space = problem.space();
+        const ObjectsStateSpace &blocks = *space.objectSpace();
+        const std::size_t n = blocks.objectCount(), perState = (n + ObjectsStateSpace::kBlock - 1) / ObjectsStateSpace::kBlock;
+        assert_true(n > 400);
+        const std::size_t before = blocks.liveBlocks();
+        WorldState w;
+        problem.startState(w);
+        ob::State *root = space.allocState();
+        space.write(w, root);
+        assert_int_equal(blocks.liveBlocks(), before + perState);
+        std::vector<ob::State *> tree{root};
+        for (int k = 0; k < 1000; ++k)
+        {
+            ob::State *s = space.allocState();
+            space.copyState(s, tree[static_cast<std::size_t>(k) / 2]);
+            WorldState v;
+            space.read(s, v);
+            v.object(static_cast<std::size_t>(k * 37) % n).pose.x += 0.01;
+            v.object(static_cast<std::size_t>(k * 37) % n).vx = 0.5;
+            space.write(v, s);
+            WorldState back;
+            space.read(s, back);
+            assert_true(stateDeviation(back, v) == 0.0);
+            tree.push_back(s);
+        }
+        // One block of its own a state (the one its write changed), the others shared.
+        assert_int_equal(blocks.liveBlocks(), before + perState + 1000);
+        WorldState v;
+        space.read(tree[1], v);
+        assert_true(v.object(0).vx == 0.5);
+        space.read(tree[0], v);
+        assert_true(v.object(0).vx == 0.0);  // the parent kept its values
+        for (ob::State *s : tree)
+            space.freeState(s);
+        assert_int_equal(blocks.liveBlocks(), before);
+    }
 }  // namespace
 
 int main()
@@ -118,6 +193,7 @@ int main()
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_own_states_answer_as_ompl_does),
         cmocka_unit_test(test_a_start_facing_west_is_within_bounds),
+        cmocka_unit_test(test_copies_share_what_did_not_change),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -20,6 +20,10 @@ namespace kpmp
         if (!robust)
         {
             const StepOutcome out = step(problem_, from, u, steps, to);
+            // The result starts as a copy of the state it came from, so that it shares the blocks
+            // of the objects the step did not move (ObjectsStateSpace), and the step's end is
+            // written over it.
+            space.copyState(result, state);
             space.write(to, result);
             problem_.noteStepEnd(result, to, out.forbiddenOnTheWay);
             return;
@@ -47,6 +51,7 @@ namespace kpmp
         StepExtras extras;
         extras.start = &start;
         const StepOutcome out = step(problem_, from, u, steps, to, extras);
+        space.copyState(result, state);
         space.write(to, result);
         problem_.noteStepEnd(result, to, out.forbiddenOnTheWay);
         thread_local WorldState held;

@@ -38,25 +38,24 @@ namespace kpmp
         cellSize_ = followsPlacing_ ? geometry.robotRadius()
                                     : std::max(ws.max.x - ws.min.x, ws.max.y - ws.min.y) / kCellsAcross;
         robot_.addSubspaces(*this, scene);
-        for (std::size_t i = 0; i < objects_; ++i)
-        {
-            const bool toPlace = std::find(placed_.begin(), placed_.end(), i) != placed_.end();
-            addBodySubspaces(*this, scene, toPlace ? kPlacedPoseWeight : kObjectPoseWeight, kObjectVelocityWeight);
-        }
-        lock();
         if (objects_ > 0)
         {
-            const auto &se2 = *components_[robot_.subspaceCount()]->as<ob::CompoundStateSpace>();
+            std::vector<double> poseWeight;
+            for (std::size_t i = 0; i < objects_; ++i)
+            {
+                const bool toPlace = std::find(placed_.begin(), placed_.end(), i) != placed_.end();
+                poseWeight.push_back(toPlace ? kPlacedPoseWeight : kObjectPoseWeight);
+            }
+            objectSpace_ = std::make_shared<ObjectsStateSpace>(objects_, std::move(poseWeight), kObjectVelocityWeight,
+                                                               bodySpaces(scene));
+            addSubspace(objectSpace_, 1.0);
+            const auto &se2 = *objectSpace_->body().pose->as<ob::CompoundStateSpace>();
             planeWeight_ = se2.getSubspaceWeight(0);
             turnWeight_ = se2.getSubspaceWeight(1);
-            const ob::RealVectorBounds &plane = components_[robot_.subspaceCount()]->as<ob::SE2StateSpace>()->getBounds();
-            const ob::RealVectorBounds &speed =
-                components_[robot_.subspaceCount() + 1]->as<ob::RealVectorStateSpace>()->getBounds();
-            for (int k = 0; k < 2; ++k)
-                objectLow_[k] = plane.low[k], objectHigh_[k] = plane.high[k];
-            for (int k = 0; k < 3; ++k)
-                objectLow_[2 + k] = speed.low[k], objectHigh_[2 + k] = speed.high[k];
+            for (int k = 0; k < 5; ++k)
+                objectLow_[k] = objectSpace_->low()[k], objectHigh_[k] = objectSpace_->high()[k];
         }
+        lock();
     }
 
     bool PushStateSpace::satisfiesBounds(const ob::State *state) const
@@ -70,13 +69,12 @@ namespace kpmp
         // heading in [-pi, pi) (SO2StateSpace).
         const double eps = std::numeric_limits<double>::epsilon();
         const auto within = [&](double v, int k) { return !(v - eps > objectHigh_[k] || v + eps < objectLow_[k]); };
-        for (unsigned i = first; i < componentCount_; i += 2)
+        for (std::size_t i = 0; i < objects_; ++i)
         {
-            const auto *p = cs->components[i]->as<ob::SE2StateSpace::StateType>();
-            const double *v = cs->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
-            const double yaw = p->getYaw();
-            if (!within(p->getX(), 0) || !within(p->getY(), 1) || !(yaw < M_PI && yaw >= -M_PI) ||
-                !within(v[0], 2) || !within(v[1], 3) || !within(v[2], 4))
+            const double *o = objectSpace_->object(cs->components[first], i);
+            const double yaw = o[2];
+            if (!within(o[0], 0) || !within(o[1], 1) || !(yaw < M_PI && yaw >= -M_PI) || !within(o[3], 2) ||
+                !within(o[4], 3) || !within(o[5], 4))
                 return false;
         }
         return true;
@@ -90,23 +88,25 @@ namespace kpmp
         for (unsigned i = 0; i < first; ++i)
             d += weights_[i] * components_[i]->distance(ca->components[i], cb->components[i]);
         // Each object: an SE2 space (its plane and heading weighed as OMPL builds it), then its
-        // velocity; the sums in CompoundStateSpace's order, so the value is the same double.
-        for (unsigned i = first; i < componentCount_; i += 2)
+        // velocity; the sums in the order of a CompoundStateSpace of those two spaces an object,
+        // so the value is the same double.
+        if (objects_ == 0)
+            return d;
+        const ob::State *oa = ca->components[first], *ob = cb->components[first];
+        const double velocityWeight = objectSpace_->velocityWeight();
+        for (std::size_t i = 0; i < objects_; ++i)
         {
-            const auto *pa = ca->components[i]->as<ob::SE2StateSpace::StateType>();
-            const auto *pb = cb->components[i]->as<ob::SE2StateSpace::StateType>();
-            const double dx = pa->getX() - pb->getX(), dy = pa->getY() - pb->getY();
-            const double turn = std::fabs(pa->getYaw() - pb->getYaw());
+            const double *pa = objectSpace_->object(oa, i), *pb = objectSpace_->object(ob, i);
+            const double dx = pa[0] - pb[0], dy = pa[1] - pb[1];
+            const double turn = std::fabs(pa[2] - pb[2]);
             double se2 = 0.0;
             se2 += planeWeight_ * std::sqrt(0.0 + dx * dx + dy * dy);
             se2 += turnWeight_ * (turn > M_PI ? 2.0 * M_PI - turn : turn);
-            const double *va = ca->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
-            const double *vb = cb->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
             double v2 = 0.0;
-            for (int k = 0; k < 3; ++k)
-                v2 += (va[k] - vb[k]) * (va[k] - vb[k]);
-            d += weights_[i] * se2;
-            d += weights_[i + 1] * std::sqrt(v2);
+            for (int k = 3; k < 6; ++k)
+                v2 += (pa[k] - pb[k]) * (pa[k] - pb[k]);
+            d += objectSpace_->poseWeight(i) * se2;
+            d += velocityWeight * std::sqrt(v2);
         }
         return d;
     }
@@ -118,18 +118,31 @@ namespace kpmp
         out.tool = robot_.toolBody();
         out.bodies.resize(out.robotBodies + objects_);
         robot_.read(cs, out);
-        const unsigned first = robot_.subspaceCount();
+        if (objects_ == 0)
+            return;
+        const ob::State *objects = cs->components[robot_.subspaceCount()];
         for (std::size_t i = 0; i < objects_; ++i)
-            readBody(cs, first + 2 * static_cast<unsigned>(i), out.object(i));
+        {
+            const double *o = objectSpace_->object(objects, i);
+            BodyState &b = out.object(i);
+            b.pose = {o[0], o[1], o[2]};
+            b.vx = o[3], b.vy = o[4], b.w = o[5];
+        }
     }
 
     void PushStateSpace::write(const WorldState &in, ob::State *state) const
     {
         auto *cs = state->as<StateType>();
         robot_.write(in, cs);
-        const unsigned first = robot_.subspaceCount();
+        if (objects_ == 0)
+            return;
+        ob::State *objects = cs->components[robot_.subspaceCount()];
         for (std::size_t i = 0; i < objects_; ++i)
-            writeBody(in.object(i), cs, first + 2 * static_cast<unsigned>(i));
+        {
+            const BodyState &b = in.object(i);
+            const double values[ObjectsStateSpace::kValues] = {b.pose.x, b.pose.y, b.pose.theta, b.vx, b.vy, b.w};
+            objectSpace_->write(objects, i, values);
+        }
     }
 
     void PushStateSpace::settle(WorldState &w) const
@@ -147,80 +160,57 @@ namespace kpmp
         return {scratch.robot().pose.x, scratch.robot().pose.y};
     }
 
-    namespace
-    {
-        /// One object's part of a state: an SE2 state (a plane and a heading) and a velocity, as
-        /// OMPL's subspaces would allocate them one by one.
-        struct ObjectStates
-        {
-            ob::SE2StateSpace::StateType pose;
-            ob::State *poseParts[2];
-            ob::RealVectorStateSpace::StateType plane;
-            ob::SO2StateSpace::StateType heading;
-            ob::RealVectorStateSpace::StateType speed;
-            double planeValues[2];
-            double speedValues[3];
-        };
-
-        /// A state of PushStateSpace: the robot's components as its subspaces allocate them, the
-        /// objects' in one block.
-        struct PushState : ob::CompoundStateSpace::StateType
-        {
-            ObjectStates *objects = nullptr;
-        };
-    }  // namespace
-
     ob::State *PushStateSpace::allocState() const
     {
         live_.fetch_add(1, std::memory_order_relaxed);
-        auto *state = new PushState;
-        state->components = new ob::State *[componentCount_];
-        const unsigned first = robot_.subspaceCount();
-        for (unsigned i = 0; i < first; ++i)
-            state->components[i] = components_[i]->allocState();
-        state->objects = new ObjectStates[objects_];
-        for (std::size_t k = 0; k < objects_; ++k)
-        {
-            ObjectStates &o = state->objects[k];
-            o.pose.components = o.poseParts;
-            o.poseParts[0] = &o.plane;
-            o.poseParts[1] = &o.heading;
-            o.plane.values = o.planeValues;
-            o.speed.values = o.speedValues;
-            state->components[first + 2 * k] = &o.pose;
-            state->components[first + 2 * k + 1] = &o.speed;
-        }
-        return state;
+        return ob::CompoundStateSpace::allocState();
     }
 
     void PushStateSpace::freeState(ob::State *state) const
     {
         live_.fetch_sub(1, std::memory_order_relaxed);
-        auto *s = static_cast<PushState *>(state);
-        for (unsigned i = 0; i < robot_.subspaceCount(); ++i)
-            components_[i]->freeState(s->components[i]);
-        delete[] s->objects;
-        delete[] s->components;
-        delete s;
+        ob::CompoundStateSpace::freeState(state);
     }
 
     void PushStateSpace::copyState(ob::State *destination, const ob::State *source) const
     {
+        // The robot's values copied, the objects' blocks shared (ObjectsStateSpace).
         auto *d = destination->as<StateType>();
         const auto *s = source->as<StateType>();
-        const unsigned first = robot_.subspaceCount();
-        for (unsigned i = 0; i < first; ++i)
+        for (unsigned i = 0; i < componentCount_; ++i)
             components_[i]->copyState(d->components[i], s->components[i]);
-        for (unsigned i = first; i < componentCount_; i += 2)
+    }
+
+    double PushStateSpace::getMaximumExtent() const
+    {
+        // CompoundStateSpace's sum over the robot's subspaces, then each object's two (an SE2 and a
+        // velocity space, weighed), in that order: the double a space of those subspaces gives.
+        const double eps = std::numeric_limits<double>::epsilon();
+        double e = 0.0;
+        for (unsigned i = 0; i < robot_.subspaceCount(); ++i)
+            if (weights_[i] >= eps)
+                e += weights_[i] * components_[i]->getMaximumExtent();
+        for (std::size_t i = 0; i < objects_; ++i)
         {
-            const auto *from = s->components[i]->as<ob::SE2StateSpace::StateType>();
-            auto *to = d->components[i]->as<ob::SE2StateSpace::StateType>();
-            to->setXY(from->getX(), from->getY());
-            to->setYaw(from->getYaw());
-            const double *v = s->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
-            double *w = d->components[i + 1]->as<ob::RealVectorStateSpace::StateType>()->values;
-            w[0] = v[0], w[1] = v[1], w[2] = v[2];
+            e += objectSpace_->poseWeight(i) * objectSpace_->body().pose->getMaximumExtent();
+            e += objectSpace_->velocityWeight() * objectSpace_->body().velocity->getMaximumExtent();
         }
+        return e;
+    }
+
+    double PushStateSpace::getMeasure() const
+    {
+        const double eps = std::numeric_limits<double>::epsilon();
+        double m = 1.0;
+        for (unsigned i = 0; i < robot_.subspaceCount(); ++i)
+            if (weights_[i] >= eps)
+                m *= weights_[i] * components_[i]->getMeasure();
+        for (std::size_t i = 0; i < objects_; ++i)
+        {
+            m *= objectSpace_->poseWeight(i) * objectSpace_->body().pose->getMeasure();
+            m *= objectSpace_->velocityWeight() * objectSpace_->body().velocity->getMeasure();
+        }
+        return m;
     }
 
     double PushStateSpace::objectDisplacement(const WorldState &w) const

@@ -1,8 +1,10 @@
 #pragma once
 // The OMPL state space of a pushing problem: the robot's part (its model's
 // subspaces: a disc's or car's body poses and velocities, an arm's joint
-// angles and speeds), then for every movable object an SE(2) pose and a
-// 3-vector of linear and angular velocity. The default projection (what
+// angles and speeds), then the movable objects' part, one subspace holding each
+// object's SE(2) pose and 3-vector of linear and angular velocity in blocks that
+// a state shares with the state it was copied from (ObjectsStateSpace: a tree's
+// memory grows with what its propagations moved). The default projection (what
 // KPIECE1, EST and PDST discretise) is the position of the robot's tool and
 // how far the objects have moved from their start (with objects to place and
 // no goal for the tool: where the tool is beside the next object to place, and
@@ -14,6 +16,7 @@
 #include <ompl/base/StateSpace.h>
 
 #include "knowledge/reasoner.hpp"
+#include "planning/objects_state_space.hpp"
 #include "planning/seeded_samplers.hpp"
 #include "physics/world_state.hpp"
 #include "robot/robot_model.hpp"
@@ -75,13 +78,20 @@ namespace kpmp
         /// calls cost a thousand objects' states more than their propagation's physics).
         bool satisfiesBounds(const ompl::base::State *state) const override;
 
-        /// Counted, so a solve can be bounded by the memory its tree holds. The objects' part of a
-        /// state is one block (OMPL's own state types, wired as CompoundStateSpace wires them):
-        /// one allocation where OMPL makes seven an object, and about half the memory.
+        /// Counted, so a solve can be bounded by the memory its tree holds.
         ompl::base::State *allocState() const override;
         void freeState(ompl::base::State *state) const override;
-        /// CompoundStateSpace's copy, value for value, with each object's read in place.
+        /// The robot's values copied, the objects' blocks shared.
         void copyState(ompl::base::State *destination, const ompl::base::State *source) const override;
+        /// What a CompoundStateSpace of the robot's subspaces and an SE2 and a velocity space an
+        /// object gives, double for double.
+        double getMaximumExtent() const override;
+        double getMeasure() const override;
+        /// The objects' part (null without objects).
+        const ObjectsStateSpace *objectSpace() const
+        {
+            return objectSpace_.get();
+        }
         std::size_t liveStates() const
         {
             return live_.load(std::memory_order_relaxed);
@@ -100,6 +110,7 @@ namespace kpmp
         /// The projection's cells: the tool's radius when it follows the object to place (what
         /// tells one side of a crate from the next at any room size), else a 24th of the room.
         double cellSize_;
+        std::shared_ptr<ObjectsStateSpace> objectSpace_;
         double planeWeight_ = 1.0, turnWeight_ = 0.5;  ///< an object's SE2 space's own weights
         /// An object's bounds, as its subspaces hold them (the same for every object): x, y, then
         /// vx, vy, w.

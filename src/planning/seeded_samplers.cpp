@@ -24,13 +24,15 @@ namespace kpmp
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include "planning/objects_state_space.hpp"
+
 namespace ob = ompl::base;
 
 namespace kpmp
 {
     namespace
     {
-        /// Visits every real coordinate of a compound of SE2 and R^n spaces
+        /// Visits every real coordinate of a compound of SE2, R^n and objects' spaces
         /// with its bounds; `angle` marks SO(2) coordinates.
         template <typename F>
         void forEachCoordinate(const ob::StateSpace *space, ob::State *state, F &&f)
@@ -50,6 +52,21 @@ namespace kpmp
                     f(yaw, -M_PI, M_PI, true);
                     s->setXY(x, y);
                     s->setYaw(yaw);
+                }
+                else if (auto *objects = dynamic_cast<const ObjectsStateSpace *>(sub.get()))
+                {
+                    // Each object as an SE2 space and a velocity space would be visited, in turn.
+                    ob::State *os = cstate->components[i];
+                    const double *lo = objects->low(), *hi = objects->high();
+                    for (std::size_t m = 0; m < objects->objectCount(); ++m)
+                    {
+                        double *v = objects->mutableObject(os, m);
+                        f(v[0], lo[0], hi[0], false);
+                        f(v[1], lo[1], hi[1], false);
+                        f(v[2], -M_PI, M_PI, true);
+                        for (int k = 0; k < 3; ++k)
+                            f(v[3 + k], lo[2 + k], hi[2 + k], false);
+                    }
                 }
                 else
                 {

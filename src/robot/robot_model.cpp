@@ -80,7 +80,7 @@ namespace kpmp
         return w;
     }
 
-    void addBodySubspaces(ob::CompoundStateSpace &space, const Scene &scene, double poseWeight, double velocityWeight)
+    BodySpaces bodySpaces(const Scene &scene)
     {
         const Workspace &ws = scene.workspace;
         auto se2 = std::make_shared<ob::SE2StateSpace>();
@@ -97,8 +97,14 @@ namespace kpmp
         vb.setLow(2, -scene.physics.maxAngularSpeed);
         vb.setHigh(2, scene.physics.maxAngularSpeed);
         vel->setBounds(vb);
-        space.addSubspace(se2, poseWeight);
-        space.addSubspace(vel, velocityWeight);
+        return {se2, vel};
+    }
+
+    void addBodySubspaces(ob::CompoundStateSpace &space, const Scene &scene, double poseWeight, double velocityWeight)
+    {
+        const BodySpaces b = bodySpaces(scene);
+        space.addSubspace(b.pose, poseWeight);
+        space.addSubspace(b.velocity, velocityWeight);
     }
 
     void readBody(const ob::CompoundState *state, unsigned subspace, BodyState &s)

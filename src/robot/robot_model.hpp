@@ -148,6 +148,14 @@ namespace kpmp
     /// The scene's start state: the robot's start, every object at its pose with its velocity.
     WorldState startWorldState(const Scene &scene, const RobotModel &robot);
 
+    /// A body's two OMPL spaces: its pose (SE2, within the workspace) and its velocity (vx, vy,
+    /// w, within the scene's speed limits).
+    struct BodySpaces
+    {
+        ompl::base::StateSpacePtr pose, velocity;
+    };
+    BodySpaces bodySpaces(const Scene &scene);
+
     /// Helpers for robots whose state is body poses and velocities.
     void addBodySubspaces(ompl::base::CompoundStateSpace &space, const Scene &scene, double poseWeight,
                           double velocityWeight);
