@@ -5,6 +5,7 @@
 #include <malloc.h>
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include <benchmark/benchmark.h>
@@ -177,6 +178,52 @@ namespace
         }
     }
 
+    /// n boxes on a grid 0.6 m apart in a square room, the disc at a corner.
+    std::shared_ptr<const LoadedScene> grid(int n)
+    {
+        const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+        const double room = 0.6 * side + 2.0;
+        std::ostringstream s;
+        s << R"({"format": "kpmp-scene", "version": 1, "name": "grid", "workspace": {"min": [0, 0], "max": [)" << room
+          << ", " << room << R"(]}, "robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12],
+          "max_force": 40, "max_speed": 4, "start": [0.5, 0.5]}, "movable": [)";
+        for (int i = 0; i < n; ++i)
+            s << (i ? "," : "") << R"({"name": "b)" << i << R"(", "shape": {"type": "box", "width": 0.3, "depth": 0.3},
+              "pose": [)" << 1.5 + 0.6 * (i % side) << ", " << 1.5 + 0.6 * (i / side)
+              << R"(, 0], "mass": 1, "ground_friction": 0.5, "class": "free"})";
+        s << R"(], "goal": {"position": [)" << room - 0.5 << ", " << room - 0.5 << R"(], "tolerance": 0.3}})";
+        return loadScene(s.str(), ".");
+    }
+
+    /// Memory per tree state among n objects, as a tree grows it: each state a copy of an earlier
+    /// one with one object moved (what a push does), so what it costs beyond its parent's blocks.
+    void BM_MemoryPerTreeStateAmongObjects(benchmark::State &state)
+    {
+        const auto ls = grid(static_cast<int>(state.range(0)));
+        for (auto _ : state)
+        {
+            Bench b(ls, KPMP_MODE_PLAIN);
+            const PushStateSpace &space = b.problem.space();
+            constexpr int kStates = 10000;
+            std::vector<ompl::base::State *> states{b.from};
+            WorldState w;
+            const std::size_t before = mallinfo2().uordblks;
+            for (int i = 0; i < kStates; ++i)
+            {
+                ompl::base::State *s = space.allocState();
+                space.copyState(s, states[static_cast<std::size_t>(i) / 2]);
+                space.read(s, w);
+                w.object(static_cast<std::size_t>(i * 37) % w.objectCount()).pose.x += 0.01;
+                space.write(w, s);
+                states.push_back(s);
+            }
+            const std::size_t after = mallinfo2().uordblks;
+            for (std::size_t i = 1; i < states.size(); ++i)
+                space.freeState(states[i]);
+            state.counters["bytes_per_state"] = static_cast<double>(after - before) / kStates;
+        }
+    }
+
     /// A whole solve, and the share of it the propagations' Box2D work takes
     /// (propagations x the build-and-step cost measured beside it).
     void BM_SolveShareInBox2D(benchmark::State &state)
@@ -220,5 +267,6 @@ BENCHMARK(BM_WorldBuildAndStep_Holonomic);
 BENCHMARK(BM_Reason_HolonomicContact);
 BENCHMARK(BM_ValidityCheck_Holonomic);
 BENCHMARK(BM_MemoryPerTreeState)->Arg(0)->Arg(1)->Arg(2)->Iterations(1);
+BENCHMARK(BM_MemoryPerTreeStateAmongObjects)->Arg(10)->Arg(100)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolveShareInBox2D)->Arg(1)->Arg(2)->Arg(3)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
