@@ -147,10 +147,19 @@ namespace kpmp
 
     void PushStateSpace::settle(WorldState &w) const
     {
-        ob::State *s = ob::CompoundStateSpace::allocState();
-        write(w, s);
-        read(s, w);
-        ob::CompoundStateSpace::freeState(s);
+        // Only the robot's part can change in the round trip (an arm's bodies follow its joints);
+        // the objects' values are held as they are written.
+        const unsigned first = robot_.subspaceCount();
+        std::vector<ob::State *> parts(first);
+        for (unsigned i = 0; i < first; ++i)
+            parts[i] = components_[i]->allocState();
+        ob::CompoundState robotPart;
+        robotPart.components = parts.data();
+        robot_.write(w, &robotPart);
+        robot_.read(&robotPart, w);
+        for (unsigned i = 0; i < first; ++i)
+            components_[i]->freeState(parts[i]);
+        robotPart.components = nullptr;
     }
 
     Vec2 PushStateSpace::toolPosition(const ob::State *state) const
