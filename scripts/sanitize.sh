@@ -16,8 +16,10 @@ esac
 cmake -S . -B "$build" -DKPMP_SANITIZE="$flags" -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build.configure.log"
 cmake --build "$build" -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export TSAN_OPTIONS="halt_on_error=1:suppressions=$PWD/tests/tsan.supp"
-# Left out: the bindings (they would load an instrumented library into an
-# uninstrumented interpreter) and the install check (its example is not instrumented).
-ctest --test-dir "$build" --output-on-failure -E "python_|lua_|love_|install_and_use|example_cpp" "${tests[@]}"
+# Left out: the bindings and the result-field check (they would load an instrumented library
+# into an uninstrumented interpreter) and the install check (its example is not instrumented).
+ctest --test-dir "$build" --output-on-failure -E "python_|lua_|love_|result_fields|install_and_use|example_cpp" \
+  "${tests[@]}"

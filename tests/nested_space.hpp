@@ -24,6 +24,7 @@ namespace nested
             for (std::size_t i = 0; i < objects->objectCount(); ++i)
                 kpmp::addBodySubspaces(*out, scene, objects->poseWeight(i), objects->velocityWeight());
         out->lock();
+        out->setup();
         return out;
     }
 

@@ -98,6 +98,7 @@ namespace
                     const double fast = space.distance(a, b), slow = ompl.distance(c, d);
                     assert_memory_equal(&fast, &slow, sizeof fast);
                     assert_true(std::fabs(space.ob::CompoundStateSpace::distance(a, b) - slow) <= 1e-12 * slow);
+                    assert_int_equal(space.validSegmentCount(a, b), ompl.validSegmentCount(c, d));
                     // Bounds enforced and states interpolated as OMPL does them.
                     space.interpolate(a, b, 0.37, b);
                     ompl.interpolate(c, d, 0.37, d);

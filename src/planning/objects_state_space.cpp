@@ -1,6 +1,8 @@
 #include "planning/objects_state_space.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <memory>
 #include <cstring>
 #include <new>
 #include <ostream>
@@ -111,7 +113,7 @@ namespace kpmp
 
     std::size_t ObjectsStateSpace::blockBytes(std::size_t objects) const
     {
-        return offsetof(Block, values) + objects * kValues * sizeof(double);
+        return sizeof(Block) + objects * kValues * sizeof(double);
     }
 
     void ObjectsStateSpace::release(Block *b) const
@@ -132,11 +134,11 @@ namespace kpmp
         {
             // Shared with another state: this state gets a copy of its own to write into.
             Block *own = newBlock(b->objects);
-            std::memcpy(own->values, b->values, b->objects * kValues * sizeof(double));
+            std::memcpy(rows(own), rows(b), b->objects * kValues * sizeof(double));
             release(b);
             b = own;
         }
-        return b->values[i % kBlock];
+        return rows(b) + (i % kBlock) * kValues;
     }
 
     void ObjectsStateSpace::write(ob::State *state, std::size_t i, const double values[kValues]) const
@@ -299,15 +301,26 @@ namespace kpmp
 
     ob::State *ObjectsStateSpace::allocState() const
     {
-        auto *state = new StateType;
-        state->blocks = new Block *[blocks()];
-        for (std::size_t k = 0; k < blocks(); ++k)
+        auto state = std::make_unique<StateType>();
+        auto blocks = std::make_unique<Block *[]>(this->blocks());
+        std::size_t made = 0;
+        try
         {
-            const std::size_t objects = std::min(kBlock, n_ - k * kBlock);
-            state->blocks[k] = newBlock(objects);
-            std::memset(state->blocks[k]->values, 0, objects * kValues * sizeof(double));
+            for (; made < this->blocks(); ++made)
+            {
+                const std::size_t objects = std::min(kBlock, n_ - made * kBlock);
+                blocks[made] = newBlock(objects);
+                std::memset(rows(blocks[made]), 0, objects * kValues * sizeof(double));
+            }
         }
-        return state;
+        catch (...)  // out of memory part-way: nothing is kept
+        {
+            for (std::size_t k = 0; k < made; ++k)
+                release(blocks[k]);
+            throw;
+        }
+        state->blocks = blocks.release();
+        return state.release();
     }
 
     void ObjectsStateSpace::freeState(ob::State *state) const
@@ -325,6 +338,34 @@ namespace kpmp
         if (index >= n_ * kValues)
             return nullptr;
         return mutableObject(state, index / kValues) + index % kValues;
+    }
+
+    unsigned int ObjectsStateSpace::validSegmentCount(const ob::State *a, const ob::State *b) const
+    {
+        View va, vb;
+        unsigned int count = 0;
+        for (std::size_t i = 0; i < n_; ++i)
+        {
+            toView(a, i, va);
+            toView(b, i, vb);
+            count = std::max({count, body_.pose->validSegmentCount(&va.pose, &vb.pose),
+                              body_.velocity->validSegmentCount(&va.speed, &vb.speed)});
+        }
+        return count;
+    }
+
+    void ObjectsStateSpace::setLongestValidSegmentFraction(double segmentFraction)
+    {
+        ob::StateSpace::setLongestValidSegmentFraction(segmentFraction);
+        body_.pose->setLongestValidSegmentFraction(segmentFraction);
+        body_.velocity->setLongestValidSegmentFraction(segmentFraction);
+    }
+
+    void ObjectsStateSpace::setup()
+    {
+        body_.pose->setup();
+        body_.velocity->setup();
+        ob::StateSpace::setup();
     }
 
     void ObjectsStateSpace::printState(const ob::State *state, std::ostream &out) const

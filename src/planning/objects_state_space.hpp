@@ -32,12 +32,20 @@ namespace kpmp
         static constexpr std::size_t kBlock = 16;
         static constexpr std::size_t kValues = 6;  ///< x, y, heading, vx, vy, w
 
+        /// A block's header; its `objects` rows of kValues doubles follow it in the same allocation.
         struct Block
         {
             std::atomic<std::uint32_t> references;
             std::uint32_t objects;
-            double values[1][kValues];  ///< `objects` rows (the block is allocated to fit them)
         };
+        static double *rows(Block *b)
+        {
+            return reinterpret_cast<double *>(b + 1);
+        }
+        static const double *rows(const Block *b)
+        {
+            return reinterpret_cast<const double *>(b + 1);
+        }
         class StateType : public ompl::base::State
         {
         public:
@@ -55,10 +63,12 @@ namespace kpmp
         /// Object i's six values, to read.
         const double *object(const ompl::base::State *state, std::size_t i) const
         {
-            const Block *b = state->as<StateType>()->blocks[i / kBlock];
-            return b->values[i % kBlock];
+            return rows(state->as<StateType>()->blocks[i / kBlock]) + (i % kBlock) * kValues;
         }
-        /// Object i's six values, to write: its block is this state's own after the call.
+        /// Object i's six values, to write: its block is this state's own after the call. The pointer
+        /// is for writing now: a copy of the state made later shares the block again, so a write
+        /// through a pointer kept from before would change the copy too. A state is written from one
+        /// thread at a time (as any OMPL state).
         double *mutableObject(ompl::base::State *state, std::size_t i) const;
         /// Writes object i's values where they differ from the state's (a block another state
         /// shares is copied only then).
@@ -112,7 +122,14 @@ namespace kpmp
         ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
         ompl::base::State *allocState() const override;
         void freeState(ompl::base::State *state) const override;
+        /// For writing (mutableObject): OMPL's readers through it (copyToReals, ScopedState's
+        /// reals()) copy a shared block too, which costs memory but changes no value.
         double *getValueAddressAtIndex(ompl::base::State *state, unsigned int index) const override;
+        /// As OMPL's CompoundStateSpace of an SE2 and a velocity space an object would: the largest
+        /// of the objects' spaces' counts, each with its own longest valid segment.
+        unsigned int validSegmentCount(const ompl::base::State *a, const ompl::base::State *b) const override;
+        void setLongestValidSegmentFraction(double segmentFraction) override;
+        void setup() override;
         void printState(const ompl::base::State *state, std::ostream &out) const override;
         void printSettings(std::ostream &out) const override;
 

@@ -149,17 +149,26 @@ namespace kpmp
     {
         // Only the robot's part can change in the round trip (an arm's bodies follow its joints);
         // the objects' values are held as they are written.
-        const unsigned first = robot_.subspaceCount();
-        std::vector<ob::State *> parts(first);
-        for (unsigned i = 0; i < first; ++i)
-            parts[i] = components_[i]->allocState();
-        ob::CompoundState robotPart;
-        robotPart.components = parts.data();
-        robot_.write(w, &robotPart);
-        robot_.read(&robotPart, w);
-        for (unsigned i = 0; i < first; ++i)
-            components_[i]->freeState(parts[i]);
-        robotPart.components = nullptr;
+        struct RobotPart  // the robot's subspaces' states, freed whatever happens
+        {
+            const PushStateSpace &space;
+            std::vector<ob::State *> parts;
+            ob::CompoundState state;
+            explicit RobotPart(const PushStateSpace &s) : space(s)
+            {
+                for (unsigned i = 0; i < s.robot_.subspaceCount(); ++i)
+                    parts.push_back(s.components_[i]->allocState());
+                state.components = parts.data();
+            }
+            ~RobotPart()
+            {
+                for (std::size_t i = 0; i < parts.size(); ++i)
+                    space.components_[i]->freeState(parts[i]);
+                state.components = nullptr;
+            }
+        } part(*this);
+        robot_.write(w, &part.state);
+        robot_.read(&part.state, w);
     }
 
     Vec2 PushStateSpace::toolPosition(const ob::State *state) const
@@ -171,8 +180,9 @@ namespace kpmp
 
     ob::State *PushStateSpace::allocState() const
     {
+        ob::State *state = ob::CompoundStateSpace::allocState();
         live_.fetch_add(1, std::memory_order_relaxed);
-        return ob::CompoundStateSpace::allocState();
+        return state;
     }
 
     void PushStateSpace::freeState(ob::State *state) const
@@ -183,7 +193,10 @@ namespace kpmp
 
     void PushStateSpace::copyState(ob::State *destination, const ob::State *source) const
     {
-        // The robot's values copied, the objects' blocks shared (ObjectsStateSpace).
+        // The robot's values copied, the objects' blocks shared (ObjectsStateSpace). The propagator
+        // copies a state onto itself when OMPL propagates a state in place.
+        if (destination == source)
+            return;
         auto *d = destination->as<StateType>();
         const auto *s = source->as<StateType>();
         for (unsigned i = 0; i < componentCount_; ++i)
@@ -201,8 +214,10 @@ namespace kpmp
                 e += weights_[i] * components_[i]->getMaximumExtent();
         for (std::size_t i = 0; i < objects_; ++i)
         {
-            e += objectSpace_->poseWeight(i) * objectSpace_->body().pose->getMaximumExtent();
-            e += objectSpace_->velocityWeight() * objectSpace_->body().velocity->getMaximumExtent();
+            if (objectSpace_->poseWeight(i) >= eps)
+                e += objectSpace_->poseWeight(i) * objectSpace_->body().pose->getMaximumExtent();
+            if (objectSpace_->velocityWeight() >= eps)
+                e += objectSpace_->velocityWeight() * objectSpace_->body().velocity->getMaximumExtent();
         }
         return e;
     }
@@ -216,10 +231,25 @@ namespace kpmp
                 m *= weights_[i] * components_[i]->getMeasure();
         for (std::size_t i = 0; i < objects_; ++i)
         {
-            m *= objectSpace_->poseWeight(i) * objectSpace_->body().pose->getMeasure();
-            m *= objectSpace_->velocityWeight() * objectSpace_->body().velocity->getMeasure();
+            if (objectSpace_->poseWeight(i) >= eps)
+                m *= objectSpace_->poseWeight(i) * objectSpace_->body().pose->getMeasure();
+            if (objectSpace_->velocityWeight() >= eps)
+                m *= objectSpace_->velocityWeight() * objectSpace_->body().velocity->getMeasure();
         }
         return m;
+    }
+
+    double *PushStateSpace::getValueAddressAtIndex(ob::State *state, unsigned int index) const
+    {
+        // Straight to an object's value: CompoundStateSpace's walk asks the objects' space for every
+        // index before it, and each answer is for writing (it copies the object's block).
+        const unsigned first = robot_.subspaceCount();
+        unsigned robotValues = 0;
+        for (unsigned i = 0; i < first; ++i)
+            robotValues += components_[i]->getDimension();
+        if (index < robotValues || objects_ == 0)
+            return ob::CompoundStateSpace::getValueAddressAtIndex(state, index);
+        return objectSpace_->getValueAddressAtIndex(state->as<StateType>()->components[first], index - robotValues);
     }
 
     double PushStateSpace::objectDisplacement(const WorldState &w) const

@@ -87,6 +87,8 @@ namespace kpmp
         /// object gives, double for double.
         double getMaximumExtent() const override;
         double getMeasure() const override;
+        /// An object's value straight from its block (for writing, as ObjectsStateSpace's).
+        double *getValueAddressAtIndex(ompl::base::State *state, unsigned int index) const override;
         /// The objects' part (null without objects).
         const ObjectsStateSpace *objectSpace() const
         {
