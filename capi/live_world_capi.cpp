@@ -580,6 +580,7 @@ kpmp_status kpmp_executor_step(kpmp_executor *executor, const kpmp_state *measur
             o.plan_step = c.planStep;
             o.replans = executor->rep->replans();
             o.plain_fallbacks = executor->rep->plainFallbacks();
+            o.back_offs = executor->rep->backOffs();
         });
     });
 }

@@ -63,6 +63,7 @@ add_library(kpmp_core STATIC
   session/exit_drain.cpp
   session/background_release.cpp
   execution/closed_loop.cpp
+  execution/back_off.cpp
   paths/tree_path.cpp
   checks/execution_check.cpp
   robustness/drawn_world.cpp

@@ -56,6 +56,7 @@ kpmp_core_test(test_uncertainty)
 kpmp_core_test(test_knowledge)
 kpmp_core_test(test_ontology)
 kpmp_core_test(test_robots)
+kpmp_core_test(test_back_off)
 kpmp_core_test(test_shortcut)
 # The bench summary's statistics, compiled from the command-line tool's sources.
 add_executable(test_bench_stats test_bench_stats.cpp ${PROJECT_SOURCE_DIR}/cli/bench/stats.cpp)

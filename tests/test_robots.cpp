@@ -10,6 +10,7 @@
 #include "robot/arm_robot.hpp"
 #include "robot/car_robot.hpp"
 #include "robot/disc_robot.hpp"
+#include "world/physics_world.hpp"
 
 #include "cmocka_cxx.hpp"  // last: its macros clash with standard headers
 
@@ -156,6 +157,29 @@ namespace
             assert_true(std::fabs(t - 0.5) < 1e-9);
     }
 
+    void test_an_arm_whose_headings_straddle_pi_rests_where_it_stands(void **)
+    {
+        // Link headings 1.2, 2.7 and 3.3 rad: a state holds the last as -2.98. Built from those wrapped
+        // headings, Box2D saw joint 3 at -5.68 rad, far past its stop, and swung the link round by
+        // itself (1.2 rad in 0.3 s against the joint's friction, with no torque).
+        const auto ls = loadSceneFile(KPMP_SOURCE_DIR "/scenes/arm-push.json");
+        const auto &arm = static_cast<const ArmRobot &>(ls->geometry->robot());
+        WorldState w = startWorldState(ls->scene, arm);
+        const Eigen::Vector3d q0(1.2, 1.5, 0.6);
+        arm.setJoints(q0, Eigen::Vector3d::Zero(), w);
+        assert_true(w.bodies[2].pose.theta < 0.0);  // wrapped, as a state holds it
+        PhysicsWorld world(ls->scene, *ls->geometry, w);
+        Actuation idle;
+        idle.torques.assign(3, 0.0);
+        assert_true(world.run(idle, 30) == RunEnd::Completed);
+        WorldState after;
+        world.read(after);
+        Eigen::VectorXd q, dq;
+        arm.joints(after, q, dq);
+        for (int j = 0; j < 3; ++j)
+            assert_true(std::fabs(q[j] - q0[j]) < 1e-3 && std::fabs(dq[j]) < 1e-3);
+    }
+
     void test_power_formulas_on_hand_made_steps(void **)
     {
         {  // disc: f.d / dt = (2, 0).(0.3, 0.1) / 0.1 = 6 W
@@ -234,6 +258,7 @@ int main()
         cmocka_unit_test(test_tyres_skid_beyond_their_grip),
         cmocka_unit_test(test_arm_kinematics_match_finite_differences),
         cmocka_unit_test(test_joint_torques_are_the_transposed_jacobian_of_the_force),
+        cmocka_unit_test(test_an_arm_whose_headings_straddle_pi_rests_where_it_stands),
         cmocka_unit_test(test_power_formulas_on_hand_made_steps),
         cmocka_unit_test(test_yellow_box_is_constrained_while_the_green_one_blocks_it),
     };

@@ -159,7 +159,7 @@ typedef struct kpmp_executor_def {
 } kpmp_executor_def;
 typedef struct kpmp_command {
     size_t struct_size; int phase; double force_x, force_y; size_t torque_count; double torques[8];
-    size_t plan_step; size_t replans; size_t plain_fallbacks;
+    size_t plan_step; size_t replans; size_t plain_fallbacks; size_t back_offs;
 } kpmp_command;
 void kpmp_executor_def_init(kpmp_executor_def *def);
 kpmp_status kpmp_executor_create(kpmp_executor **out, const kpmp_planner *planner, const kpmp_state *start,
@@ -707,7 +707,8 @@ end
 --- {reaches_goal, valid, first_invalid, departs_at, start_deviation, max_deviation, goal_distance, steps}.
 local Executor = {}
 Executor.__index = Executor
-local EXECUTOR_PHASE = {[0] = "planning", [1] = "executing", [2] = "waiting", [3] = "reached", [4] = "failed"}
+local EXECUTOR_PHASE = {[0] = "planning", [1] = "executing", [2] = "waiting", [3] = "reached", [4] = "failed",
+                        [5] = "backing-off"}
 local EXECUTOR_WHOLE = {budget_propagations = true, check_every = true, max_replans = true, max_rest_steps = true}
 
 --- The kernel's closed loop (kpmp_executor) with M.plan's options, from `state` (nil: the start) to `goal` (nil:
@@ -737,7 +738,8 @@ function M.executor(scene, options, settings, state, goal)
 end
 
 --- One Box2D step from the measured state: {phase, force = {x, y}, torques = {...}, plan_step, replans,
---- plain_fallbacks}; apply force and torques for this step.
+--- plain_fallbacks, back_offs}; apply force and torques for this step (while "planning" and "waiting" they are
+--- none; "backing-off" gives a way out of a start no mode accepts, or none while it is sought).
 function Executor:step(measured)
   local c = self.command
   c.struct_size = ffi.sizeof(c)
@@ -747,7 +749,7 @@ function Executor:step(measured)
   for k = 0, tonumber(c.torque_count) - 1 do torques[k + 1] = c.torques[k] end
   return {phase = EXECUTOR_PHASE[tonumber(c.phase)], force = {c.force_x, c.force_y}, torques = torques,
           plan_step = tonumber(c.plan_step), replans = tonumber(c.replans),
-          plain_fallbacks = tonumber(c.plain_fallbacks)}
+          plain_fallbacks = tonumber(c.plain_fallbacks), back_offs = tonumber(c.back_offs)}
 end
 
 --- The plan being executed, as M.plan gives a result.

@@ -41,7 +41,7 @@ function Executor:setGoal(goal)
 end
 
 --- One frame: one Box2D step of the world, actuated as kpmp's loop says.
---- Returns the phase: "planning", "executing", "waiting", "reached" or "failed".
+--- Returns the phase: "planning", "executing", "waiting", "backing-off", "reached" or "failed".
 function Executor:frame()
   if self.phase == "reached" or self.phase == "failed" then return self.phase end
   self.frames = self.frames + 1
@@ -57,11 +57,19 @@ function Executor:frame()
     self.step = c.plan_step + 1
     self.world:step(c.force, c.torques)
     self.executed = self.executed + 1
+  elseif c.phase == "backing-off" then
+    self.world:step(c.force, c.torques)  -- a way out of a start no plan may begin from (none while it is sought)
   else
     if c.phase == "planning" then self.planningFrames = self.planningFrames + 1 end
     self.world:step()  -- the game's world goes on while kpmp thinks or waits; the robot idles
   end
   self.lastError = self.loop:problem()
+  if os.getenv("KPMP_LOVE_DEBUG") and c.phase == "backing-off" and self.lastPhase ~= "backing-off" then
+    local q = self.state:joints(); print("    backing off from", q[1], q[2], q[3])
+  end
+  if os.getenv("KPMP_LOVE_DEBUG") and c.phase == "waiting" and self.lastPhase == "backing-off" then
+    local q = self.state:joints(); print("    backed off to", q[1], q[2], q[3], "back_offs", c.back_offs)
+  end
   if os.getenv("KPMP_LOVE_DEBUG") and c.phase ~= self.lastPhase then
     print(("  frame %d: %s (plan step %d, %d replans) %s"):format(self.frames, c.phase, c.plan_step, c.replans,
                                                                    self.lastError))

@@ -42,7 +42,10 @@ function LoveWorld.new(geometry)
     body:setAngle(pose[3] or 0)
     local fixture = love.physics.newFixture(body, newShape(shape), 1)
     fixture:setFriction(d.friction)
-    if not d.collides then fixture:setFilterData(1, 0, 0) end
+    -- Box2D's filter as kpmp's: an arm's links share a negative group and never meet each other.
+    local f = d.filter
+    if f then fixture:setFilterData(f.category, f.mask, f.group)
+    elseif not d.collides then fixture:setFilterData(1, 0, 0) end
     -- First: Box2D recomputes the mass from the fixtures when rotation is fixed.
     body:setFixedRotation(d.fixed_rotation)
     -- Box2D's inertia here is about the body origin: the centre's plus m c^2.

@@ -599,7 +599,10 @@ typedef enum kpmp_executor_phase {
     KPMP_EXECUTOR_EXECUTING = 1, /**< the command is the plan's: apply it for this step */
     KPMP_EXECUTOR_WAITING = 2,   /**< the robot idles until the world is at rest, then a plan is made again */
     KPMP_EXECUTOR_REACHED = 3,   /**< the measured world meets the goal */
-    KPMP_EXECUTOR_FAILED = 4     /**< the replans are spent, or (open loop) the plan ended short */
+    KPMP_EXECUTOR_FAILED = 4,    /**< the replans are spent, or (open loop) the plan ended short */
+    KPMP_EXECUTOR_BACKING_OFF = 5 /**< the measured start is one no mode accepts (a robot body pressed into a
+                                       fixed one, an arm past the workspace): a way out is sought, the robot idling
+                                       (no force, no torques), then applied: apply the command; then waiting */
 } kpmp_executor_phase;
 
 /** How a closed loop runs (kpmp_executor_def_init gives the defaults). */
@@ -628,6 +631,7 @@ typedef struct kpmp_command {
     size_t plan_step;            /**< the plan's step this command belongs to */
     size_t replans;              /**< plans made again so far */
     size_t plain_fallbacks;      /**< of the plans, those made in plain mode from a start kappa's rules refuse */
+    size_t back_offs;            /**< ways out applied from a start no mode accepts (each counted in replans) */
 } kpmp_command;
 
 typedef struct kpmp_executor kpmp_executor;

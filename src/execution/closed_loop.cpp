@@ -1,7 +1,9 @@
 #include "execution/closed_loop.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <string>
 
 #include "checks/execution_check.hpp"
 #include "core/error.hpp"
@@ -63,22 +65,51 @@ namespace kpmp
         Goal aimed = goal_;
         if (aimed.forTool)
             aimed.tolerance *= loop_.aim;
+        std::shared_ptr<const LoadedScene> scene;
         try
         {
-            std::shared_ptr<const LoadedScene> scene = deriveScene(measured, aimed);
+            scene = deriveScene(measured, aimed);
+        }
+        catch (const Error &e)
+        {
+            lastProblem_ = e.what();
+            // A robot no scene can start from (a link past the workspace) is backed off in the scene
+            // last planned in (else the file's): it holds the same objects.
+            const std::shared_ptr<const LoadedScene> &last = planScene_ ? planScene_ : root_;
+            if (e.status() == KPMP_E_SCENE && lastProblem_.rfind("robot.", 0) == 0)
+            {
+                try
+                {
+                    backOff(last, worldStateIn(*last, measured));
+                    return;
+                }
+                catch (const Error &)  // the world no longer fits that scene either
+                {
+                }
+            }
+            planAgain();
+            return;
+        }
+        try
+        {
             PlannerSettings s = settings_;
             const std::string broken = startRuleBroken(*scene, s.mode);
             if (!broken.empty())
             {
                 // The documented fallback: a start that breaks κ's touch rules alone is planned in plain mode.
                 if (s.mode != KPMP_MODE_KAPPA || !startRuleBroken(*scene, KPMP_MODE_PLAIN).empty())
-                    throw Error(KPMP_E_SCENE, "robot.start: " + broken);
+                {
+                    lastProblem_ = "robot.start: " + broken;
+                    backOff(scene, startWorldState(scene->scene, scene->geometry->robot()));
+                    return;
+                }
                 s.mode = KPMP_MODE_PLAIN;
                 ++plainFallbacks_;
             }
             query_ = std::make_unique<SlicedQuery>(scene, s);
             queryScene_ = std::move(scene);
             phase_ = Phase::Planning;
+            lastProblem_.clear();
         }
         catch (const Error &e)
         {
@@ -87,17 +118,72 @@ namespace kpmp
         }
     }
 
-    void ClosedLoop::planAgain()
+    bool ClosedLoop::countReplan()
     {
         retire(query_);
         if (!loop_.closed || replans_ >= loop_.maxReplans)
         {
             phase_ = Phase::Failed;
-            return;
+            return false;
         }
         ++replans_;
+        return true;
+    }
+
+    void ClosedLoop::planAgain()
+    {
+        if (!countReplan())
+            return;
         phase_ = Phase::Waiting;
         restSteps_ = 0;
+    }
+
+    void ClosedLoop::backOff(std::shared_ptr<const LoadedScene> scene, WorldState start)
+    {
+        if (!countReplan())
+            return;
+        phase_ = Phase::BackingOff;
+        backOffLeft_ = 0;
+        backOff_ = std::make_unique<BackOff>(std::move(scene), std::move(start), loop_.tolerance, loop_.maxRestSteps,
+                                             loop_.restSpeed);
+    }
+
+    ClosedLoop::Command ClosedLoop::backingOff()
+    {
+        if (!backOff_->done())
+        {
+            // Within the call's time budget (at least one candidate), or one candidate a call under a
+            // work budget: the way chosen is the same either way.
+            const auto begun = std::chrono::steady_clock::now();
+            const auto spent = [&] {
+                return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begun).count();
+            };
+            while (backOff_->tryNext() && loop_.budgetMs > 0.0 && spent() < loop_.budgetMs)
+            {
+            }
+            if (!backOff_->done())
+                return idle();
+            if (!backOff_->best())
+            {
+                // No push gets out: wait for the world to settle, as before a plan, and try again.
+                lastProblem_ += " (no way out found in " + std::to_string(backOff_->candidates()) + " pushes)";
+                backOff_.reset();
+                phase_ = Phase::Waiting;
+                restSteps_ = 0;
+                return idle();
+            }
+            ++backOffs_;
+            backOffLeft_ = backOff_->best()->steps;
+        }
+        Command c = idle();
+        c.actuation = backOff_->best()->actuation;
+        if (--backOffLeft_ == 0)
+        {
+            backOff_.reset();
+            phase_ = Phase::Waiting;  // then planned from again, at rest
+            restSteps_ = 0;
+        }
+        return c;
     }
 
     bool ClosedLoop::planHolds(const LiveState &measured, std::size_t stepIndex)
@@ -193,6 +279,8 @@ namespace kpmp
             }
             case Phase::Executing:
                 return execute(measured);
+            case Phase::BackingOff:
+                return backingOff();
             default:
                 return idle();
         }

@@ -12,12 +12,15 @@
 // (so that the world a new plan starts from is still the world when it is ready) and plans
 // again from the world as it is. A measured start that breaks κ's touch rules but not plain's
 // (the robot left touching an object outside its mRegions) is planned from in plain mode, once
-// per such start; a start no mode accepts is waited out as the world settles.
+// per such start; from a start no mode accepts (a link pressed into a fixed body, an arm past
+// the workspace) the robot is first backed off (execution/back_off.hpp), then the world is let
+// come to rest and planned from again.
 #include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "execution/back_off.hpp"
 #include "loading/live_state.hpp"
 #include "paths/solution.hpp"
 #include "session/planner_session.hpp"
@@ -47,7 +50,8 @@ namespace kpmp
             Executing,  ///< the command is the plan's
             Waiting,    ///< the robot idles until the world is at rest, then plans again
             Reached,    ///< the measured world meets the goal
-            Failed      ///< replans spent, or no plan
+            Failed,     ///< replans spent, or no plan
+            BackingOff  ///< from a start no mode accepts: a way out is sought (the robot idles), then applied
         };
         struct Command
         {
@@ -80,6 +84,11 @@ namespace kpmp
         {
             return plainFallbacks_;
         }
+        /// Back-offs begun from a start no mode accepted (each counts as a replan too).
+        std::size_t backOffs() const
+        {
+            return backOffs_;
+        }
         /// Why the last plan could not begin or failed ("" if none did).
         const std::string &lastProblem() const
         {
@@ -99,7 +108,12 @@ namespace kpmp
         void beginQuery(const LiveState &measured);
         /// The executing phase: the check due at a plan step's end, then this Box2D step's command.
         Command execute(const LiveState &measured);
+        /// The query retired and one more replan counted; false (and Failed) when none is left.
+        bool countReplan();
         void planAgain();
+        /// A start no mode accepts: seek a way out of it (BackingOff), or fail once the replans are spent.
+        void backOff(std::shared_ptr<const LoadedScene> scene, WorldState start);
+        Command backingOff();
         /// Does the plan still hold at its step `stepIndex` in the measured world: the world within the
         /// tolerance of the plan's state there, or the rest of the plan re-simulated from it arriving?
         bool planHolds(const LiveState &measured, std::size_t stepIndex);
@@ -117,7 +131,9 @@ namespace kpmp
         std::size_t step_ = 0, sub_ = 0;  ///< the plan's step, and Box2D steps of it applied
         bool checkDue_ = false;            ///< a plan step ended: check the rest at the next call
         unsigned restSteps_ = 0;
-        std::size_t replans_ = 0, plainFallbacks_ = 0;
+        std::unique_ptr<BackOff> backOff_;  ///< the search for a way out, while one runs or is applied
+        unsigned backOffLeft_ = 0;           ///< Box2D steps of the chosen push still to apply
+        std::size_t replans_ = 0, plainFallbacks_ = 0, backOffs_ = 0;
         std::string lastProblem_;
     };
 }  // namespace kpmp

@@ -103,11 +103,8 @@ namespace kpmp
                 if (const auto p = reachesOutside(s.workspace, g.movableShape(i), s.movable[i].pose))
                     throw sceneError("movable[" + std::to_string(i) + "].pose",
                                      "the body reaches outside the workspace" + at(*p));
-            const RobotModel &robot = g.robot();
-            const WorldState start = startWorldState(s, robot);
-            for (std::size_t b = 0; b < robot.bodyCount(); ++b)
-                if (const auto p = reachesOutside(s.workspace, robot.bodyShape(b), start.bodies[b].pose))
-                    throw sceneError(s.robot.kind->bodiesField, "the robot reaches outside the workspace" + at(*p));
+            if (const auto p = robotReachesOutside(s, g, startWorldState(s, g.robot())))
+                throw sceneError(s.robot.kind->bodiesField, "the robot reaches outside the workspace" + at(*p));
         }
 
         /// A goal the robot can never meet is refused before a search spends its time limit on it.
@@ -145,6 +142,15 @@ namespace kpmp
                 unreachable(goal.position, "goal.position");
         }
     }  // namespace
+
+    std::optional<Vec2> robotReachesOutside(const Scene &scene, const SceneGeometry &geometry, const WorldState &w)
+    {
+        const RobotModel &robot = geometry.robot();
+        for (std::size_t b = 0; b < robot.bodyCount(); ++b)
+            if (const auto p = reachesOutside(scene.workspace, robot.bodyShape(b), w.bodies[b].pose))
+                return p;
+        return std::nullopt;
+    }
 
     Scene readScene(const std::string &json, const std::string &baseDir)
     {

@@ -2,6 +2,7 @@
 // A scene ready to plan on: the validated scene, its Box2D shapes and its
 // manipulation knowledge. Immutable once loaded; shared by planners.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <vector>
@@ -49,6 +50,9 @@ namespace kpmp
     Scene readScene(const std::string &json, const std::string &baseDir);
     /// Every range and consistency check of a complete scene, the robot's included.
     void checkScene(const Scene &scene);
+    /// A point of one of the robot's bodies in `w` that lies outside the workspace, if any: a scene
+    /// (and so a plan) can start only from a robot wholly inside it.
+    std::optional<Vec2> robotReachesOutside(const Scene &scene, const SceneGeometry &geometry, const WorldState &w);
 
     /// Parses, completes from the ontology, validates, checks the start state,
     /// settles it at rest and infers K_M. Throws kpmp::Error naming what is wrong.

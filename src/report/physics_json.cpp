@@ -48,6 +48,10 @@ namespace kpmp
             d["fixed_rotation"] = b->IsFixedRotation();
             d["friction"] = f ? f->GetFriction() : 0.0f;
             d["collides"] = f ? !f->IsSensor() && f->GetFilterData().maskBits != 0 : false;
+            // Box2D's collision filter: an arm's bodies share a negative group, so that its links never
+            // meet each other (a rebuild without it jams the arm's joints where two links cross).
+            const b2Filter filter = f ? f->GetFilterData() : b2Filter();
+            d["filter"] = {{"category", filter.categoryBits}, {"mask", filter.maskBits}, {"group", filter.groupIndex}};
             described.push_back(d);
         }
         json joints = json::array();

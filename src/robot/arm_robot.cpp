@@ -89,10 +89,14 @@ namespace kpmp
             if (r.joints.size() != a.links.size() || r.jointRates.size() != a.links.size())
                 throw sceneError("robot.links", "the start needs one angle and one rate per link (" +
                                                     std::to_string(a.links.size()) + ")");
+            // Box2D holds a joint at its limit only to within its angular slop (and in float): an arm
+            // measured at a stop stands a little past it, and a scene derived from that state is still
+            // valid, as a car's at full lock is.
+            const double slop = static_cast<double>(b2_angularSlop);
             for (std::size_t i = 0; i < a.links.size(); ++i)
             {
                 const std::string link = "robot.links[" + std::to_string(i) + "]";
-                requireInRange(r.joints[i], a.links[i].lower, a.links[i].upper, link + ".start");
+                requireInRange(r.joints[i], a.links[i].lower - slop, a.links[i].upper + slop, link + ".start");
                 requireInRange(r.jointRates[i], -a.maxJointSpeed, a.maxJointSpeed, link + ".start_rate");
             }
         }
@@ -191,11 +195,18 @@ namespace kpmp
         joints(state, q, dq);
         const std::vector<Vec2> joints = kinematics_.jointPositions(q);
         b2Body *previous = base;
+        double parentAngle = 0.0;  // the base's
         for (std::size_t i = 0; i <= links_.size(); ++i)
         {
             const bool effector = i == links_.size();
-            b2Body *b = makeBody(world, bodyShape(i), state.bodies[i], effector ? a.effectorMass : a.links[i].mass, true,
-                                 false);
+            // A state holds each body's heading wrapped into [-pi, pi), so two links whose headings lie
+            // either side of pi would give Box2D a joint angle 2 pi off the joint's (past its stop: the
+            // limit solver then swings the link round by itself). Each heading is unwrapped against its
+            // parent's, by whole turns only, so a heading that needs none keeps its bits.
+            BodyState body = state.bodies[i];
+            body.pose.theta += 2.0 * M_PI * std::round((parentAngle - body.pose.theta) / (2.0 * M_PI));
+            parentAngle = body.pose.theta;
+            b2Body *b = makeBody(world, bodyShape(i), body, effector ? a.effectorMass : a.links[i].mass, true, false);
             b->GetFixtureList()->SetFilterData(noSelfContact);
             bodies.push_back(b);
             const Vec2 anchor = joints[std::min(i, links_.size())];
@@ -371,6 +382,20 @@ namespace kpmp
         for (Eigen::Index i = 0; i < dq0.size(); ++i)
             p += std::fabs(a.torques[static_cast<std::size_t>(i)] * 0.5 * (dq0[i] + dq1[i]));  // |tau . omega| per joint
         return p;
+    }
+
+    std::vector<Actuation> ArmRobot::jointPushes(double effort) const
+    {
+        std::vector<Actuation> out;
+        for (std::size_t j = 0; j < links_.size(); ++j)
+            for (const double sign : {1.0, -1.0})
+            {
+                Actuation a;
+                a.torques.assign(links_.size(), 0.0);
+                a.torques[j] = sign * effort * arm_.maxJointTorque;
+                out.push_back(std::move(a));
+            }
+        return out;
     }
 
     const char *ArmRobot::violatesLimits(const WorldState &w) const

@@ -64,6 +64,7 @@ namespace kpmp
         Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const override;
         double stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double dt) const override;
         const char *violatesLimits(const WorldState &w) const override;
+        std::vector<Actuation> jointPushes(double effort) const override;
 
         const ArmKinematics &kinematics() const
         {

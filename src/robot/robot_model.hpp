@@ -91,6 +91,13 @@ namespace kpmp
         virtual void setEffort(double effort, double *u) const = 0;
         /// The actuation of normalised control `u` when the tool's force lies in `range`.
         virtual Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const = 0;
+        /// Actuations that drive one joint alone, at `effort` of its motor's limit either way (an
+        /// arm's: a link pressed into a fixed body may need a turn its tool's force does not give);
+        /// none for a robot whose controls are its tool's (the closed loop's back-off tries them).
+        virtual std::vector<Actuation> jointPushes(double /*effort*/) const
+        {
+            return {};
+        }
         /// Power of one step from `before` to `after` (paper: f.d/dt for the disc, sum tau.omega otherwise).
         virtual double stepPower(const WorldState &before, const WorldState &after, const Actuation &a,
                                  double dt) const = 0;

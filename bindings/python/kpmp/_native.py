@@ -95,7 +95,8 @@ class ExecutorDef(Struct):
 class Command(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("phase", ctypes.c_int), ("force_x", ctypes.c_double),
                 ("force_y", ctypes.c_double), ("torque_count", ctypes.c_size_t), ("torques", ctypes.c_double * 8),
-                ("plan_step", ctypes.c_size_t), ("replans", ctypes.c_size_t), ("plain_fallbacks", ctypes.c_size_t)]
+                ("plan_step", ctypes.c_size_t), ("replans", ctypes.c_size_t), ("plain_fallbacks", ctypes.c_size_t),
+                ("back_offs", ctypes.c_size_t)]
 
 
 class QueryInfo(Struct):

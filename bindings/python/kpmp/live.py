@@ -196,18 +196,19 @@ class Query:
 @dataclass(frozen=True)
 class ExecutorCommand:
     """What to apply for one Box2D step of the host's world (kpmp_command)."""
-    phase: str                 # "planning", "executing", "waiting", "reached" or "failed"
+    phase: str                 # "planning", "executing", "waiting", "reached", "failed" or "backing-off"
     force: Tuple[float, float]  # the tool's force, N
     torques: Tuple[float, ...]  # car: per tyre, then steering; arm: per joint; disc: none
     plan_step: int
     replans: int
     plain_fallbacks: int
+    back_offs: int             # ways out applied from a start no mode accepts
 
 
 class Executor:
     """The kernel's closed loop (kpmp_executor): call ``step(measured)`` once per Box2D step of your
     world with the state you measured, and apply the command it returns."""
-    _PHASES = {0: "planning", 1: "executing", 2: "waiting", 3: "reached", 4: "failed"}
+    _PHASES = {0: "planning", 1: "executing", 2: "waiting", 3: "reached", 4: "failed", 5: "backing-off"}
 
     def __init__(self, handle, scene):
         self._handle = handle
@@ -224,7 +225,7 @@ class Executor:
         c = Command(struct_size=ctypes.sizeof(Command))
         lib.kpmp_executor_step(self._handle, measured._handle, ctypes.byref(c))
         return ExecutorCommand(self._PHASES[c.phase], (c.force_x, c.force_y), tuple(c.torques[:c.torque_count]), c.plan_step,
-                    c.replans, c.plain_fallbacks)
+                    c.replans, c.plain_fallbacks, c.back_offs)
 
     def plan(self):
         """The plan being executed (a Solution); raises InvalidArgumentError before the first."""

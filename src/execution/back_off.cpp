@@ -1,0 +1,158 @@
+#include "execution/back_off.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/shapes.hpp"
+#include "planning/validity_checker.hpp"
+#include "world/physics_world.hpp"
+
+namespace kpmp
+{
+    namespace
+    {
+        constexpr double kEfforts[] = {0.25, 1.0};  // gently first: a slow robot stops where it got out
+        constexpr double kMaxPushSeconds = 0.5;
+        constexpr int kHeadings = 16;
+
+        double fastestBody(const WorldState &w)
+        {
+            double v = 0.0;
+            for (const BodyState &b : w.bodies)
+                v = std::max(v, std::hypot(b.vx, b.vy));
+            return v;
+        }
+
+        const PhysicsValidityChecker &checkerOf(const Problem &p)
+        {
+            return *static_cast<const PhysicsValidityChecker *>(p.si()->getStateValidityChecker().get());
+        }
+    }  // namespace
+
+    BackOff::BackOff(std::shared_ptr<const LoadedScene> scene, WorldState start, double clearance,
+                     unsigned maxRestSteps, double restSpeed)
+      : scene_(std::move(scene)),
+        problem_(scene_->scene, *scene_->geometry, *scene_->reasoner, KPMP_MODE_PLAIN, 1, 1, 1),
+        start_(std::move(start)),
+        maxPushSteps_(static_cast<unsigned>(std::max(1L, std::lround(kMaxPushSeconds / scene_->scene.physics.timeStep)))),
+        maxRestSteps_(maxRestSteps), clearance_(clearance), restSpeed_(restSpeed)
+    {
+        const RobotModel &robot = problem_.robot();
+        for (const double effort : kEfforts)
+        {
+            for (int k = 0; k < kHeadings; ++k)
+            {
+                std::vector<double> u(problem_.controlDimension(), 0.0);
+                robot.setEffort(effort, u.data());  // before aim: a car's aim keeps the effort's size
+                robot.aim(start_, -M_PI + 2.0 * M_PI * k / kHeadings, u.data());
+                pushes_.push_back(problem_.decide(start_, u.data()).actuation);
+            }
+            for (Actuation &a : robot.jointPushes(effort))
+                pushes_.push_back(std::move(a));
+        }
+    }
+
+    bool BackOff::accepted(const WorldState &w) const
+    {
+        return !robotReachesOutside(scene_->scene, *scene_->geometry, w) && checkerOf(problem_).whyInvalid(w).empty();
+    }
+
+    bool BackOff::tryNext()
+    {
+        if (done())
+            return false;
+        const std::optional<Move> m = simulate(pushes_[next_++]);
+        const auto better = [](const Move &a, const Move &b) {
+            return a.clear != b.clear ? a.clear : a.steps < b.steps;
+        };
+        if (m && (!best_ || better(*m, *best_)))
+            best_ = m;
+        return !done();
+    }
+
+    std::optional<BackOff::Move> BackOff::simulate(const Actuation &push) const
+    {
+        // Every body built (no culling): the start breaks rules, and the push is short.
+        PhysicsWorld world(scene_->scene, *scene_->geometry, start_);
+        WorldState now;
+        unsigned firstAccepted = 0, clear = 0;
+        for (unsigned s = 1; s <= maxPushSteps_ && clear == 0; ++s)
+        {
+            world.run(push, 1);  // a step that ends touching a fixed body stops no sooner: it is read
+            world.read(now);
+            if (!accepted(now))
+                continue;
+            if (firstAccepted == 0)
+                firstAccepted = s;
+            if (fixedClearance(world, clearance_) >= clearance_)
+                clear = s;
+        }
+        if (firstAccepted == 0)
+            return std::nullopt;
+        Move m{push, clear > 0 ? clear : std::min(maxPushSteps_, firstAccepted + std::max(1u, firstAccepted / 2)), false};
+        double ended = 0.0;
+        if (!settlesAccepted(push, m.steps, ended))
+            return std::nullopt;
+        m.clear = ended >= clearance_;
+        return m;
+    }
+
+    bool BackOff::settlesAccepted(const Actuation &push, unsigned steps, double &clearance) const
+    {
+        PhysicsWorld world(scene_->scene, *scene_->geometry, start_);
+        for (unsigned s = 0; s < steps; ++s)
+            world.run(push, 1);  // one at a time: a run stops at a step that ends touching a fixed body
+        WorldState now;
+        world.read(now);
+        if (!accepted(now))
+            return false;
+        // Idle as the host's robot does while the loop waits: no force, no torques.
+        std::vector<double> zero(problem_.controlDimension(), 0.0);
+        const Actuation idle = problem_.decide(now, zero.data()).actuation;
+        for (unsigned s = 0; s < maxRestSteps_ && fastestBody(now) >= restSpeed_; ++s)
+        {
+            world.run(idle, 1);
+            world.read(now);
+            if (!accepted(now))
+                return false;
+        }
+        clearance = fixedClearance(world, clearance_);
+        return true;
+    }
+
+    double BackOff::fixedClearance(const PhysicsWorld &world, double cap) const
+    {
+        const RobotModel &robot = problem_.robot();
+        double best = cap;
+        b2World &w = const_cast<PhysicsWorld &>(world).box2d();  // Box2D's getters are not const
+        for (std::size_t b = 0; b < robot.bodyCount(); ++b)
+        {
+            if (!robot.bodyCollides(b))
+                continue;
+            const b2Body *rb = world.bodies()[b];
+            for (const b2Fixture *fa = rb->GetFixtureList(); fa; fa = fa->GetNext())
+                for (b2Body *fb = w.GetBodyList(); fb; fb = fb->GetNext())
+                {
+                    if ((fb->GetUserData().pointer & kTagBits) != kFixedBodyTag)
+                        continue;
+                    for (const b2Fixture *ff = fb->GetFixtureList(); ff; ff = ff->GetNext())
+                    {
+                        if (boxesApart(fa->GetAABB(0), ff->GetAABB(0), best))
+                            continue;
+                        b2DistanceInput in;
+                        in.proxyA.Set(fa->GetShape(), 0);
+                        in.proxyB.Set(ff->GetShape(), 0);
+                        in.transformA = rb->GetTransform();
+                        in.transformB = fb->GetTransform();
+                        in.useRadii = true;
+                        b2SimplexCache cache;
+                        cache.count = 0;
+                        b2DistanceOutput out;
+                        b2Distance(&out, &cache, &in);
+                        best = std::min(best, static_cast<double>(out.distance));
+                    }
+                }
+        }
+        return best;
+    }
+}  // namespace kpmp
