@@ -64,15 +64,9 @@ function Executor:frame()
     self.world:step()  -- the game's world goes on while kpmp thinks or waits; the robot idles
   end
   self.lastError = self.loop:problem()
-  if os.getenv("KPMP_LOVE_DEBUG") and c.phase == "backing-off" and self.lastPhase ~= "backing-off" then
-    local q = self.state:joints(); print("    backing off from", q[1], q[2], q[3])
-  end
-  if os.getenv("KPMP_LOVE_DEBUG") and c.phase == "waiting" and self.lastPhase == "backing-off" then
-    local q = self.state:joints(); print("    backed off to", q[1], q[2], q[3], "back_offs", c.back_offs)
-  end
   if os.getenv("KPMP_LOVE_DEBUG") and c.phase ~= self.lastPhase then
-    print(("  frame %d: %s (plan step %d, %d replans) %s"):format(self.frames, c.phase, c.plan_step, c.replans,
-                                                                   self.lastError))
+    print(("  frame %d: %s (plan step %d, %d replans, %d back-offs) %s"):format(self.frames, c.phase, c.plan_step,
+                                                                                 c.replans, c.back_offs, self.lastError))
   end
   self.lastPhase = c.phase
   return self.phase
