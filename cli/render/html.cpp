@@ -152,9 +152,8 @@ document.body.dataset.ready = 'yes';
             locations[l] = locationColour(l);
         const json style = {{"objects", objectStyles},
                             {"locations", locations},
-                            {"robot", std::string("fill=\"#999999\" stroke=\"") + kRobotOutline + "\""},
-                            {"label", "text-anchor=\"middle\" paint-order=\"stroke\" "
-                                      "stroke=\"#fff\" stroke-width=\"3\""}};
+                            {"robot", movingRobotAttrs()},
+                            {"label", "text-anchor=\"middle\" " + labelHaloAttrs()}};
         // The states carry only the objects that move; the script keeps the others at the
         // scene's pose (a long plan among many objects stays a small page).
         json path = in.solution["path"];

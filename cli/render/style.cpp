@@ -75,7 +75,7 @@ namespace cli::render
                  {Swatch::Area,
                   std::string("fill=\"") + kRobotEndFill + "\" fill-opacity=\"0.6\" stroke=\"" + kRobotOutline + "\"",
                   "robot at the end"}},
-                {"robot", {Swatch::Area, std::string("fill=\"#999999\" stroke=\"") + kRobotOutline + "\"", "robot"}},
+                {"robot", {Swatch::Area, movingRobotAttrs(), "robot"}},
                 {"path-move", {Swatch::Line, std::string("stroke=\"") + kMoveColour + "\" stroke-width=\"2.5\"", "path: free space"}},
                 {"path-interaction",
                  {Swatch::Line, std::string("stroke=\"") + kNearColour + "\" stroke-width=\"2.5\"", "path: near an mRegion"}},
@@ -188,6 +188,16 @@ namespace cli::render
         return active ? std::string("fill=\"") + kGoalColour + "\" fill-opacity=\"0.18\" stroke=\"" + kGoalColour +
                             "\" stroke-width=\"0.8\""
                       : "fill=\"url(#hatch)\" stroke=\"#888\" stroke-width=\"0.8\"";
+    }
+
+    std::string movingRobotAttrs()
+    {
+        return std::string("fill=\"#999999\" stroke=\"") + kRobotOutline + "\"";
+    }
+
+    std::string labelHaloAttrs()
+    {
+        return "paint-order=\"stroke\" stroke=\"#fff\" stroke-width=\"3\"";
     }
 
     std::string legendEntry(const std::string &kind, double x, double y, double &width)

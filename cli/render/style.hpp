@@ -39,6 +39,12 @@ namespace cli::render
     /// SVG attributes of an mRegion's fill: active green, switched off hatched (`url(#hatch)`).
     std::string regionAttrs(bool active);
 
+    /// SVG attributes of the robot as it moves (the animation's, and its legend entry).
+    std::string movingRobotAttrs();
+
+    /// SVG attributes that keep a name legible on any fill: a white halo behind its letters.
+    std::string labelHaloAttrs();
+
     /// Kinds of marks, each named in the legend: "fixed", "tree", "region-active",
     /// "region-off", "object-<class>", "object-trajectory", "object-end", "place", "goal",
     /// "robot-start", "robot-end", "path-<location>".

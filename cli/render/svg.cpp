@@ -62,8 +62,7 @@ namespace cli::render
         std::string label(double x, double y, const std::string &text, double size, const std::string &colour = "#000")
         {
             return "<text class=\"label\" x=\"" + fmt(x) + "\" y=\"" + fmt(y) + "\" text-anchor=\"middle\" font-size=\"" +
-                   fmt(size) + "\" paint-order=\"stroke\" stroke=\"#fff\" stroke-width=\"3\" fill=\"" + colour + "\">" +
-                   escape(text) + "</text>";
+                   fmt(size) + "\" " + labelHaloAttrs() + " fill=\"" + colour + "\">" + escape(text) + "</text>";
         }
 
         /// A round length (1, 2 or 5 × 10^k m) near a fifth of the picture's width.

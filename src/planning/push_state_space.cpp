@@ -38,6 +38,8 @@ namespace kpmp
         cellSize_ = followsPlacing_ ? geometry.robotRadius()
                                     : std::max(ws.max.x - ws.min.x, ws.max.y - ws.min.y) / kCellsAcross;
         robot_.addSubspaces(*this, scene);
+        for (unsigned i = 0; i < robot_.subspaceCount(); ++i)
+            robotValues_ += components_[i]->getDimension();
         if (objects_ > 0)
         {
             std::vector<double> poseWeight;
@@ -243,13 +245,10 @@ namespace kpmp
     {
         // Straight to an object's value: CompoundStateSpace's walk asks the objects' space for every
         // index before it, and each answer is for writing (it copies the object's block).
-        const unsigned first = robot_.subspaceCount();
-        unsigned robotValues = 0;
-        for (unsigned i = 0; i < first; ++i)
-            robotValues += components_[i]->getDimension();
-        if (index < robotValues || objects_ == 0)
+        if (index < robotValues_ || objects_ == 0)
             return ob::CompoundStateSpace::getValueAddressAtIndex(state, index);
-        return objectSpace_->getValueAddressAtIndex(state->as<StateType>()->components[first], index - robotValues);
+        return objectSpace_->getValueAddressAtIndex(state->as<StateType>()->components[robot_.subspaceCount()],
+                                                    index - robotValues_);
     }
 
     double PushStateSpace::objectDisplacement(const WorldState &w) const

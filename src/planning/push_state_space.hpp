@@ -114,6 +114,7 @@ namespace kpmp
         double cellSize_;
         std::shared_ptr<ObjectsStateSpace> objectSpace_;
         double planeWeight_ = 1.0, turnWeight_ = 0.5;  ///< an object's SE2 space's own weights
+        unsigned robotValues_ = 0;  ///< the robot's subspaces' values, before the objects' first
         /// An object's bounds, as its subspaces hold them (the same for every object): x, y, then
         /// vx, vy, w.
         double objectLow_[5] = {}, objectHigh_[5] = {};
