@@ -144,7 +144,7 @@ end
 --- One Box2D step with the robot actuated (no actuation: its motors idle).
 function LoveWorld:step(force, torques)
   self:actuate(force or {0, 0}, torques or {})
-  self.world:update(self.dt, 8, 3)
+  self.world:update(self.dt, self.physics.velocity_iterations or 8, self.physics.position_iterations or 3)
 end
 
 local function poseOf(body)
