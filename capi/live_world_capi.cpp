@@ -564,6 +564,15 @@ kpmp_status kpmp_executor_create(kpmp_executor **out, const kpmp_planner *planne
     });
 }
 
+// The kernel's phases are the ABI's, value for value (the command casts one to the other).
+static_assert(static_cast<int>(kpmp::ClosedLoop::Phase::Planning) == KPMP_EXECUTOR_PLANNING &&
+                  static_cast<int>(kpmp::ClosedLoop::Phase::Executing) == KPMP_EXECUTOR_EXECUTING &&
+                  static_cast<int>(kpmp::ClosedLoop::Phase::Waiting) == KPMP_EXECUTOR_WAITING &&
+                  static_cast<int>(kpmp::ClosedLoop::Phase::Reached) == KPMP_EXECUTOR_REACHED &&
+                  static_cast<int>(kpmp::ClosedLoop::Phase::Failed) == KPMP_EXECUTOR_FAILED &&
+                  static_cast<int>(kpmp::ClosedLoop::Phase::BackingOff) == KPMP_EXECUTOR_BACKING_OFF,
+              "kpmp::ClosedLoop::Phase and kpmp_executor_phase differ");
+
 kpmp_status kpmp_executor_step(kpmp_executor *executor, const kpmp_state *measured, kpmp_command *out)
 {
     return guard([&] {

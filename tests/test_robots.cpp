@@ -1,7 +1,11 @@
 // The car and the arm: their physics, kinematics, torque mapping and power
 // formulas, on hand-made states with hand-computed expectations.
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
@@ -180,6 +184,32 @@ namespace
             assert_true(std::fabs(q[j] - q0[j]) < 1e-3 && std::fabs(dq[j]) < 1e-3);
     }
 
+    void test_a_car_facing_west_keeps_its_steering(void **)
+    {
+        // Heading 3.13 rad, steered 0.05: the front tyres stand at 3.18, held as -3.10. Built from
+        // those wrapped headings, Box2D saw the steering joint at -6.23 rad, far past its stop.
+        std::ifstream file(KPMP_SOURCE_DIR "/scenes/car-push.json");
+        std::stringstream text;
+        text << file.rdbuf();
+        nlohmann::json scene = nlohmann::json::parse(text.str());
+        scene["robot"]["start"] = {1.5, 3.0, 3.13};
+        scene["robot"]["steer"] = 0.05;
+        const auto ls = loadScene(scene.dump(), KPMP_SOURCE_DIR "/scenes");
+        const auto &car = static_cast<const CarRobot &>(ls->geometry->robot());
+        const WorldState w = startWorldState(ls->scene, car);
+        assert_true(w.bodies[1].pose.theta < 0.0);  // wrapped, as a state holds it
+        PhysicsWorld world(ls->scene, *ls->geometry, w);
+        Actuation idle;
+        idle.torques.assign(5, 0.0);
+        assert_true(world.run(idle, 30) == RunEnd::Completed);
+        WorldState after;
+        world.read(after);
+        std::vector<double> q, dq;
+        car.readJoints(after, q, dq);
+        assert_true(std::fabs(q[0] - 0.05) < 1e-3 && std::fabs(dq[0]) < 1e-3);
+        assert_true(std::fabs(after.bodies[0].pose.theta - 3.13) < 1e-3);
+    }
+
     void test_power_formulas_on_hand_made_steps(void **)
     {
         {  // disc: f.d / dt = (2, 0).(0.3, 0.1) / 0.1 = 6 W
@@ -259,6 +289,7 @@ int main()
         cmocka_unit_test(test_arm_kinematics_match_finite_differences),
         cmocka_unit_test(test_joint_torques_are_the_transposed_jacobian_of_the_force),
         cmocka_unit_test(test_an_arm_whose_headings_straddle_pi_rests_where_it_stands),
+        cmocka_unit_test(test_a_car_facing_west_keeps_its_steering),
         cmocka_unit_test(test_power_formulas_on_hand_made_steps),
         cmocka_unit_test(test_yellow_box_is_constrained_while_the_green_one_blocks_it),
     };

@@ -70,6 +70,19 @@ function LoveWorld.new(geometry)
     if ref.robot then return self.robot[ref.robot + 1] end
     return self.objects[ref.object + 1]
   end
+  -- kpmp's poses hold each heading wrapped into [-pi, pi): each jointed robot body is unwrapped
+  -- against the body it hangs on, so that a joint's angle is the joint's (two headings either side
+  -- of pi would stand it 2 pi past its stop, and the limit would swing the body round).
+  local chain = {}
+  for _, j in ipairs(phys.joints) do
+    if (j.type == "revolute" or j.type == "weld") and j.b.robot then chain[#chain + 1] = j end
+  end
+  table.sort(chain, function(x, y) return x.b.robot < y.b.robot end)
+  for _, j in ipairs(chain) do
+    local a, b = bodyOf(j.a), bodyOf(j.b)
+    local d = b:getAngle() - a:getAngle()
+    b:setAngle(a:getAngle() + math.atan2(math.sin(d), math.cos(d)))
+  end
   self.jointLimits = {}
   for _, j in ipairs(phys.joints) do
     local a, b = bodyOf(j.a), bodyOf(j.b)

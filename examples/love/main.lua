@@ -203,7 +203,8 @@ function love.draw()
   local w, h = love.graphics.getDimensions()
   love.graphics.setColor(0.1, 0.1, 0.1)
   local what = {waiting = "waiting for rest to plan again", planning = "planning in 8 ms slices",
-                executing = "executing, checked every step", reached = "goal reached", failed = "gave up"}
+                executing = "executing, checked every step", reached = "goal reached", failed = "gave up",
+                ["backing-off"] = "backing off a fixed body"}
   love.graphics.print(("%s (LÖVE's physics): %s; %d replans. Drag a box%s."):format(
     g.name, what[ex.phase] or ex.phase, ex.replans, ex.goal and "; click to set a goal" or ""), 20, h - 50)
   if ex.lastError and ex.lastError ~= "" then

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checks/execution_check.hpp"
+#include "core/error.hpp"
 #include "physics/shapes.hpp"
 #include "planning/validity_checker.hpp"
 #include "world/physics_world.hpp"
@@ -49,6 +51,18 @@ namespace kpmp
             }
             for (Actuation &a : robot.jointPushes(effort))
                 pushes_.push_back(std::move(a));
+        }
+    }
+
+    bool BackOff::stillAt(const LiveState &measured, double tolerance) const
+    {
+        try
+        {
+            return placeDeviation(start_, worldStateIn(*scene_, measured)) <= tolerance;
+        }
+        catch (const Error &)  // an object taken out or put in meanwhile
+        {
+            return false;
         }
     }
 
@@ -106,9 +120,12 @@ namespace kpmp
         world.read(now);
         if (!accepted(now))
             return false;
-        // Idle as the host's robot does while the loop waits: no force, no torques.
-        std::vector<double> zero(problem_.controlDimension(), 0.0);
-        const Actuation idle = problem_.decide(now, zero.data()).actuation;
+        // Idle as the host's robot does while the loop waits: no force, no torques (a control of no
+        // effort still gives the bottom of the range, which need not be 0).
+        Actuation idle = push;
+        idle.force = {0.0, 0.0};
+        idle.moment = 0.0;
+        std::fill(idle.torques.begin(), idle.torques.end(), 0.0);
         for (unsigned s = 0; s < maxRestSteps_ && fastestBody(now) >= restSpeed_; ++s)
         {
             world.run(idle, 1);

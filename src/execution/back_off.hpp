@@ -4,22 +4,25 @@
 // body, an arm reaching past the workspace. The robot idling there stays there, so waiting for
 // the world to settle and planning again fails every time. So the closed loop first backs the
 // robot off: a short push, found by simulating candidates in kpmp's own world from the measured
-// start (the tool's force aimed in 16 headings, and for a robot with joints each joint's motor
-// alone either way, each at a quarter and at the whole of plain mode's range).
+// start: the tool's force aimed in 16 headings, at a quarter of the way up plain mode's range and
+// at its top (for a car, forwards or backwards and steered towards the heading), and for a robot
+// with joints each joint's motor alone either way, at a quarter of its limit and at all of it.
 //
-// A push is held until the robot stands `clearance` clear of every fixed body (the loop's
+// Each push is held until the robot stands `clearance` clear of every fixed body (the loop's
 // tolerance: the world may depart from kpmp's model by that much, so a robot just out of the
-// skins is soon back in them, and every plan from there departs at its first step), or, where no
-// push gets that far in half a second, until a state plain mode accepts and half as long again.
-// The robot must then idle to rest with every state accepted. The way chosen is the one that ends
-// clear in the fewest Box2D steps, else the shortest that ends accepted. Candidates are tried one
-// call at a time, so that no call of the loop runs long; the choice does not depend on how many a
-// call tries.
+// skins is soon back in them, and every plan from there departs at its first step), or, if that
+// push gets no farther in half a second, until a state plain mode accepts and half as long again.
+// The robot then idles (no force, no torques) until at rest or `maxRestSteps`, every state
+// accepted. The way chosen is the one that ends clear in the fewest Box2D steps, else the shortest
+// that ends accepted. Candidates are tried one a call (or as many as the call's time allows), and
+// the choice does not depend on how many a call tries; one candidate simulates every body for up
+// to half a second and `maxRestSteps` Box2D steps, which a call pays whole.
 #include <cstddef>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "loading/live_state.hpp"
 #include "loading/loaded_scene.hpp"
 #include "planning/problem.hpp"
 
@@ -56,6 +59,9 @@ namespace kpmp
         {
             return best_;
         }
+        /// Does `measured` still stand where the search began (the tool and every object within
+        /// `tolerance`, m)? A push chosen for another world is not applied to this one.
+        bool stillAt(const LiveState &measured, double tolerance) const;
         /// The pushes tried.
         std::size_t candidates() const
         {

@@ -73,17 +73,20 @@ namespace kpmp
         catch (const Error &e)
         {
             lastProblem_ = e.what();
-            // A robot no scene can start from (a link past the workspace) is backed off in the scene
-            // last planned in (else the file's): it holds the same objects.
+            // A robot no scene can start from because of where it stands (a link past the workspace, a
+            // body pressed into a fixed one: what a push can mend) is backed off in the scene last
+            // planned in (else the file's): it holds the same objects.
             const std::shared_ptr<const LoadedScene> &last = planScene_ ? planScene_ : root_;
-            if (e.status() == KPMP_E_SCENE && lastProblem_.rfind("robot.", 0) == 0)
+            const bool pushable = lastProblem_.find("outside the workspace") != std::string::npos ||
+                                  lastProblem_.find("overlaps fixed object") != std::string::npos;
+            if (e.status() == KPMP_E_SCENE && lastProblem_.rfind("robot.", 0) == 0 && pushable)
             {
                 try
                 {
                     backOff(last, worldStateIn(*last, measured));
                     return;
                 }
-                catch (const Error &)  // the world no longer fits that scene either
+                catch (const Error &)  // the world no longer fits that scene, or no search could be made
                 {
                 }
             }
@@ -109,7 +112,6 @@ namespace kpmp
             query_ = std::make_unique<SlicedQuery>(scene, s);
             queryScene_ = std::move(scene);
             phase_ = Phase::Planning;
-            lastProblem_.clear();
         }
         catch (const Error &e)
         {
@@ -140,15 +142,17 @@ namespace kpmp
 
     void ClosedLoop::backOff(std::shared_ptr<const LoadedScene> scene, WorldState start)
     {
+        // Made first: if it cannot be, nothing has changed (no replan counted, no phase without a search).
+        auto search = std::make_unique<BackOff>(std::move(scene), std::move(start), loop_.tolerance,
+                                                loop_.maxRestSteps, loop_.restSpeed);
         if (!countReplan())
             return;
-        phase_ = Phase::BackingOff;
+        backOff_ = std::move(search);
         backOffLeft_ = 0;
-        backOff_ = std::make_unique<BackOff>(std::move(scene), std::move(start), loop_.tolerance, loop_.maxRestSteps,
-                                             loop_.restSpeed);
+        phase_ = Phase::BackingOff;
     }
 
-    ClosedLoop::Command ClosedLoop::backingOff()
+    ClosedLoop::Command ClosedLoop::backingOff(const LiveState &measured)
     {
         if (!backOff_->done())
         {
@@ -163,10 +167,13 @@ namespace kpmp
             }
             if (!backOff_->done())
                 return idle();
-            if (!backOff_->best())
+            if (!backOff_->best() || !backOff_->stillAt(measured, loop_.tolerance))
             {
-                // No push gets out: wait for the world to settle, as before a plan, and try again.
-                lastProblem_ += " (no way out found in " + std::to_string(backOff_->candidates()) + " pushes)";
+                // No push gets out, or the world moved while one was sought: wait for the world to
+                // settle, as before a plan, and try again.
+                lastProblem_ += backOff_->best() ? std::string(" (the world moved while a way out was sought)")
+                                                 : " (no way out found in " + std::to_string(backOff_->candidates()) +
+                                                       " pushes)";
                 backOff_.reset();
                 phase_ = Phase::Waiting;
                 restSteps_ = 0;
@@ -280,7 +287,7 @@ namespace kpmp
             case Phase::Executing:
                 return execute(measured);
             case Phase::BackingOff:
-                return backingOff();
+                return backingOff(measured);
             default:
                 return idle();
         }

@@ -113,7 +113,7 @@ namespace kpmp
         void planAgain();
         /// A start no mode accepts: seek a way out of it (BackingOff), or fail once the replans are spent.
         void backOff(std::shared_ptr<const LoadedScene> scene, WorldState start);
-        Command backingOff();
+        Command backingOff(const LiveState &measured);
         /// Does the plan still hold at its step `stepIndex` in the measured world: the world within the
         /// tolerance of the plan's state there, or the rest of the plan re-simulated from it arriving?
         bool planHolds(const LiveState &measured, std::size_t stepIndex);

@@ -42,7 +42,11 @@ namespace kpmp
                     throw sceneError(l.childPath("limits"), "must be [lower, upper] with -pi <= lower < upper <= pi");
                 link.lower = lim.x;
                 link.upper = lim.y;
-                robot.joints.push_back(l.number("start", lim.x, lim.y, 0.0 < lim.x || 0.0 > lim.y ? lim.x : 0.0));
+                // Within Box2D's angular slop past a stop, as validateArm allows: the file of a scene
+                // derived from an arm measured at its stop loads again.
+                const double slop = static_cast<double>(b2_angularSlop);
+                robot.joints.push_back(
+                    l.number("start", lim.x - slop, lim.y + slop, 0.0 < lim.x || 0.0 > lim.y ? lim.x : 0.0));
                 robot.jointRates.push_back(l.number("start_rate", -100.0, 100.0, 0.0));
                 a.links.push_back(link);
             }
@@ -199,12 +203,8 @@ namespace kpmp
         for (std::size_t i = 0; i <= links_.size(); ++i)
         {
             const bool effector = i == links_.size();
-            // A state holds each body's heading wrapped into [-pi, pi), so two links whose headings lie
-            // either side of pi would give Box2D a joint angle 2 pi off the joint's (past its stop: the
-            // limit solver then swings the link round by itself). Each heading is unwrapped against its
-            // parent's, by whole turns only, so a heading that needs none keeps its bits.
-            BodyState body = state.bodies[i];
-            body.pose.theta += 2.0 * M_PI * std::round((parentAngle - body.pose.theta) / (2.0 * M_PI));
+            // Unwrapped against its parent's heading: Box2D's joint angle is then the joint's.
+            const BodyState body = unwrappedAgainst(state.bodies[i], parentAngle);
             parentAngle = body.pose.theta;
             b2Body *b = makeBody(world, bodyShape(i), body, effector ? a.effectorMass : a.links[i].mass, true, false);
             b->GetFixtureList()->SetFilterData(noSelfContact);

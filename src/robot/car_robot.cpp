@@ -129,7 +129,10 @@ namespace kpmp
         bodies.push_back(chassis);
         for (std::size_t k = 0; k < kTyres; ++k)
         {
-            b2Body *tyre = makeBody(world, tyre_, state.bodies[1 + k], tyreMass_, false, false);
+            // Unwrapped against the chassis's heading: Box2D's joint angle is then the steering's (a
+            // car facing west has its tyres' wrapped headings either side of pi).
+            b2Body *tyre = makeBody(world, tyre_, unwrappedAgainst(state.bodies[1 + k], state.bodies[0].pose.theta),
+                                    tyreMass_, false, false);
             bodies.push_back(tyre);
             b2RevoluteJointDef jd;
             jd.bodyA = chassis;

@@ -135,6 +135,16 @@ namespace kpmp
 
     std::unique_ptr<RobotModel> makeRobotModel(const Scene &scene);
 
+    /// `body` with its heading moved by whole turns to lie within pi of `parentHeading`. A state
+    /// holds each body's heading wrapped into [-pi, pi), so two jointed bodies whose headings lie
+    /// either side of pi would give Box2D a joint angle 2 pi off the joint's, past its stop, and its
+    /// limit solver would swing the body round by itself. A heading that needs no turn keeps its bits.
+    inline BodyState unwrappedAgainst(BodyState body, double parentHeading)
+    {
+        body.pose.theta += 2.0 * M_PI * std::round((parentHeading - body.pose.theta) / (2.0 * M_PI));
+        return body;
+    }
+
     /// Fixed bodies and movable objects carry these tags in their user data's
     /// low bits (a movable object's index above them), so a contact check needs no lookup.
     constexpr uintptr_t kFixedBodyTag = 1;
