@@ -161,6 +161,18 @@ namespace
             assert_true(std::fabs(t - 0.5) < 1e-9);
     }
 
+    /// `w` after 30 Box2D steps with no force and `torques` zero torques, in a world of every body.
+    WorldState idledFrom(const LoadedScene &ls, const WorldState &w, std::size_t torques)
+    {
+        PhysicsWorld world(ls.scene, *ls.geometry, w);
+        Actuation idle;
+        idle.torques.assign(torques, 0.0);
+        assert_true(world.run(idle, 30) == RunEnd::Completed);
+        WorldState after;
+        world.read(after);
+        return after;
+    }
+
     void test_an_arm_whose_headings_straddle_pi_rests_where_it_stands(void **)
     {
         // Link headings 1.2, 2.7 and 3.3 rad: a state holds the last as -2.98. Built from those wrapped
@@ -172,12 +184,7 @@ namespace
         const Eigen::Vector3d q0(1.2, 1.5, 0.6);
         arm.setJoints(q0, Eigen::Vector3d::Zero(), w);
         assert_true(w.bodies[2].pose.theta < 0.0);  // wrapped, as a state holds it
-        PhysicsWorld world(ls->scene, *ls->geometry, w);
-        Actuation idle;
-        idle.torques.assign(3, 0.0);
-        assert_true(world.run(idle, 30) == RunEnd::Completed);
-        WorldState after;
-        world.read(after);
+        const WorldState after = idledFrom(*ls, w, 3);
         Eigen::VectorXd q, dq;
         arm.joints(after, q, dq);
         for (int j = 0; j < 3; ++j)
@@ -198,12 +205,7 @@ namespace
         const auto &car = static_cast<const CarRobot &>(ls->geometry->robot());
         const WorldState w = startWorldState(ls->scene, car);
         assert_true(w.bodies[1].pose.theta < 0.0);  // wrapped, as a state holds it
-        PhysicsWorld world(ls->scene, *ls->geometry, w);
-        Actuation idle;
-        idle.torques.assign(5, 0.0);
-        assert_true(world.run(idle, 30) == RunEnd::Completed);
-        WorldState after;
-        world.read(after);
+        const WorldState after = idledFrom(*ls, w, 5);
         std::vector<double> q, dq;
         car.readJoints(after, q, dq);
         assert_true(std::fabs(q[0] - 0.05) < 1e-3 && std::fabs(dq[0]) < 1e-3);
