@@ -130,6 +130,72 @@ static void test_a_robot_carried_back_plans_again_and_still_arrives(void **unuse
     assert_true(replans >= 1);
 }
 
+/* A start no mode accepts, through the C ABI: the disc (radius 0.2 m) 4 mm from wall_west (x in
+ * [0, 0.2]), inside the skins. The loop says BACKING_OFF, idle while it seeks a way out, then
+ * pushes east; the ideal world here carries the disc 1 cm east for each Box2D step of that push.
+ * Then it plans, executes and arrives, with one back-off counted. */
+static void test_a_start_against_a_wall_is_backed_off(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = NULL;
+    kpmp_planner *planner = holonomic_planner(&scene);
+    kpmp_state *world = NULL;
+    assert_int_equal(kpmp_state_from_scene(scene, &world), KPMP_OK);
+    kpmp_pose p = {0.2 + 0.2 + 0.004, 3.0, 0.0};
+    assert_int_equal(kpmp_state_set_robot(world, &p, NULL), KPMP_OK);
+    kpmp_executor_def def;
+    kpmp_executor_def_init(&def);
+    def.budget_ms = 0.0;
+    def.budget_propagations = 2000;
+    kpmp_executor *executor = NULL;
+    assert_int_equal(kpmp_executor_create(&executor, planner, world, NULL, &def), KPMP_OK);
+    kpmp_solution *plan = NULL;
+    size_t plan_replans = (size_t)-1, idle_while_seeking = 0, pushes = 0;
+    kpmp_command c = {.struct_size = sizeof c};
+    for (int call = 0; call < 200000; ++call)
+    {
+        c.struct_size = sizeof c;
+        assert_int_equal(kpmp_executor_step(executor, world, &c), KPMP_OK);
+        if (c.phase == KPMP_EXECUTOR_REACHED || c.phase == KPMP_EXECUTOR_FAILED)
+            break;
+        if (c.phase == KPMP_EXECUTOR_BACKING_OFF)
+        {
+            if (c.force_x == 0.0 && c.force_y == 0.0)
+                ++idle_while_seeking;
+            else
+            {
+                assert_true(c.force_x > 0.0); /* away from the wall */
+                ++pushes;
+                assert_int_equal(kpmp_state_robot(world, &p, NULL), KPMP_OK);
+                p.x += 0.01;
+                assert_int_equal(kpmp_state_set_robot(world, &p, NULL), KPMP_OK);
+            }
+            continue;
+        }
+        if (c.phase != KPMP_EXECUTOR_EXECUTING)
+            continue;
+        if (c.replans != plan_replans)
+        {
+            kpmp_solution_destroy(plan);
+            assert_int_equal(kpmp_executor_plan(executor, &plan), KPMP_OK);
+            plan_replans = c.replans;
+        }
+        kpmp_state_destroy(world);
+        world = NULL;
+        assert_int_equal(kpmp_state_from_solution(plan, c.plan_step + 1, &world), KPMP_OK);
+    }
+    if (c.phase != KPMP_EXECUTOR_REACHED)
+        fprintf(stderr, "the loop ended %d: %s\n", (int)c.phase, kpmp_executor_problem(executor));
+    assert_int_equal(c.phase, KPMP_EXECUTOR_REACHED);
+    assert_int_equal(c.back_offs, 1);
+    assert_true(idle_while_seeking > 0 && pushes > 0);
+    kpmp_solution_destroy(plan);
+    kpmp_state_destroy(world);
+    kpmp_executor_destroy(executor);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 static void test_bad_settings_are_named(void **unused)
 {
     (void)unused;
@@ -174,6 +240,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_an_undisturbed_plan_reaches_the_goal_without_replanning),
         cmocka_unit_test(test_a_robot_carried_back_plans_again_and_still_arrives),
+        cmocka_unit_test(test_a_start_against_a_wall_is_backed_off),
         cmocka_unit_test(test_bad_settings_are_named),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -185,7 +185,13 @@ check("the closed loop executes the plan in an ideal world", function()
       world = assert(kpmp.state_from_solution(plan, c.plan_step + 1))
     end
   end
-  assert(c.phase == "reached" and c.replans == 0, c.phase)
+  assert(c.phase == "reached" and c.replans == 0 and c.back_offs == 0, c.phase)
+  -- A start against wall_west (the disc's rim 4 mm off it): the loop backs off first.
+  local against = assert(kpmp.state_from_scene(scene))
+  assert(against:set_robot({x = 0.404, y = 3.0, theta = 0}))
+  local backing = assert(kpmp.executor(scene, {planner = "kpiece", seed = 1}, {budget_ms = 0, budget_propagations = 2000},
+                                       against))
+  assert(assert(backing:step(against)).phase == "backing-off")
   local none, err = kpmp.executor(scene, {planner = "kpiece"}, {aim = 2})
   assert(none == nil and err:find("aim:", 1, true), err)
   none, err = kpmp.executor(scene, {planner = "kpiece"}, {budget = 1})

@@ -320,7 +320,11 @@ class ExecutorTest(unittest.TestCase):
                 plan = executor.plan()
                 self.assertEqual(c.force, (plan.steps()[c.plan_step].force))
                 world = plan.state(c.plan_step + 1)
-        self.assertEqual((c.phase, c.replans), ("reached", 0))
+        self.assertEqual((c.phase, c.replans, c.back_offs), ("reached", 0, 0))
+        # A start against wall_west (the disc's rim 4 mm off it): the loop backs off first.
+        against = scene.start_state().set_robot((0.404, 3.0, 0.0))
+        self.assertEqual(planner.executor(against, budget_ms=0.0, budget_propagations=2000).step(against).phase,
+                         "backing-off")
         with self.assertRaises(ValueError) as caught:
             planner.executor(budget=3)
         self.assertIn("no setting 'budget'", str(caught.exception))
