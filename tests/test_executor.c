@@ -32,18 +32,33 @@ static kpmp_planner *holonomic_planner(kpmp_scene **scene)
     return planner;
 }
 
+/* A loop from `start` (NULL: the scene's) under a work budget: the same run on any machine. */
+static kpmp_executor *work_budget_executor(const kpmp_planner *planner, const kpmp_state *start)
+{
+    kpmp_executor_def def;
+    kpmp_executor_def_init(&def);
+    def.budget_ms = 0.0;
+    def.budget_propagations = 2000;
+    kpmp_executor *executor = NULL;
+    assert_int_equal(kpmp_executor_create(&executor, planner, start, NULL, &def), KPMP_OK);
+    return executor;
+}
+
+/* One step of the loop from `world`: false once it has reached the goal or failed. */
+static int step_on(kpmp_executor *executor, const kpmp_state *world, kpmp_command *c)
+{
+    c->struct_size = sizeof *c;
+    assert_int_equal(kpmp_executor_step(executor, world, c), KPMP_OK);
+    return c->phase != KPMP_EXECUTOR_REACHED && c->phase != KPMP_EXECUTOR_FAILED;
+}
+
 /* Runs the loop to its end in the ideal world; `kick_at` > 0: at that share of the first plan,
  * the robot is carried 1 m back (-x), at rest, and stays behind the plan until the loop plans again. Returns the final phase; `replans` the plans made again. */
 static kpmp_executor_phase run(double kick_at, size_t *replans)
 {
     kpmp_scene *scene = NULL;
     kpmp_planner *planner = holonomic_planner(&scene);
-    kpmp_executor_def def;
-    kpmp_executor_def_init(&def);
-    def.budget_ms = 0.0;
-    def.budget_propagations = 2000; /* a work budget: the same run on any machine */
-    kpmp_executor *executor = NULL;
-    assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_OK);
+    kpmp_executor *executor = work_budget_executor(planner, NULL);
     kpmp_state *world = NULL;
     assert_int_equal(kpmp_state_from_scene(scene, &world), KPMP_OK);
     kpmp_solution *plan = NULL;
@@ -51,12 +66,8 @@ static kpmp_executor_phase run(double kick_at, size_t *replans)
     int kicked = 0;
     double carried = 0.0;
     kpmp_command c = {.struct_size = sizeof c};
-    for (int call = 0; call < 200000; ++call)
+    for (int call = 0; call < 200000 && step_on(executor, world, &c); ++call)
     {
-        c.struct_size = sizeof c;
-        assert_int_equal(kpmp_executor_step(executor, world, &c), KPMP_OK);
-        if (c.phase == KPMP_EXECUTOR_REACHED || c.phase == KPMP_EXECUTOR_FAILED)
-            break;
         if (c.phase == KPMP_EXECUTOR_WAITING)
         {
             /* The world comes to rest where it is. */
@@ -143,21 +154,12 @@ static void test_a_start_against_a_wall_is_backed_off(void **unused)
     assert_int_equal(kpmp_state_from_scene(scene, &world), KPMP_OK);
     kpmp_pose p = {0.2 + 0.2 + 0.004, 3.0, 0.0};
     assert_int_equal(kpmp_state_set_robot(world, &p, NULL), KPMP_OK);
-    kpmp_executor_def def;
-    kpmp_executor_def_init(&def);
-    def.budget_ms = 0.0;
-    def.budget_propagations = 2000;
-    kpmp_executor *executor = NULL;
-    assert_int_equal(kpmp_executor_create(&executor, planner, world, NULL, &def), KPMP_OK);
+    kpmp_executor *executor = work_budget_executor(planner, world);
     kpmp_solution *plan = NULL;
     size_t plan_replans = (size_t)-1, idle_while_seeking = 0, pushes = 0;
     kpmp_command c = {.struct_size = sizeof c};
-    for (int call = 0; call < 200000; ++call)
+    for (int call = 0; call < 200000 && step_on(executor, world, &c); ++call)
     {
-        c.struct_size = sizeof c;
-        assert_int_equal(kpmp_executor_step(executor, world, &c), KPMP_OK);
-        if (c.phase == KPMP_EXECUTOR_REACHED || c.phase == KPMP_EXECUTOR_FAILED)
-            break;
         if (c.phase == KPMP_EXECUTOR_BACKING_OFF)
         {
             if (c.force_x == 0.0 && c.force_y == 0.0)
