@@ -98,7 +98,7 @@ namespace kpmp
                 continue;
             if (firstAccepted == 0)
                 firstAccepted = s;
-            if (fixedClearance(world, clearance_) >= clearance_)
+            if (fixedClearance(now, clearance_) >= clearance_)
                 clear = s;
         }
         if (firstAccepted == 0)
@@ -133,43 +133,24 @@ namespace kpmp
             if (!accepted(now))
                 return false;
         }
-        clearance = fixedClearance(world, clearance_);
+        clearance = fixedClearance(now, clearance_);
         return true;
     }
 
-    double BackOff::fixedClearance(const PhysicsWorld &world, double cap) const
+    double BackOff::fixedClearance(const WorldState &w, double cap) const
     {
+        // The same gap the reach bound and the touch rules measure (skins included), by bounding
+        // circles first and GJK where they do not answer.
         const RobotModel &robot = problem_.robot();
+        const SceneGeometry &g = *scene_->geometry;
         double best = cap;
-        b2World &w = const_cast<PhysicsWorld &>(world).box2d();  // Box2D's getters are not const
         for (std::size_t b = 0; b < robot.bodyCount(); ++b)
-        {
-            if (!robot.bodyCollides(b))
-                continue;
-            const b2Body *rb = world.bodies()[b];
-            for (const b2Fixture *fa = rb->GetFixtureList(); fa; fa = fa->GetNext())
-                for (b2Body *fb = w.GetBodyList(); fb; fb = fb->GetNext())
-                {
-                    if ((fb->GetUserData().pointer & kTagBits) != kFixedBodyTag)
-                        continue;
-                    for (const b2Fixture *ff = fb->GetFixtureList(); ff; ff = ff->GetNext())
-                    {
-                        if (boxesApart(fa->GetAABB(0), ff->GetAABB(0), best))
-                            continue;
-                        b2DistanceInput in;
-                        in.proxyA.Set(fa->GetShape(), 0);
-                        in.proxyB.Set(ff->GetShape(), 0);
-                        in.transformA = rb->GetTransform();
-                        in.transformB = fb->GetTransform();
-                        in.useRadii = true;
-                        b2SimplexCache cache;
-                        cache.count = 0;
-                        b2DistanceOutput out;
-                        b2Distance(&out, &cache, &in);
-                        best = std::min(best, static_cast<double>(out.distance));
-                    }
-                }
-        }
+            if (robot.bodyCollides(b))
+                for (std::size_t f = 0; f < scene_->scene.fixed.size(); ++f)
+                    best = std::min(best, shapeDistance(robot.bodyShape(b), w.bodies[b].pose, robot.bodyRadius(b),
+                                                        g.fixedShape(f), scene_->scene.fixed[f].pose, g.fixedRadius(f),
+                                                        best));
         return best;
     }
+
 }  // namespace kpmp

@@ -28,8 +28,6 @@
 
 namespace kpmp
 {
-    class PhysicsWorld;
-
     class BackOff
     {
     public:
@@ -78,7 +76,7 @@ namespace kpmp
         /// accepted, and how far from fixed bodies does the robot end?
         bool settlesAccepted(const Actuation &push, unsigned steps, double &clearance) const;
         /// The distance from the robot's colliding bodies to the nearest fixed body (up to `cap`).
-        double fixedClearance(const PhysicsWorld &world, double cap) const;
+        double fixedClearance(const WorldState &w, double cap) const;
 
         std::shared_ptr<const LoadedScene> scene_;
         Problem problem_;  ///< plain mode's rules: what a new plan's start must keep

@@ -134,8 +134,12 @@ namespace kpmp
 
     void ClosedLoop::planAgain()
     {
-        if (!countReplan())
-            return;
+        if (countReplan())
+            waitForRest();
+    }
+
+    void ClosedLoop::waitForRest()
+    {
         phase_ = Phase::Waiting;
         restSteps_ = 0;
     }
@@ -175,8 +179,7 @@ namespace kpmp
                                                  : " (no way out found in " + std::to_string(backOff_->candidates()) +
                                                        " pushes)";
                 backOff_.reset();
-                phase_ = Phase::Waiting;
-                restSteps_ = 0;
+                waitForRest();
                 return idle();
             }
             ++backOffs_;
@@ -187,8 +190,7 @@ namespace kpmp
         if (--backOffLeft_ == 0)
         {
             backOff_.reset();
-            phase_ = Phase::Waiting;  // then planned from again, at rest
-            restSteps_ = 0;
+            waitForRest();  // then planned from again, at rest
         }
         return c;
     }

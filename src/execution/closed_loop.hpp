@@ -111,6 +111,8 @@ namespace kpmp
         /// The query retired and one more replan counted; false (and Failed) when none is left.
         bool countReplan();
         void planAgain();
+        /// Idle until the world is at rest, then plan again (Waiting).
+        void waitForRest();
         /// A start no mode accepts: seek a way out of it (BackingOff), or fail once the replans are spent.
         void backOff(std::shared_ptr<const LoadedScene> scene, WorldState start);
         Command backingOff(const LiveState &measured);

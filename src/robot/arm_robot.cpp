@@ -42,11 +42,8 @@ namespace kpmp
                     throw sceneError(l.childPath("limits"), "must be [lower, upper] with -pi <= lower < upper <= pi");
                 link.lower = lim.x;
                 link.upper = lim.y;
-                // Within Box2D's angular slop past a stop, as validateArm allows: the file of a scene
-                // derived from an arm measured at its stop loads again.
-                const double slop = static_cast<double>(b2_angularSlop);
-                robot.joints.push_back(
-                    l.number("start", lim.x - slop, lim.y + slop, 0.0 < lim.x || 0.0 > lim.y ? lim.x : 0.0));
+                robot.joints.push_back(l.number("start", lim.x - kJointStopSlop, lim.y + kJointStopSlop,
+                                                0.0 < lim.x || 0.0 > lim.y ? lim.x : 0.0));
                 robot.jointRates.push_back(l.number("start_rate", -100.0, 100.0, 0.0));
                 a.links.push_back(link);
             }
@@ -93,14 +90,11 @@ namespace kpmp
             if (r.joints.size() != a.links.size() || r.jointRates.size() != a.links.size())
                 throw sceneError("robot.links", "the start needs one angle and one rate per link (" +
                                                     std::to_string(a.links.size()) + ")");
-            // Box2D holds a joint at its limit only to within its angular slop (and in float): an arm
-            // measured at a stop stands a little past it, and a scene derived from that state is still
-            // valid, as a car's at full lock is.
-            const double slop = static_cast<double>(b2_angularSlop);
             for (std::size_t i = 0; i < a.links.size(); ++i)
             {
                 const std::string link = "robot.links[" + std::to_string(i) + "]";
-                requireInRange(r.joints[i], a.links[i].lower - slop, a.links[i].upper + slop, link + ".start");
+                requireInRange(r.joints[i], a.links[i].lower - kJointStopSlop, a.links[i].upper + kJointStopSlop,
+                               link + ".start");
                 requireInRange(r.jointRates[i], -a.maxJointSpeed, a.maxJointSpeed, link + ".start_rate");
             }
         }

@@ -73,10 +73,8 @@ namespace kpmp
             const double max = static_cast<const CarSpec &>(*r.spec).maxSteerAngle;
             if (r.joints.size() != 1 || r.jointRates.size() != 1)
                 throw sceneError("robot.steer", "a car has one steering angle and its rate");
-            // Box2D holds a joint at its limit only to within its angular slop: a car measured at
-            // full lock stands a little past it, and a scene derived from that state is still valid.
-            const double slop = static_cast<double>(b2_angularSlop);
-            requireInRange(r.joints[0], -max - slop, max + slop, "robot.steer");
+            // A car measured at full lock stands a little past it (kJointStopSlop).
+            requireInRange(r.joints[0], -max - kJointStopSlop, max + kJointStopSlop, "robot.steer");
             requireInRange(r.jointRates[0], -scene.physics.maxAngularSpeed, scene.physics.maxAngularSpeed,
                            "robot.steer_rate");
         }

@@ -135,6 +135,11 @@ namespace kpmp
 
     std::unique_ptr<RobotModel> makeRobotModel(const Scene &scene);
 
+    /// How far past a joint's stop a start may stand: Box2D holds a joint at its limit only to
+    /// within its angular slop (and in float), so a robot measured at a stop stands a little past
+    /// it, and a scene derived from that state must still be valid and load from its file.
+    inline const double kJointStopSlop = static_cast<double>(b2_angularSlop);
+
     /// `body` with its heading moved by whole turns to lie within pi of `parentHeading`. A state
     /// holds each body's heading wrapped into [-pi, pi), so two jointed bodies whose headings lie
     /// either side of pi would give Box2D a joint angle 2 pi off the joint's, past its stop, and its
