@@ -187,6 +187,78 @@ namespace
             space.freeState(s);
         assert_int_equal(blocks.liveBlocks(), before);
     }
+    /// What the space remembers of a block (that it is in bounds; that a WorldState holds its rows
+    /// already) follows every write: a state written after an answer is answered anew, a copy that
+    /// shares the block shares the answer, and a read that skips blocks gives what a full read
+    /// gives, through writes in place, copies and states of another layout.
+    void test_remembered_answers_follow_writes(void **)
+    {
+        using namespace clutter;
+        std::string room;
+        const std::string objects = crowd(3, 8, room);
+        const auto ls = loadScene(R"({"format": "kpmp-scene", "version": 1, "name": "crowd", "workspace": )" + room +
+                                      R"(, "robot": )" + kDisc + R"(, "movable": )" + objects +
+                                      R"(, "goal": {"position": [1, 1], "tolerance": 0.2}})",
+                                  ".");
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        const PushStateSpace &space = problem.space();
+        const ObjectsStateSpace &blocks = *space.objectSpace();
+        const std::size_t n = blocks.objectCount();
+        assert_true(n > 2 * ObjectsStateSpace::kBlock);
+        WorldState w;
+        problem.startState(w);
+        ob::State *a = space.allocState(), *b = space.allocState();
+        space.write(w, a);
+        assert_true(space.satisfiesBounds(a));
+        space.copyState(b, a);
+        assert_true(space.satisfiesBounds(b));  // shared blocks, shared answer
+        ob::State *ob = b->as<ob::CompoundState>()->components[space.robot().subspaceCount()];
+        const std::size_t last = n - 1;
+        blocks.mutableObject(ob, last)[0] = ls->scene.workspace.max.x + 1.0;
+        assert_false(space.satisfiesBounds(b));
+        assert_true(space.satisfiesBounds(a));  // the parent's block was not written
+        blocks.mutableObject(ob, last)[0] = w.object(last).pose.x;
+        assert_true(space.satisfiesBounds(b));
+        // Written in place (the block is b's own by now) after an answer: answered anew.
+        blocks.mutableObject(ob, last)[5] = ls->scene.physics.maxAngularSpeed * 2.0;
+        assert_false(space.satisfiesBounds(b));
+        blocks.mutableObject(ob, last)[5] = 0.0;
+
+        // Reads that skip what they hold, against full reads, over a walk of copies and writes.
+        ObjectsStateSpace::RowsSeen seen;
+        WorldState skipping, full;
+        std::vector<ob::State *> states{a, b};
+        for (int k = 0; k < 300; ++k)
+        {
+            ob::State *from = states[static_cast<std::size_t>(k * 7) % states.size()];
+            if (k % 3 == 0)  // a new state: a copy with one object moved
+            {
+                ob::State *s = space.allocState();
+                space.copyState(s, from);
+                ob::State *os = s->as<ob::CompoundState>()->components[space.robot().subspaceCount()];
+                blocks.mutableObject(os, static_cast<std::size_t>(k * 13) % n)[1] += 0.001;
+                states.push_back(s);
+                from = s;
+            }
+            else if (k % 3 == 1)  // written in place, after it was read
+            {
+                ob::State *os = from->as<ob::CompoundState>()->components[space.robot().subspaceCount()];
+                space.read(from, skipping, seen);
+                blocks.mutableObject(os, static_cast<std::size_t>(k * 5) % n)[3] = 0.001 * k;
+            }
+            space.read(from, skipping, seen);
+            space.read(from, full);
+            assert_int_equal(skipping.bodies.size(), full.bodies.size());
+            assert_memory_equal(skipping.bodies.data(), full.bodies.data(), full.bodies.size() * sizeof(BodyState));
+        }
+        // A WorldState of another layout (fewer bodies) read into: every block is copied.
+        skipping.bodies.resize(1);
+        space.read(a, skipping, seen);
+        space.read(a, full);
+        assert_memory_equal(skipping.bodies.data(), full.bodies.data(), full.bodies.size() * sizeof(BodyState));
+        for (ob::State *s : states)
+            space.freeState(s);
+    }
 }  // namespace
 
 int main()
@@ -195,6 +267,7 @@ int main()
         cmocka_unit_test(test_own_states_answer_as_ompl_does),
         cmocka_unit_test(test_a_start_facing_west_is_within_bounds),
         cmocka_unit_test(test_copies_share_what_did_not_change),
+        cmocka_unit_test(test_remembered_answers_follow_writes),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -32,8 +32,9 @@ namespace kpmp
 
     double RobotGoal::distanceGoal(const ompl::base::State *state) const
     {
-        thread_local WorldState w;
-        problem_.space().read(state, w);
+        thread_local WorldState w;  // written by this read alone: it keeps the objects it holds
+        thread_local ObjectsStateSpace::RowsSeen wRows;
+        problem_.space().read(state, w, wRows);
         const double d = nominalDistance(w);
         const RobustWorlds *robust = problem_.robust();
         if (!robust)

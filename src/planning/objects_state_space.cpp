@@ -1,9 +1,11 @@
 #include "planning/objects_state_space.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
-#include <memory>
 #include <cstring>
+#include <limits>
+#include <memory>
 #include <new>
 #include <ostream>
 
@@ -37,6 +39,11 @@ namespace kpmp
 
     namespace
     {
+        std::uint64_t nextStamp()
+        {
+            static std::atomic<std::uint64_t> count{0};
+            return count.fetch_add(1, std::memory_order_relaxed) + 1;
+        }
         /// Uniform values within each object's bounds, drawn as OMPL's SE2 and 3-vector samplers
         /// would (for a space used alone; kpmp's planners draw through SeededStateSampler).
         class ObjectsSampler : public ob::StateSampler
@@ -106,7 +113,9 @@ namespace kpmp
             throw std::bad_alloc();
         auto *b = static_cast<Block *>(memory);
         new (&b->references) std::atomic<std::uint32_t>(1);
-        b->objects = static_cast<std::uint32_t>(objects);
+        b->objects = static_cast<std::uint16_t>(objects);
+        new (&b->inBounds) std::atomic<std::uint8_t>(0);
+        b->stamp = nextStamp();
         liveBlocks_.fetch_add(1, std::memory_order_relaxed);
         return b;
     }
@@ -122,6 +131,7 @@ namespace kpmp
         if (b->references.fetch_sub(1, std::memory_order_acq_rel) == 1)
         {
             b->references.~atomic();
+            b->inBounds.~atomic();
             std::free(b);
             liveBlocks_.fetch_sub(1, std::memory_order_relaxed);
         }
@@ -138,6 +148,8 @@ namespace kpmp
             release(b);
             b = own;
         }
+        b->inBounds.store(0, std::memory_order_relaxed);  // about to change: checked again when asked
+        b->stamp = nextStamp();
         return rows(b) + (i % kBlock) * kValues;
     }
 
@@ -204,12 +216,28 @@ namespace kpmp
 
     bool ObjectsStateSpace::satisfiesBounds(const ob::State *state) const
     {
-        View v;
-        for (std::size_t i = 0; i < n_; ++i)
+        // OMPL asks this of every propagation's end: a block found in bounds once (and not
+        // written since) is not asked again, so the cost follows the blocks a step changed.
+        // OMPL's own tests, object by object: a real value within its bounds less a double's
+        // epsilon either way, a heading in [-pi, pi) (SO2StateSpace); the tests of
+        // test_state_space.cpp hold them to OMPL's answers.
+        const double eps = std::numeric_limits<double>::epsilon();
+        const auto within = [&](double v, int k) { return !(v - eps > high_[k] || v + eps < low_[k]); };
+        Block *const *blocks = state->as<StateType>()->blocks;
+        for (std::size_t k = 0; k < this->blocks(); ++k)
         {
-            toView(state, i, v);
-            if (!body_.pose->satisfiesBounds(&v.pose) || !body_.velocity->satisfiesBounds(&v.speed))
-                return false;
+            Block *b = blocks[k];
+            if (b->inBounds.load(std::memory_order_relaxed) != 0)
+                continue;
+            for (std::size_t i = 0; i < b->objects; ++i)
+            {
+                const double *o = rows(b) + i * kValues;
+                const double yaw = o[2];
+                if (!within(o[0], 0) || !within(o[1], 1) || !(yaw < M_PI && yaw >= -M_PI) || !within(o[3], 2) ||
+                    !within(o[4], 3) || !within(o[5], 4))
+                    return false;
+            }
+            b->inBounds.store(1, std::memory_order_relaxed);
         }
         return true;
     }

@@ -36,8 +36,19 @@ namespace kpmp
         struct Block
         {
             std::atomic<std::uint32_t> references;
-            std::uint32_t objects;
+            std::uint16_t objects;
+            /// 1 once satisfiesBounds found every object of the block inside its bounds; every
+            /// write (mutableObject) clears it. A block is written only while one state owns it,
+            /// so a shared block's flag stays true to its values: a tree's untouched objects are
+            /// checked once, not once a propagation.
+            std::atomic<std::uint8_t> inBounds;
+            std::uint8_t unused = 0;
+            /// Unique to what the rows hold: a new block, and every write, takes the next of a
+            /// process-wide count, so two blocks (or one block at two times) with one stamp hold
+            /// the same values (RowsSeen).
+            std::uint64_t stamp;
         };
+        static_assert(sizeof(Block) % alignof(double) == 0, "a block's rows of doubles follow its header");
         static double *rows(Block *b)
         {
             return reinterpret_cast<double *>(b + 1);
@@ -60,6 +71,22 @@ namespace kpmp
         {
             return n_;
         }
+        /// The stamps of the blocks last copied into one WorldState (PushStateSpace::read): a
+        /// block whose stamp is unchanged is not copied again.
+        struct RowsSeen
+        {
+            std::size_t robotBodies = 0;
+            std::vector<std::uint64_t> stamps;
+        };
+        std::size_t blockCount() const
+        {
+            return blocks();
+        }
+        static const Block *block(const ompl::base::State *state, std::size_t k)
+        {
+            return state->as<StateType>()->blocks[k];
+        }
+
         /// Object i's six values, to read.
         const double *object(const ompl::base::State *state, std::size_t i) const
         {

@@ -11,9 +11,11 @@ namespace kpmp
     void KnowledgePropagator::propagate(const ompl::base::State *state, const ompl::control::Control *control,
                                         double duration, ompl::base::State *result) const
     {
+        // `from` is written by this read alone, so it keeps the objects it holds already.
         thread_local WorldState from, to;
+        thread_local ObjectsStateSpace::RowsSeen fromRows;
         const PushStateSpace &space = problem_.space();
-        space.read(state, from);
+        space.read(state, from, fromRows);
         const double *u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
         const int steps = static_cast<int>(std::lround(duration / problem_.scene().physics.timeStep));
         const RobustWorlds *robust = problem_.robust();

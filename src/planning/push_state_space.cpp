@@ -54,8 +54,6 @@ namespace kpmp
             const auto &se2 = *objectSpace_->body().pose->as<ob::CompoundStateSpace>();
             planeWeight_ = se2.getSubspaceWeight(0);
             turnWeight_ = se2.getSubspaceWeight(1);
-            for (int k = 0; k < 5; ++k)
-                objectLow_[k] = objectSpace_->low()[k], objectHigh_[k] = objectSpace_->high()[k];
         }
         lock();
     }
@@ -67,19 +65,7 @@ namespace kpmp
         for (unsigned i = 0; i < first; ++i)
             if (!components_[i]->satisfiesBounds(cs->components[i]))
                 return false;
-        // OMPL's tests: a real value within its bounds less a double's epsilon either way, a
-        // heading in [-pi, pi) (SO2StateSpace).
-        const double eps = std::numeric_limits<double>::epsilon();
-        const auto within = [&](double v, int k) { return !(v - eps > objectHigh_[k] || v + eps < objectLow_[k]); };
-        for (std::size_t i = 0; i < objects_; ++i)
-        {
-            const double *o = objectSpace_->object(cs->components[first], i);
-            const double yaw = o[2];
-            if (!within(o[0], 0) || !within(o[1], 1) || !(yaw < M_PI && yaw >= -M_PI) || !within(o[3], 2) ||
-                !within(o[4], 3) || !within(o[5], 4))
-                return false;
-        }
-        return true;
+        return objects_ == 0 || objectSpace_->satisfiesBounds(cs->components[first]);
     }
 
     double PushStateSpace::distance(const ob::State *a, const ob::State *b) const
@@ -124,11 +110,43 @@ namespace kpmp
             return;
         const ob::State *objects = cs->components[robot_.subspaceCount()];
         for (std::size_t i = 0; i < objects_; ++i)
+            copyObject(objects, i, out);
+    }
+
+    void PushStateSpace::copyObject(const ob::State *objects, std::size_t i, WorldState &out) const
+    {
+        const double *o = objectSpace_->object(objects, i);
+        BodyState &b = out.object(i);
+        b.pose = {o[0], o[1], o[2]};
+        b.vx = o[3], b.vy = o[4], b.w = o[5];
+    }
+
+    void PushStateSpace::read(const ob::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const
+    {
+        const auto *cs = state->as<StateType>();
+        const std::size_t blocks = objects_ == 0 ? 0 : objectSpace_->blockCount();
+        if (seen.robotBodies != robot_.bodyCount() || out.bodies.size() != robot_.bodyCount() + objects_ ||
+            seen.stamps.size() != blocks)
         {
-            const double *o = objectSpace_->object(objects, i);
-            BodyState &b = out.object(i);
-            b.pose = {o[0], o[1], o[2]};
-            b.vx = o[3], b.vy = o[4], b.w = o[5];
+            // Another problem's layout (or the first read): nothing is known to be there.
+            seen.robotBodies = robot_.bodyCount();
+            seen.stamps.assign(blocks, 0);  // 0: no block's stamp
+        }
+        out.robotBodies = robot_.bodyCount();
+        out.tool = robot_.toolBody();
+        out.bodies.resize(out.robotBodies + objects_);
+        robot_.read(cs, out);
+        if (objects_ == 0)
+            return;
+        const ob::State *objects = cs->components[robot_.subspaceCount()];
+        for (std::size_t k = 0; k < blocks; ++k)
+        {
+            const ObjectsStateSpace::Block *b = ObjectsStateSpace::block(objects, k);
+            if (seen.stamps[k] == b->stamp)
+                continue;
+            for (std::size_t i = k * ObjectsStateSpace::kBlock; i < k * ObjectsStateSpace::kBlock + b->objects; ++i)
+                copyObject(objects, i, out);
+            seen.stamps[k] = b->stamp;
         }
     }
 
@@ -175,8 +193,9 @@ namespace kpmp
 
     Vec2 PushStateSpace::toolPosition(const ob::State *state) const
     {
-        thread_local WorldState scratch;
-        read(state, scratch);
+        thread_local WorldState scratch;  // written by this read alone: it keeps the objects it holds
+        thread_local ObjectsStateSpace::RowsSeen scratchRows;
+        read(state, scratch, scratchRows);
         return {scratch.robot().pose.x, scratch.robot().pose.y};
     }
 
@@ -313,8 +332,9 @@ namespace kpmp
 
     void ToolAndPushProjection::project(const ob::State *state, Eigen::Ref<Eigen::VectorXd> projection) const
     {
-        thread_local WorldState w;
-        space_->read(state, w);
+        thread_local WorldState w;  // written by this read alone: it keeps the objects it holds
+        thread_local ObjectsStateSpace::RowsSeen wRows;
+        space_->read(state, w, wRows);
         if (space_->followsPlacing())
         {
             const Vec2 v = space_->toolBesidePlacing(w);

@@ -31,6 +31,10 @@ namespace kpmp
         PushStateSpace(const Scene &scene, const SceneGeometry &geometry, const Reasoner &reasoner);
 
         void read(const ompl::base::State *state, WorldState &out) const;
+        /// The same, for a WorldState written by nothing else between reads: the objects' blocks
+        /// `seen` says it holds already are not copied again (a propagation's start, whose
+        /// untouched objects are the same blocks in every state of the tree).
+        void read(const ompl::base::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const;
         void write(const WorldState &in, ompl::base::State *state) const;
         /// `w` as this space holds it (write, then read): an arm's state is its
         /// joints, so its bodies are where the joints put them.
@@ -100,6 +104,8 @@ namespace kpmp
         }
 
     private:
+        void copyObject(const ompl::base::State *objects, std::size_t i, WorldState &out) const;
+
         const RobotModel &robot_;
         std::size_t objects_;
         std::vector<Pose> startPoses_;  ///< every movable object's, as the scene puts it
@@ -115,9 +121,6 @@ namespace kpmp
         std::shared_ptr<ObjectsStateSpace> objectSpace_;
         double planeWeight_ = 1.0, turnWeight_ = 0.5;  ///< an object's SE2 space's own weights
         unsigned robotValues_ = 0;  ///< the robot's subspaces' values, before the objects' first
-        /// An object's bounds, as its subspaces hold them (the same for every object): x, y, then
-        /// vx, vy, w.
-        double objectLow_[5] = {}, objectHigh_[5] = {};
         mutable std::atomic<std::size_t> live_{0};
     };
 

@@ -17,8 +17,9 @@ namespace kpmp
     {
         if (!si_->satisfiesBounds(state))
             return false;
-        thread_local WorldState scratch;
-        problem_.space().read(state, scratch);
+        thread_local WorldState scratch;  // written by this read alone: it keeps the objects it holds
+        thread_local ObjectsStateSpace::RowsSeen scratchRows;
+        problem_.space().read(state, scratch, scratchRows);
         if (problem_.forbiddenOnTheWay(state, scratch))
             return false;
         if (!whyInvalid(scratch).empty())

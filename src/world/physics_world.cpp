@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "physics/body_helpers.hpp"
 #include "physics/shapes.hpp"
@@ -240,19 +241,53 @@ namespace kpmp
         read(out, Bodies::All);
     }
 
+    namespace
+    {
+        /// The last outOfReach answer per body place, on this thread. Most bodies a propagation
+        /// leaves out are the same, bit for bit, in every state of a search (objects never
+        /// touched), so their answer is looked up instead of computed again; an entry is used only
+        /// for the same input bits and centre, so it is exact whatever scene asked last.
+        struct OutOfReachMemo
+        {
+            BodyState in, out;
+            b2Vec2 centre{0.0f, 0.0f};
+            bool valid = false;
+        };
+
+        bool sameBits(const BodyState &a, const BodyState &b)
+        {
+            return std::memcmp(&a, &b, sizeof(BodyState)) == 0;
+        }
+    }  // namespace
+
     void PhysicsWorld::read(WorldState &out, Bodies which) const
     {
         out.bodies.resize(bodies_.size());
         out.robotBodies = robotBodies_;
         out.tool = robot_.toolBody();
+        thread_local std::vector<OutOfReachMemo> memoStore;
+        std::vector<OutOfReachMemo> &memo = memoStore;
+        if (which == Bodies::All && memo.size() < bodies_.size())
+            memo.resize(bodies_.size());
         for (std::size_t i = 0; i < bodies_.size(); ++i)
         {
             const b2Body *b = bodies_[i];
             BodyState &s = out.bodies[i];
             if (!b)
             {
-                if (which == Bodies::All)
-                    s = outOfReach(start_.bodies[i], geometry_.movableCentre(i - robotBodies_));
+                if (which != Bodies::All)
+                    continue;
+                const BodyState &was = start_.bodies[i];
+                const b2Vec2 &centre = geometry_.movableCentre(i - robotBodies_);
+                OutOfReachMemo &m = memo[i];
+                if (!m.valid || !sameBits(m.in, was) || std::memcmp(&m.centre, &centre, sizeof centre) != 0)
+                {
+                    m.in = was;
+                    m.centre = centre;
+                    m.out = outOfReach(was, centre);
+                    m.valid = true;
+                }
+                s = m.out;
                 continue;
             }
             s.pose.x = b->GetPosition().x;
