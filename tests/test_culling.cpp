@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ namespace
     {
         std::size_t cases = 0, differing = 0, misses = 0, leftOut = 0, objectsMoved = 0;
         std::size_t miscounted = 0;  ///< steps whose count of Box2D steps or simulated bodies is wrong
+        /// Steps that, told which objects of the start the rest index does not hold, end otherwise
+        /// than a step told nothing, or leave out of their list of changed objects one that changed.
+        std::size_t misreported = 0;
     };
 
     /// Random walks of random controls from random tool placements around the objects.
@@ -84,6 +88,23 @@ namespace
             const std::size_t missesNow = culled.cullingMisses();
             const StepOutcome oc = step(culled, w, u, boxSteps, a, counting);
             const StepOutcome of = step(whole, w, u, boxSteps, b, counting);
+            // Told what the search knows (the objects off the rest index, as the propagator's read
+            // finds them), the step ends the same, and names every object it changed.
+            {
+                std::vector<std::size_t> offRest, changed;
+                objectsOffRest(ls->geometry->rest(), w, offRest);
+                StepExtras told;
+                told.offRest = &offRest;
+                told.changed = &changed;
+                WorldState t;
+                step(culled, w, u, boxSteps, t, told);
+                bool wrong = t.bodies.size() != a.bodies.size() ||
+                             std::memcmp(t.bodies.data(), a.bodies.data(), a.bodies.size() * sizeof(BodyState)) != 0;
+                for (std::size_t i = 0; i < ls->scene.movable.size() && !wrong; ++i)
+                    wrong = std::find(changed.begin(), changed.end(), i) == changed.end() &&
+                            std::memcmp(&t.object(i), &w.object(i), sizeof(BodyState)) != 0;
+                c.misreported += wrong;
+            }
             // The full world simulates every body for every step it took: all of them unless it
             // stopped at a broken rule; the culled one as many steps, on fewer bodies, unless it
             // met a body it left out and ran again in full.
@@ -121,6 +142,7 @@ namespace
         assert_true(c.cases >= 10000);
         assert_int_equal(c.differing, 0);  // culled and full worlds agree bit for bit
         assert_int_equal(c.miscounted, 0);  // and each counted the Box2D steps and bodies it simulated
+        assert_int_equal(c.misreported, 0);  // and, told what the search knows, named what it changed
         assert_int_equal(c.misses, 0);     // and the bound never left out what a step met
         assert_true(c.objectsMoved > 1000);  // the walks pushed things
         assert_true(c.leftOut > 5000);       // and the bound left things out
@@ -146,6 +168,7 @@ namespace
                       c.leftOut, c.objectsMoved, c.misses);
         assert_int_equal(c.differing, 0);
         assert_int_equal(c.miscounted, 0);
+        assert_int_equal(c.misreported, 0);
         assert_true(c.leftOut > 400 * c.cases);  // most of the crowd is left out of every step
         assert_true(c.objectsMoved > 200);       // and the walks pushed things
     }

@@ -16,6 +16,7 @@
 #include "loading/loaded_scene.hpp"
 #include "paths/replay.hpp"
 #include "planning/problem.hpp"
+#include "world/reach.hpp"
 
 #include "nested_space.hpp"
 
@@ -227,6 +228,7 @@ namespace
         // Reads that skip what they hold, against full reads, over a walk of copies and writes.
         ObjectsStateSpace::RowsSeen seen;
         WorldState skipping, full;
+        std::size_t movedSome = 0;  // reads with objects off the rest index
         std::vector<ob::State *> states{a, b};
         for (int k = 0; k < 300; ++k)
         {
@@ -250,7 +252,12 @@ namespace
             space.read(from, full);
             assert_int_equal(skipping.bodies.size(), full.bodies.size());
             assert_memory_equal(skipping.bodies.data(), full.bodies.data(), full.bodies.size() * sizeof(BodyState));
+            std::vector<std::size_t> offRest;
+            objectsOffRest(ls->geometry->rest(), full, offRest);
+            assert_true(seen.offRestList == offRest);  // what the reach bound would find looking at each
+            movedSome += !offRest.empty();
         }
+        assert_true(movedSome > 100);
         // A WorldState of another layout (fewer bodies) read into: every block is copied.
         skipping.bodies.resize(1);
         space.read(a, skipping, seen);

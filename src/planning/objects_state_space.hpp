@@ -77,7 +77,13 @@ namespace kpmp
         {
             std::size_t robotBodies = 0;
             std::vector<std::uint64_t> stamps;
+            /// Per block, a bit for each of its objects that the scene's rest index does not hold
+            /// (PushStateSpace::read: it reads the index's answer with the rows).
+            std::vector<std::uint16_t> offRest;
+            /// Those objects, ascending (objectsOffRest's answer for the WorldState read).
+            std::vector<std::size_t> offRestList;
         };
+        static_assert(kBlock <= 16, "RowsSeen::offRest holds a block's objects in 16 bits");
         std::size_t blockCount() const
         {
             return blocks();

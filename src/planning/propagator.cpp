@@ -21,12 +21,16 @@ namespace kpmp
         const RobustWorlds *robust = problem_.robust();
         if (!robust)
         {
-            const StepOutcome out = step(problem_, from, u, steps, to);
+            thread_local std::vector<std::size_t> changed;
+            StepExtras extras;
+            extras.offRest = &fromRows.offRestList;
+            extras.changed = &changed;
+            const StepOutcome out = step(problem_, from, u, steps, to, extras);
             // The result starts as a copy of the state it came from, so that it shares the blocks
             // of the objects the step did not move (ObjectsStateSpace), and the step's end is
-            // written over it.
+            // written over it: of the objects, those the step may have changed.
             space.copyState(result, state);
-            space.write(to, result);
+            space.write(to, result, changed);
             problem_.noteStepEnd(result, to, out.forbiddenOnTheWay);
             return;
         }

@@ -22,7 +22,7 @@ namespace kpmp
     }  // namespace
 
     PushStateSpace::PushStateSpace(const Scene &scene, const SceneGeometry &geometry, const Reasoner &reasoner)
-      : robot_(geometry.robot()), objects_(scene.movable.size()), reasoner_(reasoner)
+      : robot_(geometry.robot()), rest_(geometry.rest()), objects_(scene.movable.size()), reasoner_(reasoner)
     {
         for (const MovableObject &m : scene.movable)
             startPoses_.push_back(m.pose);
@@ -131,22 +131,34 @@ namespace kpmp
             // Another problem's layout (or the first read): nothing is known to be there.
             seen.robotBodies = robot_.bodyCount();
             seen.stamps.assign(blocks, 0);  // 0: no block's stamp
+            seen.offRest.assign(blocks, 0);
         }
         out.robotBodies = robot_.bodyCount();
         out.tool = robot_.toolBody();
         out.bodies.resize(out.robotBodies + objects_);
         robot_.read(cs, out);
+        seen.offRestList.clear();
         if (objects_ == 0)
             return;
         const ob::State *objects = cs->components[robot_.subspaceCount()];
         for (std::size_t k = 0; k < blocks; ++k)
         {
             const ObjectsStateSpace::Block *b = ObjectsStateSpace::block(objects, k);
-            if (seen.stamps[k] == b->stamp)
-                continue;
-            for (std::size_t i = k * ObjectsStateSpace::kBlock; i < k * ObjectsStateSpace::kBlock + b->objects; ++i)
-                copyObject(objects, i, out);
-            seen.stamps[k] = b->stamp;
+            const std::size_t first = k * ObjectsStateSpace::kBlock;
+            if (seen.stamps[k] != b->stamp)
+            {
+                std::uint16_t off = 0;
+                for (std::size_t j = 0; j < b->objects; ++j)
+                {
+                    copyObject(objects, first + j, out);
+                    if (!rest_.holds(first + j, out.object(first + j)))
+                        off = static_cast<std::uint16_t>(off | (1u << j));
+                }
+                seen.stamps[k] = b->stamp;
+                seen.offRest[k] = off;
+            }
+            for (std::uint16_t off = seen.offRest[k]; off != 0; off = static_cast<std::uint16_t>(off & (off - 1)))
+                seen.offRestList.push_back(first + static_cast<std::size_t>(__builtin_ctz(off)));
         }
     }
 
@@ -158,6 +170,21 @@ namespace kpmp
             return;
         ob::State *objects = cs->components[robot_.subspaceCount()];
         for (std::size_t i = 0; i < objects_; ++i)
+        {
+            const BodyState &b = in.object(i);
+            const double values[ObjectsStateSpace::kValues] = {b.pose.x, b.pose.y, b.pose.theta, b.vx, b.vy, b.w};
+            objectSpace_->write(objects, i, values);
+        }
+    }
+
+    void PushStateSpace::write(const WorldState &in, ob::State *state, const std::vector<std::size_t> &changed) const
+    {
+        auto *cs = state->as<StateType>();
+        robot_.write(in, cs);
+        if (objects_ == 0)
+            return;
+        ob::State *objects = cs->components[robot_.subspaceCount()];
+        for (std::size_t i : changed)
         {
             const BodyState &b = in.object(i);
             const double values[ObjectsStateSpace::kValues] = {b.pose.x, b.pose.y, b.pose.theta, b.vx, b.vy, b.w};

@@ -21,6 +21,7 @@
 #include "physics/world_state.hpp"
 #include "robot/robot_model.hpp"
 #include "scene/scene.hpp"
+#include "world/rest_index.hpp"
 
 namespace kpmp
 {
@@ -35,6 +36,10 @@ namespace kpmp
         /// `seen` says it holds already are not copied again (a propagation's start, whose
         /// untouched objects are the same blocks in every state of the tree).
         void read(const ompl::base::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const;
+        /// Writes the robot's part of `in`, and of the objects only `changed` (ascending): the
+        /// others must hold `state`'s values already (a propagation's result, copied from its
+        /// start, and the objects the step left as they were: StepExtras::changed).
+        void write(const WorldState &in, ompl::base::State *state, const std::vector<std::size_t> &changed) const;
         void write(const WorldState &in, ompl::base::State *state) const;
         /// `w` as this space holds it (write, then read): an arm's state is its
         /// joints, so its bodies are where the joints put them.
@@ -107,6 +112,7 @@ namespace kpmp
         void copyObject(const ompl::base::State *objects, std::size_t i, WorldState &out) const;
 
         const RobotModel &robot_;
+        const RestIndex &rest_;
         std::size_t objects_;
         std::vector<Pose> startPoses_;  ///< every movable object's, as the scene puts it
         std::vector<std::size_t> placed_;  ///< the objects goal.place lists, in its order

@@ -14,7 +14,8 @@ namespace kpmp
 
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
                     const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
-                    bool *robotAlone, int *boxSteps, long *bodySteps)
+                    bool *robotAlone, int *boxSteps, long *bodySteps, const std::vector<std::size_t> *offRest,
+                    std::vector<std::size_t> *changed)
     {
         const StepRule *rule = problem.stepRule();
         const auto run = [&](const SimulatedBodies *bodies) {
@@ -25,12 +26,17 @@ namespace kpmp
             if (bodySteps)
                 *bodySteps += static_cast<long>(world.stepsRun()) * static_cast<long>(world.simulatedBodies());
             if (end != RunEnd::ReachedCulled)
-                world.read(to);
+            {
+                if (changed)
+                    world.read(to, *changed);
+                else
+                    world.read(to);
+            }
             return end;
         };
         thread_local SimulatedBodies simulated;
         if (!fullWorld)
-            bodiesInReach(scene, geometry, from, steps * scene.physics.timeStep, a, simulated);
+            bodiesInReach(scene, geometry, from, steps * scene.physics.timeStep, a, simulated, offRest);
         RunEnd end = run(fullWorld ? nullptr : &simulated);
         bool everyBody = fullWorld;
         if (end == RunEnd::ReachedCulled)
@@ -78,7 +84,8 @@ namespace kpmp
             extras.start->decided(out.decision, steps);
         const RunEnd end = simulate(problem, problem.scene(), problem.geometry(), from, out.decision.actuation, steps,
                                     extras.fullWorld, extras.watch ? &out.watch : nullptr, to, &out.robotAlone,
-                                    &out.boxSteps, extras.count ? &out.bodySteps : nullptr);
+                                    &out.boxSteps, extras.count ? &out.bodySteps : nullptr, extras.offRest,
+                                    extras.changed);
         out.forbiddenOnTheWay = end == RunEnd::Forbidden;
         out.robotAlone = out.robotAlone && end == RunEnd::Completed;
         if (extras.settle)

@@ -49,6 +49,12 @@ namespace kpmp
         bool fullWorld = false;  ///< simulate every body, no culling (the judge of a returned path)
         StepStart *start = nullptr;  ///< told the decision and the Box2D steps it holds for
         bool count = false;  ///< count the bodies each Box2D step simulated (bench/step_cost)
+        /// The objects of `from` the scene's rest index does not hold, when the caller knows them
+        /// (objectsOffRest: world/reach.hpp); else they are found by a look at every object.
+        const std::vector<std::size_t> *offRest = nullptr;
+        /// Filled with the objects whose values in `to` may differ from `from`'s, ascending; the
+        /// others are `from`'s, bit for bit (PhysicsWorld::read).
+        std::vector<std::size_t> *changed = nullptr;
     };
 
     /// Simulates `steps` Box2D steps of actuation `a` from `from` in the world of `scene` and
@@ -57,9 +63,11 @@ namespace kpmp
     /// body when a body left out was met. How the run ended; `robotAlone`, when given, whether no
     /// object was simulated; `boxSteps`, when given, the Box2D steps simulated; `bodySteps`, when
     /// given, those steps times the bodies each simulated.
+    /// `offRest` and `changed`, when given, as StepExtras's.
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
                     const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
-                    bool *robotAlone = nullptr, int *boxSteps = nullptr, long *bodySteps = nullptr);
+                    bool *robotAlone = nullptr, int *boxSteps = nullptr, long *bodySteps = nullptr,
+                    const std::vector<std::size_t> *offRest = nullptr, std::vector<std::size_t> *changed = nullptr);
 
     /// Plays one step of a plan as it acted (actuation `a` for `boxSteps` Box2D steps) in the world
     /// of `scene` and `geometry` from `w`, which becomes the step's end as the state space holds it:

@@ -241,6 +241,11 @@ namespace kpmp
         read(out, Bodies::All);
     }
 
+    void PhysicsWorld::read(WorldState &out, std::vector<std::size_t> &changed) const
+    {
+        read(out, Bodies::All, &changed);
+    }
+
     namespace
     {
         /// The last outOfReach answer per body place, on this thread. Most bodies a propagation
@@ -252,6 +257,7 @@ namespace kpmp
             BodyState in, out;
             b2Vec2 centre{0.0f, 0.0f};
             bool valid = false;
+            bool same = false;  ///< `out` is `in`, bit for bit (a body Box2D's rounding already left so)
         };
 
         bool sameBits(const BodyState &a, const BodyState &b)
@@ -260,8 +266,10 @@ namespace kpmp
         }
     }  // namespace
 
-    void PhysicsWorld::read(WorldState &out, Bodies which) const
+    void PhysicsWorld::read(WorldState &out, Bodies which, std::vector<std::size_t> *changed) const
     {
+        if (changed)
+            changed->clear();
         out.bodies.resize(bodies_.size());
         out.robotBodies = robotBodies_;
         out.tool = robot_.toolBody();
@@ -286,10 +294,15 @@ namespace kpmp
                     m.centre = centre;
                     m.out = outOfReach(was, centre);
                     m.valid = true;
+                    m.same = sameBits(m.out, was);
                 }
                 s = m.out;
+                if (changed && !m.same)
+                    changed->push_back(i - robotBodies_);
                 continue;
             }
+            if (changed && i >= robotBodies_)
+                changed->push_back(i - robotBodies_);
             s.pose.x = b->GetPosition().x;
             s.pose.y = b->GetPosition().y;
             s.pose.theta = wrapAngle(static_cast<double>(b->GetAngle()));

@@ -83,6 +83,10 @@ namespace kpmp
         RunEnd run(const Actuation &a, int steps, RunWatch *watch = nullptr, const StepRule *rule = nullptr);
 
         void read(WorldState &out) const;
+        /// The same; `changed` gets the objects whose values in `out` may differ from the state the
+        /// world was built from, ascending (the others are that state's, bit for bit: left out, and
+        /// already as Box2D's rounding leaves them).
+        void read(WorldState &out, std::vector<std::size_t> &changed) const;
 
         /// Box2D steps the runs of this world have taken (a run that stops early counts those it took).
         int stepsRun() const
@@ -117,7 +121,7 @@ namespace kpmp
             All,       ///< every body
             Simulated  ///< the simulated ones: `out` holds the others from a read of this world's
         };
-        void read(WorldState &out, Bodies which) const;
+        void read(WorldState &out, Bodies which, std::vector<std::size_t> *changed = nullptr) const;
         void addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m);
         bool robotTouches(uintptr_t tag) const;
         /// The robot's touching contacts with movable objects.

@@ -22,8 +22,16 @@ namespace kpmp
         }
     }  // namespace
 
+    void objectsOffRest(const RestIndex &rest, const WorldState &state, std::vector<std::size_t> &out)
+    {
+        out.clear();
+        for (std::size_t i = 0; i < state.objectCount(); ++i)
+            if (!rest.holds(i, state.object(i)))
+                out.push_back(i);
+    }
+
     void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
-                       const Actuation &a, SimulatedBodies &out)
+                       const Actuation &a, SimulatedBodies &out, const std::vector<std::size_t> *offRest)
     {
         const std::size_t n = scene.movable.size(), nf = scene.fixed.size();
         out.objects.assign(n, 1);
@@ -68,13 +76,14 @@ namespace kpmp
         moved.assign(n, 0);
         speed.resize(n);
         double fastest = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
+        if (offRest)
+            movedList = *offRest;
+        else
+            objectsOffRest(rest, state, movedList);
+        for (std::size_t i : movedList)
         {
             const BodyState &o = state.object(i);
-            if (rest.holds(i, o))
-                continue;
             moved[i] = 1;
-            movedList.push_back(i);
             boxOf(i);
             speed[i] = std::sqrt(o.vx * o.vx + o.vy * o.vy) + std::fabs(o.w) * geometry.movableRadius(i);
             fastest = std::max(fastest, speed[i]);
@@ -211,11 +220,11 @@ namespace kpmp
             for (std::size_t j : movedList)
                 passOn(j);
         }
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            out.objects[i] = budget[i] >= 0.0;
-            out.culled += !out.objects[i];
-        }
+        // Every object with a budget was expanded once (inPlay); the others are left out.
+        std::fill(out.objects.begin(), out.objects.end(), 0);
+        for (std::size_t i : inPlay)
+            out.objects[i] = 1;
+        out.culled += n - inPlay.size();
         for (std::size_t f = 0; f < nf; ++f)
         {
             const Pose &p = scene.fixed[f].pose;

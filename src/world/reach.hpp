@@ -51,8 +51,12 @@ namespace kpmp
         }
     };
 
+    /// The objects of `state` that `rest` does not hold (RestIndex::holds), ascending, into `out`.
+    void objectsOffRest(const RestIndex &rest, const WorldState &state, std::vector<std::size_t> &out);
+
     /// The bodies a propagation of `seconds` from `state` under the robot's
-    /// actuation `a` (constant over the propagation) must simulate.
+    /// actuation `a` (constant over the propagation) must simulate. `offRest`, when given, is
+    /// what objectsOffRest would find in `state` (a caller that knows it saves a look at every object).
     void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
-                       const Actuation &a, SimulatedBodies &out);
+                       const Actuation &a, SimulatedBodies &out, const std::vector<std::size_t> *offRest = nullptr);
 }  // namespace kpmp
