@@ -136,6 +136,23 @@ namespace kpmp
         /// tool's shape. For a circle's sector: the contact lies in it.
         bool touchesRegion(Vec2 normalLocal, Vec2 pointLocal, std::size_t object, std::size_t region) const;
 
+        /// Within its scope (on this thread), every object of `state` that the scene's rest index
+        /// may not hold is among `offRest` (ascending): the occupancy tests on `state` read those
+        /// and the index instead of looking at every object (objectsNear). The answers are the
+        /// same: the tests look at every object that may stand near, and at others no differently.
+        class KnownOffRest
+        {
+        public:
+            KnownOffRest(const WorldState &state, const std::vector<std::size_t> &offRest);
+            ~KnownOffRest();
+            KnownOffRest(const KnownOffRest &) = delete;
+            KnownOffRest &operator=(const KnownOffRest &) = delete;
+
+        private:
+            const WorldState *state_;
+            const std::vector<std::size_t> *offRest_;
+        };
+
     private:
         /// A reasoning call from outside (every public member that tests occupancy opens one):
         /// within it, the objects that moved are found once for the state (objectsNear).

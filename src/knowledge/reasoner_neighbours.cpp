@@ -1,6 +1,7 @@
 // Which objects may stand near a box in a state, for the reasoning process's occupancy tests:
 // the objects the scene's rest index holds there (at rest where the scene puts them) read from
-// its grid, and the others, found by one scan of the state per reasoning call (Reasoner::Call).
+// its grid, and the others, found by one scan of the state per reasoning call (Reasoner::Call), or
+// named by the caller (Reasoner::KnownOffRest: a propagation knows them).
 // In the objects' order, so the sums over them are the same doubles as a loop over every object.
 #include "knowledge/reasoner.hpp"
 
@@ -23,7 +24,26 @@ namespace kpmp
             std::vector<std::size_t> list;
         };
         thread_local Moved moved;
+
+        /// The innermost KnownOffRest of this thread.
+        struct Known
+        {
+            const WorldState *state = nullptr;
+            const std::vector<std::size_t> *offRest = nullptr;
+        };
+        thread_local Known known;
     }  // namespace
+
+    Reasoner::KnownOffRest::KnownOffRest(const WorldState &state, const std::vector<std::size_t> &offRest)
+      : state_(known.state), offRest_(known.offRest)
+    {
+        known = {&state, &offRest};
+    }
+
+    Reasoner::KnownOffRest::~KnownOffRest()
+    {
+        known = {state_, offRest_};
+    }
 
     Reasoner::Call::Call()
     {
@@ -47,12 +67,19 @@ namespace kpmp
             const RestIndex &rest = geometry_.rest();
             mv.flag.assign(n, 0);
             mv.list.clear();
-            for (std::size_t m = 0; m < n; ++m)
-                if (!rest.holds(m, state.object(m)))
+            if (known.state == &state)  // the caller knows which objects may stand off the index
+                for (std::size_t m : *known.offRest)
                 {
                     mv.flag[m] = 1;
                     mv.list.push_back(m);
                 }
+            else
+                for (std::size_t m = 0; m < n; ++m)
+                    if (!rest.holds(m, state.object(m)))
+                    {
+                        mv.flag[m] = 1;
+                        mv.list.push_back(m);
+                    }
             mv.reasoner = this;
             mv.state = &state;
             mv.call = callDepth == 0 ? 0 : calls;

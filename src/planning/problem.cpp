@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/SimpleDirectedControlSampler.h>
@@ -174,7 +175,7 @@ namespace kpmp
         return lastTouch.problem == this && lastTouch.state == state && sameBodies(lastTouch.end, w);
     }
 
-    StepDecision Problem::decide(const WorldState &from, const double *u) const
+    StepDecision Problem::decide(const WorldState &from, const double *u, const std::vector<std::size_t> *offRest) const
     {
         StepDecision d;
         const RobotModel &robot = geometry_.robot();
@@ -185,6 +186,9 @@ namespace kpmp
             d.actuation = robot.actuation(from, d.kappa.range, u);
             return d;
         }
+        std::optional<Reasoner::KnownOffRest> known;  // else the occupancy tests look at every object
+        if (offRest)
+            known.emplace(from, *offRest);
         d.kappa = reasoner_.reason(from);
         const ReasoningSettings &rs = reasoner_.knowledge().settings;
         // Controls are held long in free space and short near objects.

@@ -87,7 +87,8 @@ namespace kpmp
 
         /// The force and knowledge one propagation step from `from` applies
         /// under normalised control `u` (see step.hpp, which simulates it).
-        StepDecision decide(const WorldState &from, const double *u) const;
+        /// `offRest`, when given: the objects of `from` the rest index does not hold (StepExtras::offRest).
+        StepDecision decide(const WorldState &from, const double *u, const std::vector<std::size_t> *offRest = nullptr) const;
         /// Control dimensions: the robot's, and in kappa mode one more, the
         /// selector of directed sampling (below the steering share: aimed).
         unsigned controlDimension() const;

@@ -78,7 +78,7 @@ namespace kpmp
         if (StepHook *hook = stepHook())
             hook->beforeStep();
         StepOutcome out;
-        out.decision = problem.decide(from, u);
+        out.decision = problem.decide(from, u, extras.offRest);
         const int steps = boxSteps * out.decision.hold;
         if (extras.start)
             extras.start->decided(out.decision, steps);

@@ -55,8 +55,12 @@ namespace kpmp
             // A constrained object may be pushed off its axis by an object the robot pushes.
             return anyConstrained_;
         }
-        bool broken(const WorldState &now, const std::vector<RobotTouch> &touches) const override
+        bool broken(const WorldState &now, const std::vector<RobotTouch> &touches,
+                    const std::vector<std::size_t> *offRest) const override
         {
+            if (!offRest)
+                return !checker_->brokenTouchRule(now, touches).empty();
+            const Reasoner::KnownOffRest known(now, *offRest);
             return !checker_->brokenTouchRule(now, touches).empty();
         }
 

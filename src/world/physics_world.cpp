@@ -212,7 +212,9 @@ namespace kpmp
                     // The bodies left out read once a run: they stay where they were.
                     read(now, nowRead ? Bodies::Simulated : Bodies::All);
                     nowRead = true;
-                    if (rule->broken(now, touches))
+                    // A culled run's objects off the rest index: those it simulates and those it
+                    // left out off it (the others it reads as they were, at rest in the index).
+                    if (rule->broken(now, touches, simulate_ ? &simulate_->mayBeOffRest : nullptr))
                         return RunEnd::Forbidden;
                 }
             }

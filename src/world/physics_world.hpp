@@ -42,8 +42,11 @@ namespace kpmp
         virtual ~StepRule() = default;
         /// Must the rule look at every step, touches or not (a constrained object's axis)?
         virtual bool everyStep() const = 0;
-        /// Does `now`, with the robot touching what `touches` lists, break the rule?
-        virtual bool broken(const WorldState &now, const std::vector<RobotTouch> &touches) const = 0;
+        /// Does `now`, with the robot touching what `touches` lists, break the rule? `offRest`,
+        /// when given, holds (ascending) every object of `now` that the scene's rest index may
+        /// not hold: the others stand where the index has them (Reasoner::KnownOffRest).
+        virtual bool broken(const WorldState &now, const std::vector<RobotTouch> &touches,
+                            const std::vector<std::size_t> *offRest) const = 0;
     };
 
     /// How a run ended.

@@ -39,6 +39,7 @@ namespace kpmp
         out.culled = 0;
         out.rest = nullptr;
         out.movedList.clear();
+        out.mayBeOffRest.clear();
         if (!scene.physics.culling)
             return;
         const RestIndex &rest = geometry.rest();
@@ -225,6 +226,11 @@ namespace kpmp
         for (std::size_t i : inPlay)
             out.objects[i] = 1;
         out.culled += n - inPlay.size();
+        out.mayBeOffRest = inPlay;
+        for (std::size_t i : movedList)
+            if (!out.objects[i])
+                out.mayBeOffRest.push_back(i);
+        std::sort(out.mayBeOffRest.begin(), out.mayBeOffRest.end());
         for (std::size_t f = 0; f < nf; ++f)
         {
             const Pose &p = scene.fixed[f].pose;

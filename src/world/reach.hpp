@@ -38,6 +38,9 @@ namespace kpmp
         const RestIndex *rest = nullptr;
         std::vector<char> moved;
         std::vector<std::size_t> movedList;
+        /// The objects the step simulates, and those off the rest index it leaves out, ascending:
+        /// every object a culled run's state may hold off the index.
+        std::vector<std::size_t> mayBeOffRest;
         /// Objects' boxes in the state the bound was drawn for, where computed (every moved
         /// object's; others' where `boxStamp` is `stamp`).
         std::vector<b2AABB> boxes;
