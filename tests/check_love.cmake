@@ -29,3 +29,18 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E env KPMP_LIBRARY=${SHOT}.no-such-lib
 if(rc EQUAL 0 OR NOT err MATCHES "libkpmp not found")
   message(FATAL_ERROR "the headless bench without libkpmp: exit ${rc}\n${out}\n${err}")
 endif()
+# The arm in the closed loop, rebuilt in LÖVE's physics (its joints, their stops and friction, its
+# links' collision filter): seed 1, undisturbed and with the box kicked, must reach the goal. LÖVE's
+# Box2D is another build than kpmp's, so the plans depart and the loop must replan to get there.
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" ${LOVE} ${SOURCE}/examples/love --closed-loop-bench
+                        --seeds 1 ${SOURCE}/scenes/arm-push.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the headless bench on the arm failed (exit ${rc}):\n${out}\n${err}")
+endif()
+foreach(disturbance "none" "box kicked")
+  if(NOT out MATCHES "\\| arm-push \\| ${disturbance} \\| [0-9]+/1 \\| 1/1 \\|")
+    message(FATAL_ERROR "the arm's closed loop did not reach the goal (${disturbance}):\n${out}\n${err}")
+  endif()
+endforeach()
+message(STATUS "${out}")
