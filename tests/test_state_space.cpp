@@ -139,18 +139,24 @@ namespace
         assert_true(space.satisfiesBounds(s));
         space.freeState(s);
     }
+    /// The disc among clutter_fixtures' crowd of `columns` by `rows` groups of objects.
+    std::shared_ptr<const LoadedScene> crowdOfDiscs(int columns, int rows)
+    {
+        using namespace clutter;
+        std::string room;
+        const std::string objects = crowd(columns, rows, room);
+        return loadScene(R"({"format": "kpmp-scene", "version": 1, "name": "crowd", "workspace": )" + room +
+                             R"(, "robot": )" + kDisc + R"(, "movable": )" + objects +
+                             R"(, "goal": {"position": [1, 1], "tolerance": 0.2}})",
+                         ".");
+    }
+
     /// A copy shares every block; writing one object copies its block alone; the blocks are freed
     /// with the last state that holds them; a thousand objects' tree of copies that each move one
     /// object costs a block a state, not a thousand objects.
     void test_copies_share_what_did_not_change(void **)
     {
-        using namespace clutter;
-        std::string room;
-        const std::string objects = crowd(9, 8, room);  // 432 objects
-        const auto ls = loadScene(R"({"format": "kpmp-scene", "version": 1, "name": "crowd", "workspace": )" + room +
-                                      R"(, "robot": )" + kDisc + R"(, "movable": )" + objects +
-                                      R"(, "goal": {"position": [1, 1], "tolerance": 0.2}})",
-                                  ".");
+        const auto ls = crowdOfDiscs(9, 8);  // 432 objects
         Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
         const PushStateSpace &space = problem.space();
         const ObjectsStateSpace &blocks = *space.objectSpace();
@@ -194,13 +200,7 @@ namespace
     /// gives, through writes in place, copies and states of another layout.
     void test_remembered_answers_follow_writes(void **)
     {
-        using namespace clutter;
-        std::string room;
-        const std::string objects = crowd(3, 8, room);
-        const auto ls = loadScene(R"({"format": "kpmp-scene", "version": 1, "name": "crowd", "workspace": )" + room +
-                                      R"(, "robot": )" + kDisc + R"(, "movable": )" + objects +
-                                      R"(, "goal": {"position": [1, 1], "tolerance": 0.2}})",
-                                  ".");
+        const auto ls = crowdOfDiscs(3, 8);
         Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
         const PushStateSpace &space = problem.space();
         const ObjectsStateSpace &blocks = *space.objectSpace();
