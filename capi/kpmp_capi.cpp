@@ -361,6 +361,7 @@ kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *o
             m.replay_ok = s.replayOk;
             m.replay_max_error = s.replayMaxError;
             m.tree_states = s.treeStates;
+            m.tree_bytes = s.treeBytes;
             m.propagations = s.propagations;
             m.propagations_move = s.propagationsMove;
             m.propagations_interaction = s.propagationsInteraction;

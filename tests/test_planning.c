@@ -508,7 +508,7 @@ static void test_solution_json_has_the_documented_keys(void **state)
     assert_int_equal(kpmp_solution_json(s, 1, &json), KPMP_OK);
     const char *keys[] = {"\"scene\"", "\"planner\"", "\"mode\"", "\"seed\"", "\"solved\"", "\"exact\"",
                           "\"planning_time_s\"", "\"power\"", "\"energy_j\"", "\"path_duration_s\"",
-                          "\"path_steps\"", "\"replay_ok\"", "\"replay_max_error\"", "\"tree_states\"",
+                          "\"path_steps\"", "\"replay_ok\"", "\"replay_max_error\"", "\"tree_states\"", "\"tree_bytes\"",
                           "\"path\"", "\"location\"", "\"range\"", "\"mean_power_w\"",
                           "\"peak_step_power_w\"", "\"object_travel_m\"", "\"peak_object_speed_m_s\"",
                           "\"contact_time_s\""};
@@ -517,6 +517,37 @@ static void test_solution_json_has_the_documented_keys(void **state)
             fail_msg("key %s missing from the solution JSON", keys[i]);
     kpmp_string_free(json);
     kpmp_solution_destroy(s);
+    kpmp_scene_destroy(scene);
+}
+
+/* The tree's memory is reported, and follows what the search moved: among 40 boxes most states
+ * share the blocks of the boxes they did not push, so the tree holds under half of what every state's
+ * own copy of every box would (six doubles a box), and at least each state's own values. */
+static void test_tree_memory_follows_what_moved(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/clutter/corridor-40.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.mode = KPMP_MODE_PLAIN;
+    def.seed = 1;
+    def.max_propagations = 3000;
+    def.shortcut_budget = -1;
+    kpmp_planner *planner = NULL;
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    const kpmp_metrics m = metrics_of(solution);
+    const size_t objects = kpmp_scene_object_count(scene);
+    assert_true(objects >= 40);
+    assert_true(m.tree_states > 100);
+    const size_t dense = m.tree_states * objects * 6 * sizeof(double);
+    if (!(m.tree_bytes < dense / 2 && m.tree_bytes >= m.tree_states * 6 * sizeof(double)))
+        fail_msg("tree_bytes %zu for %zu states (every box in every state: %zu)", m.tree_bytes, m.tree_states, dense);
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
     kpmp_scene_destroy(scene);
 }
 
@@ -569,6 +600,7 @@ int main(void)
         cmocka_unit_test(test_each_step_uses_the_range_its_location_calls_for),
         cmocka_unit_test(test_plain_mode_uses_one_range_wide_enough_for_the_heaviest),
         cmocka_unit_test(test_solution_json_has_the_documented_keys),
+        cmocka_unit_test(test_tree_memory_follows_what_moved),
         cmocka_unit_test(test_car_scene_is_solved_and_replays),
         cmocka_unit_test(test_arm_scene_is_solved_and_replays),
     };

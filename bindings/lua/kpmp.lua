@@ -82,7 +82,7 @@ typedef struct kpmp_metrics {
     double contact_time_s;
     double energy_before_j; double mean_power_before_w; double peak_step_power_before_w;
     double object_travel_before_m; double peak_object_speed_before_m_s; double contact_time_before_s;
-    size_t objects_to_place; size_t objects_placed; double place_error_max_m;
+    size_t objects_to_place; size_t objects_placed; double place_error_max_m; size_t tree_bytes;
 } kpmp_metrics;
 kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);
 const char *kpmp_solution_planner(const kpmp_solution *solution);
@@ -382,7 +382,7 @@ local METRIC_FIELDS = {"goal_distance", "planning_time_s", "power", "energy_j", 
   "shortcut_edits", "mean_power_w", "peak_step_power_w", "object_travel_m", "peak_object_speed_m_s",
   "contact_time_s", "energy_before_j", "mean_power_before_w", "peak_step_power_before_w", "object_travel_before_m",
   "peak_object_speed_before_m_s", "contact_time_before_s", "objects_to_place", "objects_placed",
-  "place_error_max_m"}
+  "place_error_max_m", "tree_bytes"}
 local METRIC_FLAGS = {"solved", "exact", "replay_ok", "approximate"}
 
 -- A solution handle as a plain Lua table (metrics, poses per state and per robot body, steps with

@@ -25,6 +25,7 @@ namespace cli::bench
             {"replay_ok", "replay_ok BOOLEAN", &kpmp_metrics::replay_ok},
             {"replay_max_error", "replay_max_error REAL", &kpmp_metrics::replay_max_error},
             {"tree_states", "graph states INTEGER", &kpmp_metrics::tree_states},
+            {"tree_bytes", "tree_bytes INTEGER", &kpmp_metrics::tree_bytes},
             {"propagations", "propagations INTEGER", &kpmp_metrics::propagations},
             {"propagations_move", "propagations_move INTEGER", &kpmp_metrics::propagations_move},
             {"propagations_interaction", "propagations_interaction INTEGER", &kpmp_metrics::propagations_interaction},

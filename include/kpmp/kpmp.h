@@ -500,6 +500,10 @@ typedef struct kpmp_metrics {
     size_t objects_to_place;   /**< how many the goal places */
     size_t objects_placed;     /**< of them, at rest in their places at the path's end */
     double place_error_max_m;  /**< the largest distance of an object to place from its place at the end, m */
+    /* since 0.6 */
+    size_t tree_bytes;         /**< memory the tree's states held at the end of the search, bytes: each state's
+                                    robot part and block pointers, and each objects' block once however many
+                                    states share it (docs/metrics.md) */
 } kpmp_metrics;
 
 KPMP_API kpmp_status kpmp_solution_metrics(const kpmp_solution *solution, kpmp_metrics *out);

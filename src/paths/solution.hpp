@@ -49,6 +49,7 @@ namespace kpmp
         bool replayOk = false, pathCheckOk = false;
         double replayMaxError = 0.0;
         std::size_t treeStates = 0, propagations = 0;
+        std::size_t treeBytes = 0;  ///< what the tree's states held at the end (PushStateSpace::treeBytes)
         /// Propagation steps while planning by where they started: free space, near an mRegion, in contact.
         std::size_t propagationsMove = 0, propagationsInteraction = 0, propagationsContact = 0;
         PathFigures before;  ///< the path's figures as the planner found it, before shortcutting

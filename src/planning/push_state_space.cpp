@@ -192,6 +192,14 @@ namespace kpmp
         }
     }
 
+    std::size_t PushStateSpace::treeBytes(std::size_t states, std::size_t blocksBefore) const
+    {
+        const std::size_t own =
+            robotValues_ * sizeof(double) + (objects_ == 0 ? 0 : objectSpace_->blockCount() * sizeof(void *));
+        const std::size_t blocks = liveBlocks() > blocksBefore ? liveBlocks() - blocksBefore : 0;
+        return states * own + (objects_ == 0 ? 0 : blocks * objectSpace_->blockBytes(ObjectsStateSpace::kBlock));
+    }
+
     void PushStateSpace::settle(WorldState &w) const
     {
         // Only the robot's part can change in the round trip (an arm's bodies follow its joints);

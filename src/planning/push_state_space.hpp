@@ -107,6 +107,15 @@ namespace kpmp
         {
             return live_.load(std::memory_order_relaxed);
         }
+        /// Blocks of objects alive in this space's states (ObjectsStateSpace::liveBlocks; 0 without objects).
+        std::size_t liveBlocks() const
+        {
+            return objects_ == 0 ? 0 : objectSpace_->liveBlocks();
+        }
+        /// What `states` states hold that were made after `blocksBefore` blocks were alive: each
+        /// state's own values and block pointers, and each block made since once, bytes
+        /// (kpmp_metrics::tree_bytes; OMPL's allocation headers are not counted).
+        std::size_t treeBytes(std::size_t states, std::size_t blocksBefore) const;
 
     private:
         void copyObject(const ompl::base::State *objects, std::size_t i, WorldState &out) const;

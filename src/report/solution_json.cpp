@@ -52,6 +52,7 @@ namespace kpmp
                     {"path_check_ok", s.pathCheckOk},
                     {"replay_max_error", s.replayMaxError},
                     {"tree_states", s.treeStates},
+                    {"tree_bytes", s.treeBytes},
                     {"propagations", s.propagations},
                     {"propagations_move", s.propagationsMove},
                     {"propagations_interaction", s.propagationsInteraction},

@@ -222,7 +222,7 @@ namespace kpmp
         const WorkingClock searching = startClock();
         double nextReport = st.progressInterval;
         // States alive before the search starts are not the tree's.
-        const std::size_t baseStates = problem.space().liveStates();
+        const std::size_t baseStates = problem.space().liveStates(), baseBlocks = problem.space().liveBlocks();
         const auto treeStates = [&] {
             const std::size_t live = problem.space().liveStates();
             return live > baseStates ? live - baseStates : 0;
@@ -293,6 +293,7 @@ namespace kpmp
             return std::nullopt;  // another search won: nothing of this one is wanted
 
         Solution sol = solutionHeader(problem, *planner, seed, seconds(searching));
+        sol.treeBytes = problem.space().treeBytes(treeStates(), baseBlocks);
         if (status == ob::PlannerStatus::CRASH || status == ob::PlannerStatus::INVALID_START ||
             status == ob::PlannerStatus::INVALID_GOAL || status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
             throw Error(KPMP_E_PLANNER, st.planner + ": " + status.asString());

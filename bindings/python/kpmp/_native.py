@@ -133,7 +133,7 @@ class Metrics(Struct):
                 ("peak_step_power_before_w", ctypes.c_double), ("object_travel_before_m", ctypes.c_double),
                 ("peak_object_speed_before_m_s", ctypes.c_double), ("contact_time_before_s", ctypes.c_double),
                 ("objects_to_place", ctypes.c_size_t), ("objects_placed", ctypes.c_size_t),
-                ("place_error_max_m", ctypes.c_double)]
+                ("place_error_max_m", ctypes.c_double), ("tree_bytes", ctypes.c_size_t)]
 
 
 class StepInfo(Struct):
