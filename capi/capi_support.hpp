@@ -119,6 +119,7 @@ namespace kpmp_capi
         static constexpr std::size_t sizes[] = {offsetof(kpmp_metrics, propagations_move),  // 0.1
                                                 offsetof(kpmp_metrics, mean_power_w),       // 0.2
                                                 offsetof(kpmp_metrics, objects_to_place),   // 0.3, 0.4
+                                                offsetof(kpmp_metrics, tree_bytes),         // 0.5
                                                 sizeof(kpmp_metrics)};
     };
     template <>

@@ -205,6 +205,41 @@ static void test_a_0_2_metrics_struct_gets_its_fields_only(void **state)
     kpmp_scene_destroy(scene);
 }
 
+/* kpmp_metrics as released in 0.5: today's up to tree_bytes (0.6). */
+static void test_a_0_5_metrics_struct_gets_its_fields_only(void **state)
+{
+    (void)state;
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "rrt";
+    def.seed = 1;
+    def.max_propagations = 2000;
+    kpmp_planner *planner = NULL;
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    const size_t size_0_5 = offsetof(kpmp_metrics, tree_bytes);
+    struct
+    {
+        _Alignas(kpmp_metrics) unsigned char m[offsetof(kpmp_metrics, tree_bytes)];
+        unsigned char guard[64];
+    } old;
+    fill_guard((unsigned char *)&old, sizeof old);
+    memcpy(old.m, &size_0_5, sizeof size_0_5);
+    assert_int_equal(kpmp_solution_metrics(solution, (kpmp_metrics *)(void *)old.m), KPMP_OK);
+    assert_guard_intact(old.guard, sizeof old.guard);
+    kpmp_metrics now = {.struct_size = sizeof now};
+    assert_int_equal(kpmp_solution_metrics(solution, &now), KPMP_OK);
+    assert_true(now.tree_bytes > 0);
+    now.struct_size = size_0_5;
+    assert_memory_equal(old.m, &now, size_0_5);  /* the same fields, the same values */
+    kpmp_solution_destroy(solution);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 /* kpmp_planner_def as released in 0.2: 0.1's, then three fields. */
 typedef struct planner_def_0_2 {
     planner_def_0_1 v0_1;
@@ -262,6 +297,7 @@ int main(void)
         cmocka_unit_test(test_a_0_1_definition_plans_and_later_fields_take_defaults),
         cmocka_unit_test(test_a_0_1_metrics_struct_gets_its_fields_only),
         cmocka_unit_test(test_a_0_2_metrics_struct_gets_its_fields_only),
+        cmocka_unit_test(test_a_0_5_metrics_struct_gets_its_fields_only),
         cmocka_unit_test(test_a_0_2_definition_leaves_the_0_3_fields_unread),
         cmocka_unit_test(test_unknown_sizes_are_rejected_with_the_known_ones),
     };
