@@ -113,6 +113,25 @@ static void test_a_0_1_definition_plans_and_later_fields_take_defaults(void **st
     kpmp_scene_destroy(scene);
 }
 
+/* A small solution of the holonomic scene (RRT, seed 1, 2,000 propagations) to read metrics from. */
+static kpmp_solution *small_solution(void)
+{
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "rrt";
+    def.seed = 1;
+    def.max_propagations = 2000;
+    kpmp_planner *planner = NULL;
+    kpmp_solution *solution = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_planner_destroy(planner);  /* a solution outlives its planner and scene */
+    kpmp_scene_destroy(scene);
+    return solution;
+}
+
 /* kpmp_metrics as released in 0.1. */
 typedef struct metrics_0_1 {
     size_t struct_size;
@@ -127,17 +146,7 @@ typedef struct metrics_0_1 {
 static void test_a_0_1_metrics_struct_gets_its_fields_only(void **state)
 {
     (void)state;
-    kpmp_scene *scene = NULL;
-    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
-    kpmp_planner_def def;
-    kpmp_planner_def_default(&def);
-    def.planner = "rrt";
-    def.seed = 1;
-    def.max_propagations = 2000;
-    kpmp_planner *planner = NULL;
-    kpmp_solution *solution = NULL;
-    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_solution *solution = small_solution();
     struct
     {
         metrics_0_1 m;
@@ -156,8 +165,6 @@ static void test_a_0_1_metrics_struct_gets_its_fields_only(void **state)
     assert_int_equal(now.propagations_move + now.propagations_interaction + now.propagations_contact,
                      now.propagations);
     kpmp_solution_destroy(solution);
-    kpmp_planner_destroy(planner);
-    kpmp_scene_destroy(scene);
 }
 
 /* kpmp_metrics as released in 0.2. */
@@ -209,17 +216,7 @@ static void test_a_0_2_metrics_struct_gets_its_fields_only(void **state)
 static void test_a_0_5_metrics_struct_gets_its_fields_only(void **state)
 {
     (void)state;
-    kpmp_scene *scene = NULL;
-    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
-    kpmp_planner_def def;
-    kpmp_planner_def_default(&def);
-    def.planner = "rrt";
-    def.seed = 1;
-    def.max_propagations = 2000;
-    kpmp_planner *planner = NULL;
-    kpmp_solution *solution = NULL;
-    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
-    assert_int_equal(kpmp_planner_solve(planner, &solution), KPMP_OK);
+    kpmp_solution *solution = small_solution();
     const size_t size_0_5 = offsetof(kpmp_metrics, tree_bytes);
     struct
     {
@@ -236,8 +233,6 @@ static void test_a_0_5_metrics_struct_gets_its_fields_only(void **state)
     now.struct_size = size_0_5;
     assert_memory_equal(old.m, &now, size_0_5);  /* the same fields, the same values */
     kpmp_solution_destroy(solution);
-    kpmp_planner_destroy(planner);
-    kpmp_scene_destroy(scene);
 }
 
 /* kpmp_planner_def as released in 0.2: 0.1's, then three fields. */
