@@ -170,11 +170,14 @@ namespace kpmp
             return;
         ob::State *objects = cs->components[robot_.subspaceCount()];
         for (std::size_t i = 0; i < objects_; ++i)
-        {
-            const BodyState &b = in.object(i);
-            const double values[ObjectsStateSpace::kValues] = {b.pose.x, b.pose.y, b.pose.theta, b.vx, b.vy, b.w};
-            objectSpace_->write(objects, i, values);
-        }
+            writeObject(in, i, objects);
+    }
+
+    void PushStateSpace::writeObject(const WorldState &in, std::size_t i, ob::State *objects) const
+    {
+        const BodyState &b = in.object(i);
+        const double values[ObjectsStateSpace::kValues] = {b.pose.x, b.pose.y, b.pose.theta, b.vx, b.vy, b.w};
+        objectSpace_->write(objects, i, values);
     }
 
     void PushStateSpace::write(const WorldState &in, ob::State *state, const std::vector<std::size_t> &changed) const
@@ -185,11 +188,7 @@ namespace kpmp
             return;
         ob::State *objects = cs->components[robot_.subspaceCount()];
         for (std::size_t i : changed)
-        {
-            const BodyState &b = in.object(i);
-            const double values[ObjectsStateSpace::kValues] = {b.pose.x, b.pose.y, b.pose.theta, b.vx, b.vy, b.w};
-            objectSpace_->write(objects, i, values);
-        }
+            writeObject(in, i, objects);
     }
 
     std::size_t PushStateSpace::treeBytes(std::size_t states, std::size_t blocksBefore) const

@@ -119,6 +119,7 @@ namespace kpmp
 
     private:
         void copyObject(const ompl::base::State *objects, std::size_t i, WorldState &out) const;
+        void writeObject(const WorldState &in, std::size_t i, ompl::base::State *objects) const;
 
         const RobotModel &robot_;
         const RestIndex &rest_;

@@ -4,6 +4,8 @@
 // touching a fixed object, an object leaving the workspace. In kappa mode also
 // invalid: touching a manipulatable object from outside its active mRegions,
 // or touching an object too heavy to push.
+#include <optional>
+
 #include <ompl/base/StateValidityChecker.h>
 
 #include "planning/problem.hpp"
@@ -58,9 +60,9 @@ namespace kpmp
         bool broken(const WorldState &now, const std::vector<RobotTouch> &touches,
                     const std::vector<std::size_t> *offRest) const override
         {
-            if (!offRest)
-                return !checker_->brokenTouchRule(now, touches).empty();
-            const Reasoner::KnownOffRest known(now, *offRest);
+            std::optional<Reasoner::KnownOffRest> known;  // else the occupancy tests look at every object
+            if (offRest)
+                known.emplace(now, *offRest);
             return !checker_->brokenTouchRule(now, touches).empty();
         }
 
