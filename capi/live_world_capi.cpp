@@ -528,6 +528,7 @@ void kpmp_executor_def_init(kpmp_executor_def *def)
     def->rest_speed = d.restSpeed;
     def->max_rest_steps = d.maxRestSteps;
     def->open_loop = d.closed ? 0 : 1;
+    def->track_frequency = d.trackFrequency;
 }
 
 kpmp_status kpmp_executor_create(kpmp_executor **out, const kpmp_planner *planner, const kpmp_state *start,
@@ -558,6 +559,7 @@ kpmp_status kpmp_executor_create(kpmp_executor **out, const kpmp_planner *planne
         loop.restSpeed = def->rest_speed;
         loop.maxRestSteps = def->max_rest_steps;
         loop.closed = def->open_loop == 0;
+        loop.trackFrequency = def->track_frequency;
         auto executor = std::make_unique<kpmp_executor>();
         executor->rep = std::make_unique<kpmp::ClosedLoop>(root, planner->session->settings(), from, g, loop);
         *out = executor.release();

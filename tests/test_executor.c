@@ -198,6 +198,83 @@ static void test_a_start_against_a_wall_is_backed_off(void **unused)
     kpmp_scene_destroy(scene);
 }
 
+/* Feedback about the plan's motion, for the arm (track_frequency): the command for the second Box2D
+ * step of the plan's first step, from the plan's first state with the elbow (joint 1) moved by
+ * `elbow_offset`. */
+static kpmp_command arm_command_from(double elbow_offset, double track_frequency)
+{
+    kpmp_scene *scene = NULL;
+    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/arm-push.json")), KPMP_OK);
+    kpmp_planner_def pdef;
+    kpmp_planner_def_default(&pdef);
+    pdef.planner = "kpiece";
+    pdef.seed = 1;
+    pdef.time_limit_s = 600.0;
+    pdef.max_propagations = 200000;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &pdef), KPMP_OK);
+    kpmp_executor_def def;
+    kpmp_executor_def_init(&def);
+    def.budget_ms = 0.0;
+    def.budget_propagations = 2000;
+    def.track_frequency = track_frequency;
+    kpmp_executor *executor = NULL;
+    assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_OK);
+    kpmp_state *world = NULL;
+    assert_int_equal(kpmp_state_from_scene(scene, &world), KPMP_OK);
+    kpmp_command c = {.struct_size = sizeof c};
+    for (int call = 0; call < 100000 && c.phase != KPMP_EXECUTOR_EXECUTING; ++call)
+        assert_true(step_on(executor, world, &c));
+    assert_int_equal(c.phase, KPMP_EXECUTOR_EXECUTING);
+    /* The first Box2D step of plan step 0 is done; the next call is its second, from the plan's
+     * state 0 with the elbow moved by `elbow_offset`. */
+    kpmp_solution *plan = NULL;
+    assert_int_equal(kpmp_executor_plan(executor, &plan), KPMP_OK);
+    kpmp_state_destroy(world);
+    world = NULL;
+    assert_int_equal(kpmp_state_from_solution(plan, 0, &world), KPMP_OK);
+    double q[8], dq[8];
+    size_t n = 0;
+    assert_int_equal(kpmp_state_joints(world, q, dq, 8, &n), KPMP_OK);
+    assert_int_equal(n, 3);
+    q[1] += elbow_offset;
+    assert_int_equal(kpmp_state_set_joints(world, q, dq, n), KPMP_OK);
+    assert_true(step_on(executor, world, &c));
+    assert_int_equal(c.phase, KPMP_EXECUTOR_EXECUTING);
+    assert_int_equal(c.plan_step, 0);
+    kpmp_solution_destroy(plan);
+    kpmp_state_destroy(world);
+    kpmp_executor_destroy(executor);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+    return c;
+}
+
+static void test_the_arm_is_pulled_back_towards_its_plan(void **unused)
+{
+    (void)unused;
+    kpmp_executor_def def;
+    kpmp_executor_def_init(&def);
+    assert_true(def.track_frequency > 0.0); /* on by default */
+    const kpmp_command plain = arm_command_from(0.0, 0.0);
+    assert_int_equal(plain.torque_count, 3);
+    for (int k = 0; k < 2; ++k)  /* with no feedback the offset changes nothing */
+    {
+        const kpmp_command c = arm_command_from(k ? 0.02 : -0.02, 0.0);
+        for (size_t i = 0; i < 3; ++i)
+            assert_true(c.torques[i] == plain.torques[i]);
+    }
+    const kpmp_command on_plan = arm_command_from(0.0, def.track_frequency);
+    const kpmp_command past = arm_command_from(0.02, def.track_frequency);
+    const kpmp_command short_of = arm_command_from(-0.02, def.track_frequency);
+    /* The elbow's correction is I (w^2 e + 2 w de/dt), and its inertia about its axis does not
+     * depend on its own angle: moving it either way changes its torque by the same amount, opposite
+     * in sign, against the offset. */
+    const double pulled = past.torques[1] - on_plan.torques[1], pushed = short_of.torques[1] - on_plan.torques[1];
+    assert_true(pulled < -0.01 && pushed > 0.01);
+    assert_true(fabs(pulled + pushed) < 1e-9);
+}
+
 static void test_bad_settings_are_named(void **unused)
 {
     (void)unused;
@@ -215,6 +292,10 @@ static void test_bad_settings_are_named(void **unused)
     def.aim = 1.5;
     assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_E_INVALID_ARGUMENT);
     assert_non_null(strstr(kpmp_last_error(), "aim:"));
+    kpmp_executor_def_init(&def);
+    def.track_frequency = -1.0;
+    assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "track_frequency:"));
     kpmp_executor_def_init(&def);
     def.struct_size = 3;
     assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_E_STRUCT_SIZE);
@@ -243,6 +324,7 @@ int main(void)
         cmocka_unit_test(test_an_undisturbed_plan_reaches_the_goal_without_replanning),
         cmocka_unit_test(test_a_robot_carried_back_plans_again_and_still_arrives),
         cmocka_unit_test(test_a_start_against_a_wall_is_backed_off),
+        cmocka_unit_test(test_the_arm_is_pulled_back_towards_its_plan),
         cmocka_unit_test(test_bad_settings_are_named),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

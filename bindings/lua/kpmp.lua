@@ -156,6 +156,7 @@ typedef struct kpmp_executor kpmp_executor;
 typedef struct kpmp_executor_def {
     size_t struct_size; double budget_ms; size_t budget_propagations; unsigned check_every; unsigned max_replans;
     double tolerance; double aim; double rest_speed; unsigned max_rest_steps; int open_loop;
+    double track_frequency;
 } kpmp_executor_def;
 typedef struct kpmp_command {
     size_t struct_size; int phase; double force_x, force_y; size_t torque_count; double torques[8];
@@ -713,7 +714,7 @@ local EXECUTOR_WHOLE = {budget_propagations = true, check_every = true, max_repl
 
 --- The kernel's closed loop (kpmp_executor) with M.plan's options, from `state` (nil: the start) to `goal` (nil:
 --- the scene's); `settings` are kpmp_executor_def's fields (budget_ms, budget_propagations, check_every, max_replans,
---- tolerance, aim, rest_speed, max_rest_steps, open_loop). Call executor:step(measured) once per Box2D step.
+--- tolerance, aim, rest_speed, max_rest_steps, open_loop, track_frequency). Call executor:step(measured) once per Box2D step.
 function M.executor(scene, options, settings, state, goal)
   local planner, err = make_planner(scene, options or {})
   if not planner then return nil, err end

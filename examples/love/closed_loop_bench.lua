@@ -27,10 +27,11 @@ function M.kickOf(plan)
   return best, dir, KICK_DISTANCE
 end
 
-local function runOne(kpmp, scene, geometry, seed, closed, kicked)
+local function runOne(kpmp, scene, geometry, seed, closed, kicked, trackFrequency)
   local world = LoveWorld.new(geometry)
   local ex = Executor.new(kpmp, scene, world, {
     closed = closed, budget_propagations = 300, check_every = 1, max_replans = 30, tolerance = 0.05, aim = 1,
+    track_frequency = trackFrequency,
     plan = {planner = "kpiece", mode = "kappa", seed = seed, time_limit = 20}})
   local kickedYet, firstPlan = false, nil
   for _ = 1, MAX_FRAMES do
@@ -54,8 +55,9 @@ local function runOne(kpmp, scene, geometry, seed, closed, kicked)
   return ex.phase == "reached", ex.replans, ex.frames
 end
 
---- scenes: paths; seeds: count. Returns the table's rows.
-function M.run(kpmp, cjson, scenes, seeds)
+--- scenes: paths; seeds: count; trackFrequency: the executor's track_frequency (nil: its default).
+--- Returns the table's rows.
+function M.run(kpmp, cjson, scenes, seeds, trackFrequency)
   print("| scene | disturbance | open loop reached | closed loop reached | replans (closed, mean) |")
   print("|---|---|---|---|---|")
   local rows = {}
@@ -65,8 +67,8 @@ function M.run(kpmp, cjson, scenes, seeds)
     for _, kicked in ipairs({false, true}) do
       local open, closed, replans = 0, 0, 0
       for seed = 1, seeds do
-        if runOne(kpmp, scene, geometry, seed, false, kicked) then open = open + 1 end
-        local ok, n = runOne(kpmp, scene, geometry, seed, true, kicked)
+        if runOne(kpmp, scene, geometry, seed, false, kicked, trackFrequency) then open = open + 1 end
+        local ok, n = runOne(kpmp, scene, geometry, seed, true, kicked, trackFrequency)
         if ok then closed = closed + 1 end
         replans = replans + n
       end

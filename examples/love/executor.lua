@@ -27,7 +27,8 @@ function Executor:begin(goal)
   local o = self.options
   self.loop = assert(self.kpmp.executor(self.scene, o.plan, {
     budget_ms = o.budget_ms or 0, budget_propagations = o.budget_propagations or 0, check_every = o.check_every,
-    max_replans = o.max_replans, tolerance = o.tolerance, aim = o.aim or 1, open_loop = not o.closed},
+    max_replans = o.max_replans, tolerance = o.tolerance, aim = o.aim or 1, open_loop = not o.closed,
+    track_frequency = o.track_frequency},
     goal and self.state or nil, goal))
   self.replansBefore = self.replans
   self.planMade = nil

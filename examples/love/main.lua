@@ -5,7 +5,7 @@
 -- longer reaches the goal (executor.lua, over kpmp's own closed loop). Drag a box with the mouse to disturb
 -- it; click elsewhere to set a new goal.
 --   love examples/love [SCENE.json] [--screenshot FILE.png [--kick]]
---   love examples/love --closed-loop-bench [--seeds N] [SCENE.json...]
+--   love examples/love --closed-loop-bench [--seeds N] [--track-frequency W] [SCENE.json...]
 local cjson, kpmp
 local LoveWorld, Executor
 local app = {}
@@ -73,6 +73,7 @@ function love.load(args)
     elseif args[i] == "--kick" then app.kick = true
     elseif args[i] == "--closed-loop-bench" then bench = true
     elseif args[i] == "--seeds" then seeds = tonumber(args[i + 1])
+    elseif args[i] == "--track-frequency" then app.trackFrequency = tonumber(args[i + 1])
     elseif args[i]:match("%.json$") then scenes[#scenes + 1] = args[i] end
   end
   if app.screenshot or bench then
@@ -90,7 +91,7 @@ function love.load(args)
     if #scenes == 0 then
       scenes = {root .. "/scenes/holonomic-push.json", root .. "/scenes/car-push.json", root .. "/scenes/arm-push.json"}
     end
-    require("closed_loop_bench").run(kpmp, cjson, scenes, seeds)
+    require("closed_loop_bench").run(kpmp, cjson, scenes, seeds, app.trackFrequency)
     love.event.quit(0)
     return
   end

@@ -10,7 +10,10 @@
 // off, the rest of the plan is re-simulated from the measured world (checks/execution_check.hpp).
 // When it no longer reaches the goal, or the plan ends short of it, the robot idles until the world is at rest
 // (so that the world a new plan starts from is still the world when it is ready) and plans
-// again from the world as it is. A measured start that breaks κ's touch rules but not plain's
+// again from the world as it is. While a plan is executed, the robot's command is the plan's with
+// feedback about where the plan has the robot (RobotModel::track: an arm's joints; a mobile base
+// plays its plan as it is), so that a world a little off is pulled back rather than left to drift
+// past the tolerance. A measured start that breaks κ's touch rules but not plain's
 // (the robot left touching an object outside its mRegions) is planned from in plain mode, once
 // per such start; from a start no mode accepts (a link pressed into a fixed body, an arm past
 // the workspace) the robot is first backed off (execution/back_off.hpp), then the world is let
@@ -38,6 +41,7 @@ namespace kpmp
         double aim = 1.0;                     ///< the share of the goal's tolerance a plan aims within
         double restSpeed = 1e-3;              ///< m/s: at rest, for planning again
         unsigned maxRestSteps = 180;          ///< Box2D steps to wait for rest at most
+        double trackFrequency = 2.5;  ///< rad/s: feedback about the plan's motion (0: none; RobotModel::track)
         bool closed = true;                   ///< false: open loop (the first plan played as it is)
     };
 

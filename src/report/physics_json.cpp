@@ -54,6 +54,12 @@ namespace kpmp
             d["filter"] = {{"category", filter.categoryBits}, {"mask", filter.maskBits}, {"group", filter.groupIndex}};
             described.push_back(d);
         }
+        // A joint's anchor on a body of the description is in that body's frame; on the ground, in the
+        // world's. kpmp hangs an arm on a static body of its own at the arm's base, whose frame is not
+        // the world's: its local anchor (0, 0) would put a rebuilt arm's base at the origin.
+        const auto anchor = [&](const b2Body *b, const b2Vec2 &local) {
+            return name(b).is_string() ? vec(b->GetWorldPoint(local)) : vec(local);
+        };
         json joints = json::array();
         for (b2Joint *j = world.box2d().GetJointList(); j; j = j->GetNext())
         {
@@ -69,8 +75,8 @@ namespace kpmp
             {
                 auto *rj = static_cast<b2RevoluteJoint *>(j);
                 d["type"] = "revolute";
-                d["anchor_a"] = vec(rj->GetLocalAnchorA());
-                d["anchor_b"] = vec(rj->GetLocalAnchorB());
+                d["anchor_a"] = anchor(rj->GetBodyA(), rj->GetLocalAnchorA());
+                d["anchor_b"] = anchor(rj->GetBodyB(), rj->GetLocalAnchorB());
                 d["reference_angle"] = rj->GetReferenceAngle();
                 d["limit"] = rj->IsLimitEnabled() ? json{rj->GetLowerLimit(), rj->GetUpperLimit()} : json();
                 d["motor_torque"] = rj->IsMotorEnabled() ? json(rj->GetMaxMotorTorque()) : json();
@@ -79,8 +85,8 @@ namespace kpmp
             {
                 auto *wj = static_cast<b2WeldJoint *>(j);
                 d["type"] = "weld";  // an arm's end effector on its last link
-                d["anchor_a"] = vec(wj->GetLocalAnchorA());
-                d["anchor_b"] = vec(wj->GetLocalAnchorB());
+                d["anchor_a"] = anchor(wj->GetBodyA(), wj->GetLocalAnchorA());
+                d["anchor_b"] = anchor(wj->GetBodyB(), wj->GetLocalAnchorB());
                 d["reference_angle"] = wj->GetReferenceAngle();
             }
             else

@@ -6,8 +6,34 @@ namespace kpmp
 {
     ArmKinematics::ArmKinematics(const ArmSpec &spec) : base_(spec.base), effectorOffset_(0.5 * spec.effectorLength)
     {
+        // Each body a uniform box, as Box2D's polygon mass data makes it: m (l^2 + w^2) / 12 about its centre.
+        const auto add = [&](double length, double width, double mass) {
+            masses_.push_back(mass);
+            centralInertias_.push_back(mass * (length * length + width * width) / 12.0);
+        };
         for (const ArmLink &l : spec.links)
+        {
             lengths_.push_back(l.length);
+            add(l.length, l.width, l.mass);
+        }
+        add(spec.effectorLength, spec.effectorWidth, spec.effectorMass);
+    }
+
+    Eigen::VectorXd ArmKinematics::jointInertias(const Eigen::VectorXd &q) const
+    {
+        const std::vector<Vec2> joints = jointPositions(q);
+        std::vector<Pose> links;
+        Pose effector;
+        poses(q, links, effector);
+        links.push_back(effector);
+        Eigen::VectorXd inertia = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(lengths_.size()));
+        for (std::size_t i = 0; i < lengths_.size(); ++i)
+            for (std::size_t b = i; b < links.size(); ++b)  // joint i turns body b about joints[i]
+            {
+                const double rx = links[b].x - joints[i].x, ry = links[b].y - joints[i].y;
+                inertia[static_cast<Eigen::Index>(i)] += centralInertias_[b] + masses_[b] * (rx * rx + ry * ry);
+            }
+        return inertia;
     }
 
     std::vector<Vec2> ArmKinematics::jointPositions(const Eigen::VectorXd &q) const

@@ -54,10 +54,14 @@ namespace kpmp
         Vec2 pointVelocity(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, std::size_t link, Vec2 p) const;
         /// Joint positions (the base first).
         std::vector<Vec2> jointPositions(const Eigen::VectorXd &q) const;
+        /// Each joint's inertia about its axis of every body beyond it (links and effector) for joint
+        /// angles `q`, kg m^2: the diagonal of the arm's joint-space inertia matrix.
+        Eigen::VectorXd jointInertias(const Eigen::VectorXd &q) const;
 
     private:
         Vec2 base_;
         std::vector<double> lengths_;
+        std::vector<double> masses_, centralInertias_;  ///< per body (the links, then the effector): kg, kg m^2
         double effectorOffset_;  ///< effector centre beyond the last joint's tip, m
     };
 }  // namespace kpmp

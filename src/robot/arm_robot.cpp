@@ -366,6 +366,37 @@ namespace kpmp
         return a;
     }
 
+    void ArmRobot::track(const WorldState &from, const WorldState &to, double duration, double share,
+                         const WorldState &measured, double frequency, Actuation &a) const
+    {
+        if (frequency <= 0.0 || a.torques.size() < links_.size())
+            return;
+        Eigen::VectorXd q0, dq0, q1, dq1, q, dq;
+        joints(from, q0, dq0);
+        joints(to, q1, dq1);
+        joints(measured, q, dq);
+        // Where the plan has the joints part-way through its step: the cubic through both ends'
+        // angles and rates (a constant torque bends the path, so a straight line between the ends
+        // would ask for a correction the plan does not want); the rates in between, linearly.
+        const double s = share, h10 = s * (1.0 - s) * (1.0 - s), h01 = s * s * (3.0 - 2.0 * s),
+                     h11 = s * s * (s - 1.0);
+        // Gains of a critically damped joint of that inertia: torque = I (w^2 e + 2 w de/dt). Scaled
+        // by each joint's own inertia, as a single gain is not: the distal joints, some 30 times
+        // lighter, would ring at the gain that holds the first.
+        const Eigen::VectorXd inertia = kinematics_.jointInertias(q);
+        const double w2 = frequency * frequency, w1 = 2.0 * frequency;
+        for (Eigen::Index i = 0; i < q.size(); ++i)
+        {
+            const double travel = std::remainder(q1[i] - q0[i], 2.0 * M_PI);
+            const double wantQ = q0[i] + h10 * duration * dq0[i] + h01 * travel + h11 * duration * dq1[i];
+            const double wantDq = dq0[i] + s * (dq1[i] - dq0[i]);
+            const double correction =
+                inertia[i] * (w2 * std::remainder(wantQ - q[i], 2.0 * M_PI) + w1 * (wantDq - dq[i]));
+            double &tau = a.torques[static_cast<std::size_t>(i)];
+            tau = std::clamp(tau + correction, -arm_.maxJointTorque, arm_.maxJointTorque);
+        }
+    }
+
     double ArmRobot::stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double) const
     {
         // Paper, eq. (mpower): sum of tau . omega over the joints (mean joint speed over the step).

@@ -89,7 +89,8 @@ class ExecutorDef(Struct):
     _fields_ = [("struct_size", ctypes.c_size_t), ("budget_ms", ctypes.c_double),
                 ("budget_propagations", ctypes.c_size_t), ("check_every", ctypes.c_uint),
                 ("max_replans", ctypes.c_uint), ("tolerance", ctypes.c_double), ("aim", ctypes.c_double),
-                ("rest_speed", ctypes.c_double), ("max_rest_steps", ctypes.c_uint), ("open_loop", ctypes.c_int)]
+                ("rest_speed", ctypes.c_double), ("max_rest_steps", ctypes.c_uint), ("open_loop", ctypes.c_int),
+                ("track_frequency", ctypes.c_double)]
 
 
 class Command(Struct):

@@ -1,5 +1,6 @@
 """The Python binding against the real library (run by CTest with KPMP_LIBRARY set)."""
 import gc
+import json
 import math
 import threading
 import time
@@ -27,6 +28,18 @@ class SceneTest(unittest.TestCase):
         g = scene.geometry()
         self.assertEqual(g["robot"]["type"], "disc")
         self.assertEqual(len(g["movable"]), 2)
+
+    def test_an_arm_off_the_origin_hangs_on_its_base(self):
+        # The physics description's anchor on the ground is a world point: an arm rebuilt from
+        # it hangs on its base, wherever that is (kpmp's own base body is not at the origin).
+        text = (ROOT / "scenes" / "arm-push.json").read_text()
+        moved = json.loads(text)
+        moved["robot"]["base"] = [0.05, -0.04]
+        scene = kpmp.Scene.from_string(json.dumps(moved), base_dir=str(ROOT / "scenes"))
+        base = [j for j in scene.geometry()["physics"]["joints"] if j["a"] == "ground" and j["type"] == "revolute"]
+        self.assertEqual(len(base), 1)
+        self.assertAlmostEqual(base[0]["anchor_a"][0], 0.05, places=6)
+        self.assertAlmostEqual(base[0]["anchor_a"][1], -0.04, places=6)
 
     def test_bad_scene_raises_with_the_library_message(self):
         with self.assertRaises(kpmp.SceneError) as cm:
@@ -310,6 +323,10 @@ class ExecutorTest(unittest.TestCase):
         scene = kpmp.Scene.load(str(ROOT / "scenes" / "holonomic-push.json"))
         planner = kpmp.Planner(scene, "kpiece", mode="kappa", seed=1, max_propagations=60000)
         self.assertEqual(kpmp.Executor.defaults()["check_every"], 1)
+        self.assertGreater(kpmp.Executor.defaults()["track_frequency"], 0.0)
+        with self.assertRaises(kpmp.InvalidArgumentError) as caught:
+            planner.executor(track_frequency=-1.0)
+        self.assertIn("track_frequency:", str(caught.exception))
         executor = planner.executor(budget_ms=0.0, budget_propagations=2000)
         world = scene.start_state()
         for _ in range(100000):
