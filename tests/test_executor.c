@@ -201,7 +201,7 @@ static void test_a_start_against_a_wall_is_backed_off(void **unused)
 /* Feedback about the plan's motion, for the arm (track_frequency): the command for the second Box2D
  * step of the plan's first step, from the plan's first state with the elbow (joint 1) moved by
  * `elbow_offset`. */
-static kpmp_command arm_command_from(double elbow_offset, double track_frequency)
+static kpmp_command arm_command_from(double elbow_offset, double track_frequency, int open_loop)
 {
     kpmp_scene *scene = NULL;
     assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/arm-push.json")), KPMP_OK);
@@ -218,6 +218,7 @@ static kpmp_command arm_command_from(double elbow_offset, double track_frequency
     def.budget_ms = 0.0;
     def.budget_propagations = 2000;
     def.track_frequency = track_frequency;
+    def.open_loop = open_loop;
     kpmp_executor *executor = NULL;
     assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_OK);
     kpmp_state *world = NULL;
@@ -256,17 +257,16 @@ static void test_the_arm_is_pulled_back_towards_its_plan(void **unused)
     kpmp_executor_def def;
     kpmp_executor_def_init(&def);
     assert_true(def.track_frequency > 0.0); /* on by default */
-    const kpmp_command plain = arm_command_from(0.0, 0.0);
+    /* With no feedback, and open loop whatever the setting, the offset changes nothing. */
+    const kpmp_command plain = arm_command_from(0.0, 0.0, 0);
+    const kpmp_command untracked = arm_command_from(0.02, 0.0, 0);
+    const kpmp_command open = arm_command_from(0.02, def.track_frequency, 1);
     assert_int_equal(plain.torque_count, 3);
-    for (int k = 0; k < 2; ++k)  /* with no feedback the offset changes nothing */
-    {
-        const kpmp_command c = arm_command_from(k ? 0.02 : -0.02, 0.0);
-        for (size_t i = 0; i < 3; ++i)
-            assert_true(c.torques[i] == plain.torques[i]);
-    }
-    const kpmp_command on_plan = arm_command_from(0.0, def.track_frequency);
-    const kpmp_command past = arm_command_from(0.02, def.track_frequency);
-    const kpmp_command short_of = arm_command_from(-0.02, def.track_frequency);
+    for (size_t i = 0; i < 3; ++i)
+        assert_true(untracked.torques[i] == plain.torques[i] && open.torques[i] == plain.torques[i]);
+    const kpmp_command on_plan = arm_command_from(0.0, def.track_frequency, 0);
+    const kpmp_command past = arm_command_from(0.02, def.track_frequency, 0);
+    const kpmp_command short_of = arm_command_from(-0.02, def.track_frequency, 0);
     /* The elbow's correction is I (w^2 e + 2 w de/dt), and its inertia about its axis does not
      * depend on its own angle: moving it either way changes its torque by the same amount, opposite
      * in sign, against the offset. */
@@ -296,6 +296,9 @@ static void test_bad_settings_are_named(void **unused)
     def.track_frequency = -1.0;
     assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_E_INVALID_ARGUMENT);
     assert_non_null(strstr(kpmp_last_error(), "track_frequency:"));
+    def.track_frequency = 31.0; /* above half of 60 Box2D steps a second */
+    assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "half the scene's Box2D steps a second"));
     kpmp_executor_def_init(&def);
     def.struct_size = 3;
     assert_int_equal(kpmp_executor_create(&executor, planner, NULL, NULL, &def), KPMP_E_STRUCT_SIZE);

@@ -622,10 +622,10 @@ typedef struct kpmp_executor_def {
     double rest_speed;           /**< at rest, for planning again: no body faster, m/s (default 0.001) */
     unsigned max_rest_steps;     /**< Box2D steps to wait for rest at most (default 180) */
     int open_loop;               /**< non-zero: the first plan played as it is, no checks, no replans */
-    double track_frequency;      /**< feedback about the plan's motion while it is executed, rad/s: the natural
-                                      frequency of a critically damped correction towards where the plan has the
+    double track_frequency;      /**< closed loop only: feedback about the plan's motion while it is executed,
+                                      rad/s, the frequency that sets a correction towards where the plan has the
                                       robot (an arm's joints; a disc's and a car's plans are played as they are);
-                                      0: none (default 2.5; docs/live-world.md) */
+                                      0: none; at most 0.5 / physics.time_step (default 2.5; docs/live-world.md) */
 } kpmp_executor_def;
 
 /** What to apply for one Box2D step of the host's world. */

@@ -45,8 +45,12 @@ namespace kpmp
             throw Error(KPMP_E_INVALID_ARGUMENT, "check_every: at least 1 plan step");
         if (bad(loop_.tolerance) || loop_.tolerance == 0.0 || loop_.tolerance > 100.0)
             throw Error(KPMP_E_INVALID_ARGUMENT, "tolerance: a distance above 0 and up to 100 m");
-        if (bad(loop_.trackFrequency) || loop_.trackFrequency > 1000.0)
-            throw Error(KPMP_E_INVALID_ARGUMENT, "track_frequency: a frequency from 0 (no feedback) to 1000 rad/s");
+        // A correction held for a Box2D step overshoots once the frequency nears the step rate.
+        const double fastest = 0.5 / root_->scene.physics.timeStep;
+        if (bad(loop_.trackFrequency) || loop_.trackFrequency > fastest)
+            throw Error(KPMP_E_INVALID_ARGUMENT, "track_frequency: a frequency from 0 (no feedback) to " +
+                                                     std::to_string(fastest) +
+                                                     " rad/s (half the scene's Box2D steps a second)");
         if (!(loop_.aim > 0.0 && loop_.aim <= 1.0))
             throw Error(KPMP_E_INVALID_ARGUMENT, "aim: a share above 0 and up to 1 of the goal's tolerance");
         if (bad(loop_.restSpeed) || loop_.restSpeed > 100.0)
@@ -320,8 +324,9 @@ namespace kpmp
         c.planStep = step_;
         const long boxSteps =
             std::max(1L, std::lround(r.duration / planScene_->scene.physics.timeStep));
-        if (loop_.closed && loop_.trackFrequency > 0.0)
-            planScene_->geometry->robot().track(plan_->states[step_], plan_->states[step_ + 1], r.duration,
+        const RobotModel &robot = planScene_->geometry->robot();
+        if (loop_.closed && loop_.trackFrequency > 0.0 && robot.tracks())
+            robot.track(plan_->states[step_], plan_->states[step_ + 1], r.duration,
                                                 static_cast<double>(sub_) / static_cast<double>(boxSteps),
                                                 robotStateIn(*planScene_, measured), loop_.trackFrequency,
                                                 c.actuation);

@@ -41,7 +41,7 @@ namespace kpmp
         double aim = 1.0;                     ///< the share of the goal's tolerance a plan aims within
         double restSpeed = 1e-3;              ///< m/s: at rest, for planning again
         unsigned maxRestSteps = 180;          ///< Box2D steps to wait for rest at most
-        double trackFrequency = 2.5;  ///< rad/s: feedback about the plan's motion (0: none; RobotModel::track)
+        double trackFrequency = 2.5;          ///< rad/s: feedback about the plan's motion (0: none; RobotModel::track)
         bool closed = true;                   ///< false: open loop (the first plan played as it is)
     };
 

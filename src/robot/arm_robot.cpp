@@ -380,9 +380,12 @@ namespace kpmp
         // would ask for a correction the plan does not want); the rates in between, linearly.
         const double s = share, h10 = s * (1.0 - s) * (1.0 - s), h01 = s * s * (3.0 - 2.0 * s),
                      h11 = s * s * (s - 1.0);
-        // Gains of a critically damped joint of that inertia: torque = I (w^2 e + 2 w de/dt). Scaled
-        // by each joint's own inertia, as a single gain is not: the distal joints, some 30 times
-        // lighter, would ring at the gain that holds the first.
+        // Gains of a critically damped joint of inertia I, torque = I (w^2 e + 2 w de/dt), with I the
+        // joint's inertia with the others held (the diagonal of the joint-space inertia matrix), so
+        // that the distal joints, some 30 times lighter, do not ring at the gain that holds the first.
+        // The coupled arm is not critically damped at w: a joint whose neighbours move sees less
+        // inertia than I, so some of its modes stand well above w, which is why the frequency that
+        // works is low (bench/notebook, "an arm that follows its plan").
         const Eigen::VectorXd inertia = kinematics_.jointInertias(q);
         const double w2 = frequency * frequency, w1 = 2.0 * frequency;
         for (Eigen::Index i = 0; i < q.size(); ++i)

@@ -65,6 +65,10 @@ namespace kpmp
         double stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double dt) const override;
         const char *violatesLimits(const WorldState &w) const override;
         std::vector<Actuation> jointPushes(double effort) const override;
+        bool tracks() const override
+        {
+            return true;
+        }
         /// Joint-space feedback about the plan's joint path, each joint's gain scaled by its inertia.
         void track(const WorldState &from, const WorldState &to, double duration, double share,
                    const WorldState &measured, double frequency, Actuation &a) const override;

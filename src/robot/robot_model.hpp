@@ -98,11 +98,16 @@ namespace kpmp
         {
             return {};
         }
+        /// Does track() correct anything (an arm's joints), or are the robot's plans played as they are?
+        virtual bool tracks() const
+        {
+            return false;
+        }
         /// Feedback for a plan carried out in a world that differs from the model (the closed loop):
         /// corrects `a`, the plan's actuation for its step from `from` to `to` (`duration` s), towards
         /// where the plan has the robot `share` (0 to 1) of the way through that step, the robot being
-        /// as `measured`; critically damped at natural frequency `frequency` (rad/s). The default adds
-        /// nothing: a mobile base's plans are played as they are.
+        /// as `measured`, with gains set by `frequency` (rad/s). The default adds nothing: a mobile
+        /// base's plans are played as they are.
         virtual void track(const WorldState & /*from*/, const WorldState & /*to*/, double /*duration*/,
                            double /*share*/, const WorldState & /*measured*/, double /*frequency*/,
                            Actuation & /*a*/) const
