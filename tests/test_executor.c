@@ -18,18 +18,24 @@
 #include "kpmp/kpmp.h"
 #include "test_support.h"
 
-static kpmp_planner *holonomic_planner(kpmp_scene **scene)
+/* A KPIECE1 planner, seed 1, on a bundled scene, under a work budget. */
+static kpmp_planner *planner_on(const char *scene_file, size_t max_propagations, kpmp_scene **scene)
 {
-    assert_int_equal(kpmp_scene_load_file(scene, source_path("scenes/holonomic-push.json")), KPMP_OK);
+    assert_int_equal(kpmp_scene_load_file(scene, source_path(scene_file)), KPMP_OK);
     kpmp_planner_def def;
     kpmp_planner_def_default(&def);
     def.planner = "kpiece";
     def.seed = 1;
     def.time_limit_s = 600.0;
-    def.max_propagations = 60000;
+    def.max_propagations = max_propagations;
     kpmp_planner *planner = NULL;
     assert_int_equal(kpmp_planner_create(&planner, *scene, &def), KPMP_OK);
     return planner;
+}
+
+static kpmp_planner *holonomic_planner(kpmp_scene **scene)
+{
+    return planner_on("scenes/holonomic-push.json", 60000, scene);
 }
 
 /* A loop from `start` (NULL: the scene's) under a work budget: the same run on any machine. */
@@ -204,15 +210,7 @@ static void test_a_start_against_a_wall_is_backed_off(void **unused)
 static kpmp_command arm_command_from(double elbow_offset, double track_frequency, int open_loop)
 {
     kpmp_scene *scene = NULL;
-    assert_int_equal(kpmp_scene_load_file(&scene, source_path("scenes/arm-push.json")), KPMP_OK);
-    kpmp_planner_def pdef;
-    kpmp_planner_def_default(&pdef);
-    pdef.planner = "kpiece";
-    pdef.seed = 1;
-    pdef.time_limit_s = 600.0;
-    pdef.max_propagations = 200000;
-    kpmp_planner *planner = NULL;
-    assert_int_equal(kpmp_planner_create(&planner, scene, &pdef), KPMP_OK);
+    kpmp_planner *planner = planner_on("scenes/arm-push.json", 200000, &scene);
     kpmp_executor_def def;
     kpmp_executor_def_init(&def);
     def.budget_ms = 0.0;

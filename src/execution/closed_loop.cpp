@@ -327,9 +327,8 @@ namespace kpmp
         const RobotModel &robot = planScene_->geometry->robot();
         if (loop_.closed && loop_.trackFrequency > 0.0 && robot.tracks())
             robot.track(plan_->states[step_], plan_->states[step_ + 1], r.duration,
-                                                static_cast<double>(sub_) / static_cast<double>(boxSteps),
-                                                robotStateIn(*planScene_, measured), loop_.trackFrequency,
-                                                c.actuation);
+                        static_cast<double>(sub_) / static_cast<double>(boxSteps), measured.joints,
+                        measured.jointRates, loop_.trackFrequency, c.actuation);
         if (static_cast<long>(++sub_) >= boxSteps)
         {
             ++step_;

@@ -367,14 +367,17 @@ namespace kpmp
     }
 
     void ArmRobot::track(const WorldState &from, const WorldState &to, double duration, double share,
-                         const WorldState &measured, double frequency, Actuation &a) const
+                         const std::vector<double> &measuredJoints, const std::vector<double> &measuredRates,
+                         double frequency, Actuation &a) const
     {
-        if (frequency <= 0.0 || a.torques.size() < links_.size())
+        if (frequency <= 0.0 || a.torques.size() < links_.size() || measuredJoints.size() != links_.size() ||
+            measuredRates.size() != links_.size())
             return;
-        Eigen::VectorXd q0, dq0, q1, dq1, q, dq;
+        Eigen::VectorXd q0, dq0, q1, dq1;
         joints(from, q0, dq0);
         joints(to, q1, dq1);
-        joints(measured, q, dq);
+        const Eigen::Map<const Eigen::VectorXd> q(measuredJoints.data(), q0.size());
+        const Eigen::Map<const Eigen::VectorXd> dq(measuredRates.data(), q0.size());
         // Where the plan has the joints part-way through its step: the cubic through both ends'
         // angles and rates (a constant torque bends the path, so a straight line between the ends
         // would ask for a correction the plan does not want); the rates in between, linearly.

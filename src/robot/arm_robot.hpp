@@ -71,7 +71,8 @@ namespace kpmp
         }
         /// Joint-space feedback about the plan's joint path, each joint's gain scaled by its inertia.
         void track(const WorldState &from, const WorldState &to, double duration, double share,
-                   const WorldState &measured, double frequency, Actuation &a) const override;
+                   const std::vector<double> &joints, const std::vector<double> &rates, double frequency,
+                   Actuation &a) const override;
 
         const ArmKinematics &kinematics() const
         {

@@ -105,12 +105,12 @@ namespace kpmp
         }
         /// Feedback for a plan carried out in a world that differs from the model (the closed loop):
         /// corrects `a`, the plan's actuation for its step from `from` to `to` (`duration` s), towards
-        /// where the plan has the robot `share` (0 to 1) of the way through that step, the robot being
-        /// as `measured`, with gains set by `frequency` (rad/s). The default adds nothing: a mobile
-        /// base's plans are played as they are.
+        /// where the plan has the robot `share` (0 to 1) of the way through that step, the robot's
+        /// joints measured at `joints` and `rates` (Robot::joints), with gains set by `frequency`
+        /// (rad/s). The default adds nothing: a mobile base's plans are played as they are.
         virtual void track(const WorldState & /*from*/, const WorldState & /*to*/, double /*duration*/,
-                           double /*share*/, const WorldState & /*measured*/, double /*frequency*/,
-                           Actuation & /*a*/) const
+                           double /*share*/, const std::vector<double> & /*joints*/,
+                           const std::vector<double> & /*rates*/, double /*frequency*/, Actuation & /*a*/) const
         {
         }
         /// Power of one step from `before` to `after` (paper: f.d/dt for the disc, sum tau.omega otherwise).
