@@ -31,7 +31,7 @@ add_library(kpmp_core STATIC
   knowledge/reasoner_occupancy.cpp
   knowledge/reasoner_neighbours.cpp
   knowledge/reasoner_aim.cpp
-  knowledge/place_routes.cpp
+  knowledge/routes.cpp
   planning/push_state_space.cpp
   planning/objects_state_space.cpp
   planning/seeded_samplers.cpp

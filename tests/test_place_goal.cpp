@@ -125,7 +125,7 @@ namespace
     void test_the_route_goes_through_the_doorway(void **)
     {
         const auto ls = loadScene(doorway(), ".");
-        const PlaceRoutes &routes = ls->reasoner->routes();
+        const Routes &routes = ls->reasoner->routes();
         assert_int_equal(routes.size(), 1);
         // Up to the doorway (about y = 3) and down again: 2 x hypot(1, 2) = 4.47 m, not the straight 2 m.
         const double d = routes.distance(0, {2.0, 1.0});
@@ -147,7 +147,7 @@ namespace
         // farthest corner (0.28 m from its centre) clears both jambs. The shortest way alone
         // would graze the lower jamb at the crate's half-width (0.2 m), where a turned crate jams.
         const auto ls = loadScene(doorway(), ".");
-        const PlaceRoutes &routes = ls->reasoner->routes();
+        const Routes &routes = ls->reasoner->routes();
         const double reach = ls->geometry->movableRadius(0), cell = 0.05;  // a quarter of 0.2 m
         double bestY = 0.0, best = 1e9;
         for (double y = 2.5; y <= 3.5; y += 0.01)

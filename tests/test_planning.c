@@ -286,10 +286,12 @@ static void test_balanced_shortcutting_trades_time_for_power(void **state)
         const kpmp_metrics f = metrics_of(fast), b = metrics_of(balanced);
         assert_true(f.solved && f.replay_ok && b.solved && b.replay_ok);
         assert_int_equal(b.path_steps_before, f.path_steps_before); /* the same search */
-        /* The balanced rule: the worse of the two shares never rises, and falls with each edit. */
+        /* The balanced rule: the worse of the two shares never rises, and an edit lowers it, or
+         * keeps it and lowers the other share (the tie-break: their sum falls). */
         assert_true(worst_share(&b) <= 1.0);
         if (b.shortcut_edits > 0)
-            assert_true(worst_share(&b) < 1.0);
+            assert_true(worst_share(&b) < 1.0 ||
+                        b.path_duration_s / b.path_duration_before_s + b.power / b.power_before < 2.0);
         assert_true(worst_share(&b) <= worst_share(&f) + 1e-12);
         if (b.power < f.power && b.path_duration_s > f.path_duration_s)
             ++traded;

@@ -11,7 +11,7 @@
 
 #include "core/control_range.hpp"
 #include "knowledge/manipulation_knowledge.hpp"
-#include "knowledge/place_routes.hpp"
+#include "knowledge/routes.hpp"
 #include "world/scene_geometry.hpp"
 #include "physics/world_state.hpp"
 
@@ -88,7 +88,7 @@ namespace kpmp
             indexFrom_ = count;
         }
         /// The ways the objects to place must travel (empty without goal.place).
-        const PlaceRoutes &routes() const
+        const Routes &routes() const
         {
             return routes_;
         }
@@ -107,7 +107,7 @@ namespace kpmp
         /// The index in goal.place of `object` (an object goal.place lists).
         std::size_t placeOf(int object) const;
         /// Where the tool heads in free space: its own goal; with an object to place, the centre of
-        /// that object's active mRegion whose push carries it most along its route (PlaceRoutes).
+        /// that object's active mRegion whose push carries it most along its route (Routes).
         Vec2 errand(const WorldState &state) const;
 
         /// What occupies region `region` of `object` in `state`.
@@ -251,7 +251,7 @@ namespace kpmp
         const Scene &scene_;
         const SceneGeometry &geometry_;
         const ManipulationKnowledge &km_;
-        PlaceRoutes routes_;
+        Routes routes_;
         std::vector<std::vector<RegionShapes>> regionShapes_;  ///< per object, per region
         double nearGap_;     ///< gap under which the tool is near an object's face
         std::vector<double> vertexCone_;  ///< per object: cos of the friction cone's half-angle at a corner push; -2: none

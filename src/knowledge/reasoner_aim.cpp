@@ -59,6 +59,38 @@ namespace kpmp
             const Pose &o = state.object(static_cast<std::size_t>(object)).pose;
             return std::atan2(tool.y - o.y, tool.x - o.x);
         };
+        const Vec2 from{tool.x, tool.y};
+        // With a tool route, the goal the tool heads for is a point a little way down it.
+        const bool routed = placing < 0 && routes_.hasTool();
+        if (routed)
+        {
+            const Vec2 w = routes_.toolWay(from);
+            if (length(w) > 0.0)
+                goal = from + std::min(length(goal - from), routes_.toolLookahead()) * w;
+        }
+        // Where object i stands along the way tool -> goal: its centre's share `t` of the way,
+        // and whether it is within reach of the way's line (an object there is in the way).
+        const Vec2 way = goal - from;
+        const double wayLength2 = dot(way, way);
+        const auto besideTheWay = [&](std::size_t i, double &t) {
+            if (wayLength2 <= 0.0)
+                return false;
+            const Vec2 c{state.object(i).pose.x, state.object(i).pose.y};
+            t = dot(c - from, way) / wayLength2;
+            const Vec2 foot = from + t * way;
+            return length(c - foot) <= geometry_.movableRadius(i) + geometry_.robotRadius() + km_.regionDepth;
+        };
+        // Near or touching an object the route does not lead into, the goal's share of the
+        // directed controls goes on along the route instead of pushing it: it is gone round.
+        if (routed && selector < 0.5 * km_.settings.steerShare)
+        {
+            const int object = kappa.location == KPMP_LOCATION_CONTACT       ? kappa.contactObject
+                               : kappa.location == KPMP_LOCATION_INTERACTION ? kappa.nearObject
+                                                                             : -1;
+            double t = 0.0;
+            if (object >= 0 && !(besideTheWay(static_cast<std::size_t>(object), t) && t > 0.0))
+                return heading(goal);
+        }
         if (kappa.location == KPMP_LOCATION_CONTACT && kappa.contactRegion >= 0)
             return inPlace(state, kappa.contactObject) ? awayFrom(kappa.contactObject)
                                                        : towardsPlace(kappa.contactObject, kappa.contactRegion);
@@ -76,19 +108,15 @@ namespace kpmp
         if (selector < 0.5 * km_.settings.steerShare)
             return heading(goal);
         // An object in the way: its centre within reach of the segment tool -> goal, and between them.
-        const Vec2 from{tool.x, tool.y}, way = goal - from;
-        const double wayLength2 = dot(way, way);
         int best = -1;
         double bestT = 1.0;  // only objects between the tool and the goal stand in the way
         for (std::size_t i = 0; i < km_.objects.size(); ++i)
         {
             if (!km_.objects[i].manipulatable() || static_cast<int>(i) == scene_.goal.objectIndex ||
-                static_cast<int>(i) == placing || wayLength2 <= 0.0)
+                static_cast<int>(i) == placing)
                 continue;
-            const Vec2 c{state.object(i).pose.x, state.object(i).pose.y};
-            const double t = dot(c - from, way) / wayLength2;
-            const Vec2 foot = from + t * way;
-            if (t > 0.0 && t < bestT && length(c - foot) <= geometry_.movableRadius(i) + geometry_.robotRadius() + km_.regionDepth)
+            double t = 0.0;
+            if (besideTheWay(i, t) && t > 0.0 && t < bestT)
             {
                 best = static_cast<int>(i);
                 bestT = t;

@@ -69,7 +69,7 @@ namespace kpmp
         if (d > 0.0)
         {
             const Reasoner &reasoner = problem_.reasoner();
-            const PlaceRoutes &routes = reasoner.routes();
+            const Routes &routes = reasoner.routes();
             for (std::size_t k = 0; k < goal.requiredPlaces(); ++k)
             {
                 const Pose &o = w.object(static_cast<std::size_t>(goal.place[k].objectIndex)).pose;

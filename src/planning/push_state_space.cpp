@@ -309,7 +309,7 @@ namespace kpmp
         if (!placed_.empty())
         {
             // Objects to place: how far they still must travel to their places.
-            const PlaceRoutes &routes = reasoner_.routes();
+            const Routes &routes = reasoner_.routes();
             double left = 0.0;
             for (std::size_t k = 0; k < placed_.size(); ++k)
                 left += routes.distance(k, {w.object(placed_[k]).pose.x, w.object(placed_[k]).pose.y});

@@ -243,6 +243,11 @@ namespace kpmp
         /// inside the contact's friction cone) and nothing stands close ahead of the object
         /// (docs/scene-format.md). 1 on, 0 off; never under the paper rule (chainPushes off).
         int vertexPushes = 1;
+        /// The tool's route: free-space steering heads along the tool's way to its goal round the
+        /// objects where there is room (Routes), and an object near the tool that the route does
+        /// not lead into is gone round rather than pushed (docs/scene-format.md). 1 on, 0 off;
+        /// never under the paper rule.
+        int toolRoute = 1;
         double driftTolerance = 0.05;     ///< m: a constrained object's sideways drift off its axis
         double rotationTolerance = 0.15;  ///< rad: a constrained object's rotation
 

@@ -1,4 +1,4 @@
-#include "knowledge/place_routes.hpp"
+#include "knowledge/routes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,13 +26,7 @@ namespace kpmp
         constexpr float kClosed = std::numeric_limits<float>::infinity();
 
         /// The bodies that do not move, as shapes and poses.
-        struct Obstacle
-        {
-            const b2Shape *shape;
-            Pose pose;
-            double radius;
-            b2AABB box;
-        };
+        using Obstacle = RouteObstacle;
 
         std::vector<Obstacle> obstaclesOf(const Scene &scene, const SceneGeometry &geometry,
                                           const ManipulationKnowledge &km)
@@ -52,16 +46,19 @@ namespace kpmp
         }
     }  // namespace
 
-    PlaceRoutes::PlaceRoutes(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km)
+    Routes::Routes(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km)
     {
-        if (scene.goal.place.empty())
+        const bool tool = km.settings.toolRoute != 0 && km.settings.chainPushes && scene.goal.forTool &&
+                          scene.goal.objectIndex < 0;
+        if (scene.goal.place.empty() && !tool)
             return;
         const Workspace &ws = scene.workspace;
         const auto clearanceOf = [&](const PlaceGoal &p) {
             const ObjectKnowledge &o = km.objects[static_cast<std::size_t>(p.objectIndex)];
             return 0.5 * std::min(o.width, o.depth);
         };
-        double smallest = std::numeric_limits<double>::infinity();
+        const double toolClearance = geometry.robotRadius();
+        double smallest = tool ? toolClearance : std::numeric_limits<double>::infinity();
         for (const PlaceGoal &p : scene.goal.place)
             smallest = std::min(smallest, clearanceOf(p));
         const double area = (ws.max.x - ws.min.x) * (ws.max.y - ws.min.y);
@@ -71,119 +68,148 @@ namespace kpmp
         columns_ = static_cast<std::size_t>(std::max(1.0, std::ceil((ws.max.x - ws.min.x) / cell_)));
         rows_ = static_cast<std::size_t>(std::max(1.0, std::ceil((ws.max.y - ws.min.y) / cell_)));
         const std::vector<Obstacle> obstacles = obstaclesOf(scene, geometry, km);
-        const std::size_t cells = columns_ * rows_;
 
         for (const PlaceGoal &p : scene.goal.place)
         {
             const double clearance = clearanceOf(p);
             const double reach = std::max(geometry.movableRadius(static_cast<std::size_t>(p.objectIndex)), clearance);
-            // What it costs the object's centre to cross each cell, from the gap between the cell's
-            // centre and the nearest body that does not move (or the workspace's edge).
-            const auto costOf = [&](double gap) {
-                if (gap <= 0.0)
-                    return kClosed;
-                if (gap < clearance)
-                    return kTightCost;
-                if (gap >= reach || reach <= clearance)
-                    return 1.0f;
-                return static_cast<float>(1.0 + (kTightCost - 1.0) * (reach - gap) / (reach - clearance));
-            };
-            std::vector<float> gaps(cells, std::numeric_limits<float>::infinity());
-            for (std::size_t c = 0; c < cells; ++c)
-            {
-                const Vec2 at = centreOf(c);
-                gaps[c] = static_cast<float>(
-                    std::min({at.x - ws.min.x, ws.max.x - at.x, at.y - ws.min.y, ws.max.y - at.y}));
-            }
-            b2CircleShape probe;
-            probe.m_radius = 0.0f;
-            for (const Obstacle &o : obstacles)
-            {
-                // Only the cells near the body's box can be within the object's reach of it.
-                const auto index = [&](double v, double lo, std::size_t n) {
-                    return static_cast<std::size_t>(std::clamp(std::floor((v - lo) / cell_), 0.0, double(n - 1)));
-                };
-                const std::size_t c0 = index(o.box.lowerBound.x - reach, origin_.x, columns_);
-                const std::size_t c1 = index(o.box.upperBound.x + reach, origin_.x, columns_);
-                const std::size_t r0 = index(o.box.lowerBound.y - reach, origin_.y, rows_);
-                const std::size_t r1 = index(o.box.upperBound.y + reach, origin_.y, rows_);
-                for (std::size_t r = r0; r <= r1; ++r)
-                    for (std::size_t c = c0; c <= c1; ++c)
-                    {
-                        const std::size_t at = r * columns_ + c;
-                        if (gaps[at] <= 0.0f)
-                            continue;
-                        const Vec2 centre = centreOf(at);
-                        const double gap = shapeDistance(probe, {centre.x, centre.y, 0.0}, 0.0, *o.shape, o.pose,
-                                                         o.radius, reach + cell_);
-                        gaps[at] = std::min(gaps[at], static_cast<float>(gap));
-                    }
-            }
-            std::vector<float> cost(cells);
-            for (std::size_t c = 0; c < cells; ++c)
-                cost[c] = costOf(gaps[c]);
-
-            // Dijkstra from the cells of the place outwards, 8-connected.
-            Field f;
-            f.place = p.position;
-            f.lookahead = std::max(2.0 * cell_, 2.0 * clearance);
-            f.metres.assign(cells, std::numeric_limits<float>::infinity());
-            using Entry = std::pair<float, std::size_t>;
-            std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-            for (std::size_t c = 0; c < cells; ++c)
-            {
-                const Vec2 at = centreOf(c);
-                const double d = std::hypot(at.x - p.position.x, at.y - p.position.y);
-                if (std::isfinite(cost[c]) && d <= std::max(p.tolerance, cell_))
-                {
-                    f.metres[c] = static_cast<float>(d);
-                    open.push({f.metres[c], c});
-                }
-            }
-            const float straight = static_cast<float>(cell_), diagonal = static_cast<float>(cell_ * std::sqrt(2.0));
-            while (!open.empty())
-            {
-                const auto [d, c] = open.top();
-                open.pop();
-                if (d > f.metres[c])
-                    continue;
-                const long row = static_cast<long>(c / columns_), col = static_cast<long>(c % columns_);
-                for (long dr = -1; dr <= 1; ++dr)
-                    for (long dc = -1; dc <= 1; ++dc)
-                    {
-                        const long nr = row + dr, nc = col + dc;
-                        if ((dr == 0 && dc == 0) || nr < 0 || nc < 0 || nr >= static_cast<long>(rows_) ||
-                            nc >= static_cast<long>(columns_))
-                            continue;
-                        const std::size_t n = static_cast<std::size_t>(nr) * columns_ + static_cast<std::size_t>(nc);
-                        if (!std::isfinite(cost[n]))
-                            continue;
-                        const float step = (dr != 0 && dc != 0 ? diagonal : straight) * cost[n];
-                        if (d + step < f.metres[n])
-                        {
-                            f.metres[n] = d + step;
-                            open.push({f.metres[n], n});
-                        }
-                    }
-            }
-            fields_.push_back(std::move(f));
+            fields_.push_back(field(ws, obstacles, {}, p.position, p.tolerance, clearance, reach));
         }
+        if (!tool)
+            return;
+        // The tool's way crosses an object it may push at a cost: dearer than a tight gap by as much
+        // again as the object's friction is of the robot's free-space force. Where there is room the
+        // way goes round; where the object fills the way, through it. The tool's reach is its
+        // clearance: a disc's and a chassis' footprint turn with the tool.
+        Costly costly;
+        for (std::size_t i = 0; i < scene.movable.size(); ++i)
+            if (km.objects[i].manipulatable())
+            {
+                Obstacle o{&geometry.movableShape(i), scene.movable[i].pose, geometry.movableRadius(i), {}};
+                o.shape->ComputeAABB(&o.box, toB2Transform(o.pose), 0);
+                costly.bodies.push_back(o);
+                const double friction = km.objects[i].pushForce / std::max(km.robot.forceMax, 1e-9);
+                costly.cost.push_back(static_cast<float>(1.0 + kTightCost * (1.0 + friction)));
+            }
+        tool_ = field(ws, obstacles, costly, scene.goal.position, scene.goal.tolerance, toolClearance, toolClearance);
+        hasTool_ = true;
     }
 
-    std::size_t PlaceRoutes::cellOf(Vec2 p) const
+    Routes::Field Routes::field(const Workspace &ws, const std::vector<Obstacle> &obstacles, const Costly &costly,
+                                Vec2 target, double tolerance, double clearance, double reach) const
+    {
+        const std::size_t cells = columns_ * rows_;
+        // What it costs the centre to cross each cell, from the gap between the cell's
+        // centre and the nearest body that does not move (or the workspace's edge).
+        const auto costOf = [&](double gap) {
+            if (gap <= 0.0)
+                return kClosed;
+            if (gap < clearance)
+                return kTightCost;
+            if (gap >= reach || reach <= clearance)
+                return 1.0f;
+            return static_cast<float>(1.0 + (kTightCost - 1.0) * (reach - gap) / (reach - clearance));
+        };
+        std::vector<float> gaps(cells, std::numeric_limits<float>::infinity());
+        for (std::size_t c = 0; c < cells; ++c)
+        {
+            const Vec2 at = centreOf(c);
+            gaps[c] = static_cast<float>(std::min({at.x - ws.min.x, ws.max.x - at.x, at.y - ws.min.y, ws.max.y - at.y}));
+        }
+        b2CircleShape probe;
+        probe.m_radius = 0.0f;
+        const auto index = [&](double v, double lo, std::size_t n) {
+            return static_cast<std::size_t>(std::clamp(std::floor((v - lo) / cell_), 0.0, double(n - 1)));
+        };
+        const auto near = [&](const Obstacle &o, double within, const auto &visit) {
+            const std::size_t c0 = index(o.box.lowerBound.x - within, origin_.x, columns_);
+            const std::size_t c1 = index(o.box.upperBound.x + within, origin_.x, columns_);
+            const std::size_t r0 = index(o.box.lowerBound.y - within, origin_.y, rows_);
+            const std::size_t r1 = index(o.box.upperBound.y + within, origin_.y, rows_);
+            for (std::size_t r = r0; r <= r1; ++r)
+                for (std::size_t c = c0; c <= c1; ++c)
+                {
+                    const std::size_t at = r * columns_ + c;
+                    const Vec2 centre = centreOf(at);
+                    visit(at, shapeDistance(probe, {centre.x, centre.y, 0.0}, 0.0, *o.shape, o.pose, o.radius,
+                                            within + cell_));
+                }
+        };
+        for (const Obstacle &o : obstacles)
+            near(o, reach, [&](std::size_t at, double gap) {
+                if (gaps[at] > 0.0f)
+                    gaps[at] = std::min(gaps[at], static_cast<float>(gap));
+            });
+        std::vector<float> cost(cells);
+        for (std::size_t c = 0; c < cells; ++c)
+            cost[c] = costOf(gaps[c]);
+        // A costly body's cost holds where the centre would overlap it.
+        for (std::size_t k = 0; k < costly.bodies.size(); ++k)
+            near(costly.bodies[k], clearance, [&](std::size_t at, double gap) {
+                if (gap < clearance && std::isfinite(cost[at]))
+                    cost[at] = std::max(cost[at], costly.cost[k]);
+            });
+
+        // Dijkstra from the cells of the target outwards, 8-connected.
+        Field f;
+        f.place = target;
+        f.lookahead = std::max(2.0 * cell_, 2.0 * clearance);
+        f.metres.assign(cells, std::numeric_limits<float>::infinity());
+        using Entry = std::pair<float, std::size_t>;
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+        for (std::size_t c = 0; c < cells; ++c)
+        {
+            const Vec2 at = centreOf(c);
+            const double d = std::hypot(at.x - target.x, at.y - target.y);
+            if (std::isfinite(cost[c]) && d <= std::max(tolerance, cell_))
+            {
+                f.metres[c] = static_cast<float>(d);
+                open.push({f.metres[c], c});
+            }
+        }
+        const float straight = static_cast<float>(cell_), diagonal = static_cast<float>(cell_ * std::sqrt(2.0));
+        while (!open.empty())
+        {
+            const auto [d, c] = open.top();
+            open.pop();
+            if (d > f.metres[c])
+                continue;
+            const long row = static_cast<long>(c / columns_), col = static_cast<long>(c % columns_);
+            for (long dr = -1; dr <= 1; ++dr)
+                for (long dc = -1; dc <= 1; ++dc)
+                {
+                    const long nr = row + dr, nc = col + dc;
+                    if ((dr == 0 && dc == 0) || nr < 0 || nc < 0 || nr >= static_cast<long>(rows_) ||
+                        nc >= static_cast<long>(columns_))
+                        continue;
+                    const std::size_t n = static_cast<std::size_t>(nr) * columns_ + static_cast<std::size_t>(nc);
+                    if (!std::isfinite(cost[n]))
+                        continue;
+                    const float step = (dr != 0 && dc != 0 ? diagonal : straight) * cost[n];
+                    if (d + step < f.metres[n])
+                    {
+                        f.metres[n] = d + step;
+                        open.push({f.metres[n], n});
+                    }
+                }
+        }
+        return f;
+    }
+
+    std::size_t Routes::cellOf(Vec2 p) const
     {
         const double c = std::clamp(std::floor((p.x - origin_.x) / cell_), 0.0, double(columns_ - 1));
         const double r = std::clamp(std::floor((p.y - origin_.y) / cell_), 0.0, double(rows_ - 1));
         return static_cast<std::size_t>(r) * columns_ + static_cast<std::size_t>(c);
     }
 
-    Vec2 PlaceRoutes::centreOf(std::size_t cell) const
+    Vec2 Routes::centreOf(std::size_t cell) const
     {
         return {origin_.x + (static_cast<double>(cell % columns_) + 0.5) * cell_,
                 origin_.y + (static_cast<double>(cell / columns_) + 0.5) * cell_};
     }
 
-    double PlaceRoutes::distance(std::size_t k, Vec2 p) const
+    double Routes::distance(std::size_t k, Vec2 p) const
     {
         const Field &f = fields_[k];
         // The nearest of the four cell centres around p that has a way, plus the step to it:
@@ -215,9 +241,13 @@ namespace kpmp
         return std::max(value, straight);
     }
 
-    Vec2 PlaceRoutes::way(std::size_t k, Vec2 p) const
+    Vec2 Routes::way(std::size_t k, Vec2 p) const
     {
-        const Field &f = fields_[k];
+        return wayIn(fields_[k], p);
+    }
+
+    Vec2 Routes::wayIn(const Field &f, Vec2 p) const
+    {
         const auto towards = [&](Vec2 to) {
             const Vec2 d = to - p;
             const double n = length(d);
