@@ -5,7 +5,10 @@
 #include <cstring>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.hpp"
+#include "loading/live_state.hpp"
 #include "loading/loaded_scene.hpp"
 #include "planning/problem.hpp"
 
@@ -103,6 +106,20 @@ namespace
         assert_false(f.ls->reasoner->routes().hasTool());
     }
 
+    void test_the_default_is_the_disc_s(void **)
+    {
+        // The disc turns on the spot and follows the route's turns; the car needs room to turn
+        // and is steered straight at its goal unless the scene asks for the route.
+        assert_true(loadSceneFile(KPMP_SOURCE_DIR "/scenes/holonomic-push.json")->reasoner->routes().hasTool());
+        const auto car = loadSceneFile(KPMP_SOURCE_DIR "/scenes/car-push.json");
+        assert_false(car->reasoner->routes().hasTool());
+        assert_int_equal(car->knowledge.settings.toolRoute, 0);
+        nlohmann::json file = nlohmann::json::parse(sceneFileJson(*car));
+        file["reasoning"]["tool_route"] = 1;
+        const auto routed = loadScene(file.dump(), KPMP_SOURCE_DIR "/scenes");
+        assert_true(routed->reasoner->routes().hasTool());
+    }
+
     void test_a_bad_tool_route_is_refused_by_name(void **)
     {
         try
@@ -124,6 +141,7 @@ int main()
         cmocka_unit_test(test_a_box_that_fills_the_way_is_pushed_through),
         cmocka_unit_test(test_a_box_off_the_route_is_left_not_pushed),
         cmocka_unit_test(test_the_paper_rule_has_no_route),
+        cmocka_unit_test(test_the_default_is_the_disc_s),
         cmocka_unit_test(test_a_bad_tool_route_is_refused_by_name),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "robot/robot_kind.hpp"
 
 namespace kpmp
 {
@@ -87,6 +88,13 @@ namespace kpmp
         km.ontology = scene.ontologyPath;
         km.alpha = scene.reasoning.alpha;
         km.settings = scene.reasoning;
+        // The tool's route, unless the scene or its ontology says: for a tool that turns on the
+        // spot, whose grid route's turns it can follow (a car needs room to turn; an arm's goal
+        // is reached through its joints). Never under the paper rule.
+        if (km.settings.toolRoute < 0)
+            km.settings.toolRoute = scene.robot.kind && scene.robot.kind->turnsOnTheSpot ? 1 : 0;
+        if (!km.settings.chainPushes)
+            km.settings.toolRoute = 0;
         const double contact = scene.physics.contactTolerance;
         // Deep enough to hold the tool touching the face, with room to approach.
         km.regionDepth = isUnset(scene.reasoning.regionDepth) ? 2.0 * toolRadius + 2.0 * contact

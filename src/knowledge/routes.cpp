@@ -48,8 +48,7 @@ namespace kpmp
 
     Routes::Routes(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km)
     {
-        const bool tool = km.settings.toolRoute != 0 && km.settings.chainPushes && scene.goal.forTool &&
-                          scene.goal.objectIndex < 0;
+        const bool tool = km.settings.toolRoute == 1 && scene.goal.forTool && scene.goal.objectIndex < 0;
         if (scene.goal.place.empty() && !tool)
             return;
         const Workspace &ws = scene.workspace;
@@ -57,6 +56,9 @@ namespace kpmp
             const ObjectKnowledge &o = km.objects[static_cast<std::size_t>(p.objectIndex)];
             return 0.5 * std::min(o.width, o.depth);
         };
+        // The tool keeps its reach (its farthest point from its centre) clear of what does not
+        // move: a disc's radius, a chassis' half-diagonal, the room it sweeps turning on the spot.
+        // A car cannot squeeze past a box lengthwise where it could not turn.
         const double toolClearance = geometry.robotRadius();
         double smallest = tool ? toolClearance : std::numeric_limits<double>::infinity();
         for (const PlaceGoal &p : scene.goal.place)
@@ -73,14 +75,13 @@ namespace kpmp
         {
             const double clearance = clearanceOf(p);
             const double reach = std::max(geometry.movableRadius(static_cast<std::size_t>(p.objectIndex)), clearance);
-            fields_.push_back(field(ws, obstacles, {}, p.position, p.tolerance, clearance, reach));
+            fields_.push_back(field(ws, obstacles, {}, p.position, p.tolerance, 0.0, clearance, reach));
         }
         if (!tool)
             return;
         // The tool's way crosses an object it may push at a cost: dearer than a tight gap by as much
         // again as the object's friction is of the robot's free-space force. Where there is room the
-        // way goes round; where the object fills the way, through it. The tool's reach is its
-        // clearance: a disc's and a chassis' footprint turn with the tool.
+        // way goes round; where the object fills the way, through it.
         Costly costly;
         for (std::size_t i = 0; i < scene.movable.size(); ++i)
             if (km.objects[i].manipulatable())
@@ -91,18 +92,19 @@ namespace kpmp
                 const double friction = km.objects[i].pushForce / std::max(km.robot.forceMax, 1e-9);
                 costly.cost.push_back(static_cast<float>(1.0 + kTightCost * (1.0 + friction)));
             }
-        tool_ = field(ws, obstacles, costly, scene.goal.position, scene.goal.tolerance, toolClearance, toolClearance);
+        tool_ = field(ws, obstacles, costly, scene.goal.position, scene.goal.tolerance, toolClearance, toolClearance,
+                      toolClearance);
         hasTool_ = true;
     }
 
     Routes::Field Routes::field(const Workspace &ws, const std::vector<Obstacle> &obstacles, const Costly &costly,
-                                Vec2 target, double tolerance, double clearance, double reach) const
+                                Vec2 target, double tolerance, double closed, double clearance, double reach) const
     {
         const std::size_t cells = columns_ * rows_;
         // What it costs the centre to cross each cell, from the gap between the cell's
         // centre and the nearest body that does not move (or the workspace's edge).
         const auto costOf = [&](double gap) {
-            if (gap <= 0.0)
+            if (gap <= closed)
                 return kClosed;
             if (gap < clearance)
                 return kTightCost;

@@ -1,7 +1,7 @@
 #pragma once
 // Ways across the workspace, on a grid computed once per loaded scene (docs/scene-format.md,
-// "Objects to place" and "Tool route"). A straight line to a place behind a wall points into the wall; a route goes
-// through the doorway.
+// "Objects to place" and "Tool route"). A straight line to a place behind a wall points into
+// the wall; a route goes through the doorway.
 // - Where an object to place must travel: for every goal.place entry, the length of the
 //   shortest way its centre can take to its place around the bodies that do not move (fixed
 //   bodies, objects the knowledge classes as fixed, the workspace's edge). κ's steering pushes
@@ -77,10 +77,12 @@ namespace kpmp
             std::vector<float> cost;
         };
         /// The route field to `target` for a centre that needs `clearance` (its narrowest
-        /// half-width) and reaches `reach` (its farthest point): closed where it would overlap
-        /// `obstacles`, dearer where it overlaps a `costly` body.
+        /// half-width) and reaches `reach` (its farthest point): closed within `closed` of
+        /// `obstacles` (0 for an object to place: a push may graze a wall; the tool's reach for
+        /// the tool, which may not touch one), dearer nearer than its reach, and dearer where
+        /// it comes within `clearance` of a `costly` body.
         Field field(const Workspace &ws, const std::vector<RouteObstacle> &obstacles, const Costly &costly,
-                    Vec2 target, double tolerance, double clearance, double reach) const;
+                    Vec2 target, double tolerance, double closed, double clearance, double reach) const;
         Vec2 wayIn(const Field &f, Vec2 p) const;
         /// The cell whose centre is nearest `p`, clamped to the grid.
         std::size_t cellOf(Vec2 p) const;

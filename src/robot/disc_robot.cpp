@@ -57,7 +57,8 @@ namespace kpmp
                                     describeDiscMotors,
                                     [](const Scene &scene) -> std::unique_ptr<RobotModel> {
                                         return std::make_unique<DiscRobot>(scene);
-                                    }};
+                                    },
+                                    true};
         return kind;
     }
 

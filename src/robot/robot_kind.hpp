@@ -41,6 +41,9 @@ namespace kpmp
         /// members of `out`, for another engine to apply a plan's controls (docs/live-world.md).
         void (*describeMotors)(const Robot &robot, nlohmann::json &out);
         std::unique_ptr<RobotModel> (*makeModel)(const Scene &scene);
+        /// Can the tool head any way from where it stands (a disc)? A grid route's turns suit only
+        /// such a tool: it is what reasoning.tool_route defaults to.
+        bool turnsOnTheSpot = false;
     };
 
     /// Every robot kind, in the order the docs list them.

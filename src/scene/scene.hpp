@@ -245,9 +245,10 @@ namespace kpmp
         int vertexPushes = 1;
         /// The tool's route: free-space steering heads along the tool's way to its goal round the
         /// objects where there is room (Routes), and an object near the tool that the route does
-        /// not lead into is gone round rather than pushed (docs/scene-format.md). 1 on, 0 off;
+        /// not lead into is left rather than pushed (docs/scene-format.md). 1 on, 0 off, unset
+        /// (-1): on for a tool that turns on the spot (the disc), off for the car and the arm;
         /// never under the paper rule.
-        int toolRoute = 1;
+        int toolRoute = -1;
         double driftTolerance = 0.05;     ///< m: a constrained object's sideways drift off its axis
         double rotationTolerance = 0.15;  ///< rad: a constrained object's rotation
 
