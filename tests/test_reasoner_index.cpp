@@ -31,7 +31,7 @@ namespace
         using namespace clutter;
         std::string room;
         const std::string objects = crowd(9, 8, room);
-        std::size_t states = 0, nearOrTouching = 0, regionsCompared = 0, withMoved = 0;
+        std::size_t states = 0, nearOrTouching = 0, regionsCompared = 0, withMoved = 0, invalid = 0;
         for (const std::string *robot : {&kDisc, &kCar})
         {
             const std::string json = R"({"format": "kpmp-scene", "version": 1, "name": "crowd", "workspace": )" + room +
@@ -44,6 +44,11 @@ namespace
             Problem problem(indexed->scene, *indexed->geometry, a, KPMP_MODE_KAPPA, 1, 10, 1);
             const auto *checker =
                 static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
+            // The rules over every object, to compare the checker's look at those near the tool with.
+            Problem loopedProblem(looped->scene, *looped->geometry, b, KPMP_MODE_KAPPA, 1, 10, 1);
+            const auto *loopedChecker =
+                static_cast<const PhysicsValidityChecker *>(loopedProblem.si()->getStateValidityChecker().get());
+            ompl::base::State *stored = problem.si()->allocState(), *loopedStored = loopedProblem.si()->allocState();
             const RobotModel &model = indexed->geometry->robot();
             const ompl::base::RealVectorBounds bounds = model.controlBounds();
             const unsigned dims = problem.controlDimension();
@@ -70,6 +75,7 @@ namespace
                 ++states;
                 const Kappa ka = a.reason(w), kb = b.reason(w);
                 assert_true(sameKappa(ka, kb));
+
                 nearOrTouching += ka.location != KPMP_LOCATION_MOVE;
                 const Pose &tool = w.robot().pose;
                 bool moved = false;
@@ -89,17 +95,29 @@ namespace
                 for (unsigned d = 0; d < dims; ++d)
                     u[d] = d < bounds.low.size() ? bounds.low[d] + (bounds.high[d] - bounds.low[d]) * next() : next();
                 const StepOutcome out = step(problem, w, u, indexed->scene.physics.stepsPerPropagation, to);
-                if (out.forbiddenOnTheWay || !checker->whyInvalid(to).empty())
+                // The validity checker on the step's end: its message, and its answer on the stored
+                // state (whose read lists the objects off the rest index).
+                const std::string why = checker->whyInvalid(to);
+                assert_string_equal(why.c_str(), loopedChecker->whyInvalid(to).c_str());
+                problem.space().write(to, stored);
+                loopedProblem.space().write(to, loopedStored);
+                assert_int_equal(checker->isValid(stored), loopedChecker->isValid(loopedStored));
+                invalid += !why.empty();
+                if (out.forbiddenOnTheWay || !why.empty())
                     left = 0;
                 else
                     w = to;
             }
+            problem.si()->freeState(stored);
+            loopedProblem.si()->freeState(loopedStored);
         }
-        print_message("%zu states (%zu near or touching an object, %zu with an object pushed out of the index), %zu regions compared\n",
-                      states, nearOrTouching, withMoved, regionsCompared);
+        print_message("%zu states (%zu near or touching an object, %zu with an object pushed out of the index, %zu "
+                      "invalid), %zu regions compared\n",
+                      states, nearOrTouching, withMoved, invalid, regionsCompared);
         assert_true(nearOrTouching > 200);
         assert_true(withMoved > 100);
         assert_true(regionsCompared > 2000);
+        assert_true(invalid > 0);
     }
 }  // namespace
 

@@ -268,7 +268,9 @@ namespace kpmp
         const RobotKnowledge &rk = km_.robot;
         Kappa k;
         double pushForce = 0.0;
-        for (std::size_t i = 0; i < km_.objects.size(); ++i)
+        thread_local std::vector<std::size_t> near;
+        objectsNearTool(state, probeReach_, near);
+        for (std::size_t i : near)
         {
             const Closest c = probe(state, i, probeReach_);
             if (c.gap > probeReach_)

@@ -110,6 +110,12 @@ namespace kpmp
         /// that object's active mRegion whose push carries it most along its route (Routes).
         Vec2 errand(const WorldState &state) const;
 
+        /// The movable objects that may stand within `reach` of the tool in `state` (every one
+        /// that does, every one off the rest index, and some others), in index order: every
+        /// object in a scene of fewer than indexObjectsFrom(). The rules and the reasoning about
+        /// the tool look at these alone, and answer as a look at every object would.
+        void objectsNearTool(const WorldState &state, double reach, std::vector<std::size_t> &out) const;
+
         /// What occupies region `region` of `object` in `state`.
         Occupancy occupancy(const WorldState &state, std::size_t object, std::size_t region) const;
         /// Is the region usable: neither it nor its opposite blocked, and the

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 
+#include "physics/shapes.hpp"
+
 namespace kpmp
 {
     namespace
@@ -91,5 +93,23 @@ namespace kpmp
         });
         out.insert(out.end(), mv.list.begin(), mv.list.end());
         std::sort(out.begin(), out.end());
+    }
+
+    void Reasoner::objectsNearTool(const WorldState &state, double reach, std::vector<std::size_t> &out) const
+    {
+        const std::size_t n = scene_.movable.size();
+        if (n < indexFrom_)
+        {
+            out.resize(n);
+            for (std::size_t m = 0; m < n; ++m)
+                out[m] = m;
+            return;
+        }
+        // The tool's box grown by the reach and both skins: a gap within reach lies inside it.
+        b2AABB box = shapeBox(geometry_.robotShape(), state.robot().pose);
+        const float grow = static_cast<float>(reach + 4.0 * b2_polygonRadius);
+        box.lowerBound -= b2Vec2(grow, grow);
+        box.upperBound += b2Vec2(grow, grow);
+        objectsNear(state, box, out);
     }
 }  // namespace kpmp

@@ -22,6 +22,7 @@ namespace kpmp
         problem_.space().read(state, scratch, scratchRows);
         if (problem_.forbiddenOnTheWay(state, scratch))
             return false;
+        const Reasoner::KnownOffRest known(scratch, scratchRows.offRestList);  // the read listed them
         if (!whyInvalid(scratch).empty())
             return false;
         if (const RobustWorlds *robust = problem_.robust())
@@ -45,18 +46,21 @@ namespace kpmp
             return touch;
         const bool kappa = problem_.mode() == KPMP_MODE_KAPPA;
         // In the objects' order, as the messages come: an object out of the workspace, off its
-        // axis, or touched against the rules.
-        std::size_t next = 0;  // the next constrained object, in constrained_
-        for (std::size_t i = 0; i < scene.movable.size(); ++i)
+        // axis, or touched against the rules. Those that may be: every object off the scene's
+        // rest index (one at rest where the scene puts it lies inside and on its axis) and those
+        // within a touch of the tool.
+        thread_local std::vector<std::size_t> candidates;
+        problem_.reasoner().objectsNearTool(s, problem_.reasoner().touchReach(), candidates);
+        const std::vector<ObjectKnowledge> &objects = problem_.reasoner().knowledge().objects;
+        for (std::size_t i : candidates)
         {
             const Pose &p = s.object(i).pose;
             if (!scene.workspace.contains({p.x, p.y}))
                 return "object '" + scene.movable[i].name + "' left the workspace";
             if (!kappa)
                 continue;
-            if (next < constrained_.size() && constrained_[next] == i)
+            if (objects[i].objectClass == KPMP_OBJECT_CONSTRAINED)
             {
-                ++next;
                 std::string drift = constrainedDrift(s, i);
                 if (!drift.empty())
                     return drift;
