@@ -75,6 +75,10 @@ namespace
                 ++states;
                 const Kappa ka = a.reason(w), kb = b.reason(w);
                 assert_true(sameKappa(ka, kb));
+                // Where the knowledge aims: the goal's band, and the band that looks for an object in the way.
+                for (double selector : {0.1, 0.5})
+                    assert_true(a.aim(w, ka, selector, indexed->scene.goal.position) ==
+                                b.aim(w, kb, selector, looped->scene.goal.position));
 
                 nearOrTouching += ka.location != KPMP_LOCATION_MOVE;
                 const Pose &tool = w.robot().pose;

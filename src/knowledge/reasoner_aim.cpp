@@ -108,20 +108,27 @@ namespace kpmp
         if (selector < 0.5 * km_.settings.steerShare)
             return heading(goal);
         // An object in the way: its centre within reach of the segment tool -> goal, and between them.
+        // Such a centre lies within that reach of the segment, so inside the segment's box grown by
+        // the largest reach: only the objects that may stand there are looked at, in index order.
         int best = -1;
         double bestT = 1.0;  // only objects between the tool and the goal stand in the way
-        for (std::size_t i = 0; i < km_.objects.size(); ++i)
-        {
+        const float grow = static_cast<float>(largestMovableRadius_ + geometry_.robotRadius() + km_.regionDepth + 0.01);
+        const b2AABB wayBox{b2Vec2(static_cast<float>(std::min(from.x, goal.x)) - grow,
+                                static_cast<float>(std::min(from.y, goal.y)) - grow),
+                         b2Vec2(static_cast<float>(std::max(from.x, goal.x)) + grow,
+                                static_cast<float>(std::max(from.y, goal.y)) + grow)};
+        forEachNear(state, wayBox, [&](std::size_t i) {
             if (!km_.objects[i].manipulatable() || static_cast<int>(i) == scene_.goal.objectIndex ||
                 static_cast<int>(i) == placing)
-                continue;
+                return true;
             double t = 0.0;
             if (besideTheWay(i, t) && t > 0.0 && t < bestT)
             {
                 best = static_cast<int>(i);
                 bestT = t;
             }
-        }
+            return true;
+        });
         if (best < 0)
             return heading(goal);
         // Of its active regions, the one whose push points most along the way to the goal.
