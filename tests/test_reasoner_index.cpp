@@ -1,7 +1,8 @@
 // The reasoning process among many objects reads the scene's rest index for its occupancy tests
 // (knowledge/reasoner_neighbours.cpp); its answers must be those of a loop over every object, to
 // the bit: location, region, range, touches and every region's activity, along random pushes
-// through a crowd of 432 objects (disc and car), where pushed objects leave the index.
+// through a crowd of 432 objects (disc and car), where pushed objects leave the index; and the
+// validity checker, which reads the same, judges an object the index still holds that breaks a rule.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -123,12 +124,49 @@ namespace
         assert_true(regionsCompared > 2000);
         assert_true(invalid > 0);
     }
+
+    void test_a_held_object_that_breaks_a_rule_is_judged(void **)
+    {
+        // Among 40 boxes (the index is read), a slider turned 0.18 rad at rest, and a small box
+        // beside the workspace's edge moved 1.65 cm across it: the rest index still holds both
+        // (within its 2 cm slack), yet the one has turned past its 0.15 rad and the other left.
+        std::string movable = "[";
+        for (int k = 0; k < 40; ++k)
+            movable += R"({"name": "box_)" + std::to_string(k) + R"(", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": [)" +
+                       std::to_string(1.0 + 0.3 * (k % 20)) + ", " + std::to_string(4.0 + 0.3 * (k / 20)) +
+                       R"(, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"}, )";
+        movable += R"({"name": "slider", "shape": {"type": "box", "width": 0.1, "depth": 0.1}, "pose": [8, 2, 0],
+                       "mass": 1.0, "ground_friction": 0.5, "class": "constrained", "axis": "x"},
+                      {"name": "edge", "shape": {"type": "box", "width": 0.02, "depth": 0.02}, "pose": [9.984, 1, 0],
+                       "mass": 0.1, "ground_friction": 0.5, "class": "free"}])";
+        const std::string json = R"({"format": "kpmp-scene", "version": 1, "name": "held",
+          "workspace": {"min": [0, 0], "max": [10, 6]},
+          "robot": {"radius": 0.2, "mass": 1.0, "ground_friction": 0.1, "force_range": [0, 5],
+                    "max_force": 20, "max_speed": 3, "start": [1, 1]},
+          "movable": )" + movable + R"(, "goal": {"position": [9, 5], "tolerance": 0.2}})";
+        const auto ls = loadScene(json, ".");
+        Problem problem(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1);
+        const auto *checker =
+            static_cast<const PhysicsValidityChecker *>(problem.si()->getStateValidityChecker().get());
+        WorldState w;
+        problem.startState(w);
+        assert_string_equal(checker->whyInvalid(w).c_str(), "");
+        const std::size_t slider = 40, edge = 41;
+        w.bodies[w.robotBodies + slider].pose.theta = 0.18;
+        assert_true(ls->geometry->rest().holds(slider, w.object(slider)));
+        assert_string_equal(checker->whyInvalid(w).c_str(), "constrained object 'slider' turned");
+        problem.startState(w);
+        w.bodies[w.robotBodies + edge].pose.x = 10.0005;
+        assert_true(ls->geometry->rest().holds(edge, w.object(edge)));
+        assert_string_equal(checker->whyInvalid(w).c_str(), "object 'edge' left the workspace");
+    }
 }  // namespace
 
 int main()
 {
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_the_index_answers_as_every_object),
+        cmocka_unit_test(test_a_held_object_that_breaks_a_rule_is_judged),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

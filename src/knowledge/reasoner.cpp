@@ -46,8 +46,6 @@ namespace kpmp
         // Box2D mixes two fixtures' friction as the square root of their product (b2MixFriction):
         // the cone a corner push must keep its line of force in.
         for (std::size_t i = 0; i < km.objects.size(); ++i)
-            largestMovableRadius_ = std::max(largestMovableRadius_, geometry.movableRadius(i));
-        for (std::size_t i = 0; i < km.objects.size(); ++i)
         {
             const bool on = km.settings.chainPushes && km.settings.vertexPushes != 0 &&
                             km.objects[i].manipulatable() && km.objects[i].objectClass != KPMP_OBJECT_CONSTRAINED &&

@@ -264,6 +264,5 @@ namespace kpmp
         double touchReach_;  ///< gap beyond which Box2D computes no manifold between the tool and an object
         double probeReach_;  ///< the larger of the two: how far reason() looks
         std::size_t indexFrom_ = 32;  ///< indexObjectsFrom()
-        double largestMovableRadius_ = 0.0;  ///< of the movable objects' bounding radii, m
     };
 }  // namespace kpmp

@@ -108,11 +108,13 @@ namespace kpmp
         if (selector < 0.5 * km_.settings.steerShare)
             return heading(goal);
         // An object in the way: its centre within reach of the segment tool -> goal, and between them.
-        // Such a centre lies within that reach of the segment, so inside the segment's box grown by
-        // the largest reach: only the objects that may stand there are looked at, in index order.
+        // Such a centre (a pose's origin) lies within that reach of the segment, and within the
+        // object's radius of its box: inside the segment's box grown by the largest reach and the
+        // largest radius again. Only the objects that may stand there are looked at, in index order.
         int best = -1;
         double bestT = 1.0;  // only objects between the tool and the goal stand in the way
-        const float grow = static_cast<float>(largestMovableRadius_ + geometry_.robotRadius() + km_.regionDepth + 0.01);
+        const double largest = geometry_.rest().largestRadius();
+        const float grow = static_cast<float>(2.0 * largest + geometry_.robotRadius() + km_.regionDepth + 0.01);
         const b2AABB wayBox{b2Vec2(static_cast<float>(std::min(from.x, goal.x)) - grow,
                                 static_cast<float>(std::min(from.y, goal.y)) - grow),
                          b2Vec2(static_cast<float>(std::max(from.x, goal.x)) + grow,

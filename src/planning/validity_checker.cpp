@@ -1,6 +1,10 @@
 #include "planning/validity_checker.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+
+#include "world/rest_index.hpp"
 
 namespace kpmp
 {
@@ -11,6 +15,20 @@ namespace kpmp
         for (std::size_t i = 0; i < objects.size(); ++i)
             if (objects[i].objectClass == KPMP_OBJECT_CONSTRAINED)
                 constrained_.push_back(i);
+        // The objects the rest index may hold (at rest within its slack of the scene's pose) and
+        // that may still break an object rule there: a constrained one may turn or drift past its
+        // tolerances within the slack, one whose centre lies within the slack of the workspace's
+        // edge may cross it.
+        const Scene &scene = problem.scene();
+        const double edge = 2.0 * RestIndex::kSlack;
+        for (std::size_t i = 0; i < scene.movable.size(); ++i)
+        {
+            const Pose &p = scene.movable[i].pose;
+            const Workspace &ws = scene.workspace;
+            if (objects[i].objectClass == KPMP_OBJECT_CONSTRAINED ||
+                std::min({p.x - ws.min.x, ws.max.x - p.x, p.y - ws.min.y, ws.max.y - p.y}) <= edge)
+                alwaysJudged_.push_back(i);
+        }
     }
 
     bool PhysicsValidityChecker::isValid(const ompl::base::State *state) const
@@ -47,10 +65,13 @@ namespace kpmp
         const bool kappa = problem_.mode() == KPMP_MODE_KAPPA;
         // In the objects' order, as the messages come: an object out of the workspace, off its
         // axis, or touched against the rules. Those that may be: every object off the scene's
-        // rest index (one at rest where the scene puts it lies inside and on its axis) and those
-        // within a touch of the tool.
-        thread_local std::vector<std::size_t> candidates;
-        problem_.reasoner().objectsNearTool(s, problem_.reasoner().touchReach(), candidates);
+        // rest index, those within a touch of the tool, and those the index may hold that a rule
+        // may still refuse (alwaysJudged_).
+        thread_local std::vector<std::size_t> near, candidates;
+        problem_.reasoner().objectsNearTool(s, problem_.reasoner().touchReach(), near);
+        candidates.clear();
+        std::set_union(near.begin(), near.end(), alwaysJudged_.begin(), alwaysJudged_.end(),
+                       std::back_inserter(candidates));
         const std::vector<ObjectKnowledge> &objects = problem_.reasoner().knowledge().objects;
         for (std::size_t i : candidates)
         {

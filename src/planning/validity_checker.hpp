@@ -42,6 +42,7 @@ namespace kpmp
         std::string objectTouch(const WorldState &s, std::size_t object) const;
 
         const Problem &problem_;
+        std::vector<std::size_t> alwaysJudged_;  ///< objects whose rules are judged wherever they stand (whyInvalid)
         std::vector<std::size_t> constrained_;  ///< the constrained objects (the only ones with an axis to keep)
     };
 
