@@ -12,21 +12,20 @@ namespace kpmp
       : ompl::base::StateValidityChecker(si), problem_(problem)
     {
         const std::vector<ObjectKnowledge> &objects = problem.reasoner().knowledge().objects;
-        for (std::size_t i = 0; i < objects.size(); ++i)
-            if (objects[i].objectClass == KPMP_OBJECT_CONSTRAINED)
-                constrained_.push_back(i);
-        // The objects the rest index may hold (at rest within its slack of the scene's pose) and
-        // that may still break an object rule there: a constrained one may turn or drift past its
-        // tolerances within the slack, one whose centre lies within the slack of the workspace's
-        // edge may cross it.
+        // alwaysJudged_: the objects the rest index may hold (at rest within its slack of the
+        // scene's pose) that may still break an object rule there: a constrained one may turn or
+        // drift past its tolerances within the slack, one whose centre lies within the slack of
+        // the workspace's edge may cross it.
         const Scene &scene = problem.scene();
+        const Workspace &ws = scene.workspace;
         const double edge = 2.0 * RestIndex::kSlack;
-        for (std::size_t i = 0; i < scene.movable.size(); ++i)
+        for (std::size_t i = 0; i < objects.size(); ++i)
         {
+            const bool constrained = objects[i].objectClass == KPMP_OBJECT_CONSTRAINED;
             const Pose &p = scene.movable[i].pose;
-            const Workspace &ws = scene.workspace;
-            if (objects[i].objectClass == KPMP_OBJECT_CONSTRAINED ||
-                std::min({p.x - ws.min.x, ws.max.x - p.x, p.y - ws.min.y, ws.max.y - p.y}) <= edge)
+            if (constrained)
+                constrained_.push_back(i);
+            if (constrained || std::min({p.x - ws.min.x, ws.max.x - p.x, p.y - ws.min.y, ws.max.y - p.y}) <= edge)
                 alwaysJudged_.push_back(i);
         }
     }
