@@ -91,10 +91,18 @@ namespace
             // Told what the search knows (the objects off the rest index, as the propagator's read
             // finds them), the step ends the same, and names every object it changed.
             {
-                std::vector<std::size_t> offRest, changed;
+                std::vector<std::size_t> offRest, offScene, changed;
                 objectsOffRest(ls->geometry->rest(), w, offRest);
+                objectsOffScene(ls->geometry->rest(), w, offScene);
+                // The bound told both lists leaves out what it leaves out looking at every object.
+                SimulatedBodies toldSim;
+                bodiesInReach(ls->scene, *ls->geometry, w, dt * boxSteps * decision.hold, decision.actuation, toldSim,
+                              {&offRest, &offScene});
+                c.misreported += toldSim.objects != sim.objects || toldSim.fixed != sim.fixed ||
+                                 toldSim.simulatedObjects != sim.simulatedObjects;
                 StepExtras told;
                 told.offRest = &offRest;
+                told.offScene = &offScene;
                 told.changed = &changed;
                 WorldState t;
                 step(culled, w, u, boxSteps, t, told);

@@ -3,6 +3,7 @@
 // skin (which Box2D's position solver moves on its own: the load settles it,
 // reports it, and afterwards nothing moves).
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -59,6 +60,12 @@ namespace
         assert_int_equal(ls->settled.object, 0);
         assert_true(ls->settled.largestMove > 1e-4 && ls->settled.largestMove < 0.02);
         assert_true(ls->scene.movable[0].pose.y < 3.595);  // pushed out of the skin, away from the wall
+        // The index of where objects rest is where the load left them, so the settled start is at
+        // rest exactly at its pose (what is measured from such objects at load holds for it).
+        WorldState start = startWorldState(ls->scene, ls->geometry->robot());
+        assert_true(std::memcmp(&ls->geometry->rest().at(0), &ls->scene.movable[0].pose, sizeof(Pose)) == 0);
+        assert_true(ls->geometry->rest().atScenePose(0, start.object(0)));
+        assert_true(rawGeometry.rest().at(0).y == 3.595);
         const nlohmann::json report = nlohmann::json::parse(knowledgeToJson(*ls));
         assert_int_equal(report.at("warnings").size(), 1);
         assert_true(report.at("warnings")[0].get<std::string>().find("'box'") != std::string::npos);

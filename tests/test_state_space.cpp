@@ -255,6 +255,12 @@ namespace
             std::vector<std::size_t> offRest;
             objectsOffRest(ls->geometry->rest(), full, offRest);
             assert_true(seen.offRestList == offRest);  // what the reach bound would find looking at each
+            std::vector<std::size_t> offScene;
+            objectsOffScene(ls->geometry->rest(), full, offScene);
+            assert_true(seen.offSceneList == offScene);
+            // The projection's sum over those objects alone is the sum over every object, bit for bit.
+            const double everyObject = space.objectDisplacement(full), listed = space.objectDisplacement(full, &offScene);
+            assert_memory_equal(&everyObject, &listed, sizeof(double));
             movedSome += !offRest.empty();
         }
         assert_true(movedSome > 100);

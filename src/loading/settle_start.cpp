@@ -61,7 +61,7 @@ namespace kpmp
         return farthest(geometry, start, simulate(scene, geometry, start, seconds)).first;
     }
 
-    SettleReport settleStart(Scene &scene, const SceneGeometry &geometry)
+    SettleReport settleStart(Scene &scene, SceneGeometry &geometry)
     {
         SettleReport report;
         if (scene.movable.empty() || startsMoving(scene))
@@ -84,6 +84,7 @@ namespace kpmp
             {
                 for (std::size_t i = 0; i < scene.movable.size(); ++i)
                     scene.movable[i].pose = w.object(i).pose;
+                geometry.restAt(scene);
                 const auto [largest, which] = farthest(geometry, start, w);
                 report.largestMove = largest;
                 report.object = which;

@@ -32,8 +32,10 @@ namespace kpmp
     bool startsMoving(const Scene &scene);
 
     /// Settles `scene`'s movable objects in place (their poses change when
-    /// they move). Throws KPMP_E_SCENE naming the object that does not come to rest.
-    SettleReport settleStart(Scene &scene, const SceneGeometry &geometry);
+    /// they move, and `geometry`'s rest index is built again where they rest, so that an object
+    /// still there is read as at rest exactly at its pose). Throws KPMP_E_SCENE naming the object
+    /// that does not come to rest.
+    SettleReport settleStart(Scene &scene, SceneGeometry &geometry);
 
     /// Largest distance any object moves in `seconds` of full physics from the
     /// scene's start with the robot at rest (the load's own check, for tests).

@@ -82,6 +82,11 @@ namespace kpmp
             std::vector<std::uint16_t> offRest;
             /// Those objects, ascending (objectsOffRest's answer for the WorldState read).
             std::vector<std::size_t> offRestList;
+            /// As offRest, for the objects not at rest exactly at their scene poses
+            /// (RestIndex::atScenePose): a superset.
+            std::vector<std::uint16_t> offScene;
+            /// Those objects, ascending (objectsOffScene's answer for the WorldState read).
+            std::vector<std::size_t> offSceneList;
         };
         static_assert(kBlock <= 16, "RowsSeen::offRest holds a block's objects in 16 bits");
         std::size_t blockCount() const

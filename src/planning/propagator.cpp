@@ -24,6 +24,7 @@ namespace kpmp
             thread_local std::vector<std::size_t> changed;
             StepExtras extras;
             extras.offRest = &fromRows.offRestList;
+            extras.offScene = &fromRows.offSceneList;
             extras.changed = &changed;
             const StepOutcome out = step(problem_, from, u, steps, to, extras);
             // The result starts as a copy of the state it came from, so that it shares the blocks

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -25,7 +26,11 @@ namespace kpmp
       : robot_(geometry.robot()), rest_(geometry.rest()), objects_(scene.movable.size()), reasoner_(reasoner)
     {
         for (const MovableObject &m : scene.movable)
+        {
+            if (std::memcmp(&m.pose, &rest_.at(startPoses_.size()), sizeof(Pose)) != 0)
+                startOffIndex_.push_back(startPoses_.size());
             startPoses_.push_back(m.pose);
+        }
         const double regionDepth = reasoner.knowledge().regionDepth;
         for (const PlaceGoal &p : scene.goal.place)
         {
@@ -132,12 +137,14 @@ namespace kpmp
             seen.robotBodies = robot_.bodyCount();
             seen.stamps.assign(blocks, 0);  // 0: no block's stamp
             seen.offRest.assign(blocks, 0);
+            seen.offScene.assign(blocks, 0);
         }
         out.robotBodies = robot_.bodyCount();
         out.tool = robot_.toolBody();
         out.bodies.resize(out.robotBodies + objects_);
         robot_.read(cs, out);
         seen.offRestList.clear();
+        seen.offSceneList.clear();
         if (objects_ == 0)
             return;
         const ob::State *objects = cs->components[robot_.subspaceCount()];
@@ -147,18 +154,24 @@ namespace kpmp
             const std::size_t first = k * ObjectsStateSpace::kBlock;
             if (seen.stamps[k] != b->stamp)
             {
-                std::uint16_t off = 0;
+                std::uint16_t off = 0, offScene = 0;
                 for (std::size_t j = 0; j < b->objects; ++j)
                 {
                     copyObject(objects, first + j, out);
-                    if (!rest_.holds(first + j, out.object(first + j)))
+                    const BodyState &o = out.object(first + j);
+                    if (!rest_.holds(first + j, o))
                         off = static_cast<std::uint16_t>(off | (1u << j));
+                    if (!rest_.atScenePose(first + j, o))
+                        offScene = static_cast<std::uint16_t>(offScene | (1u << j));
                 }
                 seen.stamps[k] = b->stamp;
                 seen.offRest[k] = off;
+                seen.offScene[k] = offScene;
             }
             for (std::uint16_t off = seen.offRest[k]; off != 0; off = static_cast<std::uint16_t>(off & (off - 1)))
                 seen.offRestList.push_back(first + static_cast<std::size_t>(__builtin_ctz(off)));
+            for (std::uint16_t off = seen.offScene[k]; off != 0; off = static_cast<std::uint16_t>(off & (off - 1)))
+                seen.offSceneList.push_back(first + static_cast<std::size_t>(__builtin_ctz(off)));
         }
     }
 
@@ -304,7 +317,7 @@ namespace kpmp
                                                     index - robotValues_);
     }
 
-    double PushStateSpace::objectDisplacement(const WorldState &w) const
+    double PushStateSpace::objectDisplacement(const WorldState &w, const std::vector<std::size_t> *offScene) const
     {
         if (!placed_.empty())
         {
@@ -316,8 +329,29 @@ namespace kpmp
             return left;
         }
         double moved = 0.0;
-        for (std::size_t i = 0; i < objects_; ++i)
+        const auto add = [&](std::size_t i) {
             moved += std::hypot(w.object(i).pose.x - startPoses_[i].x, w.object(i).pose.y - startPoses_[i].y);
+        };
+        if (!offScene)
+        {
+            for (std::size_t i = 0; i < objects_; ++i)
+                add(i);
+            return moved;
+        }
+        // In index order, as the sum over every object: an object at its scene pose adds +0 and
+        // leaves the sum as it was, so the answer is that sum's, bit for bit (it fixes KPIECE1's cells).
+        std::size_t a = 0, b = 0;
+        while (a < offScene->size() || b < startOffIndex_.size())
+        {
+            const std::size_t i = b == startOffIndex_.size() || (a < offScene->size() && (*offScene)[a] < startOffIndex_[b])
+                                      ? (*offScene)[a]
+                                      : startOffIndex_[b];
+            add(i);
+            while (a < offScene->size() && (*offScene)[a] == i)
+                ++a;
+            while (b < startOffIndex_.size() && startOffIndex_[b] == i)
+                ++b;
+        }
         return moved;
     }
 
@@ -381,6 +415,6 @@ namespace kpmp
             projection(1) = w.robot().pose.y;
         }
         if (space_->objectCount() > 0)
-            projection(2) = space_->objectDisplacement(w);
+            projection(2) = space_->objectDisplacement(w, &wRows.offSceneList);
     }
 }  // namespace kpmp

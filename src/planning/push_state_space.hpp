@@ -49,8 +49,10 @@ namespace kpmp
         Vec2 toolPosition(const ompl::base::State *state) const;
         /// How far the movable objects' centres lie from where the scene puts
         /// them, summed, m (the default projection's third coordinate); with
-        /// objects to place, how far their routes to their places are, summed.
-        double objectDisplacement(const WorldState &w) const;
+        /// objects to place, how far their routes to their places are, summed. `offScene`, when
+        /// given, is objectsOffScene's answer for `w` (read() lists it): the sum then looks at those
+        /// objects only, and is the same double (the others add exactly 0).
+        double objectDisplacement(const WorldState &w, const std::vector<std::size_t> *offScene = nullptr) const;
         std::size_t objectCount() const
         {
             return objects_;
@@ -125,6 +127,9 @@ namespace kpmp
         const RestIndex &rest_;
         std::size_t objects_;
         std::vector<Pose> startPoses_;  ///< every movable object's, as the scene puts it
+        /// The objects whose start pose is not the rest index's pose for them (settled at load after
+        /// the index was built), ascending: the displacement sum looks at them always.
+        std::vector<std::size_t> startOffIndex_;
         std::vector<std::size_t> placed_;  ///< the objects goal.place lists, in its order
         const Reasoner &reasoner_;
         bool followsPlacing_ = false;

@@ -14,7 +14,7 @@ namespace kpmp
 
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
                     const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
-                    bool *robotAlone, int *boxSteps, long *bodySteps, const std::vector<std::size_t> *offRest,
+                    bool *robotAlone, int *boxSteps, long *bodySteps, KnownObjects known,
                     std::vector<std::size_t> *changed)
     {
         const StepRule *rule = problem.stepRule();
@@ -36,7 +36,7 @@ namespace kpmp
         };
         thread_local SimulatedBodies simulated;
         if (!fullWorld)
-            bodiesInReach(scene, geometry, from, steps * scene.physics.timeStep, a, simulated, offRest);
+            bodiesInReach(scene, geometry, from, steps * scene.physics.timeStep, a, simulated, known);
         RunEnd end = run(fullWorld ? nullptr : &simulated);
         bool everyBody = fullWorld;
         if (end == RunEnd::ReachedCulled)
@@ -84,7 +84,7 @@ namespace kpmp
             extras.start->decided(out.decision, steps);
         const RunEnd end = simulate(problem, problem.scene(), problem.geometry(), from, out.decision.actuation, steps,
                                     extras.fullWorld, extras.watch ? &out.watch : nullptr, to, &out.robotAlone,
-                                    &out.boxSteps, extras.count ? &out.bodySteps : nullptr, extras.offRest,
+                                    &out.boxSteps, extras.count ? &out.bodySteps : nullptr, {extras.offRest, extras.offScene},
                                     extras.changed);
         out.forbiddenOnTheWay = end == RunEnd::Forbidden;
         out.robotAlone = out.robotAlone && end == RunEnd::Completed;

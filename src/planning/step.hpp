@@ -8,6 +8,7 @@
 
 #include "planning/problem.hpp"
 #include "world/physics_world.hpp"
+#include "world/reach.hpp"
 
 namespace kpmp
 {
@@ -52,6 +53,9 @@ namespace kpmp
         /// The objects of `from` the scene's rest index does not hold, when the caller knows them
         /// (objectsOffRest: world/reach.hpp); else they are found by a look at every object.
         const std::vector<std::size_t> *offRest = nullptr;
+        /// The objects of `from` not at rest exactly at their scene poses, when the caller knows
+        /// them (objectsOffScene); else found by a look at every object.
+        const std::vector<std::size_t> *offScene = nullptr;
         /// Filled with the objects whose values in `to` may differ from `from`'s, ascending; the
         /// others are `from`'s, bit for bit (PhysicsWorld::read).
         std::vector<std::size_t> *changed = nullptr;
@@ -63,11 +67,11 @@ namespace kpmp
     /// body when a body left out was met. How the run ended; `robotAlone`, when given, whether no
     /// object was simulated; `boxSteps`, when given, the Box2D steps simulated; `bodySteps`, when
     /// given, those steps times the bodies each simulated.
-    /// `offRest` and `changed`, when given, as StepExtras's.
+    /// `known` (StepExtras's offRest and offScene) and `changed`, when given, as StepExtras's.
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
                     const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
                     bool *robotAlone = nullptr, int *boxSteps = nullptr, long *bodySteps = nullptr,
-                    const std::vector<std::size_t> *offRest = nullptr, std::vector<std::size_t> *changed = nullptr);
+                    KnownObjects known = {}, std::vector<std::size_t> *changed = nullptr);
 
     /// Plays one step of a plan as it acted (actuation `a` for `boxSteps` Box2D steps) in the world
     /// of `scene` and `geometry` from `w`, which becomes the step's end as the state space holds it:

@@ -55,6 +55,10 @@ namespace kpmp
             else
                 addObject(geometry.movableShape(i), state.object(i), scene.movable[i]);
         }
+        built_.reserve(simulate_ ? robotBodies_ + simulate->simulatedObjects : bodies_.size());
+        for (std::size_t b = 0; b < bodies_.size(); ++b)
+            if (bodies_[b])
+                built_.push_back(b);
     }
 
     void PhysicsWorld::addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m)
@@ -122,11 +126,10 @@ namespace kpmp
         if (!simulate_)
             return false;
         // (Before the first step, the reach bound answers: bodiesInReach.)
-        for (const b2Body *body : bodies_)
-            if (body)
-                for (const b2Fixture *f = body->GetFixtureList(); f; f = f->GetNext())
-                    if (collidesWithScene(f->GetFilterData()) && reachesCulled(*body, *f))
-                        return true;
+        for (std::size_t b : built_)
+            for (const b2Fixture *f = bodies_[b]->GetFixtureList(); f; f = f->GetNext())
+                if (collidesWithScene(f->GetFilterData()) && reachesCulled(*bodies_[b], *f))
+                    return true;
         return false;
     }
 
@@ -165,8 +168,8 @@ namespace kpmp
         // the position solver moved it besides (bodies pressed apart move without velocity). So
         // no propagation's mean object speed exceeds the peak.
         const float perSecond = static_cast<float>(1.0 / scene_.physics.timeStep);
-        for (std::size_t i = robotBodies_; i < bodies_.size(); ++i)
-            if (bodies_[i])
+        for (std::size_t i : built_)
+            if (i >= robotBodies_)
             {
                 const b2Vec2 at = bodies_[i]->GetPosition();
                 const double speed = std::max(bodies_[i]->GetLinearVelocity().Length(), perSecond * (at - was[i]).Length());

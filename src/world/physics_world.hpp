@@ -99,7 +99,7 @@ namespace kpmp
         /// The robot's and the objects' bodies this world simulates.
         std::size_t simulatedBodies() const
         {
-            return static_cast<std::size_t>(std::count_if(bodies_.begin(), bodies_.end(), [](const b2Body *b) { return b; }));
+            return built_.size();
         }
 
         /// The Box2D world as built, to describe it to another engine (report/physics_json;
@@ -144,6 +144,9 @@ namespace kpmp
         ContactOrder contacts_{world_};
         b2Body *ground_ = nullptr;
         std::vector<b2Body *> bodies_;  // the robot's, then movable object i (null when not simulated)
+        /// Where bodies_ is not null, ascending: what a Box2D step touches is looked at, not the
+        /// scene's every object.
+        std::vector<std::size_t> built_;
         const WorldState &start_;       // what the bodies left out keep
         const SimulatedBodies *simulate_;
         int stepsRun_ = 0;

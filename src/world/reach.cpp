@@ -30,12 +30,21 @@ namespace kpmp
                 out.push_back(i);
     }
 
+    void objectsOffScene(const RestIndex &rest, const WorldState &state, std::vector<std::size_t> &out)
+    {
+        out.clear();
+        for (std::size_t i = 0; i < state.objectCount(); ++i)
+            if (!rest.atScenePose(i, state.object(i)))
+                out.push_back(i);
+    }
+
     void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
-                       const Actuation &a, SimulatedBodies &out, const std::vector<std::size_t> *offRest)
+                       const Actuation &a, SimulatedBodies &out, KnownObjects known)
     {
         const std::size_t n = scene.movable.size(), nf = scene.fixed.size();
         out.objects.assign(n, 1);
         out.fixed.assign(nf, 1);
+        out.simulatedObjects = n;
         out.culled = 0;
         out.rest = nullptr;
         out.movedList.clear();
@@ -50,7 +59,8 @@ namespace kpmp
         thread_local std::vector<double> speedStore, budgetStore;
         thread_local std::vector<char> doneStore;
         thread_local std::vector<std::pair<double, std::size_t>> heapStore;
-        thread_local std::vector<std::size_t> inPlayStore, candidateStore;
+        thread_local std::vector<std::size_t> inPlayStore, candidateStore, offSceneStore;
+        thread_local std::vector<char> offSceneMaskStore;
         std::vector<double> &speed = speedStore, &budget = budgetStore;
         std::vector<char> &done = doneStore, &moved = out.moved;
         std::vector<std::size_t> &movedList = out.movedList, &candidates = candidateStore;
@@ -77,8 +87,8 @@ namespace kpmp
         moved.assign(n, 0);
         speed.resize(n);
         double fastest = 0.0;
-        if (offRest)
-            movedList = *offRest;
+        if (known.offRest)
+            movedList = *known.offRest;
         else
             objectsOffRest(rest, state, movedList);
         for (std::size_t i : movedList)
@@ -149,12 +159,41 @@ namespace kpmp
                 press(i, pressedDepth(geometry.movableShape(i), state.object(i).pose, geometry.movableRadius(i),
                                       geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f)));
         };
-        for (const auto &[i, j] : rest.pairs())
-            if (!moved[i] && !moved[j])
-                pressedPair(i, j);
-        for (const auto &[i, f] : rest.fixedPairs())
-            if (!moved[i])
-                pressedOnFixed(i, f);
+        // The pairs of objects at rest exactly at their scene poses were measured at load
+        // (RestIndex::pressedAtRest); the index's pairs of an object a little off its pose (at
+        // rest within the slack) are measured again, from its side.
+        const std::vector<std::size_t> *offScenePtr = known.offScene;
+        if (!offScenePtr)
+        {
+            objectsOffScene(rest, state, offSceneStore);
+            offScenePtr = &offSceneStore;
+        }
+        const std::vector<std::size_t> &offScene = *offScenePtr;
+        std::vector<char> &isOffScene = offSceneMaskStore;
+        isOffScene.resize(n, 0);  // all 0 between calls: set for this state's list, cleared after
+        for (std::size_t i : offScene)
+            isOffScene[i] = 1;
+        for (const RestIndex::Pressed &p : rest.pressedAtRest())
+            if (!isOffScene[p.i] && !isOffScene[p.j])
+            {
+                press(p.i, p.depth);
+                press(p.j, p.depth);
+            }
+        for (const RestIndex::Pressed &p : rest.pressedOnFixedAtRest())
+            if (!isOffScene[p.i])
+                press(p.i, p.depth);
+        for (std::size_t i : offScene)
+        {
+            if (moved[i])
+                continue;
+            for (const std::uint32_t *j = rest.neighboursBegin(i); j != rest.neighboursEnd(i); ++j)
+                if (!moved[*j] && !(isOffScene[*j] && *j < i))  // a pair of two such: from the first's side
+                    pressedPair(std::min<std::size_t>(i, *j), std::max<std::size_t>(i, *j));
+            for (const std::uint32_t *f = rest.fixedNeighboursBegin(i); f != rest.fixedNeighboursEnd(i); ++f)
+                pressedOnFixed(i, *f);
+        }
+        for (std::size_t i : offScene)
+            isOffScene[i] = 0;
         for (std::size_t k = 0; k < movedList.size(); ++k)
         {
             // Not a structured binding: the lambda below captures `i` (C++17 forbids that).
@@ -226,6 +265,7 @@ namespace kpmp
         for (std::size_t i : inPlay)
             out.objects[i] = 1;
         out.culled += n - inPlay.size();
+        out.simulatedObjects = inPlay.size();
         out.mayBeOffRest = inPlay;
         for (std::size_t i : movedList)
             if (!out.objects[i])

@@ -47,19 +47,32 @@ namespace kpmp
         std::vector<std::uint32_t> boxStamp;
         std::uint32_t stamp = 0;
 
+        std::size_t simulatedObjects = 0;  ///< movable objects built and stepped
+
         /// No movable object is simulated: the step moves the robot alone.
         bool noObject() const
         {
-            return std::none_of(objects.begin(), objects.end(), [](char c) { return c != 0; });
+            return simulatedObjects == 0;
         }
     };
 
     /// The objects of `state` that `rest` does not hold (RestIndex::holds), ascending, into `out`.
     void objectsOffRest(const RestIndex &rest, const WorldState &state, std::vector<std::size_t> &out);
+    /// The objects of `state` not at rest exactly at their scene poses (RestIndex::atScenePose),
+    /// ascending, into `out`: every object objectsOffRest finds, and those the index holds a little off.
+    void objectsOffScene(const RestIndex &rest, const WorldState &state, std::vector<std::size_t> &out);
+
+    /// What a caller already knows of a state's objects (PushStateSpace::read finds both lists as
+    /// it reads the state's changed blocks): each saves a look at every object.
+    struct KnownObjects
+    {
+        const std::vector<std::size_t> *offRest = nullptr;   ///< objectsOffRest's answer
+        const std::vector<std::size_t> *offScene = nullptr;  ///< objectsOffScene's answer
+    };
 
     /// The bodies a propagation of `seconds` from `state` under the robot's
-    /// actuation `a` (constant over the propagation) must simulate. `offRest`, when given, is
-    /// what objectsOffRest would find in `state` (a caller that knows it saves a look at every object).
+    /// actuation `a` (constant over the propagation) must simulate. What `known` gives is taken
+    /// as the state's; what it leaves out is found by a look at every object.
     void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
-                       const Actuation &a, SimulatedBodies &out, const std::vector<std::size_t> *offRest = nullptr);
+                       const Actuation &a, SimulatedBodies &out, KnownObjects known = {});
 }  // namespace kpmp

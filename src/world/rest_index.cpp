@@ -32,5 +32,56 @@ namespace kpmp
                 if (b2TestOverlap(boxes_[i], geometry.fixedBox(f)))
                     fixedPairs_.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(f));
         }
+        // Each object's neighbours, both ways round (a step that moves one object looks at its own).
+        neighbourStart_.assign(n + 1, 0);
+        for (const auto &[i, j] : pairs_)
+        {
+            ++neighbourStart_[i + 1];
+            ++neighbourStart_[j + 1];
+        }
+        for (std::size_t i = 0; i < n; ++i)
+            neighbourStart_[i + 1] += neighbourStart_[i];
+        neighbours_.resize(neighbourStart_[n]);
+        std::vector<std::size_t> fill(neighbourStart_.begin(), neighbourStart_.end() - 1);
+        for (const auto &[i, j] : pairs_)
+        {
+            neighbours_[fill[i]++] = j;
+            neighbours_[fill[j]++] = i;
+        }
+        for (std::size_t k = 0; k < n; ++k)
+            std::sort(neighbours_.begin() + static_cast<std::ptrdiff_t>(neighbourStart_[k]),
+                      neighbours_.begin() + static_cast<std::ptrdiff_t>(neighbourStart_[k + 1]));
+        fixedNeighbourStart_.assign(n + 1, 0);
+        for (const auto &[i, f] : fixedPairs_)
+            ++fixedNeighbourStart_[i + 1];
+        for (std::size_t i = 0; i < n; ++i)
+            fixedNeighbourStart_[i + 1] += fixedNeighbourStart_[i];
+        fixedNeighbours_.resize(fixedNeighbourStart_[n]);
+        std::vector<std::size_t> fixedFill(fixedNeighbourStart_.begin(), fixedNeighbourStart_.end() - 1);
+        for (const auto &[i, f] : fixedPairs_)  // ascending in f: fixedPairs_ lists f in order per i
+            fixedNeighbours_[fixedFill[i]++] = f;
+
+        // The pairs pressed at the scene poses, measured as a step's reach bound measures them
+        // (bodiesInReach: the shapes' own boxes, skins included, then the manifold's depth).
+        for (const auto &[i, j] : pairs_)
+        {
+            const Pose &pi = scene.movable[i].pose, &pj = scene.movable[j].pose;
+            if (!b2TestOverlap(shapeBox(geometry.movableShape(i), pi), shapeBox(geometry.movableShape(j), pj)))
+                continue;
+            const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
+                                          geometry.movableShape(j), pj, geometry.movableRadius(j));
+            if (d > 0.0)
+                pressedAtRest_.push_back({i, j, d});
+        }
+        for (const auto &[i, f] : fixedPairs_)
+        {
+            const Pose &pi = scene.movable[i].pose;
+            if (!b2TestOverlap(shapeBox(geometry.movableShape(i), pi), geometry.fixedBox(f)))
+                continue;
+            const double d = pressedDepth(geometry.movableShape(i), pi, geometry.movableRadius(i),
+                                          geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f));
+            if (d > 0.0)
+                pressedOnFixedAtRest_.push_back({i, f, d});
+        }
     }
 }  // namespace kpmp

@@ -7,6 +7,7 @@
 // are looked at one by one (world/reach.hpp).
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -63,6 +64,52 @@ namespace kpmp
         {
             return fixedPairs_;
         }
+        /// Object i's scene pose, as the index was built from it.
+        const Pose &at(std::size_t i) const
+        {
+            return at_[i];
+        }
+        /// Is object i, as `s` holds it, at rest exactly at its scene pose (bit for bit)? Whatever is
+        /// computed from such objects' poses alone is the same as at load (pressedAtRest()).
+        bool atScenePose(std::size_t i, const BodyState &s) const
+        {
+            return s.vx == 0.0 && s.vy == 0.0 && s.w == 0.0 && std::memcmp(&s.pose, &at_[i], sizeof(Pose)) == 0;
+        }
+        /// The objects each object's grown box overlaps (both ways round: pairs()), ascending.
+        const std::uint32_t *neighboursBegin(std::size_t i) const
+        {
+            return neighbours_.data() + neighbourStart_[i];
+        }
+        const std::uint32_t *neighboursEnd(std::size_t i) const
+        {
+            return neighbours_.data() + neighbourStart_[i + 1];
+        }
+        /// The fixed bodies whose boxes object i's grown box overlaps (fixedPairs()), ascending.
+        const std::uint32_t *fixedNeighboursBegin(std::size_t i) const
+        {
+            return fixedNeighbours_.data() + fixedNeighbourStart_[i];
+        }
+        const std::uint32_t *fixedNeighboursEnd(std::size_t i) const
+        {
+            return fixedNeighbours_.data() + fixedNeighbourStart_[i + 1];
+        }
+        /// A pair (two objects, or an object and a fixed body) whose shapes, at their scene poses,
+        /// Box2D's position solver would press apart, and how deep (pressedDepth, > 0).
+        struct Pressed
+        {
+            std::uint32_t i, j;
+            double depth;
+        };
+        /// Of pairs(), those pressed at the scene poses; at a settled start, none.
+        const std::vector<Pressed> &pressedAtRest() const
+        {
+            return pressedAtRest_;
+        }
+        /// Of fixedPairs() (j: the fixed body), those pressed at the scene poses.
+        const std::vector<Pressed> &pressedOnFixedAtRest() const
+        {
+            return pressedOnFixedAtRest_;
+        }
         /// The largest bounding radius of a movable object (about its origin), m.
         double largestRadius() const
         {
@@ -75,6 +122,9 @@ namespace kpmp
         std::vector<b2AABB> boxes_;
         BoxGrid grid_;
         std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_, fixedPairs_;
+        std::vector<std::size_t> neighbourStart_, fixedNeighbourStart_;
+        std::vector<std::uint32_t> neighbours_, fixedNeighbours_;
+        std::vector<Pressed> pressedAtRest_, pressedOnFixedAtRest_;
         double largestRadius_ = 0.0;
     };
 }  // namespace kpmp

@@ -69,6 +69,13 @@ namespace kpmp
         {
             return *rest_;
         }
+        /// Builds the rest index again at `scene`'s poses: the load settles the start with this
+        /// geometry, and the objects then rest where it left them (loading/settle_start.hpp).
+        /// References to the index taken before are left dangling.
+        void restAt(const Scene &scene)
+        {
+            rest_ = std::make_unique<RestIndex>(scene, *this);
+        }
 
     private:
         std::unique_ptr<RobotModel> robot_;
