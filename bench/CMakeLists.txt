@@ -17,8 +17,9 @@ else()
 endif()
 
 # A live world's costs over the C ABI: frame slices and replanning (docs/live-world.md).
+find_package(Threads REQUIRED)
 add_executable(live_world_bench live_world_bench.cpp)
-target_link_libraries(live_world_bench PRIVATE kpmp)
+target_link_libraries(live_world_bench PRIVATE kpmp Threads::Threads)
 
 # Plans in worlds that differ from the model: nominal against robust planning (docs/planners.md).
 add_executable(robustness_bench robustness_bench.cpp)

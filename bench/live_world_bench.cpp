@@ -1,17 +1,22 @@
 // A live world's costs, over the C ABI as a game links it (docs/live-world.md):
 //  1. a game loop: queries on each scene, kappa and plain, advanced with a time budget per frame
 //     until they end, the best path so far asked every 15 frames, then finished and destroyed;
-//     every call's duration by kind (median, 99th percentile, largest);
+//     every call's duration by kind (median, 99th percentile, largest), and beside them what the
+//     machine itself gives a timed wait of the same budget while another thread computes;
 //  2. replanning: from a changed state and goal, derived without file I/O (kpmp_scene_derive), against
 //     loading the same scene from its JSON text, and the search itself, side by side per seed.
 //
 //   build/bench/live_world_bench [--seeds N] [--budget-ms B] [--best-every F] [--max-propagations P] [SCENE...]
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "kpmp/kpmp.h"
@@ -91,6 +96,38 @@ namespace
             goal.y += goal.object ? 0.0 : shift;
         }
         return state;
+    }
+    /// What the machine itself gives a timed wait: the caller's thread waits `budgetMs` on a
+    /// condition variable with a deadline (as kpmp_query_advance does) while another thread
+    /// computes (as the search does), `calls` times; the largest such wait bounds what any call
+    /// with that budget can promise here, whatever kpmp does.
+    void machineWait(double budgetMs, std::size_t calls)
+    {
+        std::atomic<bool> stop{false};
+        std::thread busy([&] {
+            volatile double x = 1.0;
+            while (!stop.load(std::memory_order_relaxed))
+                for (int i = 0; i < 1000; ++i)
+                    x = x * 1.0000001 + 1e-9;
+        });
+        std::mutex m;
+        std::condition_variable never;
+        std::vector<double> waits;
+        waits.reserve(calls);
+        for (std::size_t k = 0; k < calls; ++k)
+        {
+            std::unique_lock<std::mutex> lock(m);
+            const auto t0 = clock_type::now();
+            never.wait_until(lock, t0 + std::chrono::duration_cast<clock_type::duration>(
+                                              std::chrono::duration<double, std::milli>(budgetMs)),
+                             [] { return false; });
+            waits.push_back(msSince(t0));
+        }
+        stop = true;
+        busy.join();
+        std::printf("The machine's own timed wait, for comparison: %zu waits of %.1f ms on a condition variable "
+                    "beside a busy thread: median %.3f, p99 %.3f, largest %.3f ms\n\n",
+                    calls, budgetMs, quantile(waits, 0.5), quantile(waits, 0.99), quantile(waits, 1.0));
     }
 }  // namespace
 
@@ -188,6 +225,7 @@ int main(int argc, char **argv)
     }
     std::printf("| all | | | %zu | | | | | %.3f | | %.3f | %.3f | %.3f |\n\n", all.size(), quantile(allBest, 1.0),
                 quantile(allDestroy, 1.0), quantile(all, 0.99), quantile(all, 1.0));
+    machineWait(budgetMs, all.size());
 
     std::printf("# 2. replanning from a changed state and goal (kappa, work budget %zu), per seed side by side\n\n",
                 maxPropagations);

@@ -331,8 +331,9 @@ namespace
     }
 
     /// With objects to place and no goal for the tool, KPIECE1's grid (also EST's and PDST's) is
-    /// over where the tool stands beside the next object to place, drawn in to that object's
-    /// approach reach, and how far the objects still must travel; in cells of the tool's radius.
+    /// over where the tool stands beside the next object to place (beyond that object's approach
+    /// reach, its distance drawn in to its logarithm), and how far the objects still must travel;
+    /// in cells of the tool's radius.
     void test_the_projection_follows_the_next_object_to_place(void **)
     {
         const auto ls = loadScene(twoCrates(""), ".");
@@ -355,9 +356,14 @@ namespace
         project(1.5, 1.2);  // half a metre west of crate a, the first to place
         assert_true(std::fabs(p(0) + 0.5) < 1e-6 && std::fabs(p(1)) < 1e-6);
         assert_true(std::fabs(p(2) - 4.0) < 0.05);  // both crates 2 m from their places
-        project(1.0, 3.9);  // far: only the direction from a is told apart
-        assert_true(std::fabs(std::hypot(p(0), p(1)) - reach) < 1e-6);
+        project(1.0, 3.9);  // far: the direction from a, and its distance drawn in to its logarithm
+        const double far = std::hypot(1.0, 2.7);
+        assert_true(far > 2.0 * reach);
+        assert_true(std::fabs(std::hypot(p(0), p(1)) - reach * (1.0 + std::log(far / reach))) < 1e-6);
         assert_true(std::fabs(std::atan2(p(1), p(0)) - std::atan2(2.7, -1.0)) < 1e-6);
+        const double farOut = std::hypot(p(0), p(1));
+        project(1.5, 2.55);  // half as far the same way: reach · ln 2 nearer on the grid
+        assert_true(std::fabs(farOut - std::hypot(p(0), p(1)) - reach * std::log(2.0)) < 1e-6);
         w.object(0).pose = {4.0, 1.2, 0.0};  // a in its place: the grid follows b
         project(1.5, 2.8);
         assert_true(std::fabs(p(0) + 0.5) < 1e-6 && std::fabs(p(1)) < 1e-6);

@@ -100,10 +100,54 @@ namespace
         assert_true(std::cos(push) < -0.99);
     }
 
+    // The disc at the west end of a room 4 m high, a box on the straight line east, a crate
+    // beyond it to push onto its place at the east end.
+    std::string crateRoom(int toolRoute)
+    {
+        return R"({"format": "kpmp-scene", "version": 1, "name": "approach",
+          "workspace": {"min": [0, 0], "max": [8, 4]},
+          "robot": {"radius": 0.2, "mass": 1.0, "ground_friction": 0.1, "force_range": [0, 5],
+                    "max_force": 20, "max_speed": 3, "start": [1, 2]},
+          "movable": [{"name": "box", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                       "pose": [3, 2, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"},
+                      {"name": "crate", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
+                       "pose": [5, 2, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
+          "goal": {"place": [{"object": "crate", "position": [7, 2], "tolerance": 0.2}]},
+          "reasoning": {"tool_route": )" + std::to_string(toolRoute) + "}}";
+    }
+
+    void test_the_way_to_the_object_to_place_goes_round_a_box(void **)
+    {
+        Fixture f(crateRoom(1));
+        const Reasoner &r = f.problem->reasoner();
+        assert_true(r.routes().hasApproach());
+        assert_false(r.routes().hasTool());
+        const auto aimFrom = [&](Fixture &g, double x, double y) {
+            g.w.bodies[0].pose = {x, y, 0.0};
+            return g.problem->reasoner().aim(g.w, g.problem->reasoner().reason(g.w), 0.0, r.errand(g.w));
+        };
+        // Short of the box, the heading turns off the straight line to the crate to pass the box.
+        assert_true(std::fabs(std::sin(aimFrom(f, 2.3, 2.0))) > 0.3);
+        // Without the route, straight at the errand (the crate's west region), through the box.
+        Fixture straight(crateRoom(0));
+        assert_false(straight.problem->reasoner().routes().hasApproach());
+        assert_true(std::fabs(std::sin(aimFrom(straight, 2.3, 2.0))) < 0.05);
+        // Beside the crate the errand is aimed at, as without the route.
+        const double beside = aimFrom(f, 4.3, 2.0), besideStraight = aimFrom(straight, 4.3, 2.0);
+        assert_true(std::fabs(beside - besideStraight) < 1e-12);
+        // A crate pushed off where the way leads (more than its radius from its start): aimed at.
+        f.w.object(1).pose.y = 2.5;
+        straight.w.object(1).pose.y = 2.5;
+        assert_true(std::fabs(aimFrom(f, 2.3, 2.0) - aimFrom(straight, 2.3, 2.0)) < 1e-12);
+    }
+
     void test_the_paper_rule_has_no_route(void **)
     {
         Fixture f(room(4.0, 1, "paper"));
         assert_false(f.ls->reasoner->routes().hasTool());
+        std::string crate = crateRoom(1);
+        crate.replace(crate.find(R"("tool_route")"), 0, R"("rule": "paper", )");
+        assert_false(Fixture(crate).ls->reasoner->routes().hasApproach());
     }
 
     void test_the_default_is_the_disc_s(void **)
@@ -140,6 +184,7 @@ int main()
         cmocka_unit_test(test_the_tool_goes_round_a_box_with_room_beside_it),
         cmocka_unit_test(test_a_box_that_fills_the_way_is_pushed_through),
         cmocka_unit_test(test_a_box_off_the_route_is_left_not_pushed),
+        cmocka_unit_test(test_the_way_to_the_object_to_place_goes_round_a_box),
         cmocka_unit_test(test_the_paper_rule_has_no_route),
         cmocka_unit_test(test_the_default_is_the_disc_s),
         cmocka_unit_test(test_a_bad_tool_route_is_refused_by_name),

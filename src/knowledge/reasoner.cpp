@@ -34,8 +34,10 @@ namespace kpmp
         }
     }  // namespace
 
-    Reasoner::Reasoner(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km)
-      : scene_(scene), geometry_(geometry), km_(km), routes_(scene, geometry, km)
+    Reasoner::Reasoner(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km,
+                       std::shared_ptr<const Routes> routes)
+      : scene_(scene), geometry_(geometry), km_(km),
+        routes_(routes ? std::move(routes) : std::make_shared<const Routes>(scene, geometry, km))
     {
         // The tool is near a face when it could reach it: what is left of the
         // region's depth once the tool itself is in it.
@@ -215,7 +217,7 @@ namespace kpmp
         // An object on its way to its place is pushed along its route, as from a face (pushFollowsRoute).
         for (std::size_t k = 0; k < scene_.goal.place.size(); ++k)
             if (scene_.goal.place[k].objectIndex == static_cast<int>(object) &&
-                dot(c.normal, routes_.way(k, {op.x, op.y})) < std::cos(km_.settings.steerCone))
+                dot(c.normal, routes_->way(k, {op.x, op.y})) < std::cos(km_.settings.steerCone))
                 return false;
         const Occupancy front = vertexAhead(state, object, c.normal);
         if (ahead)

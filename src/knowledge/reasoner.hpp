@@ -46,7 +46,11 @@ namespace kpmp
     class Reasoner
     {
     public:
-        Reasoner(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km);
+        /// `routes`, when given, are another scene's of the same objects and goal list (a stage of
+        /// a solve in stages steers as the scene its joined path is replayed in); else they are
+        /// built for `scene`.
+        Reasoner(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km,
+                 std::shared_ptr<const Routes> routes = nullptr);
 
         /// The hot path: location and control range only, with region
         /// activity evaluated just for the regions the robot stands in.
@@ -89,6 +93,10 @@ namespace kpmp
         }
         /// The ways the objects to place must travel (empty without goal.place).
         const Routes &routes() const
+        {
+            return *routes_;
+        }
+        std::shared_ptr<const Routes> sharedRoutes() const
         {
             return routes_;
         }
@@ -257,7 +265,7 @@ namespace kpmp
         const Scene &scene_;
         const SceneGeometry &geometry_;
         const ManipulationKnowledge &km_;
-        Routes routes_;
+        std::shared_ptr<const Routes> routes_;
         std::vector<std::vector<RegionShapes>> regionShapes_;  ///< per object, per region
         double nearGap_;     ///< gap under which the tool is near an object's face
         std::vector<double> vertexCone_;  ///< per object: cos of the friction cone's half-angle at a corner push; -2: none

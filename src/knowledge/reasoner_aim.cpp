@@ -48,7 +48,7 @@ namespace kpmp
             if (object != placing)
                 return push;
             const Pose &o = state.object(static_cast<std::size_t>(object)).pose;
-            const Vec2 way = routes_.way(placeOf(object), {o.x, o.y});
+            const Vec2 way = routes_->way(placeOf(object), {o.x, o.y});
             const double wanted = std::atan2(way.y, way.x);
             const double off = std::remainder(wanted - push, 2.0 * M_PI);
             return push + std::clamp(off, -km_.settings.steerCone, km_.settings.steerCone);
@@ -60,13 +60,28 @@ namespace kpmp
             return std::atan2(tool.y - o.y, tool.x - o.x);
         };
         const Vec2 from{tool.x, tool.y};
-        // With a tool route, the goal the tool heads for is a point a little way down it.
-        const bool routed = placing < 0 && routes_.hasTool();
+        // With a tool route, the goal the tool heads for is a point a little way down it. On the way
+        // to the object to place, the same, while the object is still where the way leads (within
+        // its radius of its start) and the tool is not yet beside it (within its radius and two
+        // region depths, where the projection tells sides apart): there the errand is aimed at.
+        bool approaching = false;
+        std::size_t placeIndex = 0;
+        if (placing >= 0 && routes_->hasApproach())
+        {
+            placeIndex = placeOf(placing);
+            const Pose &o = state.object(static_cast<std::size_t>(placing)).pose;
+            const double r = geometry_.movableRadius(static_cast<std::size_t>(placing));
+            const Vec2 at{o.x, o.y};
+            approaching = length(at - routes_->approachEnd(placeIndex)) <= r &&
+                          length(at - from) > r + geometry_.robotRadius() + 2.0 * km_.regionDepth;
+        }
+        const bool routed = (placing < 0 && routes_->hasTool()) || approaching;
         if (routed)
         {
-            const Vec2 w = routes_.toolWay(from);
+            const Vec2 w = approaching ? routes_->approachWay(placeIndex, from) : routes_->toolWay(from);
+            const double lookahead = approaching ? routes_->approachLookahead() : routes_->toolLookahead();
             if (length(w) > 0.0)
-                goal = from + std::min(length(goal - from), routes_.toolLookahead()) * w;
+                goal = from + std::min(length(goal - from), lookahead) * w;
         }
         // Where object i stands along the way tool -> goal: its centre's share `t` of the way,
         // and whether it is within reach of the way's line (an object there is in the way).
@@ -182,7 +197,7 @@ namespace kpmp
         // The active region whose push points most along the object's route; its centre is where to go.
         const std::size_t i = static_cast<std::size_t>(placing);
         const Pose &op = state.object(i).pose;
-        const Vec2 way = routes_.way(placeOf(placing), {op.x, op.y});
+        const Vec2 way = routes_->way(placeOf(placing), {op.x, op.y});
         return bestRegionCentre(state, i, [&](std::size_t r) {
             const Vec2 n = km_.objects[i].regions[r].normal;  // the face's outward normal: the push is against it
             return dot(rotate(op.theta, Vec2{-n.x, -n.y}), way);

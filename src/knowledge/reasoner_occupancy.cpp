@@ -157,7 +157,7 @@ namespace kpmp
             const Pose &o = state.object(object).pose;
             const Vec2 n = km_.objects[object].regions[region].normal;  // outward: the push is against it
             const Vec2 push = rotate(o.theta, Vec2{-n.x, -n.y});
-            return dot(push, routes_.way(k, {o.x, o.y})) >= std::cos(km_.settings.steerCone);
+            return dot(push, routes_->way(k, {o.x, o.y})) >= std::cos(km_.settings.steerCone);
         }
         return false;
     }

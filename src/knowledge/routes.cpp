@@ -49,6 +49,9 @@ namespace kpmp
     Routes::Routes(const Scene &scene, const SceneGeometry &geometry, const ManipulationKnowledge &km)
     {
         const bool tool = km.settings.toolRoute == 1 && scene.goal.forTool && scene.goal.objectIndex < 0;
+        // With objects to place and no goal of its own, the tool's errand is the object it places
+        // next: its way there, to where that object starts.
+        const bool approach = km.settings.toolRoute == 1 && !scene.goal.forTool && !scene.goal.place.empty();
         if (scene.goal.place.empty() && !tool)
             return;
         const Workspace &ws = scene.workspace;
@@ -60,7 +63,7 @@ namespace kpmp
         // move: a disc's radius, a chassis' half-diagonal, the room it sweeps turning on the spot.
         // A car cannot squeeze past a box lengthwise where it could not turn.
         const double toolClearance = geometry.robotRadius();
-        double smallest = tool ? toolClearance : std::numeric_limits<double>::infinity();
+        double smallest = tool || approach ? toolClearance : std::numeric_limits<double>::infinity();
         for (const PlaceGoal &p : scene.goal.place)
             smallest = std::min(smallest, clearanceOf(p));
         const double area = (ws.max.x - ws.min.x) * (ws.max.y - ws.min.y);
@@ -77,24 +80,41 @@ namespace kpmp
             const double reach = std::max(geometry.movableRadius(static_cast<std::size_t>(p.objectIndex)), clearance);
             fields_.push_back(field(ws, obstacles, {}, p.position, p.tolerance, 0.0, clearance, reach));
         }
-        if (!tool)
+        if (!tool && !approach)
             return;
         // The tool's way crosses an object it may push at a cost: dearer than a tight gap by as much
         // again as the object's friction is of the robot's free-space force. Where there is room the
         // way goes round; where the object fills the way, through it.
-        Costly costly;
-        for (std::size_t i = 0; i < scene.movable.size(); ++i)
-            if (km.objects[i].manipulatable())
-            {
-                Obstacle o{&geometry.movableShape(i), scene.movable[i].pose, geometry.movableRadius(i), {}};
-                o.shape->ComputeAABB(&o.box, toB2Transform(o.pose), 0);
-                costly.bodies.push_back(o);
-                const double friction = km.objects[i].pushForce / std::max(km.robot.forceMax, 1e-9);
-                costly.cost.push_back(static_cast<float>(1.0 + kTightCost * (1.0 + friction)));
-            }
-        tool_ = field(ws, obstacles, costly, scene.goal.position, scene.goal.tolerance, toolClearance, toolClearance,
-                      toolClearance);
-        hasTool_ = true;
+        const auto costlyBut = [&](int spared) {
+            Costly costly;
+            for (std::size_t i = 0; i < scene.movable.size(); ++i)
+                if (km.objects[i].manipulatable() && static_cast<int>(i) != spared)
+                {
+                    Obstacle o{&geometry.movableShape(i), scene.movable[i].pose, geometry.movableRadius(i), {}};
+                    o.shape->ComputeAABB(&o.box, toB2Transform(o.pose), 0);
+                    costly.bodies.push_back(o);
+                    const double friction = km.objects[i].pushForce / std::max(km.robot.forceMax, 1e-9);
+                    costly.cost.push_back(static_cast<float>(1.0 + kTightCost * (1.0 + friction)));
+                }
+            return costly;
+        };
+        if (tool)
+        {
+            tool_ = field(ws, obstacles, costlyBut(-1), scene.goal.position, scene.goal.tolerance, toolClearance,
+                          toolClearance, toolClearance);
+            hasTool_ = true;
+            return;
+        }
+        // To an object to place: its cells within the tool's reach of its bounding circle are the
+        // target (the tool touches it there), and it costs nothing to stand beside.
+        for (const PlaceGoal &p : scene.goal.place)
+        {
+            const std::size_t i = static_cast<std::size_t>(p.objectIndex);
+            const Pose &o = scene.movable[i].pose;
+            approach_.push_back(field(ws, obstacles, costlyBut(p.objectIndex), {o.x, o.y},
+                                      geometry.movableRadius(i) + toolClearance, toolClearance, toolClearance,
+                                      toolClearance));
+        }
     }
 
     Routes::Field Routes::field(const Workspace &ws, const std::vector<Obstacle> &obstacles, const Costly &costly,

@@ -10,6 +10,8 @@
 //   the objects it may push where there is room, each crossed at a cost, so a box that leaves
 //   room beside it is gone round and one that fills the way is pushed. κ's free-space
 //   steering heads along it, and a box it does not cross is not pushed on (Reasoner::aim).
+// - With objects to place and no goal for the tool, the tool's way to each object to place, where
+//   it starts (the same setting): κ's steering heads along it until the tool is near the object.
 #include <cstddef>
 #include <vector>
 
@@ -58,6 +60,30 @@ namespace kpmp
             return tool_.lookahead;
         }
 
+        /// Is there a way for the tool to each object to place (reasoning.tool_route on, objects to
+        /// place and no goal for the tool, not the paper's rule)? Each leads to where its object
+        /// starts, round the objects the tool need not push, as the tool route does.
+        bool hasApproach() const
+        {
+            return !approach_.empty();
+        }
+        /// Which way the tool heads from `p` towards where goal.place[k]'s object starts: a unit
+        /// vector towards a point toolLookahead() down that way.
+        Vec2 approachWay(std::size_t k, Vec2 p) const
+        {
+            return wayIn(approach_[k], p);
+        }
+        /// Where goal.place[k]'s object starts (its centre), the end of approachWay(k).
+        Vec2 approachEnd(std::size_t k) const
+        {
+            return approach_[k].place;
+        }
+        /// How far down approachWay() aims, m.
+        double approachLookahead() const
+        {
+            return approach_.empty() ? 0.0 : approach_.front().lookahead;
+        }
+
         std::size_t size() const
         {
             return fields_.size();
@@ -94,5 +120,6 @@ namespace kpmp
         std::vector<Field> fields_;
         Field tool_;
         bool hasTool_ = false;
+        std::vector<Field> approach_;  ///< per goal.place entry, with objects to place and no tool goal
     };
 }  // namespace kpmp

@@ -113,7 +113,8 @@ namespace kpmp
         return fromWorld(scene, w);
     }
 
-    std::shared_ptr<const LoadedScene> deriveScene(const LiveState &state, const Goal &goal)
+    std::shared_ptr<const LoadedScene> deriveScene(const LiveState &state, const Goal &goal,
+                                                   std::shared_ptr<const Routes> keepRoutes)
     {
         const LoadedScene &root = *state.root;
         auto derived = std::make_shared<LoadedScene>();
@@ -159,6 +160,7 @@ namespace kpmp
                 throw sceneError("goal.place[" + std::to_string(k) + "].object",
                                  "\"" + p.object + "\" is not a movable object in the world");
         }
+        derived->keptRoutes = std::move(keepRoutes);
         finishLoad(*derived);
         return derived;
     }

@@ -43,8 +43,13 @@ namespace kpmp
 
     /// `state`'s root scene with `state` as its start and `goal` as its goal (the object a goal
     /// names resolved among the objects present), loaded without file I/O. Throws kpmp::Error
-    /// naming the field of the scene file that would hold the bad value.
-    std::shared_ptr<const LoadedScene> deriveScene(const LiveState &state, const Goal &goal);
+    /// naming the field of the scene file that would hold the bad value. The derived scene's
+    /// routes (knowledge/routes.hpp) are built from its own poses, or are `keepRoutes` (routes of a
+    /// scene of the same objects, every one present, and the same goal.place list): a stage of a
+    /// solve in stages steers as the scene its joined path is replayed in, whose tool routes go
+    /// round objects where they stood there.
+    std::shared_ptr<const LoadedScene> deriveScene(const LiveState &state, const Goal &goal,
+                                                   std::shared_ptr<const Routes> keepRoutes = nullptr);
 
     /// The planner's own check of `scene`'s start in `mode` (the validity checker's: limits,
     /// fixed bodies, and in κ mode the touch rules): "" when the start is valid, else why not.

@@ -226,7 +226,7 @@ namespace kpmp
             if (loaded.knowledge.objects[i].manipulatable() && loaded.knowledge.objects[i].regions.empty())
                 loaded.warnings.push_back("movable[" + std::to_string(i) + "]: '" + loaded.scene.movable[i].name +
                                           "' has no mRegion: in kappa mode the robot may push it from nowhere");
-        loaded.reasoner = std::make_unique<Reasoner>(loaded.scene, *loaded.geometry, loaded.knowledge);
+        loaded.reasoner = std::make_unique<Reasoner>(loaded.scene, *loaded.geometry, loaded.knowledge, loaded.keptRoutes);
     }
 
     std::shared_ptr<const LoadedScene> loadSceneFile(const std::string &path)

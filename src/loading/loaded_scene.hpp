@@ -38,6 +38,9 @@ namespace kpmp
         std::vector<std::size_t> rootObjects;
         /// The objects' start poses as given, before settling moved any (sceneFileJson writes these).
         std::vector<Pose> givenPoses;
+        /// When set before finishLoad: the routes the reasoner steers by, another scene's (a stage
+        /// of a solve in stages keeps its root's: deriveScene).
+        std::shared_ptr<const Routes> keptRoutes;
     };
 
     /// How many movable objects the scene file has: every index the C ABI hands out or takes is

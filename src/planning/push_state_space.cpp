@@ -361,10 +361,13 @@ namespace kpmp
         const std::size_t k = next >= 0 ? reasoner_.placeOf(next) : placed_.size() - 1;
         const Pose &o = w.object(placed_[k]).pose, &tool = w.robot().pose;
         Vec2 v{tool.x - o.x, tool.y - o.y};
-        // Farther out only the direction is told apart: a tool roaming the room is one ring of cells.
-        const double d = length(v);
-        if (d > approachReach_[k])
-            v = (approachReach_[k] / d) * v;
+        // Farther out the distance is drawn in to its logarithm: the cells beside the object stay
+        // the tool's radius across, while a tool far off is told apart by how many times farther it
+        // stands (a ring per factor of about 1 + cell / reach), so a tree that gets nearer
+        // finds new cells, and a large room does not outnumber the object's side.
+        const double d = length(v), reach = approachReach_[k];
+        if (d > reach)
+            v = (reach * (1.0 + std::log(d / reach)) / d) * v;
         return v;
     }
 

@@ -63,7 +63,8 @@ namespace kpmp
             return followsPlacing_;
         }
         /// The tool's position relative to the next object to place (Reasoner::nextToPlace; the
-        /// last listed once all are in place), drawn in to at most that object's approach reach.
+        /// last listed once all are in place); beyond that object's approach reach its distance is
+        /// drawn in to reach (1 + ln(distance / reach)).
         Vec2 toolBesidePlacing(const WorldState &w) const;
         std::size_t objectsToPlace() const
         {
@@ -179,7 +180,8 @@ namespace kpmp
     /// (PushStateSpace::toolBesidePlacing): over the whole room the tree spent
     /// its cells on the tool roaming among boxes far from the crate, the few
     /// cells beside the crate, where progress is made, a shrinking share of a
-    /// growing room (docs/architecture.md, "Projection").
+    /// growing room; and with a far tool drawn onto one ring, a tree among hundreds
+    /// of boxes seldom got to the crate at all (docs/architecture.md, "Projection").
     class ToolAndPushProjection : public ompl::base::ProjectionEvaluator
     {
     public:

@@ -34,7 +34,9 @@ namespace kpmp
             Goal stageGoal = goal;
             stageGoal.placeRequired = k;
             stageGoal.forTool = goal.forTool && k == goal.place.size();
-            const std::shared_ptr<const LoadedScene> stageScene = deriveScene(state, stageGoal);
+            // Steered by this scene's routes: its joined path is replayed here.
+            const std::shared_ptr<const LoadedScene> stageScene =
+                deriveScene(state, stageGoal, scene_->reasoner->sharedRoutes());
 
             PlannerSettings st = settings_;
             st.parameters.erase("place_stages");
