@@ -27,8 +27,7 @@ namespace kpmp
     {
         for (const MovableObject &m : scene.movable)
         {
-            if (std::memcmp(&m.pose, &rest_.at(startPoses_.size()), sizeof(Pose)) != 0)
-                startOffIndex_.push_back(startPoses_.size());
+            startsAtIndex_ = startsAtIndex_ && std::memcmp(&m.pose, &rest_.at(startPoses_.size()), sizeof(Pose)) == 0;
             startPoses_.push_back(m.pose);
         }
         const double regionDepth = reasoner.knowledge().regionDepth;
@@ -332,26 +331,17 @@ namespace kpmp
         const auto add = [&](std::size_t i) {
             moved += std::hypot(w.object(i).pose.x - startPoses_[i].x, w.object(i).pose.y - startPoses_[i].y);
         };
-        if (!offScene)
+        if (!offScene || !startsAtIndex_)
         {
             for (std::size_t i = 0; i < objects_; ++i)
                 add(i);
             return moved;
         }
-        // In index order, as the sum over every object: an object at its scene pose adds +0 and
-        // leaves the sum as it was, so the answer is that sum's, bit for bit (it fixes KPIECE1's cells).
-        std::size_t a = 0, b = 0;
-        while (a < offScene->size() || b < startOffIndex_.size())
-        {
-            const std::size_t i = b == startOffIndex_.size() || (a < offScene->size() && (*offScene)[a] < startOffIndex_[b])
-                                      ? (*offScene)[a]
-                                      : startOffIndex_[b];
+        // In index order, as the sum over every object: an object at its scene pose (its start) adds
+        // +0 and leaves the sum as it was, so the answer is that sum's, bit for bit (it fixes
+        // KPIECE1's cells).
+        for (std::size_t i : *offScene)
             add(i);
-            while (a < offScene->size() && (*offScene)[a] == i)
-                ++a;
-            while (b < startOffIndex_.size() && startOffIndex_[b] == i)
-                ++b;
-        }
         return moved;
     }
 

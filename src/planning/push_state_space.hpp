@@ -128,9 +128,9 @@ namespace kpmp
         const RestIndex &rest_;
         std::size_t objects_;
         std::vector<Pose> startPoses_;  ///< every movable object's, as the scene puts it
-        /// The objects whose start pose is not the rest index's pose for them (settled at load after
-        /// the index was built), ascending: the displacement sum looks at them always.
-        std::vector<std::size_t> startOffIndex_;
+        /// Is every start pose the rest index's pose for its object (the index is built where the
+        /// start rests)? Then the displacement sum may add the objects off their scene poses alone.
+        bool startsAtIndex_ = true;
         std::vector<std::size_t> placed_;  ///< the objects goal.place lists, in its order
         const Reasoner &reasoner_;
         bool followsPlacing_ = false;

@@ -7,6 +7,36 @@
 
 namespace kpmp
 {
+    namespace
+    {
+        /// Per object i of `n`, the other ends of `pairs` that name it first (and, `bothWays`,
+        /// second), ascending, as `list[start[i] .. start[i + 1])`.
+        void lists(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>> &pairs, bool bothWays,
+                   std::vector<std::size_t> &start, std::vector<std::uint32_t> &list)
+        {
+            start.assign(n + 1, 0);
+            for (const auto &[i, j] : pairs)
+            {
+                ++start[i + 1];
+                if (bothWays)
+                    ++start[j + 1];
+            }
+            for (std::size_t i = 0; i < n; ++i)
+                start[i + 1] += start[i];
+            list.resize(start[n]);
+            std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+            for (const auto &[i, j] : pairs)
+            {
+                list[fill[i]++] = j;
+                if (bothWays)
+                    list[fill[j]++] = i;
+            }
+            for (std::size_t k = 0; k < n; ++k)
+                std::sort(list.begin() + static_cast<std::ptrdiff_t>(start[k]),
+                          list.begin() + static_cast<std::ptrdiff_t>(start[k + 1]));
+        }
+    }  // namespace
+
     RestIndex::RestIndex(const Scene &scene, const SceneGeometry &geometry)
     {
         const std::size_t n = scene.movable.size();
@@ -33,33 +63,8 @@ namespace kpmp
                     fixedPairs_.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(f));
         }
         // Each object's neighbours, both ways round (a step that moves one object looks at its own).
-        neighbourStart_.assign(n + 1, 0);
-        for (const auto &[i, j] : pairs_)
-        {
-            ++neighbourStart_[i + 1];
-            ++neighbourStart_[j + 1];
-        }
-        for (std::size_t i = 0; i < n; ++i)
-            neighbourStart_[i + 1] += neighbourStart_[i];
-        neighbours_.resize(neighbourStart_[n]);
-        std::vector<std::size_t> fill(neighbourStart_.begin(), neighbourStart_.end() - 1);
-        for (const auto &[i, j] : pairs_)
-        {
-            neighbours_[fill[i]++] = j;
-            neighbours_[fill[j]++] = i;
-        }
-        for (std::size_t k = 0; k < n; ++k)
-            std::sort(neighbours_.begin() + static_cast<std::ptrdiff_t>(neighbourStart_[k]),
-                      neighbours_.begin() + static_cast<std::ptrdiff_t>(neighbourStart_[k + 1]));
-        fixedNeighbourStart_.assign(n + 1, 0);
-        for (const auto &[i, f] : fixedPairs_)
-            ++fixedNeighbourStart_[i + 1];
-        for (std::size_t i = 0; i < n; ++i)
-            fixedNeighbourStart_[i + 1] += fixedNeighbourStart_[i];
-        fixedNeighbours_.resize(fixedNeighbourStart_[n]);
-        std::vector<std::size_t> fixedFill(fixedNeighbourStart_.begin(), fixedNeighbourStart_.end() - 1);
-        for (const auto &[i, f] : fixedPairs_)  // ascending in f: fixedPairs_ lists f in order per i
-            fixedNeighbours_[fixedFill[i]++] = f;
+        lists(n, pairs_, true, neighbourStart_, neighbours_);
+        lists(n, fixedPairs_, false, fixedNeighbourStart_, fixedNeighbours_);
 
         // The pairs pressed at the scene poses, measured as a step's reach bound measures them
         // (bodiesInReach: the shapes' own boxes, skins included, then the manifold's depth).
