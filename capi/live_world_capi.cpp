@@ -455,6 +455,27 @@ kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out)
     });
 }
 
+kpmp_status kpmp_query_finish_within(kpmp_query *query, double milliseconds, kpmp_query_status *status,
+                                     kpmp_solution **out)
+{
+    return guard([&] {
+        require(out, "out");
+        *out = nullptr;
+        require(query, "query");
+        require(status, "status");
+        if (std::isnan(milliseconds) || milliseconds < 0.0)
+            throw kpmp::Error(KPMP_E_INVALID_ARGUMENT, "milliseconds: must be 0 (do not advance) or positive");
+        std::shared_ptr<const kpmp::Solution> result = query->rep->finishWithin(milliseconds);
+        if (!result)
+        {
+            *status = KPMP_QUERY_RUNNING;
+            return;
+        }
+        *status = result->solved ? KPMP_QUERY_SOLVED : KPMP_QUERY_FAILED;
+        *out = newSolution(std::move(result), query->scene);
+    });
+}
+
 void kpmp_query_destroy(kpmp_query *query)
 {
     if (!query)

@@ -1,5 +1,6 @@
 // The C++ header (include/kpmp/kpmp.hpp) alone: a program built against the
 // shared library with nothing but that header plans a bundled scene.
+#include <optional>
 #include <string>
 
 #include "kpmp/kpmp.hpp"
@@ -88,6 +89,13 @@ namespace
         assert_int_equal(query.progress().end, KPMP_QUERY_END_SOLVED);
         const kpmp::Solution s = query.finish();
         assert_true(s.solved() && slices > 0);
+        // Within a budget: nothing while it runs, then the result one finish gives.
+        kpmp::Query framed = planner.query(&state, &goal);
+        assert_false(framed.finishWithin(0.0).has_value());
+        std::optional<kpmp::Solution> within;
+        while (!within)
+            within = framed.finishWithin(5.0);
+        assert_int_equal(within->metrics().path_steps, s.metrics().path_steps);
         assert_int_equal(s.robotBodies(0).size(), 5);
         assert_int_equal(s.stepTorques(0).size(), 5);  // four tyres and the steering
         const kpmp_execution_check c = s.checkFrom(0, s.state(0));

@@ -463,6 +463,72 @@ static void test_progress_and_cancel(void **unused)
     kpmp_scene_destroy(scene);
 }
 
+/* Finishing within a budget: a look (0 ms) at a running query neither advances it nor gives a
+ * result; a finish called every frame with a few milliseconds gives, once over, the result one
+ * kpmp_query_finish gives; bad budgets are named. */
+static void test_finish_within_a_budget(void **unused)
+{
+    (void)unused;
+    kpmp_scene *scene = load("holonomic-push");
+    kpmp_planner_def def;
+    kpmp_planner_def_default(&def);
+    def.planner = "kpiece";
+    def.seed = 3;
+    def.max_propagations = 6000;
+    def.time_limit_s = 600;
+    kpmp_planner *planner = NULL;
+    assert_int_equal(kpmp_planner_create(&planner, scene, &def), KPMP_OK);
+
+    kpmp_query *whole = NULL;
+    kpmp_solution *expected = NULL;
+    assert_int_equal(kpmp_query_begin(&whole, planner, NULL, NULL), KPMP_OK);
+    assert_int_equal(kpmp_query_finish(whole, &expected), KPMP_OK);
+    kpmp_metrics want = {.struct_size = sizeof want};
+    assert_int_equal(kpmp_solution_metrics(expected, &want), KPMP_OK);
+    kpmp_query_destroy(whole);
+
+    kpmp_query *query = NULL;
+    assert_int_equal(kpmp_query_begin(&query, planner, NULL, NULL), KPMP_OK);
+    kpmp_query_status status = KPMP_QUERY_SOLVED;
+    kpmp_solution *solution = (kpmp_solution *)&status; /* set to NULL by the call */
+    assert_int_equal(kpmp_query_finish_within(query, 0.0, &status, &solution), KPMP_OK);
+    assert_int_equal(status, KPMP_QUERY_RUNNING);
+    assert_null(solution);
+    kpmp_query_info info = {.struct_size = sizeof info};
+    assert_int_equal(kpmp_query_progress(query, &info), KPMP_OK);
+    assert_int_equal(info.propagations, 0); /* a look does no work */
+
+    assert_int_equal(kpmp_query_finish_within(query, -1.0, &status, &solution), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "milliseconds"));
+    assert_int_equal(kpmp_query_finish_within(query, 2.0, NULL, &solution), KPMP_E_INVALID_ARGUMENT);
+    assert_non_null(strstr(kpmp_last_error(), "status"));
+
+    int frames = 0;
+    while (!solution)
+    {
+        assert_int_equal(kpmp_query_finish_within(query, 2.0, &status, &solution), KPMP_OK);
+        assert_true(solution ? status != KPMP_QUERY_RUNNING : status == KPMP_QUERY_RUNNING);
+        ++frames;
+    }
+    assert_true(frames > 1);
+    kpmp_metrics got = {.struct_size = sizeof got};
+    assert_int_equal(kpmp_solution_metrics(solution, &got), KPMP_OK);
+    assert_int_equal(status, got.solved ? KPMP_QUERY_SOLVED : KPMP_QUERY_FAILED);
+    assert_int_equal(got.solved, want.solved);
+    assert_int_equal(got.path_steps, want.path_steps);
+    assert_int_equal(got.propagations, want.propagations);
+    assert_true(got.power == want.power); /* the same path, bit for bit */
+    kpmp_solution_destroy(solution);
+    /* Over: a look gives the result again. */
+    assert_int_equal(kpmp_query_finish_within(query, 0.0, &status, &solution), KPMP_OK);
+    assert_non_null(solution);
+    kpmp_solution_destroy(solution);
+    kpmp_solution_destroy(expected);
+    kpmp_query_destroy(query);
+    kpmp_planner_destroy(planner);
+    kpmp_scene_destroy(scene);
+}
+
 /* A car measured at full lock: Box2D holds its steering joint at the limit only to within its
  * angular slop (2 degrees), so a state a little past it derives a scene; far past it, it does not. */
 static void test_car_at_full_lock(void **unused)
@@ -599,7 +665,7 @@ int main(void)
         cmocka_unit_test(test_arm_from_state),       cmocka_unit_test(test_slices_equal_one_solve),
         cmocka_unit_test(test_best_path_so_far),     cmocka_unit_test(test_bad_states_are_named),
         cmocka_unit_test(test_car_at_full_lock),      cmocka_unit_test(test_validate_refuses_what_advance_would),
-        cmocka_unit_test(test_progress_and_cancel),
+        cmocka_unit_test(test_progress_and_cancel),  cmocka_unit_test(test_finish_within_a_budget),
         cmocka_unit_test(test_object_taken_out),     cmocka_unit_test(test_check_rest_of_plan),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -148,6 +148,8 @@ kpmp_status kpmp_query_begin(kpmp_query **out, const kpmp_planner *planner, cons
 kpmp_status kpmp_query_advance(kpmp_query *query, size_t propagations, double milliseconds, kpmp_query_status *status);
 kpmp_status kpmp_query_best(kpmp_query *query, kpmp_solution **out);
 kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out);
+kpmp_status kpmp_query_finish_within(kpmp_query *query, double milliseconds, kpmp_query_status *status,
+                                     kpmp_solution **out);
 void kpmp_query_destroy(kpmp_query *query);
 typedef struct kpmp_query_info { size_t struct_size; size_t propagations; size_t last_advance_propagations; int end; } kpmp_query_info;
 kpmp_status kpmp_query_cancel(kpmp_query *query);
@@ -697,9 +699,22 @@ function Query:progress()
   return {propagations = tonumber(info.propagations),
           last_advance_propagations = tonumber(info.last_advance_propagations), ["end"] = QUERY_END[tonumber(info["end"])]}
 end
-function Query:finish()
+--- The result (kpmp_query_finish): with no budget the query is run to its end; with `milliseconds`
+--- it is advanced for at most that long (0: a look only) and `false` is returned while it still
+--- runs, so a frame is never held past its budget (kpmp_query_finish_within).
+function Query:finish(milliseconds)
   local so = ffi.new("kpmp_solution*[1]")
-  local st = C.kpmp_query_finish(self.handle, so)
+  local st
+  if milliseconds == nil then
+    st = C.kpmp_query_finish(self.handle, so)
+  else
+    if type(milliseconds) ~= "number" or not (milliseconds >= 0) then
+      return nil, "finish: milliseconds must be 0 (a look only) or more"
+    end
+    local status = ffi.new("kpmp_query_status[1]")
+    st = C.kpmp_query_finish_within(self.handle, milliseconds, status, so)
+    if st == 0 and so[0] == nil then return false end
+  end
   if st ~= 0 then return failure(st) end
   return solution_table(ffi.gc(so[0], C.kpmp_solution_destroy), self.scene)
 end

@@ -417,8 +417,15 @@ KPMP_API kpmp_status kpmp_query_advance(kpmp_query *query, size_t propagations, 
 KPMP_API kpmp_status kpmp_query_best(kpmp_query *query, kpmp_solution **out);
 /** Advances the query to its end and returns its result, as kpmp_planner_solve does: once
  *  kpmp_query_advance has reported the end it returns at once; on a running query it runs the
- *  rest of the solve (not for a frame: advance with a budget, or kpmp_query_cancel, instead). */
+ *  rest of the solve (not for a frame: kpmp_query_finish_within takes a budget). */
 KPMP_API kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out);
+/** kpmp_query_finish within a time budget (since 0.6): a running query is advanced for at most
+ *  `milliseconds` (0: not at all, a look only); if it is then over, *status is KPMP_QUERY_SOLVED
+ *  or KPMP_QUERY_FAILED and *out its result, as kpmp_query_finish gives it; if not, *status is
+ *  KPMP_QUERY_RUNNING and *out NULL, and nothing runs past the budget: call again next frame,
+ *  or kpmp_query_cancel first to have the best path so far as an approximate result. */
+KPMP_API kpmp_status kpmp_query_finish_within(kpmp_query *query, double milliseconds, kpmp_query_status *status,
+                                              kpmp_solution **out);
 /** Stops a query's work and releases it, returning at once: a running search is cancelled, and
  *  it unwinds and frees its tree on kpmp's release thread (the program's exit waits for that). */
 KPMP_API void kpmp_query_destroy(kpmp_query *query);

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -602,6 +603,17 @@ namespace kpmp
         {
             kpmp_solution *s = nullptr;
             detail::check(kpmp_query_finish(handle_.get(), &s));
+            return Solution(s);
+        }
+        /// The result if the query is over within `milliseconds` of more work (0: a look only), else
+        /// nothing: it never runs past the budget (kpmp_query_finish_within).
+        std::optional<Solution> finishWithin(double milliseconds)
+        {
+            kpmp_solution *s = nullptr;
+            kpmp_query_status status = KPMP_QUERY_RUNNING;
+            detail::check(kpmp_query_finish_within(handle_.get(), milliseconds, &status, &s));
+            if (!s)
+                return std::nullopt;
             return Solution(s);
         }
         /// Asks the query to stop: the following advances wind it down (kpmp_query_cancel).

@@ -68,6 +68,15 @@ namespace kpmp
         return result_;
     }
 
+    std::shared_ptr<const Solution> SlicedQuery::finishWithin(double milliseconds)
+    {
+        if (!gate_.done() && milliseconds > 0.0)
+            advance(0, milliseconds);
+        if (!gate_.done())
+            return nullptr;
+        return finishShared();  // over: the worker has returned or is returning, so the join is short
+    }
+
     const Solution &SlicedQuery::finish()
     {
         gate_.release();

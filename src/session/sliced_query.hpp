@@ -31,6 +31,9 @@ namespace kpmp
         const Solution &finish();
         /// The same, shared (the C ABI's solution holds it without a copy).
         std::shared_ptr<const Solution> finishShared();
+        /// Finishes within a time budget: advances a running query for at most `milliseconds`
+        /// (0: not at all) and gives the result if it is then over; null while still running.
+        std::shared_ptr<const Solution> finishWithin(double milliseconds);
         /// The best path so far (the result once over), shared, never copied; null before the first.
         std::shared_ptr<const Solution> best();
         /// Tells the worker to stop for good and returns at once; the destructor then waits for it

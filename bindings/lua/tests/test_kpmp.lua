@@ -123,6 +123,16 @@ check("a live world: state, query in slices, the rest checked", function()
   assert(progress.propagations == work and progress["end"] == "solved", tostring(progress["end"]))
   local result = assert(query:finish())
   assert(result.solved and result.replay_ok and slices > 1)
+  -- Finished within a budget: false while it runs, then the result one finish gives.
+  local framed = assert(kpmp.query(scene, {planner = "kpiece", mode = "kappa", seed = 2, max_propagations = 60000},
+                                   state, goal))
+  assert(framed:finish(0) == false and assert(framed:progress()).propagations == 0)
+  none, why = framed:finish(-1)
+  assert(none == nil and why:find("milliseconds must be 0"), why)
+  local framed_result
+  repeat framed_result = framed:finish(5) until framed_result ~= false
+  assert(framed_result, "finish within a budget gave no result")
+  assert(#framed_result.steps == #result.steps and framed_result.power == result.power)
   assert(#result.robot_bodies == 5 and #result.steps[1].torques == 5)
   local check = assert(kpmp.check_from(result, 0, assert(kpmp.state_from_solution(result, 0))))
   assert(check.reaches_goal and check.departs_at == -1, check.departs_at)

@@ -224,6 +224,7 @@ FUNCTIONS = {
     "kpmp_query_advance": ([_p, ctypes.c_size_t, ctypes.c_double, ctypes.POINTER(ctypes.c_int)], _status, True),
     "kpmp_query_best": ([_p, _pp], _status, True),
     "kpmp_query_finish": ([_p, _pp], _status, True),
+    "kpmp_query_finish_within": ([_p, ctypes.c_double, ctypes.POINTER(ctypes.c_int), _pp], _status, True),
     "kpmp_query_destroy": ([_p], None, False),
     "kpmp_query_cancel": ([_p], _status, True),
     "kpmp_query_progress": ([_p, ctypes.POINTER(QueryInfo)], _status, True),

@@ -172,10 +172,21 @@ class Query:
         lib.kpmp_query_best(self._handle, ctypes.byref(out))
         return Solution(out, self.scene)
 
-    def finish(self):
+    def finish(self, milliseconds: Optional[float] = None):
+        """The result (kpmp_query_finish): with no budget, the query is run to its end; with
+        `milliseconds`, it is advanced for at most that long (0: a look only) and None is returned
+        while it still runs, so a frame is never held past its budget (kpmp_query_finish_within)."""
         from . import Solution
         out = ctypes.c_void_p()
-        lib.kpmp_query_finish(self._handle, ctypes.byref(out))
+        if milliseconds is None:
+            lib.kpmp_query_finish(self._handle, ctypes.byref(out))
+            return Solution(out, self.scene)
+        if not milliseconds >= 0.0:
+            raise ValueError(f"finish: milliseconds must be 0 (a look only) or more, got {milliseconds}")
+        status = ctypes.c_int()
+        lib.kpmp_query_finish_within(self._handle, milliseconds, ctypes.byref(status), ctypes.byref(out))
+        if not out:
+            return None
         return Solution(out, self.scene)
 
     _END = {0: None, 1: "solved", 2: "time", 3: "work", 4: "states", 5: "cancelled"}

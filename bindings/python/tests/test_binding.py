@@ -241,6 +241,16 @@ class LiveWorldTest(unittest.TestCase):
             pass
         self.assertEqual(cancelled.progress()["end"], "cancelled")
         self.assertTrue(cancelled.finish().approximate)
+        # Finished within a budget: None while it runs, then the result one finish gives.
+        framed = planner.query(state, goal)
+        self.assertIsNone(framed.finish(milliseconds=0))
+        self.assertEqual(framed.progress()["propagations"], 0)
+        with self.assertRaises(ValueError):
+            framed.finish(milliseconds=-1)
+        result = None
+        while result is None:
+            result = framed.finish(milliseconds=5)
+        self.assertEqual(list(map(tuple, result.robot_poses())), list(map(tuple, solution.robot_poses())))
         # The same plan from the derived scene, and from the scene file it writes.
         derived = kpmp.Scene.derive(state, goal)
         again = kpmp.Planner(kpmp.Scene.from_string(derived.to_json()), planner="kpiece", mode="kappa", seed=4,
