@@ -7,11 +7,15 @@
 // mode is not asserted: on this fixture its shortened path still pushes the
 // cube all the way (measured).
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "loading/loaded_scene.hpp"
 #include "paths/path_simulator.hpp"
@@ -138,6 +142,51 @@ namespace
         }
     }
 
+    std::string fileText(const std::string &path)
+    {
+        std::ifstream in(path);
+        std::stringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
+    /// A run that would leave the robot faster than its limit is held below it: the disc, its
+    /// ontology's speed limit lowered to 1 m/s (its push alone would carry it to 1.2), runs at full
+    /// effort 2 m across free space, every state valid and below the limit, the last at the point.
+    void test_a_run_keeps_below_the_speed_limit(void **)
+    {
+        char dir[] = "/tmp/kpmp-speed-XXXXXX";
+        assert_non_null(mkdtemp(dir));
+        std::string ttl = fileText(KPMP_SOURCE_DIR "/scenes/holonomic-push.ttl");
+        const std::string was = "kp:hasMaxSpeed \"4.0\"";
+        assert_true(ttl.find(was) != std::string::npos);
+        ttl.replace(ttl.find(was), was.size(), "kp:hasMaxSpeed \"0.6\"");
+        const std::string copy = std::string(dir) + "/holonomic-push.ttl", imports = std::string(dir) + "/ontology";
+        std::ofstream(copy) << ttl;
+        assert_int_equal(symlink(KPMP_SOURCE_DIR "/scenes/ontology", imports.c_str()), 0);  // what it imports
+        const auto ls = loadScene(fileText(KPMP_SOURCE_DIR "/scenes/holonomic-push.json"), dir);
+        std::remove(copy.c_str());
+        std::remove(imports.c_str());
+        rmdir(dir);
+        assert_true(ls->scene.robot.maxSpeed == 0.6);
+        shortcutting::PathSimulator sim(*ls, KPMP_MODE_KAPPA);
+        WorldState from;
+        sim.start(from);
+        shortcutting::Target to;
+        to.kind = shortcutting::Target::Kind::Point;
+        to.point = {3.5, 3.0};
+        shortcutting::Run run;
+        std::size_t steps = 0;
+        assert_true(sim.runTowards(from, {}, to, 1.0, {1e9, 1e9}, run, steps));
+        double fastest = std::hypot(run.end.robot().vx, run.end.robot().vy);
+        for (const WorldState &s : run.starts)
+            fastest = std::max(fastest, std::hypot(s.robot().vx, s.robot().vy));
+        if (!(fastest <= 0.6 && fastest > 0.3))  // near the limit, not crawling
+            fail_msg("the run's fastest speed is %.3f m/s", fastest);
+        assert_true(std::hypot(run.end.robot().pose.x - 3.5, run.end.robot().pose.y - 3.0) <=
+                    shortcutting::kRunTolerance + 1e-9);
+    }
+
     void test_each_cost_has_its_edit_rule(void **)
     {
         using shortcutting::Cost;
@@ -169,6 +218,7 @@ int main()
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_shortcutting_ends_a_push_early_in_kappa_mode),
         cmocka_unit_test(test_each_cost_has_its_edit_rule),
+        cmocka_unit_test(test_a_run_keeps_below_the_speed_limit),
         cmocka_unit_test(test_a_solved_path_ends_where_it_first_reaches_the_goal),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -340,7 +340,8 @@ typedef struct kpmp_planner_def {
                                     A solve ended by it gives the same result on any machine. */
     long long shortcut_budget; /**< shortcutting of an exact path by re-simulation (kpmp_metrics tells the
                                     figures before and after): at most this many re-simulated propagation
-                                    steps; 0: as many as the search propagated; < 0: off */
+                                    steps; 0: as many as the search propagated, and at least twice what re-simulating
+                                    the rest of the path from each of its controls costs; < 0: off */
     unsigned threads;          /**< searches racing on the query, each on a thread of its own with a
                                     derived seed; the first exact solution wins and the others stop.
                                     kpmp_solution_seed() tells the winning seed: planning it alone

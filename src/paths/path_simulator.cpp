@@ -124,7 +124,22 @@ namespace kpmp::shortcutting
             robot.setEffort(effort, u.data());
             robot.aim(w, heading, u.data());
             const Cost before = cost;
-            if (!advance(w, u.data(), next, cost, steps))
+            bool ok = advance(w, u.data(), next, cost, steps);
+            if (!ok && overSpeed_)
+            {
+                // Too fast: taken again aimed at a velocity below the limit, first at the limit,
+                // then, if the robot's response is not as linear as that assumes, lower.
+                const double response = std::hypot(next.robot().vx - tool.vx, next.robot().vy - tool.vy);
+                const double limit = ls_.scene.robot.maxSpeed;
+                for (const double cap : {limit, limit * limit / (limit + response)})
+                {
+                    if (ok || !overSpeed_ || !governSpeed(w, response, cap, heading, effort, u))
+                        break;
+                    cost = before;
+                    ok = advance(w, u.data(), next, cost, steps);
+                }
+            }
+            if (!ok)
             {
                 run.blocked = toolBlocked_;
                 return false;
@@ -151,6 +166,23 @@ namespace kpmp::shortcutting
             }
         }
         return false;
+    }
+
+    bool PathSimulator::governSpeed(const WorldState &w, double response, double cap, double heading, double effort,
+                                    std::vector<double> &u) const
+    {
+        // The speed change a step at `effort` gave (`response`) is the robot's response to that
+        // control (a car's drive, a disc's push, an arm's torques through its inertia): the
+        // control is aimed at the velocity `cap` along the run's heading, its effort scaled to
+        // what that response says takes it there (0 when it is there already: it coasts).
+        if (!(response > 0.0) || !(cap > 0.0))
+            return false;
+        const BodyState &v = w.robot();
+        const double ex = cap * std::cos(heading) - v.vx, ey = cap * std::sin(heading) - v.vy;
+        const RobotModel &robot = problem_.robot();
+        robot.setEffort(effort * std::min(1.0, std::hypot(ex, ey) / response), u.data());
+        robot.aim(w, std::atan2(ey, ex), u.data());
+        return true;
     }
 
     bool PathSimulator::runVia(const WorldState &from, const Cost &base, const std::vector<Target> &waypoints,
@@ -228,8 +260,10 @@ namespace kpmp::shortcutting
         ++steps;
         cost.time += ls_.scene.physics.propagationStep() * out.decision.hold;
         cost.power += out.power;
+        overSpeed_ = false;
         if (!out.forbiddenOnTheWay && valid(next))
             return true;
+        overSpeed_ = !out.forbiddenOnTheWay && problem_.robot().violatesLimits(next) != nullptr;
         toolBlocked_ = toolIsTheOnlyCollider_ && (out.forbiddenOnTheWay || !checker_.forbiddenTouch(next).empty());
         return false;
     }

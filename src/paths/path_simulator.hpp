@@ -136,12 +136,18 @@ namespace kpmp
             /// arm's end effector follows a path its dynamics bend, differently at each effort.
             bool advance(const WorldState &w, const double *u, WorldState &next, Cost &cost, std::size_t &steps);
             bool valid(const WorldState &w);
+            /// Rewrites run control `u`, aimed along `heading` at `effort`, whose step from `w` left the
+            /// tool faster than the robot's limit after a change of speed `response`, into one that
+            /// heads for speed `cap` along `heading`; false when none can be told (no response).
+            bool governSpeed(const WorldState &w, double response, double cap, double heading, double effort,
+                             std::vector<double> &u) const;
 
             const LoadedScene &ls_;
             Problem problem_;
             const PhysicsValidityChecker &checker_;
             ompl::base::State *scratch_;
             bool toolBlocked_ = false;
+            bool overSpeed_ = false;  ///< the last invalid step broke the robot's speed limit and nothing else on the way
             bool toolIsTheOnlyCollider_ = true;
         };
     }  // namespace shortcutting

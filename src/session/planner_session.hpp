@@ -39,7 +39,7 @@ namespace kpmp
         std::size_t maxPropagations = 0;  ///< the work budget; 0: no limit
         ParameterValues parameters;       ///< the planner's parameters (planner table keys)
         unsigned threads = 1;             ///< searches racing on the query (derived seeds); kappa-first: at least 2
-        long long shortcutBudget = 0;     ///< re-simulated steps for shortcutting; 0: the search's propagations; < 0: off
+        long long shortcutBudget = 0;     ///< re-simulated steps for shortcutting; 0: the default (session_path.cpp); < 0: off
         kpmp_shortcut_cost shortcutCost = KPMP_SHORTCUT_DURATION;  ///< what shortcutting lowers
     };
 

@@ -112,17 +112,36 @@ namespace kpmp
                (!sol.exact || goalReached(scene_->scene.goal, sol.states.back()));
     }
 
+    namespace
+    {
+        std::size_t defaultShortcutBudget(const Solution &sol)
+        {
+            // As many steps as the search propagated, and at least twice what re-simulating the rest
+            // of the path from each of its controls costs (each edit re-simulates from where it
+            // starts): a path a quick search found is still edited along its length. Chosen on
+            // generated scenes (bench/notebook, "shortcutting runs below the speed limit").
+            std::size_t rest = 0, pass = 0;
+            for (std::size_t i = sol.segments.size(); i-- > 0;)
+            {
+                rest += sol.segments[i].steps;
+                pass += rest;
+            }
+            return std::max<std::size_t>(sol.propagations, 2 * pass);
+        }
+    }  // namespace
+
     void PlannerSession::shortcut(Solution &sol)
     {
-        // Shortcutting by re-simulation, within a budget of re-simulated steps (by default as
-        // many as the search propagated: it costs about as much again at most) and within what
-        // the time limit leaves after the search.
+        // Shortcutting by re-simulation, within a budget of re-simulated steps
+        // (defaultShortcutBudget unless the settings give one) and within what the time limit
+        // leaves after the search.
         const PlannerSettings &st = settings_;
         if (!sol.exact || st.shortcutBudget < 0 || sol.replayMaxError > kReplayTolerance)
             return;
         const LoadedScene &ls = *scene_;
         const WorkingClock shortcutting = startClock();
-        const std::size_t budget = st.shortcutBudget > 0 ? static_cast<std::size_t>(st.shortcutBudget) : sol.propagations;
+        const std::size_t budget =
+            st.shortcutBudget > 0 ? static_cast<std::size_t>(st.shortcutBudget) : defaultShortcutBudget(sol);
         // On the solving thread, as the search: cancel() and the progress callback reach it too
         // (the callback sees the time and propagation steps of search and shortcutting together).
         double nextReport = st.progressInterval;  // s since shortcutting began
