@@ -187,6 +187,34 @@ namespace
                     shortcutting::kRunTolerance + 1e-9);
     }
 
+    /// A quick search's path is still edited along its length: the default budget is at least
+    /// twice what re-simulating the rest of the path from each of its controls costs, not only
+    /// the search's propagations (holonomic-push, seed 2: a few hundred).
+    void test_a_quick_search_still_gets_its_path_shortened(void **)
+    {
+        const auto ls = loadSceneFile(KPMP_SOURCE_DIR "/scenes/holonomic-push.json");
+        PlannerSettings st;
+        st.planner = "kpiece";
+        st.seed = 2;
+        st.timeLimit = 600.0;
+        st.maxPropagations = 60000;
+        const Solution sol = PlannerSession(ls, st).solve();
+        assert_true(sol.solved && sol.replayOk);
+        st.shortcutBudget = -1;
+        const Solution found = PlannerSession(ls, st).solve();
+        std::size_t rest = 0, pass = 0;
+        for (std::size_t i = found.segments.size(); i-- > 0;)
+        {
+            rest += found.segments[i].steps;
+            pass += rest;
+        }
+        assert_true(2 * pass > found.propagations);  // the fixture: the search alone would give less
+        if (!(sol.shortcutSteps > found.propagations))
+            fail_msg("%zu steps re-simulated, the search propagated %zu", sol.shortcutSteps, found.propagations);
+        assert_true(sol.figures.duration < sol.before.duration);
+        assert_true(sol.before.duration == found.figures.duration);
+    }
+
     void test_each_cost_has_its_edit_rule(void **)
     {
         using shortcutting::Cost;
@@ -219,6 +247,7 @@ int main()
         cmocka_unit_test(test_shortcutting_ends_a_push_early_in_kappa_mode),
         cmocka_unit_test(test_each_cost_has_its_edit_rule),
         cmocka_unit_test(test_a_run_keeps_below_the_speed_limit),
+        cmocka_unit_test(test_a_quick_search_still_gets_its_path_shortened),
         cmocka_unit_test(test_a_solved_path_ends_where_it_first_reaches_the_goal),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
