@@ -471,8 +471,9 @@ kpmp_status kpmp_query_finish_within(kpmp_query *query, double milliseconds, kpm
             *status = KPMP_QUERY_RUNNING;
             return;
         }
-        *status = result->solved ? KPMP_QUERY_SOLVED : KPMP_QUERY_FAILED;
-        *out = newSolution(std::move(result), query->scene);
+        const kpmp_query_status over = result->solved ? KPMP_QUERY_SOLVED : KPMP_QUERY_FAILED;
+        *out = newSolution(std::move(result), query->scene);  // first: it may fail, and status says over
+        *status = over;
     });
 }
 

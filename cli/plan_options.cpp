@@ -12,7 +12,7 @@ namespace cli
         "  [--uncertainty JSON|@FILE]\n"
         "  defaults: the scene's \"planner\" block, else its defaults (docs/scene-format.md: kpiece, kappa,\n"
         "  seed 1, 30 s); --time-limit bounds the search and shortcutting together; shortcutting is on, within as\n"
-        "  many re-simulated steps as the search propagated\n";
+        "  many re-simulated steps as the search propagated, and at least twice a pass over the path's controls\n";
 
     PlanOptions::PlanOptions()
     {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -151,23 +152,39 @@ namespace
     }
 
     /// A run that would leave the robot faster than its limit is held below it: the disc, its
-    /// ontology's speed limit lowered to 1 m/s (its push alone would carry it to 1.2), runs at full
-    /// effort 2 m across free space, every state valid and below the limit, the last at the point.
+    /// ontology's speed limit lowered to 0.6 m/s (its push alone would carry it past that), runs
+    /// at full effort 2 m across free space, every state valid and below the limit, the last at
+    /// the point. Without the retry the run breaks the limit and fails.
     void test_a_run_keeps_below_the_speed_limit(void **)
     {
-        char dir[] = "/tmp/kpmp-speed-XXXXXX";
-        assert_non_null(mkdtemp(dir));
         std::string ttl = fileText(KPMP_SOURCE_DIR "/scenes/holonomic-push.ttl");
         const std::string was = "kp:hasMaxSpeed \"4.0\"";
         assert_true(ttl.find(was) != std::string::npos);
         ttl.replace(ttl.find(was), was.size(), "kp:hasMaxSpeed \"0.6\"");
+        char dir[] = "/tmp/kpmp-speed-XXXXXX";
+        assert_non_null(mkdtemp(dir));
         const std::string copy = std::string(dir) + "/holonomic-push.ttl", imports = std::string(dir) + "/ontology";
-        std::ofstream(copy) << ttl;
-        assert_int_equal(symlink(KPMP_SOURCE_DIR "/scenes/ontology", imports.c_str()), 0);  // what it imports
-        const auto ls = loadScene(fileText(KPMP_SOURCE_DIR "/scenes/holonomic-push.json"), dir);
-        std::remove(copy.c_str());
-        std::remove(imports.c_str());
-        rmdir(dir);
+        std::shared_ptr<const LoadedScene> ls;
+        std::string error;
+        {
+            std::ofstream(copy) << ttl;
+            if (symlink(KPMP_SOURCE_DIR "/scenes/ontology", imports.c_str()) != 0)  // what it imports
+                error = "cannot link the ontology it imports";
+            else
+                try
+                {
+                    ls = loadScene(fileText(KPMP_SOURCE_DIR "/scenes/holonomic-push.json"), dir);
+                }
+                catch (const std::exception &e)
+                {
+                    error = e.what();
+                }
+            std::remove(copy.c_str());  // gone before any assertion can leave it
+            std::remove(imports.c_str());
+            rmdir(dir);
+        }
+        if (!ls)
+            fail_msg("the scene copy did not load: %s", error.c_str());
         assert_true(ls->scene.robot.maxSpeed == 0.6);
         shortcutting::PathSimulator sim(*ls, KPMP_MODE_KAPPA);
         WorldState from;

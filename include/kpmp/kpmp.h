@@ -402,7 +402,7 @@ KPMP_API kpmp_status kpmp_query_begin(kpmp_query **out, const kpmp_planner *plan
                                       const kpmp_goal *goal);
 /** Works on the query until `propagations` more propagation steps are simulated (the search's,
  *  then shortcutting's) or `milliseconds` have passed, whichever comes first (0: no bound of that
- *  kind; at least one must be given). With a time budget the call returns within it, whatever
+ *  kind, as is an infinite time or one of 1e12 ms or more; at least one must be given). With a time budget the call returns within it, whatever
  *  the work: a part kpmp's worker cannot pause in (reading or freeing a large tree) goes on in
  *  the background and the worker pauses at its next checkpoint; with a work budget alone it
  *  returns once the worker has paused, within one expansion. The work is a solve's, paused:
@@ -423,8 +423,9 @@ KPMP_API kpmp_status kpmp_query_finish(kpmp_query *query, kpmp_solution **out);
 /** kpmp_query_finish within a time budget (since 0.6): a running query is advanced for at most
  *  `milliseconds` (0: not at all, a look only); if it is then over, *status is KPMP_QUERY_SOLVED
  *  or KPMP_QUERY_FAILED and *out its result, as kpmp_query_finish gives it; if not, *status is
- *  KPMP_QUERY_RUNNING and *out NULL, and nothing runs past the budget: call again next frame,
- *  or kpmp_query_cancel first to have the best path so far as an approximate result. */
+ *  KPMP_QUERY_RUNNING and *out NULL, and the call has returned within the budget (kpmp's worker
+ *  pauses at its next checkpoint, as after kpmp_query_advance): call again next frame, or
+ *  kpmp_query_cancel first to have the best path so far as an approximate result. */
 KPMP_API kpmp_status kpmp_query_finish_within(kpmp_query *query, double milliseconds, kpmp_query_status *status,
                                               kpmp_solution **out);
 /** Stops a query's work and releases it, returning at once: a running search is cancelled, and

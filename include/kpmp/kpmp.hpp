@@ -606,7 +606,7 @@ namespace kpmp
             return Solution(s);
         }
         /// The result if the query is over within `milliseconds` of more work (0: a look only), else
-        /// nothing: it never runs past the budget (kpmp_query_finish_within).
+        /// nothing: the call returns within the budget (kpmp_query_finish_within).
         std::optional<Solution> finishWithin(double milliseconds)
         {
             kpmp_solution *s = nullptr;

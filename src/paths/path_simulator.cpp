@@ -263,7 +263,7 @@ namespace kpmp::shortcutting
         overSpeed_ = false;
         if (!out.forbiddenOnTheWay && valid(next))
             return true;
-        overSpeed_ = !out.forbiddenOnTheWay && problem_.robot().violatesLimits(next) != nullptr;
+        overSpeed_ = !out.forbiddenOnTheWay && *problem_.robot().violatesLimits(next) != '\0';  // "": within
         toolBlocked_ = toolIsTheOnlyCollider_ && (out.forbiddenOnTheWay || !checker_.forbiddenTouch(next).empty());
         return false;
     }

@@ -108,15 +108,17 @@ namespace kpmp
         workEnd_ = propagations > 0 && work_ <= std::numeric_limits<std::size_t>::max() - propagations
                        ? work_ + propagations
                        : std::numeric_limits<std::size_t>::max();
-        deadline_ = milliseconds > 0.0 ? clock::now() + std::chrono::duration_cast<clock::duration>(
-                                                            std::chrono::duration<double, std::milli>(milliseconds))
-                                       : clock::time_point::max();
+        // A budget past any deadline the clock can hold (or infinite) bounds nothing.
+        const bool timed = milliseconds > 0.0 && milliseconds < kLongestBudgetMs;
+        deadline_ = timed ? clock::now() + std::chrono::duration_cast<clock::duration>(
+                                               std::chrono::duration<double, std::milli>(milliseconds))
+                          : clock::time_point::max();
         phase_ = Phase::Working;
         changed_.notify_all();
         const auto stopped = [&] { return phase_ == Phase::Paused || phase_ == Phase::Done; };
         // A time budget bounds the call itself: work the worker cannot pause in (freeing a large
         // tree, copying it) goes on in the background, and it pauses at its next checkpoint.
-        if (milliseconds > 0.0)
+        if (timed)
             changed_.wait_until(lock, deadline_, stopped);
         else
             changed_.wait(lock, stopped);

@@ -18,6 +18,10 @@
 
 namespace kpmp
 {
+    /// A time budget this long or longer (ms; about 31 years, within what the steady clock holds
+    /// past now) bounds nothing, as an infinite one does.
+    constexpr double kLongestBudgetMs = 1e12;
+
     class SliceGate : public StepHook
     {
     public:
