@@ -523,6 +523,14 @@ static void test_finish_within_a_budget(void **unused)
     assert_int_equal(kpmp_query_finish_within(query, 0.0, &status, &solution), KPMP_OK);
     assert_non_null(solution);
     kpmp_solution_destroy(solution);
+    kpmp_query_destroy(query);
+    /* An infinite budget bounds nothing: it runs to the end, as kpmp_query_finish does. */
+    assert_int_equal(kpmp_query_begin(&query, planner, NULL, NULL), KPMP_OK);
+    assert_int_equal(kpmp_query_finish_within(query, INFINITY, &status, &solution), KPMP_OK);
+    assert_non_null(solution);
+    assert_int_equal(kpmp_solution_metrics(solution, &got), KPMP_OK);
+    assert_int_equal(got.path_steps, want.path_steps);
+    kpmp_solution_destroy(solution);
     kpmp_solution_destroy(expected);
     kpmp_query_destroy(query);
     kpmp_planner_destroy(planner);
