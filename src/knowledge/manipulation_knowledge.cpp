@@ -93,8 +93,13 @@ namespace kpmp
         // is reached through its joints). Never under the paper rule.
         if (km.settings.toolRoute < 0)
             km.settings.toolRoute = scene.robot.kind && scene.robot.kind->turnsOnTheSpot ? 1 : 0;
+        if (km.settings.approachOnly < 0)
+            km.settings.approachOnly = scene.robot.kind && scene.robot.kind->approachOnly ? 1 : 0;
         if (!km.settings.chainPushes)
+        {
             km.settings.toolRoute = 0;
+            km.settings.approachOnly = 0;  // the paper's C_int: wherever the tool stands in a region
+        }
         const double contact = scene.physics.contactTolerance;
         // Deep enough to hold the tool touching the face, with room to approach.
         km.regionDepth = isUnset(scene.reasoning.regionDepth) ? 2.0 * toolRadius + 2.0 * contact

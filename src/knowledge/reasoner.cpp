@@ -45,6 +45,8 @@ namespace kpmp
         // Nearer than this, a touch is decided by Box2D's manifold (physics/shapes.hpp, kManifoldReach).
         touchReach_ = kManifoldReach * (2.0 * b2_polygonRadius + scene.physics.contactTolerance);
         probeReach_ = std::max(nearGap_, touchReach_);
+        approachOnly_ = km.settings.approachOnly != 0;  // off under the paper rule (ManipulationKnowledge)
+        stillSpeed_ = scene.physics.contactTolerance / scene.physics.propagationStep();
         // Box2D mixes two fixtures' friction as the square root of their product (b2MixFriction):
         // the cone a corner push must keep its line of force in.
         for (std::size_t i = 0; i < km.objects.size(); ++i)
@@ -143,6 +145,21 @@ namespace kpmp
             if (facesRegion(c.onB, tool, object, r) && regionActive(state, object, r))
                 return static_cast<int>(r);
         return -1;
+    }
+
+    bool Reasoner::approaches(const WorldState &state, std::size_t object, std::size_t region) const
+    {
+        // The gentle range near a face is for the approach: a tool passing the face, or leaving
+        // it, will not meet it within the step, and at αF it only crawls past (docs/scene-format.md,
+        // "Approach only").
+        const BodyState &tool = state.robot(), &o = state.object(object);
+        const Vec2 v{tool.vx - o.vx, tool.vy - o.vy};
+        const double speed = length(v);
+        if (speed < stillSpeed_)
+            return true;  // still: any control may head into the face
+        const Vec2 n = km_.objects[object].regions[region].normal;
+        const Vec2 inward = rotate(o.pose.theta, Vec2{-n.x, -n.y});
+        return dot(v, inward) >= kFaceAlignment * speed;  // as a touch presses on the face (touchesRegion)
     }
 
     bool Reasoner::touchesRegion(Vec2 normalLocal, Vec2 pointLocal, std::size_t object, std::size_t region) const
@@ -299,7 +316,7 @@ namespace kpmp
             if (c.gap > nearGap_ || k.nearObject >= 0 || !km_.objects[i].manipulatable())
                 continue;
             const int region = activeFacedRegion(state, i, c);
-            if (region >= 0)
+            if (region >= 0 && (!approachOnly_ || approaches(state, i, static_cast<std::size_t>(region))))
             {
                 k.nearObject = static_cast<int>(i);
                 k.nearRegion = region;

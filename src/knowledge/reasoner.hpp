@@ -255,6 +255,9 @@ namespace kpmp
         bool inPlace(const WorldState &state, int object) const;
         /// The region of `object` the tool faces and may push from, or -1.
         int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
+        /// Does the tool close on the face of `object`'s region `region` (reasoning.approach_only):
+        /// still relative to the object, or moving into the face within the touch rule's cone?
+        bool approaches(const WorldState &state, std::size_t object, std::size_t region) const;
         /// Box2D's contact between the tool and `object`, within the contact tolerance.
         ContactPatch toolContact(const WorldState &state, std::size_t object) const;
         /// The region of `object` the tool touches (`c`, from toolContact()) and may push from, or -1;
@@ -271,6 +274,10 @@ namespace kpmp
         std::vector<double> vertexCone_;  ///< per object: cos of the friction cone's half-angle at a corner push; -2: none
         double touchReach_;  ///< gap beyond which Box2D computes no manifold between the tool and an object
         double probeReach_;  ///< the larger of the two: how far reason() looks
+        /// Slower than this relative to an object, the tool is still (approaches()): it moves less
+        /// than the contact tolerance in a propagation step. 0: C_int wherever it faces a region.
+        double stillSpeed_ = 0.0;
+        bool approachOnly_ = false;
         std::size_t indexFrom_ = 32;  ///< indexObjectsFrom()
     };
 }  // namespace kpmp

@@ -103,7 +103,9 @@ namespace kpmp
                                     describeCarMotors,
                                     [](const Scene &scene) -> std::unique_ptr<RobotModel> {
                                         return std::make_unique<CarRobot>(scene);
-                                    }};
+                                    },
+                                    false,
+                                    true};
         return kind;
     }
 

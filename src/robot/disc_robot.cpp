@@ -58,6 +58,7 @@ namespace kpmp
                                     [](const Scene &scene) -> std::unique_ptr<RobotModel> {
                                         return std::make_unique<DiscRobot>(scene);
                                     },
+                                    true,
                                     true};
         return kind;
     }

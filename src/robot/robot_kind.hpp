@@ -44,6 +44,9 @@ namespace kpmp
         /// Can the tool head any way from where it stands (a disc)? A grid route's turns suit only
         /// such a tool: it is what reasoning.tool_route defaults to.
         bool turnsOnTheSpot = false;
+        /// What reasoning.approach_only defaults to: on for the disc and the car, whose generated
+        /// scenes gained from it; off for the arm, whose generated scenes did not (bench/notebook).
+        bool approachOnly = false;
     };
 
     /// Every robot kind, in the order the docs list them.

@@ -243,6 +243,12 @@ namespace kpmp
         /// inside the contact's friction cone) and nothing stands close ahead of the object
         /// (docs/scene-format.md). 1 on, 0 off; never under the paper rule (chainPushes off).
         int vertexPushes = 1;
+        /// Approach only: the tool is near an mRegion (C_int: αF, short steps) while it stands in
+        /// it and closes on its face (still, or moving into it within 30° of its inward normal),
+        /// not while it passes or leaves it (docs/scene-format.md). 1 on, 0 off (the paper's
+        /// C_int, wherever it stands in the region), unset (-1): on for the disc and the car, off
+        /// for the arm (RobotKind::approachOnly); never under the paper rule.
+        int approachOnly = -1;
         /// The tool's route: free-space steering heads along the tool's way to its goal round the
         /// objects where there is room (Routes), and an object near the tool that the route does
         /// not lead into is left rather than pushed (docs/scene-format.md). 1 on, 0 off, unset
