@@ -3,6 +3,7 @@
 // rule's 30°; passing the face or leaving it is free space. Off, and under the paper rule, C_int is
 // wherever the tool stands in the region, as in the paper.
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -21,14 +22,16 @@ namespace
 {
     // A disc (radius 0.2 m, F = [0, 5] N, alpha 0.5) 0.35 m out of the west face of a 0.4 m box
     // at (2, 2): inside that face's mRegion, 0.14 m from the face.
-    std::string room(const std::string &reasoning)
+    // `shape` and `heading` replace the box's (a circle of radius 0.2 m stands as far out).
+    std::string room(const std::string &reasoning, const std::string &heading = "0",
+                     const std::string &shape = R"({"type": "box", "width": 0.4, "depth": 0.4})")
     {
         return R"({"format": "kpmp-scene", "version": 1, "name": "approach",
           "workspace": {"min": [0, 0], "max": [4, 4]},
           "robot": {"radius": 0.2, "mass": 1.0, "ground_friction": 0.1, "force_range": [0, 5],
                     "max_force": 20, "max_speed": 3, "start": [1.45, 2.0]},
-          "movable": [{"name": "box", "shape": {"type": "box", "width": 0.4, "depth": 0.4},
-                       "pose": [2, 2, 0], "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
+          "movable": [{"name": "box", "shape": )" + shape + R"(,
+                       "pose": [2, 2, )" + heading + R"(], "mass": 1.0, "ground_friction": 0.5, "class": "free"}],
           "goal": {"position": [3.5, 3.5], "tolerance": 0.2}, "reasoning": {)" +
                reasoning + "}}";
     }
@@ -39,20 +42,26 @@ namespace
         std::unique_ptr<Problem> problem;
         WorldState w;
 
-        explicit Fixture(const std::string &reasoning)
-          : ls(loadScene(room(reasoning), "."))
+        explicit Fixture(const std::string &reasoning, const std::string &heading = "0",
+                         const std::string &shape = R"({"type": "box", "width": 0.4, "depth": 0.4})")
+          : ls(loadScene(room(reasoning, heading, shape), "."))
           , problem(std::make_unique<Problem>(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_KAPPA, 1, 10, 1))
         {
             problem->startState(w);
         }
-        /// The location with the tool moving at (vx, vy) and the box at (bx, by).
-        kpmp_location movingAt(double vx, double vy, double bx = 0.0, double by = 0.0)
+        /// The location with the tool moving at (vx, vy) and the box at (bx, by), turning at bw.
+        kpmp_location movingAt(double vx, double vy, double bx = 0.0, double by = 0.0, double bw = 0.0)
         {
             w.bodies[w.tool].vx = vx;
             w.bodies[w.tool].vy = vy;
             w.object(0).vx = bx;
             w.object(0).vy = by;
+            w.object(0).w = bw;
             return problem->reasoner().reason(w).location;
+        }
+        void toolAt(double x, double y)
+        {
+            w.bodies[w.tool].pose = {x, y, 0.0};
         }
         /// The speed under which the tool is still: the contact tolerance in a propagation step.
         double stillSpeed() const
@@ -105,9 +114,51 @@ namespace
         assert_int_equal(f.movingAt(0.5, 0.0, 1.0, 0.0), KPMP_LOCATION_MOVE);
     }
 
+    void test_a_turned_box_is_closed_on_through_its_face(void **)
+    {
+        // Turned a quarter (the face towards the tool is another of its faces) and 0.3 rad.
+        for (const char *heading : {"1.5707963267948966", "0.3"})
+        {
+            Fixture f("", heading);
+            const double th = std::atof(heading), inward = th - std::round(th / (0.5 * M_PI)) * 0.5 * M_PI;
+            // Into the face the tool stands before: along the turned face's inward normal.
+            assert_int_equal(f.movingAt(std::cos(inward), std::sin(inward)), KPMP_LOCATION_INTERACTION);
+            // Along that face.
+            assert_int_equal(f.movingAt(-std::sin(inward), std::cos(inward)), KPMP_LOCATION_MOVE);
+        }
+    }
+
+    void test_a_box_turning_under_a_still_tool_is_passed_along_its_face(void **)
+    {
+        Fixture f("");
+        // The box turns at 2 rad/s: its west face, 0.2 m from its centre, sweeps past the tool at
+        // 0.4 m/s, four times the still speed.
+        assert_int_equal(f.movingAt(0.0, 0.0, 0.0, 0.0, 2.0), KPMP_LOCATION_MOVE);
+        assert_int_equal(f.movingAt(0.0, 0.0, 0.0, 0.0, 0.1 * f.stillSpeed()), KPMP_LOCATION_INTERACTION);
+        // A spinning disc's outline does not move: the tool closes on the face as when it does not spin.
+        f.w.bodies[f.w.tool].w = 5.0;
+        assert_int_equal(f.movingAt(1.0, 0.0), KPMP_LOCATION_INTERACTION);
+        assert_int_equal(f.movingAt(0.0, 0.0), KPMP_LOCATION_INTERACTION);
+    }
+
+    void test_a_circle_is_closed_on_towards_its_centre(void **)
+    {
+        // A circle of radius 0.2 m: its four sectors' middles lie at 0, 90, 180 and 270 degrees. The
+        // tool stands 0.35 m out of its rim at 180 and at 220 degrees (40 degrees off a middle).
+        Fixture f("", "0", R"({"type": "circle", "radius": 0.2})");
+        for (double angle : {M_PI, 220.0 * M_PI / 180.0})
+        {
+            f.toolAt(2.0 + 0.55 * std::cos(angle), 2.0 + 0.55 * std::sin(angle));
+            // Straight at the centre.
+            assert_int_equal(f.movingAt(-std::cos(angle), -std::sin(angle)), KPMP_LOCATION_INTERACTION);
+            // Round the rim.
+            assert_int_equal(f.movingAt(-std::sin(angle), std::cos(angle)), KPMP_LOCATION_MOVE);
+        }
+    }
+
     void test_off_and_the_paper_rule_keep_the_papers_c_int(void **)
     {
-        for (const char *reasoning : {R"("approach_only": 0)", R"("rule": "paper")"})
+        for (const char *reasoning : {R"("approach_only": 0)", R"("rule": "paper")", R"("rule": "paper", "approach_only": 1)"})
         {
             Fixture f(reasoning);
             assert_int_equal(f.movingAt(0.0, 1.0), KPMP_LOCATION_INTERACTION);
@@ -151,6 +202,9 @@ int main()
         cmocka_unit_test(test_a_tool_passing_or_leaving_the_face_is_in_free_space),
         cmocka_unit_test(test_still_is_slower_than_the_contact_tolerance_a_step),
         cmocka_unit_test(test_the_motion_counts_relative_to_the_object),
+        cmocka_unit_test(test_a_turned_box_is_closed_on_through_its_face),
+        cmocka_unit_test(test_a_box_turning_under_a_still_tool_is_passed_along_its_face),
+        cmocka_unit_test(test_a_circle_is_closed_on_towards_its_centre),
         cmocka_unit_test(test_off_and_the_paper_rule_keep_the_papers_c_int),
         cmocka_unit_test(test_the_default_is_the_disc_s_and_the_car_s),
         cmocka_unit_test(test_a_bad_approach_only_is_refused_by_name),

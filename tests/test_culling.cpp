@@ -177,7 +177,7 @@ namespace
         assert_int_equal(c.differing, 0);
         assert_int_equal(c.miscounted, 0);
         assert_int_equal(c.misreported, 0);
-        assert_true(3 * c.leftOut > 2 * 432 * c.cases);  // two thirds of the crowd are left out of a step
+        assert_true(c.leftOut > 380 * c.cases);  // most of the crowd is left out of every step (397 measured)
         assert_true(c.objectsMoved > 200);       // and the walks pushed things
     }
     /// The case the bound once missed: a disc drives into a 1.2 m rod off its

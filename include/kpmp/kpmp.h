@@ -102,7 +102,7 @@ typedef enum kpmp_shortcut_cost {
 /** Where the reasoning process placed the robot at the start of a step. */
 typedef enum kpmp_location {
     KPMP_LOCATION_MOVE = 0,        /**< C_move: free space, range F */
-    KPMP_LOCATION_INTERACTION = 1, /**< C_int: inside an active mRegion, not touching: alpha*F */
+    KPMP_LOCATION_INTERACTION = 1, /**< C_int: inside an active mRegion (closing on it, reasoning.approach_only), not touching: alpha*F */
     KPMP_LOCATION_CONTACT = 2,     /**< touching a manipulatable object: F + mu*m*g */
     KPMP_LOCATION_PLAIN = 3        /**< plain mode: no reasoning, the fixed range */
 } kpmp_location;
@@ -483,7 +483,7 @@ typedef struct kpmp_metrics {
     size_t propagations;       /**< propagation steps simulated while planning */
     /* since 0.2 */
     size_t propagations_move;        /**< of them, steps that started in free space (C_move); 0 in plain mode */
-    size_t propagations_interaction; /**< started inside an active mRegion, not touching (C_int) */
+    size_t propagations_interaction; /**< started inside an active mRegion, not touching (C_int; see reasoning.approach_only) */
     size_t propagations_contact;     /**< started touching an object */
     int approximate;           /**< a path was returned that ends short of the goal, goal_distance from it */
     double power_before;       /**< power of the path as the planner found it, before shortcutting, W */

@@ -147,19 +147,37 @@ namespace kpmp
         return -1;
     }
 
-    bool Reasoner::approaches(const WorldState &state, std::size_t object, std::size_t region) const
+    bool Reasoner::approaches(const WorldState &state, std::size_t object, std::size_t region, Vec2 nearestLocal) const
     {
         // The gentle range near a face is for the approach: a tool passing the face, or leaving
         // it, will not meet it within the step, and at αF it only crawls past (docs/scene-format.md,
-        // "Approach only").
+        // "Approach only"). How the two outlines move where they would meet, at the object's point
+        // nearest the tool: a body's velocity there, turning included; a circle's outline does
+        // not move as it spins, only with its centre.
         const BodyState &tool = state.robot(), &o = state.object(object);
-        const Vec2 v{tool.vx - o.vx, tool.vy - o.vy};
+        const Vec2 at = toWorld(o.pose, nearestLocal);
+        const b2Vec2 &lc = geometry_.movableCentre(object);
+        const Vec2 centre = toWorld(o.pose, {lc.x, lc.y});
+        const double toolTurn = geometry_.robotShape().GetType() == b2Shape::e_circle ? 0.0 : tool.w;
+        const double objectTurn = geometry_.movableShape(object).GetType() == b2Shape::e_circle ? 0.0 : o.w;
+        const Vec2 fromTool = at - Vec2{tool.pose.x, tool.pose.y}, fromCentre = at - centre;
+        const Vec2 v{tool.vx - toolTurn * fromTool.y - (o.vx - objectTurn * fromCentre.y),
+                     tool.vy + toolTurn * fromTool.x - (o.vy + objectTurn * fromCentre.x)};
         const double speed = length(v);
         if (speed < stillSpeed_)
             return true;  // still: any control may head into the face
-        const Vec2 n = km_.objects[object].regions[region].normal;
-        const Vec2 inward = rotate(o.pose.theta, Vec2{-n.x, -n.y});
-        return dot(v, inward) >= kFaceAlignment * speed;  // as a touch presses on the face (touchesRegion)
+        const MRegion &r = km_.objects[object].regions[region];
+        // Into a face: against its outward normal. Into a circle: towards its centre from the tool.
+        Vec2 inward = rotate(o.pose.theta, Vec2{-r.normal.x, -r.normal.y});
+        if (r.sector)
+        {
+            const Vec2 toCentre = centre - Vec2{tool.pose.x, tool.pose.y};
+            const double d = length(toCentre);
+            if (d <= 0.0)
+                return true;
+            inward = (1.0 / d) * toCentre;
+        }
+        return dot(v, inward) >= kFaceAlignment * speed;  // within the cone of a touch that presses on a face
     }
 
     bool Reasoner::touchesRegion(Vec2 normalLocal, Vec2 pointLocal, std::size_t object, std::size_t region) const
@@ -316,7 +334,7 @@ namespace kpmp
             if (c.gap > nearGap_ || k.nearObject >= 0 || !km_.objects[i].manipulatable())
                 continue;
             const int region = activeFacedRegion(state, i, c);
-            if (region >= 0 && (!approachOnly_ || approaches(state, i, static_cast<std::size_t>(region))))
+            if (region >= 0 && (!approachOnly_ || approaches(state, i, static_cast<std::size_t>(region), c.onB)))
             {
                 k.nearObject = static_cast<int>(i);
                 k.nearRegion = region;

@@ -255,9 +255,11 @@ namespace kpmp
         bool inPlace(const WorldState &state, int object) const;
         /// The region of `object` the tool faces and may push from, or -1.
         int activeFacedRegion(const WorldState &state, std::size_t object, const Closest &c) const;
-        /// Does the tool close on the face of `object`'s region `region` (reasoning.approach_only):
-        /// still relative to the object, or moving into the face within the touch rule's cone?
-        bool approaches(const WorldState &state, std::size_t object, std::size_t region) const;
+        /// Does the tool close on the face of `object`'s region `region` (reasoning.approach_only),
+        /// measured where they would meet (`nearestLocal`, the object's point nearest the tool, in
+        /// its frame): still relative to the object, or moving into the face (a circle: towards its
+        /// centre) within the touch rule's 30°?
+        bool approaches(const WorldState &state, std::size_t object, std::size_t region, Vec2 nearestLocal) const;
         /// Box2D's contact between the tool and `object`, within the contact tolerance.
         ContactPatch toolContact(const WorldState &state, std::size_t object) const;
         /// The region of `object` the tool touches (`c`, from toolContact()) and may push from, or -1;
@@ -275,9 +277,9 @@ namespace kpmp
         double touchReach_;  ///< gap beyond which Box2D computes no manifold between the tool and an object
         double probeReach_;  ///< the larger of the two: how far reason() looks
         /// Slower than this relative to an object, the tool is still (approaches()): it moves less
-        /// than the contact tolerance in a propagation step. 0: C_int wherever it faces a region.
+        /// than the contact tolerance in a propagation step.
         double stillSpeed_ = 0.0;
-        bool approachOnly_ = false;
+        bool approachOnly_ = false;  ///< reasoning.approach_only; off: the paper's C_int, wherever the tool faces a region
         std::size_t indexFrom_ = 32;  ///< indexObjectsFrom()
     };
 }  // namespace kpmp
