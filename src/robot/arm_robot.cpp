@@ -337,7 +337,8 @@ namespace kpmp
         s.radius = std::hypot(arm_.effectorLength, arm_.effectorWidth);
         for (const ArmLink &l : arm_.links)
             s.radius += std::hypot(l.length, l.width);
-        s.travel = 2.0 * s.radius;  // anywhere within its reach
+        s.centreTravel = 0.0;       // the base stays: every point stays within its reach
+        s.travel = 2.0 * s.radius;  // anywhere within it
         return s;
     }
 

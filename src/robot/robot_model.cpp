@@ -53,7 +53,8 @@ namespace kpmp
         // Friction, damping and tyre grip only slow it or turn it: the force the
         // actuators apply over the step is all that speeds it up.
         const double accel = std::min(length(a.force), scene_.robot.maxForce) / scene_.robot.mass;
-        s.travel = speed * seconds + 0.5 * accel * seconds * seconds + (rotates() ? 2.0 * s.radius : 0.0);
+        s.centreTravel = speed * seconds + 0.5 * accel * seconds * seconds;
+        s.travel = s.centreTravel + (rotates() ? 2.0 * s.radius : 0.0);
         return s;
     }
 

@@ -118,16 +118,17 @@ namespace kpmp
                                  double dt) const = 0;
         /// Where the robot can be during the next `seconds` under actuation `a`
         /// (for culling what it cannot reach): its bodies lie within `radius`
-        /// of `centre` now, and no point of it moves farther than `travel`.
+        /// of `centre` now and stay within `radius` of a point that moves no farther than
+        /// `centreTravel`, and no point of it moves farther than `travel`.
         /// `extraSpeed` bounds what collisions could add to its speed. The
         /// default serves mobile bases: the tool's speed and the actuation's
         /// force (the disc's push, the car's drive; never above the robot's
-        /// largest force) carry it, and a chassis that turns moves its rim by
-        /// at most its diameter.
+        /// largest force) carry its centre, and a chassis that turns moves its rim by
+        /// at most its diameter more (turning keeps it within `radius` of its centre).
         struct Sweep
         {
             Vec2 centre;
-            double radius = 0.0, travel = 0.0;
+            double radius = 0.0, centreTravel = 0.0, travel = 0.0;
         };
         virtual Sweep sweep(const WorldState &w, double seconds, double extraSpeed, const Actuation &a) const;
         /// Does the tool turn (a car's chassis) or keep its heading (the disc)?

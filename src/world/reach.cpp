@@ -103,11 +103,13 @@ namespace kpmp
         const Pose robotAt{robot.centre.x, robot.centre.y, 0.0};
 
         // budget[i]: how far any point of object i may move during the step (< 0:
-        // it cannot be touched). The robot's points move at most robot.travel;
-        // once it has closed the gap, the point it pushes moves no farther, and
+        // it cannot be touched). The robot stays within its radius of a centre that moves at most
+        // robot.centreTravel, so only an object within that of its circle can be touched; its
+        // points move at most robot.travel (a turning chassis' rim farther than its centre);
+        // once one has closed the gap, the point it pushes moves no farther, and
         // the object's other points at most its speed factor times that (spin
         // from an off-centre push); a moving object may also coast as far as
-        // its speed takes it. Only an object within the robot's travel of it, or one that
+        // its speed takes it. Only an object the robot can touch, or one that
         // moves, can have a budget: the others keep -1.
         budget.assign(n, -1.0);
         candidates.clear();
@@ -115,14 +117,16 @@ namespace kpmp
             const double coast = moved[i] ? speed[i] * seconds : 0.0;
             const double gap =
                 std::max(0.0, centreGap(state.object(i).pose, geometry.movableRadius(i), robotAt, robot.radius) - m);
-            const double pushed = gap <= robot.travel ? geometry.movableSpeedFactor(i) * (robot.travel - gap) : -1.0;
+            const double pushed =
+                gap <= robot.centreTravel ? geometry.movableSpeedFactor(i) * (robot.travel - gap) : -1.0;
             budget[i] = coast > 0.0 ? std::max(pushed, 0.0) + coast : pushed;
             candidates.push_back(i);
         };
-        // An object within the robot's travel has a point within twice its radius and the rest of
+        // An object the robot can touch has a point within twice its radius and the rest of
         // the reach of the robot's centre: its box meets this square about it (with room for the
         // boxes' float rounding).
-        const float reach = static_cast<float>(robot.radius + robot.travel + m + 2.0 * rest.largestRadius() + 1e-3);
+        const float reach =
+            static_cast<float>(robot.radius + robot.centreTravel + m + 2.0 * rest.largestRadius() + 1e-3);
         b2AABB near;
         near.lowerBound.Set(static_cast<float>(robot.centre.x) - reach, static_cast<float>(robot.centre.y) - reach);
         near.upperBound.Set(static_cast<float>(robot.centre.x) + reach, static_cast<float>(robot.centre.y) + reach);
@@ -274,7 +278,7 @@ namespace kpmp
         for (std::size_t f = 0; f < nf; ++f)
         {
             const Pose &p = scene.fixed[f].pose;
-            bool reached = centreGap(p, geometry.fixedRadius(f), robotAt, robot.radius) <= robot.travel + m;
+            bool reached = centreGap(p, geometry.fixedRadius(f), robotAt, robot.radius) <= robot.centreTravel + m;
             for (std::size_t k = 0; k < inPlay.size() && !reached; ++k)
             {
                 const std::size_t i = inPlay[k];
