@@ -10,8 +10,9 @@
 // Prints a table: per mode the median over rounds of µs per propagation, Box2D steps per
 // propagation and µs per Box2D step, κ / plain per Box2D step (median of the rounds' ratios),
 // the bodies (robot's and objects') a step simulates, κ / plain per body and step (what a step
-// costs for the same world: κ's trees push more objects), and κ's decision (the reasoning, timed
-// again apart) per propagation.
+// costs for the same world: κ's trees push more objects), κ's decision (the reasoning, timed
+// again apart) per propagation, and the steps each mode simulated again because culling left out a
+// body the step met (world/reach.hpp: the robot's likely travel, then the bound).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -94,6 +95,11 @@ namespace
             return t;
         }
 
+        const Problem &problem() const
+        {
+            return problem_;
+        }
+
     private:
         static constexpr std::size_t kMaxTree = 4000;
         Problem problem_;
@@ -150,7 +156,8 @@ int main(int argc, char **argv)
                 rounds, propagations, seed);
     std::printf("| scene | kappa us/prop | plain us/prop | kappa steps/prop | plain steps/prop | kappa us/step | "
                 "plain us/step | kappa / plain per step | bodies a step kappa / plain | kappa / plain per body-step | "
-                "kappa decision us/prop |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "kappa decision us/prop | steps simulated again kappa / plain |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string &path : scenes)
     {
         std::shared_ptr<const LoadedScene> ls;
@@ -190,10 +197,12 @@ int main(int argc, char **argv)
             ratio.push_back(perStep[0].back() / perStep[1].back());
             bodyRatio.push_back(perBody[0].back() / perBody[1].back());
         }
-        std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f | %.1f / %.1f | %.2f | %.1f |\n",
+        std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f | %.1f / %.1f | %.2f | %.1f | %zu / %zu |\n",
                     ls->scene.name.c_str(), median(perProp[0]), median(perProp[1]), median(stepsPerProp[0]),
                     median(stepsPerProp[1]), median(perStep[0]), median(perStep[1]), median(ratio), median(bodies[0]),
-                    median(bodies[1]), median(bodyRatio), median(reasoning[0]));
+                    median(bodies[1]), median(bodyRatio), median(reasoning[0]),
+                    kappa.problem().likelyMisses() + kappa.problem().cullingMisses(),
+                    plain.problem().likelyMisses() + plain.problem().cullingMisses());
         std::fflush(stdout);
     }
     return 0;

@@ -16,6 +16,7 @@
 #include "planning/problem.hpp"
 #include "planning/step.hpp"
 #include "planning/validity_checker.hpp"
+#include "world/physics_world.hpp"
 #include "world/reach.hpp"
 
 #include "clutter_fixtures.hpp"
@@ -28,6 +29,8 @@ namespace
     struct Counts
     {
         std::size_t cases = 0, differing = 0, misses = 0, leftOut = 0, objectsMoved = 0;
+        std::size_t likelyMisses = 0;   ///< steps the robot's likely travel culled too much of (simulated again)
+        std::size_t likelyLeftOut = 0;  ///< bodies the likely travel left out
         std::size_t miscounted = 0;  ///< steps whose count of Box2D steps or simulated bodies is wrong
         /// Steps that, told which objects of the start the rest index does not hold, end otherwise
         /// than a step told nothing, or leave out of their list of changed objects one that changed.
@@ -56,7 +59,7 @@ namespace
         const int boxSteps = ls->scene.physics.stepsPerPropagation;
         WorldState w, a, b;
         int left = 0;
-        const std::size_t missesBefore = culled.cullingMisses();
+        const std::size_t missesBefore = culled.cullingMisses(), likelyBefore = culled.likelyMisses();
         for (std::size_t k = 0; k < cases;)
         {
             if (left == 0)
@@ -83,6 +86,15 @@ namespace
             SimulatedBodies sim;
             bodiesInReach(ls->scene, *ls->geometry, w, dt * boxSteps * decision.hold, decision.actuation, sim);
             c.leftOut += sim.culled;
+            {
+                // The likely travel leaves out at least what the bound does.
+                SimulatedBodies likely;
+                bodiesInReach(ls->scene, *ls->geometry, w, dt * boxSteps * decision.hold, decision.actuation, likely,
+                              {}, Reach::Likely);
+                c.likelyLeftOut += likely.culled;
+                for (std::size_t i = 0; i < sim.objects.size(); ++i)
+                    c.misreported += likely.objects[i] > sim.objects[i];
+            }
             StepExtras counting;
             counting.count = true;
             const std::size_t missesNow = culled.cullingMisses();
@@ -133,6 +145,7 @@ namespace
                 left = 0;
         }
         c.misses += culled.cullingMisses() - missesBefore;
+        c.likelyMisses += culled.likelyMisses() - likelyBefore;
     }
 
     void test_random_off_centre_impacts_culled_as_in_full(void **)
@@ -145,8 +158,9 @@ namespace
             walk(scene("impacts", kCar, kRoom, 6, 4), mode, {6, 4}, 1.5, 1700, c);
             walk(scene("impacts", kArm, kArmRoom, 0.1, 1.1), mode, {0.2, 0.9}, 0.6, 1700, c);
         }
-        print_message("%zu propagations, %zu bodies left out, %zu object motions, %zu bound misses\n", c.cases,
-                      c.leftOut, c.objectsMoved, c.misses);
+        print_message("%zu propagations, %zu bodies left out (%zu by the likely travel), %zu object motions, %zu bound "
+                      "misses, %zu likely misses\n",
+                      c.cases, c.leftOut, c.likelyLeftOut, c.objectsMoved, c.misses, c.likelyMisses);
         assert_true(c.cases >= 10000);
         assert_int_equal(c.differing, 0);  // culled and full worlds agree bit for bit
         assert_int_equal(c.miscounted, 0);  // and each counted the Box2D steps and bodies it simulated
@@ -154,6 +168,7 @@ namespace
         assert_int_equal(c.misses, 0);     // and the bound never left out what a step met
         assert_true(c.objectsMoved > 1000);  // the walks pushed things
         assert_true(c.leftOut > 5000);       // and the bound left things out
+        assert_true(c.likelyLeftOut > c.leftOut);  // the car's likely travel more (20,664 against 17,467 measured)
     }
     /// A crowd of 432 objects (72 groups of the six above, 2.6 m apart): culling leaves out
     /// hundreds of bodies a propagation, and what it simulates must still be the world of every
@@ -172,8 +187,9 @@ namespace
             for (kpmp_mode mode : {KPMP_MODE_PLAIN, KPMP_MODE_KAPPA})
                 walk(json, mode, {12.4, 11.1}, 10.5, 500, c);
         }
-        print_message("%zu propagations, %zu bodies left out, %zu object motions, %zu bound misses\n", c.cases,
-                      c.leftOut, c.objectsMoved, c.misses);
+        print_message("%zu propagations, %zu bodies left out (%zu by the likely travel), %zu object motions, %zu bound "
+                      "misses, %zu likely misses\n",
+                      c.cases, c.leftOut, c.likelyLeftOut, c.objectsMoved, c.misses, c.likelyMisses);
         assert_int_equal(c.differing, 0);
         assert_int_equal(c.miscounted, 0);
         assert_int_equal(c.misreported, 0);
@@ -303,6 +319,43 @@ namespace
         assert_int_equal(differing, 0);
         assert_true(leftOut > 3000);  // culling did leave bodies out
     }
+    /// A step that meets a body the set left out says so (and is then simulated again): a disc
+    /// driven into a box it is told to leave out, and the same step with the box.
+    void test_a_step_that_meets_a_body_left_out_says_so(void **)
+    {
+        const std::string json =
+            R"({"format": "kpmp-scene", "version": 1, "name": "miss", "workspace": {"min": [0, 0], "max": [6, 4]},
+            "robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12], "max_force": 40,
+            "max_speed": 4, "start": [1, 2]}, "movable": [
+            {"name": "box", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [1.45, 2, 0], "mass": 0.5,
+             "ground_friction": 0.5, "class": "free"},
+            {"name": "far", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [5, 3, 0], "mass": 0.5,
+             "ground_friction": 0.5, "class": "free"}],
+            "goal": {"position": [5, 1], "tolerance": 0.2}})";
+        const auto ls = loadScene(json, ".");
+        Problem p(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_PLAIN, 1, 10, 1);
+        WorldState w;
+        p.startState(w);
+        w.bodies[0].vx = 2.0;  // east, into the box
+        const double u[3] = {0.0, 1.0, 0.99};
+        const StepDecision d = p.decide(w, u);
+        const int steps = ls->scene.physics.stepsPerPropagation;
+        SimulatedBodies sim;
+        bodiesInReach(ls->scene, *ls->geometry, w, ls->scene.physics.timeStep * steps, d.actuation, sim);
+        assert_true(sim.objects[0] && !sim.objects[1]);  // the box in, the far one out
+        {
+            PhysicsWorld world(ls->scene, *ls->geometry, w, &sim);
+            assert_int_equal(static_cast<int>(world.run(d.actuation, steps)), static_cast<int>(RunEnd::Completed));
+        }
+        sim.objects[0] = 0;  // told to leave the box out
+        sim.simulatedObjects = 0;
+        sim.mayBeOffRest.clear();
+        {
+            PhysicsWorld world(ls->scene, *ls->geometry, w, &sim);
+            assert_int_equal(static_cast<int>(world.run(d.actuation, steps)), static_cast<int>(RunEnd::ReachedCulled));
+            assert_true(world.stepsRun() < steps);  // it stops at the step that met the box
+        }
+    }
 }  // namespace
 
 int main()
@@ -312,6 +365,7 @@ int main()
         cmocka_unit_test(test_a_crowd_culled_as_in_full),
         cmocka_unit_test(test_a_spinning_rod_stays_within_the_bound),
         cmocka_unit_test(test_resting_corners_culled_as_in_full),
+        cmocka_unit_test(test_a_step_that_meets_a_body_left_out_says_so),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -125,14 +125,20 @@ namespace kpmp
         {
             return stepRule_.get();
         }
-        /// A step the reach bound culled too much of, simulated again in full.
-        void countCullingMiss() const
+        /// A step the robot's likely travel culled too much of, simulated again within the bound
+        /// (`likely`), or one the bound culled too much of, simulated again in full.
+        void countCullingMiss(bool likely) const
         {
-            cullingMisses_.fetch_add(1, std::memory_order_relaxed);
+            (likely ? likelyMisses_ : cullingMisses_).fetch_add(1, std::memory_order_relaxed);
         }
         std::size_t cullingMisses() const
         {
             return cullingMisses_.load(std::memory_order_relaxed);
+        }
+        /// Steps simulated again within the bound (countCullingMiss(true)).
+        std::size_t likelyMisses() const
+        {
+            return likelyMisses_.load(std::memory_order_relaxed);
         }
 
         /// Robust planning: the drawn worlds every propagation simulates beside the nominal one, and
@@ -158,7 +164,7 @@ namespace kpmp
         std::unique_ptr<StepRule> stepRule_;
         std::unique_ptr<RobustWorlds> robust_;
         mutable std::atomic<std::size_t> propagations_{0};
-        mutable std::atomic<std::size_t> cullingMisses_{0};
+        mutable std::atomic<std::size_t> cullingMisses_{0}, likelyMisses_{0};
         mutable std::array<std::atomic<std::size_t>, 4> byLocation_{};
     };
 }  // namespace kpmp

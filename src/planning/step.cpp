@@ -36,15 +36,25 @@ namespace kpmp
         };
         thread_local SimulatedBodies simulated;
         if (!fullWorld)
-            bodiesInReach(scene, geometry, from, steps * scene.physics.timeStep, a, simulated, known);
+            bodiesInReach(scene, geometry, from, steps * scene.physics.timeStep, a, simulated, known, Reach::Likely);
         RunEnd end = run(fullWorld ? nullptr : &simulated);
         bool everyBody = fullWorld;
+        if (end == RunEnd::ReachedCulled && simulated.likely)
+        {
+            // The robot's likely travel left out a body the step met: again within the bound's
+            // (a skid or a push turned the car faster than its steering would).
+            problem.countCullingMiss(true);
+            if (watch)
+                *watch = {};
+            bodiesInReach(scene, geometry, from, steps * scene.physics.timeStep, a, simulated, known);
+            end = run(&simulated);
+        }
         if (end == RunEnd::ReachedCulled)
         {
             everyBody = true;
             // The reach bound left out a body that the step then met: simulate
             // it again with every body, so a step is always the full world's.
-            problem.countCullingMiss();
+            problem.countCullingMiss(false);
             if (watch)
                 *watch = {};
             end = run(nullptr);

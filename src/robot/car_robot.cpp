@@ -318,4 +318,12 @@ namespace kpmp
     {
         return fasterThan(w.bodies[0], scene_.robot.maxSpeed, "the car is faster than robot.max_speed");
     }
+
+    double CarRobot::likelyTurn(const WorldState &w, double seconds, double speed) const
+    {
+        // A skid or a push can turn it faster; the step then meets what this left out and is
+        // simulated again within the bound (planning/step.cpp).
+        const double wheelbase = 2.0 * mounts_[0].x;
+        return seconds * (std::fabs(w.bodies[0].w) + speed * std::tan(car_.maxSteerAngle) / wheelbase);
+    }
 }  // namespace kpmp

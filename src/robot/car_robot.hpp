@@ -73,6 +73,8 @@ namespace kpmp
         Actuation actuation(const WorldState &state, const ControlRange &range, const double *u) const override;
         double stepPower(const WorldState &before, const WorldState &after, const Actuation &a, double dt) const override;
         const char *violatesLimits(const WorldState &w) const override;
+        /// Its yaw rate now and, on top, the bicycle model's at full lock and `speed`.
+        double likelyTurn(const WorldState &w, double seconds, double speed) const override;
 
         /// Forward speed of tyre `k` (1..4) in `w`, m/s.
         double tyreForwardSpeed(const WorldState &w, std::size_t k) const;

@@ -55,6 +55,10 @@ namespace kpmp
         const double accel = std::min(length(a.force), scene_.robot.maxForce) / scene_.robot.mass;
         s.centreTravel = speed * seconds + 0.5 * accel * seconds * seconds;
         s.travel = s.centreTravel + (rotates() ? 2.0 * s.radius : 0.0);
+        // An arc of r theta is shorter than the half turn's 2 r for theta < 2.
+        s.likelyTravel =
+            s.centreTravel +
+            (rotates() ? s.radius * std::min(2.0, likelyTurn(w, seconds, speed + accel * seconds)) : 0.0);
         return s;
     }
 

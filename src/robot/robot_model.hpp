@@ -129,12 +129,22 @@ namespace kpmp
         {
             Vec2 centre;
             double radius = 0.0, centreTravel = 0.0, travel = 0.0;
+            /// What its points likely travel: `centreTravel` and the rim's arc through the turn
+            /// the robot's kinematics give (likelyTurn), not a half turn. Not a bound: a step
+            /// drawn from it that meets a body it left out is simulated again within `travel`.
+            double likelyTravel = 0.0;
         };
         virtual Sweep sweep(const WorldState &w, double seconds, double extraSpeed, const Actuation &a) const;
         /// Does the tool turn (a car's chassis) or keep its heading (the disc)?
         virtual bool rotates() const
         {
             return true;
+        }
+        /// The angle (rad) the tool likely turns through in `seconds` at speeds up to `speed`;
+        /// pi or more where the robot has no estimate (the bound's half turn is then kept).
+        virtual double likelyTurn(const WorldState & /*w*/, double /*seconds*/, double /*speed*/) const
+        {
+            return M_PI;
         }
         /// Is `w` within the robot's own bounds (speeds, joint limits)? "" when it is.
         virtual const char *violatesLimits(const WorldState &w) const = 0;

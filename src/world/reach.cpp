@@ -39,7 +39,7 @@ namespace kpmp
     }
 
     void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
-                       const Actuation &a, SimulatedBodies &out, KnownObjects known)
+                       const Actuation &a, SimulatedBodies &out, KnownObjects known, Reach reachKind)
     {
         const std::size_t n = scene.movable.size(), nf = scene.fixed.size();
         out.objects.assign(n, 1);
@@ -49,6 +49,7 @@ namespace kpmp
         out.rest = nullptr;
         out.movedList.clear();
         out.mayBeOffRest.clear();
+        out.likely = false;
         if (!scene.physics.culling)
             return;
         const RestIndex &rest = geometry.rest();
@@ -99,7 +100,12 @@ namespace kpmp
             speed[i] = std::sqrt(o.vx * o.vx + o.vy * o.vy) + std::fabs(o.w) * geometry.movableRadius(i);
             fastest = std::max(fastest, speed[i]);
         }
-        const RobotModel::Sweep robot = geometry.robot().sweep(state, seconds, fastest, a);
+        RobotModel::Sweep robot = geometry.robot().sweep(state, seconds, fastest, a);
+        if (reachKind == Reach::Likely && robot.likelyTravel < robot.travel)
+        {
+            robot.travel = robot.likelyTravel;
+            out.likely = true;
+        }
         const Pose robotAt{robot.centre.x, robot.centre.y, 0.0};
 
         // budget[i]: how far any point of object i may move during the step (< 0:

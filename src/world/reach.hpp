@@ -14,7 +14,9 @@
 // off-centre push) times as far as its pusher's points after closing the gap,
 // plus what it coasts; contact margins are added to every radius. The bound
 // decides only the cost: a step that meets a body left out is simulated again
-// with every body (world/physics_world.hpp).
+// with every body (world/physics_world.hpp). A propagation first draws the set
+// from the robot's likely travel (Reach::Likely: a turning car's rim sweeps the
+// arc its steering gives, not a half turn), then, on a miss, from the bound.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -48,6 +50,8 @@ namespace kpmp
         std::uint32_t stamp = 0;
 
         std::size_t simulatedObjects = 0;  ///< movable objects built and stepped
+        /// Drawn from the robot's likely travel, narrower than the bound's (Reach::Likely).
+        bool likely = false;
 
         /// No movable object is simulated: the step moves the robot alone.
         bool noObject() const
@@ -73,6 +77,12 @@ namespace kpmp
     /// The bodies a propagation of `seconds` from `state` under the robot's
     /// actuation `a` (constant over the propagation) must simulate. What `known` gives is taken
     /// as the state's; what it leaves out is found by a look at every object.
+    /// How far the robot's points may push what they touch (what they touch is bounded either way).
+    enum class Reach
+    {
+        Bound,   ///< RobotModel::Sweep::travel: the step never meets a body left out (but for chains' spin)
+        Likely,  ///< Sweep::likelyTravel: fewer bodies; a step that meets one left out is simulated again
+    };
     void bodiesInReach(const Scene &scene, const SceneGeometry &geometry, const WorldState &state, double seconds,
-                       const Actuation &a, SimulatedBodies &out, KnownObjects known = {});
+                       const Actuation &a, SimulatedBodies &out, KnownObjects known = {}, Reach reach = Reach::Bound);
 }  // namespace kpmp
