@@ -26,6 +26,14 @@ using namespace kpmp;
 
 namespace
 {
+    /// A disc robot's scene entry, starting at (x, y), for the hand-built scenes below.
+    std::string discAt(double x, double y)
+    {
+        return R"("robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12], "max_force": 40,
+            "max_speed": 4, "start": [)" +
+               std::to_string(x) + ", " + std::to_string(y) + "]}";
+    }
+
     struct Counts
     {
         std::size_t cases = 0, differing = 0, misses = 0, leftOut = 0, objectsMoved = 0;
@@ -208,9 +216,8 @@ namespace
             for (double gap = 0.03; gap < 0.8; gap += 0.02)
             {
                 const std::string json =
-                    R"({"format": "kpmp-scene", "version": 1, "name": "rod", "workspace": {"min": [0, 0], "max": [12, 8]},
-                    "robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12], "max_force": 40,
-                    "max_speed": 4, "start": [1, 1]}, "movable": [
+                    R"({"format": "kpmp-scene", "version": 1, "name": "rod", "workspace": {"min": [0, 0], "max": [12, 8]}, )" +
+                    discAt(1, 1) + R"(, "movable": [
                     {"name": "rod", "shape": {"type": "box", "width": 1.2, "depth": 0.1}, "pose": [6, 4, 0], "mass": 0.6,
                      "ground_friction": 0.5, "class": "free"},
                     {"name": "box", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": [6.5, )" +
@@ -281,9 +288,8 @@ namespace
             if (std::hypot(rx - 6.0, ry - 4.0) < 0.45 || std::hypot(rx - bx, ry - by) < 0.45)
                 continue;
             const std::string json =
-                R"({"format": "kpmp-scene", "version": 1, "name": "corners", "workspace": {"min": [0, 0], "max": [12, 8]},
-                "robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12], "max_force": 40,
-                "max_speed": 4, "start": [)" + std::to_string(rx) + ", " + std::to_string(ry) + R"(]}, )" +
+                R"({"format": "kpmp-scene", "version": 1, "name": "corners", "workspace": {"min": [0, 0], "max": [12, 8]}, )" +
+                discAt(rx, ry) + ", " +
                 (fixedB ? R"("fixed": [)" + b + R"(], "movable": [)" + a + "]"
                         : R"("movable": [)" + a + ", " + b + "]") +
                 R"(, "goal": {"position": [10, 1], "tolerance": 0.2}})";
@@ -324,9 +330,8 @@ namespace
     void test_a_step_that_meets_a_body_left_out_says_so(void **)
     {
         const std::string json =
-            R"({"format": "kpmp-scene", "version": 1, "name": "miss", "workspace": {"min": [0, 0], "max": [6, 4]},
-            "robot": {"radius": 0.2, "mass": 2, "ground_friction": 0.05, "force_range": [0, 12], "max_force": 40,
-            "max_speed": 4, "start": [1, 2]}, "movable": [
+            R"({"format": "kpmp-scene", "version": 1, "name": "miss", "workspace": {"min": [0, 0], "max": [6, 4]}, )" +
+            discAt(1, 2) + R"(, "movable": [
             {"name": "box", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [1.45, 2, 0], "mass": 0.5,
              "ground_friction": 0.5, "class": "free"},
             {"name": "far", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [5, 3, 0], "mass": 0.5,
