@@ -176,7 +176,7 @@ namespace
         assert_int_equal(c.misses, 0);     // and the bound never left out what a step met
         assert_true(c.objectsMoved > 1000);  // the walks pushed things
         assert_true(c.leftOut > 5000);       // and the bound left things out
-        assert_true(c.likelyLeftOut > c.leftOut);  // the car's likely travel more (20,664 against 17,467 measured)
+        assert_true(c.likelyLeftOut > c.leftOut);  // the car's likely travel more (20,638 against 17,467 measured)
     }
     /// A crowd of 432 objects (72 groups of the six above, 2.6 m apart): culling leaves out
     /// hundreds of bodies a propagation, and what it simulates must still be the world of every

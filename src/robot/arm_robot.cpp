@@ -339,6 +339,7 @@ namespace kpmp
             s.radius += std::hypot(l.length, l.width);
         s.centreTravel = 0.0;       // the base stays: every point stays within its reach
         s.travel = 2.0 * s.radius;  // anywhere within it
+        s.likelyTravel = s.travel;  // no estimate of its own: the bound
         return s;
     }
 
