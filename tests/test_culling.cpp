@@ -1,7 +1,8 @@
 // Off-centre impacts, at random: rods, boxes, a hexagon and a circle around
 // a disc, a car and an arm (clutter_fixtures.hpp), pushed with the whole range of either mode. Each
 // propagation is simulated twice from the same state, with culling and in a
-// full world (every body), and must end the same, bit for bit; and the reach
+// full world (every body), and must end the same, bit for bit (also with the
+// objects already moving, thrown at random); and the reach
 // bound must never leave out a body the step then meets (such a step would be
 // simulated again in full: correct, but the bound would not be conservative).
 #include <algorithm>
@@ -46,7 +47,8 @@ namespace
     };
 
     /// Random walks of random controls from random tool placements around the objects.
-    void walk(const std::string &json, kpmp_mode mode, Vec2 centre, double spread, std::size_t cases, Counts &c)
+    void walk(const std::string &json, kpmp_mode mode, Vec2 centre, double spread, std::size_t cases, Counts &c,
+              double throwSpeed = 0.0)
     {
         std::string full = json;
         full.insert(full.find("\"workspace\""), "\"physics\": {\"culling\": \"off\"}, ");
@@ -81,6 +83,14 @@ namespace
                     const double v = 3.0 * next(), h = 2 * M_PI * next();
                     w.bodies[w.tool].vx = v * std::cos(h);
                     w.bodies[w.tool].vy = v * std::sin(h);
+                }
+                // Objects thrown (throwSpeed above 0): each moving and spinning at random.
+                for (std::size_t i = 0; i < w.objectCount() && throwSpeed > 0.0; ++i)
+                {
+                    const double v = throwSpeed * next(), h = 2 * M_PI * next();
+                    w.object(i).vx = v * std::cos(h);
+                    w.object(i).vy = v * std::sin(h);
+                    w.object(i).w = throwSpeed * (2 * next() - 1);
                 }
                 culled.space().settle(w);
                 if (!checker->forbiddenTouch(w).empty() || !checker->whyInvalid(w).empty())
@@ -177,6 +187,30 @@ namespace
         assert_true(c.objectsMoved > 1000);  // the walks pushed things
         assert_true(c.leftOut > 5000);       // and the bound left things out
         assert_true(c.likelyLeftOut > c.leftOut);  // the car's likely travel more (20,638 against 17,467 measured)
+    }
+    /// Objects already moving (a live state's, or one a previous step left coasting): the same
+    /// walks with every object thrown at up to 1, 3 or 6 m/s and spun. Their own speed widens
+    /// their reach, and the step must still equal the full world's.
+    void test_thrown_objects_culled_as_in_full(void **)
+    {
+        using namespace clutter;
+        Counts c;
+        for (double speed : {1.0, 3.0, 6.0})
+            for (kpmp_mode mode : {KPMP_MODE_PLAIN, KPMP_MODE_KAPPA})
+            {
+                walk(scene("thrown", kDisc, kRoom, 6, 4), mode, {6, 4}, 1.0, 500, c, speed);
+                walk(scene("thrown", kCar, kRoom, 6, 4), mode, {6, 4}, 1.0, 500, c, speed);
+                walk(scene("thrown", kArm, kArmRoom, 0.1, 1.1), mode, {0.2, 0.9}, 0.6, 500, c, speed);
+            }
+        print_message("%zu propagations, %zu bodies left out (%zu by the likely travel), %zu object motions, %zu bound "
+                      "misses, %zu likely misses\n",
+                      c.cases, c.leftOut, c.likelyLeftOut, c.objectsMoved, c.misses, c.likelyMisses);
+        assert_int_equal(c.differing, 0);
+        assert_int_equal(c.miscounted, 0);
+        assert_int_equal(c.misreported, 0);
+        assert_int_equal(c.misses, 0);
+        assert_true(c.objectsMoved > 9000);  // the objects moved
+        assert_true(c.leftOut > 1000);       // and culling still left some out
     }
     /// A crowd of 432 objects (72 groups of the six above, 2.6 m apart): culling leaves out
     /// hundreds of bodies a propagation, and what it simulates must still be the world of every
@@ -367,6 +401,7 @@ int main()
 {
     const CMUnitTest tests[] = {
         cmocka_unit_test(test_random_off_centre_impacts_culled_as_in_full),
+        cmocka_unit_test(test_thrown_objects_culled_as_in_full),
         cmocka_unit_test(test_a_crowd_culled_as_in_full),
         cmocka_unit_test(test_a_spinning_rod_stays_within_the_bound),
         cmocka_unit_test(test_resting_corners_culled_as_in_full),
