@@ -395,6 +395,55 @@ namespace
             assert_true(world.stepsRun() < steps);  // it stops at the step that met the box
         }
     }
+    /// Objects at rest that touch nothing sleep after the first Box2D step (physics.culling on)
+    /// and wake when a contact starts touching: a disc driven into a row of three boxes 5 cm
+    /// apart (each wakes the next), from a sweep of speeds and offsets, ends as in a world with
+    /// every body awake (culling off), bit for bit; and the sleepers did get pushed.
+    void test_resting_objects_sleep_as_if_awake(void **)
+    {
+        std::size_t runs = 0, slept = 0, lastMoved = 0;
+        for (double speed : {0.5, 1.0, 2.0, 3.5})
+            for (double offset : {-0.12, 0.0, 0.07, 0.14})
+            {
+                std::string json =
+                    R"({"format": "kpmp-scene", "version": 1, "name": "row", "workspace": {"min": [0, 0], "max": [6, 4]}, )" +
+                    discAt(1, 2 + offset) + R"(, "movable": [)";
+                for (int k = 0; k < 3; ++k)
+                    json += std::string(k ? ", " : "") + R"({"name": "box_)" + std::to_string(k) +
+                            R"(", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [)" +
+                            std::to_string(1.6 + 0.35 * k) + R"(, 2, 0.1], "mass": 0.5, "ground_friction": 0.5, "class": "free"})";
+                json += R"(], "goal": {"position": [5, 1], "tolerance": 0.2}})";
+                std::string awake = json;
+                awake.insert(awake.find("\"workspace\""), "\"physics\": {\"culling\": \"off\"}, ");
+                const auto ls = loadScene(json, ".");
+                const auto la = loadScene(awake, ".");
+                Problem p(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_PLAIN, 1, 10, 1);
+                WorldState w, asleep, reference;
+                p.startState(w);
+                w.bodies[0].vx = speed;  // east, into the row
+                const double u[3] = {0.0, 0.6, 0.99};
+                const Actuation a = p.decide(w, u).actuation;
+                {
+                    PhysicsWorld world(ls->scene, *ls->geometry, w);
+                    world.run(a, 80);
+                    world.read(asleep);
+                    slept += world.objectsPutToSleep();
+                }
+                {
+                    PhysicsWorld world(la->scene, *la->geometry, w);
+                    world.run(a, 80);
+                    world.read(reference);
+                    assert_int_equal(world.objectsPutToSleep(), 0);  // culling off: every body awake
+                }
+                assert_int_equal(asleep.bodies.size(), reference.bodies.size());
+                assert_memory_equal(asleep.bodies.data(), reference.bodies.data(), asleep.bodies.size() * sizeof(BodyState));
+                lastMoved += asleep.object(2).pose.x != w.object(2).pose.x;
+                ++runs;
+            }
+        print_message("%zu runs, %zu objects put to sleep, the last box pushed in %zu\n", runs, slept, lastMoved);
+        assert_int_equal(slept, 3 * runs);  // all three boxes slept at first
+        assert_true(lastMoved > runs / 2);  // and the row woke box by box
+    }
 }  // namespace
 
 int main()
@@ -406,6 +455,7 @@ int main()
         cmocka_unit_test(test_a_spinning_rod_stays_within_the_bound),
         cmocka_unit_test(test_resting_corners_culled_as_in_full),
         cmocka_unit_test(test_a_step_that_meets_a_body_left_out_says_so),
+        cmocka_unit_test(test_resting_objects_sleep_as_if_awake),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

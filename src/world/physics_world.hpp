@@ -101,6 +101,11 @@ namespace kpmp
         {
             return built_.size();
         }
+        /// Objects put to sleep after the first Box2D step (sleepResting), woken or not since.
+        std::size_t objectsPutToSleep() const
+        {
+            return asleep_;
+        }
 
         /// The Box2D world as built, to describe it to another engine (report/physics_json;
         /// Box2D's own getters are not const).
@@ -119,6 +124,14 @@ namespace kpmp
         }
 
     private:
+        /// After the first Box2D step (physics.culling on): the objects that were at rest, are
+        /// still, and touch nothing sleep until a contact that starts touching wakes them.
+        /// Exact: such a body's friction joint and contacts hold no impulse, so awake it would
+        /// stay where the first step's rounding left it, and Box2D wakes it in the collision
+        /// pass of the step that reaches it, before the solver forms that step's islands (the
+        /// same islands, in the same order, as with every body awake). docs/architecture.md,
+        /// "Sleeping".
+        void sleepResting();
         enum class Bodies
         {
             All,       ///< every body
@@ -150,6 +163,7 @@ namespace kpmp
         const WorldState &start_;       // what the bodies left out keep
         const SimulatedBodies *simulate_;
         int stepsRun_ = 0;
+        std::size_t asleep_ = 0;
         std::size_t robotBodies_ = 0;
     };
 }  // namespace kpmp
