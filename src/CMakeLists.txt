@@ -18,6 +18,7 @@ add_library(kpmp_core STATIC
   robot/arm_robot.cpp
   world/scene_geometry.cpp
   world/physics_world.cpp
+  world/sleepers.cpp
   world/box_grid.cpp
   world/rest_index.cpp
   world/contact_order.cpp

@@ -395,13 +395,16 @@ namespace
             assert_true(world.stepsRun() < steps);  // it stops at the step that met the box
         }
     }
-    /// Objects at rest that touch nothing sleep after the first Box2D step (physics.culling on)
-    /// and wake when a contact starts touching: a disc driven into a row of three boxes 5 cm
-    /// apart (each wakes the next), from a sweep of speeds and offsets, ends as in a world with
-    /// every body awake (culling off), bit for bit; and the sleepers did get pushed.
+    /// Objects at rest, touching nothing or only each other, sleep after the first Box2D step
+    /// (physics.culling on) and wake when a contact starts touching: a disc driven into a row of
+    /// three boxes, 5 cm apart (each wakes the next as it reaches it) or resting skin to skin (17
+    /// mm between the cores, within the skins' 20 but not pressed: woken together), from a sweep
+    /// of speeds and offsets, ends as in a world with every body awake (culling off), bit for
+    /// bit; and the sleepers did get pushed.
     void test_resting_objects_sleep_as_if_awake(void **)
     {
-        std::size_t runs = 0, slept = 0, lastMoved = 0;
+        std::size_t runs = 0, slept = 0, lastMoved = 0, touchingRows = 0;
+        for (double spacing : {0.35, 0.317})
         for (double speed : {0.5, 1.0, 2.0, 3.5})
             for (double offset : {-0.12, 0.0, 0.07, 0.14})
             {
@@ -411,7 +414,7 @@ namespace
                 for (int k = 0; k < 3; ++k)
                     json += std::string(k ? ", " : "") + R"({"name": "box_)" + std::to_string(k) +
                             R"(", "shape": {"type": "box", "width": 0.3, "depth": 0.3}, "pose": [)" +
-                            std::to_string(1.6 + 0.35 * k) + R"(, 2, 0.1], "mass": 0.5, "ground_friction": 0.5, "class": "free"})";
+                            std::to_string(1.6 + spacing * k) + R"(, 2, 0.1], "mass": 0.5, "ground_friction": 0.5, "class": "free"})";
                 json += R"(], "goal": {"position": [5, 1], "tolerance": 0.2}})";
                 std::string awake = json;
                 awake.insert(awake.find("\"workspace\""), "\"physics\": {\"culling\": \"off\"}, ");
@@ -425,7 +428,14 @@ namespace
                 const Actuation a = p.decide(w, u).actuation;
                 {
                     PhysicsWorld world(ls->scene, *ls->geometry, w);
-                    world.run(a, 80);
+                    world.run(a, 1);
+                    // Skin to skin, the boxes' contacts touch from the first step on.
+                    bool touching = false;
+                    for (const b2ContactEdge *e = world.bodies()[1]->GetContactList(); e; e = e->next)
+                        touching = touching || (e->other == world.bodies()[2] && e->contact->IsTouching());
+                    assert_true(touching == (spacing < 0.34));
+                    touchingRows += touching;
+                    world.run(a, 79);
                     world.read(asleep);
                     slept += world.objectsPutToSleep();
                 }
@@ -440,7 +450,8 @@ namespace
                 lastMoved += asleep.object(2).pose.x != w.object(2).pose.x;
                 ++runs;
             }
-        print_message("%zu runs, %zu objects put to sleep, the last box pushed in %zu\n", runs, slept, lastMoved);
+        print_message("%zu runs (%zu skin to skin), %zu objects put to sleep, the last box pushed in %zu\n", runs,
+                      touchingRows, slept, lastMoved);
         assert_int_equal(slept, 3 * runs);  // all three boxes slept at first
         assert_true(lastMoved > runs / 2);  // and the row woke box by box
     }

@@ -21,7 +21,8 @@ namespace kpmp
       : scene_(scene), geometry_(geometry), robot_(geometry.robot()), world_(b2Vec2(0.0f, 0.0f)), start_(state),
         simulate_(simulate && simulate->culled > 0 ? simulate : nullptr)
     {
-        world_.SetAllowSleeping(false);
+        world_.SetAllowSleeping(false);  // no sleeping of Box2D's: only the sleepers below
+        world_.SetContactListener(&sleepers_);
         b2BodyDef groundDef;
         ground_ = world_.CreateBody(&groundDef);
 
@@ -199,8 +200,8 @@ namespace kpmp
             contacts_.create();
             world_.Step(static_cast<float>(p.timeStep), p.velocityIterations, p.positionIterations);
             ++stepsRun_;
-            if (stepsRun_ == 1 && p.culling)
-                sleepResting();  // a world of every body with culling off keeps them all awake
+            if (stepsRun_ == 1 && p.culling)  // culling off: every body awake, the reference
+                asleep_ = sleepers_.putToSleep(bodies_, built_, robotBodies_, start_);
             // Checked after the last step too: the world of every body might have met a fixed body
             // left out in the step's time-of-impact pass.
             if (reachedCulled())
@@ -225,31 +226,6 @@ namespace kpmp
             }
         }
         return RunEnd::Completed;
-    }
-
-    void PhysicsWorld::sleepResting()
-    {
-        for (std::size_t b : built_)
-        {
-            if (b < robotBodies_)
-                continue;
-            // At rest from the start: one that stopped in the first step keeps its friction
-            // joint's impulse, which warm-starts the next step and moves it again by a bit.
-            const BodyState &was = start_.bodies[b];
-            b2Body *body = bodies_[b];
-            const b2Vec2 v = body->GetLinearVelocity();
-            if (was.vx != 0.0 || was.vy != 0.0 || was.w != 0.0 || v.x != 0.0f || v.y != 0.0f ||
-                body->GetAngularVelocity() != 0.0f)
-                continue;
-            bool touching = false;
-            for (const b2ContactEdge *e = body->GetContactList(); e && !touching; e = e->next)
-                touching = e->contact->IsTouching();
-            if (!touching)
-            {
-                body->SetAwake(false);
-                ++asleep_;
-            }
-        }
     }
 
     BodyState outOfReach(const BodyState &was, const b2Vec2 &localCentre)

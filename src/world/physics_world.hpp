@@ -12,6 +12,7 @@
 
 #include "world/contact_order.hpp"
 #include "world/scene_geometry.hpp"
+#include "world/sleepers.hpp"
 #include "physics/world_state.hpp"
 #include "world/reach.hpp"
 #include "scene/scene.hpp"
@@ -101,7 +102,7 @@ namespace kpmp
         {
             return built_.size();
         }
-        /// Objects put to sleep after the first Box2D step (sleepResting), woken or not since.
+        /// Objects put to sleep after the first Box2D step (world/sleepers.hpp), woken or not since.
         std::size_t objectsPutToSleep() const
         {
             return asleep_;
@@ -124,14 +125,6 @@ namespace kpmp
         }
 
     private:
-        /// After the first Box2D step (physics.culling on): the objects that were at rest, are
-        /// still, and touch nothing sleep until a contact that starts touching wakes them.
-        /// Exact: such a body's friction joint and contacts hold no impulse, so awake it would
-        /// stay where the first step's rounding left it, and Box2D wakes it in the collision
-        /// pass of the step that reaches it, before the solver forms that step's islands (the
-        /// same islands, in the same order, as with every body awake). docs/architecture.md,
-        /// "Sleeping".
-        void sleepResting();
         enum class Bodies
         {
             All,       ///< every body
@@ -155,6 +148,7 @@ namespace kpmp
         const RobotModel &robot_;
         b2World world_;
         ContactOrder contacts_{world_};
+        Sleepers sleepers_;  // the world's contact listener
         b2Body *ground_ = nullptr;
         std::vector<b2Body *> bodies_;  // the robot's, then movable object i (null when not simulated)
         /// Where bodies_ is not null, ascending: what a Box2D step touches is looked at, not the
