@@ -166,6 +166,19 @@ namespace
         c.likelyMisses += culled.likelyMisses() - likelyBefore;
     }
 
+    /// Prints the walks' counts, and asserts that culled and full worlds agreed bit for bit,
+    /// that each counted the Box2D steps and bodies it simulated, and that, told what the search
+    /// knows, each named what it changed.
+    void reportAgreement(const Counts &c)
+    {
+        print_message("%zu propagations, %zu bodies left out (%zu by the likely travel), %zu object motions, %zu bound "
+                      "misses, %zu likely misses\n",
+                      c.cases, c.leftOut, c.likelyLeftOut, c.objectsMoved, c.misses, c.likelyMisses);
+        assert_int_equal(c.differing, 0);
+        assert_int_equal(c.miscounted, 0);
+        assert_int_equal(c.misreported, 0);
+    }
+
     void test_random_off_centre_impacts_culled_as_in_full(void **)
     {
         using namespace clutter;
@@ -176,13 +189,8 @@ namespace
             walk(scene("impacts", kCar, kRoom, 6, 4), mode, {6, 4}, 1.5, 1700, c);
             walk(scene("impacts", kArm, kArmRoom, 0.1, 1.1), mode, {0.2, 0.9}, 0.6, 1700, c);
         }
-        print_message("%zu propagations, %zu bodies left out (%zu by the likely travel), %zu object motions, %zu bound "
-                      "misses, %zu likely misses\n",
-                      c.cases, c.leftOut, c.likelyLeftOut, c.objectsMoved, c.misses, c.likelyMisses);
+        reportAgreement(c);
         assert_true(c.cases >= 10000);
-        assert_int_equal(c.differing, 0);  // culled and full worlds agree bit for bit
-        assert_int_equal(c.miscounted, 0);  // and each counted the Box2D steps and bodies it simulated
-        assert_int_equal(c.misreported, 0);  // and, told what the search knows, named what it changed
         assert_int_equal(c.misses, 0);     // and the bound never left out what a step met
         assert_true(c.objectsMoved > 1000);  // the walks pushed things
         assert_true(c.leftOut > 5000);       // and the bound left things out
@@ -202,12 +210,7 @@ namespace
                 walk(scene("thrown", kCar, kRoom, 6, 4), mode, {6, 4}, 1.0, 500, c, speed);
                 walk(scene("thrown", kArm, kArmRoom, 0.1, 1.1), mode, {0.2, 0.9}, 0.6, 500, c, speed);
             }
-        print_message("%zu propagations, %zu bodies left out (%zu by the likely travel), %zu object motions, %zu bound "
-                      "misses, %zu likely misses\n",
-                      c.cases, c.leftOut, c.likelyLeftOut, c.objectsMoved, c.misses, c.likelyMisses);
-        assert_int_equal(c.differing, 0);
-        assert_int_equal(c.miscounted, 0);
-        assert_int_equal(c.misreported, 0);
+        reportAgreement(c);
         assert_int_equal(c.misses, 0);
         assert_true(c.objectsMoved > 9000);  // the objects moved
         assert_true(c.leftOut > 1000);       // and culling still left some out
@@ -229,12 +232,7 @@ namespace
             for (kpmp_mode mode : {KPMP_MODE_PLAIN, KPMP_MODE_KAPPA})
                 walk(json, mode, {12.4, 11.1}, 10.5, 500, c);
         }
-        print_message("%zu propagations, %zu bodies left out (%zu by the likely travel), %zu object motions, %zu bound "
-                      "misses, %zu likely misses\n",
-                      c.cases, c.leftOut, c.likelyLeftOut, c.objectsMoved, c.misses, c.likelyMisses);
-        assert_int_equal(c.differing, 0);
-        assert_int_equal(c.miscounted, 0);
-        assert_int_equal(c.misreported, 0);
+        reportAgreement(c);
         assert_true(c.leftOut > 380 * c.cases);  // most of the crowd is left out of every step (397 measured)
         assert_true(c.objectsMoved > 200);       // and the walks pushed things
     }

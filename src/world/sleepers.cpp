@@ -106,8 +106,9 @@ namespace kpmp
             return;
         for (b2Body *body : {contact->GetFixtureA()->GetBody(), contact->GetFixtureB()->GetBody()})
         {
+            // Box2D has just woken it (a sensor's contact would not have: kpmp makes none).
             const long o = objectOf(body);
-            if (o >= 0 && slept_[static_cast<std::size_t>(o)])
+            if (o >= 0 && slept_[static_cast<std::size_t>(o)] && body->IsAwake())
                 wakeRestingAgainst(body);
         }
     }
