@@ -11,12 +11,29 @@ namespace kpmp
         return (data & kTagBits) == kObjectBodyTag ? static_cast<long>(data >> 2) : -1;
     }
 
+    template <typename Visit>
+    void Sleepers::spreadThroughTouching(b2Body *from, Visit visit)
+    {
+        // `visit(object, body)` says whether to go on from that object's body.
+        stack_.clear();
+        stack_.push_back(from);
+        while (!stack_.empty())
+        {
+            b2Body *body = stack_.back();
+            stack_.pop_back();
+            for (b2ContactEdge *e = body->GetContactList(); e; e = e->next)
+            {
+                const long o = objectOf(e->other);
+                if (o >= 0 && e->contact->IsTouching() && visit(static_cast<std::size_t>(o), e->other))
+                    stack_.push_back(e->other);
+            }
+        }
+    }
+
     std::size_t Sleepers::putToSleep(const std::vector<b2Body *> &bodies, const std::vector<std::size_t> &built,
                                      std::size_t robotBodies, const WorldState &start)
     {
-        // 0: not a candidate, 1: a candidate, 2: a candidate that a non-sleeper touches (directly
-        // or through other candidates): it stays awake, or an island would grow from it asleep.
-        slept_.assign(bodies.size() - robotBodies, 0);
+        slept_.assign(bodies.size() - robotBodies, kAwake);
         for (std::size_t b : built)
         {
             if (b < robotBodies)
@@ -32,72 +49,40 @@ namespace kpmp
             const b2Vec2 now = body->GetWorldCenter();
             if (now.x != centre.x || now.y != centre.y || body->GetAngle() != static_cast<float>(was.pose.theta))
                 continue;
-            slept_[b - robotBodies] = 1;
+            slept_[b - robotBodies] = kAsleep;
         }
         // A touching contact with the robot, a moving object or one pressed apart keeps the
-        // candidate awake, and so, through their touching contacts, the candidates it rests against.
-        stack_.clear();
+        // candidate awake, and so, through their touching contacts, the candidates it rests
+        // against: else an island would grow from one of them asleep.
         for (std::size_t b : built)
         {
-            if (b < robotBodies || slept_[b - robotBodies] != 1)
+            if (b < robotBodies || slept_[b - robotBodies] != kAsleep)
                 continue;
-            for (b2ContactEdge *e = bodies[b]->GetContactList(); e; e = e->next)
-            {
-                if (!e->contact->IsTouching() || e->other->GetType() == b2_staticBody)
-                    continue;
-                const long o = objectOf(e->other);
-                if (o < 0 || slept_[static_cast<std::size_t>(o)] == 0)
-                {
-                    slept_[b - robotBodies] = 2;
-                    stack_.push_back(bodies[b]);
-                    break;
-                }
-            }
-        }
-        while (!stack_.empty())
-        {
-            b2Body *body = stack_.back();
-            stack_.pop_back();
-            for (b2ContactEdge *e = body->GetContactList(); e; e = e->next)
+            bool touchesAwake = false;
+            for (b2ContactEdge *e = bodies[b]->GetContactList(); e && !touchesAwake; e = e->next)
             {
                 const long o = objectOf(e->other);
-                if (o >= 0 && e->contact->IsTouching() && slept_[static_cast<std::size_t>(o)] == 1)
-                {
-                    slept_[static_cast<std::size_t>(o)] = 2;
-                    stack_.push_back(e->other);
-                }
+                touchesAwake = e->contact->IsTouching() && e->other->GetType() != b2_staticBody &&
+                               (o < 0 || slept_[static_cast<std::size_t>(o)] == kAwake);
             }
+            if (!touchesAwake)
+                continue;
+            slept_[b - robotBodies] = kAwake;
+            spreadThroughTouching(bodies[b], [&](std::size_t o, b2Body *) {
+                if (slept_[o] != kAsleep)
+                    return false;
+                slept_[o] = kAwake;
+                return true;
+            });
         }
         std::size_t count = 0;
         for (std::size_t b : built)
-            if (b >= robotBodies && slept_[b - robotBodies] == 1)
+            if (b >= robotBodies && slept_[b - robotBodies] == kAsleep)
             {
                 bodies[b]->SetAwake(false);
                 ++count;
             }
-            else if (b >= robotBodies)
-                slept_[b - robotBodies] = 0;
         return count;
-    }
-
-    void Sleepers::wakeRestingAgainst(b2Body *body)
-    {
-        stack_.clear();
-        stack_.push_back(body);
-        while (!stack_.empty())
-        {
-            b2Body *b = stack_.back();
-            stack_.pop_back();
-            for (b2ContactEdge *e = b->GetContactList(); e; e = e->next)
-            {
-                const long o = objectOf(e->other);
-                if (o >= 0 && slept_[static_cast<std::size_t>(o)] && e->contact->IsTouching() && !e->other->IsAwake())
-                {
-                    e->other->SetAwake(true);
-                    stack_.push_back(e->other);
-                }
-            }
-        }
     }
 
     void Sleepers::BeginContact(b2Contact *contact)
@@ -108,8 +93,14 @@ namespace kpmp
         {
             // Box2D has just woken it (a sensor's contact would not have: kpmp makes none).
             const long o = objectOf(body);
-            if (o >= 0 && slept_[static_cast<std::size_t>(o)] && body->IsAwake())
-                wakeRestingAgainst(body);
+            if (o < 0 || slept_[static_cast<std::size_t>(o)] != kAsleep || !body->IsAwake())
+                continue;
+            spreadThroughTouching(body, [&](std::size_t other, b2Body *b) {
+                if (slept_[other] != kAsleep || b->IsAwake())
+                    return false;
+                b->SetAwake(true);
+                return true;
+            });
         }
     }
 }  // namespace kpmp

@@ -35,9 +35,13 @@ namespace kpmp
     private:
         /// Object i's place among the sleepers' flags, or -1 for a body that is not an object.
         static long objectOf(b2Body *body);
-        void wakeRestingAgainst(b2Body *body);
+        /// From `from` through touching contacts to objects: `visit(object, body)` for each,
+        /// going on from those it returns true for.
+        template <typename Visit>
+        void spreadThroughTouching(b2Body *from, Visit visit);
 
-        std::vector<unsigned char> slept_;  ///< per object: put to sleep by putToSleep
+        static constexpr unsigned char kAwake = 0, kAsleep = 1;
+        std::vector<unsigned char> slept_;  ///< per object: kAsleep when put to sleep by putToSleep
         std::vector<b2Body *> stack_;
     };
 }  // namespace kpmp
