@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -141,6 +142,15 @@ namespace
                 for (std::size_t i = 0; i < ls->scene.movable.size() && !wrong; ++i)
                     wrong = std::find(changed.begin(), changed.end(), i) == changed.end() &&
                             std::memcmp(&t.object(i), &w.object(i), sizeof(BodyState)) != 0;
+                // Told that its end holds the start already (the propagator's), the step writes
+                // what it changed over it, and ends the same, naming the same objects.
+                std::vector<std::size_t> overChanged;
+                WorldState over = w;
+                told.changed = &overChanged;
+                told.toHoldsFrom = true;
+                step(culled, w, u, boxSteps, over, told);
+                wrong = wrong || overChanged != changed ||
+                        std::memcmp(over.bodies.data(), a.bodies.data(), a.bodies.size() * sizeof(BodyState)) != 0;
                 c.misreported += wrong;
             }
             // The full world simulates every body for every step it took: all of them unless it
@@ -386,6 +396,7 @@ namespace
         }
         sim.objects[0] = 0;  // told to leave the box out
         sim.simulatedObjects = 0;
+        sim.simulatedList.clear();
         sim.mayBeOffRest.clear();
         {
             PhysicsWorld world(ls->scene, *ls->geometry, w, &sim);
@@ -453,6 +464,93 @@ namespace
         assert_int_equal(slept, 3 * runs);  // all three boxes slept at first
         assert_true(lastMoved > runs / 2);  // and the row woke box by box
     }
+    /// A scene's objects at rest are put on Box2D's float grid at load (where a body at rest is read
+    /// back after a step), so the first step leaves none "a little off" its scene pose; a moving
+    /// object keeps the file's pose.
+    void test_a_start_at_rest_is_on_box2d_s_floats(void **)
+    {
+        for (const char *box : {R"("pose": [2.300000123, 1.700000123, 0.1])",
+                                R"("pose": [2.300000123, 1.700000123, 0.1], "velocity": [0.2, 0.0, 0.0])"})
+        {
+            const std::string json =
+                R"({"format": "kpmp-scene", "version": 1, "name": "grid", "workspace": {"min": [0, 0], "max": [6, 4]}, )" +
+                discAt(1, 2) + R"(, "movable": [{"name": "box", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, )" +
+                box + R"(, "mass": 0.5, "ground_friction": 0.5, "class": "free"}], "goal": {"position": [5, 1], "tolerance": 0.2}})";
+            const auto ls = loadScene(json, ".");
+            const bool moving = std::string(box).find("velocity") != std::string::npos;
+            BodyState file;
+            file.pose = {2.300000123, 1.700000123, 0.1};
+            const Pose grid = outOfReach(file, ls->geometry->movableCentre(0)).pose;
+            const Pose &at = ls->scene.movable[0].pose;
+            assert_memory_equal(&at, moving ? &file.pose : &grid, sizeof(Pose));
+            assert_int_equal(ls->geometry->rest().roundedAtRest().size(), moving ? 1 : 0);
+        }
+    }
+    /// A step told that its end holds the start already (the propagator's) writes over it only
+    /// what may differ, and ends as a step into a fresh state: bodies left out that Box2D's float
+    /// rounding moves are written too, whether at their scene poses (a moving start's objects keep
+    /// the file's poses, between floats: here stopped there) or off them (moved at rest to poses
+    /// between floats).
+    void test_a_step_over_its_start_writes_what_it_changed(void **)
+    {
+        std::string json =
+            R"({"format": "kpmp-scene", "version": 1, "name": "over", "workspace": {"min": [0, 0], "max": [6, 4]}, )" +
+            discAt(1, 2) + R"(, "movable": [)";
+        for (int k = 0; k < 13; ++k)
+        {
+            const double x = k == 0 ? 1.6 : 2.5 + 0.45 * (k % 6), y = k == 0 ? 2.0 : 0.7 + 0.9 * (k / 6);
+            char pose[96];
+            std::snprintf(pose, sizeof pose, "%.12f, %.12f, 0.1]%s", x + 1.23e-7, y,
+                          k >= 7 ? R"(, "velocity": [0.0, 0.0, 0.01])" : "");  // off the float grid
+            json += std::string(k ? ", " : "") + R"({"name": "box_)" + std::to_string(k) +
+                    R"(", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": [)" + pose +
+                    R"(, "mass": 0.5, "ground_friction": 0.5, "class": "free"})";
+        }
+        json += R"(], "goal": {"position": [5, 1], "tolerance": 0.2}})";
+        const auto ls = loadScene(json, ".");
+        assert_int_equal(ls->geometry->rest().roundedAtRest().size(), 6);  // the moving ones
+        Problem p(ls->scene, *ls->geometry, *ls->reasoner, KPMP_MODE_PLAIN, 1, 10, 1);
+        const int boxSteps = ls->scene.physics.stepsPerPropagation;
+        std::size_t cases = 0, atPoseWritten = 0, offPoseWritten = 0;
+        for (int moved = 0; moved < 2; ++moved)
+            for (double speed : {0.0, 1.0, 2.5})
+                for (double turn : {-0.6, 0.0, 0.6})
+                {
+                    WorldState w;
+                    p.startState(w);
+                    w.bodies[0].vx = speed;
+                    for (std::size_t i = 7; i < w.objectCount(); ++i)
+                    {
+                        w.object(i).w = 0.0;  // stopped at its scene pose
+                        if (moved)
+                            w.object(i).pose.x += 0.00123456789;  // at rest off its scene pose, between floats
+                    }
+                    std::vector<std::size_t> offRest, offScene, changed, overChanged;
+                    objectsOffRest(ls->geometry->rest(), w, offRest);
+                    objectsOffScene(ls->geometry->rest(), w, offScene);
+                    const double u[3] = {0.5 + 0.5 * turn, 0.5, 0.99};
+                    StepExtras told;
+                    told.offRest = &offRest;
+                    told.offScene = &offScene;
+                    told.changed = &changed;
+                    WorldState fresh, over = w;
+                    step(p, w, u, boxSteps, fresh, told);
+                    told.changed = &overChanged;
+                    told.toHoldsFrom = true;
+                    step(p, w, u, boxSteps, over, told);
+                    assert_true(overChanged == changed);
+                    assert_int_equal(over.bodies.size(), fresh.bodies.size());
+                    assert_memory_equal(over.bodies.data(), fresh.bodies.data(), fresh.bodies.size() * sizeof(BodyState));
+                    for (std::size_t i : changed)
+                        if (i >= 7 && std::memcmp(&fresh.object(i), &w.object(i), sizeof(BodyState)) != 0 &&
+                            fresh.object(i).vx == 0.0)
+                            (moved ? offPoseWritten : atPoseWritten) += 1;
+                    ++cases;
+                }
+        print_message("%zu steps; left-out boxes moved by rounding: %zu at their scene poses, %zu off them\n", cases,
+                      atPoseWritten, offPoseWritten);
+        assert_true(atPoseWritten > 0 && offPoseWritten > 0);
+    }
 }  // namespace
 
 int main()
@@ -465,6 +563,8 @@ int main()
         cmocka_unit_test(test_resting_corners_culled_as_in_full),
         cmocka_unit_test(test_a_step_that_meets_a_body_left_out_says_so),
         cmocka_unit_test(test_resting_objects_sleep_as_if_awake),
+        cmocka_unit_test(test_a_start_at_rest_is_on_box2d_s_floats),
+        cmocka_unit_test(test_a_step_over_its_start_writes_what_it_changed),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

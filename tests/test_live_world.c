@@ -99,16 +99,24 @@ static void plan_from_edited_state(const char *name, double robot_dx, double rob
 
     kpmp_scene *derived = NULL;
     assert_int_equal(kpmp_scene_derive(&derived, state, &goal), KPMP_OK);
-    /* The derived scene starts where the state was set. */
-    kpmp_state *back = NULL;
+    /* The derived scene starts where the state was set, as Box2D holds a body at rest there (on
+     * its floats); a scene derived again from that start starts there, bit for bit. */
+    kpmp_state *back = NULL, *again = NULL;
     assert_int_equal(kpmp_state_from_scene(derived, &back), KPMP_OK);
+    kpmp_scene *rederived = NULL;
+    assert_int_equal(kpmp_scene_derive(&rederived, back, &goal), KPMP_OK);
+    assert_int_equal(kpmp_state_from_scene(rederived, &again), KPMP_OK);
     for (size_t i = 0; i < 2; ++i)
     {
-        kpmp_pose set, got;
+        kpmp_pose set, got, got_again;
         assert_int_equal(kpmp_state_object(state, i, &set, NULL, NULL), KPMP_OK);
         assert_int_equal(kpmp_state_object(back, i, &got, NULL, NULL), KPMP_OK);
-        assert_memory_equal(&set, &got, sizeof set);
+        assert_int_equal(kpmp_state_object(again, i, &got_again, NULL, NULL), KPMP_OK);
+        assert_true(fabs(got.x - set.x) < 1e-6 && fabs(got.y - set.y) < 1e-6 && fabs(got.theta - set.theta) < 1e-6);
+        assert_memory_equal(&got, &got_again, sizeof got);
     }
+    kpmp_state_destroy(again);
+    kpmp_scene_destroy(rederived);
     kpmp_goal derived_goal = {.struct_size = sizeof derived_goal};
     assert_int_equal(kpmp_scene_goal(derived, &derived_goal), KPMP_OK);
     assert_true(derived_goal.x == goal.x && derived_goal.y == goal.y);

@@ -213,8 +213,8 @@ namespace
                 problem.space().read(s.get(), w);
                 const Pose &a = w.object(0).pose, &b = w.object(1).pose, &tool = w.robot().pose;
                 assert_true(std::hypot(a.x - 4.0, a.y - 1.2) <= 0.25);
-                if (onlyA)
-                    assert_true(b.x == 2.0 && b.y == 2.8);
+                if (onlyA)  // where it starts: the scene's pose (2, 2.8) on Box2D's floats
+                    assert_memory_equal(&b, &ls->scene.movable[1].pose, sizeof b);
                 else
                     assert_true(std::hypot(b.x - 4.0, b.y - 2.8) <= 0.25);
                 const double da = std::hypot(tool.x - a.x, tool.y - a.y), db = std::hypot(tool.x - b.x, tool.y - b.y);
@@ -402,7 +402,8 @@ namespace
             sampler->sampleUniform(s);
             problem.space().read(s, w);
             const BodyState &b = w.object(1);
-            assert_true(b.pose.x == 2.0 && b.pose.y == 2.8 && b.pose.theta == 0.0);
+            assert_memory_equal(&b.pose, &ls->scene.movable[1].pose, sizeof b.pose);  // (2, 2.8) as Box2D holds it
+            assert_true(std::fabs(b.pose.x - 2.0) < 1e-6 && std::fabs(b.pose.y - 2.8) < 1e-6);
             assert_true(b.vx == 0.0 && b.vy == 0.0 && b.w == 0.0);
             crateTravel += std::hypot(w.object(0).pose.x - 2.0, w.object(0).pose.y - 1.2);
             robotTravel += std::hypot(w.robot().pose.x - 1.0, w.robot().pose.y - 2.0);

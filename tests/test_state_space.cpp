@@ -152,8 +152,9 @@ namespace
     }
 
     /// A copy shares every block; writing one object copies its block alone; the blocks are freed
-    /// with the last state that holds them; a thousand objects' tree of copies that each move one
-    /// object costs a block a state, not a thousand objects.
+    /// with the last state that holds them, but those shared by many states, which the space keeps
+    /// (the root's among them); a thousand objects' tree of copies that each move one object costs
+    /// a block a state, not a thousand objects.
     void test_copies_share_what_did_not_change(void **)
     {
         const auto ls = crowdOfDiscs(9, 8);  // 432 objects
@@ -162,7 +163,7 @@ namespace
         const ObjectsStateSpace &blocks = *space.objectSpace();
         const std::size_t n = blocks.objectCount(), perState = (n + ObjectsStateSpace::kBlock - 1) / ObjectsStateSpace::kBlock;
         assert_true(n > 400);
-        const std::size_t before = blocks.liveBlocks();
+        const std::size_t before = blocks.liveBlocks(), keptBefore = blocks.keptBlocks();
         WorldState w;
         problem.startState(w);
         ob::State *root = space.allocState();
@@ -190,9 +191,13 @@ namespace
         assert_true(v.object(0).vx == 0.5);
         space.read(tree[0], v);
         assert_true(v.object(0).vx == 0.0);  // the parent kept its values
+        // Blocks shared by many states are kept by the space, the others freed with their last state.
+        const std::size_t kept = blocks.keptBlocks() - keptBefore;
+        assert_true(kept >= perState);  // the root's, shared by every state
         for (ob::State *s : tree)
             space.freeState(s);
-        assert_int_equal(blocks.liveBlocks(), before);
+        assert_int_equal(blocks.liveBlocks(), before + kept);
+        assert_int_equal(blocks.keptBlocks(), keptBefore + kept);
     }
     /// What the space remembers of a block (that it is in bounds; that a WorldState holds its rows
     /// already) follows every write: a state written after an answer is answered anew, a copy that

@@ -67,7 +67,12 @@ namespace kpmp
         if (callDepth == 0 || mv.reasoner != this || mv.state != &state || mv.call != calls)
         {
             const RestIndex &rest = geometry_.rest();
-            mv.flag.assign(n, 0);
+            // The flags are all 0 but for the last list's: cleared there, not over every object.
+            if (mv.flag.size() != n)
+                mv.flag.assign(n, 0);
+            else
+                for (std::size_t m : mv.list)
+                    mv.flag[m] = 0;
             mv.list.clear();
             if (known.state == &state)  // the caller knows which objects may stand off the index
                 for (std::size_t m : *known.offRest)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "core/error.hpp"
@@ -43,6 +44,30 @@ namespace kpmp
             }
             return worst;
         }
+
+        /// Puts each object at rest where Box2D holds a body at rest there (outOfReach: its float
+        /// transform, its origin recomputed from its centre of mass, as after every step). A
+        /// file's decimal poses mostly lie between floats; left there, the first step that leaves
+        /// an object out reads it back a little off its scene pose, and from then on every tree
+        /// state holds every object off its pose, so that each propagation looked at every
+        /// object (world/rest_index.hpp). Box2D's input does not change where the centre of mass
+        /// is the body's origin: it builds the same float transform.
+        void onFloatGrid(Scene &scene, SceneGeometry &geometry)
+        {
+            bool moved = false;
+            for (std::size_t i = 0; i < scene.movable.size(); ++i)
+            {
+                if (!scene.movable[i].velocity.atRest())
+                    continue;  // a moving object leaves its pose at the first step anyway
+                BodyState s;
+                s.pose = scene.movable[i].pose;
+                const Pose held = outOfReach(s, geometry.movableCentre(i)).pose;
+                moved = moved || std::memcmp(&held, &s.pose, sizeof(Pose)) != 0;
+                scene.movable[i].pose = held;
+            }
+            if (moved)
+                geometry.restAt(scene);
+        }
     }  // namespace
 
     bool startsMoving(const Scene &scene)
@@ -64,8 +89,13 @@ namespace kpmp
     SettleReport settleStart(Scene &scene, SceneGeometry &geometry)
     {
         SettleReport report;
-        if (scene.movable.empty() || startsMoving(scene))
-            return report;  // nothing to settle, or a start in motion, taken as it is given
+        if (scene.movable.empty())
+            return report;
+        if (startsMoving(scene))
+        {
+            onFloatGrid(scene, geometry);  // a start in motion is taken as it is given, on Box2D's floats
+            return report;
+        }
         const WorldState start = startWorldState(scene, geometry.robot());
         WorldState w = start;
         for (int second = 0; second < kSettleSeconds; ++second)
@@ -73,7 +103,11 @@ namespace kpmp
             WorldState next = simulate(scene, geometry, w, 1.0);
             const auto [moved, object] = farthest(geometry, w, next);
             if (second == 0 && moved <= kRounding)
-                return report;  // at rest as the file gives it: the file's poses stay
+            {
+                // At rest as the file gives it: the file's poses stay, as Box2D holds them.
+                onFloatGrid(scene, geometry);
+                return report;
+            }
             // The robot is held where it starts, every object at rest where it got to.
             for (std::size_t b = 0; b < start.robotBodies; ++b)
                 next.bodies[b] = start.bodies[b];

@@ -8,7 +8,10 @@
 // (its origin's move plus its turn times its radius) moves more than
 // kSettledMove in one second; the objects' poses become where they
 // came to rest. A scene whose objects never come to rest is refused. A start
-// in motion (a velocity given) is taken as it is.
+// in motion (a velocity given) is taken as it is. Either way each object at rest
+// is put where Box2D holds a body at rest (its pose on Box2D's floats: what a
+// step of the world of every body reads back), so that a step that leaves it
+// out leaves it at its scene pose, bit for bit.
 #include <string>
 
 #include "scene/scene.hpp"

@@ -35,6 +35,7 @@ namespace kpmp
         thread_local WorldState w;  // written by this read alone: it keeps the objects it holds
         thread_local ObjectsStateSpace::RowsSeen wRows;
         problem_.space().read(state, w, wRows);
+        const Reasoner::KnownOffRest known(w, wRows.offRestList);  // the read listed them: no scan
         const double d = nominalDistance(w);
         const RobustWorlds *robust = problem_.robust();
         if (!robust)

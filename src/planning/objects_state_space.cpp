@@ -103,6 +103,27 @@ namespace kpmp
             low_[k] = plane.low[k], high_[k] = plane.high[k];
         for (int k = 0; k < 3; ++k)
             low_[2 + k] = speed.low[k], high_[2 + k] = speed.high[k];
+        const auto zeros = [this](std::size_t objects) {
+            Block *b = newBlock(objects);
+            std::memset(rows(b), 0, objects * kValues * sizeof(double));
+            keep(b);
+            return b;
+        };
+        if (n_ >= kBlock)
+            zeros_ = zeros(kBlock);
+        if (n_ % kBlock != 0)
+            lastZeros_ = zeros(n_ % kBlock);
+    }
+
+    ObjectsStateSpace::~ObjectsStateSpace()
+    {
+        for (Block *b : kept_)
+        {
+            b->references.~atomic();
+            b->inBounds.~atomic();
+            b->kept.~atomic();
+            std::free(b);
+        }
     }
 
     ObjectsStateSpace::Block *ObjectsStateSpace::newBlock(std::size_t objects) const
@@ -115,6 +136,7 @@ namespace kpmp
         new (&b->references) std::atomic<std::uint32_t>(1);
         b->objects = static_cast<std::uint16_t>(objects);
         new (&b->inBounds) std::atomic<std::uint8_t>(0);
+        new (&b->kept) std::atomic<std::uint8_t>(0);
         b->stamp = nextStamp();
         liveBlocks_.fetch_add(1, std::memory_order_relaxed);
         return b;
@@ -125,13 +147,33 @@ namespace kpmp
         return sizeof(Block) + objects * kValues * sizeof(double);
     }
 
+    void ObjectsStateSpace::keep(Block *b) const
+    {
+        std::uint8_t no = 0;
+        if (!b->kept.compare_exchange_strong(no, 1, std::memory_order_acq_rel))
+            return;  // kept already (another thread got there first)
+        std::lock_guard<std::mutex> lock(keptMutex_);
+        kept_.push_back(b);
+    }
+
+    void ObjectsStateSpace::share(Block *b) const
+    {
+        if (b->kept.load(std::memory_order_acquire))
+            return;
+        if (b->references.fetch_add(1, std::memory_order_relaxed) + 1 >= kKeptFrom)
+            keep(b);
+    }
+
     void ObjectsStateSpace::release(Block *b) const
     {
+        if (b->kept.load(std::memory_order_acquire))
+            return;  // the space frees it
         // The last state to let go frees it; the others only count down.
         if (b->references.fetch_sub(1, std::memory_order_acq_rel) == 1)
         {
             b->references.~atomic();
             b->inBounds.~atomic();
+            b->kept.~atomic();
             std::free(b);
             liveBlocks_.fetch_sub(1, std::memory_order_relaxed);
         }
@@ -140,7 +182,7 @@ namespace kpmp
     double *ObjectsStateSpace::mutableObject(ob::State *state, std::size_t i) const
     {
         Block *&b = state->as<StateType>()->blocks[i / kBlock];
-        if (b->references.load(std::memory_order_acquire) != 1)
+        if (b->kept.load(std::memory_order_acquire) || b->references.load(std::memory_order_acquire) != 1)
         {
             // Shared with another state: this state gets a copy of its own to write into.
             Block *own = newBlock(b->objects);
@@ -252,7 +294,7 @@ namespace kpmp
         {
             if (to[k] == from[k])
                 continue;
-            from[k]->references.fetch_add(1, std::memory_order_relaxed);
+            share(from[k]);
             release(to[k]);
             to[k] = from[k];
         }
@@ -329,23 +371,14 @@ namespace kpmp
 
     ob::State *ObjectsStateSpace::allocState() const
     {
+        // Every block starts as the space's shared zeros: most states are copied into next
+        // (copyState), which would let a block of their own go again at once.
         auto state = std::make_unique<StateType>();
         auto blocks = std::make_unique<Block *[]>(this->blocks());
-        std::size_t made = 0;
-        try
+        for (std::size_t k = 0; k < this->blocks(); ++k)
         {
-            for (; made < this->blocks(); ++made)
-            {
-                const std::size_t objects = std::min(kBlock, n_ - made * kBlock);
-                blocks[made] = newBlock(objects);
-                std::memset(rows(blocks[made]), 0, objects * kValues * sizeof(double));
-            }
-        }
-        catch (...)  // out of memory part-way: nothing is kept
-        {
-            for (std::size_t k = 0; k < made; ++k)
-                release(blocks[k]);
-            throw;
+            Block *zeros = n_ - k * kBlock >= kBlock ? zeros_ : lastZeros_;
+            blocks[k] = zeros;  // kept: no count
         }
         state->blocks = blocks.release();
         return state.release();

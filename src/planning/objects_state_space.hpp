@@ -16,6 +16,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <mutex>
 #include <vector>
 
 #include <ompl/base/StateSpace.h>
@@ -42,7 +43,9 @@ namespace kpmp
             /// so a shared block's flag stays true to its values: a tree's untouched objects are
             /// checked once, not once a propagation.
             std::atomic<std::uint8_t> inBounds;
-            std::uint8_t unused = 0;
+            /// 1: kept by the space until it goes (ObjectsStateSpace::share), its count no longer
+            /// kept: shared by many states, it would cost an atomic count at each copy.
+            std::atomic<std::uint8_t> kept;
             /// Unique to what the rows hold: a new block, and every write, takes the next of a
             /// process-wide count, so two blocks (or one block at two times) with one stamp hold
             /// the same values (RowsSeen).
@@ -66,6 +69,9 @@ namespace kpmp
         /// `n` objects, object i's pose weighed `poseWeight[i]` and its velocity `velocityWeight` in
         /// distances, each with the bounds of `body`'s spaces (robot/robot_model.hpp).
         ObjectsStateSpace(std::size_t n, std::vector<double> poseWeight, double velocityWeight, const BodySpaces &body);
+        ~ObjectsStateSpace() override;
+        ObjectsStateSpace(const ObjectsStateSpace &) = delete;
+        ObjectsStateSpace &operator=(const ObjectsStateSpace &) = delete;
 
         std::size_t objectCount() const
         {
@@ -87,6 +93,13 @@ namespace kpmp
             std::vector<std::uint16_t> offScene;
             /// Those objects, ascending (objectsOffScene's answer for the WorldState read).
             std::vector<std::size_t> offSceneList;
+            /// Object i of the WorldState read has been written since: its block is copied again
+            /// at the next read.
+            void forget(std::size_t i)
+            {
+                if (i / kBlock < stamps.size())
+                    stamps[i / kBlock] = 0;
+            }
         };
         static_assert(kBlock <= 16, "RowsSeen::offRest holds a block's objects in 16 bits");
         std::size_t blockCount() const
@@ -142,6 +155,12 @@ namespace kpmp
             return liveBlocks_.load(std::memory_order_relaxed);
         }
         std::size_t blockBytes(std::size_t objects) const;
+        /// Of those, the blocks the space keeps until it goes (share()), the zeros included.
+        std::size_t keptBlocks() const
+        {
+            std::lock_guard<std::mutex> lock(keptMutex_);
+            return kept_.size();
+        }
 
         // ompl::base::StateSpace
         unsigned int getDimension() const override;
@@ -173,7 +192,16 @@ namespace kpmp
 
     private:
         Block *newBlock(std::size_t objects) const;
+        /// One state more holds `b`. A block shared by kKeptFrom states is kept by the space from
+        /// then on: the start's blocks are shared by nearly every state of a tree, and counting
+        /// them took two atomic operations a block at every copy (among a thousand objects, 63
+        /// blocks: about a quarter of a propagation's own work). Kept blocks are freed with the space.
+        void share(Block *b) const;
         void release(Block *b) const;
+        void keep(Block *b) const;
+        /// Sharers at which a block is kept: far above the threads that may let a block go while
+        /// it is being kept (a count a few short of them stays above 0).
+        static constexpr std::uint32_t kKeptFrom = 64;
         std::size_t blocks() const
         {
             return (n_ + kBlock - 1) / kBlock;
@@ -191,5 +219,10 @@ namespace kpmp
         double velocityWeight_;
         double low_[5], high_[5];
         mutable std::atomic<std::size_t> liveBlocks_{0};
+        /// Blocks of zeros that every new state shares (this space holds a reference to each, so a
+        /// state's write copies them first): a new state costs its pointers, not a block each.
+        Block *zeros_ = nullptr, *lastZeros_ = nullptr;  ///< kBlock objects; the last block's count
+        mutable std::mutex keptMutex_;
+        mutable std::vector<Block *> kept_;  ///< the blocks kept (the zeros too), freed with the space
     };
 }  // namespace kpmp

@@ -12,7 +12,7 @@ namespace kpmp
                                         double duration, ompl::base::State *result) const
     {
         // `from` is written by this read alone, so it keeps the objects it holds already.
-        thread_local WorldState from, to;
+        thread_local WorldState from;
         thread_local ObjectsStateSpace::RowsSeen fromRows;
         const PushStateSpace &space = problem_.space();
         space.read(state, from, fromRows);
@@ -21,18 +21,35 @@ namespace kpmp
         const RobustWorlds *robust = problem_.robust();
         if (!robust)
         {
+            // `end` starts as `from` does, read from the same state the same way, and the step
+            // writes over it only what it changed; those blocks are read again next time.
+            thread_local WorldState end;  // only this branch writes it: its rows stay its own
+            thread_local ObjectsStateSpace::RowsSeen endRows;
+            space.read(state, end, endRows);
             thread_local std::vector<std::size_t> changed;
             StepExtras extras;
             extras.offRest = &fromRows.offRestList;
             extras.offScene = &fromRows.offSceneList;
             extras.changed = &changed;
-            const StepOutcome out = step(problem_, from, u, steps, to, extras);
+            extras.toHoldsFrom = true;
+            StepOutcome out;
+            try
+            {
+                out = step(problem_, from, u, steps, end, extras);
+            }
+            catch (...)
+            {
+                endRows.stamps.clear();  // written in part: read it all again next time
+                throw;
+            }
+            for (std::size_t i : changed)
+                endRows.forget(i);
             // The result starts as a copy of the state it came from, so that it shares the blocks
             // of the objects the step did not move (ObjectsStateSpace), and the step's end is
             // written over it: of the objects, those the step may have changed.
             space.copyState(result, state);
-            space.write(to, result, changed);
-            problem_.noteStepEnd(result, to, out.forbiddenOnTheWay);
+            space.write(end, result, changed);
+            problem_.noteStepEnd(result, end, out.forbiddenOnTheWay);
             return;
         }
         // The drawn worlds follow under the actuation chosen on the nominal state, from `from` as
@@ -57,6 +74,7 @@ namespace kpmp
         StartWorlds start(*robust, problem_, from, propagation);
         StepExtras extras;
         extras.start = &start;
+        thread_local WorldState to;
         const StepOutcome out = step(problem_, from, u, steps, to, extras);
         space.copyState(result, state);
         space.write(to, result);

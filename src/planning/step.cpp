@@ -15,7 +15,7 @@ namespace kpmp
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
                     const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
                     bool *robotAlone, int *boxSteps, long *bodySteps, KnownObjects known,
-                    std::vector<std::size_t> *changed)
+                    std::vector<std::size_t> *changed, bool toHoldsFrom)
     {
         const StepRule *rule = problem.stepRule();
         const auto run = [&](const SimulatedBodies *bodies) {
@@ -27,7 +27,9 @@ namespace kpmp
                 *bodySteps += static_cast<long>(world.stepsRun()) * static_cast<long>(world.simulatedBodies());
             if (end != RunEnd::ReachedCulled)
             {
-                if (changed)
+                if (changed && toHoldsFrom)
+                    world.readChanged(to, *changed);
+                else if (changed)
                     world.read(to, *changed);
                 else
                     world.read(to);
@@ -95,7 +97,7 @@ namespace kpmp
         const RunEnd end = simulate(problem, problem.scene(), problem.geometry(), from, out.decision.actuation, steps,
                                     extras.fullWorld, extras.watch ? &out.watch : nullptr, to, &out.robotAlone,
                                     &out.boxSteps, extras.count ? &out.bodySteps : nullptr, {extras.offRest, extras.offScene},
-                                    extras.changed);
+                                    extras.changed, extras.toHoldsFrom);
         out.forbiddenOnTheWay = end == RunEnd::Forbidden;
         out.robotAlone = out.robotAlone && end == RunEnd::Completed;
         if (extras.settle)

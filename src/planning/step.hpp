@@ -59,6 +59,10 @@ namespace kpmp
         /// Filled with the objects whose values in `to` may differ from `from`'s, ascending; the
         /// others are `from`'s, bit for bit (PhysicsWorld::read).
         std::vector<std::size_t> *changed = nullptr;
+        /// With `changed`: `to` holds `from`'s values already, every body (the propagator reads both
+        /// from the same tree state), so only the bodies that may differ are written into it
+        /// (PhysicsWorld::readChanged): a step among a thousand objects writes a handful.
+        bool toHoldsFrom = false;
     };
 
     /// Simulates `steps` Box2D steps of actuation `a` from `from` in the world of `scene` and
@@ -67,11 +71,12 @@ namespace kpmp
     /// body when a body left out was met. How the run ended; `robotAlone`, when given, whether no
     /// object was simulated; `boxSteps`, when given, the Box2D steps simulated; `bodySteps`, when
     /// given, those steps times the bodies each simulated.
-    /// `known` (StepExtras's offRest and offScene) and `changed`, when given, as StepExtras's.
+    /// `known` (StepExtras's offRest and offScene), `changed` and `toHoldsFrom`, when given, as
+    /// StepExtras's.
     RunEnd simulate(const Problem &problem, const Scene &scene, const SceneGeometry &geometry, const WorldState &from,
                     const Actuation &a, int steps, bool fullWorld, RunWatch *watch, WorldState &to,
                     bool *robotAlone = nullptr, int *boxSteps = nullptr, long *bodySteps = nullptr,
-                    KnownObjects known = {}, std::vector<std::size_t> *changed = nullptr);
+                    KnownObjects known = {}, std::vector<std::size_t> *changed = nullptr, bool toHoldsFrom = false);
 
     /// Plays one step of a plan as it acted (actuation `a` for `boxSteps` Box2D steps) in the world
     /// of `scene` and `geometry` from `w`, which becomes the step's end as the state space holds it:

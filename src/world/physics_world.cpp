@@ -49,20 +49,25 @@ namespace kpmp
         for (b2Body *body : bodies_)
             for (b2Fixture *f = body->GetFixtureList(); f; f = f->GetNext())
                 contacts_.name(f, part++);
-        for (std::size_t i = 0; i < scene.movable.size(); ++i)
-        {
-            if (simulate && !simulate->objects[i])
-                bodies_.push_back(nullptr);
-            else
-                addObject(geometry.movableShape(i), state.object(i), scene.movable[i]);
-        }
-        built_.reserve(simulate_ ? robotBodies_ + simulate->simulatedObjects : bodies_.size());
-        for (std::size_t b = 0; b < bodies_.size(); ++b)
-            if (bodies_[b])
-                built_.push_back(b);
+        // Objects in ascending order (the islands are seeded in body-creation order, which keeps
+        // the full world's order); only those simulated are visited.
+        bodies_.resize(robotBodies_ + scene.movable.size(), nullptr);
+        built_.reserve(robotBodies_ + (simulate ? simulate->simulatedList.size() : scene.movable.size()));
+        for (std::size_t b = 0; b < robotBodies_; ++b)
+            built_.push_back(b);
+        const auto add = [&](std::size_t i) {
+            addObject(i, geometry.movableShape(i), state.object(i), scene.movable[i]);
+            built_.push_back(robotBodies_ + i);
+        };
+        if (simulate)
+            for (std::size_t i : simulate->simulatedList)
+                add(i);
+        else
+            for (std::size_t i = 0; i < scene.movable.size(); ++i)
+                add(i);
     }
 
-    void PhysicsWorld::addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m)
+    void PhysicsWorld::addObject(std::size_t i, const b2Shape &shape, const BodyState &s, const MovableObject &m)
     {
         b2BodyDef def;
         def.type = b2_dynamicBody;
@@ -70,16 +75,16 @@ namespace kpmp
         def.angle = static_cast<float>(s.pose.theta);
         def.linearVelocity.Set(static_cast<float>(s.vx), static_cast<float>(s.vy));
         def.angularVelocity = static_cast<float>(s.w);
-        def.userData.pointer = objectUserData(bodies_.size() - robotBodies_);
+        def.userData.pointer = objectUserData(i);
         b2Body *body = world_.CreateBody(&def);
         b2FixtureDef fd;
         fd.shape = &shape;
         fd.friction = static_cast<float>(m.surfaceFriction);
         fd.density = 1.0f;
-        contacts_.name(body->CreateFixture(&fd), kObjectIds + (bodies_.size() - robotBodies_));
+        contacts_.name(body->CreateFixture(&fd), kObjectIds + i);
         setExactMass(body, m.mass);
         addFloorFriction(world_, ground_, body, m.groundFriction, scene_.physics.gravity);
-        bodies_.push_back(body);
+        bodies_[robotBodies_ + i] = body;
     }
 
     namespace
@@ -273,6 +278,41 @@ namespace kpmp
             return std::memcmp(&a, &b, sizeof(BodyState)) == 0;
         }
     }  // namespace
+
+    void PhysicsWorld::readChanged(WorldState &out, std::vector<std::size_t> &changed) const
+    {
+        const std::vector<std::size_t> *offScene = simulate_ ? simulate_->offScene : nullptr;
+        if (!offScene || out.bodies.size() != bodies_.size())
+        {
+            read(out, Bodies::All, &changed);
+            return;
+        }
+        // Simulated bodies as Box2D leaves them; of those left out, only the ones Box2D's rounding
+        // may move: off their scene poses (the state's list) or moved by it at their scene poses
+        // (the rest index's). Every other body left out reads back as `out` already holds it.
+        read(out, Bodies::Simulated, &changed);
+        const std::size_t sorted = changed.size();
+        const auto leftOut = [&](std::size_t i) {
+            const std::size_t b = robotBodies_ + i;
+            if (bodies_[b])
+                return;
+            const BodyState &was = start_.bodies[b];
+            const BodyState back = outOfReach(was, geometry_.movableCentre(i));
+            if (!sameBits(back, was))
+            {
+                out.bodies[b] = back;
+                changed.push_back(i);
+            }
+        };
+        for (std::size_t i : *offScene)
+            leftOut(i);
+        const RestIndex &rest = geometry_.rest();
+        for (std::size_t i : rest.roundedAtRest())
+            if (rest.atScenePose(i, start_.object(i)))
+                leftOut(i);
+        if (changed.size() > sorted)
+            std::sort(changed.begin(), changed.end());
+    }
 
     void PhysicsWorld::read(WorldState &out, Bodies which, std::vector<std::size_t> *changed) const
     {

@@ -91,6 +91,11 @@ namespace kpmp
         /// world was built from, ascending (the others are that state's, bit for bit: left out, and
         /// already as Box2D's rounding leaves them).
         void read(WorldState &out, std::vector<std::size_t> &changed) const;
+        /// As read(out, changed), for an `out` that holds the state the world was built from
+        /// already, every body of it: writes only the bodies whose values may differ from it (the
+        /// simulated ones, and those left out that Box2D's rounding moves), so its cost follows
+        /// what the step simulates, not the scene's size.
+        void readChanged(WorldState &out, std::vector<std::size_t> &changed) const;
 
         /// Box2D steps the runs of this world have taken (a run that stops early counts those it took).
         int stepsRun() const
@@ -131,7 +136,8 @@ namespace kpmp
             Simulated  ///< the simulated ones: `out` holds the others from a read of this world's
         };
         void read(WorldState &out, Bodies which, std::vector<std::size_t> *changed = nullptr) const;
-        void addObject(const b2Shape &shape, const BodyState &s, const MovableObject &m);
+        /// Builds movable object i into bodies_.
+        void addObject(std::size_t i, const b2Shape &shape, const BodyState &s, const MovableObject &m);
         bool robotTouches(uintptr_t tag) const;
         /// The robot's touching contacts with movable objects.
         void robotTouchesObjects(std::vector<RobotTouch> &out) const;

@@ -42,16 +42,36 @@ namespace kpmp
                        const Actuation &a, SimulatedBodies &out, KnownObjects known, Reach reachKind)
     {
         const std::size_t n = scene.movable.size(), nf = scene.fixed.size();
-        out.objects.assign(n, 1);
         out.fixed.assign(nf, 1);
-        out.simulatedObjects = n;
         out.culled = 0;
         out.rest = nullptr;
-        out.movedList.clear();
+        out.offScene = nullptr;
         out.mayBeOffRest.clear();
         out.likely = false;
+        // The per-object flags are cleared where the last call set them (its lists), not over
+        // every object: among a thousand objects a propagation sets a handful.
+        if (out.objects.size() != n || out.moved.size() != n)
+        {
+            out.objects.assign(n, 0);
+            out.moved.assign(n, 0);
+        }
+        else
+        {
+            for (std::size_t i : out.simulatedList)
+                out.objects[i] = 0;
+            for (std::size_t i : out.movedList)
+                out.moved[i] = 0;
+        }
+        out.movedList.clear();
+        out.simulatedList.clear();
         if (!scene.physics.culling)
+        {
+            std::fill(out.objects.begin(), out.objects.end(), 1);
+            for (std::size_t i = 0; i < n; ++i)
+                out.simulatedList.push_back(i);
+            out.simulatedObjects = n;
             return;
+        }
         const RestIndex &rest = geometry.rest();
         out.rest = &rest;
         const double m = margin(scene);
@@ -85,7 +105,6 @@ namespace kpmp
 
         // The objects the rest index does not hold (off their scene poses, or moving), and the
         // fastest point of any object: an object the index holds is at rest.
-        moved.assign(n, 0);
         speed.resize(n);
         double fastest = 0.0;
         if (known.offRest)
@@ -117,7 +136,9 @@ namespace kpmp
         // from an off-centre push); a moving object may also coast as far as
         // its speed takes it. Only an object the robot can touch, or one that
         // moves, can have a budget: the others keep -1.
-        budget.assign(n, -1.0);
+        // -1 between calls: reset after, for the objects expanded (the only ones given one).
+        if (budget.size() != n)
+            budget.assign(n, -1.0);
         candidates.clear();
         const auto fromRobot = [&](std::size_t i) {
             const double coast = moved[i] ? speed[i] * seconds : 0.0;
@@ -225,7 +246,8 @@ namespace kpmp
         // boxes it put every box in play (a factor of 2.7 per link), and what a
         // chain's spin adds is caught by the miss check (docs/architecture.md).
         const double tol = scene.physics.contactTolerance;
-        done.assign(n, 0);
+        if (done.size() != n)
+            done.assign(n, 0);  // 0 between calls: reset after, for the objects expanded
         std::vector<std::pair<double, std::size_t>> &heap = heapStore;
         heap.clear();
         for (std::size_t i : candidates)
@@ -271,16 +293,18 @@ namespace kpmp
                 passOn(j);
         }
         // Every object with a budget was expanded once (inPlay); the others are left out.
-        std::fill(out.objects.begin(), out.objects.end(), 0);
         for (std::size_t i : inPlay)
             out.objects[i] = 1;
         out.culled += n - inPlay.size();
         out.simulatedObjects = inPlay.size();
-        out.mayBeOffRest = inPlay;
+        out.simulatedList = inPlay;
+        std::sort(out.simulatedList.begin(), out.simulatedList.end());
+        out.mayBeOffRest = out.simulatedList;
         for (std::size_t i : movedList)
             if (!out.objects[i])
                 out.mayBeOffRest.push_back(i);
         std::sort(out.mayBeOffRest.begin(), out.mayBeOffRest.end());
+        out.offScene = &offScene;
         for (std::size_t f = 0; f < nf; ++f)
         {
             const Pose &p = scene.fixed[f].pose;
@@ -294,5 +318,12 @@ namespace kpmp
             out.fixed[f] = reached;
             out.culled += !reached;
         }
+        for (std::size_t i : inPlay)
+        {
+            budget[i] = -1.0;
+            done[i] = 0;
+        }
+        for (std::size_t i : candidates)
+            budget[i] = -1.0;
     }
 }  // namespace kpmp

@@ -31,6 +31,7 @@ namespace kpmp
     struct SimulatedBodies
     {
         std::vector<char> objects;  ///< per movable object: built and stepped
+        std::vector<std::size_t> simulatedList;  ///< those objects, ascending
         std::vector<char> fixed;    ///< per fixed object: built
         std::size_t culled = 0;     ///< bodies left out
         /// With culling on: the scene's rest index, and per object whether it stands off its
@@ -43,6 +44,9 @@ namespace kpmp
         /// The objects the step simulates, and those off the rest index it leaves out, ascending:
         /// every object a culled run's state may hold off the index.
         std::vector<std::size_t> mayBeOffRest;
+        /// The objects of the state not at rest exactly at their scene poses (objectsOffScene's
+        /// answer, ascending; with culling on): the others are where the index has them, bit for bit.
+        const std::vector<std::size_t> *offScene = nullptr;
         /// Objects' boxes in the state the bound was drawn for, where computed (every moved
         /// object's; others' where `boxStamp` is `stamp`).
         std::vector<b2AABB> boxes;

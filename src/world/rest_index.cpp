@@ -1,8 +1,10 @@
 #include "world/rest_index.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "physics/shapes.hpp"
+#include "world/physics_world.hpp"
 #include "world/scene_geometry.hpp"
 
 namespace kpmp
@@ -87,6 +89,16 @@ namespace kpmp
                                           geometry.fixedShape(f), scene.fixed[f].pose, geometry.fixedRadius(f));
             if (d > 0.0)
                 pressedOnFixedAtRest_.push_back({i, f, d});
+        }
+        // A body left out at rest at its scene pose is read back as outOfReach gives it, the
+        // velocities' zeros kept: whether that moves it depends on its pose alone.
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            BodyState s;
+            s.pose = at_[i];
+            const BodyState back = outOfReach(s, geometry.movableCentre(i));
+            if (std::memcmp(&back.pose, &s.pose, sizeof(Pose)) != 0)
+                roundedAtRest_.push_back(i);
         }
     }
 }  // namespace kpmp

@@ -110,6 +110,13 @@ namespace kpmp
         {
             return pressedOnFixedAtRest_;
         }
+        /// The objects whose scene pose Box2D's float rounding moves (outOfReach: the pose a body
+        /// left out at rest there is read back at differs, bit for bit), ascending; at a settled
+        /// start, none.
+        const std::vector<std::size_t> &roundedAtRest() const
+        {
+            return roundedAtRest_;
+        }
         /// The largest bounding radius of a movable object (about its origin), m.
         double largestRadius() const
         {
@@ -125,6 +132,7 @@ namespace kpmp
         std::vector<std::size_t> neighbourStart_, fixedNeighbourStart_;
         std::vector<std::uint32_t> neighbours_, fixedNeighbours_;
         std::vector<Pressed> pressedAtRest_, pressedOnFixedAtRest_;
+        std::vector<std::size_t> roundedAtRest_;
         double largestRadius_ = 0.0;
     };
 }  // namespace kpmp
