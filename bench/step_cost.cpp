@@ -1,6 +1,7 @@
 // What a propagation costs per Box2D step, κ against plain, side by side: for each scene, both
 // modes grow a random tree of the same size (a state drawn from the tree, a control drawn
-// uniformly from the mode's control space, one propagation; a valid end joins the tree), in
+// uniformly from the mode's control space, one propagation told what a search's read of the state
+// knows and written over a copy of it, as the propagator's; a valid end joins the tree), in
 // alternating rounds so that both see the same machine. κ holds free-space steps longer and stops
 // at a broken rule, so its cost per propagation is not comparable; its cost per Box2D step
 // simulated is (the reasoning, the rules checked between steps, and the physics, per step).
@@ -51,9 +52,10 @@ namespace
         Grower(const LoadedScene &ls, kpmp_mode mode, std::uint32_t seed)
           : problem_(ls.scene, *ls.geometry, *ls.reasoner, mode, 1, 10, seed), random_(seed)
         {
-            WorldState start;
-            problem_.startState(start);
-            tree_.push_back(start);
+            Node start;
+            problem_.startState(start.state);
+            know(start);
+            tree_.push_back(std::move(start));
             const auto *controls = problem_.si()->getControlSpace()->as<ompl::control::RealVectorControlSpace>();
             bounds_ = controls->getBounds();
             u_.resize(bounds_.low.size());
@@ -67,20 +69,36 @@ namespace
             const int boxSteps = problem_.scene().physics.stepsPerPropagation;
             for (int k = 0; k < n; ++k)
             {
-                const WorldState &from = tree_[std::uniform_int_distribution<std::size_t>(0, tree_.size() - 1)(random_)];
+                const Node &from = tree_[std::uniform_int_distribution<std::size_t>(0, tree_.size() - 1)(random_)];
                 for (std::size_t i = 0; i < u_.size(); ++i)
                     u_[i] = std::uniform_real_distribution<double>(bounds_.low[i], bounds_.high[i])(random_);
+                // Told what the search's reads of a tree state know (the objects off the rest
+                // index and off their scene poses) and written over a copy of the start, as the
+                // propagator's step is (planning/propagator.cpp): what a step costs in a search.
+                to_.state = from.state;
                 StepExtras extras;
                 extras.settle = true;
                 extras.count = true;
+                extras.offRest = &from.offRest;
+                extras.offScene = &from.offScene;
+                extras.changed = &changed_;
+                extras.toHoldsFrom = true;
                 const auto t0 = std::chrono::steady_clock::now();
-                const StepOutcome out = step(problem_, from, u_.data(), boxSteps, to_, extras);
-                const bool valid = !out.forbiddenOnTheWay && checker_->whyInvalid(to_).empty();
+                const StepOutcome out = step(problem_, from.state, u_.data(), boxSteps, to_.state, extras);
                 t.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                bool valid = !out.forbiddenOnTheWay;
+                if (valid)
+                {
+                    know(to_);  // (not timed: a search's read of the state finds them block by block)
+                    const auto t2 = std::chrono::steady_clock::now();
+                    const Reasoner::KnownOffRest known(to_.state, to_.offRest);
+                    valid = checker_->whyInvalid(to_.state).empty();
+                    t.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+                }
                 t.boxSteps += out.boxSteps;
                 t.bodySteps += out.bodySteps;
                 const auto t1 = std::chrono::steady_clock::now();
-                const StepDecision again = problem_.decide(from, u_.data());
+                const StepDecision again = problem_.decide(from.state, u_.data(), &from.offRest);
                 t.reasoning += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
                 (void)again;
                 ++t.propagations;
@@ -101,14 +119,26 @@ namespace
         }
 
     private:
+        /// A tree state and the lists a search's read of it gives (PushStateSpace::read).
+        struct Node
+        {
+            WorldState state;
+            std::vector<std::size_t> offRest, offScene;
+        };
+        void know(Node &n) const
+        {
+            objectsOffRest(problem_.geometry().rest(), n.state, n.offRest);
+            objectsOffScene(problem_.geometry().rest(), n.state, n.offScene);
+        }
         static constexpr std::size_t kMaxTree = 4000;
         Problem problem_;
         std::mt19937 random_;
         ompl::base::RealVectorBounds bounds_{1};
         std::vector<double> u_;
         const PhysicsValidityChecker *checker_ = nullptr;
-        std::vector<WorldState> tree_;
-        WorldState to_;
+        std::vector<Node> tree_;
+        std::vector<std::size_t> changed_;
+        Node to_;
     };
 
     double median(std::vector<double> v)
