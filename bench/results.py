@@ -221,6 +221,11 @@ def claims(p, out, paper, scenes):
     if big:
         rows.append(["µs per propagation among 1,000 objects, against 10", f"ratio {spread(big)}",
                      f"at most 1.5 in {sum(1 for v in big if v <= 1.5)} of {len(big)}", "`scaling`"])
+    unreached = [float(r[5]) for r in scaling if len(r) == 7]
+    if unreached:
+        rows.append(["µs per propagation with 990 objects no step reaches, against none (the same search)",
+                     f"ratio {spread(unreached)}",
+                     f"at most 1.5 in {sum(1 for v in unreached if v <= 1.5)} of {len(unreached)}", "`scaling`"])
     cost = markdown_rows(os.path.join(out, "step-cost.log"))
     if cost:
         step = [float(r[7]) for r in cost]
@@ -318,6 +323,14 @@ def page(out):
                 first = next(x for x in scaling if x[:2] == r[:2] and x[3] == r[3])
                 rows.append([r[0], r[1], r[3], first[4], r[4], r[5], r[7]])
         p.table(["family", "robot", "mode", "µs at 10", "µs at 1,000", "ratio", "peak MiB at 1,000"], rows)
+        same = [r for r in scaling if len(r) == 7]
+        if same:
+            p.add("The generated families at 1,000 objects are denser than at 10 (the corridor four times), so "
+                  "the ratio above mixes what a step can reach with the scene's size. Held to the same search, "
+                  "the scene of 10 objects against itself with 990 boxes at rest beyond its north wall, which no "
+                  "step reaches (the workspace grown to hold them in both):", "")
+            p.table(["family", "robot", "mode", "µs, 10 objects", "µs, +990 unreached", "ratio",
+                     "same tree states"], [r[:7] for r in same])
 
     cost = markdown_rows(os.path.join(out, "step-cost.log"))
     if cost:
