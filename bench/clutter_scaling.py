@@ -58,9 +58,9 @@ def plan(build, scene, mode, budget, seed):
     return us, result["tree_states"], usage.ru_maxrss / 1024.0
 
 
-def with_unreached(scene, count, out_name):
-    """Writes SCENE with the workspace grown north and, when count > 0, `count` 0.2 m boxes at
-    rest in rows there, beyond every wall; returns the new scene's path."""
+def with_unreached(scene, count, room, out_name):
+    """Writes SCENE with the workspace grown north to hold `room` boxes and, when count > 0,
+    `count` 0.2 m boxes at rest in rows there, beyond every wall; returns the new scene's path."""
     with open(scene) as f:
         s = json.load(f)
     with open(scene[:-5] + ".ttl") as f:
@@ -68,7 +68,7 @@ def with_unreached(scene, count, out_name):
     lo, hi = s["workspace"]["min"], s["workspace"]["max"]
     spacing, width = 0.4, hi[0] - lo[0]
     per_row = max(1, int((width - 0.4) / spacing))
-    rows = (990 + per_row - 1) // per_row  # the same workspace whatever the count
+    rows = (room + per_row - 1) // per_row  # the same workspace whatever the count
     north = hi[1] + 1.0
     hi[1] = north + rows * spacing + 0.4
     boxes = []
@@ -109,8 +109,8 @@ def unreached_table(a, folder, ontology, size):
             if not os.path.exists(scene):
                 run(a.new, ["generate", family, "--objects", str(size), "--seed", str(a.scene_seed), "--robot",
                             robot, "--name", name, "--out", folder, "--base-ontology", ontology])
-            roomy = with_unreached(scene, 0, name + "-roomy")
-            crowded = with_unreached(scene, a.unreached, name + "-unreached")
+            roomy = with_unreached(scene, 0, a.unreached, name + "-roomy")
+            crowded = with_unreached(scene, a.unreached, a.unreached, name + "-unreached")
             for mode in a.modes.split(","):
                 cells, states = [], set()
                 for _, build in builds:

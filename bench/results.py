@@ -223,7 +223,7 @@ def claims(p, out, paper, scenes):
                      f"at most 1.5 in {sum(1 for v in big if v <= 1.5)} of {len(big)}", "`scaling`"])
     unreached = [float(r[5]) for r in scaling if len(r) == 7]
     if unreached:
-        rows.append(["µs per propagation with 990 objects no step reaches, against none (the same search)",
+        rows.append(["µs per propagation with objects no step reaches, against none (the same search)",
                      f"ratio {spread(unreached)}",
                      f"at most 1.5 in {sum(1 for v in unreached if v <= 1.5)} of {len(unreached)}", "`scaling`"])
     cost = markdown_rows(os.path.join(out, "step-cost.log"))
@@ -327,9 +327,9 @@ def page(out):
         if same:
             p.add("The generated families at 1,000 objects are denser than at 10 (the corridor four times), so "
                   "the ratio above mixes what a step can reach with the scene's size. Held to the same search, "
-                  "the scene of 10 objects against itself with 990 boxes at rest beyond its north wall, which no "
-                  "step reaches (the workspace grown to hold them in both):", "")
-            p.table(["family", "robot", "mode", "µs, 10 objects", "µs, +990 unreached", "ratio",
+                  "the scene of 10 objects against itself with boxes at rest beyond its north wall, which no "
+                  "step reaches (the workspace grown to hold them in both; the stage's log gives how many):", "")
+            p.table(["family", "robot", "mode", "µs, 10 objects", "µs, with the unreached", "ratio",
                      "same tree states"], [r[:7] for r in same])
 
     cost = markdown_rows(os.path.join(out, "step-cost.log"))

@@ -1,7 +1,8 @@
 // What a propagation costs per Box2D step, κ against plain, side by side: for each scene, both
 // modes grow a random tree of the same size (a state drawn from the tree, a control drawn
 // uniformly from the mode's control space, one propagation told what a search's read of the state
-// knows and written over a copy of it, as the propagator's; a valid end joins the tree), in
+// knows and written over a copy of it, as the propagator's, whose read of that copy from the tree
+// is not timed here; a valid end joins the tree), in
 // alternating rounds so that both see the same machine. κ holds free-space steps longer and stops
 // at a broken rule, so its cost per propagation is not comparable; its cost per Box2D step
 // simulated is (the reasoning, the rules checked between steps, and the physics, per step).

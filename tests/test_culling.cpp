@@ -465,24 +465,34 @@ namespace
         assert_true(lastMoved > runs / 2);  // and the row woke box by box
     }
     /// A scene's objects at rest are put on Box2D's float grid at load (where a body at rest is read
-    /// back after a step), so the first step leaves none "a little off" its scene pose; a moving
-    /// object keeps the file's pose.
+    /// back after steps: a heading of π wraps to −π and rounds once more), so the first step leaves
+    /// none "a little off" its scene pose; a moving object keeps the file's pose.
     void test_a_start_at_rest_is_on_box2d_s_floats(void **)
     {
-        for (const char *box : {R"("pose": [2.300000123, 1.700000123, 0.1])",
-                                R"("pose": [2.300000123, 1.700000123, 0.1], "velocity": [0.2, 0.0, 0.0])"})
+        for (const char *velocity : {"", R"(, "velocity": [0.2, 0.0, 0.0])"})
         {
+            const std::string box = R"({"name": "box", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, )"
+                                    R"("pose": [2.300000123, 1.700000123, 0.1])" + std::string(velocity) +
+                                    R"(, "mass": 0.5, "ground_friction": 0.5, "class": "free"})";
+            const std::string turned = R"({"name": "turned", "shape": {"type": "box", "width": 0.3, "depth": 0.2}, )"
+                                       R"("pose": [3.300000123, 1.700000123, 3.141592653589793], "mass": 0.5, )"
+                                       R"("ground_friction": 0.5, "class": "free"})";
             const std::string json =
                 R"({"format": "kpmp-scene", "version": 1, "name": "grid", "workspace": {"min": [0, 0], "max": [6, 4]}, )" +
-                discAt(1, 2) + R"(, "movable": [{"name": "box", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, )" +
-                box + R"(, "mass": 0.5, "ground_friction": 0.5, "class": "free"}], "goal": {"position": [5, 1], "tolerance": 0.2}})";
+                discAt(1, 2) + R"(, "movable": [)" + box + ", " + turned +
+                R"(], "goal": {"position": [5, 1], "tolerance": 0.2}})";
             const auto ls = loadScene(json, ".");
-            const bool moving = std::string(box).find("velocity") != std::string::npos;
+            const bool moving = *velocity != '\0';
             BodyState file;
             file.pose = {2.300000123, 1.700000123, 0.1};
             const Pose grid = outOfReach(file, ls->geometry->movableCentre(0)).pose;
-            const Pose &at = ls->scene.movable[0].pose;
-            assert_memory_equal(&at, moving ? &file.pose : &grid, sizeof(Pose));
+            assert_memory_equal(&ls->scene.movable[0].pose, moving ? &file.pose : &grid, sizeof(Pose));
+            // The turned box: read back where it stands, and within rounding of the file's heading.
+            BodyState at;
+            at.pose = ls->scene.movable[1].pose;
+            const Pose back = outOfReach(at, ls->geometry->movableCentre(1)).pose;
+            assert_memory_equal(&back, &at.pose, sizeof(Pose));
+            assert_true(std::fabs(std::remainder(at.pose.theta - M_PI, 2.0 * M_PI)) < 1e-6);
             assert_int_equal(ls->geometry->rest().roundedAtRest().size(), moving ? 1 : 0);
         }
     }

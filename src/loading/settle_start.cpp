@@ -45,13 +45,19 @@ namespace kpmp
             return worst;
         }
 
+        /// Read-backs of a body at rest until its pose stays (a heading whose float lies past ±π
+        /// wraps and rounds again; an origin recomputed from an off-origin centre of mass may
+        /// round once more): where Box2D's own steps leave it. 8 passes are far more than seen.
+        constexpr int kGridPasses = 8;
+
         /// Puts each object at rest where Box2D holds a body at rest there (outOfReach: its float
-        /// transform, its origin recomputed from its centre of mass, as after every step). A
-        /// file's decimal poses mostly lie between floats; left there, the first step that leaves
-        /// an object out reads it back a little off its scene pose, and from then on every tree
-        /// state holds every object off its pose, so that each propagation looked at every
-        /// object (world/rest_index.hpp). Box2D's input does not change where the centre of mass
-        /// is the body's origin: it builds the same float transform.
+        /// transform, its origin recomputed from its centre of mass, as after every step, read
+        /// back until it stays). A file's decimal poses mostly lie between floats; left there,
+        /// the first step that leaves an object out reads it back a little off its scene pose,
+        /// and from then on every tree state holds every object off its pose, so that each
+        /// propagation looked at every object (world/rest_index.hpp). Box2D's input does not
+        /// change where the centre of mass is the body's origin and the heading's float lies
+        /// within ±π: it builds the same float transform.
         void onFloatGrid(Scene &scene, SceneGeometry &geometry)
         {
             bool moved = false;
@@ -61,9 +67,15 @@ namespace kpmp
                     continue;  // a moving object leaves its pose at the first step anyway
                 BodyState s;
                 s.pose = scene.movable[i].pose;
-                const Pose held = outOfReach(s, geometry.movableCentre(i)).pose;
-                moved = moved || std::memcmp(&held, &s.pose, sizeof(Pose)) != 0;
-                scene.movable[i].pose = held;
+                for (int pass = 0; pass < kGridPasses; ++pass)
+                {
+                    const Pose held = outOfReach(s, geometry.movableCentre(i)).pose;
+                    if (std::memcmp(&held, &s.pose, sizeof(Pose)) == 0)
+                        break;
+                    s.pose = held;
+                    moved = true;
+                }
+                scene.movable[i].pose = s.pose;
             }
             if (moved)
                 geometry.restAt(scene);

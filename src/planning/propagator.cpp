@@ -21,11 +21,12 @@ namespace kpmp
         const RobustWorlds *robust = problem_.robust();
         if (!robust)
         {
-            // `end` starts as `from` does, read from the same state the same way, and the step
-            // writes over it only what it changed; those blocks are read again next time.
+            // `end` holds `from`'s objects, read from the same state the same way, and the step
+            // writes over it what it changed (those blocks are read again next time) and every
+            // robot body (the world's read: so the robot's part is not read here).
             thread_local WorldState end;  // only this branch writes it: its rows stay its own
             thread_local ObjectsStateSpace::RowsSeen endRows;
-            space.read(state, end, endRows);
+            space.readObjects(state, end, endRows);
             thread_local std::vector<std::size_t> changed;
             StepExtras extras;
             extras.offRest = &fromRows.offRestList;

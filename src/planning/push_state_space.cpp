@@ -127,6 +127,17 @@ namespace kpmp
 
     void PushStateSpace::read(const ob::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const
     {
+        read(state, out, seen, true);
+    }
+
+    void PushStateSpace::readObjects(const ob::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const
+    {
+        read(state, out, seen, false);
+    }
+
+    void PushStateSpace::read(const ob::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen,
+                              bool robot) const
+    {
         const auto *cs = state->as<StateType>();
         const std::size_t blocks = objects_ == 0 ? 0 : objectSpace_->blockCount();
         if (seen.robotBodies != robot_.bodyCount() || out.bodies.size() != robot_.bodyCount() + objects_ ||
@@ -141,7 +152,8 @@ namespace kpmp
         out.robotBodies = robot_.bodyCount();
         out.tool = robot_.toolBody();
         out.bodies.resize(out.robotBodies + objects_);
-        robot_.read(cs, out);
+        if (robot)
+            robot_.read(cs, out);
         seen.offRestList.clear();
         seen.offSceneList.clear();
         if (objects_ == 0)

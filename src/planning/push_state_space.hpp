@@ -36,6 +36,9 @@ namespace kpmp
         /// `seen` says it holds already are not copied again (a propagation's start, whose
         /// untouched objects are the same blocks in every state of the tree).
         void read(const ompl::base::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const;
+        /// The same for the objects alone: the robot's bodies in `out` are left as they are (the
+        /// propagator's end state, whose robot bodies the step's world writes every time).
+        void readObjects(const ompl::base::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const;
         /// Writes the robot's part of `in`, and of the objects only `changed` (ascending): the
         /// others must hold `state`'s values already (a propagation's result, copied from its
         /// start, and the objects the step left as they were: StepExtras::changed).
@@ -121,6 +124,8 @@ namespace kpmp
         std::size_t treeBytes(std::size_t states, std::size_t blocksBefore) const;
 
     private:
+        void read(const ompl::base::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen,
+                  bool robot) const;
         void copyObject(const ompl::base::State *objects, std::size_t i, WorldState &out) const;
         void writeObject(const WorldState &in, std::size_t i, ompl::base::State *objects) const;
 

@@ -59,9 +59,9 @@ namespace kpmp
         /// Filled with the objects whose values in `to` may differ from `from`'s, ascending; the
         /// others are `from`'s, bit for bit (PhysicsWorld::read).
         std::vector<std::size_t> *changed = nullptr;
-        /// With `changed`: `to` holds `from`'s values already, every body (the propagator reads both
-        /// from the same tree state), so only the bodies that may differ are written into it
-        /// (PhysicsWorld::readChanged): a step among a thousand objects writes a handful.
+        /// With `changed`: `to` holds `from`'s objects already (the propagator reads both from the
+        /// same tree state), so only the bodies that may differ are written into it, the robot's
+        /// always (PhysicsWorld::readChanged): a step among a thousand objects writes a handful.
         bool toHoldsFrom = false;
     };
 

@@ -91,10 +91,10 @@ namespace kpmp
         /// world was built from, ascending (the others are that state's, bit for bit: left out, and
         /// already as Box2D's rounding leaves them).
         void read(WorldState &out, std::vector<std::size_t> &changed) const;
-        /// As read(out, changed), for an `out` that holds the state the world was built from
-        /// already, every body of it: writes only the bodies whose values may differ from it (the
-        /// simulated ones, and those left out that Box2D's rounding moves), so its cost follows
-        /// what the step simulates, not the scene's size.
+        /// As read(out, changed), for an `out` that holds the objects of the state the world was
+        /// built from already: writes only the bodies whose values may differ from it (the robot's
+        /// and the other simulated ones, and those left out that Box2D's rounding moves), so its
+        /// cost follows what the step simulates, not the scene's size.
         void readChanged(WorldState &out, std::vector<std::size_t> &changed) const;
 
         /// Box2D steps the runs of this world have taken (a run that stops early counts those it took).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include "physics/shapes.hpp"
 
@@ -136,7 +137,24 @@ namespace kpmp
         // from an off-centre push); a moving object may also coast as far as
         // its speed takes it. Only an object the robot can touch, or one that
         // moves, can have a budget: the others keep -1.
-        // -1 between calls: reset after, for the objects expanded (the only ones given one).
+        // -1 between calls: reset after, for the objects given one. A call cut short (out of
+        // memory) leaves them to be assigned in full by the next.
+        struct CleanAfter
+        {
+            std::vector<double> &budget;
+            std::vector<char> &done, &objects, &moved;
+            const int exceptions = std::uncaught_exceptions();
+            ~CleanAfter()
+            {
+                if (std::uncaught_exceptions() > exceptions)
+                {
+                    budget.clear();
+                    done.clear();
+                    objects.clear();
+                    moved.clear();
+                }
+            }
+        } cleanAfter{budget, done, out.objects, out.moved};
         if (budget.size() != n)
             budget.assign(n, -1.0);
         candidates.clear();
@@ -292,13 +310,14 @@ namespace kpmp
             for (std::size_t j : movedList)
                 passOn(j);
         }
-        // Every object with a budget was expanded once (inPlay); the others are left out.
+        // Every object with a budget was expanded once (inPlay); the others are left out. The list
+        // first: the next call clears the flags it names.
+        out.simulatedList = inPlay;
+        std::sort(out.simulatedList.begin(), out.simulatedList.end());
         for (std::size_t i : inPlay)
             out.objects[i] = 1;
         out.culled += n - inPlay.size();
         out.simulatedObjects = inPlay.size();
-        out.simulatedList = inPlay;
-        std::sort(out.simulatedList.begin(), out.simulatedList.end());
         out.mayBeOffRest = out.simulatedList;
         for (std::size_t i : movedList)
             if (!out.objects[i])

@@ -111,8 +111,9 @@ namespace kpmp
             return pressedOnFixedAtRest_;
         }
         /// The objects whose scene pose Box2D's float rounding moves (outOfReach: the pose a body
-        /// left out at rest there is read back at differs, bit for bit), ascending; at a settled
-        /// start, none.
+        /// left out at rest there is read back at differs, bit for bit), ascending; the load puts
+        /// objects at rest where it does not (loading/settle_start.hpp), so these are a moving
+        /// start's objects, or ones whose read-back did not settle within its passes.
         const std::vector<std::size_t> &roundedAtRest() const
         {
             return roundedAtRest_;
