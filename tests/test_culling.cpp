@@ -130,7 +130,7 @@ namespace
                 bodiesInReach(ls->scene, *ls->geometry, w, dt * boxSteps * decision.hold, decision.actuation, toldSim,
                               {&offRest, &offScene});
                 c.misreported += toldSim.objects != sim.objects || toldSim.fixed != sim.fixed ||
-                                 toldSim.simulatedObjects != sim.simulatedObjects;
+                                 toldSim.simulatedList != sim.simulatedList;
                 StepExtras told;
                 told.offRest = &offRest;
                 told.offScene = &offScene;
@@ -394,8 +394,7 @@ namespace
             PhysicsWorld world(ls->scene, *ls->geometry, w, &sim);
             assert_int_equal(static_cast<int>(world.run(d.actuation, steps)), static_cast<int>(RunEnd::Completed));
         }
-        sim.objects[0] = 0;  // told to leave the box out
-        sim.simulatedObjects = 0;
+        sim.objects.set(0, 0);  // told to leave the box out
         sim.simulatedList.clear();
         sim.mayBeOffRest.clear();
         {

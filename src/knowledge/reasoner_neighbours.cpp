@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "core/index_marks.hpp"
 #include "physics/shapes.hpp"
 
 namespace kpmp
@@ -22,8 +23,7 @@ namespace kpmp
             const Reasoner *reasoner = nullptr;
             const WorldState *state = nullptr;
             std::uint64_t call = 0;
-            std::vector<char> flag;
-            std::vector<std::size_t> list;
+            IndexMarks<char> flag;  ///< marked(): those objects, ascending
         };
         thread_local Moved moved;
 
@@ -67,26 +67,15 @@ namespace kpmp
         if (callDepth == 0 || mv.reasoner != this || mv.state != &state || mv.call != calls)
         {
             const RestIndex &rest = geometry_.rest();
-            // The flags are all 0 but for the last list's: cleared there, not over every object.
-            if (mv.flag.size() != n)
-                mv.flag.assign(n, 0);
-            else
-                for (std::size_t m : mv.list)
-                    mv.flag[m] = 0;
-            mv.list.clear();
+            mv.reasoner = nullptr;  // until the flags are this state's
+            mv.flag.reset(n);
             if (known.state == &state)  // the caller knows which objects may stand off the index
                 for (std::size_t m : *known.offRest)
-                {
-                    mv.flag[m] = 1;
-                    mv.list.push_back(m);
-                }
+                    mv.flag.set(m, 1);
             else
                 for (std::size_t m = 0; m < n; ++m)
                     if (!rest.holds(m, state.object(m)))
-                    {
-                        mv.flag[m] = 1;
-                        mv.list.push_back(m);
-                    }
+                        mv.flag.set(m, 1);
             mv.reasoner = this;
             mv.state = &state;
             mv.call = callDepth == 0 ? 0 : calls;
@@ -96,7 +85,7 @@ namespace kpmp
             if (!mv.flag[m] && b2TestOverlap(box, rest.box(m)))
                 out.push_back(m);
         });
-        out.insert(out.end(), mv.list.begin(), mv.list.end());
+        out.insert(out.end(), mv.flag.marked().begin(), mv.flag.marked().end());
         std::sort(out.begin(), out.end());
     }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "core/error.hpp"
@@ -65,17 +64,9 @@ namespace kpmp
             {
                 if (!scene.movable[i].velocity.atRest())
                     continue;  // a moving object leaves its pose at the first step anyway
-                BodyState s;
-                s.pose = scene.movable[i].pose;
-                for (int pass = 0; pass < kGridPasses; ++pass)
-                {
-                    const Pose held = outOfReach(s, geometry.movableCentre(i)).pose;
-                    if (std::memcmp(&held, &s.pose, sizeof(Pose)) == 0)
-                        break;
-                    s.pose = held;
+                Pose &pose = scene.movable[i].pose;
+                for (int pass = 0; pass < kGridPasses && !heldAsIs(pose, geometry.movableCentre(i), &pose); ++pass)
                     moved = true;
-                }
-                scene.movable[i].pose = s.pose;
             }
             if (moved)
                 geometry.restAt(scene);

@@ -118,12 +118,7 @@ namespace kpmp
     ObjectsStateSpace::~ObjectsStateSpace()
     {
         for (Block *b : kept_)
-        {
-            b->references.~atomic();
-            b->inBounds.~atomic();
-            b->kept.~atomic();
-            std::free(b);
-        }
+            freeBlock(b);
     }
 
     ObjectsStateSpace::Block *ObjectsStateSpace::newBlock(std::size_t objects) const
@@ -171,12 +166,17 @@ namespace kpmp
         // The last state to let go frees it; the others only count down.
         if (b->references.fetch_sub(1, std::memory_order_acq_rel) == 1)
         {
-            b->references.~atomic();
-            b->inBounds.~atomic();
-            b->kept.~atomic();
-            std::free(b);
+            freeBlock(b);
             liveBlocks_.fetch_sub(1, std::memory_order_relaxed);
         }
+    }
+
+    void ObjectsStateSpace::freeBlock(Block *b)
+    {
+        b->references.~atomic();
+        b->inBounds.~atomic();
+        b->kept.~atomic();
+        std::free(b);
     }
 
     double *ObjectsStateSpace::mutableObject(ob::State *state, std::size_t i) const

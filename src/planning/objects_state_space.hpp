@@ -198,6 +198,8 @@ namespace kpmp
         /// blocks: about a quarter of a propagation's own work). Kept blocks are freed with the space.
         void share(Block *b) const;
         void release(Block *b) const;
+        /// Ends what newBlock() began (the caller counts it out of liveBlocks_ where it counts).
+        static void freeBlock(Block *b);
         void keep(Block *b) const;
         /// Sharers at which a block is kept: far above the threads that may let a block go while
         /// it is being kept (a count a few short of them stays above 0).

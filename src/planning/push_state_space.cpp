@@ -127,16 +127,16 @@ namespace kpmp
 
     void PushStateSpace::read(const ob::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const
     {
-        read(state, out, seen, true);
+        read(state, out, seen, Read::Whole);
     }
 
     void PushStateSpace::readObjects(const ob::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const
     {
-        read(state, out, seen, false);
+        read(state, out, seen, Read::ObjectsOnly);
     }
 
     void PushStateSpace::read(const ob::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen,
-                              bool robot) const
+                              Read what) const
     {
         const auto *cs = state->as<StateType>();
         const std::size_t blocks = objects_ == 0 ? 0 : objectSpace_->blockCount();
@@ -152,7 +152,8 @@ namespace kpmp
         out.robotBodies = robot_.bodyCount();
         out.tool = robot_.toolBody();
         out.bodies.resize(out.robotBodies + objects_);
-        if (robot)
+        const bool whole = what == Read::Whole;
+        if (whole)
             robot_.read(cs, out);
         seen.offRestList.clear();
         seen.offSceneList.clear();
@@ -179,6 +180,8 @@ namespace kpmp
                 seen.offRest[k] = off;
                 seen.offScene[k] = offScene;
             }
+            if (!whole)
+                continue;
             for (std::uint16_t off = seen.offRest[k]; off != 0; off = static_cast<std::uint16_t>(off & (off - 1)))
                 seen.offRestList.push_back(first + static_cast<std::size_t>(__builtin_ctz(off)));
             for (std::uint16_t off = seen.offScene[k]; off != 0; off = static_cast<std::uint16_t>(off & (off - 1)))

@@ -37,7 +37,8 @@ namespace kpmp
         /// untouched objects are the same blocks in every state of the tree).
         void read(const ompl::base::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const;
         /// The same for the objects alone: the robot's bodies in `out` are left as they are (the
-        /// propagator's end state, whose robot bodies the step's world writes every time).
+        /// propagator's end state, whose robot bodies the step's world writes every time), and
+        /// `seen`'s lists are left empty (nothing asks that state which objects are off).
         void readObjects(const ompl::base::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen) const;
         /// Writes the robot's part of `in`, and of the objects only `changed` (ascending): the
         /// others must hold `state`'s values already (a propagation's result, copied from its
@@ -124,8 +125,13 @@ namespace kpmp
         std::size_t treeBytes(std::size_t states, std::size_t blocksBefore) const;
 
     private:
+        enum class Read
+        {
+            Whole,       ///< the robot's bodies, the objects and seen's lists
+            ObjectsOnly  ///< readObjects()
+        };
         void read(const ompl::base::State *state, WorldState &out, ObjectsStateSpace::RowsSeen &seen,
-                  bool robot) const;
+                  Read what) const;
         void copyObject(const ompl::base::State *objects, std::size_t i, WorldState &out) const;
         void writeObject(const WorldState &in, std::size_t i, ompl::base::State *objects) const;
 

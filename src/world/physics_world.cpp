@@ -118,7 +118,7 @@ namespace kpmp
             if (!reached && !simulate_->objects[j] && !simulate_->moved[j] && b2TestOverlap(box, rest.box(j)))
                 reached = touches(j);
         });
-        for (std::size_t j : simulate_->movedList)
+        for (std::size_t j : simulate_->movedList())
             if (!reached && !simulate_->objects[j] && b2TestOverlap(box, simulate_->boxes[j]))
                 reached = touches(j);
         for (std::size_t f = 0; f < scene_.fixed.size() && !reached; ++f)
@@ -247,6 +247,18 @@ namespace kpmp
         s.vy = static_cast<float>(was.vy);
         s.w = static_cast<float>(was.w);
         return s;
+    }
+
+    bool heldAsIs(const Pose &pose, const b2Vec2 &localCentre, Pose *heldAt)
+    {
+        BodyState s;
+        s.pose = pose;
+        const Pose held = outOfReach(s, localCentre).pose;
+        if (std::memcmp(&held, &pose, sizeof(Pose)) == 0)
+            return true;
+        if (heldAt)
+            *heldAt = held;
+        return false;
     }
 
     void PhysicsWorld::read(WorldState &out) const

@@ -61,6 +61,9 @@ namespace kpmp
     /// An object a step left out of reach, as the step gives it back: at rest where it was, to
     /// the bit as a full world would (`localCentre`: its centre of mass in its own frame).
     BodyState outOfReach(const BodyState &was, const b2Vec2 &localCentre);
+    /// Does a body at rest at `pose` come back from outOfReach at `pose`, bit for bit? If not,
+    /// `heldAt` (when given) receives where it comes back.
+    bool heldAsIs(const Pose &pose, const b2Vec2 &localCentre, Pose *heldAt = nullptr);
 
     class PhysicsWorld
     {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 
 #include "physics/shapes.hpp"
 
@@ -49,28 +48,18 @@ namespace kpmp
         out.offScene = nullptr;
         out.mayBeOffRest.clear();
         out.likely = false;
-        // The per-object flags are cleared where the last call set them (its lists), not over
-        // every object: among a thousand objects a propagation sets a handful.
-        if (out.objects.size() != n || out.moved.size() != n)
-        {
-            out.objects.assign(n, 0);
-            out.moved.assign(n, 0);
-        }
-        else
-        {
-            for (std::size_t i : out.simulatedList)
-                out.objects[i] = 0;
-            for (std::size_t i : out.movedList)
-                out.moved[i] = 0;
-        }
-        out.movedList.clear();
+        // The per-object marks are cleared where the last call set them, not over every object:
+        // among a thousand objects a propagation sets a handful.
+        out.objects.reset(n);
+        out.moved.reset(n);
         out.simulatedList.clear();
         if (!scene.physics.culling)
         {
-            std::fill(out.objects.begin(), out.objects.end(), 1);
             for (std::size_t i = 0; i < n; ++i)
+            {
+                out.objects.set(i, 1);
                 out.simulatedList.push_back(i);
-            out.simulatedObjects = n;
+            }
             return;
         }
         const RestIndex &rest = geometry.rest();
@@ -78,14 +67,14 @@ namespace kpmp
         const double m = margin(scene);
         // Scratch, reused: this runs on every propagation. References taken once, so the hot loops
         // do not look the thread-local storage up again.
-        thread_local std::vector<double> speedStore, budgetStore;
-        thread_local std::vector<char> doneStore;
+        thread_local std::vector<double> speedStore;
+        thread_local IndexMarks<double> budgetStore(-1.0);
+        thread_local IndexMarks<char> doneStore, offSceneMaskStore;
         thread_local std::vector<std::pair<double, std::size_t>> heapStore;
-        thread_local std::vector<std::size_t> inPlayStore, candidateStore, offSceneStore;
-        thread_local std::vector<char> offSceneMaskStore;
-        std::vector<double> &speed = speedStore, &budget = budgetStore;
-        std::vector<char> &done = doneStore, &moved = out.moved;
-        std::vector<std::size_t> &movedList = out.movedList, &candidates = candidateStore;
+        thread_local std::vector<std::size_t> inPlayStore, offRestStore, offSceneStore;
+        std::vector<double> &speed = speedStore;
+        IndexMarks<double> &budget = budgetStore;
+        IndexMarks<char> &done = doneStore, &moved = out.moved;
         std::vector<b2AABB> &boxes = out.boxes;
         // Boxes are computed where asked for (the objects that moved: all of them).
         boxes.resize(n);
@@ -108,14 +97,18 @@ namespace kpmp
         // fastest point of any object: an object the index holds is at rest.
         speed.resize(n);
         double fastest = 0.0;
-        if (known.offRest)
-            movedList = *known.offRest;
-        else
-            objectsOffRest(rest, state, movedList);
+        const std::vector<std::size_t> *offRest = known.offRest;
+        if (!offRest)
+        {
+            objectsOffRest(rest, state, offRestStore);
+            offRest = &offRestStore;
+        }
+        for (std::size_t i : *offRest)
+            moved.set(i, 1);
+        const std::vector<std::size_t> &movedList = moved.marked();  // *offRest's objects, in its order
         for (std::size_t i : movedList)
         {
             const BodyState &o = state.object(i);
-            moved[i] = 1;
             boxOf(i);
             speed[i] = std::sqrt(o.vx * o.vx + o.vy * o.vy) + std::fabs(o.w) * geometry.movableRadius(i);
             fastest = std::max(fastest, speed[i]);
@@ -137,35 +130,15 @@ namespace kpmp
         // from an off-centre push); a moving object may also coast as far as
         // its speed takes it. Only an object the robot can touch, or one that
         // moves, can have a budget: the others keep -1.
-        // -1 between calls: reset after, for the objects given one. A call cut short (out of
-        // memory) leaves them to be assigned in full by the next.
-        struct CleanAfter
-        {
-            std::vector<double> &budget;
-            std::vector<char> &done, &objects, &moved;
-            const int exceptions = std::uncaught_exceptions();
-            ~CleanAfter()
-            {
-                if (std::uncaught_exceptions() > exceptions)
-                {
-                    budget.clear();
-                    done.clear();
-                    objects.clear();
-                    moved.clear();
-                }
-            }
-        } cleanAfter{budget, done, out.objects, out.moved};
-        if (budget.size() != n)
-            budget.assign(n, -1.0);
-        candidates.clear();
+        // -1 where not given (IndexMarks: a use cut short by an exception leaves nothing behind).
+        budget.reset(n);
         const auto fromRobot = [&](std::size_t i) {
             const double coast = moved[i] ? speed[i] * seconds : 0.0;
             const double gap =
                 std::max(0.0, centreGap(state.object(i).pose, geometry.movableRadius(i), robotAt, robot.radius) - m);
             const double pushed =
                 gap <= robot.centreTravel ? geometry.movableSpeedFactor(i) * (robot.travel - gap) : -1.0;
-            budget[i] = coast > 0.0 ? std::max(pushed, 0.0) + coast : pushed;
-            candidates.push_back(i);
+            budget.set(i, coast > 0.0 ? std::max(pushed, 0.0) + coast : pushed);
         };
         // An object the robot can touch has a point within twice its radius and the rest of
         // the reach of the robot's centre: its box meets this square about it (with room for the
@@ -190,10 +163,7 @@ namespace kpmp
         // the others that moved.
         const auto press = [&](std::size_t i, double d) {
             if (d > 0.0)
-            {
-                budget[i] = std::max(budget[i], d);
-                candidates.push_back(i);
-            }
+                budget.set(i, std::max(budget[i], d));
         };
         const auto pressedPair = [&](std::size_t i, std::size_t j) {  // i < j
             if (!b2TestOverlap(boxOf(i), boxOf(j)))
@@ -218,10 +188,10 @@ namespace kpmp
             offScenePtr = &offSceneStore;
         }
         const std::vector<std::size_t> &offScene = *offScenePtr;
-        std::vector<char> &isOffScene = offSceneMaskStore;
-        isOffScene.resize(n, 0);  // all 0 between calls: set for this state's list, cleared after
+        IndexMarks<char> &isOffScene = offSceneMaskStore;
+        isOffScene.reset(n);
         for (std::size_t i : offScene)
-            isOffScene[i] = 1;
+            isOffScene.set(i, 1);
         for (const RestIndex::Pressed &p : rest.pressedAtRest())
             if (!isOffScene[p.i] && !isOffScene[p.j])
             {
@@ -241,8 +211,6 @@ namespace kpmp
             for (const std::uint32_t *f = rest.fixedNeighboursBegin(i); f != rest.fixedNeighboursEnd(i); ++f)
                 pressedOnFixed(i, *f);
         }
-        for (std::size_t i : offScene)
-            isOffScene[i] = 0;
         for (std::size_t k = 0; k < movedList.size(); ++k)
         {
             // Not a structured binding: the lambda below captures `i` (C++17 forbids that).
@@ -264,11 +232,12 @@ namespace kpmp
         // boxes it put every box in play (a factor of 2.7 per link), and what a
         // chain's spin adds is caught by the miss check (docs/architecture.md).
         const double tol = scene.physics.contactTolerance;
-        if (done.size() != n)
-            done.assign(n, 0);  // 0 between calls: reset after, for the objects expanded
+        done.reset(n);
         std::vector<std::pair<double, std::size_t>> &heap = heapStore;
         heap.clear();
-        for (std::size_t i : candidates)
+        // Every object given a budget (the heap's order is the pairs' own, whatever the order they
+        // come in).
+        for (std::size_t i : budget.marked())
             if (budget[i] >= 0.0)
                 heap.emplace_back(budget[i], i);
         std::make_heap(heap.begin(), heap.end());
@@ -283,7 +252,7 @@ namespace kpmp
             heap.pop_back();
             if (done[i] || b != budget[i])
                 continue;  // expanded already, or raised since this entry
-            done[i] = 1;
+            done.set(i, 1);
             inPlay.push_back(i);
             const auto passOn = [&](std::size_t j) {
                 if (done[j] || budget[j] >= budget[i])
@@ -296,7 +265,7 @@ namespace kpmp
                              tol);
                 if (g <= budget[i] && budget[i] - g > budget[j])
                 {
-                    budget[j] = budget[i] - g;
+                    budget.set(j, budget[i] - g);
                     heap.emplace_back(budget[j], j);
                     std::push_heap(heap.begin(), heap.end());
                 }
@@ -310,14 +279,12 @@ namespace kpmp
             for (std::size_t j : movedList)
                 passOn(j);
         }
-        // Every object with a budget was expanded once (inPlay); the others are left out. The list
-        // first: the next call clears the flags it names.
+        // Every object with a budget was expanded once (inPlay); the others are left out.
         out.simulatedList = inPlay;
         std::sort(out.simulatedList.begin(), out.simulatedList.end());
-        for (std::size_t i : inPlay)
-            out.objects[i] = 1;
+        for (std::size_t i : out.simulatedList)
+            out.objects.set(i, 1);
         out.culled += n - inPlay.size();
-        out.simulatedObjects = inPlay.size();
         out.mayBeOffRest = out.simulatedList;
         for (std::size_t i : movedList)
             if (!out.objects[i])
@@ -337,12 +304,5 @@ namespace kpmp
             out.fixed[f] = reached;
             out.culled += !reached;
         }
-        for (std::size_t i : inPlay)
-        {
-            budget[i] = -1.0;
-            done[i] = 0;
-        }
-        for (std::size_t i : candidates)
-            budget[i] = -1.0;
     }
 }  // namespace kpmp

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/index_marks.hpp"
 #include "physics/world_state.hpp"
 #include "scene/scene.hpp"
 #include "world/rest_index.hpp"
@@ -30,17 +31,16 @@ namespace kpmp
 {
     struct SimulatedBodies
     {
-        std::vector<char> objects;  ///< per movable object: built and stepped
+        IndexMarks<char> objects;  ///< per movable object: built and stepped
         std::vector<std::size_t> simulatedList;  ///< those objects, ascending
         std::vector<char> fixed;    ///< per fixed object: built
         std::size_t culled = 0;     ///< bodies left out
         /// With culling on: the scene's rest index, and per object whether it stands off its
         /// scene pose or moves (the index does not hold it: RestIndex::holds), those objects in
-        /// order, and their boxes (skins included) in `boxes`. The propagation looks the bodies it
-        /// left out up in the index, and the objects that moved one by one.
+        /// order (movedList()), and their boxes (skins included) in `boxes`. The propagation looks
+        /// the bodies it left out up in the index, and the objects that moved one by one.
         const RestIndex *rest = nullptr;
-        std::vector<char> moved;
-        std::vector<std::size_t> movedList;
+        IndexMarks<char> moved;
         /// The objects the step simulates, and those off the rest index it leaves out, ascending:
         /// every object a culled run's state may hold off the index.
         std::vector<std::size_t> mayBeOffRest;
@@ -53,14 +53,18 @@ namespace kpmp
         std::vector<std::uint32_t> boxStamp;
         std::uint32_t stamp = 0;
 
-        std::size_t simulatedObjects = 0;  ///< movable objects built and stepped
         /// Drawn from the robot's likely travel, narrower than the bound's (Reach::Likely).
         bool likely = false;
 
+        /// The objects `moved` flags, ascending.
+        const std::vector<std::size_t> &movedList() const
+        {
+            return moved.marked();
+        }
         /// No movable object is simulated: the step moves the robot alone.
         bool noObject() const
         {
-            return simulatedObjects == 0;
+            return simulatedList.empty();
         }
     };
 

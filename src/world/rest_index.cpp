@@ -1,7 +1,6 @@
 #include "world/rest_index.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 #include "physics/shapes.hpp"
 #include "world/physics_world.hpp"
@@ -93,12 +92,7 @@ namespace kpmp
         // A body left out at rest at its scene pose is read back as outOfReach gives it, the
         // velocities' zeros kept: whether that moves it depends on its pose alone.
         for (std::size_t i = 0; i < n; ++i)
-        {
-            BodyState s;
-            s.pose = at_[i];
-            const BodyState back = outOfReach(s, geometry.movableCentre(i));
-            if (std::memcmp(&back.pose, &s.pose, sizeof(Pose)) != 0)
+            if (!heldAsIs(at_[i], geometry.movableCentre(i)))
                 roundedAtRest_.push_back(i);
-        }
     }
 }  // namespace kpmp
