@@ -1,5 +1,6 @@
 // The manipulation knowledge and the reasoning process, rule by rule, on
 // hand-placed states with hand-computed expectations.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -603,6 +604,65 @@ namespace
         si->freeControl(c);
     }
 
+    /// reasoning.link_pushes: an arm's link may push an object where the end effector's touch
+    /// would count, judged on the link's own contact; off, or under the paper rule, it may not
+    /// touch objects at all. A 0.2 m box lies flat on the first link's side (its bottom face's
+    /// region, active: admitted), then turned 10 degrees onto a corner, whose line to the centre
+    /// of mass lies 35 degrees off the contact normal, outside the friction cone (atan 0.5).
+    void test_an_arm_link_pushes_by_the_tool_s_rules(void **)
+    {
+        const auto arm = [](const std::string &reasoning) {
+            return R"({"format": "kpmp-scene", "version": 1, "name": "links",
+              "workspace": {"min": [-1, -1], "max": [1, 1]},
+              "robot": {"type": "arm", "base": [0, 0],
+                        "links": [{"length": 0.6, "width": 0.06, "mass": 1.0, "limits": [-1, 1], "start": 0}],
+                        "effector": {"length": 0.1, "width": 0.08, "mass": 0.2},
+                        "max_joint_torque": 8, "max_moment": 0.5, "max_force": 20, "force_range": [0, 8],
+                        "max_speed": 3},
+              "movable": [{"name": "box", "shape": {"type": "box", "width": 0.2, "depth": 0.2}, "pose": [-0.6, -0.6, 0],
+                           "mass": 0.5, "ground_friction": 0.5, "class": "free"}],
+              "goal": {"position": [0, 0.8], "tolerance": 0.1}, "reasoning": )" + reasoning + "}";
+        };
+        // The box in the first link's frame: `x` along it, resting on its +y side (skins overlapping).
+        const auto onLink = [](WorldState &w, const RobotModel &robot, double turn) {
+            const auto &link = static_cast<const b2PolygonShape &>(robot.bodyShape(0));
+            double top = -1.0, low = 1.0, high = -1.0;
+            for (int k = 0; k < link.m_count; ++k)
+            {
+                top = std::max(top, static_cast<double>(link.m_vertices[k].y));
+                low = std::min(low, static_cast<double>(link.m_vertices[k].x));
+                high = std::max(high, static_cast<double>(link.m_vertices[k].x));
+            }
+            // The box's lowest point: its half side, or its corner when turned.
+            const double drop = 0.1 * (std::cos(turn) + std::sin(turn));
+            const double x = 0.5 * (low + high) + 0.1 * (std::cos(turn) - std::sin(turn)), y = top + 0.015 + drop;
+            const Pose &l = w.bodies[0].pose;
+            w.object(0).pose = {l.x + std::cos(l.theta) * x - std::sin(l.theta) * y,
+                                l.y + std::sin(l.theta) * x + std::cos(l.theta) * y, l.theta + turn};
+        };
+        {
+            Fixture f(arm("{}"));
+            assert_true(f.w.tool != 0);  // body 0 is the first link, not the effector
+            onLink(f.w, f.ls->geometry->robot(), 0.0);
+            assert_true(f.problem->reasoner().bodyTouch(f.w, 0, 0) == Reasoner::Touch::Allowed);
+            assert_string_equal(f.why().c_str(), "");
+            onLink(f.w, f.ls->geometry->robot(), 10.0 * M_PI / 180.0);
+            assert_true(f.problem->reasoner().bodyTouch(f.w, 0, 0) == Reasoner::Touch::OutsideRegions);
+            assert_string_equal(f.why().c_str(), "a robot link touches 'box' outside its active mRegions");
+        }
+        for (const char *off : {R"({"link_pushes": 0})", R"({"rule": "paper"})"})
+        {
+            Fixture f(arm(off));
+            onLink(f.w, f.ls->geometry->robot(), 0.0);
+            assert_string_equal(f.why().c_str(), "a robot link other than the end effector touches 'box'");
+        }
+        {
+            Fixture f(arm("{}"), KPMP_MODE_PLAIN);  // plain has no touch rules
+            onLink(f.w, f.ls->geometry->robot(), 0.0);
+            assert_string_equal(f.why().c_str(), "");
+        }
+    }
+
     void test_directed_controls_stay_inside_their_cone(void **)
     {
         Fixture f(scene());
@@ -781,6 +841,7 @@ int main()
         cmocka_unit_test(test_a_constrained_object_stays_on_its_axis),
         cmocka_unit_test(test_plain_range_counts_only_pushable_objects),
         cmocka_unit_test(test_a_fixed_touch_part_way_makes_the_step_invalid),
+        cmocka_unit_test(test_an_arm_link_pushes_by_the_tool_s_rules),
         cmocka_unit_test(test_directed_controls_stay_inside_their_cone),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);

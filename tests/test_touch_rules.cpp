@@ -5,7 +5,8 @@
 // contacts it solved with an impulse, or pressed apart through their skins. A
 // propagation the search accepts (no rule broken part-way, a valid end) must not
 // hold one such push that the rules, asked about the state Box2D solved it in,
-// did not allow: a touch from an active mRegion by the tool.
+// did not allow: a touch from an active mRegion (or a stable corner push) by the tool, or by
+// an arm's link under reasoning.link_pushes, each judged on its own contact.
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -34,8 +35,8 @@ namespace
             world.box2d().SetContactListener(this);
         }
 
-        /// Pushes the rules did not allow, and all pushes seen.
-        std::size_t unjudged = 0, pushes = 0;
+        /// Pushes the rules did not allow, all pushes seen, and those by a robot body other than the tool.
+        std::size_t unjudged = 0, pushes = 0, linkPushes = 0;
         std::string first;  ///< what the first unjudged push was
 
     private:
@@ -66,8 +67,11 @@ namespace
             if (!pair(c, body, object))
                 return;
             world_.read(now_);
-            const Reasoner::Touch verdict = problem_.reasoner().touch(now_, object);
-            const bool allowed = body == problem_.geometry().robot().toolBody() && verdict == Reasoner::Touch::Allowed;
+            const bool tool = body == problem_.geometry().robot().toolBody();
+            const Reasoner::Touch verdict =
+                tool ? problem_.reasoner().touch(now_, object) : problem_.reasoner().bodyTouch(now_, body, object);
+            const bool allowed =
+                verdict == Reasoner::Touch::Allowed && (tool || problem_.reasoner().knowledge().settings.linkPushes);
             b2WorldManifold wm;
             c->GetWorldManifold(&wm);
             bool pressed = false;
@@ -87,6 +91,7 @@ namespace
                     if (!pushed)
                         return;
                     ++pushes;
+                    linkPushes += j.body != problem_.geometry().robot().toolBody();
                     if (!j.allowed && unjudged++ == 0)
                         first = "robot body " + std::to_string(j.body) + " pushed '" +
                                 problem_.scene().movable[j.object].name + "' (the rules said " +
@@ -117,6 +122,7 @@ namespace
     struct Counts
     {
         std::size_t cases = 0, accepted = 0, pushes = 0, unjudged = 0;
+        std::size_t linkPushes = 0;  ///< pushes by an arm's link in accepted propagations
         std::string first;
     };
 
@@ -177,6 +183,8 @@ namespace
                         break;
                 }
                 c.pushes += witness.pushes;
+                if (accepted)
+                    c.linkPushes += witness.linkPushes;
                 if (accepted && witness.unjudged > 0)
                 {
                     if (c.unjudged == 0)
@@ -196,14 +204,17 @@ namespace
 
     constexpr std::size_t kCases = 20000;
 
-    void expectEveryPushJudged(const Counts &c, std::size_t pushesAtLeast)
+    /// `linkPushesAtLeast`: the arm's links push too, in accepted propagations (reasoning.link_pushes).
+    void expectEveryPushJudged(const Counts &c, std::size_t pushesAtLeast, std::size_t linkPushesAtLeast = 0)
     {
-        print_message("%zu propagations, %zu accepted, %zu Box2D pushes, %zu accepted with an unjudged push\n",
-                      c.cases, c.accepted, c.pushes, c.unjudged);
+        print_message("%zu propagations, %zu accepted, %zu Box2D pushes (%zu by a link, accepted), %zu accepted with "
+                      "an unjudged push\n",
+                      c.cases, c.accepted, c.pushes, c.linkPushes, c.unjudged);
         if (c.unjudged > 0)
             fail_msg("%s", c.first.c_str());
         assert_true(c.cases >= kCases);
         assert_true(c.pushes >= pushesAtLeast);  // the walks do push things
+        assert_true(c.linkPushes >= linkPushesAtLeast);
     }
 
     void test_every_push_of_the_bundled_scenes_is_judged(void **)
@@ -213,7 +224,7 @@ namespace
             Counts c;
             walk(loadSceneFile(std::string(KPMP_SOURCE_DIR) + "/scenes/" + name + ".json"), 0.5, kCases, c);
             print_message("%s: ", name);
-            expectEveryPushJudged(c, 500);
+            expectEveryPushJudged(c, 500, std::string(name) == "arm-push" ? 100 : 0);
         }
     }
 
@@ -230,7 +241,7 @@ namespace
             Counts c;
             walk(ls, 0.6, kCases, c);
             print_message("%s: ", name.c_str());
-            expectEveryPushJudged(c, 500);
+            expectEveryPushJudged(c, 500, name == "arm among rods" ? 100 : 0);
         }
     }
 }  // namespace

@@ -100,6 +100,7 @@ namespace kpmp
             km.settings.toolRoute = 0;
             km.settings.approachOnly = 0;  // the paper's C_int: wherever the tool stands in a region
             km.settings.vertexPushes = 0;  // the paper's face regions alone
+            km.settings.linkPushes = 0;    // the paper's regions are the tool's
         }
         const double contact = scene.physics.contactTolerance;
         // Deep enough to hold the tool touching the face, with room to approach.

@@ -231,6 +231,21 @@ namespace kpmp
         return Touch::OutsideRegions;
     }
 
+    Reasoner::Touch Reasoner::bodyTouch(const WorldState &state, std::size_t body, std::size_t object) const
+    {
+        const RobotModel &robot = geometry_.robot();
+        const ContactPatch c = contactPatch(robot.bodyShape(body), state.bodies[body].pose, geometry_.movableShape(object),
+                                            state.object(object).pose, scene_.physics.contactTolerance);
+        if (!c.touching)
+            return Touch::None;
+        if (!km_.objects[object].manipulatable())
+            return Touch::NotManipulable;
+        const Call call;
+        if (activeTouchedRegion(state, object, c) >= 0 || vertexPush(state, object, c, nullptr))
+            return Touch::Allowed;
+        return Touch::OutsideRegions;
+    }
+
     bool Reasoner::vertexPush(const WorldState &state, std::size_t object, const ContactPatch &c,
                               Occupancy *ahead) const
     {

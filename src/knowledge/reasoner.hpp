@@ -69,6 +69,9 @@ namespace kpmp
         /// The validity checker's question: a touch is any contact Box2D's solver would act on
         /// (its manifold, skins and corners included, within the contact tolerance).
         Touch touch(const WorldState &state, std::size_t object) const;
+        /// touch() for robot body `body` other than the tool (an arm's link): the same rules,
+        /// judged on that body's contact with the object.
+        Touch bodyTouch(const WorldState &state, std::size_t body, std::size_t object) const;
 
         /// The gap beyond which Box2D computes no manifold between a robot body and an object:
         /// nearer, a touch is decided by the manifold.

@@ -96,12 +96,10 @@ namespace kpmp
     {
         if (problem_.mode() != KPMP_MODE_KAPPA)
             return "";
-        const Scene &scene = problem_.scene();
         for (const RobotTouch &t : touches)
         {
-            if (t.body != problem_.geometry().robot().toolBody())
-                return "a robot link other than the end effector touches '" + scene.movable[t.object].name + "'";
-            std::string touch = objectTouch(s, t.object);
+            std::string touch = t.body != problem_.geometry().robot().toolBody() ? linkTouch(s, t.body, t.object)
+                                                                                  : objectTouch(s, t.object);
             if (!touch.empty())
                 return touch;
         }
@@ -167,14 +165,37 @@ namespace kpmp
                     shapeDistance(robot.bodyShape(b), pose, radius, g.fixedShape(f), scene.fixed[f].pose,
                                             g.fixedRadius(f), tolerance) <= tolerance)
                     return "the robot touches fixed object '" + scene.fixed[f].name + "'";
-            // Only the tool may touch objects: no arm link other than the end effector.
-            // A touch is Box2D's (its manifold, as the tool's is in Reasoner::touch).
+            // An arm link other than the end effector touches an object only as the tool may
+            // (reasoning.link_pushes; off: not at all). A touch is Box2D's (its manifold, as the
+            // tool's is in Reasoner::touch).
             if (kappa && b != robot.toolBody())
                 for (std::size_t i = 0; i < scene.movable.size(); ++i)
                     if (shapeDistance(robot.bodyShape(b), pose, radius, g.movableShape(i), s.object(i).pose,
                                       g.movableRadius(i), reach) <= reach &&
                         manifoldTouch(robot.bodyShape(b), pose, g.movableShape(i), s.object(i).pose, tolerance))
-                        return "a robot link other than the end effector touches '" + scene.movable[i].name + "'";
+                    {
+                        std::string why = linkTouch(s, b, i);
+                        if (!why.empty())
+                            return why;
+                    }
+        }
+        return "";
+    }
+
+    std::string PhysicsValidityChecker::linkTouch(const WorldState &s, std::size_t body, std::size_t i) const
+    {
+        const std::string &name = problem_.scene().movable[i].name;
+        if (!problem_.reasoner().knowledge().settings.linkPushes)
+            return "a robot link other than the end effector touches '" + name + "'";
+        switch (problem_.reasoner().bodyTouch(s, body, i))
+        {
+            case Reasoner::Touch::None:
+            case Reasoner::Touch::Allowed:
+                break;
+            case Reasoner::Touch::NotManipulable:
+                return "a robot link touches '" + name + "', which the knowledge classifies as fixed";
+            case Reasoner::Touch::OutsideRegions:
+                return "a robot link touches '" + name + "' outside its active mRegions";
         }
         return "";
     }

@@ -40,6 +40,9 @@ namespace kpmp
         std::string robotBodyTouch(const WorldState &s) const;
         std::string constrainedDrift(const WorldState &s, std::size_t object) const;
         std::string objectTouch(const WorldState &s, std::size_t object) const;
+        /// Why robot body `body`, not the tool, may not touch `object` as it does (kappa mode; ""
+        /// when it may: reasoning.link_pushes, Reasoner::bodyTouch).
+        std::string linkTouch(const WorldState &s, std::size_t body, std::size_t object) const;
 
         const Problem &problem_;
         std::vector<std::size_t> alwaysJudged_;  ///< objects whose rules are judged wherever they stand (whyInvalid)

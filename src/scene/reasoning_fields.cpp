@@ -17,6 +17,7 @@ namespace kpmp
             {"target_share", "hasTargetShare", 0.0, 1.0, &RS::targetShare},
             {"free_space_hold", "hasFreeSpaceHold", 1, 20, &RS::freeSpaceHold},
             {"vertex_pushes", "hasVertexPushes", 0, 1, &RS::vertexPushes},
+            {"link_pushes", "hasLinkPushes", 0, 1, &RS::linkPushes},
             {"approach_only", "hasApproachOnly", 0, 1, &RS::approachOnly},
             {"tool_route", "hasToolRoute", 0, 1, &RS::toolRoute},
             {"drift_tolerance", "hasDriftTolerance", 1e-3, limits::kMaxSize, &RS::driftTolerance},

@@ -243,6 +243,11 @@ namespace kpmp
         /// inside the contact's friction cone) and nothing stands close ahead of the object
         /// (docs/scene-format.md). 1 on, 0 off; never under the paper rule (chainPushes off).
         int vertexPushes = 1;
+        /// Link pushes: a robot body other than the tool (an arm's link) may push an object where
+        /// the tool's touch would count (a face of an active mRegion, or a stable corner push),
+        /// judged on that body's own contact (docs/scene-format.md). 1 on, 0 off (only the tool
+        /// may touch an object); never under the paper rule, whose regions are for the tool.
+        int linkPushes = 1;
         /// Approach only: the tool is near an mRegion (C_int: αF, short steps) while it stands in
         /// it and closes on its face (still, or moving into it within 30° of its inward normal),
         /// not while it passes or leaves it (docs/scene-format.md). 1 on, 0 off (the paper's
