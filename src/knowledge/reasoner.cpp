@@ -220,27 +220,24 @@ namespace kpmp
     {
         if (robotGap(state, object, touchReach_) > touchReach_)  // far apart: no manifold to compute
             return Touch::None;
-        const ContactPatch c = toolContact(state, object);
+        return judged(state, object, toolContact(state, object));
+    }
+
+    Reasoner::Touch Reasoner::bodyTouch(const WorldState &state, std::size_t body, std::size_t object) const
+    {
+        return judged(state, object,
+                      contactPatch(geometry_.robot().bodyShape(body), state.bodies[body].pose,
+                                   geometry_.movableShape(object), state.object(object).pose,
+                                   scene_.physics.contactTolerance));
+    }
+
+    Reasoner::Touch Reasoner::judged(const WorldState &state, std::size_t object, const ContactPatch &c) const
+    {
         if (!c.touching)
             return Touch::None;
         if (!km_.objects[object].manipulatable())
             return Touch::NotManipulable;
         const Call call;  // here, where the occupancy tests begin: the validity checker asks every object
-        if (activeTouchedRegion(state, object, c) >= 0 || vertexPush(state, object, c, nullptr))
-            return Touch::Allowed;
-        return Touch::OutsideRegions;
-    }
-
-    Reasoner::Touch Reasoner::bodyTouch(const WorldState &state, std::size_t body, std::size_t object) const
-    {
-        const RobotModel &robot = geometry_.robot();
-        const ContactPatch c = contactPatch(robot.bodyShape(body), state.bodies[body].pose, geometry_.movableShape(object),
-                                            state.object(object).pose, scene_.physics.contactTolerance);
-        if (!c.touching)
-            return Touch::None;
-        if (!km_.objects[object].manipulatable())
-            return Touch::NotManipulable;
-        const Call call;
         if (activeTouchedRegion(state, object, c) >= 0 || vertexPush(state, object, c, nullptr))
             return Touch::Allowed;
         return Touch::OutsideRegions;

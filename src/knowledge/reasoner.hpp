@@ -263,6 +263,8 @@ namespace kpmp
         /// its frame): still relative to the object, or moving into the face (a circle: towards its
         /// centre) within the touch rule's 30°?
         bool approaches(const WorldState &state, std::size_t object, std::size_t region, Vec2 nearestLocal) const;
+        /// What a touch `c` of `object` by a robot body is under the rules (touch(), bodyTouch()).
+        Touch judged(const WorldState &state, std::size_t object, const ContactPatch &c) const;
         /// Box2D's contact between the tool and `object`, within the contact tolerance.
         ContactPatch toolContact(const WorldState &state, std::size_t object) const;
         /// The region of `object` the tool touches (`c`, from toolContact()) and may push from, or -1;

@@ -184,36 +184,30 @@ namespace kpmp
 
     std::string PhysicsValidityChecker::linkTouch(const WorldState &s, std::size_t body, std::size_t i) const
     {
-        const std::string &name = problem_.scene().movable[i].name;
         if (!problem_.reasoner().knowledge().settings.linkPushes)
-            return "a robot link other than the end effector touches '" + name + "'";
-        switch (problem_.reasoner().bodyTouch(s, body, i))
-        {
-            case Reasoner::Touch::None:
-            case Reasoner::Touch::Allowed:
-                break;
-            case Reasoner::Touch::NotManipulable:
-                return "a robot link touches '" + name + "', which the knowledge classifies as fixed";
-            case Reasoner::Touch::OutsideRegions:
-                return "a robot link touches '" + name + "' outside its active mRegions";
-        }
-        return "";
+            return "a robot link other than the end effector touches '" + problem_.scene().movable[i].name + "'";
+        return touchMessage("a robot link", problem_.reasoner().bodyTouch(s, body, i), i);
     }
 
     std::string PhysicsValidityChecker::objectTouch(const WorldState &s, std::size_t i) const
     {
         if (problem_.mode() != KPMP_MODE_KAPPA)
             return "";
+        return touchMessage("the robot", problem_.reasoner().touch(s, i), i);
+    }
+
+    std::string PhysicsValidityChecker::touchMessage(const char *who, Reasoner::Touch t, std::size_t i) const
+    {
         const std::string &name = problem_.scene().movable[i].name;
-        switch (problem_.reasoner().touch(s, i))
+        switch (t)
         {
             case Reasoner::Touch::None:
             case Reasoner::Touch::Allowed:
                 break;
             case Reasoner::Touch::NotManipulable:
-                return "the robot touches '" + name + "', which the knowledge classifies as fixed";
+                return std::string(who) + " touches '" + name + "', which the knowledge classifies as fixed";
             case Reasoner::Touch::OutsideRegions:
-                return "the robot touches '" + name + "' outside its active mRegions";
+                return std::string(who) + " touches '" + name + "' outside its active mRegions";
         }
         return "";
     }

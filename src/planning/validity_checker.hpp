@@ -43,6 +43,9 @@ namespace kpmp
         /// Why robot body `body`, not the tool, may not touch `object` as it does (kappa mode; ""
         /// when it may: reasoning.link_pushes, Reasoner::bodyTouch).
         std::string linkTouch(const WorldState &s, std::size_t body, std::size_t object) const;
+        /// What a touch of `object` by `who` ("the robot", "a robot link") that the rules judged `t`
+        /// breaks ("" for none).
+        std::string touchMessage(const char *who, Reasoner::Touch t, std::size_t object) const;
 
         const Problem &problem_;
         std::vector<std::size_t> alwaysJudged_;  ///< objects whose rules are judged wherever they stand (whyInvalid)
