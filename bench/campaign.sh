@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-/tmp/kpmp-campaign}
-build=build-campaign
+build="build-campaign"
 mkdir -p "$out"
 start=$(date +%s)
 say() { echo "campaign: $*" >&2; }
@@ -53,17 +53,17 @@ stage() {
   touch "$out/$name/done"
 }
 
-# The generated families the defaults are judged on: 10 scene seeds each (101-110).
+# The generated families the defaults are judged on (bench/generated_families.sh): 10 scene seeds
+# each (101-110). The campaign runs six of them at 20 s; bench/families.sh runs all at 60 s.
+source bench/generated_families.sh
 families() {
   local dir=$1
+  mkdir -p "$dir"
   for s in $(seq 101 110); do
-    "$kpmp" generate corridor --objects 20 --seed "$s" --name cord-"$s" --out "$dir"
-    "$kpmp" generate corridor --objects 20 --seed "$s" --robot car --name corc-"$s" --out "$dir"
-    "$kpmp" generate gap --objects 10 --seed "$s" --name gapd-"$s" --out "$dir"
-    "$kpmp" generate corridor --objects 20 --seed "$s" --shapes mixed --name mixd-"$s" --out "$dir"
-    "$kpmp" generate goal-ring --objects 20 --seed "$s" --robot car --name ringc-"$s" --out "$dir"
-    "$kpmp" generate arm-clutter --objects 4 --seed "$s" --name armc-"$s" --out "$dir"
-  done >/dev/null
+    for f in cord corc gapd mixd ringc armc; do
+      generate_family "$kpmp" "$f" "$s" "$dir"
+    done
+  done
 }
 bench_families() {
   families "$out/families/scenes"

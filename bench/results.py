@@ -21,8 +21,11 @@ import sys
 BEGIN, END = "<!-- results: begin -->", "<!-- results: end -->"
 RESAMPLES = 2000
 PLANNER = {"kpiece": "KPIECE1", "rrt": "RRT"}
-FAMILY = {"cord": "corridor, disc", "corc": "corridor, car", "gapd": "gap, disc", "mixd": "mixed shapes, disc",
-          "ringc": "goal ring, car", "armc": "arm among boxes"}
+# bench/generated_families.sh's codes, in its order.
+FAMILY = {"cord": "corridor, disc", "corc": "corridor, car", "gapd": "gap, disc", "gapc": "gap, car",
+          "mixd": "mixed shapes, disc", "mixc": "mixed shapes, car", "ringd": "goal ring, disc",
+          "ringc": "goal ring, car", "reld": "relocate, disc", "relc": "relocate, car", "sortd": "sort, disc",
+          "sortc": "sort, car", "armc": "arm among boxes"}
 
 
 def runs(out, stage):
@@ -295,7 +298,8 @@ def page(out):
               "Stage `families`: `kpmp generate` scenes, scene seeds 101–110 per family, planning seed 1, 20 s "
               "(corridors and the goal ring 20 boxes, the gap 10, the arm 4). Time and mean power as ratios to "
               "plain's; the interval resamples the scene seeds; \"won by plain\": kappa-first runs whose path "
-              "is the plain search's.", "")
+              "is the plain search's. All thirteen families of bench/generated_families.sh at 60 s, κ against "
+              "plain with the bar each row is judged by: `bash bench/families.sh` (about 70 min).", "")
         p.table(["family", "planner", "solved κ / plain / kappa-first", "time κ (95 %)", "time kappa-first (95 %)",
                  "mean power κ", "mean power kappa-first", "won by plain"], family_rows(fam, 7))
 

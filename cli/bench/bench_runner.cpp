@@ -72,6 +72,9 @@ namespace cli::bench
             kpmp_planner_destroy(planner);
             return r;
         }
+
+        /// A log's longest silence between progress lines, s (a terminal's line is rewritten each run).
+        constexpr double kLogLineEvery_s = 60.0;
     }  // namespace
 
     std::vector<RunResult> runAll(const std::vector<RunSpec> &specs, const std::vector<const kpmp_scene *> &scenes,
@@ -82,6 +85,7 @@ namespace cli::bench
         std::mutex printMutex;
         const auto t0 = std::chrono::steady_clock::now();
         const bool tty = isatty(STDERR_FILENO) != 0;
+        double lastLine = 0.0;  // s since t0 of the last line a log got (under printMutex)
         const auto worker = [&] {
             for (std::size_t i = next.fetch_add(1); i < specs.size(); i = next.fetch_add(1))
             {
@@ -89,11 +93,13 @@ namespace cli::bench
                 const std::size_t n = done.fetch_add(1) + 1;
                 const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 const double remaining = elapsed / n * (specs.size() - n);
-                // A terminal gets one line rewritten in place; a log gets a line per tenth.
+                // A terminal gets one line rewritten in place; a log gets a line per tenth, and one
+                // at least a minute after the last, so a campaign of long runs is never silent for long.
                 const std::size_t tenth = std::max<std::size_t>(1, specs.size() / 10);
-                if (!tty && n % tenth != 0 && n != specs.size())
-                    continue;
                 std::lock_guard<std::mutex> lock(printMutex);
+                if (!tty && n % tenth != 0 && n != specs.size() && elapsed - lastLine < kLogLineEvery_s)
+                    continue;
+                lastLine = elapsed;
                 std::fprintf(stderr, "%skpmp bench: %zu/%zu runs, %.0f s elapsed, about %.0f s to go%s", tty ? "\r" : "",
                              n, specs.size(), elapsed, remaining, tty ? "   " : "\n");
                 std::fflush(stderr);
