@@ -6,9 +6,10 @@
 #
 #     bash bench/families.sh [OUT] [SECONDS] [THREADS]   # /tmp/kpmp-families, 60 s, 2 campaign runs at a time
 #
-# With 2 runs at a time on 2 cores, κ's and plain's runs share the machine alike (kpmp bench hands
-# the runs out in the order scene, planner, mode). About 70 min at 60 s: the runs that do not
-# solve (most of the sort families') take their whole limit.
+# With 2 runs at a time on 2 cores, every run shares the machine with one other (kpmp bench hands
+# the runs out in the order scene, mode, planner). About 70 min at 60 s: the runs that do not
+# solve (most of the sort families') take their whole limit. Cut short, the same command goes on
+# where it stopped (kpmp bench --resume).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-/tmp/kpmp-families}
@@ -25,7 +26,12 @@ for s in $(seq 101 110); do
   done
 done
 { git rev-parse HEAD; git status --porcelain | grep -q . && echo dirty || echo clean; } >"$out/commit"
+# A run cut short goes on where it stopped (the scenes are the same for the same seeds).
+resume=()
+if [ -f "$out/runs.journal" ] && [ ! -f "$out/runs.json" ]; then
+  resume=(--resume)
+fi
 # kpmp bench exits 1 when some run did not solve: a figure, not a failure.
 "$kpmp" bench "$out"/scenes/*.json --out "$out" --planners kpiece,rrt --modes kappa,plain --runs 1 \
-  --time-limit "$limit" --threads "$threads" || [ $? -eq 1 ]
+  --time-limit "$limit" --threads "$threads" "${resume[@]}" || [ $? -eq 1 ]
 python3 bench/family_bar.py "$out" --time-limit "$limit"

@@ -29,7 +29,7 @@ namespace cli
             {"bench",
              "kpmp bench SCENE... --out DIR [--planners LIST] [--modes kappa,plain,plain-narrow,kappa-first] [--runs N]\n"
              "                  [--time-limit S] [--max-propagations N] [--param KEY=VALUE]... [--seed S0]\n"
-             "                  [--threads T] [--search-threads N] [--shard K/N]\n"
+             "                  [--threads T] [--search-threads N] [--shard K/N] [--resume]\n"
              "                  [--no-shortcut | --shortcut-budget N] [--shortcut-cost duration|power|balanced]\n"
              "                  [--robustness W] [--uncertainty JSON|@FILE]\n"
              "kpmp bench --merge DIR... --out DIR\n",
@@ -41,7 +41,9 @@ namespace cli
              "defaults: --planners rrt,kpiece,sycloprrt --modes kappa,plain,plain-narrow --runs 10\n"
              "--time-limit 20 --seed 1 --threads 1 (a bare `kpmp bench SCENE --out DIR` is 90 runs of up\n"
              "to 20 s); two scenes of one name are refused (their files would overwrite each other);\n"
-             "--merge refuses shards of other campaigns and fails naming the shards it lacks.\n"
+             "--merge refuses shards of other campaigns and fails naming the shards it lacks; each run is\n"
+             "appended to DIR/runs.journal as it ends, and --resume (the same command again) runs only the\n"
+             "runs the journal lacks, refusing a journal of another campaign.\n"
              "exit status: 0 every run solved, 1 some run did not solve, 2 a run failed or bad input\n"},
             {"render",
              "kpmp render SCENE [--out FILE.svg] [--plan [planner options] [--tree] | --result PLAN.json]\n"

@@ -1,5 +1,5 @@
-"""Two shards of a campaign, merged, equal the campaign run whole: the same rows
-in the same order (timings aside: the runs end by a work budget, so every other
+"""Two shards of a campaign, merged, equal the campaign run whole, and so does a
+campaign cut short and resumed from its journal: the same rows in the same order (timings aside: the runs end by a work budget, so every other
 field is the same on any machine)."""
 import csv
 import pathlib
@@ -61,6 +61,29 @@ nosuch = subprocess.run([kpmp, "bench", "--merge", str(work / "nosuch"), "--out"
                         capture_output=True, text=True)
 if nosuch.returncode != 2 or "cannot open" not in nosuch.stderr:
     sys.exit(f"merging a folder that does not exist: exit {nosuch.returncode}\n{nosuch.stderr}")
+# A campaign cut short (its journal holding 5 runs and half a line) goes on with --resume: it runs
+# the other 7 alone, and its rows equal the campaign run whole.
+journal = (work / "whole" / "runs.journal").read_text().splitlines()
+if len(journal) != 13:
+    sys.exit(f"the whole campaign's journal holds {len(journal) - 1} runs, not 12")
+cut = work / "cut"
+cut.mkdir(parents=True, exist_ok=True)
+(cut / "runs.journal").write_text("\n".join(journal[:6]) + "\n" + journal[6][: len(journal[6]) // 2])
+resumed = subprocess.run(campaign + ["--resume", "--out", str(cut)], capture_output=True, text=True)
+if resumed.returncode not in (0, 1) or "5 of 12 runs in the journal, 7 to run" not in resumed.stderr:
+    sys.exit(f"resuming a campaign cut short: exit {resumed.returncode}\n{resumed.stderr}")
+if rows(cut) != whole:
+    sys.exit("the resumed campaign differs from the whole one:\n" + "\n".join(map(str, rows(cut))))
+again = subprocess.run(campaign + ["--resume", "--out", str(cut)], capture_output=True, text=True)
+if again.returncode not in (0, 1) or "12 of 12 runs in the journal, 0 to run" not in again.stderr or rows(cut) != whole:
+    sys.exit(f"resuming a finished campaign: exit {again.returncode}\n{again.stderr}")
+# A journal of other settings is refused, naming them; a folder with none too.
+other = subprocess.run(campaign + ["--no-shortcut", "--resume", "--out", str(cut)], capture_output=True, text=True)
+if other.returncode != 2 or "a journal of another campaign (shortcutting differ)" not in other.stderr:
+    sys.exit(f"resuming with other settings: exit {other.returncode}\n{other.stderr}")
+empty = subprocess.run(campaign + ["--resume", "--out", str(work / "fresh")], capture_output=True, text=True)
+if empty.returncode != 2 or "cannot open" not in empty.stderr:
+    sys.exit(f"resuming where no campaign ran: exit {empty.returncode}\n{empty.stderr}")
 # Two scenes of one name would overwrite each other's logs: refused, naming both files.
 twin = work / "twin"
 twin.mkdir(parents=True, exist_ok=True)
@@ -72,5 +95,6 @@ same = subprocess.run([kpmp, "bench", str(twin / "a.json"), str(twin / "b.json")
                        str(work / "same")], capture_output=True, text=True)
 if same.returncode != 2 or 'two scenes are named "holonomic-push"' not in same.stderr or "b.json" not in same.stderr:
     sys.exit(f"two scenes of one name: exit {same.returncode}\n{same.stderr}")
-print("2 shards merged equal the whole campaign (12 runs); a shard without shortcutting, a merge lacking a "
-      "shard and two scenes of one name are refused")
+print("2 shards merged equal the whole campaign (12 runs), and so does a campaign cut short and resumed; a "
+      "shard without shortcutting, a journal of other settings, a merge lacking a shard and two scenes of one "
+      "name are refused")

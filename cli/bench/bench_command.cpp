@@ -156,6 +156,7 @@ namespace cli
     int benchCommand(const std::vector<std::string> &args)
     {
         bench::Settings s;
+        bool resume = false;
         s.planners = {"rrt", "kpiece", "sycloprrt"};
         s.modes = {"kappa", "plain", "plain-narrow"};
         for (std::size_t i = 0; i < args.size(); ++i)
@@ -189,6 +190,8 @@ namespace cli
                 s.searchThreads = static_cast<unsigned>(n), ++i;
             else if (a == "--shortcut-budget" && hasValue && parseWhole(args[i + 1].c_str(), 1, 1000000000000LL, n))
                 s.shortcutBudget = n, ++i;
+            else if (a == "--resume")
+                resume = true;
             else if (a == "--no-shortcut")
                 s.shortcutBudget = -1;
             else if (a == "--shortcut-cost" && hasValue)
@@ -232,7 +235,7 @@ namespace cli
         if (s.out.empty())
             return usageError("bench needs --out DIR");
         if (!s.merge.empty())
-            return mergeShards(s);
+            return resume ? usageError("--resume goes on with a campaign; --merge joins finished shards") : mergeShards(s);
         if (s.scenePaths.empty())
             return usageError("bench needs at least one SCENE");
         for (const std::string &m : s.modes)
@@ -307,11 +310,51 @@ namespace cli
                             specs.push_back({sc, planner, mode, s.seed + static_cast<std::uint32_t>(r)});
                             indices.push_back(index);
                         }
+        // Every run goes into the journal as it ends; --resume takes the runs it holds and runs the rest.
+        const std::string journalPath = s.out + "/runs.journal";
+        std::vector<bench::RunResult> resumed;
+        if (resume)
+        {
+            std::string error;
+            if (!bench::readJournal(journalPath, s, resumed, error))
+            {
+                release();
+                return usageError("--resume: " + error);
+            }
+            std::vector<char> have(index, 0);
+            for (const bench::RunResult &r : resumed)
+                if (r.index < index)
+                    have[r.index] = 1;
+            std::vector<bench::RunSpec> rest;
+            std::vector<std::size_t> restIndices;
+            for (std::size_t k = 0; k < specs.size(); ++k)
+                if (!have[indices[k]])
+                {
+                    rest.push_back(specs[k]);
+                    restIndices.push_back(indices[k]);
+                }
+            std::fprintf(stderr, "kpmp bench: %zu of %zu runs in the journal, %zu to run\n", specs.size() - rest.size(),
+                         specs.size(), rest.size());
+            specs.swap(rest);
+            indices.swap(restIndices);
+        }
+        bench::Journal journal(journalPath, s, resume);
         const auto t0 = std::chrono::steady_clock::now();
-        std::vector<bench::RunResult> results = bench::runAll(specs, scenes, s);
+        std::vector<bench::RunResult> results =
+            bench::runAll(specs, scenes, s, [&](std::size_t k, bench::RunResult &r) {
+                r.index = indices[k];
+                journal.add(r);
+            });
         const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        for (std::size_t k = 0; k < results.size(); ++k)
-            results[k].index = indices[k];
+        if (resume)
+        {
+            for (bench::RunResult &r : resumed)
+                if (std::none_of(results.begin(), results.end(),
+                                 [&](const bench::RunResult &x) { return x.index == r.index; }))
+                    results.push_back(std::move(r));
+            std::sort(results.begin(), results.end(),
+                      [](const bench::RunResult &a, const bench::RunResult &b) { return a.index < b.index; });
+        }
         const int failures = writeReports(s, results, total);
         release();
         return exitCode(failures, results);

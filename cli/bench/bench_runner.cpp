@@ -78,11 +78,11 @@ namespace cli::bench
     }  // namespace
 
     std::vector<RunResult> runAll(const std::vector<RunSpec> &specs, const std::vector<const kpmp_scene *> &scenes,
-                                  const Settings &settings)
+                                  const Settings &settings, const std::function<void(std::size_t, RunResult &)> &done)
     {
         std::vector<RunResult> results(specs.size());
-        std::atomic<std::size_t> next{0}, done{0};
-        std::mutex printMutex;
+        std::atomic<std::size_t> next{0}, finished{0};
+        std::mutex printMutex, doneMutex;
         const auto t0 = std::chrono::steady_clock::now();
         const bool tty = isatty(STDERR_FILENO) != 0;
         double lastLine = 0.0;  // s since t0 of the last line a log got (under printMutex)
@@ -90,7 +90,12 @@ namespace cli::bench
             for (std::size_t i = next.fetch_add(1); i < specs.size(); i = next.fetch_add(1))
             {
                 results[i] = runOne(specs[i], scenes[specs[i].scene], settings);
-                const std::size_t n = done.fetch_add(1) + 1;
+                {
+                    std::lock_guard<std::mutex> lock(doneMutex);
+                    if (done)
+                        done(i, results[i]);
+                }
+                const std::size_t n = finished.fetch_add(1) + 1;
                 const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 const double remaining = elapsed / n * (specs.size() - n);
                 // A terminal gets one line rewritten in place; a log gets a line per tenth, and one

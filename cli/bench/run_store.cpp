@@ -1,6 +1,7 @@
 // runs.json: every run of a campaign (or of one shard of it) with the
 // campaign's settings, so shards run on other machines can be merged into one
-// set of reports (kpmp bench --merge).
+// set of reports (kpmp bench --merge); runs.journal: the same runs, one line each
+// as it ends, so a campaign cut short goes on (kpmp bench --resume).
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -26,41 +27,38 @@ namespace cli::bench
                     {"uncertainty", s.uncertainty},
                     {"shard", s.shard},           {"shards", s.shards}};
         }
-    }  // namespace
 
-    void writeRuns(const std::string &path, const Settings &s, const std::vector<RunResult> &results, double seconds)
-    {
-        json runs = json::array();
-        for (const RunResult &r : results)
+        json runJson(const RunResult &r)
         {
             json j = {{"index", r.index},   {"scene", r.spec.scene}, {"planner", r.spec.planner},
                       {"mode", r.spec.mode}, {"seed", r.spec.seed},  {"ok", r.ok},
                       {"error", r.error},    {"step_power", r.stepPower}, {"step_duration_s", r.stepDuration}};
             for (const RunField &f : runFields())
                 j[f.key] = f.value(r);
-            runs.push_back(std::move(j));
+            return j;
         }
-        std::ofstream(path) << json{{"settings", settingsJson(s)}, {"seconds", seconds}, {"runs", runs}}.dump(1);
-    }
 
-    bool readRuns(const std::string &path, Settings &s, std::vector<RunResult> &results, double &seconds,
-                  std::string &error)
-    {
-        std::ifstream in(path);
-        if (!in.is_open())
+        RunResult runFrom(const json &j)
         {
-            error = path + ": cannot open it (is the folder a kpmp bench --out folder?)";
-            return false;
+            RunResult r;
+            r.index = j.at("index").get<std::size_t>();
+            r.spec = {j.at("scene").get<std::size_t>(), j.at("planner").get<std::string>(),
+                      j.at("mode").get<std::string>(), j.at("seed").get<std::uint32_t>()};
+            r.ok = j.at("ok");
+            r.error = j.at("error");
+            r.m.struct_size = sizeof r.m;
+            for (const RunField &f : runFields())
+                if (j.contains(f.key) || std::string(f.key).rfind("robust_", 0) != 0)  // 0.5's runs have none
+                    f.set(r, j.at(f.key).get<double>());
+            r.stepPower = j.at("step_power").get<std::vector<double>>();
+            r.stepDuration = j.at("step_duration_s").get<std::vector<double>>();
+            return r;
         }
-        const json doc = json::parse(in, nullptr, false);
-        if (doc.is_discarded() || !doc.contains("settings") || !doc.contains("runs"))
+
+        /// Reads `g` (a runs file's settings) into `s`; when `s` has scenes already, checks that
+        /// `g` is of the same campaign and names what differs (`what`: "a shard", "a journal").
+        bool settingsFrom(const json &g, Settings &s, const std::string &path, const char *what, std::string &error)
         {
-            error = path + ": not the runs.json of a kpmp bench run";
-            return false;
-        }
-        try
-        {
-            const json &g = doc["settings"];
             Settings read = s;
             read.sceneNames = g.at("scenes").get<std::vector<std::string>>();
             read.scenePaths = g.at("scene_paths").get<std::vector<std::string>>();
@@ -83,11 +81,11 @@ namespace cli::bench
             read.shard = g.value("shard", std::size_t{0});
             if (!s.sceneNames.empty())
             {
-                // Name every setting that differs from the first shard's.
+                // Name every setting that differs from the campaign's.
                 std::string differ;
-                const auto compare = [&differ](bool same, const char *what) {
+                const auto compare = [&differ](bool same, const char *name) {
                     if (!same)
-                        differ += (differ.empty() ? "" : ", ") + std::string(what);
+                        differ += (differ.empty() ? "" : ", ") + std::string(name);
                 };
                 compare(read.sceneNames == s.sceneNames, "scenes");
                 compare(read.planners == s.planners, "planners");
@@ -99,31 +97,107 @@ namespace cli::bench
                         "shortcutting");
                 compare(read.robustnessWorlds == s.robustnessWorlds && read.uncertainty == s.uncertainty,
                         "robustness");
-                compare(read.shards == s.shards, "the number of shards");
+                compare(read.shards == s.shards && (std::string(what) != "a journal" || read.shard == s.shard),
+                        "the shards");
                 if (!differ.empty())
                 {
-                    error = path + ": a shard of another campaign (" + differ + " differ)";
+                    error = path + ": " + what + " of another campaign (" + differ + " differ)";
                     return false;
                 }
             }
             s = read;
+            return true;
+        }
+    }  // namespace
+
+    void writeRuns(const std::string &path, const Settings &s, const std::vector<RunResult> &results, double seconds)
+    {
+        json runs = json::array();
+        for (const RunResult &r : results)
+            runs.push_back(runJson(r));
+        std::ofstream(path) << json{{"settings", settingsJson(s)}, {"seconds", seconds}, {"runs", runs}}.dump(1);
+    }
+
+    Journal::Journal(const std::string &path, const Settings &s, bool append) : out_(path, append ? std::ios::app : std::ios::trunc)
+    {
+        if (!append)
+            out_ << json{{"settings", settingsJson(s)}}.dump() << '\n' << std::flush;
+        else
+        {
+            // A line cut short ends the journal of a campaign stopped while writing it: the next
+            // run starts a line of its own.
+            std::ifstream in(path, std::ios::binary | std::ios::ate);
+            char last = '\n';
+            if (in.tellg() > 0 && in.seekg(-1, std::ios::end) && in.get(last) && last != '\n')
+                out_ << '\n';
+        }
+    }
+
+    void Journal::add(const RunResult &r)
+    {
+        out_ << runJson(r).dump() << '\n' << std::flush;
+    }
+
+    bool readJournal(const std::string &path, const Settings &s, std::vector<RunResult> &done, std::string &error)
+    {
+        std::ifstream in(path);
+        if (!in.is_open())
+        {
+            error = path + ": cannot open it (--resume needs the folder of a campaign cut short)";
+            return false;
+        }
+        std::string line;
+        std::getline(in, line);
+        const json head = json::parse(line, nullptr, false);
+        if (head.is_discarded() || !head.is_object() || !head.contains("settings"))
+        {
+            error = path + ": not the journal of a kpmp bench run";
+            return false;
+        }
+        try
+        {
+            Settings campaign = s;
+            if (!settingsFrom(head["settings"], campaign, path, "a journal", error))
+                return false;
+            // A line cut short (the campaign was stopped while writing it) is the last one, and
+            // its run is simply run again.
+            while (std::getline(in, line))
+            {
+                const json j = json::parse(line, nullptr, false);
+                if (!j.is_discarded())
+                    done.push_back(runFrom(j));
+            }
+        }
+        catch (const json::exception &e)
+        {
+            error = path + ": " + e.what();
+            return false;
+        }
+        return true;
+    }
+
+    bool readRuns(const std::string &path, Settings &s, std::vector<RunResult> &results, double &seconds,
+                  std::string &error)
+    {
+        std::ifstream in(path);
+        if (!in.is_open())
+        {
+            error = path + ": cannot open it (is the folder a kpmp bench --out folder?)";
+            return false;
+        }
+        const json doc = json::parse(in, nullptr, false);
+        if (doc.is_discarded() || !doc.contains("settings") || !doc.contains("runs"))
+        {
+            error = path + ": not the runs.json of a kpmp bench run";
+            return false;
+        }
+        try
+        {
+            if (!settingsFrom(doc["settings"], s, path, "a shard", error))
+                return false;
             seconds += doc.value("seconds", 0.0);
             for (const json &j : doc["runs"])
-            {
-                RunResult r;
-                r.index = j.at("index").get<std::size_t>();
-                r.spec = {j.at("scene").get<std::size_t>(), j.at("planner").get<std::string>(),
-                          j.at("mode").get<std::string>(), j.at("seed").get<std::uint32_t>()};
-                r.ok = j.at("ok");
-                r.error = j.at("error");
-                r.m.struct_size = sizeof r.m;
-                for (const RunField &f : runFields())
-                    if (j.contains(f.key) || std::string(f.key).rfind("robust_", 0) != 0)  // 0.5's runs have none
-                        f.set(r, j.at(f.key).get<double>());
-                r.stepPower = j.at("step_power").get<std::vector<double>>();
-                r.stepDuration = j.at("step_duration_s").get<std::vector<double>>();
-                results.push_back(std::move(r));
-            }
+                results.push_back(runFrom(j));
         }
         catch (const json::exception &e)
         {
