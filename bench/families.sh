@@ -25,13 +25,16 @@ for s in $(seq 101 110); do
     generate_family "$kpmp" "$f" "$s" "$out/scenes"
   done
 done
-{ git rev-parse HEAD; git status --porcelain | grep -q . && echo dirty || echo clean; } >"$out/commit"
-# A run cut short goes on where it stopped (the scenes are the same for the same seeds).
+# A run cut short goes on where it stopped (the scenes are the same for the same seeds); OUT/commit
+# names the commit of each session.
 resume=()
 if [ -f "$out/runs.journal" ] && [ ! -f "$out/runs.json" ]; then
   resume=(--resume)
+else
+  rm -f "$out/runs.json" "$out/commit"
 fi
+{ git rev-parse HEAD; git status --porcelain | grep -q . && echo dirty || echo clean; } >>"$out/commit"
 # kpmp bench exits 1 when some run did not solve: a figure, not a failure.
 "$kpmp" bench "$out"/scenes/*.json --out "$out" --planners kpiece,rrt --modes kappa,plain --runs 1 \
-  --time-limit "$limit" --threads "$threads" "${resume[@]}" || [ $? -eq 1 ]
+  --time-limit "$limit" --threads "$threads" ${resume[@]+"${resume[@]}"} || [ $? -eq 1 ]
 python3 bench/family_bar.py "$out" --time-limit "$limit"

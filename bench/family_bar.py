@@ -34,9 +34,9 @@ def bar_row(k, p):
     time_ok = tk <= TIME_RATIO * tp or tk - tp <= TIME_SLACK_S
     power_ok = wk < wp if wk is not None and wp is not None else sp == 0
     misses = [why for ok, why in ((sk >= sp, "solved"), (time_ok, "time"), (power_ok, "power")) if not ok]
+    verdict = ("yes (neither solved)" if sk == sp == 0 else "yes") if not misses else "no: " + ", ".join(misses)
     cells = [f"{sk}/{len(k)} / {sp}/{len(p)}", f"{tk:.3f} / {tp:.3f}", fmt(tk / tp if tp > 0 else None),
-             f"{1000 * (tk - tp):+.0f}", "–" if wk is None or wp is None else fmt(wk / wp),
-             "yes" if not misses else "no: " + ", ".join(misses)]
+             f"{1000 * (tk - tp):+.0f}", "–" if wk is None or wp is None else fmt(wk / wp), verdict]
     return cells, not misses
 
 
@@ -48,6 +48,10 @@ def main():
     rows = runs(args.out, "")
     if not rows:
         sys.exit(f"family_bar.py: no runs.csv in {args.out}")
+    failed = [r for r in rows if r["ok"] != "1"]
+    if failed:  # a run that failed has no time to judge: its row would look fast
+        sys.exit(f"family_bar.py: {len(failed)} runs failed with an error (the first: {failed[0]['scene']} "
+                 f"{failed[0]['planner']} {failed[0]['mode']}: {failed[0]['error']})")
     families = sorted({r["scene"].split("-")[0] for r in rows},
                       key=lambda f: (list(FAMILY).index(f) if f in FAMILY else len(FAMILY), f))
     table, met = [], 0
@@ -69,7 +73,8 @@ def main():
     print("|" + "---|" * len(head))
     for r in table:
         print("| " + " | ".join(r) + " |")
-    print(f"\nthe bar met on {met} of {len(table)} family × planner rows")
+    neither = sum(1 for r in table if r[-1] == "yes (neither solved)")
+    print(f"\nthe bar met on {met} of {len(table)} family × planner rows ({neither} of them where neither solved)")
 
 
 if __name__ == "__main__":

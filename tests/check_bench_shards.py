@@ -81,6 +81,10 @@ if again.returncode not in (0, 1) or "12 of 12 runs in the journal, 0 to run" no
 other = subprocess.run(campaign + ["--no-shortcut", "--resume", "--out", str(cut)], capture_output=True, text=True)
 if other.returncode != 2 or "a journal of another campaign (shortcutting differ)" not in other.stderr:
     sys.exit(f"resuming with other settings: exit {other.returncode}\n{other.stderr}")
+raced = subprocess.run(campaign + ["--search-threads", "2", "--resume", "--out", str(cut)], capture_output=True,
+                       text=True)
+if raced.returncode != 2 or "(search threads differ)" not in raced.stderr:
+    sys.exit(f"resuming with other search threads: exit {raced.returncode}\n{raced.stderr}")
 empty = subprocess.run(campaign + ["--resume", "--out", str(work / "fresh")], capture_output=True, text=True)
 if empty.returncode != 2 or "cannot open" not in empty.stderr:
     sys.exit(f"resuming where no campaign ran: exit {empty.returncode}\n{empty.stderr}")

@@ -313,18 +313,25 @@ namespace cli
         // Every run goes into the journal as it ends; --resume takes the runs it holds and runs the rest.
         const std::string journalPath = s.out + "/runs.journal";
         std::vector<bench::RunResult> resumed;
+        double before = 0.0;  // s the campaign ran before this session
         if (resume)
         {
             std::string error;
-            if (!bench::readJournal(journalPath, s, resumed, error))
+            if (!bench::readJournal(journalPath, s, resumed, before, error))
             {
                 release();
                 return usageError("--resume: " + error);
             }
+            // A run of the journal counts once (a journal written twice over holds it twice).
             std::vector<char> have(index, 0);
-            for (const bench::RunResult &r : resumed)
-                if (r.index < index)
+            std::vector<bench::RunResult> unique;
+            for (bench::RunResult &r : resumed)
+                if (r.index < index && !have[r.index])
+                {
                     have[r.index] = 1;
+                    unique.push_back(std::move(r));
+                }
+            resumed.swap(unique);
             std::vector<bench::RunSpec> rest;
             std::vector<std::size_t> restIndices;
             for (std::size_t k = 0; k < specs.size(); ++k)
@@ -339,19 +346,23 @@ namespace cli
             indices.swap(restIndices);
         }
         bench::Journal journal(journalPath, s, resume);
+        if (!journal.open())
+        {
+            release();
+            return usageError("--out: cannot write " + journalPath);
+        }
         const auto t0 = std::chrono::steady_clock::now();
         std::vector<bench::RunResult> results =
             bench::runAll(specs, scenes, s, [&](std::size_t k, bench::RunResult &r) {
                 r.index = indices[k];
-                journal.add(r);
+                journal.add(r, before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
             });
-        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double total =
+            before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (resume)
         {
-            for (bench::RunResult &r : resumed)
-                if (std::none_of(results.begin(), results.end(),
-                                 [&](const bench::RunResult &x) { return x.index == r.index; }))
-                    results.push_back(std::move(r));
+            for (bench::RunResult &r : resumed)  // none of them was run again
+                results.push_back(std::move(r));
             std::sort(results.begin(), results.end(),
                       [](const bench::RunResult &a, const bench::RunResult &b) { return a.index < b.index; });
         }

@@ -2,6 +2,7 @@
 // campaign's settings, so shards run on other machines can be merged into one
 // set of reports (kpmp bench --merge); runs.journal: the same runs, one line each
 // as it ends, so a campaign cut short goes on (kpmp bench --resume).
+#include <algorithm>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -25,7 +26,8 @@ namespace cli::bench
                     {"shortcut_budget", s.shortcutBudget},
                     {"robustness_worlds", s.robustnessWorlds},
                     {"uncertainty", s.uncertainty},
-                    {"shard", s.shard},           {"shards", s.shards}};
+                    {"shard", s.shard},           {"shards", s.shards},
+                    {"params", s.params},         {"search_threads", s.searchThreads}};
         }
 
         json runJson(const RunResult &r)
@@ -79,6 +81,9 @@ namespace cli::bench
             read.uncertainty = g.value("uncertainty", std::string());
             read.shards = g.value("shards", std::size_t{1});  // 0.6's runs.json has none
             read.shard = g.value("shard", std::size_t{0});
+            // 0.6's first runs.json have neither: no --param, one search a run.
+            read.params = g.value("params", std::vector<std::pair<std::string, double>>{});
+            read.searchThreads = g.value("search_threads", 1u);
             if (!s.sceneNames.empty())
             {
                 // Name every setting that differs from the campaign's.
@@ -99,6 +104,8 @@ namespace cli::bench
                         "robustness");
                 compare(read.shards == s.shards && (std::string(what) != "a journal" || read.shard == s.shard),
                         "the shards");
+                compare(read.params == s.params, "planner parameters");
+                compare(read.searchThreads == s.searchThreads, "search threads");
                 if (!differ.empty())
                 {
                     error = path + ": " + what + " of another campaign (" + differ + " differ)";
@@ -133,13 +140,18 @@ namespace cli::bench
         }
     }
 
-    void Journal::add(const RunResult &r)
+    void Journal::add(const RunResult &r, double elapsed)
     {
-        out_ << runJson(r).dump() << '\n' << std::flush;
+        json j = runJson(r);
+        j["campaign_s"] = elapsed;
+        // An error message's bytes need not be UTF-8: replaced, never thrown in a run's thread.
+        out_ << j.dump(-1, ' ', false, json::error_handler_t::replace) << '\n' << std::flush;
     }
 
-    bool readJournal(const std::string &path, const Settings &s, std::vector<RunResult> &done, std::string &error)
+    bool readJournal(const std::string &path, const Settings &s, std::vector<RunResult> &done, double &seconds,
+                     std::string &error)
     {
+        seconds = 0.0;
         std::ifstream in(path);
         if (!in.is_open())
         {
@@ -164,8 +176,10 @@ namespace cli::bench
             while (std::getline(in, line))
             {
                 const json j = json::parse(line, nullptr, false);
-                if (!j.is_discarded())
-                    done.push_back(runFrom(j));
+                if (j.is_discarded())
+                    continue;
+                done.push_back(runFrom(j));
+                seconds = std::max(seconds, j.value("campaign_s", 0.0));
             }
         }
         catch (const json::exception &e)

@@ -22,12 +22,17 @@ namespace cli::bench
     public:
         /// A new journal for the campaign `s` at `path`, or (append) the one a resumed campaign goes on with.
         Journal(const std::string &path, const Settings &s, bool append);
-        void add(const RunResult &r);
+        /// Appends `r`, which ended `elapsed` s into the campaign (resumed sessions add up).
+        void add(const RunResult &r, double elapsed);
+        /// False when the file could not be opened for writing.
+        bool open() const { return out_.is_open() && out_.good(); }
 
     private:
         std::ofstream out_;
     };
-    /// The runs of the journal at `path` into `done`; false with `error` set when it cannot be
-    /// read or is of another campaign than `s` (naming the settings that differ).
-    bool readJournal(const std::string &path, const Settings &s, std::vector<RunResult> &done, std::string &error);
+    /// The runs of the journal at `path` into `done`, and the campaign's seconds so far; false with
+    /// `error` set when it cannot be read or is of another campaign than `s` (naming the settings
+    /// that differ).
+    bool readJournal(const std::string &path, const Settings &s, std::vector<RunResult> &done, double &seconds,
+                     std::string &error);
 }  // namespace cli::bench
