@@ -352,13 +352,15 @@ namespace cli
             return usageError("--out: cannot write " + journalPath);
         }
         const auto t0 = std::chrono::steady_clock::now();
+        const auto campaignSeconds = [&] {
+            return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        };
         std::vector<bench::RunResult> results =
             bench::runAll(specs, scenes, s, [&](std::size_t k, bench::RunResult &r) {
                 r.index = indices[k];
-                journal.add(r, before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                journal.add(r, campaignSeconds());
             });
-        const double total =
-            before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double total = campaignSeconds();
         if (resume)
         {
             for (bench::RunResult &r : resumed)  // none of them was run again

@@ -82,7 +82,7 @@ namespace cli::bench
     {
         std::vector<RunResult> results(specs.size());
         std::atomic<std::size_t> next{0}, finished{0};
-        std::mutex printMutex, doneMutex;
+        std::mutex printMutex;  // one run's `done` call and progress line at a time
         const auto t0 = std::chrono::steady_clock::now();
         const bool tty = isatty(STDERR_FILENO) != 0;
         double lastLine = 0.0;  // s since t0 of the last line a log got (under printMutex)
@@ -90,18 +90,15 @@ namespace cli::bench
             for (std::size_t i = next.fetch_add(1); i < specs.size(); i = next.fetch_add(1))
             {
                 results[i] = runOne(specs[i], scenes[specs[i].scene], settings);
-                {
-                    std::lock_guard<std::mutex> lock(doneMutex);
-                    if (done)
-                        done(i, results[i]);
-                }
+                std::lock_guard<std::mutex> lock(printMutex);
+                if (done)
+                    done(i, results[i]);
                 const std::size_t n = finished.fetch_add(1) + 1;
                 const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 const double remaining = elapsed / n * (specs.size() - n);
                 // A terminal gets one line rewritten in place; a log gets a line per tenth, and one
                 // at least a minute after the last, so a campaign of long runs is never silent for long.
                 const std::size_t tenth = std::max<std::size_t>(1, specs.size() / 10);
-                std::lock_guard<std::mutex> lock(printMutex);
                 if (!tty && n % tenth != 0 && n != specs.size() && elapsed - lastLine < kLogLineEvery_s)
                     continue;
                 lastLine = elapsed;
